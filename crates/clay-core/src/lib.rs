@@ -1,0 +1,35 @@
+//! The clay automaton of `SPEC.md`, exact to the last integer.
+//!
+//! Clay lives on a 2D or 3D lattice of `u32` masses; tools push it around;
+//! a cellular automaton on the Margolus neighbourhood spreads the overload by
+//! one of four redistribution rules until the lattice is stable.
+//!
+//! This crate knows nothing of threads, async runtimes or protobuf: it is
+//! the arithmetic, the geometry and the file format, and every other crate
+//! (the threaded engine, the server, the command line) is built on it.
+//!
+//! # Layout
+//! - [`lattice`]: sizes, indexing, the mass and owner arrays (SPEC §1).
+//! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`.
+//! - `block`: the per-block redistribution, the hot arithmetic (SPEC §2).
+//! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
+//! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
+//! - [`history`]: a session's replayable record (SPEC §4).
+//! - [`scenario`]: the paper's experiments and density statistics (SPEC §6).
+//! - [`npz`]: state files (SPEC §1).
+
+mod block;
+pub mod error;
+pub mod history;
+pub mod lattice;
+pub mod npz;
+pub mod rule;
+pub mod scenario;
+pub mod step;
+pub mod tool;
+
+pub use error::{ClayError, Result};
+pub use lattice::{Dims, Lattice};
+pub use rule::{AlphaQ16, Params, Rule};
+pub use step::{Automaton, Sequential, Stabilization};
+pub use tool::{Axis, Direction, OpOutcome, Operation, Scene, Shape, ToolId};

@@ -1,0 +1,246 @@
+//! Margolus steps over whole lattices or over ranges of horizontal layers
+//! (SPEC §2), and run-until-stable (SPEC §3).
+//!
+//! A range of layers is a contiguous range of memory, so a caller that owns
+//! disjoint layer ranges (the threaded engine) can step them independently
+//! with the same function: [`step_layers`] only ever touches the blocks that
+//! lie wholly inside the range it is given.
+
+use crate::block::{MAX_MEMBERS, redistribute};
+use crate::lattice::{Dims, FREE, Lattice};
+use crate::rule::{Params, block_hash};
+
+/// Blocks examined per quiet check: one vectorised max over the segment's
+/// cells proves all of them quiet at once.
+const SEGMENT_BLOCKS: usize = 16;
+
+/// Whether a layer index starts a block of the step with offset `o`
+/// (the lattice ends count as boundaries).
+#[inline]
+pub fn is_block_boundary(dims: &Dims, o: usize, layer: usize) -> bool {
+    layer == 0 || layer >= dims.layers() || (layer - o) % 2 == 0
+}
+
+/// What one call of [`step_layers`] did.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LayerOutcome {
+    /// Some block changed a mass.
+    pub moved: bool,
+    /// Blocks that held a donor and so ran the rule.
+    pub active_blocks: u64,
+}
+
+impl LayerOutcome {
+    pub fn merge(self, other: LayerOutcome) -> LayerOutcome {
+        LayerOutcome { moved: self.moved | other.moved, active_blocks: self.active_blocks + other.active_blocks }
+    }
+}
+
+/// Runs step `step` on the blocks of layers `first_layer .. first_layer + n`,
+/// where `mass` and `owner` hold exactly those layers (`n · layer_len` cells).
+/// Both ends of the range must be block boundaries of this step
+/// ([`is_block_boundary`]); blocks are then wholly inside.
+///
+/// # Panics
+/// If the slices are not whole layers or the range is not block-aligned: a
+/// caller bug, never an input error.
+pub fn step_layers(
+    dims: &Dims,
+    p: &Params,
+    step: u64,
+    mass: &mut [u32],
+    owner: &[u8],
+    first_layer: usize,
+) -> LayerOutcome {
+    let ll = dims.layer_len();
+    assert_eq!(mass.len() % ll, 0, "mass slice is not whole layers");
+    assert_eq!(mass.len(), owner.len(), "mass and owner slices differ");
+    let o = (step & 1) as usize;
+    let end = first_layer + mass.len() / ll;
+    assert!(end <= dims.layers(), "layer range past the lattice");
+    assert!(
+        is_block_boundary(dims, o, first_layer) && is_block_boundary(dims, o, end),
+        "layers {first_layer}..{end} are not block-aligned for step {step}"
+    );
+    let nx = dims.nx();
+    let base_index = first_layer * ll;
+    let mut ctx = Ctx { p, step, mass, owner, nx, o, base_index, out: LayerOutcome::default() };
+    let mut v = first_layer;
+    while v < end {
+        let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
+        let local = (v - first_layer) * ll;
+        if dims.rank() == 2 {
+            if v_next - v == 2 {
+                ctx.line::<2>([local, local + nx, 0, 0]);
+            } else {
+                ctx.line::<1>([local, 0, 0, 0]);
+            }
+        } else {
+            let ny = dims.ny();
+            let mut y0: isize = if o == 1 { -1 } else { 0 };
+            while y0 < ny as isize {
+                let ya = y0.max(0) as usize;
+                let yb = ((y0 + 2) as usize).min(ny);
+                let rows_y = yb - ya;
+                let mut rows = [0usize; 4];
+                let mut nr = 0;
+                for dz in 0..(v_next - v) {
+                    for y in ya..yb {
+                        rows[nr] = local + dz * ll + y * nx;
+                        nr += 1;
+                    }
+                }
+                debug_assert_eq!(nr, rows_y * (v_next - v));
+                match nr {
+                    1 => ctx.line::<1>(rows),
+                    2 => ctx.line::<2>(rows),
+                    _ => ctx.line::<4>(rows),
+                }
+                y0 += 2;
+            }
+        }
+        v = v_next;
+    }
+    ctx.out
+}
+
+struct Ctx<'a> {
+    p: &'a Params,
+    step: u64,
+    mass: &'a mut [u32],
+    owner: &'a [u8],
+    nx: usize,
+    o: usize,
+    base_index: usize,
+    out: LayerOutcome,
+}
+
+impl Ctx<'_> {
+    /// One line of blocks along x whose cells lie in the `NR` rows starting at
+    /// `rows[..NR]` (local offsets, increasing: that is increasing local index).
+    #[inline(always)]
+    fn line<const NR: usize>(&mut self, rows: [usize; 4]) {
+        let t = self.p.threshold;
+        let nx = self.nx;
+        // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
+        let nblocks = (nx + self.o).div_ceil(2);
+        let mut k0 = 0;
+        while k0 < nblocks {
+            let k1 = (k0 + SEGMENT_BLOCKS).min(nblocks);
+            let xa = (2 * k0).saturating_sub(self.o);
+            let xb = (2 * k1 - self.o).min(nx);
+            let mut peak = 0u32;
+            for r in rows.iter().take(NR) {
+                peak = peak.max(self.mass[r + xa..r + xb].iter().fold(0, |a, &b| a.max(b)));
+            }
+            if peak > t {
+                for k in k0..k1 {
+                    self.block::<NR>(&rows, k);
+                }
+            }
+            k0 = k1;
+        }
+    }
+
+    #[inline(always)]
+    fn block<const NR: usize>(&mut self, rows: &[usize; 4], k: usize) {
+        let t = self.p.threshold;
+        let xa = (2 * k).saturating_sub(self.o);
+        let xb = (2 * k + 2 - self.o).min(self.nx);
+        let mut any_donor = false;
+        for r in rows.iter().take(NR) {
+            for x in xa..xb {
+                any_donor |= self.mass[r + x] > t;
+            }
+        }
+        if !any_donor {
+            return;
+        }
+        self.out.active_blocks += 1;
+        let mut m = [0u32; MAX_MEMBERS];
+        let mut idx = [0usize; MAX_MEMBERS];
+        let mut count = 0;
+        for r in rows.iter().take(NR) {
+            for x in xa..xb {
+                let i = r + x;
+                if self.owner[i] == FREE {
+                    m[count] = self.mass[i];
+                    idx[count] = i;
+                    count += 1;
+                }
+            }
+        }
+        let key = (self.base_index + rows[0] + xa) as u64;
+        let (seed, step) = (self.p.seed, self.step);
+        if redistribute(self.p, &mut m, count, || block_hash(seed, step, key)) {
+            self.out.moved = true;
+            for c in 0..count {
+                self.mass[idx[c]] = m[c];
+            }
+        }
+    }
+}
+
+/// Runs step `step` on the whole lattice; returns whether any block moved.
+pub fn step(lattice: &mut Lattice, p: &Params, step: u64) -> bool {
+    let dims = lattice.dims();
+    let (mass, owner) = lattice.parts_mut();
+    step_layers(&dims, p, step, mass, owner, 0).moved
+}
+
+/// Runs steps `start .. start + count`.
+pub fn run(lattice: &mut Lattice, p: &Params, start: u64, count: u64) {
+    for s in start..start + count {
+        step(lattice, p, s);
+    }
+}
+
+/// The result of a run until stable (SPEC §3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Stabilization {
+    /// Steps run, the final two quiet steps included when stable.
+    pub steps: u64,
+    /// Whether two consecutive quiet steps were seen within the cap.
+    pub stable: bool,
+}
+
+/// Tracks SPEC §3's stability: two consecutive steps without a move.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct StabilityTracker {
+    quiet_streak: u32,
+}
+
+impl StabilityTracker {
+    /// Records one step; returns true once the lattice is stable.
+    pub fn record(&mut self, moved: bool) -> bool {
+        self.quiet_streak = if moved { 0 } else { self.quiet_streak + 1 };
+        self.quiet_streak >= 2
+    }
+}
+
+/// Runs from step `start` until stable or `max_steps` steps have run.
+pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
+    let mut tracker = StabilityTracker::default();
+    for n in 0..max_steps {
+        if tracker.record(step(lattice, p, start + n)) {
+            return Stabilization { steps: n + 1, stable: true };
+        }
+    }
+    Stabilization { steps: max_steps, stable: false }
+}
+
+/// Something that runs the automaton on a lattice: the sequential core here,
+/// the threaded engine elsewhere. Both must give the same bits.
+pub trait Automaton {
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization;
+}
+
+/// The single-threaded automaton of this crate.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Sequential;
+
+impl Automaton for Sequential {
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
+        stabilize(lattice, p, start, max_steps)
+    }
+}
