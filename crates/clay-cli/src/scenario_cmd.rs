@@ -6,7 +6,9 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use clay_core::scenario::{ScenarioConfig, ScenarioKind, ScenarioReport, run_scenario};
+use clay_core::scenario::{
+    ScenarioConfig, ScenarioKind, ScenarioReport, interior_density_stats, run_scenario,
+};
 use clay_core::{AlphaQ16, Sequential, npz};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -72,19 +74,35 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
             bar.set_position(done);
         })?;
         bar.finish_and_clear();
-        tracing::info!(rule = rule.name(), moves = report.unit_moves, steps = report.total_steps, "scenario run done");
+        tracing::info!(
+            rule = rule.name(),
+            moves = report.unit_moves,
+            steps = report.total_steps,
+            "scenario run done"
+        );
         if let Some(dir) = &a.out {
             let lattice = report.final_scene.lattice();
             let stem = format!("{}-{}", kind.name(), rule.name());
             npz::save(&dir.join(format!("{stem}.npz")), lattice)?;
-            picture::render_state(lattice, None, cfg.params.threshold, &format!("{} / {rule}", kind.name()), &dir.join(format!("{stem}.png")))?;
+            picture::render_state(
+                lattice,
+                None,
+                cfg.params.threshold,
+                &format!("{} / {rule}", kind.name()),
+                &dir.join(format!("{stem}.png")),
+            )?;
         }
         reports.push(report);
     }
     print_table(kind, &reports);
     if let Some(dir) = &a.out {
-        let series: Vec<Series> =
-            reports.iter().map(|r| Series { label: r.config.params.rule.name().into(), values: r.steps_per_move.clone() }).collect();
+        let series: Vec<Series> = reports
+            .iter()
+            .map(|r| Series {
+                label: r.config.params.rule.name().into(),
+                values: r.steps_per_move.clone(),
+            })
+            .collect();
         let path = dir.join(format!("{}-steps.png", kind.name()));
         picture::line_plot(
             &format!("{}: steps to stability after each unit move", kind.name()),
@@ -93,7 +111,11 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
             &series,
             &path,
         )?;
-        println!("wrote states, pictures and {} to {}", path.file_name().unwrap_or_default().to_string_lossy(), dir.display());
+        println!(
+            "wrote states, pictures and {} to {}",
+            path.file_name().unwrap_or_default().to_string_lossy(),
+            dir.display()
+        );
     }
     Ok(())
 }
@@ -102,12 +124,21 @@ fn print_table(kind: ScenarioKind, reports: &[ScenarioReport]) {
     let size = reports.first().map(|r| r.config.size).unwrap_or(0);
     println!("{} N={size}", kind.name());
     println!(
-        "{:<8} {:>6} {:>10} {:>14} {:>7} {:>10} {:>8} {:>7} {:>7}",
-        "rule", "moves", "steps", "max steps/move", "capped", "wall", "mean", "CV", "at T"
+        "{:<8} {:>6} {:>10} {:>14} {:>7} {:>10} {:>8} {:>7} {:>9} {:>7}",
+        "rule",
+        "moves",
+        "steps",
+        "max steps/move",
+        "capped",
+        "wall",
+        "mean",
+        "CV",
+        "CV inner",
+        "at T"
     );
     for r in reports {
         println!(
-            "{:<8} {:>6} {:>10} {:>14} {:>7} {:>9.3}s {:>8.2} {:>7.4} {:>6.1}%",
+            "{:<8} {:>6} {:>10} {:>14} {:>7} {:>9.3}s {:>8.2} {:>7.4} {:>9.4} {:>6.1}%",
             r.config.params.rule.name(),
             r.unit_moves,
             r.total_steps,
@@ -116,6 +147,7 @@ fn print_table(kind: ScenarioKind, reports: &[ScenarioReport]) {
             r.wall.as_secs_f64(),
             r.stats.mean,
             r.stats.cv,
+            interior_density_stats(r.final_scene.lattice(), r.config.params.threshold).cv,
             100.0 * r.stats.at_threshold,
         );
     }

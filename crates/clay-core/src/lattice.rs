@@ -133,7 +133,8 @@ impl Dims {
     /// Linear index of a signed point, if in the lattice.
     #[inline]
     pub fn index_of(&self, p: [i64; 3]) -> Option<usize> {
-        self.contains(p).then(|| self.index([p[0] as usize, p[1] as usize, p[2] as usize]))
+        self.contains(p)
+            .then(|| self.index([p[0] as usize, p[1] as usize, p[2] as usize]))
     }
 }
 
@@ -160,7 +161,11 @@ pub struct Lattice {
 impl Lattice {
     /// An empty lattice with no obstacle.
     pub fn new(dims: Dims) -> Lattice {
-        Lattice { dims, mass: vec![0; dims.len()], owner: vec![FREE; dims.len()] }
+        Lattice {
+            dims,
+            mass: vec![0; dims.len()],
+            owner: vec![FREE; dims.len()],
+        }
     }
 
     /// From masses and per-cell obstacle flags (nonzero = wall), validated:
@@ -169,7 +174,11 @@ impl Lattice {
         if mass.len() != dims.len() {
             return Err(ClayError::StateArray {
                 array: "mass",
-                reason: format!("{} values for a {dims} lattice of {} cells", mass.len(), dims.len()),
+                reason: format!(
+                    "{} values for a {dims} lattice of {} cells",
+                    mass.len(),
+                    dims.len()
+                ),
             });
         }
         let owner = match obstacle {
@@ -178,10 +187,16 @@ impl Lattice {
                 if o.len() != dims.len() {
                     return Err(ClayError::StateArray {
                         array: "obstacle",
-                        reason: format!("{} values for a {dims} lattice of {} cells", o.len(), dims.len()),
+                        reason: format!(
+                            "{} values for a {dims} lattice of {} cells",
+                            o.len(),
+                            dims.len()
+                        ),
                     });
                 }
-                o.into_iter().map(|v| if v != 0 { WALL } else { FREE }).collect()
+                o.into_iter()
+                    .map(|v| if v != 0 { WALL } else { FREE })
+                    .collect()
             }
         };
         let lattice = Lattice { dims, mass, owner };
@@ -191,8 +206,12 @@ impl Lattice {
 
     /// Checks SPEC §1: obstacles empty, total within `u32`.
     pub fn validate(&self) -> Result<()> {
-        if let Some(i) = (0..self.mass.len()).find(|&i| self.owner[i] != FREE && self.mass[i] != 0) {
-            return Err(ClayError::ObstacleWithMass { coords: self.dims.coords(i), mass: self.mass[i] });
+        if let Some(i) = (0..self.mass.len()).find(|&i| self.owner[i] != FREE && self.mass[i] != 0)
+        {
+            return Err(ClayError::ObstacleWithMass {
+                coords: self.dims.coords(i),
+                mass: self.mass[i],
+            });
         }
         let total = self.total_mass_u64();
         if total > u32::MAX as u64 {
@@ -253,7 +272,10 @@ impl Lattice {
     pub fn set_wall(&mut self, c: [usize; 3]) -> Result<()> {
         let i = self.dims.index(c);
         if self.mass[i] != 0 {
-            return Err(ClayError::ObstacleWithMass { coords: c, mass: self.mass[i] });
+            return Err(ClayError::ObstacleWithMass {
+                coords: c,
+                mass: self.mass[i],
+            });
         }
         self.owner[i] = WALL;
         Ok(())

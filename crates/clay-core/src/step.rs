@@ -18,7 +18,7 @@ const SEGMENT_BLOCKS: usize = 16;
 /// (the lattice ends count as boundaries).
 #[inline]
 pub fn is_block_boundary(dims: &Dims, o: usize, layer: usize) -> bool {
-    layer == 0 || layer >= dims.layers() || (layer - o) % 2 == 0
+    layer == 0 || layer >= dims.layers() || (layer - o).is_multiple_of(2)
 }
 
 /// What one call of [`step_layers`] did.
@@ -32,7 +32,10 @@ pub struct LayerOutcome {
 
 impl LayerOutcome {
     pub fn merge(self, other: LayerOutcome) -> LayerOutcome {
-        LayerOutcome { moved: self.moved | other.moved, active_blocks: self.active_blocks + other.active_blocks }
+        LayerOutcome {
+            moved: self.moved | other.moved,
+            active_blocks: self.active_blocks + other.active_blocks,
+        }
     }
 }
 
@@ -64,10 +67,23 @@ pub fn step_layers(
     );
     let nx = dims.nx();
     let base_index = first_layer * ll;
-    let mut ctx = Ctx { p, step, mass, owner, nx, o, base_index, out: LayerOutcome::default() };
+    let mut ctx = Ctx {
+        p,
+        step,
+        mass,
+        owner,
+        nx,
+        o,
+        base_index,
+        out: LayerOutcome::default(),
+    };
     let mut v = first_layer;
     while v < end {
-        let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
+        let v_next = if v == 0 && o == 1 {
+            1
+        } else {
+            (v + 2).min(end)
+        };
         let local = (v - first_layer) * ll;
         if dims.rank() == 2 {
             if v_next - v == 2 {
@@ -223,16 +239,28 @@ pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) 
     let mut tracker = StabilityTracker::default();
     for n in 0..max_steps {
         if tracker.record(step(lattice, p, start + n)) {
-            return Stabilization { steps: n + 1, stable: true };
+            return Stabilization {
+                steps: n + 1,
+                stable: true,
+            };
         }
     }
-    Stabilization { steps: max_steps, stable: false }
+    Stabilization {
+        steps: max_steps,
+        stable: false,
+    }
 }
 
 /// Something that runs the automaton on a lattice: the sequential core here,
 /// the threaded engine elsewhere. Both must give the same bits.
 pub trait Automaton {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization;
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> Stabilization;
 }
 
 /// The single-threaded automaton of this crate.
@@ -240,7 +268,13 @@ pub trait Automaton {
 pub struct Sequential;
 
 impl Automaton for Sequential {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> Stabilization {
         stabilize(lattice, p, start, max_steps)
     }
 }

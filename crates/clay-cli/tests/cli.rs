@@ -1,0 +1,278 @@
+//! The `clay` binary, run as a user runs it: on real files and bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use clay_core::{Dims, Lattice, Params, Rule, npz, step};
+
+fn clay(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_clay"))
+        .args(args)
+        .output()
+        .expect("run clay")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn random_lattice(sides: &[usize], t: u32, seed: u64) -> Lattice {
+    let dims = Dims::from_sides(sides).unwrap();
+    let mut z = seed;
+    let mass = (0..dims.len())
+        .map(|_| {
+            z = clay_core::rule::splitmix64(z);
+            (z % (2 * t as u64 + 1)) as u32
+        })
+        .collect();
+    Lattice::from_parts(dims, mass, None).unwrap()
+}
+
+fn write(dir: &Path, name: &str, l: &Lattice) -> PathBuf {
+    let p = dir.join(name);
+    npz::save(&p, l).unwrap();
+    p
+}
+
+#[test]
+fn step_matches_the_core_for_any_thread_count() {
+    let dir = tempfile::tempdir().unwrap();
+    let l = random_lattice(&[33, 17], 100, 1);
+    let input = write(dir.path(), "in.npz", &l);
+    let mut want = l.clone();
+    let p = Params::new(Rule::Prorata, 100).with_seed(9);
+    step::run(&mut want, &p, 3, 5);
+    for threads in ["1", "2", "3"] {
+        let out = dir.path().join(format!("out{threads}.npz"));
+        let o = clay(&[
+            "step",
+            "--in",
+            input.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--rule",
+            "prorata",
+            "--threshold",
+            "100",
+            "--seed",
+            "9",
+            "--steps",
+            "5",
+            "--start-step",
+            "3",
+            "--threads",
+            threads,
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(npz::load(&out).unwrap().lattice, want);
+        assert_eq!(
+            stdout(&o).lines().last().unwrap(),
+            format!("steps=5 total_mass={}", l.total_mass())
+        );
+    }
+}
+
+#[test]
+fn stabilize_prints_the_spec_last_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let l = random_lattice(&[8, 8, 8], 50, 2);
+    let input = write(dir.path(), "in.npz", &l);
+    let out = dir.path().join("out.npz");
+    let mut want = l.clone();
+    let run = step::stabilize(&mut want, &Params::new(Rule::Bingham, 50), 0, 100_000);
+    assert!(run.stable);
+    let o = clay(&[
+        "stabilize",
+        "--in",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--rule",
+        "bingham",
+        "--threshold",
+        "50",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o).lines().last().unwrap(),
+        format!(
+            "steps={} stable=true total_mass={}",
+            run.steps,
+            l.total_mass()
+        )
+    );
+    assert_eq!(npz::load(&out).unwrap().lattice, want);
+    // A cap too small to stabilize is reported as such.
+    let o = clay(&[
+        "stabilize",
+        "--in",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--rule",
+        "bingham",
+        "--threshold",
+        "50",
+        "--max-steps",
+        "1",
+    ]);
+    assert_eq!(
+        stdout(&o).lines().last().unwrap(),
+        format!("steps=1 stable=false total_mass={}", l.total_mass())
+    );
+}
+
+/// Runs `clay step` on `input` with extra flags; expects failure whose
+/// one-line message contains `needle`.
+fn refused(input: &str, extra: &[&str], needle: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out.npz");
+    let mut args = vec!["step", "--in", input, "--out", out.to_str().unwrap()];
+    if !extra.contains(&"--rule") {
+        args.extend(["--rule", "bingham"]);
+    }
+    args.extend(["--threshold", "10"]);
+    args.extend(extra);
+    let o = clay(&args);
+    assert!(!o.status.success(), "expected failure for {extra:?}");
+    let err = stderr(&o);
+    assert_eq!(err.trim().lines().count(), 1, "one-line error: {err}");
+    assert!(err.contains(needle), "{needle:?} not in {err}");
+    assert!(!out.exists(), "no output on failure");
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_a_one_line_error() {
+    use ndarray::Array2;
+    use ndarray_npy::NpzWriter;
+    let dir = tempfile::tempdir().unwrap();
+    let good = write(dir.path(), "good.npz", &random_lattice(&[4, 4], 10, 3));
+    let good = good.to_str().unwrap();
+    let bad = |name: &str, f: &dyn Fn(&mut NpzWriter<std::fs::File>)| {
+        let p = dir.path().join(name);
+        let mut w = NpzWriter::new(std::fs::File::create(&p).unwrap());
+        f(&mut w);
+        w.finish().unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    refused(
+        dir.path().join("missing.npz").to_str().unwrap(),
+        &[],
+        "missing.npz",
+    );
+    refused(
+        &bad("float.npz", &|w| {
+            w.add_array("mass", &Array2::<f32>::zeros((3, 3))).unwrap()
+        }),
+        &[],
+        "`mass`",
+    );
+    refused(
+        &bad("shape.npz", &|w| {
+            w.add_array("mass", &Array2::<u32>::zeros((3, 3))).unwrap();
+            w.add_array("obstacle", &Array2::<u8>::zeros((3, 4)))
+                .unwrap();
+        }),
+        &[],
+        "`obstacle`",
+    );
+    refused(
+        &bad("obst.npz", &|w| {
+            w.add_array("mass", &Array2::<u32>::from_elem((3, 3), 1))
+                .unwrap();
+            w.add_array("obstacle", &Array2::<u8>::from_elem((3, 3), 1))
+                .unwrap();
+        }),
+        &[],
+        "obstacle cell",
+    );
+    refused(
+        &bad("big.npz", &|w| {
+            w.add_array("mass", &Array2::<u32>::from_elem((2, 2), 2_000_000_000))
+                .unwrap()
+        }),
+        &[],
+        "exceeds",
+    );
+    refused(good, &["--rule", "viscous"], "unknown rule");
+    refused(good, &["--alpha", "1.5"], "alpha");
+    refused(good, &["--alpha", "0"], "alpha");
+    refused(good, &["--threads", "0"], "threads");
+}
+
+#[test]
+fn scenario_prints_the_table_and_writes_pictures() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = clay(&[
+        "scenario",
+        "press2d",
+        "--size",
+        "24",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for rule in ["arata", "bingham", "sorted", "prorata"] {
+        let row = text
+            .lines()
+            .find(|l| l.starts_with(rule))
+            .unwrap_or_else(|| panic!("no row for {rule}: {text}"));
+        assert_eq!(
+            row.split_whitespace().nth(1),
+            Some("6"),
+            "6 unit moves: {row}"
+        );
+        let state = npz::load(&dir.path().join(format!("press2d-{rule}.npz")))
+            .unwrap()
+            .lattice;
+        assert_eq!(state.total_mass(), 8 * 12 * 50);
+        assert_png(&dir.path().join(format!("press2d-{rule}.png")));
+    }
+    assert_png(&dir.path().join("press2d-steps.png"));
+    let o = clay(&[
+        "scenario",
+        "cube-two-plates",
+        "--size",
+        "16",
+        "--rule",
+        "bingham",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).lines().any(|l| l.starts_with("bingham")));
+    let o = clay(&["scenario", "press3d"]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown scenario"));
+    let o = clay(&["scenario", "press2d", "--size", "4"]);
+    assert!(!o.status.success() && stderr(&o).contains("size"));
+}
+
+fn assert_png(path: &Path) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let reader = decoder.read_info().unwrap();
+    let info = reader.info();
+    assert!(
+        info.width >= 100 && info.height >= 100,
+        "{}: {}x{}",
+        path.display(),
+        info.width,
+        info.height
+    );
+}
+
+#[test]
+fn render_draws_a_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "s.npz", &random_lattice(&[10, 6, 4], 100, 4));
+    let out = dir.path().join("s.png");
+    let o = clay(&[
+        "render",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_png(&out);
+}

@@ -1,0 +1,20 @@
+//! The core's contract tests: SPEC.md, checked at the crate boundary.
+
+mod blocks;
+mod files;
+mod props;
+mod reference;
+mod scenarios;
+mod tools;
+
+use clay_core::{Dims, Lattice};
+
+/// A lattice from masses listed in linear order, with walls where `walls` is 1.
+pub fn lattice(sides: &[usize], mass: &[u32], walls: Option<&[u8]>) -> Lattice {
+    Lattice::from_parts(
+        Dims::from_sides(sides).unwrap(),
+        mass.to_vec(),
+        walls.map(|w| w.to_vec()),
+    )
+    .unwrap()
+}

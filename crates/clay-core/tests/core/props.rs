@@ -1,0 +1,110 @@
+//! Properties: the fast core equals the plain reference on random lattices,
+//! any block-aligned layer split gives the same bits, and SPEC §5 holds.
+
+use clay_core::lattice::{Dims, Lattice};
+use clay_core::rule::{AlphaQ16, Params, Rule};
+use clay_core::step::{is_block_boundary, step, step_layers};
+use proptest::prelude::*;
+
+use crate::reference::reference_step;
+
+/// A random lattice: odd and even sides, 1-wide ones, 2D and 3D, masses
+/// around the threshold with a few large ones, some walls.
+pub fn arb_lattice() -> impl Strategy<Value = (Lattice, u32)> {
+    let sides = prop_oneof![
+        (1usize..=12, 1usize..=12).prop_map(|(x, y)| vec![x, y]),
+        (1usize..=6, 1usize..=6, 1usize..=6).prop_map(|(x, y, z)| vec![x, y, z]),
+    ];
+    (sides, 0u32..=200).prop_flat_map(|(sides, t)| {
+        let n: usize = sides.iter().product();
+        let cell = prop_oneof![
+            6 => 0..=2 * t + 1,
+            1 => Just(0u32),
+            1 => 0u32..=100_000,
+        ];
+        (
+            Just(sides),
+            Just(t),
+            prop::collection::vec(cell, n),
+            prop::collection::vec(prop::bool::weighted(0.15), n),
+        )
+            .prop_map(|(sides, t, mut mass, walls)| {
+                for (m, &w) in mass.iter_mut().zip(&walls) {
+                    if w {
+                        *m = 0;
+                    }
+                }
+                let walls = walls.into_iter().map(u8::from).collect();
+                (
+                    Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, Some(walls))
+                        .unwrap(),
+                    t,
+                )
+            })
+    })
+}
+
+pub fn arb_params(t: u32) -> impl Strategy<Value = Params> {
+    (0u32..4, 1u32..=65535, any::<u64>()).prop_map(move |(r, a, seed)| {
+        Params::new(Rule::from_number(r).unwrap(), t)
+            .with_alpha(AlphaQ16::new(a).unwrap())
+            .with_seed(seed)
+    })
+}
+
+fn arb_case() -> impl Strategy<Value = (Lattice, Params, u64, u64)> {
+    arb_lattice().prop_flat_map(|(l, t)| (Just(l), arb_params(t), 0u64..1000, 1u64..6))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn fast_core_equals_the_reference((lattice, p, start, steps) in arb_case()) {
+        let mut fast = lattice.clone();
+        let mut slow = lattice.clone();
+        for s in start..start + steps {
+            step(&mut fast, &p, s);
+            let next = reference_step(&slow, &p, s);
+            slow = Lattice::from_parts(slow.dims(), next, Some(slow.obstacle_flags())).unwrap();
+            prop_assert_eq!(fast.mass(), slow.mass(), "rule {} step {}", p.rule, s);
+        }
+    }
+
+    #[test]
+    fn steps_conserve_mass_and_keep_obstacles_empty((lattice, p, start, steps) in arb_case()) {
+        let mut l = lattice.clone();
+        for s in start..start + steps {
+            step(&mut l, &p, s);
+            prop_assert_eq!(l.total_mass(), lattice.total_mass());
+            for i in 0..l.mass().len() {
+                if l.is_obstacle(i) {
+                    prop_assert_eq!(l.mass()[i], 0);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn any_block_aligned_layer_split_gives_the_same_bits(
+        (lattice, p, s, _) in arb_case(),
+        cuts in prop::collection::vec(any::<prop::sample::Index>(), 0..4),
+    ) {
+        let dims = lattice.dims();
+        let o = (s & 1) as usize;
+        let mut bounds: Vec<usize> = cuts.iter().map(|c| c.index(dims.layers() + 1)).filter(|&v| is_block_boundary(&dims, o, v)).collect();
+        bounds.extend([0, dims.layers()]);
+        bounds.sort();
+        bounds.dedup();
+        let mut whole = lattice.clone();
+        step(&mut whole, &p, s);
+        let mut split = lattice.clone();
+        let ll = dims.layer_len();
+        let (mass, owner) = split.parts_mut();
+        for w in bounds.windows(2) {
+            let r = w[0] * ll..w[1] * ll;
+            step_layers(&dims, &p, s, &mut mass[r.clone()], &owner[r], w[0]);
+        }
+        prop_assert_eq!(whole.mass(), split.mass());
+    }
+}
