@@ -133,40 +133,22 @@ fn run_stabilize(a: StabilizeArgs) -> Result<()> {
     let mut state = npz::load(&a.io.input)?.lattice;
     let run = step::stabilize(&mut state, &params, a.io.start_step, a.max_steps);
     npz::save(&a.io.out, &state)?;
-    println!(
-        "steps={} stable={} total_mass={}",
-        run.steps,
-        run.stable,
-        state.total_mass()
-    );
+    println!("steps={} stable={} total_mass={}", run.steps, run.stable, state.total_mass());
     Ok(())
 }
 
 fn run_render(a: RenderArgs) -> Result<()> {
     let state = npz::load(&a.input)?;
-    let title = a
-        .input
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    picture::render_state(
-        &state.lattice,
-        state.tools.as_deref(),
-        a.threshold,
-        &title,
-        &a.out,
-    )
-    .with_context(|| format!("rendering {}", a.input.display()))?;
+    let title = a.input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    picture::render_state(&state.lattice, state.tools.as_deref(), a.threshold, &title, &a.out)
+        .with_context(|| format!("rendering {}", a.input.display()))?;
     println!("wrote {}", a.out.display());
     Ok(())
 }
 
 fn main() -> ExitCode {
     tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_env("CLAY_LOG")
-                .unwrap_or_else(|_| "warn".into()),
-        )
+        .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("CLAY_LOG").unwrap_or_else(|_| "warn".into()))
         .with_writer(std::io::stderr)
         .init();
     let cli = Cli::parse();
@@ -187,9 +169,5 @@ fn main() -> ExitCode {
 
 /// Rules named on the command line: one, or `all`.
 pub fn parse_rules(s: &str) -> Result<Vec<Rule>> {
-    if s.eq_ignore_ascii_case("all") {
-        Ok(Rule::ALL.to_vec())
-    } else {
-        Ok(vec![s.parse()?])
-    }
+    if s.eq_ignore_ascii_case("all") { Ok(Rule::ALL.to_vec()) } else { Ok(vec![s.parse()?]) }
 }

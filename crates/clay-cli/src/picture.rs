@@ -45,15 +45,9 @@ impl Canvas {
         let mut encoder = png::Encoder::new(BufWriter::new(file), self.width, self.height);
         encoder.set_color(png::ColorType::Rgb);
         encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder
-            .write_header()
-            .with_context(|| format!("writing {}", path.display()))?;
-        writer
-            .write_image_data(&self.rgb)
-            .with_context(|| format!("writing {}", path.display()))?;
-        writer
-            .finish()
-            .with_context(|| format!("writing {}", path.display()))?;
+        let mut writer = encoder.write_header().with_context(|| format!("writing {}", path.display()))?;
+        writer.write_image_data(&self.rgb).with_context(|| format!("writing {}", path.display()))?;
+        writer.finish().with_context(|| format!("writing {}", path.display()))?;
         Ok(())
     }
 }
@@ -67,10 +61,7 @@ impl OriginDimensions for Canvas {
 impl DrawTarget for Canvas {
     type Color = Rgb888;
     type Error = Infallible;
-    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(
-        &mut self,
-        pixels: I,
-    ) -> Result<(), Infallible> {
+    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(&mut self, pixels: I) -> Result<(), Infallible> {
         for Pixel(p, c) in pixels {
             if p.x >= 0 && p.y >= 0 {
                 self.set(p.x as u32, p.y as u32, c);
@@ -99,11 +90,7 @@ fn density_colour(m: u32, t: u32) -> Rgb888 {
         (2.0, [68.0, 1.0, 84.0]),
     ];
     let v = (m as f64 / t.max(1) as f64).min(2.0);
-    let k = STOPS
-        .iter()
-        .rposition(|s| s.0 <= v)
-        .unwrap_or(0)
-        .min(STOPS.len() - 2);
+    let k = STOPS.iter().rposition(|s| s.0 <= v).unwrap_or(0).min(STOPS.len() - 2);
     let (a, b) = (STOPS[k], STOPS[k + 1]);
     let f = (v - a.0) / (b.0 - a.0);
     let c = |i: usize| (a.1[i] + f * (b.1[i] - a.1[i])).round() as u8;
@@ -124,28 +111,12 @@ impl Slice {
     pub fn middle(lattice: &Lattice) -> Slice {
         let d = lattice.dims();
         if d.rank() == 2 {
-            let cells = (0..d.ny())
-                .rev()
-                .flat_map(|y| (0..d.nx()).map(move |x| d.index([x, y, 0])))
-                .collect();
-            Slice {
-                width: d.nx(),
-                height: d.ny(),
-                cells,
-                label: format!("{d}"),
-            }
+            let cells = (0..d.ny()).rev().flat_map(|y| (0..d.nx()).map(move |x| d.index([x, y, 0]))).collect();
+            Slice { width: d.nx(), height: d.ny(), cells, label: format!("{d}") }
         } else {
             let y = d.ny() / 2;
-            let cells = (0..d.nz())
-                .rev()
-                .flat_map(|z| (0..d.nx()).map(move |x| d.index([x, y, z])))
-                .collect();
-            Slice {
-                width: d.nx(),
-                height: d.nz(),
-                cells,
-                label: format!("{d}, slice y = {y}"),
-            }
+            let cells = (0..d.nz()).rev().flat_map(|z| (0..d.nx()).map(move |x| d.index([x, y, z]))).collect();
+            Slice { width: d.nx(), height: d.nz(), cells, label: format!("{d}, slice y = {y}") }
         }
     }
 }
@@ -153,13 +124,7 @@ impl Slice {
 /// Draws a state: density colours, walls grey, tools red, with a legend.
 /// `tools` marks tool cells (nonzero) where the owner codes do not (a state
 /// read back from a file has only walls).
-pub fn render_state(
-    lattice: &Lattice,
-    tools: Option<&[u8]>,
-    threshold: u32,
-    title: &str,
-    path: &Path,
-) -> Result<()> {
+pub fn render_state(lattice: &Lattice, tools: Option<&[u8]>, threshold: u32, title: &str, path: &Path) -> Result<()> {
     let slice = Slice::middle(lattice);
     let longest = slice.width.max(slice.height);
     let scale = (640 / longest).clamp(1, 16) as u32;
@@ -174,10 +139,7 @@ pub fn render_state(
             WALL if !is_tool => WALL_COLOUR,
             _ => TOOL_COLOUR,
         };
-        let (x, y) = (
-            (k % slice.width) as u32 * scale,
-            (k / slice.width) as u32 * scale,
-        );
+        let (x, y) = ((k % slice.width) as u32 * scale, (k / slice.width) as u32 * scale);
         for dy in 0..scale {
             for dx in 0..scale {
                 canvas.set(margin + x + dx, top + y + dy, colour);
@@ -186,29 +148,19 @@ pub fn render_state(
     }
     let text = MonoTextStyle::new(&FONT_8X13, INK);
     let small = MonoTextStyle::new(&FONT_6X10, INK);
-    let _ = Text::new(
-        &format!("{title}  ({})", slice.label),
-        Point::new(margin as i32, 20),
-        text,
-    )
-    .draw(&mut canvas);
+    let _ = Text::new(&format!("{title}  ({})", slice.label), Point::new(margin as i32, 20), text).draw(&mut canvas);
     // Legend: the ramp 0..2T, then the obstacle swatches.
     let ly = (top + h + 12) as i32;
     let ramp_w = 200;
     for x in 0..ramp_w {
         let m = ((x as f64 / ramp_w as f64) * 2.0 * threshold as f64).round() as u32;
         for y in 0..12 {
-            canvas.set(
-                margin + x,
-                ly as u32 + y,
-                density_colour(m.max(1), threshold),
-            );
+            canvas.set(margin + x, ly as u32 + y, density_colour(m.max(1), threshold));
         }
     }
     for (frac, label) in [(0.0, "0"), (0.5, "T"), (1.0, "2T")] {
         let x = margin as i32 + (frac * ramp_w as f64) as i32;
-        let _ = Text::with_alignment(label, Point::new(x, ly + 24), small, Alignment::Center)
-            .draw(&mut canvas);
+        let _ = Text::with_alignment(label, Point::new(x, ly + 24), small, Alignment::Center).draw(&mut canvas);
     }
     let mut sx = margin as i32 + ramp_w as i32 + 24;
     for (colour, label) in [(WALL_COLOUR, "wall"), (TOOL_COLOUR, "tool")] {
@@ -218,8 +170,7 @@ pub fn render_state(
         let _ = Text::new(label, Point::new(sx + 16, ly + 10), small).draw(&mut canvas);
         sx += 64;
     }
-    let _ =
-        Text::new(&format!("T = {threshold}"), Point::new(sx, ly + 10), small).draw(&mut canvas);
+    let _ = Text::new(&format!("T = {threshold}"), Point::new(sx, ly + 10), small).draw(&mut canvas);
     canvas.write_png(path)
 }
 
@@ -242,40 +193,20 @@ const SERIES_COLOURS: [Rgb888; 6] = [
 fn tick_step(max: f64, target: f64) -> f64 {
     let raw = (max / target).max(1e-9);
     let mag = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * mag)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * mag)
+    [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * mag).find(|&s| s >= raw).unwrap_or(10.0 * mag)
 }
 
 /// A line plot of series against their index (1-based), in the manner of the
 /// paper's figure 6.
-pub fn line_plot(
-    title: &str,
-    x_label: &str,
-    y_label: &str,
-    series: &[Series],
-    path: &Path,
-) -> Result<()> {
+pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], path: &Path) -> Result<()> {
     let (w, h) = (900u32, 520u32);
     let (left, right, top, bottom) = (80i32, 150i32, 40i32, 60i32);
     let mut canvas = Canvas::new(w, h, Rgb888::WHITE);
     let text = MonoTextStyle::new(&FONT_8X13, INK);
     let small = MonoTextStyle::new(&FONT_6X10, INK);
     let (pw, ph) = (w as i32 - left - right, h as i32 - top - bottom);
-    let x_max = series
-        .iter()
-        .map(|s| s.values.len())
-        .max()
-        .unwrap_or(1)
-        .max(1) as f64;
-    let y_max_raw = series
-        .iter()
-        .flat_map(|s| s.values.iter().copied())
-        .max()
-        .unwrap_or(1)
-        .max(1) as f64;
+    let x_max = series.iter().map(|s| s.values.len()).max().unwrap_or(1).max(1) as f64;
+    let y_max_raw = series.iter().flat_map(|s| s.values.iter().copied()).max().unwrap_or(1).max(1) as f64;
     let y_step = tick_step(y_max_raw, 6.0);
     let y_max = (y_max_raw / y_step).ceil() * y_step;
     let x_step = tick_step(x_max, 8.0).max(1.0);
@@ -285,51 +216,28 @@ pub fn line_plot(
     let grid = PrimitiveStyle::with_stroke(Rgb888::new(225, 225, 225), 1);
     let mut y = 0.0;
     while y <= y_max + 1e-9 {
-        let _ = Line::new(Point::new(left, py(y)), Point::new(left + pw, py(y)))
-            .into_styled(grid)
+        let _ = Line::new(Point::new(left, py(y)), Point::new(left + pw, py(y))).into_styled(grid).draw(&mut canvas);
+        let _ = Text::with_alignment(&format!("{y}"), Point::new(left - 6, py(y) + 3), small, Alignment::Right)
             .draw(&mut canvas);
-        let _ = Text::with_alignment(
-            &format!("{y}"),
-            Point::new(left - 6, py(y) + 3),
-            small,
-            Alignment::Right,
-        )
-        .draw(&mut canvas);
         y += y_step;
     }
     let mut x = 0.0;
     while x <= x_max + 1e-9 {
-        let _ = Line::new(Point::new(px(x), top + ph), Point::new(px(x), top + ph + 4))
-            .into_styled(axis)
+        let _ =
+            Line::new(Point::new(px(x), top + ph), Point::new(px(x), top + ph + 4)).into_styled(axis).draw(&mut canvas);
+        let _ = Text::with_alignment(&format!("{x}"), Point::new(px(x), top + ph + 16), small, Alignment::Center)
             .draw(&mut canvas);
-        let _ = Text::with_alignment(
-            &format!("{x}"),
-            Point::new(px(x), top + ph + 16),
-            small,
-            Alignment::Center,
-        )
-        .draw(&mut canvas);
         x += x_step;
     }
-    let _ = Line::new(Point::new(left, top), Point::new(left, top + ph))
-        .into_styled(axis)
-        .draw(&mut canvas);
-    let _ = Line::new(Point::new(left, top + ph), Point::new(left + pw, top + ph))
-        .into_styled(axis)
-        .draw(&mut canvas);
+    let _ = Line::new(Point::new(left, top), Point::new(left, top + ph)).into_styled(axis).draw(&mut canvas);
+    let _ = Line::new(Point::new(left, top + ph), Point::new(left + pw, top + ph)).into_styled(axis).draw(&mut canvas);
     for (k, s) in series.iter().enumerate() {
         let colour = SERIES_COLOURS[k % SERIES_COLOURS.len()];
         let style = PrimitiveStyle::with_stroke(colour, 2);
-        let points: Vec<Point> = s
-            .values
-            .iter()
-            .enumerate()
-            .map(|(i, &v)| Point::new(px(i as f64 + 1.0), py(v as f64)))
-            .collect();
+        let points: Vec<Point> =
+            s.values.iter().enumerate().map(|(i, &v)| Point::new(px(i as f64 + 1.0), py(v as f64))).collect();
         for pair in points.windows(2) {
-            let _ = Line::new(pair[0], pair[1])
-                .into_styled(style)
-                .draw(&mut canvas);
+            let _ = Line::new(pair[0], pair[1]).into_styled(style).draw(&mut canvas);
         }
         if let [only] = points[..] {
             let _ = Rectangle::with_center(only, Size::new(5, 5))
@@ -338,20 +246,12 @@ pub fn line_plot(
         }
         let ly = top + 10 + 20 * k as i32;
         let lx = left + pw + 16;
-        let _ = Line::new(Point::new(lx, ly), Point::new(lx + 24, ly))
-            .into_styled(style)
-            .draw(&mut canvas);
+        let _ = Line::new(Point::new(lx, ly), Point::new(lx + 24, ly)).into_styled(style).draw(&mut canvas);
         let _ = Text::new(&s.label, Point::new(lx + 30, ly + 4), text).draw(&mut canvas);
     }
-    let _ = Text::with_alignment(title, Point::new(w as i32 / 2, 24), text, Alignment::Center)
+    let _ = Text::with_alignment(title, Point::new(w as i32 / 2, 24), text, Alignment::Center).draw(&mut canvas);
+    let _ = Text::with_alignment(x_label, Point::new(left + pw / 2, h as i32 - 18), text, Alignment::Center)
         .draw(&mut canvas);
-    let _ = Text::with_alignment(
-        x_label,
-        Point::new(left + pw / 2, h as i32 - 18),
-        text,
-        Alignment::Center,
-    )
-    .draw(&mut canvas);
     let _ = Text::new(y_label, Point::new(8, top - 10), small).draw(&mut canvas);
     canvas.write_png(path)
 }

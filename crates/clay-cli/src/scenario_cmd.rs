@@ -6,9 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use clay_core::scenario::{
-    ScenarioConfig, ScenarioKind, ScenarioReport, interior_density_stats, run_scenario,
-};
+use clay_core::scenario::{ScenarioConfig, ScenarioKind, ScenarioReport, interior_density_stats, run_scenario};
 use clay_core::{AlphaQ16, Sequential, npz};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -74,12 +72,7 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
             bar.set_position(done);
         })?;
         bar.finish_and_clear();
-        tracing::info!(
-            rule = rule.name(),
-            moves = report.unit_moves,
-            steps = report.total_steps,
-            "scenario run done"
-        );
+        tracing::info!(rule = rule.name(), moves = report.unit_moves, steps = report.total_steps, "scenario run done");
         if let Some(dir) = &a.out {
             let lattice = report.final_scene.lattice();
             let stem = format!("{}-{}", kind.name(), rule.name());
@@ -98,10 +91,7 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
     if let Some(dir) = &a.out {
         let series: Vec<Series> = reports
             .iter()
-            .map(|r| Series {
-                label: r.config.params.rule.name().into(),
-                values: r.steps_per_move.clone(),
-            })
+            .map(|r| Series { label: r.config.params.rule.name().into(), values: r.steps_per_move.clone() })
             .collect();
         let path = dir.join(format!("{}-steps.png", kind.name()));
         picture::line_plot(
@@ -125,16 +115,7 @@ fn print_table(kind: ScenarioKind, reports: &[ScenarioReport]) {
     println!("{} N={size}", kind.name());
     println!(
         "{:<8} {:>6} {:>10} {:>14} {:>7} {:>10} {:>8} {:>7} {:>9} {:>7}",
-        "rule",
-        "moves",
-        "steps",
-        "max steps/move",
-        "capped",
-        "wall",
-        "mean",
-        "CV",
-        "CV inner",
-        "at T"
+        "rule", "moves", "steps", "max steps/move", "capped", "wall", "mean", "CV", "CV inner", "at T"
     );
     for r in reports {
         println!(

@@ -6,10 +6,7 @@ use std::process::{Command, Output};
 use clay_core::{Dims, Lattice, Params, Rule, npz, step};
 
 fn clay(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_clay"))
-        .args(args)
-        .output()
-        .expect("run clay")
+    Command::new(env!("CARGO_BIN_EXE_clay")).args(args).output().expect("run clay")
 }
 
 fn stdout(o: &Output) -> String {
@@ -68,10 +65,7 @@ fn step_matches_the_core_for_any_thread_count() {
         ]);
         assert!(o.status.success(), "{}", stderr(&o));
         assert_eq!(npz::load(&out).unwrap().lattice, want);
-        assert_eq!(
-            stdout(&o).lines().last().unwrap(),
-            format!("steps=5 total_mass={}", l.total_mass())
-        );
+        assert_eq!(stdout(&o).lines().last().unwrap(), format!("steps=5 total_mass={}", l.total_mass()));
     }
 }
 
@@ -98,11 +92,7 @@ fn stabilize_prints_the_spec_last_line() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         stdout(&o).lines().last().unwrap(),
-        format!(
-            "steps={} stable=true total_mass={}",
-            run.steps,
-            l.total_mass()
-        )
+        format!("steps={} stable=true total_mass={}", run.steps, l.total_mass())
     );
     assert_eq!(npz::load(&out).unwrap().lattice, want);
     // A cap too small to stabilize is reported as such.
@@ -119,10 +109,7 @@ fn stabilize_prints_the_spec_last_line() {
         "--max-steps",
         "1",
     ]);
-    assert_eq!(
-        stdout(&o).lines().last().unwrap(),
-        format!("steps=1 stable=false total_mass={}", l.total_mass())
-    );
+    assert_eq!(stdout(&o).lines().last().unwrap(), format!("steps=1 stable=false total_mass={}", l.total_mass()));
 }
 
 /// Runs `clay step` on `input` with extra flags; expects failure whose
@@ -158,42 +145,26 @@ fn bad_input_exits_non_zero_with_a_one_line_error() {
         w.finish().unwrap();
         p.to_str().unwrap().to_string()
     };
-    refused(
-        dir.path().join("missing.npz").to_str().unwrap(),
-        &[],
-        "missing.npz",
-    );
-    refused(
-        &bad("float.npz", &|w| {
-            w.add_array("mass", &Array2::<f32>::zeros((3, 3))).unwrap()
-        }),
-        &[],
-        "`mass`",
-    );
+    refused(dir.path().join("missing.npz").to_str().unwrap(), &[], "missing.npz");
+    refused(&bad("float.npz", &|w| w.add_array("mass", &Array2::<f32>::zeros((3, 3))).unwrap()), &[], "`mass`");
     refused(
         &bad("shape.npz", &|w| {
             w.add_array("mass", &Array2::<u32>::zeros((3, 3))).unwrap();
-            w.add_array("obstacle", &Array2::<u8>::zeros((3, 4)))
-                .unwrap();
+            w.add_array("obstacle", &Array2::<u8>::zeros((3, 4))).unwrap();
         }),
         &[],
         "`obstacle`",
     );
     refused(
         &bad("obst.npz", &|w| {
-            w.add_array("mass", &Array2::<u32>::from_elem((3, 3), 1))
-                .unwrap();
-            w.add_array("obstacle", &Array2::<u8>::from_elem((3, 3), 1))
-                .unwrap();
+            w.add_array("mass", &Array2::<u32>::from_elem((3, 3), 1)).unwrap();
+            w.add_array("obstacle", &Array2::<u8>::from_elem((3, 3), 1)).unwrap();
         }),
         &[],
         "obstacle cell",
     );
     refused(
-        &bad("big.npz", &|w| {
-            w.add_array("mass", &Array2::<u32>::from_elem((2, 2), 2_000_000_000))
-                .unwrap()
-        }),
+        &bad("big.npz", &|w| w.add_array("mass", &Array2::<u32>::from_elem((2, 2), 2_000_000_000)).unwrap()),
         &[],
         "exceeds",
     );
@@ -206,41 +177,18 @@ fn bad_input_exits_non_zero_with_a_one_line_error() {
 #[test]
 fn scenario_prints_the_table_and_writes_pictures() {
     let dir = tempfile::tempdir().unwrap();
-    let o = clay(&[
-        "scenario",
-        "press2d",
-        "--size",
-        "24",
-        "--out",
-        dir.path().to_str().unwrap(),
-    ]);
+    let o = clay(&["scenario", "press2d", "--size", "24", "--out", dir.path().to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     for rule in ["arata", "bingham", "sorted", "prorata"] {
-        let row = text
-            .lines()
-            .find(|l| l.starts_with(rule))
-            .unwrap_or_else(|| panic!("no row for {rule}: {text}"));
-        assert_eq!(
-            row.split_whitespace().nth(1),
-            Some("6"),
-            "6 unit moves: {row}"
-        );
-        let state = npz::load(&dir.path().join(format!("press2d-{rule}.npz")))
-            .unwrap()
-            .lattice;
+        let row = text.lines().find(|l| l.starts_with(rule)).unwrap_or_else(|| panic!("no row for {rule}: {text}"));
+        assert_eq!(row.split_whitespace().nth(1), Some("6"), "6 unit moves: {row}");
+        let state = npz::load(&dir.path().join(format!("press2d-{rule}.npz"))).unwrap().lattice;
         assert_eq!(state.total_mass(), 8 * 12 * 50);
         assert_png(&dir.path().join(format!("press2d-{rule}.png")));
     }
     assert_png(&dir.path().join("press2d-steps.png"));
-    let o = clay(&[
-        "scenario",
-        "cube-two-plates",
-        "--size",
-        "16",
-        "--rule",
-        "bingham",
-    ]);
+    let o = clay(&["scenario", "cube-two-plates", "--size", "16", "--rule", "bingham"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).lines().any(|l| l.starts_with("bingham")));
     let o = clay(&["scenario", "press3d"]);
@@ -253,13 +201,7 @@ fn assert_png(path: &Path) {
     let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
     let reader = decoder.read_info().unwrap();
     let info = reader.info();
-    assert!(
-        info.width >= 100 && info.height >= 100,
-        "{}: {}x{}",
-        path.display(),
-        info.width,
-        info.height
-    );
+    assert!(info.width >= 100 && info.height >= 100, "{}: {}x{}", path.display(), info.width, info.height);
 }
 
 #[test]
@@ -267,12 +209,7 @@ fn render_draws_a_state() {
     let dir = tempfile::tempdir().unwrap();
     let input = write(dir.path(), "s.npz", &random_lattice(&[10, 6, 4], 100, 4));
     let out = dir.path().join("s.png");
-    let o = clay(&[
-        "render",
-        input.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = clay(&["render", input.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_png(&out);
 }

@@ -24,12 +24,7 @@ fn nth_member(mut acceptors: u32, rank: u32) -> usize {
 /// index). `hash` gives the block's hash on demand. Returns whether any
 /// member's mass changed.
 #[inline(always)]
-pub(crate) fn redistribute(
-    p: &Params,
-    m: &mut [u32; MAX_MEMBERS],
-    count: usize,
-    hash: impl FnOnce() -> u64,
-) -> bool {
+pub(crate) fn redistribute(p: &Params, m: &mut [u32; MAX_MEMBERS], count: usize, hash: impl FnOnce() -> u64) -> bool {
     let t = p.threshold;
     let mut acceptors: u32 = 0;
     for (k, &mk) in m.iter().enumerate().take(count) {

@@ -20,18 +20,13 @@ pub enum ClayError {
     StateFile(String),
     #[error("tool refused: {0}")]
     Tool(String),
-    #[error(
-        "unknown scenario `{0}` (known: press2d, cube-small-plate, cube-big-plate, cube-two-plates)"
-    )]
+    #[error("unknown scenario `{0}` (known: press2d, cube-small-plate, cube-big-plate, cube-two-plates)")]
     UnknownScenario(String),
 }
 
 impl ClayError {
     pub(crate) fn param(name: &'static str, reason: impl Into<String>) -> Self {
-        ClayError::Param {
-            name,
-            reason: reason.into(),
-        }
+        ClayError::Param { name, reason: reason.into() }
     }
     pub(crate) fn tool(reason: impl Into<String>) -> Self {
         ClayError::Tool(reason.into())

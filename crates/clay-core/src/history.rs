@@ -24,20 +24,13 @@ pub struct History {
 
 impl History {
     pub fn new(initial: Lattice, params: Params) -> History {
-        History {
-            initial,
-            params,
-            entries: Vec::new(),
-        }
+        History { initial, params, entries: Vec::new() }
     }
 
     /// Records an accepted operation. Refused operations change nothing and
     /// need no record.
     pub fn record(&mut self, step: u64, op: Operation) {
-        debug_assert!(
-            self.entries.last().is_none_or(|e| e.step <= step),
-            "history goes forward"
-        );
+        debug_assert!(self.entries.last().is_none_or(|e| e.step <= step), "history goes forward");
         self.entries.push(Entry { step, op });
     }
 
@@ -48,11 +41,7 @@ impl History {
         let mut outcomes = Vec::with_capacity(self.entries.len());
         let mut s = 0u64;
         for e in &self.entries {
-            assert!(
-                e.step <= until,
-                "entry at step {} is past the replay end {until}",
-                e.step
-            );
+            assert!(e.step <= until, "entry at step {} is past the replay end {until}", e.step);
             step::run(scene.lattice_mut(), &self.params, s, e.step - s);
             s = e.step;
             outcomes.push(scene.apply(&e.op)?);

@@ -37,10 +37,7 @@ impl Dims {
         match *sides {
             [nx, ny] => Self::new2(nx, ny),
             [nx, ny, nz] => Self::new3(nx, ny, nz),
-            _ => Err(ClayError::Size(format!(
-                "a lattice has 2 or 3 sides, got {}",
-                sides.len()
-            ))),
+            _ => Err(ClayError::Size(format!("a lattice has 2 or 3 sides, got {}", sides.len()))),
         }
     }
 
@@ -58,15 +55,9 @@ impl Dims {
                 return Err(ClayError::Size(format!("{} must be at least 1", names[a])));
             }
         }
-        let cells = n[0]
-            .checked_mul(n[1])
-            .and_then(|c| c.checked_mul(n[2]))
-            .filter(|&c| c <= MAX_CELLS)
-            .ok_or_else(|| {
-                ClayError::Size(format!(
-                    "{}x{}x{} cells is more than the limit of {MAX_CELLS}",
-                    n[0], n[1], n[2]
-                ))
+        let cells =
+            n[0].checked_mul(n[1]).and_then(|c| c.checked_mul(n[2])).filter(|&c| c <= MAX_CELLS).ok_or_else(|| {
+                ClayError::Size(format!("{}x{}x{} cells is more than the limit of {MAX_CELLS}", n[0], n[1], n[2]))
             })?;
         debug_assert!(cells >= 1);
         Ok(Dims { rank, n })
@@ -133,8 +124,7 @@ impl Dims {
     /// Linear index of a signed point, if in the lattice.
     #[inline]
     pub fn index_of(&self, p: [i64; 3]) -> Option<usize> {
-        self.contains(p)
-            .then(|| self.index([p[0] as usize, p[1] as usize, p[2] as usize]))
+        self.contains(p).then(|| self.index([p[0] as usize, p[1] as usize, p[2] as usize]))
     }
 }
 
@@ -161,11 +151,7 @@ pub struct Lattice {
 impl Lattice {
     /// An empty lattice with no obstacle.
     pub fn new(dims: Dims) -> Lattice {
-        Lattice {
-            dims,
-            mass: vec![0; dims.len()],
-            owner: vec![FREE; dims.len()],
-        }
+        Lattice { dims, mass: vec![0; dims.len()], owner: vec![FREE; dims.len()] }
     }
 
     /// From masses and per-cell obstacle flags (nonzero = wall), validated:
@@ -174,11 +160,7 @@ impl Lattice {
         if mass.len() != dims.len() {
             return Err(ClayError::StateArray {
                 array: "mass",
-                reason: format!(
-                    "{} values for a {dims} lattice of {} cells",
-                    mass.len(),
-                    dims.len()
-                ),
+                reason: format!("{} values for a {dims} lattice of {} cells", mass.len(), dims.len()),
             });
         }
         let owner = match obstacle {
@@ -187,16 +169,10 @@ impl Lattice {
                 if o.len() != dims.len() {
                     return Err(ClayError::StateArray {
                         array: "obstacle",
-                        reason: format!(
-                            "{} values for a {dims} lattice of {} cells",
-                            o.len(),
-                            dims.len()
-                        ),
+                        reason: format!("{} values for a {dims} lattice of {} cells", o.len(), dims.len()),
                     });
                 }
-                o.into_iter()
-                    .map(|v| if v != 0 { WALL } else { FREE })
-                    .collect()
+                o.into_iter().map(|v| if v != 0 { WALL } else { FREE }).collect()
             }
         };
         let lattice = Lattice { dims, mass, owner };
@@ -206,12 +182,8 @@ impl Lattice {
 
     /// Checks SPEC §1: obstacles empty, total within `u32`.
     pub fn validate(&self) -> Result<()> {
-        if let Some(i) = (0..self.mass.len()).find(|&i| self.owner[i] != FREE && self.mass[i] != 0)
-        {
-            return Err(ClayError::ObstacleWithMass {
-                coords: self.dims.coords(i),
-                mass: self.mass[i],
-            });
+        if let Some(i) = (0..self.mass.len()).find(|&i| self.owner[i] != FREE && self.mass[i] != 0) {
+            return Err(ClayError::ObstacleWithMass { coords: self.dims.coords(i), mass: self.mass[i] });
         }
         let total = self.total_mass_u64();
         if total > u32::MAX as u64 {
@@ -272,10 +244,7 @@ impl Lattice {
     pub fn set_wall(&mut self, c: [usize; 3]) -> Result<()> {
         let i = self.dims.index(c);
         if self.mass[i] != 0 {
-            return Err(ClayError::ObstacleWithMass {
-                coords: c,
-                mass: self.mass[i],
-            });
+            return Err(ClayError::ObstacleWithMass { coords: c, mass: self.mass[i] });
         }
         self.owner[i] = WALL;
         Ok(())

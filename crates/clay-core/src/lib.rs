@@ -11,7 +11,9 @@
 //! # Layout
 //! - [`lattice`]: sizes, indexing, the mass and owner arrays (SPEC §1).
 //! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`.
-//! - `block`: the per-block redistribution, the hot arithmetic (SPEC §2).
+//! - `block`: the per-block redistribution of any block (SPEC §2).
+//! - `full_block`: the branch-free kernel for blocks wholly inside and free.
+//! - `lanes`: eight 2D blocks at once, one per SIMD lane (dense lattices).
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
 //! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
 //! - [`history`]: a session's replayable record (SPEC §4).
@@ -20,7 +22,9 @@
 
 mod block;
 pub mod error;
+mod full_block;
 pub mod history;
+mod lanes;
 pub mod lattice;
 pub mod npz;
 pub mod rule;

@@ -28,56 +28,38 @@ fn describe(e: ReadNpzError) -> String {
 
 /// Reads a state from an `.npz` archive.
 pub fn read_state<R: Read + Seek>(reader: R) -> Result<StateFile> {
-    let mut npz = NpzReader::new(reader)
-        .map_err(|e| ClayError::StateFile(format!("not an .npz archive: {}", describe(e))))?;
+    let mut npz =
+        NpzReader::new(reader).map_err(|e| ClayError::StateFile(format!("not an .npz archive: {}", describe(e))))?;
     let names = npz.names().map_err(|e| ClayError::StateFile(describe(e)))?;
     if !names.iter().any(|n| n == "mass") {
-        return Err(ClayError::StateArray {
-            array: "mass",
-            reason: format!("missing (the archive holds {names:?})"),
-        });
+        return Err(ClayError::StateArray { array: "mass", reason: format!("missing (the archive holds {names:?})") });
     }
     let mass: ArrayD<u32> = npz.by_name("mass").map_err(|e| ClayError::StateArray {
         array: "mass",
-        reason: format!(
-            "must be a uint32 array of 2 or 3 dimensions ({})",
-            describe(e)
-        ),
+        reason: format!("must be a uint32 array of 2 or 3 dimensions ({})", describe(e)),
     })?;
-    let dims = Dims::from_numpy_shape(mass.shape()).map_err(|e| ClayError::StateArray {
-        array: "mass",
-        reason: format!("shape {:?}: {e}", mass.shape()),
-    })?;
+    let dims = Dims::from_numpy_shape(mass.shape())
+        .map_err(|e| ClayError::StateArray { array: "mass", reason: format!("shape {:?}: {e}", mass.shape()) })?;
     let obstacle = if names.iter().any(|n| n == "obstacle") {
         Some(read_flags(&mut npz, "obstacle", mass.shape())?)
     } else {
         None
     };
-    let tools = if names.iter().any(|n| n == "tool") {
-        Some(read_flags(&mut npz, "tool", mass.shape())?)
-    } else {
-        None
-    };
+    let tools =
+        if names.iter().any(|n| n == "tool") { Some(read_flags(&mut npz, "tool", mass.shape())?) } else { None };
     let lattice = Lattice::from_parts(dims, standard_vec(mass), obstacle)?;
     if let Some(tools) = &tools
         && let Some(i) = (0..tools.len()).find(|&i| tools[i] != 0 && !lattice.is_obstacle(i))
     {
         return Err(ClayError::StateArray {
             array: "tool",
-            reason: format!(
-                "cell {:?} is a tool cell but not an obstacle",
-                dims.coords(i)
-            ),
+            reason: format!("cell {:?} is a tool cell but not an obstacle", dims.coords(i)),
         });
     }
     Ok(StateFile { lattice, tools })
 }
 
-fn read_flags<R: Read + Seek>(
-    npz: &mut NpzReader<R>,
-    array: &'static str,
-    shape: &[usize],
-) -> Result<Vec<u8>> {
+fn read_flags<R: Read + Seek>(npz: &mut NpzReader<R>, array: &'static str, shape: &[usize]) -> Result<Vec<u8>> {
     let values: ArrayD<u8> = match npz.by_name::<ndarray::OwnedRepr<u8>, IxDyn>(array) {
         Ok(a) => a,
         Err(first) => match npz.by_name::<ndarray::OwnedRepr<bool>, IxDyn>(array) {
@@ -93,22 +75,14 @@ fn read_flags<R: Read + Seek>(
     if values.shape() != shape {
         return Err(ClayError::StateArray {
             array,
-            reason: format!(
-                "shape {:?} does not match mass shape {:?}",
-                values.shape(),
-                shape
-            ),
+            reason: format!("shape {:?} does not match mass shape {:?}", values.shape(), shape),
         });
     }
     Ok(standard_vec(values))
 }
 
 fn standard_vec<T: Clone>(a: ArrayD<T>) -> Vec<T> {
-    if a.is_standard_layout() {
-        a.into_raw_vec_and_offset().0
-    } else {
-        a.iter().cloned().collect()
-    }
+    if a.is_standard_layout() { a.into_raw_vec_and_offset().0 } else { a.iter().cloned().collect() }
 }
 
 /// Writes a lattice as an `.npz` archive (deflate-compressed).
@@ -117,31 +91,21 @@ pub fn write_state<W: Write + Seek>(writer: W, lattice: &Lattice) -> Result<W> {
     let shape = IxDyn(&dims.numpy_shape());
     let io = |e: ndarray_npy::WriteNpzError| ClayError::StateFile(format!("writing: {e}"));
     let mut npz = NpzWriter::new_compressed(writer);
-    let mass = ArrayD::from_shape_vec(shape.clone(), lattice.mass().to_vec())
-        .expect("shape matches the lattice");
+    let mass = ArrayD::from_shape_vec(shape.clone(), lattice.mass().to_vec()).expect("shape matches the lattice");
     npz.add_array("mass", &mass).map_err(io)?;
-    let obstacle = ArrayD::from_shape_vec(shape.clone(), lattice.obstacle_flags())
-        .expect("shape matches the lattice");
+    let obstacle = ArrayD::from_shape_vec(shape.clone(), lattice.obstacle_flags()).expect("shape matches the lattice");
     npz.add_array("obstacle", &obstacle).map_err(io)?;
     if lattice.owner().iter().any(|&o| o >= TOOL_BASE) {
-        let tools: Vec<u8> = lattice
-            .owner()
-            .iter()
-            .map(|&o| if o >= TOOL_BASE { o - TOOL_BASE + 1 } else { 0 })
-            .collect();
-        npz.add_array(
-            "tool",
-            &ArrayD::from_shape_vec(shape, tools).expect("shape matches the lattice"),
-        )
-        .map_err(io)?;
+        let tools: Vec<u8> =
+            lattice.owner().iter().map(|&o| if o >= TOOL_BASE { o - TOOL_BASE + 1 } else { 0 }).collect();
+        npz.add_array("tool", &ArrayD::from_shape_vec(shape, tools).expect("shape matches the lattice")).map_err(io)?;
     }
     npz.finish().map_err(io)
 }
 
 /// Reads a state file from disk.
 pub fn load(path: &Path) -> Result<StateFile> {
-    let file =
-        File::open(path).map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))?;
+    let file = File::open(path).map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))?;
     read_state(BufReader::new(file)).map_err(|e| match e {
         ClayError::StateFile(m) => ClayError::StateFile(format!("{}: {m}", path.display())),
         other => other,
@@ -150,11 +114,9 @@ pub fn load(path: &Path) -> Result<StateFile> {
 
 /// Writes a state file to disk.
 pub fn save(path: &Path, lattice: &Lattice) -> Result<()> {
-    let file =
-        File::create(path).map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))?;
+    let file = File::create(path).map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))?;
     let mut w = write_state(BufWriter::new(file), lattice)?;
-    w.flush()
-        .map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))
+    w.flush().map_err(|e| ClayError::StateFile(format!("{}: {e}", path.display())))
 }
 
 /// Encodes a lattice as `.npz` bytes in memory.

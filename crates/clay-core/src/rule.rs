@@ -49,15 +49,9 @@ impl FromStr for Rule {
     type Err = ClayError;
     fn from_str(s: &str) -> Result<Rule> {
         let s = s.trim().to_ascii_lowercase();
-        Rule::ALL
-            .into_iter()
-            .find(|r| r.name() == s || r.number().to_string() == s)
-            .ok_or_else(|| {
-                ClayError::param(
-                    "rule",
-                    format!("unknown rule `{s}` (known: arata, bingham, sorted, prorata)"),
-                )
-            })
+        Rule::ALL.into_iter().find(|r| r.name() == s || r.number().to_string() == s).ok_or_else(|| {
+            ClayError::param("rule", format!("unknown rule `{s}` (known: arata, bingham, sorted, prorata)"))
+        })
     }
 }
 
@@ -70,28 +64,20 @@ impl AlphaQ16 {
         if (1..=65535).contains(&q16) {
             Ok(AlphaQ16(q16))
         } else {
-            Err(ClayError::param(
-                "alpha",
-                format!("Q16 alpha {q16} is outside 1..=65535"),
-            ))
+            Err(ClayError::param("alpha", format!("Q16 alpha {q16} is outside 1..=65535")))
         }
     }
 
     /// `a = ⌊alpha·65536 + 0.5⌋`, which must land in `1..=65535`.
     pub fn from_real(alpha: f64) -> Result<AlphaQ16> {
         if !alpha.is_finite() {
-            return Err(ClayError::param(
-                "alpha",
-                format!("{alpha} is not a finite number"),
-            ));
+            return Err(ClayError::param("alpha", format!("{alpha} is not a finite number")));
         }
         let q = (alpha * 65536.0 + 0.5).floor();
         if !(1.0..=65535.0).contains(&q) {
             return Err(ClayError::param(
                 "alpha",
-                format!(
-                    "{alpha} maps to Q16 {q}, outside 1..=65535 (alpha must lie in about [0.0000153, 0.99999])"
-                ),
+                format!("{alpha} maps to Q16 {q}, outside 1..=65535 (alpha must lie in about [0.0000153, 0.99999])"),
             ));
         }
         Ok(AlphaQ16(q as u32))
@@ -121,12 +107,7 @@ pub struct Params {
 
 impl Params {
     pub fn new(rule: Rule, threshold: u32) -> Params {
-        Params {
-            rule,
-            threshold,
-            alpha: AlphaQ16::default(),
-            seed: 0,
-        }
+        Params { rule, threshold, alpha: AlphaQ16::default(), seed: 0 }
     }
     pub fn with_alpha(self, alpha: AlphaQ16) -> Params {
         Params { alpha, ..self }

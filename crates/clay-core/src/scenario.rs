@@ -19,12 +19,8 @@ pub enum ScenarioKind {
 }
 
 impl ScenarioKind {
-    pub const ALL: [ScenarioKind; 4] = [
-        ScenarioKind::Press2d,
-        ScenarioKind::CubeSmallPlate,
-        ScenarioKind::CubeBigPlate,
-        ScenarioKind::CubeTwoPlates,
-    ];
+    pub const ALL: [ScenarioKind; 4] =
+        [ScenarioKind::Press2d, ScenarioKind::CubeSmallPlate, ScenarioKind::CubeBigPlate, ScenarioKind::CubeTwoPlates];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -36,11 +32,7 @@ impl ScenarioKind {
     }
     /// SPEC §6's default size N.
     pub fn default_size(self) -> usize {
-        if self == ScenarioKind::Press2d {
-            256
-        } else {
-            96
-        }
+        if self == ScenarioKind::Press2d { 256 } else { 96 }
     }
     pub fn is_3d(self) -> bool {
         self != ScenarioKind::Press2d
@@ -50,10 +42,7 @@ impl ScenarioKind {
 impl FromStr for ScenarioKind {
     type Err = ClayError;
     fn from_str(s: &str) -> Result<Self> {
-        ScenarioKind::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| ClayError::UnknownScenario(s.to_string()))
+        ScenarioKind::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| ClayError::UnknownScenario(s.to_string()))
     }
 }
 
@@ -76,13 +65,7 @@ pub struct ScenarioConfig {
 impl ScenarioConfig {
     /// SPEC §6's defaults: T = 100, m0 = 50, alpha 0.5, seed 0, cap 100 000.
     pub fn new(kind: ScenarioKind, rule: Rule) -> ScenarioConfig {
-        ScenarioConfig {
-            kind,
-            size: kind.default_size(),
-            params: Params::new(rule, 100),
-            m0: 50,
-            max_steps: 100_000,
-        }
+        ScenarioConfig { kind, size: kind.default_size(), params: Params::new(rule, 100), m0: 50, max_steps: 100_000 }
     }
 }
 
@@ -101,10 +84,7 @@ pub const BOTTOM_PLATE: ToolId = ToolId(1);
 pub fn setup(cfg: &ScenarioConfig) -> Result<ScenarioSetup> {
     let n = cfg.size;
     if n < MIN_SCENARIO_SIZE {
-        return Err(ClayError::param(
-            "size",
-            format!("{n} is below the scenario minimum of {MIN_SCENARIO_SIZE}"),
-        ));
+        return Err(ClayError::param("size", format!("{n} is below the scenario minimum of {MIN_SCENARIO_SIZE}")));
     }
     let c = |v: usize| v as i64;
     match cfg.kind {
@@ -113,63 +93,31 @@ pub fn setup(cfg: &ScenarioConfig) -> Result<ScenarioSetup> {
             let (w, h) = (n / 3, n / 2);
             let left = (n - w) / 2;
             let mut scene = Scene::new(Lattice::new(dims));
-            scene.deposit(
-                &Shape::Box {
-                    min: [c(left), 0, 0],
-                    size: [w as u64, h as u64, 1],
-                },
-                cfg.m0,
-            )?;
+            scene.deposit(&Shape::Box { min: [c(left), 0, 0], size: [w as u64, h as u64, 1] }, cfg.m0)?;
             let widen = n / 4;
-            let plate = Shape::Box {
-                min: [c(left) - c(widen), c(h), 0],
-                size: [(w + 2 * widen) as u64, 2, 1],
-            };
+            let plate = Shape::Box { min: [c(left) - c(widen), c(h), 0], size: [(w + 2 * widen) as u64, 2, 1] };
             scene.place(TOP_PLATE, plate)?;
-            Ok(ScenarioSetup {
-                scene,
-                moves: vec![(TOP_PLATE, Direction::DOWN_2D); n / 4],
-            })
+            Ok(ScenarioSetup { scene, moves: vec![(TOP_PLATE, Direction::DOWN_2D); n / 4] })
         }
         ScenarioKind::CubeSmallPlate | ScenarioKind::CubeBigPlate | ScenarioKind::CubeTwoPlates => {
             let dims = Dims::new3(n, n, n)?;
             let side = n / 3;
             let left = c((n - side) / 2);
-            let floor = if cfg.kind == ScenarioKind::CubeTwoPlates {
-                c((n - side) / 2)
-            } else {
-                0
-            };
+            let floor = if cfg.kind == ScenarioKind::CubeTwoPlates { c((n - side) / 2) } else { 0 };
             let mut scene = Scene::new(Lattice::new(dims));
             let s = side as u64;
-            scene.deposit(
-                &Shape::Box {
-                    min: [left, left, floor],
-                    size: [s, s, s],
-                },
-                cfg.m0,
-            )?;
+            scene.deposit(&Shape::Box { min: [left, left, floor], size: [s, s, s] }, cfg.m0)?;
             let top = floor + c(side);
             let (pmin, pside) = if cfg.kind == ScenarioKind::CubeSmallPlate {
                 (c((n - n / 8) / 2), (n / 8) as u64)
             } else {
                 (left - c(n / 4), (side + 2 * (n / 4)) as u64)
             };
-            let plate = |z: i64| Shape::Box {
-                min: [pmin, pmin, z],
-                size: [pside, pside, 2],
-            };
+            let plate = |z: i64| Shape::Box { min: [pmin, pmin, z], size: [pside, pside, 2] };
             scene.place(TOP_PLATE, plate(top))?;
             let moves = if cfg.kind == ScenarioKind::CubeTwoPlates {
                 scene.place(BOTTOM_PLATE, plate(floor - 2))?;
-                (0..n / 8)
-                    .flat_map(|_| {
-                        [
-                            (TOP_PLATE, Direction::DOWN_3D),
-                            (BOTTOM_PLATE, Direction::UP_3D),
-                        ]
-                    })
-                    .collect()
+                (0..n / 8).flat_map(|_| [(TOP_PLATE, Direction::DOWN_3D), (BOTTOM_PLATE, Direction::UP_3D)]).collect()
             } else {
                 vec![(TOP_PLATE, Direction::DOWN_3D); n / 4]
             };
@@ -198,21 +146,11 @@ impl DensityStats {
             at_t += (m == t) as u64;
         }
         if n == 0 {
-            return DensityStats {
-                cells: 0,
-                mean: 0.0,
-                cv: 0.0,
-                at_threshold: 0.0,
-            };
+            return DensityStats { cells: 0, mean: 0.0, cv: 0.0, at_threshold: 0.0 };
         }
         let mean = sum / n as f64;
         let var = (sum2 / n as f64 - mean * mean).max(0.0);
-        DensityStats {
-            cells: n,
-            mean,
-            cv: var.sqrt() / mean,
-            at_threshold: at_t as f64 / n as f64,
-        }
+        DensityStats { cells: n, mean, cv: var.sqrt() / mean, at_threshold: at_t as f64 / n as f64 }
     }
 }
 

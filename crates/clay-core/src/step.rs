@@ -7,12 +7,17 @@
 //! lie wholly inside the range it is given.
 
 use crate::block::{MAX_MEMBERS, redistribute};
+use crate::full_block::full_block;
+use crate::lanes::{LANES, group8};
 use crate::lattice::{Dims, FREE, Lattice};
-use crate::rule::{Params, block_hash};
+use crate::rule::{Params, Rule, block_hash};
 
 /// Blocks examined per quiet check: one vectorised max over the segment's
 /// cells proves all of them quiet at once.
 const SEGMENT_BLOCKS: usize = 16;
+
+/// The lane kernel's exactness argument needs `T < 2^20` (see `lanes`).
+const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
 /// Whether a layer index starts a block of the step with offset `o`
 /// (the lattice ends count as boundaries).
@@ -26,16 +31,11 @@ pub fn is_block_boundary(dims: &Dims, o: usize, layer: usize) -> bool {
 pub struct LayerOutcome {
     /// Some block changed a mass.
     pub moved: bool,
-    /// Blocks that held a donor and so ran the rule.
-    pub active_blocks: u64,
 }
 
 impl LayerOutcome {
     pub fn merge(self, other: LayerOutcome) -> LayerOutcome {
-        LayerOutcome {
-            moved: self.moved | other.moved,
-            active_blocks: self.active_blocks + other.active_blocks,
-        }
+        LayerOutcome { moved: self.moved | other.moved }
     }
 }
 
@@ -65,25 +65,33 @@ pub fn step_layers(
         is_block_boundary(dims, o, first_layer) && is_block_boundary(dims, o, end),
         "layers {first_layer}..{end} are not block-aligned for step {step}"
     );
+    // One monomorphised walk per rule keeps the rule's match out of the loop.
+    match p.rule {
+        Rule::Arata => walk::<{ Rule::Arata as u8 }>(dims, p, step, mass, owner, first_layer, end),
+        Rule::Bingham => walk::<{ Rule::Bingham as u8 }>(dims, p, step, mass, owner, first_layer, end),
+        Rule::Sorted => walk::<{ Rule::Sorted as u8 }>(dims, p, step, mass, owner, first_layer, end),
+        Rule::Prorata => walk::<{ Rule::Prorata as u8 }>(dims, p, step, mass, owner, first_layer, end),
+    }
+}
+
+fn walk<const RULE: u8>(
+    dims: &Dims,
+    p: &Params,
+    step: u64,
+    mass: &mut [u32],
+    owner: &[u8],
+    first_layer: usize,
+    end: usize,
+) -> LayerOutcome {
+    let ll = dims.layer_len();
+    let o = (step & 1) as usize;
     let nx = dims.nx();
     let base_index = first_layer * ll;
-    let mut ctx = Ctx {
-        p,
-        step,
-        mass,
-        owner,
-        nx,
-        o,
-        base_index,
-        out: LayerOutcome::default(),
-    };
+    let full_rows = if dims.rank() == 2 { 2 } else { 4 };
+    let mut ctx = Ctx::<RULE> { p, step, mass, owner, nx, o, base_index, full_rows, moved: false };
     let mut v = first_layer;
     while v < end {
-        let v_next = if v == 0 && o == 1 {
-            1
-        } else {
-            (v + 2).min(end)
-        };
+        let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
         let local = (v - first_layer) * ll;
         if dims.rank() == 2 {
             if v_next - v == 2 {
@@ -117,21 +125,24 @@ pub fn step_layers(
         }
         v = v_next;
     }
-    ctx.out
+    LayerOutcome { moved: ctx.moved }
 }
 
-struct Ctx<'a> {
+struct Ctx<'a, const RULE: u8> {
     p: &'a Params,
     step: u64,
     mass: &'a mut [u32],
     owner: &'a [u8],
     nx: usize,
     o: usize,
+    /// Linear index of the first cell of `mass`: keys are global indices.
     base_index: usize,
-    out: LayerOutcome,
+    /// Rows of a block that lies wholly inside the lattice.
+    full_rows: usize,
+    moved: bool,
 }
 
-impl Ctx<'_> {
+impl<const RULE: u8> Ctx<'_, RULE> {
     /// One line of blocks along x whose cells lie in the `NR` rows starting at
     /// `rows[..NR]` (local offsets, increasing: that is increasing local index).
     #[inline(always)]
@@ -150,11 +161,72 @@ impl Ctx<'_> {
                 peak = peak.max(self.mass[r + xa..r + xb].iter().fold(0, |a, &b| a.max(b)));
             }
             if peak > t {
-                for k in k0..k1 {
-                    self.block::<NR>(&rows, k);
+                // One vectorised check of the segment's owners lets every
+                // interior block of a wall-free segment skip its own.
+                let mut walls = 0u8;
+                for r in rows.iter().take(NR) {
+                    walls |= self.owner[r + xa..r + xb].iter().fold(0, |a, &b| a | b);
+                }
+                let fast = RULE != Rule::Sorted as u8 && NR == self.full_rows;
+                let lanes = fast && NR == 2 && walls == 0 && t < LANE_THRESHOLD_LIMIT;
+                let mut k = k0;
+                while k < k1 {
+                    let x = (2 * k).wrapping_sub(self.o);
+                    let interior = 2 * k >= self.o && x + 2 <= nx;
+                    if lanes && interior && k + LANES <= k1 && x + 2 * LANES <= nx {
+                        self.group(&rows, x);
+                        k += LANES;
+                        continue;
+                    }
+                    if fast && interior && (walls == 0 || self.free(&rows[..NR], x)) {
+                        if NR == 2 {
+                            self.full::<4>(&rows, x);
+                        } else {
+                            self.full::<8>(&rows, x);
+                        }
+                    } else {
+                        self.block::<NR>(&rows, k);
+                    }
+                    k += 1;
                 }
             }
             k0 = k1;
+        }
+    }
+
+    /// Eight full, free 2D blocks from `x`, one per SIMD lane.
+    #[inline(always)]
+    fn group(&mut self, rows: &[usize; 4], x: usize) {
+        let span = 2 * LANES;
+        let mut row0: [u32; 2 * LANES] = self.mass[rows[0] + x..rows[0] + x + span].try_into().expect("16 cells");
+        let mut row1: [u32; 2 * LANES] = self.mass[rows[1] + x..rows[1] + x + span].try_into().expect("16 cells");
+        let key0 = (self.base_index + rows[0] + x) as u64;
+        if group8::<RULE>(self.p, self.step, key0, &mut row0, &mut row1) {
+            self.moved = true;
+            self.mass[rows[0] + x..rows[0] + x + span].copy_from_slice(&row0);
+            self.mass[rows[1] + x..rows[1] + x + span].copy_from_slice(&row1);
+        }
+    }
+
+    /// Whether the two cells at `x, x+1` of every row are free.
+    #[inline(always)]
+    fn free(&self, rows: &[usize], x: usize) -> bool {
+        rows.iter().all(|&r| self.owner[r + x] | self.owner[r + x + 1] == 0)
+    }
+
+    /// A full block of `N = 2·rows` free cells, by the branch-free kernel.
+    #[inline(always)]
+    fn full<const N: usize>(&mut self, rows: &[usize; 4], x: usize) {
+        let mut m = [0u32; N];
+        for (j, mj) in m.iter_mut().enumerate() {
+            *mj = self.mass[rows[j / 2] + x + (j & 1)];
+        }
+        let key = (self.base_index + rows[0] + x) as u64;
+        if full_block::<N, RULE>(self.p, self.step, key, &mut m) {
+            self.moved = true;
+            for (j, &mj) in m.iter().enumerate() {
+                self.mass[rows[j / 2] + x + (j & 1)] = mj;
+            }
         }
     }
 
@@ -172,7 +244,6 @@ impl Ctx<'_> {
         if !any_donor {
             return;
         }
-        self.out.active_blocks += 1;
         let mut m = [0u32; MAX_MEMBERS];
         let mut idx = [0usize; MAX_MEMBERS];
         let mut count = 0;
@@ -189,7 +260,7 @@ impl Ctx<'_> {
         let key = (self.base_index + rows[0] + xa) as u64;
         let (seed, step) = (self.p.seed, self.step);
         if redistribute(self.p, &mut m, count, || block_hash(seed, step, key)) {
-            self.out.moved = true;
+            self.moved = true;
             for c in 0..count {
                 self.mass[idx[c]] = m[c];
             }
@@ -239,28 +310,16 @@ pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) 
     let mut tracker = StabilityTracker::default();
     for n in 0..max_steps {
         if tracker.record(step(lattice, p, start + n)) {
-            return Stabilization {
-                steps: n + 1,
-                stable: true,
-            };
+            return Stabilization { steps: n + 1, stable: true };
         }
     }
-    Stabilization {
-        steps: max_steps,
-        stable: false,
-    }
+    Stabilization { steps: max_steps, stable: false }
 }
 
 /// Something that runs the automaton on a lattice: the sequential core here,
 /// the threaded engine elsewhere. Both must give the same bits.
 pub trait Automaton {
-    fn stabilize(
-        &mut self,
-        lattice: &mut Lattice,
-        p: &Params,
-        start: u64,
-        max_steps: u64,
-    ) -> Stabilization;
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization;
 }
 
 /// The single-threaded automaton of this crate.
@@ -268,13 +327,7 @@ pub trait Automaton {
 pub struct Sequential;
 
 impl Automaton for Sequential {
-    fn stabilize(
-        &mut self,
-        lattice: &mut Lattice,
-        p: &Params,
-        start: u64,
-        max_steps: u64,
-    ) -> Stabilization {
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
         stabilize(lattice, p, start, max_steps)
     }
 }

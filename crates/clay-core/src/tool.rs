@@ -39,18 +39,9 @@ impl Direction {
         d[self.axis.index()] = if self.positive { 1 } else { -1 };
         d
     }
-    pub const DOWN_2D: Direction = Direction {
-        axis: Axis::Y,
-        positive: false,
-    };
-    pub const DOWN_3D: Direction = Direction {
-        axis: Axis::Z,
-        positive: false,
-    };
-    pub const UP_3D: Direction = Direction {
-        axis: Axis::Z,
-        positive: true,
-    };
+    pub const DOWN_2D: Direction = Direction { axis: Axis::Y, positive: false };
+    pub const DOWN_3D: Direction = Direction { axis: Axis::Z, positive: false };
+    pub const UP_3D: Direction = Direction { axis: Axis::Z, positive: true };
 }
 
 /// A set of cells, given by the cells whose centre lies inside a solid.
@@ -63,12 +54,7 @@ pub enum Shape {
     Sphere { center: [i64; 3], radius: u32 },
     /// A 3D cylinder along `axis`: the disk of `radius` around `center` in the
     /// two other axes, for `center[axis] ≤ c[axis] < center[axis] + length`.
-    Cylinder {
-        axis: Axis,
-        center: [i64; 3],
-        radius: u32,
-        length: u64,
-    },
+    Cylinder { axis: Axis, center: [i64; 3], radius: u32, length: u64 },
 }
 
 /// The most cells one shape may have before clipping.
@@ -89,16 +75,9 @@ impl Shape {
         let mut out = Vec::new();
         match *self {
             Shape::Box { min, size } => {
-                let size = if rank == 2 {
-                    [size[0], size[1], 1]
-                } else {
-                    size
-                };
+                let size = if rank == 2 { [size[0], size[1], 1] } else { size };
                 if size.contains(&0) {
-                    return Err(ClayError::param(
-                        "shape.size",
-                        "every side of a box must be at least 1",
-                    ));
+                    return Err(ClayError::param("shape.size", "every side of a box must be at least 1"));
                 }
                 let count = size.iter().try_fold(1u64, |a, &s| a.checked_mul(s));
                 check_count(count)?;
@@ -115,11 +94,7 @@ impl Shape {
                 let side = 2 * radius as u64 + 1;
                 check_count(side.checked_pow(rank as u32))?;
                 let r2 = (radius as i64).pow(2);
-                let zs = if rank == 2 {
-                    0..=0
-                } else {
-                    span(center[2], radius)
-                };
+                let zs = if rank == 2 { 0..=0 } else { span(center[2], radius) };
                 for z in zs {
                     for y in span(center[1], radius) {
                         for x in span(center[0], radius) {
@@ -131,20 +106,12 @@ impl Shape {
                     }
                 }
             }
-            Shape::Cylinder {
-                axis,
-                center,
-                radius,
-                length,
-            } => {
+            Shape::Cylinder { axis, center, radius, length } => {
                 if rank != 3 {
                     return Err(ClayError::param("shape", "a cylinder needs a 3D lattice"));
                 }
                 if length == 0 {
-                    return Err(ClayError::param(
-                        "shape.length",
-                        "a cylinder's length must be at least 1",
-                    ));
+                    return Err(ClayError::param("shape.length", "a cylinder's length must be at least 1"));
                 }
                 let side = 2 * radius as u64 + 1;
                 check_count(side.checked_mul(side).and_then(|a| a.checked_mul(length)))?;
@@ -173,10 +140,7 @@ impl Shape {
 fn check_count(count: Option<u64>) -> Result<()> {
     match count {
         Some(c) if c <= MAX_SHAPE_CELLS => Ok(()),
-        _ => Err(ClayError::param(
-            "shape",
-            format!("a shape may have at most {MAX_SHAPE_CELLS} cells"),
-        )),
+        _ => Err(ClayError::param("shape", format!("a shape may have at most {MAX_SHAPE_CELLS} cells"))),
     }
 }
 
@@ -212,10 +176,7 @@ impl Tool {
     }
     /// The in-lattice cells the tool covers at `position`.
     fn cells_at(&self, dims: &Dims, position: [i64; 3]) -> Vec<usize> {
-        self.offsets
-            .iter()
-            .filter_map(|o| dims.index_of(add(*o, position)))
-            .collect()
+        self.offsets.iter().filter_map(|o| dims.index_of(add(*o, position))).collect()
     }
     /// Whether the cell `p` belongs to the shape placed at `position`.
     fn covers_at(&self, position: [i64; 3], p: [i64; 3]) -> bool {
@@ -288,10 +249,7 @@ pub struct Scene {
 
 impl Scene {
     pub fn new(lattice: Lattice) -> Scene {
-        Scene {
-            lattice,
-            tools: Vec::new(),
-        }
+        Scene { lattice, tools: Vec::new() }
     }
     pub fn lattice(&self) -> &Lattice {
         &self.lattice
@@ -307,16 +265,11 @@ impl Scene {
     }
     /// The tools present, by id.
     pub fn tools(&self) -> impl Iterator<Item = (ToolId, &Tool)> {
-        self.tools
-            .iter()
-            .enumerate()
-            .filter_map(|(i, t)| t.as_ref().map(|t| (ToolId(i as u8), t)))
+        self.tools.iter().enumerate().filter_map(|(i, t)| t.as_ref().map(|t| (ToolId(i as u8), t)))
     }
     /// The first id no tool uses.
     pub fn free_tool_id(&self) -> Option<ToolId> {
-        (0..MAX_TOOLS)
-            .map(|i| ToolId(i as u8))
-            .find(|&id| self.tool(id).is_none())
+        (0..MAX_TOOLS).map(|i| ToolId(i as u8)).find(|&id| self.tool(id).is_none())
     }
 
     /// Applies one operation, or refuses it and changes nothing. A stroke
@@ -327,10 +280,7 @@ impl Scene {
             Operation::Place { tool, shape } => self.place(*tool, shape.clone()),
             Operation::Move { tool, direction } => {
                 self.unit_move(*tool, *direction)?;
-                Ok(OpOutcome::Moved {
-                    unit_moves: 1,
-                    refused: None,
-                })
+                Ok(OpOutcome::Moved { unit_moves: 1, refused: None })
             }
             Operation::Stroke { tool, path } => self.stroke(*tool, path),
             Operation::Remove { tool } => self.remove(*tool),
@@ -341,28 +291,16 @@ impl Scene {
 
     pub fn place(&mut self, id: ToolId, shape: Shape) -> Result<OpOutcome> {
         if id.0 as usize >= MAX_TOOLS {
-            return Err(ClayError::param(
-                "tool",
-                format!("tool id {} is past the limit of {MAX_TOOLS} tools", id.0),
-            ));
+            return Err(ClayError::param("tool", format!("tool id {} is past the limit of {MAX_TOOLS} tools", id.0)));
         }
         if self.tool(id).is_some() {
             return Err(ClayError::tool(format!("tool {} is already placed", id.0)));
         }
         let dims = self.lattice.dims();
         let anchor = shape.anchor();
-        let offsets: Vec<[i64; 3]> = shape
-            .cells(dims.rank())?
-            .into_iter()
-            .map(|c| sub(c, anchor))
-            .collect();
+        let offsets: Vec<[i64; 3]> = shape.cells(dims.rank())?.into_iter().map(|c| sub(c, anchor)).collect();
         let offset_set = offsets.iter().copied().collect();
-        let tool = Tool {
-            shape,
-            offsets,
-            offset_set,
-            position: anchor,
-        };
+        let tool = Tool { shape, offsets, offset_set, position: anchor };
         let cells = tool.cells_at(&dims, anchor);
         if cells.is_empty() {
             return Err(ClayError::tool("no cell of the tool lies in the lattice"));
@@ -373,17 +311,11 @@ impl Scene {
                 FREE => {}
                 WALL => return Err(ClayError::tool(format!("cell {c:?} is a static obstacle"))),
                 o => {
-                    return Err(ClayError::tool(format!(
-                        "cell {c:?} belongs to tool {}",
-                        o - TOOL_BASE
-                    )));
+                    return Err(ClayError::tool(format!("cell {c:?} belongs to tool {}", o - TOOL_BASE)));
                 }
             }
             if self.lattice.mass()[i] != 0 {
-                return Err(ClayError::tool(format!(
-                    "cell {c:?} holds clay ({})",
-                    self.lattice.mass()[i]
-                )));
+                return Err(ClayError::tool(format!("cell {c:?} holds clay ({})", self.lattice.mass()[i])));
             }
         }
         for &i in &cells {
@@ -397,8 +329,7 @@ impl Scene {
     }
 
     fn existing(&self, id: ToolId) -> Result<&Tool> {
-        self.tool(id)
-            .ok_or_else(|| ClayError::param("tool", format!("no tool {} in the scene", id.0)))
+        self.tool(id).ok_or_else(|| ClayError::param("tool", format!("no tool {} in the scene", id.0)))
     }
 
     /// One unit move (SPEC §4), or an error saying why it is blocked.
@@ -414,9 +345,7 @@ impl Scene {
         let after = add(before, d);
         let target_cells = tool.cells_at(&dims, after);
         if target_cells.is_empty() {
-            return Err(ClayError::tool(
-                "the move would take the tool wholly out of the lattice",
-            ));
+            return Err(ClayError::tool("the move would take the tool wholly out of the lattice"));
         }
         let owner = self.lattice.owner();
         let mass = self.lattice.mass();
@@ -427,15 +356,10 @@ impl Scene {
                 o if o == code => continue, // in S ∩ S': already the tool's, empty
                 FREE => {}
                 WALL => {
-                    return Err(ClayError::tool(format!(
-                        "blocked: cell {c:?} is a static obstacle"
-                    )));
+                    return Err(ClayError::tool(format!("blocked: cell {c:?} is a static obstacle")));
                 }
                 o => {
-                    return Err(ClayError::tool(format!(
-                        "blocked: cell {c:?} belongs to tool {}",
-                        o - TOOL_BASE
-                    )));
+                    return Err(ClayError::tool(format!("blocked: cell {c:?} belongs to tool {}", o - TOOL_BASE)));
                 }
             }
             if mass[i] == 0 {
@@ -447,9 +371,7 @@ impl Scene {
                 t = add(t, d);
             }
             let Some(ti) = dims.index_of(t) else {
-                return Err(ClayError::tool(format!(
-                    "blocked: the clay at {c:?} would be pushed out of the lattice"
-                )));
+                return Err(ClayError::tool(format!("blocked: the clay at {c:?} would be pushed out of the lattice")));
             };
             match owner[ti] {
                 FREE => {}
@@ -482,10 +404,7 @@ impl Scene {
         for (_, t, m) in transfers {
             self.lattice.mass_mut()[t] += m;
         }
-        self.tools[id.0 as usize]
-            .as_mut()
-            .expect("tool checked above")
-            .position = after;
+        self.tools[id.0 as usize].as_mut().expect("tool checked above").position = after;
         Ok(())
     }
 
@@ -497,28 +416,19 @@ impl Scene {
         if dims.rank() == 2
             && let Some(p) = path.iter().find(|p| p[2] != 0)
         {
-            return Err(ClayError::param(
-                "path",
-                format!("point {p:?} has z ≠ 0 on a 2D lattice"),
-            ));
+            return Err(ClayError::param("path", format!("point {p:?} has z ≠ 0 on a 2D lattice")));
         }
         let mut done = 0u64;
         for &to in path {
             for dir in rasterize(sub(to, from)) {
                 if let Err(e) = self.unit_move(id, dir) {
-                    return Ok(OpOutcome::Moved {
-                        unit_moves: done,
-                        refused: Some(e.to_string()),
-                    });
+                    return Ok(OpOutcome::Moved { unit_moves: done, refused: Some(e.to_string()) });
                 }
                 done += 1;
             }
             from = to;
         }
-        Ok(OpOutcome::Moved {
-            unit_moves: done,
-            refused: None,
-        })
+        Ok(OpOutcome::Moved { unit_moves: done, refused: None })
     }
 
     pub fn remove(&mut self, id: ToolId) -> Result<OpOutcome> {
@@ -533,15 +443,8 @@ impl Scene {
 
     fn free_cells(&self, shape: &Shape) -> Result<Vec<usize>> {
         let dims = self.lattice.dims();
-        let cells: Vec<usize> = shape
-            .cells(dims.rank())?
-            .into_iter()
-            .filter_map(|c| dims.index_of(c))
-            .collect();
-        Ok(cells
-            .into_iter()
-            .filter(|&i| self.lattice.owner()[i] == FREE)
-            .collect())
+        let cells: Vec<usize> = shape.cells(dims.rank())?.into_iter().filter_map(|c| dims.index_of(c)).collect();
+        Ok(cells.into_iter().filter(|&i| self.lattice.owner()[i] == FREE).collect())
     }
 
     pub fn deposit(&mut self, shape: &Shape, amount: u32) -> Result<OpOutcome> {
@@ -586,9 +489,6 @@ pub fn rasterize(d: [i64; 3]) -> Vec<Direction> {
     });
     moves
         .into_iter()
-        .map(|(_, _, a)| Direction {
-            axis: Axis::from_index(a).expect("axis < 3"),
-            positive: d[a] > 0,
-        })
+        .map(|(_, _, a)| Direction { axis: Axis::from_index(a).expect("axis < 3"), positive: d[a] > 0 })
         .collect()
 }

@@ -207,30 +207,12 @@ fn the_key_is_the_first_in_lattice_cell_of_a_clipped_block() {
 fn stability_needs_two_quiet_steps_and_respects_the_cap() {
     let p = params(Rule::Bingham, 100);
     let mut l = lattice(&[4, 1], &[0, 0, 0, 0], None);
-    assert_eq!(
-        stabilize(&mut l, &p, 0, 100),
-        clay_core::Stabilization {
-            steps: 2,
-            stable: true
-        }
-    );
+    assert_eq!(stabilize(&mut l, &p, 0, 100), clay_core::Stabilization { steps: 2, stable: true });
     let mut l = lattice(&[4, 1], &[0, 0, 0, 0], None);
-    assert_eq!(
-        stabilize(&mut l, &p, 0, 1),
-        clay_core::Stabilization {
-            steps: 1,
-            stable: false
-        }
-    );
+    assert_eq!(stabilize(&mut l, &p, 0, 1), clay_core::Stabilization { steps: 1, stable: false });
     // One move at step 0, quiet at 1 and 2.
     let mut l = lattice(&[2, 1], &[150, 0], None);
-    assert_eq!(
-        stabilize(&mut l, &p, 0, 100),
-        clay_core::Stabilization {
-            steps: 3,
-            stable: true
-        }
-    );
+    assert_eq!(stabilize(&mut l, &p, 0, 100), clay_core::Stabilization { steps: 3, stable: true });
     assert_eq!(l.mass(), &[100, 50]);
 }
 

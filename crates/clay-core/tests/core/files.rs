@@ -24,12 +24,7 @@ fn round_trip_2d_and_3d() {
         let p = dir.path().join("s.npz");
         save(&p, &l).unwrap();
         assert_eq!(load(&p).unwrap().lattice, l);
-        assert_eq!(
-            npz::from_bytes(&npz::to_bytes(&l).unwrap())
-                .unwrap()
-                .lattice,
-            l
-        );
+        assert_eq!(npz::from_bytes(&npz::to_bytes(&l).unwrap()).unwrap().lattice, l);
     }
 }
 
@@ -69,78 +64,32 @@ fn load_err(f: impl FnOnce(&mut NpzWriter<File>)) -> ClayError {
 #[test]
 fn bad_files_are_refused_with_the_array_named() {
     let e = load_err(|w| w.add_array("mass", &Array2::<f64>::zeros((2, 2))).unwrap());
-    assert!(
-        matches!(e, ClayError::StateArray { array: "mass", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, ClayError::StateArray { array: "mass", .. }), "{e}");
     let e = load_err(|w| w.add_array("mass", &Array2::<i32>::zeros((2, 2))).unwrap());
-    assert!(
-        matches!(e, ClayError::StateArray { array: "mass", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, ClayError::StateArray { array: "mass", .. }), "{e}");
     let e = load_err(|w| w.add_array("other", &Array2::<u32>::zeros((2, 2))).unwrap());
-    assert!(
-        e.to_string().contains("mass") && e.to_string().contains("missing"),
-        "{e}"
-    );
+    assert!(e.to_string().contains("mass") && e.to_string().contains("missing"), "{e}");
     let e = load_err(|w| {
         w.add_array("mass", &Array2::<u32>::zeros((2, 2))).unwrap();
-        w.add_array("obstacle", &Array2::<u8>::zeros((2, 3)))
-            .unwrap();
+        w.add_array("obstacle", &Array2::<u8>::zeros((2, 3))).unwrap();
     });
-    assert!(
-        matches!(
-            e,
-            ClayError::StateArray {
-                array: "obstacle",
-                ..
-            }
-        ) && e.to_string().contains("shape"),
-        "{e}"
-    );
+    assert!(matches!(e, ClayError::StateArray { array: "obstacle", .. }) && e.to_string().contains("shape"), "{e}");
     let e = load_err(|w| {
         w.add_array("mass", &Array2::<u32>::zeros((2, 2))).unwrap();
-        w.add_array("obstacle", &Array2::<i64>::zeros((2, 2)))
-            .unwrap();
+        w.add_array("obstacle", &Array2::<i64>::zeros((2, 2))).unwrap();
     });
-    assert!(
-        matches!(
-            e,
-            ClayError::StateArray {
-                array: "obstacle",
-                ..
-            }
-        ),
-        "{e}"
-    );
+    assert!(matches!(e, ClayError::StateArray { array: "obstacle", .. }), "{e}");
     let e = load_err(|w| {
-        w.add_array("mass", &Array2::<u32>::from_elem((2, 2), 7))
-            .unwrap();
-        w.add_array("obstacle", &Array2::<u8>::from_elem((2, 2), 1))
-            .unwrap();
+        w.add_array("mass", &Array2::<u32>::from_elem((2, 2), 7)).unwrap();
+        w.add_array("obstacle", &Array2::<u8>::from_elem((2, 2), 1)).unwrap();
     });
-    assert!(
-        matches!(e, ClayError::ObstacleWithMass { mass: 7, .. }),
-        "{e}"
-    );
-    let e = load_err(|w| {
-        w.add_array("mass", &Array2::<u32>::from_elem((2, 2), u32::MAX / 2))
-            .unwrap()
-    });
+    assert!(matches!(e, ClayError::ObstacleWithMass { mass: 7, .. }), "{e}");
+    let e = load_err(|w| w.add_array("mass", &Array2::<u32>::from_elem((2, 2), u32::MAX / 2)).unwrap());
     assert!(matches!(e, ClayError::MassOverflow { .. }), "{e}");
-    let e = load_err(|w| {
-        w.add_array("mass", &ndarray::Array1::<u32>::zeros(4))
-            .unwrap()
-    });
-    assert!(
-        matches!(e, ClayError::StateArray { array: "mass", .. }),
-        "{e}"
-    );
+    let e = load_err(|w| w.add_array("mass", &ndarray::Array1::<u32>::zeros(4)).unwrap());
+    assert!(matches!(e, ClayError::StateArray { array: "mass", .. }), "{e}");
     let e = load_err(|w| w.add_array("mass", &Array2::<u32>::zeros((0, 2))).unwrap());
-    assert!(
-        matches!(e, ClayError::StateArray { array: "mass", .. }),
-        "{e}"
-    );
+    assert!(matches!(e, ClayError::StateArray { array: "mass", .. }), "{e}");
 }
 
 #[test]
@@ -149,10 +98,7 @@ fn garbage_and_missing_files_are_refused() {
     let p = dir.path().join("junk.npz");
     std::fs::write(&p, b"not a zip").unwrap();
     assert!(matches!(load(&p).unwrap_err(), ClayError::StateFile(_)));
-    assert!(matches!(
-        load(&dir.path().join("none.npz")).unwrap_err(),
-        ClayError::StateFile(_)
-    ));
+    assert!(matches!(load(&dir.path().join("none.npz")).unwrap_err(), ClayError::StateFile(_)));
 }
 
 #[test]

@@ -22,12 +22,7 @@ pub fn arb_lattice() -> impl Strategy<Value = (Lattice, u32)> {
             1 => Just(0u32),
             1 => 0u32..=100_000,
         ];
-        (
-            Just(sides),
-            Just(t),
-            prop::collection::vec(cell, n),
-            prop::collection::vec(prop::bool::weighted(0.15), n),
-        )
+        (Just(sides), Just(t), prop::collection::vec(cell, n), prop::collection::vec(prop::bool::weighted(0.15), n))
             .prop_map(|(sides, t, mut mass, walls)| {
                 for (m, &w) in mass.iter_mut().zip(&walls) {
                     if w {
@@ -35,20 +30,14 @@ pub fn arb_lattice() -> impl Strategy<Value = (Lattice, u32)> {
                     }
                 }
                 let walls = walls.into_iter().map(u8::from).collect();
-                (
-                    Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, Some(walls))
-                        .unwrap(),
-                    t,
-                )
+                (Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, Some(walls)).unwrap(), t)
             })
     })
 }
 
 pub fn arb_params(t: u32) -> impl Strategy<Value = Params> {
     (0u32..4, 1u32..=65535, any::<u64>()).prop_map(move |(r, a, seed)| {
-        Params::new(Rule::from_number(r).unwrap(), t)
-            .with_alpha(AlphaQ16::new(a).unwrap())
-            .with_seed(seed)
+        Params::new(Rule::from_number(r).unwrap(), t).with_alpha(AlphaQ16::new(a).unwrap()).with_seed(seed)
     })
 }
 

@@ -32,13 +32,7 @@ pub fn reference_step(lattice: &Lattice, p: &Params, s: u64) -> Vec<u32> {
                     for dy in 0..2 {
                         for dx in 0..2 {
                             let (x, y, z) = (x0 + dx, y0 + dy, z0 + dz as i64);
-                            if x < 0
-                                || y < 0
-                                || z < 0
-                                || x >= nx as i64
-                                || y >= ny as i64
-                                || z >= nz as i64
-                            {
+                            if x < 0 || y < 0 || z < 0 || x >= nx as i64 || y >= ny as i64 || z >= nz as i64 {
                                 continue;
                             }
                             let l = dx as usize + 2 * dy as usize + 4 * dz;
@@ -48,11 +42,7 @@ pub fn reference_step(lattice: &Lattice, p: &Params, s: u64) -> Vec<u32> {
                 }
                 cells.sort();
                 let key = cells.iter().map(|c| c.1).min().unwrap() as u64;
-                let members: Vec<usize> = cells
-                    .iter()
-                    .map(|c| c.1)
-                    .filter(|&i| !lattice.is_obstacle(i))
-                    .collect();
+                let members: Vec<usize> = cells.iter().map(|c| c.1).filter(|&i| !lattice.is_obstacle(i)).collect();
                 block(p, s, key, &members, &old, &mut new);
             }
         }
@@ -62,32 +52,19 @@ pub fn reference_step(lattice: &Lattice, p: &Params, s: u64) -> Vec<u32> {
 
 fn block(p: &Params, s: u64, key: u64, members: &[usize], old: &[u32], new: &mut [u32]) {
     let t = p.threshold as u64;
-    let donors: Vec<usize> = members
-        .iter()
-        .copied()
-        .filter(|&i| old[i] as u64 > t)
-        .collect();
-    let acceptors: Vec<usize> = members
-        .iter()
-        .copied()
-        .filter(|&i| old[i] as u64 <= t)
-        .collect();
+    let donors: Vec<usize> = members.iter().copied().filter(|&i| old[i] as u64 > t).collect();
+    let acceptors: Vec<usize> = members.iter().copied().filter(|&i| old[i] as u64 <= t).collect();
     let (r, n) = (donors.len(), acceptors.len() as u64);
     if r == 0 || n == 0 {
         return;
     }
     let chosen = acceptors[(block_hash(p.seed, s, key) % n) as usize];
-    let mut m: std::collections::HashMap<usize, u64> =
-        members.iter().map(|&i| (i, old[i] as u64)).collect();
+    let mut m: std::collections::HashMap<usize, u64> = members.iter().map(|&i| (i, old[i] as u64)).collect();
     match p.rule {
         Rule::Arata | Rule::Bingham => {
             let mut total = 0;
             for &i in &donors {
-                let give = if p.rule == Rule::Arata {
-                    m[&i] * p.alpha.q16() as u64 / 65536
-                } else {
-                    m[&i] - t
-                };
+                let give = if p.rule == Rule::Arata { m[&i] * p.alpha.q16() as u64 / 65536 } else { m[&i] - t };
                 *m.get_mut(&i).unwrap() -= give;
                 total += give;
             }
@@ -104,10 +81,8 @@ fn block(p: &Params, s: u64, key: u64, members: &[usize], old: &[u32], new: &mut
             }
             if p.rule == Rule::Sorted {
                 if e <= a {
-                    let mut order: Vec<(u64, usize, usize)> = acceptors
-                        .iter()
-                        .map(|&i| (m[&i], members.iter().position(|&j| j == i).unwrap(), i))
-                        .collect();
+                    let mut order: Vec<(u64, usize, usize)> =
+                        acceptors.iter().map(|&i| (m[&i], members.iter().position(|&j| j == i).unwrap(), i)).collect();
                     order.sort();
                     for (_, _, i) in order {
                         let gain = (t - m[&i]).min(e);

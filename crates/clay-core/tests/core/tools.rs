@@ -20,10 +20,7 @@ fn column(mass: &[u32]) -> Scene {
 fn a_plate_pushes_the_clay_ahead_of_it() {
     // A 1×6 column: clay 50 at y = 0..3, the plate at y = 4.
     let mut scene = column(&[50, 50, 50, 50, 0, 0]);
-    assert!(
-        scene.place(ToolId(0), bx([0, 3, 0], [1, 1, 1])).is_err(),
-        "cannot place on clay"
-    );
+    assert!(scene.place(ToolId(0), bx([0, 3, 0], [1, 1, 1])).is_err(), "cannot place on clay");
     scene.place(ToolId(0), bx([0, 4, 0], [1, 2, 1])).unwrap();
     scene.unit_move(ToolId(0), DOWN).unwrap();
     assert_eq!(scene.lattice().mass(), &[50, 50, 100, 0, 0, 0]);
@@ -51,61 +48,19 @@ fn walls_and_other_tools_block() {
     scene.unit_move(ToolId(1), DOWN).unwrap();
     let err = scene.unit_move(ToolId(1), DOWN).unwrap_err().to_string();
     assert!(err.contains("belongs to tool 0"), "{err}");
-    assert!(
-        scene
-            .place(ToolId(2), bx([0, 3, 0], [1, 1, 1]))
-            .unwrap_err()
-            .to_string()
-            .contains("tool 1")
-    );
-    assert!(
-        scene
-            .place(ToolId(2), bx([0, 0, 0], [1, 1, 1]))
-            .unwrap_err()
-            .to_string()
-            .contains("static")
-    );
-    assert!(
-        scene
-            .place(ToolId(2), bx([5, 5, 0], [1, 1, 1]))
-            .unwrap_err()
-            .to_string()
-            .contains("no cell")
-    );
-    assert!(
-        scene
-            .place(ToolId(0), bx([0, 5, 0], [1, 1, 1]))
-            .unwrap_err()
-            .to_string()
-            .contains("already")
-    );
+    assert!(scene.place(ToolId(2), bx([0, 3, 0], [1, 1, 1])).unwrap_err().to_string().contains("tool 1"));
+    assert!(scene.place(ToolId(2), bx([0, 0, 0], [1, 1, 1])).unwrap_err().to_string().contains("static"));
+    assert!(scene.place(ToolId(2), bx([5, 5, 0], [1, 1, 1])).unwrap_err().to_string().contains("no cell"));
+    assert!(scene.place(ToolId(0), bx([0, 5, 0], [1, 1, 1])).unwrap_err().to_string().contains("already"));
 }
 
 #[test]
 fn a_tool_may_leave_the_lattice_in_part_but_not_wholly() {
     let mut scene = column(&[0, 0, 0]);
     scene.place(ToolId(0), bx([0, 1, 0], [1, 2, 1])).unwrap();
-    scene
-        .unit_move(
-            ToolId(0),
-            Direction {
-                axis: Axis::Y,
-                positive: true,
-            },
-        )
-        .unwrap();
+    scene.unit_move(ToolId(0), Direction { axis: Axis::Y, positive: true }).unwrap();
     assert_eq!(scene.lattice().obstacle_flags(), vec![0, 0, 1]);
-    assert!(
-        scene
-            .unit_move(
-                ToolId(0),
-                Direction {
-                    axis: Axis::Y,
-                    positive: true
-                }
-            )
-            .is_err()
-    );
+    assert!(scene.unit_move(ToolId(0), Direction { axis: Axis::Y, positive: true }).is_err());
     // The shape keeps its extent: coming back covers both cells again.
     scene.unit_move(ToolId(0), DOWN).unwrap();
     assert_eq!(scene.lattice().obstacle_flags(), vec![0, 1, 1]);
@@ -113,48 +68,25 @@ fn a_tool_may_leave_the_lattice_in_part_but_not_wholly() {
 
 #[test]
 fn rasterize_orders_unit_moves_by_time_with_ties_in_axis_order() {
-    let x = |p| Direction {
-        axis: Axis::X,
-        positive: p,
-    };
-    let y = |p| Direction {
-        axis: Axis::Y,
-        positive: p,
-    };
-    let z = |p| Direction {
-        axis: Axis::Z,
-        positive: p,
-    };
+    let x = |p| Direction { axis: Axis::X, positive: p };
+    let y = |p| Direction { axis: Axis::Y, positive: p };
+    let z = |p| Direction { axis: Axis::Z, positive: p };
     // x at 1/4, 3/4; y at 1/2.
     assert_eq!(rasterize([2, 1, 0]), vec![x(true), y(true), x(true)]);
     // Ties at 1/2: x, then y, then z.
     assert_eq!(rasterize([-1, 1, -1]), vec![x(false), y(true), z(false)]);
     // x at 1/6, 1/2, 5/6; y at 1/4, 3/4: x y x y x, the tie at 1/2 is x's alone.
-    assert_eq!(
-        rasterize([3, -2, 0]),
-        vec![x(true), y(false), x(true), y(false), x(true)]
-    );
+    assert_eq!(rasterize([3, -2, 0]), vec![x(true), y(false), x(true), y(false), x(true)]);
     assert!(rasterize([0, 0, 0]).is_empty());
 }
 
 #[test]
 fn a_stroke_stops_at_the_first_refused_move() {
     let mut scene = Scene::new(Lattice::new(Dims::new2(5, 5).unwrap()));
-    scene
-        .place(
-            ToolId(0),
-            Shape::Sphere {
-                center: [2, 2, 0],
-                radius: 0,
-            },
-        )
-        .unwrap();
+    scene.place(ToolId(0), Shape::Sphere { center: [2, 2, 0], radius: 0 }).unwrap();
     let out = scene.stroke(ToolId(0), &[[4, 2, 0], [4, 9, 0]]).unwrap();
     match out {
-        OpOutcome::Moved {
-            unit_moves,
-            refused,
-        } => {
+        OpOutcome::Moved { unit_moves, refused } => {
             assert_eq!(unit_moves, 4); // 2 along x, then y 2→4; y = 5 is outside
             assert!(refused.unwrap().contains("out of the lattice"));
         }
@@ -165,62 +97,26 @@ fn a_stroke_stops_at_the_first_refused_move() {
 
 #[test]
 fn shapes_cover_cells_whose_centres_lie_inside() {
-    let disk = Shape::Sphere {
-        center: [0, 0, 0],
-        radius: 1,
-    }
-    .cells(2)
-    .unwrap();
+    let disk = Shape::Sphere { center: [0, 0, 0], radius: 1 }.cells(2).unwrap();
     assert_eq!(disk.len(), 5);
-    let ball = Shape::Sphere {
-        center: [0, 0, 0],
-        radius: 1,
-    }
-    .cells(3)
-    .unwrap();
+    let ball = Shape::Sphere { center: [0, 0, 0], radius: 1 }.cells(3).unwrap();
     assert_eq!(ball.len(), 7);
-    let cyl = Shape::Cylinder {
-        axis: Axis::Z,
-        center: [0, 0, 0],
-        radius: 1,
-        length: 3,
-    }
-    .cells(3)
-    .unwrap();
+    let cyl = Shape::Cylinder { axis: Axis::Z, center: [0, 0, 0], radius: 1, length: 3 }.cells(3).unwrap();
     assert_eq!(cyl.len(), 15);
     assert!(cyl.iter().all(|c| (0..3).contains(&c[2])));
-    assert!(
-        Shape::Cylinder {
-            axis: Axis::X,
-            center: [0, 0, 0],
-            radius: 1,
-            length: 3
-        }
-        .cells(2)
-        .is_err()
-    );
+    assert!(Shape::Cylinder { axis: Axis::X, center: [0, 0, 0], radius: 1, length: 3 }.cells(2).is_err());
     assert!(bx([0, 0, 0], [0, 1, 1]).cells(3).is_err());
 }
 
 #[test]
 fn deposit_and_carve_report_exactly_what_they_change() {
     let mut scene = Scene::new(lattice(&[3, 1], &[5, 0, 0], Some(&[0, 1, 0])));
-    assert_eq!(
-        scene.deposit(&bx([0, 0, 0], [3, 1, 1]), 10).unwrap(),
-        OpOutcome::Deposited { added: 20 }
-    );
+    assert_eq!(scene.deposit(&bx([0, 0, 0], [3, 1, 1]), 10).unwrap(), OpOutcome::Deposited { added: 20 });
     assert_eq!(scene.lattice().mass(), &[15, 0, 10]);
-    assert_eq!(
-        scene.carve(&bx([0, 0, 0], [1, 1, 1])).unwrap(),
-        OpOutcome::Carved { removed: 15 }
-    );
+    assert_eq!(scene.carve(&bx([0, 0, 0], [1, 1, 1])).unwrap(), OpOutcome::Carved { removed: 15 });
     assert_eq!(scene.lattice().total_mass(), 10);
     let before = scene.clone();
-    assert!(
-        scene
-            .deposit(&bx([0, 0, 0], [3, 1, 1]), u32::MAX / 2)
-            .is_err()
-    );
+    assert!(scene.deposit(&bx([0, 0, 0], [3, 1, 1]), u32::MAX / 2).is_err());
     assert_eq!(scene, before);
 }
 
@@ -228,29 +124,17 @@ fn deposit_and_carve_report_exactly_what_they_change() {
 fn removing_a_tool_frees_its_cells() {
     let mut scene = column(&[0, 0]);
     scene.place(ToolId(3), bx([0, 0, 0], [1, 2, 1])).unwrap();
-    assert_eq!(
-        scene.apply(&Operation::Remove { tool: ToolId(3) }).unwrap(),
-        OpOutcome::Removed
-    );
+    assert_eq!(scene.apply(&Operation::Remove { tool: ToolId(3) }).unwrap(), OpOutcome::Removed);
     assert_eq!(scene.lattice().obstacle_flags(), vec![0, 0]);
     assert!(scene.apply(&Operation::Remove { tool: ToolId(3) }).is_err());
 }
 
 fn arb_op(rank: usize) -> impl Strategy<Value = Operation> {
-    let point = move || {
-        (
-            -2i64..8,
-            -2i64..8,
-            if rank == 3 { -2i64..8 } else { 0i64..1 },
-        )
-            .prop_map(|(x, y, z)| [x, y, z])
-    };
+    let point =
+        move || (-2i64..8, -2i64..8, if rank == 3 { -2i64..8 } else { 0i64..1 }).prop_map(|(x, y, z)| [x, y, z]);
     let shape = move || {
         prop_oneof![
-            (point(), (1u64..4, 1u64..4, 1u64..4)).prop_map(|(min, (a, b, c))| Shape::Box {
-                min,
-                size: [a, b, c]
-            }),
+            (point(), (1u64..4, 1u64..4, 1u64..4)).prop_map(|(min, (a, b, c))| Shape::Box { min, size: [a, b, c] }),
             (point(), 0u32..3).prop_map(|(center, radius)| Shape::Sphere { center, radius }),
         ]
     };

@@ -1,0 +1,165 @@
+//! Eight 2D blocks at once, one per SIMD lane: the dense-lattice kernel.
+//!
+//! A group is 8 consecutive full, free blocks of one 2D block line: 16
+//! cells of each of its two rows. The cells are dealt into four arrays by
+//! local index (`c[l][j]` = cell `l` of block `j`), and every step of the rule
+//! is a loop over the 8 lanes with no branch, which the compiler turns into
+//! 256-bit vector code. Only the hash that places a remainder is scalar.
+//!
+//! Exactness. With `T < 2^20` (the caller checks) and a total mass below
+//! `2^32`: `E`, `A` fit `u32`; pro-rata numerators `E·(T−m) < 2^52` are exact
+//! in `f64`, and the floor of a correctly rounded quotient is exact whenever
+//! `num + A < 2^53` (a non-integer quotient sits at least `1/A` below the
+//! next integer, more than the rounding error `(q+1)·2^-53`). The same holds
+//! for `x / n`. Measured: an estimate through `1/A` with an integer
+//! correction is slower here, since AVX2 has no 64-bit lane multiply; so is
+//! an f32 variant for small masses (8 lanes per division).
+//! The property tests compare this kernel with the plain reference.
+
+use crate::full_block::mod_small;
+use crate::rule::{Params, Rule, block_hash};
+
+pub(crate) const LANES: usize = 8;
+
+/// `NTH4[mask][rank]`: position of the `rank`-th set bit of a 4-bit mask.
+static NTH4: [[u8; 4]; 16] = {
+    let mut table = [[0u8; 4]; 16];
+    let mut mask = 0;
+    while mask < 16 {
+        let (mut rank, mut bit) = (0, 0);
+        while bit < 4 {
+            if mask >> bit & 1 == 1 {
+                table[mask][rank] = bit as u8;
+                rank += 1;
+            }
+            bit += 1;
+        }
+        mask += 1;
+    }
+    table
+};
+
+/// Runs the rule on 8 blocks: `row0`, `row1` are 16 cells of the block
+/// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
+/// whether any mass changed.
+#[inline(always)]
+pub(crate) fn group8<const RULE: u8>(
+    p: &Params,
+    step: u64,
+    key0: u64,
+    row0: &mut [u32; 2 * LANES],
+    row1: &mut [u32; 2 * LANES],
+) -> bool {
+    debug_assert!(RULE != Rule::Sorted as u8);
+    let t = p.threshold;
+    let mut c = [[0u32; LANES]; 4];
+    for j in 0..LANES {
+        c[0][j] = row0[2 * j];
+        c[1][j] = row0[2 * j + 1];
+        c[2][j] = row1[2 * j];
+        c[3][j] = row1[2 * j + 1];
+    }
+    let mut n = [0u32; LANES];
+    let mut mask = [0u32; LANES];
+    for (l, cl) in c.iter().enumerate() {
+        for j in 0..LANES {
+            let acc = (cl[j] <= t) as u32;
+            n[j] += acc;
+            mask[j] |= acc << l;
+        }
+    }
+    let mut active = [0u32; LANES];
+    for j in 0..LANES {
+        active[j] = (n[j] != 0 && n[j] != 4) as u32;
+    }
+    if active.iter().all(|&a| a == 0) {
+        return false;
+    }
+    // Per lane: what each cell keeps (`keep`), what it gains (`gain`), and the
+    // remainder for the chosen acceptor.
+    let mut keep = c;
+    let mut gain = [[0u32; LANES]; 4];
+    let mut rem = [0u32; LANES];
+    let mut moved = [0u32; LANES];
+    if RULE == Rule::Prorata as u8 {
+        let mut excess = [0u32; LANES];
+        let mut absorbance = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let ex = c[l][j].max(t) - t;
+                excess[j] += ex;
+                absorbance[j] += t - c[l][j].min(t);
+                keep[l][j] = c[l][j] - ex;
+            }
+        }
+        let mut equal = [0u32; LANES];
+        for j in 0..LANES {
+            equal[j] = (excess[j] as f64 / n[j].max(1) as f64) as u32;
+        }
+        let mut placed = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let ab = t - c[l][j].min(t);
+                // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
+                let q = ((excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64) as u32;
+                let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
+                gain[l][j] = g;
+                placed[j] += g;
+            }
+        }
+        for j in 0..LANES {
+            rem[j] = excess[j] - placed[j];
+            moved[j] = active[j];
+        }
+    } else {
+        let mut given = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let d = if RULE == Rule::Arata as u8 {
+                    (((c[l][j] as u64 * p.alpha.q16() as u64) >> 16) as u32) * (c[l][j] > t) as u32
+                } else {
+                    c[l][j].max(t) - t
+                };
+                given[j] += d;
+                keep[l][j] = c[l][j] - d;
+            }
+        }
+        let mut share = [0u32; LANES];
+        for j in 0..LANES {
+            share[j] = (given[j] as f64 / n[j].max(1) as f64) as u32;
+            rem[j] = given[j] - share[j] * n[j];
+            moved[j] = active[j] & (given[j] > 0) as u32;
+        }
+        for l in 0..4 {
+            for j in 0..LANES {
+                gain[l][j] = share[j] * (c[l][j] <= t) as u32;
+            }
+        }
+    }
+    let mut any = 0u32;
+    for j in 0..LANES {
+        any |= moved[j];
+    }
+    if any == 0 {
+        return false;
+    }
+    let mut out = c;
+    for l in 0..4 {
+        for j in 0..LANES {
+            let new = keep[l][j] + gain[l][j];
+            out[l][j] = if moved[j] != 0 { new } else { c[l][j] };
+        }
+    }
+    // Unconditional, as in `full_block`: a lane without remainder adds 0.
+    for j in 0..LANES {
+        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j].max(1)) as usize;
+        out[NTH4[mask[j] as usize][rank] as usize][j] += rem[j] * moved[j];
+    }
+    for j in 0..LANES {
+        row0[2 * j] = out[0][j];
+        row0[2 * j + 1] = out[1][j];
+        row1[2 * j] = out[2][j];
+        row1[2 * j + 1] = out[3][j];
+    }
+    true
+}
