@@ -182,7 +182,7 @@ mod tests {
     #[test]
     fn mul_div_exact_matches_integer_division() {
         let mut z = 1u64;
-        let mut check = |a: u64, b: u64, den: u64| {
+        let check = |a: u64, b: u64, den: u64| {
             let ratio = a as f64 / den as f64;
             assert_eq!(mul_div_exact(a, b, den, ratio), a * b / den, "{a}·{b}/{den}");
         };

@@ -16,6 +16,10 @@
 //! an f32 variant for small masses (8 lanes per division).
 //! The property tests compare this kernel with the plain reference.
 
+// Lane loops index several parallel arrays by lane on purpose: that is the
+// shape the vectoriser turns into one instruction per line.
+#![allow(clippy::needless_range_loop)]
+
 use crate::full_block::mod_small;
 use crate::rule::{Params, Rule, block_hash};
 

@@ -97,3 +97,52 @@ proptest! {
         prop_assert_eq!(whole.mass(), split.mass());
     }
 }
+
+/// Large thresholds and masses take the kernels' wide-integer paths (the
+/// lane kernel stops at T = 2^20, the full-block kernel's exact-f64 path too).
+fn arb_large_case() -> impl Strategy<Value = (Lattice, Params, u64)> {
+    let sides = prop_oneof![
+        (2usize..=5, 2usize..=5).prop_map(|(x, y)| vec![x, y]),
+        (2usize..=3, 2usize..=3, 2usize..=3).prop_map(|(x, y, z)| vec![x, y, z]),
+    ];
+    (sides, (1u32 << 19)..(1u32 << 25)).prop_flat_map(|(sides, t)| {
+        let n: usize = sides.iter().product();
+        // Keep the total under 2^32: at most 27 cells of at most 2T + 1 < 2^26.
+        (Just(sides), prop::collection::vec(0..=2 * t + 1, n), arb_params(t), 0u64..100).prop_map(
+            |(sides, mass, p, s)| (Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, None).unwrap(), p, s),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn fast_core_equals_the_reference_for_large_thresholds((lattice, p, s) in arb_large_case()) {
+        let mut fast = lattice.clone();
+        step(&mut fast, &p, s);
+        prop_assert_eq!(fast.mass(), &reference_step(&lattice, &p, s)[..], "rule {}", p.rule);
+    }
+
+    /// Wide 2D lattices exercise the 8-lane kernel with walls, clipped ends
+    /// and both offsets.
+    #[test]
+    fn lane_kernel_equals_the_reference(
+        nx in 16usize..=40, ny in 1usize..=5, t in 0u32..=300,
+        seed in any::<u64>(), s in 0u64..4, wall_every in 0usize..40,
+        rule in 0u32..4,
+    ) {
+        let dims = Dims::new2(nx, ny).unwrap();
+        let mut z = seed;
+        let mut walls = vec![0u8; dims.len()];
+        let mass = (0..dims.len()).map(|i| {
+            z = clay_core::rule::splitmix64(z);
+            if wall_every > 0 && i % (wall_every + 7) == 3 { walls[i] = 1; 0 } else { (z % (2 * t as u64 + 2)) as u32 }
+        }).collect();
+        let lattice = Lattice::from_parts(dims, mass, Some(walls)).unwrap();
+        let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed);
+        let mut fast = lattice.clone();
+        step(&mut fast, &p, s);
+        prop_assert_eq!(fast.mass(), &reference_step(&lattice, &p, s)[..]);
+    }
+}
