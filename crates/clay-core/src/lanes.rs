@@ -154,10 +154,17 @@ pub(crate) fn group8<const RULE: u8>(
             out[l][j] = if moved[j] != 0 { new } else { c[l][j] };
         }
     }
-    // Unconditional, as in `full_block`: a lane without remainder adds 0.
+    // Only lanes with a remainder need the hash: walk their bits, so the
+    // one unpredictable branch is the loop's exit, once per group.
+    let mut need = 0u32;
     for j in 0..LANES {
-        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j].max(1)) as usize;
-        out[NTH4[mask[j] as usize][rank] as usize][j] += rem[j] * moved[j];
+        need |= ((moved[j] != 0 && rem[j] != 0) as u32) << j;
+    }
+    while need != 0 {
+        let j = need.trailing_zeros() as usize;
+        need &= need - 1;
+        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
+        out[NTH4[mask[j] as usize][rank] as usize][j] += rem[j];
     }
     for j in 0..LANES {
         row0[2 * j] = out[0][j];
