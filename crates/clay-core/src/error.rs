@@ -20,6 +20,8 @@ pub enum ClayError {
     StateFile(String),
     #[error("tool refused: {0}")]
     Tool(String),
+    #[error("automaton failed: {0}")]
+    Automaton(String),
     #[error("unknown scenario `{0}` (known: press2d, cube-small-plate, cube-big-plate, cube-two-plates)")]
     UnknownScenario(String),
 }

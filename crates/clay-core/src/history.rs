@@ -3,7 +3,6 @@
 //! it reproduces every state bit for bit.
 
 use crate::error::Result;
-use crate::lattice::Lattice;
 use crate::rule::Params;
 use crate::step;
 use crate::tool::{OpOutcome, Operation, Scene};
@@ -17,13 +16,14 @@ pub struct Entry {
 
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct History {
-    pub initial: Lattice,
+    /// The initial scene: lattice and any tools already placed.
+    pub initial: Scene,
     pub params: Params,
     pub entries: Vec<Entry>,
 }
 
 impl History {
-    pub fn new(initial: Lattice, params: Params) -> History {
+    pub fn new(initial: Scene, params: Params) -> History {
         History { initial, params, entries: Vec::new() }
     }
 
@@ -37,7 +37,7 @@ impl History {
     /// Replays the history sequentially up to `until` steps; returns the scene
     /// and each operation's outcome.
     pub fn replay(&self, until: u64) -> Result<(Scene, Vec<OpOutcome>)> {
-        let mut scene = Scene::new(self.initial.clone());
+        let mut scene = self.initial.clone();
         let mut outcomes = Vec::with_capacity(self.entries.len());
         let mut s = 0u64;
         for e in &self.entries {

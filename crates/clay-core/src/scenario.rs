@@ -225,7 +225,7 @@ pub fn run_scenario(
             refused = Some(e.to_string());
             break;
         }
-        let run = automaton.stabilize(scene.lattice_mut(), &cfg.params, step, cfg.max_steps);
+        let run = automaton.stabilize(scene.lattice_mut(), &cfg.params, step, cfg.max_steps)?;
         step += run.steps;
         capped_runs += (!run.stable) as u64;
         steps_per_move.push(run.steps);

@@ -319,7 +319,11 @@ pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) 
 /// Something that runs the automaton on a lattice: the sequential core here,
 /// the threaded engine elsewhere. Both must give the same bits.
 pub trait Automaton {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization;
+    /// Runs from step `start` until stable or `max_steps` steps (SPEC §3).
+    /// An error means the automaton failed (a threaded one lost a worker);
+    /// the lattice is then not to be trusted.
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64)
+    -> crate::Result<Stabilization>;
 }
 
 /// The single-threaded automaton of this crate.
@@ -327,7 +331,13 @@ pub trait Automaton {
 pub struct Sequential;
 
 impl Automaton for Sequential {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
-        stabilize(lattice, p, start, max_steps)
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> crate::Result<Stabilization> {
+        Ok(stabilize(lattice, p, start, max_steps))
     }
 }

@@ -1,0 +1,170 @@
+//! A session's engine: a scene on a worker pool, with a step counter,
+//! operations applied at exact step boundaries, the history that replays
+//! them, change tracking for delta frames, and recovery after a failure.
+
+use std::ops::Range;
+
+use clay_core::history::History;
+use clay_core::{Lattice, OpOutcome, Operation, Params, Scene, Stabilization};
+
+use crate::changes::ChangeLog;
+use crate::error::{EngineError, Result};
+use crate::pool::{Pool, PoolConfig};
+
+pub struct Engine {
+    scene: Scene,
+    params: Params,
+    step: u64,
+    /// Set once a run to stability ended stable, cleared by any change.
+    stable: bool,
+    pool: Pool,
+    pool_config: PoolConfig,
+    history: History,
+    changes: ChangeLog,
+    /// Why the last run failed; the engine then refuses work until recovered.
+    failed: Option<String>,
+}
+
+impl Engine {
+    pub fn new(scene: Scene, params: Params, config: PoolConfig) -> Result<Engine> {
+        let pool = Pool::new(config.clone())?;
+        let layers = scene.lattice().dims().layers();
+        Ok(Engine {
+            history: History::new(scene.clone(), params),
+            scene,
+            params,
+            step: 0,
+            stable: false,
+            pool,
+            pool_config: config,
+            changes: ChangeLog::new(layers),
+            failed: None,
+        })
+    }
+
+    /// The next step to run: steps `0 .. step_index()` have run.
+    pub fn step_index(&self) -> u64 {
+        self.step
+    }
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    pub fn lattice(&self) -> &Lattice {
+        self.scene.lattice()
+    }
+    pub fn threads(&self) -> usize {
+        self.pool.threads()
+    }
+    /// Whether the last run to stability ended stable and nothing changed
+    /// since: running on would change nothing.
+    pub fn is_stable(&self) -> bool {
+        self.stable
+    }
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+    /// A consistent copy of the state at the current step boundary.
+    pub fn snapshot(&self) -> (u64, Lattice) {
+        (self.step, self.scene.lattice().clone())
+    }
+    /// Row bands changed by steps (or operations before steps) `since` or later.
+    pub fn changed_since(&self, since: u64) -> Vec<Range<usize>> {
+        self.changes.changed_since(since)
+    }
+
+    fn check(&self) -> Result<()> {
+        match &self.failed {
+            Some(why) => Err(EngineError::Poisoned(why.clone())),
+            None => Ok(()),
+        }
+    }
+
+    /// Applies an operation before step `step_index()`, or refuses it and
+    /// changes nothing. Accepted operations are recorded in the history.
+    pub fn apply(&mut self, op: Operation) -> Result<OpOutcome> {
+        self.check()?;
+        let before = self.scene.lattice().clone();
+        let outcome = self.scene.apply(&op)?;
+        let after = self.scene.lattice();
+        let ll = after.dims().layer_len();
+        let mut changed_any = false;
+        for row in 0..after.dims().layers() {
+            let r = row * ll..(row + 1) * ll;
+            if before.mass()[r.clone()] != after.mass()[r.clone()] || before.owner()[r.clone()] != after.owner()[r] {
+                self.changes.mark(row..row + 1, self.step);
+                changed_any = true;
+            }
+        }
+        if changed_any {
+            self.stable = false;
+        }
+        self.history.record(self.step, op);
+        Ok(outcome)
+    }
+
+    fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {
+        self.check()?;
+        let end = self.step.checked_add(steps).ok_or_else(|| EngineError::param("steps", "step counter overflow"))?;
+        let result = self.pool.run(self.scene.lattice_mut(), &self.params, self.step, end, detect_stability, Some(&self.changes));
+        match result {
+            Ok(run) => {
+                self.step += run.steps;
+                Ok(run)
+            }
+            Err(e) => {
+                tracing::error!(error = %e, step = self.step, "engine run failed; state must be recovered");
+                self.failed = Some(e.to_string());
+                Err(e)
+            }
+        }
+    }
+
+    /// Runs exactly `steps` steps.
+    pub fn run(&mut self, steps: u64) -> Result<()> {
+        let run = self.run_pool(steps, false)?;
+        debug_assert_eq!(run.steps, steps);
+        if steps > 0 {
+            self.stable = false;
+        }
+        Ok(())
+    }
+
+    /// Runs until stable (SPEC §3) or `max_steps` steps. A stable engine
+    /// runs nothing and reports 0 steps, stable.
+    pub fn run_until_stable(&mut self, max_steps: u64) -> Result<Stabilization> {
+        if self.stable {
+            return Ok(Stabilization { steps: 0, stable: true });
+        }
+        let run = self.run_pool(max_steps, true)?;
+        self.stable = run.stable;
+        Ok(run)
+    }
+
+    /// After a failed run the lattice may be half-stepped. Rebuilds the state
+    /// at the last consistent boundary (`step_index()`, which a failed run
+    /// does not advance) by replaying the history, and starts a fresh pool.
+    pub fn recover(&mut self) -> Result<()> {
+        if self.failed.is_none() {
+            return Ok(());
+        }
+        let (scene, _) = self.history.replay(self.step)?;
+        self.scene = scene;
+        self.pool = Pool::new(self.pool_config.clone())?;
+        self.failed = None;
+        self.stable = false;
+        self.changes.mark(0..self.scene.lattice().dims().layers(), self.step);
+        Ok(())
+    }
+
+    /// Uses a new thread count from now on (same bits, by contract).
+    pub fn set_threads(&mut self, threads: usize) -> Result<()> {
+        self.check()?;
+        let config = PoolConfig { threads, ..self.pool_config.clone() };
+        self.pool = Pool::new(config.clone())?;
+        self.pool_config = config;
+        Ok(())
+    }
+}

@@ -1,0 +1,122 @@
+//! Stability without a barrier: every worker reports each step it finishes
+//! (and whether its region moved) into a ring of per-step slots. The worker
+//! whose report completes a step checks it and the step before; two quiet
+//! steps in a row (SPEC §3) set the run's stop point. Reports are lock-free
+//! (one compare-and-swap each).
+
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Slots in the ring: more than the largest spread between the slowest and
+/// the fastest worker of a run (neighbours differ by at most two steps, so
+/// the spread is at most `2·(p − 1)`), for every supported `p`.
+const RING: usize = 1024;
+
+/// The most workers a run may use, so that the ring's bound holds.
+pub const MAX_WORKERS: usize = 256;
+
+/// Per step: `(relative step << 32) | (reports << 1) | moved`.
+pub(crate) struct StepLedger {
+    start: u64,
+    workers: u64,
+    slots: Vec<AtomicU64>,
+    /// The first step not to run: lowered when stability is seen.
+    stop_at: AtomicU64,
+    stable_at: AtomicU64,
+}
+
+fn pack(rel: u64, reports: u64, moved: bool) -> u64 {
+    rel << 32 | reports << 1 | moved as u64
+}
+
+impl StepLedger {
+    pub(crate) fn new(start: u64, end: u64, workers: usize) -> StepLedger {
+        debug_assert!(workers <= MAX_WORKERS);
+        StepLedger {
+            start,
+            workers: workers as u64,
+            slots: (0..RING).map(|_| AtomicU64::new(u64::MAX)).collect(),
+            stop_at: AtomicU64::new(end),
+            stable_at: AtomicU64::new(u64::MAX),
+        }
+    }
+
+    pub(crate) fn stop_at(&self) -> u64 {
+        self.stop_at.load(Ordering::Acquire)
+    }
+
+    /// The first step at which the lattice was seen stable, if any.
+    pub(crate) fn stable_at(&self) -> Option<u64> {
+        let s = self.stable_at.load(Ordering::Acquire);
+        (s != u64::MAX).then_some(s)
+    }
+
+    /// Records that one worker finished step `s`, moving or not.
+    pub(crate) fn report(&self, s: u64, moved: bool) {
+        let rel = s - self.start;
+        debug_assert!(rel < 1 << 31, "runs are limited to 2^31 steps");
+        let slot = &self.slots[rel as usize % RING];
+        let mut cur = slot.load(Ordering::Acquire);
+        let done = loop {
+            let (srel, reports, was_moved) = (cur >> 32, (cur >> 1) & 0x7FFF_FFFF, cur & 1 == 1);
+            let new = if cur != u64::MAX && srel == rel {
+                pack(rel, reports + 1, was_moved | moved)
+            } else {
+                pack(rel, 1, moved)
+            };
+            match slot.compare_exchange_weak(cur, new, Ordering::AcqRel, Ordering::Acquire) {
+                Ok(_) => break new,
+                Err(actual) => cur = actual,
+            }
+        };
+        if (done >> 1) & 0x7FFF_FFFF == self.workers && done & 1 == 0 && rel >= 1 && self.quiet(rel - 1) {
+            self.stable_at.fetch_min(s, Ordering::AcqRel);
+            self.stop_at.fetch_min(s + 1, Ordering::AcqRel);
+        }
+    }
+
+    /// Stops the run at once (a worker failed): waiting workers give up.
+    pub(crate) fn abort(&self) {
+        self.stop_at.store(0, Ordering::Release);
+    }
+
+    /// Whether every worker reported relative step `rel` and none moved.
+    fn quiet(&self, rel: u64) -> bool {
+        let v = self.slots[rel as usize % RING].load(Ordering::Acquire);
+        v != u64::MAX && v >> 32 == rel && (v >> 1) & 0x7FFF_FFFF == self.workers && v & 1 == 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_quiet_steps_stop_the_run() {
+        let l = StepLedger::new(10, 100, 2);
+        l.report(10, false);
+        l.report(10, false);
+        assert_eq!(l.stable_at(), None, "one quiet step is not enough");
+        l.report(11, true);
+        l.report(11, false);
+        l.report(12, false);
+        assert_eq!(l.stable_at(), None, "step 12 has one report of two");
+        l.report(12, false);
+        l.report(13, false);
+        l.report(13, false);
+        assert_eq!(l.stable_at(), Some(13));
+        assert_eq!(l.stop_at(), 14);
+    }
+
+    #[test]
+    fn the_earliest_stable_step_wins_whatever_the_report_order() {
+        let l = StepLedger::new(0, 100, 2);
+        // Worker 1 runs ahead; worker 0 completes steps 1 and 2 later.
+        for s in 0..4 {
+            l.report(s, false);
+        }
+        for s in 0..4 {
+            l.report(s, false);
+        }
+        assert_eq!(l.stable_at(), Some(1));
+    }
+}

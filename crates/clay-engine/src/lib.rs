@@ -1,0 +1,32 @@
+//! The pipelined layer engine: p worker threads own horizontal layers of one
+//! lattice and run even and odd Margolus steps pipelined, handing ownership
+//! of the boundary rows back and forth through a Petri-net token protocol on
+//! crossbeam channels: no global barrier per step, no lock on the hot path.
+//!
+//! Knows nothing of gRPC or async runtimes; gives the same bits as
+//! `clay-core`'s sequential automaton for any thread count and layer split.
+//!
+//! # Layout
+//! - [`net`]: the net — layer split, regions per step parity, which boundary
+//!   token a step takes and hands on. Pure functions.
+//! - `shared`: the one `unsafe` module — lending the lattice to the workers.
+//! - `ledger`: barrier-free stability detection.
+//! - [`changes`]: which row bands changed since a step (for delta frames).
+//! - [`pool`]: the worker threads and the run loop.
+//! - [`engine`]: a session's engine — scene, step counter, operations at
+//!   exact step boundaries, history, snapshots.
+//! - [`baseline`]: the same work with a barrier per step, for benchmarks.
+
+pub mod baseline;
+pub mod changes;
+pub mod engine;
+mod error;
+mod ledger;
+pub mod net;
+pub mod pool;
+mod shared;
+
+pub use engine::Engine;
+pub use error::{EngineError, Result};
+pub use ledger::MAX_WORKERS;
+pub use pool::{Pool, PoolConfig};

@@ -1,0 +1,362 @@
+//! The worker pool: p persistent threads that run the token net of `net` on
+//! a lattice lent to them for one run.
+//!
+//! Hot path per step and worker: at most one token receive, one
+//! `step_layers` per band, one token send, one ledger report. No lock, no
+//! barrier, no allocation. Between runs the workers block on their job
+//! channel and use no CPU.
+
+use std::any::Any;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::thread::JoinHandle;
+use std::time::Duration;
+
+use clay_core::step::step_layers;
+use clay_core::{Automaton, ClayError, Lattice, Params, Stabilization};
+use crossbeam_channel::{Receiver, RecvTimeoutError, Sender, bounded, unbounded};
+
+use crate::changes::ChangeLog;
+use crate::error::{EngineError, Result};
+use crate::ledger::{MAX_WORKERS, StepLedger};
+use crate::net::{Side, Split, initial_token_with_upper, shared_boundary};
+use crate::shared::{Lent, SharedLattice, lend};
+
+/// How a pool behaves; the defaults suit production.
+#[derive(Clone, Debug)]
+pub struct PoolConfig {
+    pub threads: usize,
+    /// Test hook: yield or sleep at random between transitions.
+    pub jitter: bool,
+    /// Test hook: worker `.0` panics when it reaches step `.1`.
+    pub fault: Option<(usize, u64)>,
+}
+
+impl PoolConfig {
+    pub fn new(threads: usize) -> PoolConfig {
+        PoolConfig { threads, jitter: false, fault: None }
+    }
+}
+
+/// A token: "boundary done with step `.0`".
+#[derive(Clone, Copy, Debug)]
+struct Token(u64);
+
+/// What one run asks of the workers, lent to them for the run (`shared::lend`).
+struct RunSpec {
+    shared: SharedLattice,
+    dims: clay_core::Dims,
+    params: Params,
+    split: Split,
+    start: u64,
+    ledger: StepLedger,
+    detect_stability: bool,
+}
+
+/// A run lent to a worker.
+type Job = Lent<RunSpec>;
+
+struct Report {
+    worker: usize,
+    outcome: std::result::Result<(), (u64, String)>,
+}
+
+struct Worker {
+    jobs: Sender<Job>,
+    thread: Option<JoinHandle<()>>,
+}
+
+/// Per worker: token channels to and from each neighbour.
+struct Ports {
+    from_below: Receiver<Token>,
+    from_above: Receiver<Token>,
+    to_below: Sender<Token>,
+    to_above: Sender<Token>,
+}
+
+pub struct Pool {
+    config: PoolConfig,
+    workers: Vec<Worker>,
+    reports: Receiver<Report>,
+    /// Per boundary `w` (between workers `w − 1` and `w`, `1..p`): the up
+    /// channel (to worker `w`) and the down channel (to worker `w − 1`).
+    up: Vec<(Sender<Token>, Receiver<Token>)>,
+    down: Vec<(Sender<Token>, Receiver<Token>)>,
+    failed: Option<String>,
+}
+
+impl Pool {
+    pub fn new(config: PoolConfig) -> Result<Pool> {
+        let p = config.threads;
+        if p == 0 || p > MAX_WORKERS {
+            return Err(EngineError::param("threads", format!("{p} is outside 1..={MAX_WORKERS}")));
+        }
+        // Boundary channels; index 0 and p are unused ends.
+        let up: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
+        let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
+        let (report_tx, reports) = unbounded();
+        let mut workers = Vec::with_capacity(p);
+        for w in 0..p {
+            let (jobs, job_rx) = unbounded::<Job>();
+            let ports = Ports {
+                from_below: up[w].1.clone(),
+                from_above: down[w + 1].1.clone(),
+                to_below: down[w].0.clone(),
+                to_above: up[w + 1].0.clone(),
+            };
+            let report_tx = report_tx.clone();
+            let cfg = config.clone();
+            let thread = std::thread::Builder::new()
+                .name(format!("clay-worker-{w}"))
+                .spawn(move || worker_loop(w, ports, job_rx, report_tx, cfg))
+                .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
+            workers.push(Worker { jobs, thread: Some(thread) });
+        }
+        Ok(Pool { config, workers, reports, up, down, failed: None })
+    }
+
+    pub fn threads(&self) -> usize {
+        self.config.threads
+    }
+
+    /// Runs steps `start .. end` of `lattice` on the workers, with the
+    /// balanced split, or stops early once stable if `detect_stability`.
+    pub fn run(
+        &mut self,
+        lattice: &mut Lattice,
+        params: &Params,
+        start: u64,
+        end: u64,
+        detect_stability: bool,
+        changes: Option<&ChangeLog>,
+    ) -> Result<Stabilization> {
+        let split = Split::balanced(lattice.dims().layers(), self.config.threads);
+        self.run_split(lattice, params, start, end, detect_stability, changes, split)
+    }
+
+    /// [`Pool::run`] with a given split (at most `threads` layers).
+    #[allow(clippy::too_many_arguments)]
+    pub fn run_split(
+        &mut self,
+        lattice: &mut Lattice,
+        params: &Params,
+        start: u64,
+        end: u64,
+        detect_stability: bool,
+        changes: Option<&ChangeLog>,
+        split: Split,
+    ) -> Result<Stabilization> {
+        if let Some(why) = &self.failed {
+            return Err(EngineError::Poisoned(why.clone()));
+        }
+        if split.layers() != lattice.dims().layers() || split.workers() > self.workers.len() {
+            return Err(EngineError::param("split", format!("{:?} does not fit this lattice and pool", split.bounds())));
+        }
+        if end <= start {
+            return Ok(Stabilization { steps: 0, stable: false });
+        }
+        if end - start >= 1 << 31 {
+            return Err(EngineError::param("steps", "a run is limited to 2^31 steps"));
+        }
+        let p = split.workers();
+        // Workers are idle: drain stale tokens, then lay the initial marking.
+        for (_, rx) in self.up.iter().chain(&self.down) {
+            while rx.try_recv().is_ok() {}
+        }
+        for b in 1..p {
+            let place = if initial_token_with_upper(start) { &self.up[b].0 } else { &self.down[b].0 };
+            place.send(Token(start.wrapping_sub(1))).expect("pool holds both ends");
+        }
+        let dims = lattice.dims();
+        let spec = RunSpec {
+            shared: SharedLattice::new(lattice, changes),
+            dims,
+            params: *params,
+            split,
+            start,
+            ledger: StepLedger::new(start, end, p),
+            detect_stability,
+        };
+        let workers = &self.workers;
+        let reports = &self.reports;
+        let failure = lend(
+            &spec,
+            p,
+            |w, job| workers[w].jobs.send(job).map_err(|e| e.into_inner()),
+            |delivered| {
+                // Wait for every worker that got the job, whatever happens.
+                let mut failure: Option<EngineError> = None;
+                for _ in 0..delivered {
+                    match reports.recv() {
+                        Ok(Report { outcome: Ok(()), .. }) => {}
+                        Ok(Report { worker, outcome: Err((step, message)) }) => {
+                            // Keep the root cause, not the neighbours it stopped.
+                            if failure.is_none() || message.contains("injected") || !message.contains("stopped") {
+                                failure = Some(EngineError::WorkerPanicked { worker, step, message });
+                            }
+                        }
+                        Err(_) => {
+                            failure = Some(EngineError::Poisoned("the workers' report channel closed".into()));
+                            break;
+                        }
+                    }
+                }
+                if delivered < p && failure.is_none() {
+                    failure = Some(EngineError::Poisoned("a worker thread is gone".into()));
+                }
+                failure
+            },
+        );
+        if let Some(e) = failure {
+            self.failed = Some(e.to_string());
+            return Err(e);
+        }
+        Ok(match spec.ledger.stable_at() {
+            Some(s) if detect_stability => Stabilization { steps: s + 1 - start, stable: true },
+            _ => Stabilization { steps: end - start, stable: false },
+        })
+    }
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        for w in &mut self.workers {
+            // Closing the job channel ends the worker loop.
+            let (dead, _) = unbounded();
+            w.jobs = dead;
+        }
+        for w in &mut self.workers {
+            if let Some(t) = w.thread.take() {
+                let _ = t.join();
+            }
+        }
+    }
+}
+
+impl Automaton for Pool {
+    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> clay_core::Result<Stabilization> {
+        self.run(lattice, p, start, start.saturating_add(max_steps), true, None)
+            .map_err(|e| ClayError::Automaton(e.to_string()))
+    }
+}
+
+fn panic_message(e: &(dyn Any + Send)) -> String {
+    e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
+}
+
+fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Report>, cfg: PoolConfig) {
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64 ^ w as u64;
+    for job in jobs {
+        let spec = job.get();
+        let mut at = spec.start;
+        let outcome = catch_unwind(AssertUnwindSafe(|| run_worker(w, spec, &ports, &cfg, &mut rng, &mut at)));
+        let outcome = match outcome {
+            Ok(Ok(())) => Ok(()),
+            Ok(Err(message)) => Err((at, message)),
+            Err(panic) => {
+                // Stop the others: they would wait for this worker's tokens.
+                spec.ledger.abort();
+                Err((at, panic_message(&*panic)))
+            }
+        };
+        drop(job);
+        if reports.send(Report { worker: w, outcome }).is_err() {
+            return;
+        }
+    }
+}
+
+/// Waits for the token of `side` for step `s`; gives up if the run's stop
+/// point drops to `s` or below meanwhile (the sender has stopped), or if the
+/// neighbour is gone.
+fn take_token(rx: &Receiver<Token>, s: u64, ledger: &StepLedger) -> std::result::Result<bool, String> {
+    loop {
+        match rx.recv_timeout(Duration::from_millis(1)) {
+            Ok(Token(done)) => {
+                debug_assert_eq!(done.wrapping_add(1), s, "token for step {} arrived at step {s}", done.wrapping_add(1));
+                return Ok(true);
+            }
+            Err(RecvTimeoutError::Timeout) => {
+                if s >= ledger.stop_at() {
+                    return Ok(false);
+                }
+            }
+            Err(RecvTimeoutError::Disconnected) => return Err("neighbour worker gone".into()),
+        }
+    }
+}
+
+fn run_worker(
+    w: usize,
+    spec: &RunSpec,
+    ports: &Ports,
+    cfg: &PoolConfig,
+    rng: &mut u64,
+    at: &mut u64,
+) -> std::result::Result<(), String> {
+    let p = spec.split.workers();
+    let mut s = spec.start;
+    loop {
+        *at = s;
+        if s >= spec.ledger.stop_at() {
+            return Ok(());
+        }
+        let side = shared_boundary(w, p, s);
+        let rx = match side {
+            Some(Side::Below) => Some(&ports.from_below),
+            Some(Side::Above) => Some(&ports.from_above),
+            None => None,
+        };
+        if let Some(rx) = rx
+            && !take_token(rx, s, &spec.ledger)?
+        {
+            return Ok(());
+        }
+        if cfg.fault == Some((w, s)) {
+            panic!("injected fault in worker {w} at step {s}");
+        }
+        if cfg.jitter {
+            jitter(rng);
+        }
+        let odd = s % 2 == 1;
+        let region = spec.split.region(w, odd);
+        let ll = spec.dims.layer_len();
+        let mut moved = false;
+        {
+            // The token of the one boundary this region shares is held (net
+            // module docs), so no other worker claims these rows now.
+            let rows = spec.shared.rows(region.clone());
+            for piece in ChangeLog::pieces(region.clone(), odd) {
+                let local = (piece.start - region.start) * ll..(piece.end - region.start) * ll;
+                let out = step_layers(&spec.dims, &spec.params, s, &mut rows.mass[local.clone()], &rows.owner[local], piece.start);
+                if out.moved {
+                    moved = true;
+                    if let Some(log) = spec.shared.changes() {
+                        log.mark(piece, s);
+                    }
+                }
+            }
+        }
+        match side {
+            Some(Side::Below) => ports.to_below.send(Token(s)).map_err(|_| "neighbour worker gone".to_string())?,
+            Some(Side::Above) => ports.to_above.send(Token(s)).map_err(|_| "neighbour worker gone".to_string())?,
+            None => {}
+        }
+        if spec.detect_stability {
+            spec.ledger.report(s, moved);
+        }
+        if cfg.jitter {
+            jitter(rng);
+        }
+        s += 1;
+    }
+}
+
+fn jitter(rng: &mut u64) {
+    *rng = clay_core::rule::splitmix64(*rng);
+    match *rng % 8 {
+        0 => std::thread::sleep(Duration::from_micros(*rng >> 60)),
+        1..=3 => std::thread::yield_now(),
+        _ => {}
+    }
+}
+

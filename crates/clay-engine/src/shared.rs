@@ -1,0 +1,204 @@
+//! The one module of the crate with `unsafe` code: how a run lends the
+//! lattice (and the run's description) to the worker threads.
+//!
+//! # Invariants that make it sound
+//!
+//! 1. **The borrow outlives every use.** [`lend`] hands out [`Lent`] copies
+//!    of a reference and does not return — not on success, not on a panic of
+//!    its own caller's closure — before every copy has been dropped (a
+//!    counter of outstanding copies, waited on by a drop guard). So the
+//!    lifetime erased in `Lent` is never outlived, just as in
+//!    `std::thread::scope`.
+//! 2. **Slices handed out at the same time cover disjoint rows.** Every
+//!    [`SharedLattice::rows`] call claims its rows in a per-row flag and
+//!    panics if one is already claimed; the claim is released when the
+//!    [`Rows`] drops. The token protocol (`net`) is what keeps claims from
+//!    ever colliding; the flags make a protocol bug a panic instead of a data
+//!    race. `tests::overlapping_claims_are_caught` shows the check firing.
+//! 3. The owner array is only read during a run: tool operations happen
+//!    between runs, when the engine holds the lattice alone (it lends it
+//!    through a `&mut` borrow).
+
+use std::ops::Range;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use clay_core::Lattice;
+
+use crate::changes::ChangeLog;
+
+/// A lattice's memory (and the run's change log), shared by the workers of
+/// one run. It carries no lifetime so that it can cross the job channel; it
+/// is made in `Pool::run_split` from a `&mut Lattice` held for the whole
+/// call and only reached through [`lend`] within that call (invariant 1).
+pub(crate) struct SharedLattice {
+    mass: *mut u32,
+    owner: *const u8,
+    layer_len: usize,
+    claims: Vec<AtomicBool>,
+    changes: *const ChangeLog,
+}
+
+// SAFETY: access goes through `rows`, whose claims keep concurrent slices
+// disjoint (invariant 2); the memory outlives every use (invariant 1); the
+// change log is only used through `&` and is `Sync`.
+unsafe impl Send for SharedLattice {}
+unsafe impl Sync for SharedLattice {}
+
+/// Claimed rows: the slices, released when dropped.
+pub(crate) struct Rows<'s> {
+    pub mass: &'s mut [u32],
+    pub owner: &'s [u8],
+    claims: &'s [AtomicBool],
+}
+
+impl Drop for Rows<'_> {
+    fn drop(&mut self) {
+        for c in self.claims {
+            c.store(false, Ordering::Release);
+        }
+    }
+}
+
+impl SharedLattice {
+    pub(crate) fn new(lattice: &mut Lattice, changes: Option<&ChangeLog>) -> SharedLattice {
+        let dims = lattice.dims();
+        let (mass, owner) = lattice.parts_mut();
+        SharedLattice {
+            mass: mass.as_mut_ptr(),
+            owner: owner.as_ptr(),
+            layer_len: dims.layer_len(),
+            claims: (0..dims.layers()).map(|_| AtomicBool::new(false)).collect(),
+            changes: changes.map_or(std::ptr::null(), |c| c as *const ChangeLog),
+        }
+    }
+
+    /// The run's change log, if it keeps one.
+    pub(crate) fn changes(&self) -> Option<&ChangeLog> {
+        // SAFETY: null or pointing at a log borrowed for the run (invariant 1).
+        unsafe { self.changes.as_ref() }
+    }
+
+    /// Claims rows `rows` and returns them. Panics if a row is out of range
+    /// or already claimed by someone else.
+    pub(crate) fn rows(&self, rows: Range<usize>) -> Rows<'_> {
+        assert!(rows.start <= rows.end && rows.end <= self.claims.len(), "rows {rows:?} outside 0..{}", self.claims.len());
+        let claims = &self.claims[rows.clone()];
+        for (k, c) in claims.iter().enumerate() {
+            if c.swap(true, Ordering::AcqRel) {
+                // Undo our own claims before panicking, so Rows' Drop is not needed.
+                for undo in &claims[..k] {
+                    undo.store(false, Ordering::Release);
+                }
+                panic!("row {} claimed by two workers at once", rows.start + k);
+            }
+        }
+        let start = rows.start * self.layer_len;
+        let len = rows.len() * self.layer_len;
+        // SAFETY: in bounds (asserted); no other live slice covers these rows
+        // (we hold their claims); the memory outlives the run (invariant 1).
+        let (mass, owner) = unsafe {
+            (std::slice::from_raw_parts_mut(self.mass.add(start), len), std::slice::from_raw_parts(self.owner.add(start), len))
+        };
+        Rows { mass, owner, claims }
+    }
+}
+
+/// A reference lent to another thread by [`lend`].
+pub(crate) struct Lent<T> {
+    ptr: *const T,
+    outstanding: *const AtomicUsize,
+}
+
+// SAFETY: it only gives out `&T`, so `T: Sync` suffices; validity is
+// invariant 1.
+unsafe impl<T: Sync> Send for Lent<T> {}
+
+impl<T> Lent<T> {
+    pub(crate) fn get(&self) -> &T {
+        // SAFETY: `lend` keeps the referent alive until this copy drops.
+        unsafe { &*self.ptr }
+    }
+}
+
+impl<T> Drop for Lent<T> {
+    fn drop(&mut self) {
+        // SAFETY: as for `get`; the counter lives on `lend`'s stack frame.
+        unsafe { (*self.outstanding).fetch_sub(1, Ordering::Release) };
+    }
+}
+
+/// Lends `value` to `copies` receivers through `send` (which returns the
+/// copy back if it could not deliver it), then runs `wait(delivered)`. Does
+/// not return before every copy has been dropped.
+pub(crate) fn lend<T: Sync, R>(
+    value: &T,
+    copies: usize,
+    mut send: impl FnMut(usize, Lent<T>) -> Result<(), Lent<T>>,
+    wait: impl FnOnce(usize) -> R,
+) -> R {
+    struct WaitForCopies<'a>(&'a AtomicUsize);
+    impl Drop for WaitForCopies<'_> {
+        fn drop(&mut self) {
+            while self.0.load(Ordering::Acquire) != 0 {
+                std::thread::yield_now();
+            }
+        }
+    }
+    let outstanding = AtomicUsize::new(0);
+    let _guard = WaitForCopies(&outstanding);
+    let mut delivered = 0;
+    for i in 0..copies {
+        outstanding.fetch_add(1, Ordering::AcqRel);
+        match send(i, Lent { ptr: value, outstanding: &outstanding }) {
+            Ok(()) => delivered += 1,
+            Err(copy) => drop(copy),
+        }
+    }
+    wait(delivered)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clay_core::Dims;
+
+    #[test]
+    #[should_panic(expected = "claimed by two workers")]
+    fn overlapping_claims_are_caught() {
+        let mut lattice = Lattice::new(Dims::new2(4, 6).unwrap());
+        let shared = SharedLattice::new(&mut lattice, None);
+        let _a = shared.rows(0..3);
+        let _b = shared.rows(2..4);
+    }
+
+    #[test]
+    fn released_rows_can_be_claimed_again() {
+        let mut lattice = Lattice::new(Dims::new2(4, 6).unwrap());
+        let shared = SharedLattice::new(&mut lattice, None);
+        {
+            let a = shared.rows(0..3);
+            a.mass[0] = 7;
+        }
+        let b = shared.rows(0..6);
+        assert_eq!(b.mass[0], 7);
+        assert_eq!(b.mass.len(), 24);
+    }
+
+    #[test]
+    fn lend_waits_for_every_copy() {
+        use std::sync::atomic::AtomicU64;
+        let value = AtomicU64::new(0);
+        let (tx, rx) = crossbeam_channel::unbounded::<Lent<AtomicU64>>();
+        let worker = std::thread::spawn(move || {
+            for lent in rx {
+                std::thread::sleep(std::time::Duration::from_millis(20));
+                lent.get().fetch_add(1, Ordering::SeqCst);
+            }
+        });
+        // `wait` returns at once; lend itself must still wait for the copies.
+        lend(&value, 3, |_, l| tx.send(l).map_err(|e| e.into_inner()), |_| ());
+        assert_eq!(value.load(Ordering::SeqCst), 3);
+        drop(tx);
+        worker.join().unwrap();
+    }
+}

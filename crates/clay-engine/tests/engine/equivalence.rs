@@ -1,0 +1,165 @@
+//! The same bits as the sequential core: any thread count, any split, every
+//! rule, both parities, runs of fixed length and runs to stability, and
+//! engines driven by random histories of steps and tool operations.
+
+use clay_core::rule::{AlphaQ16, Params, Rule};
+use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
+use clay_core::{Dims, Scene, step};
+use clay_engine::net::Split;
+use clay_engine::{Engine, Pool, PoolConfig};
+use proptest::prelude::*;
+
+use crate::random_lattice;
+
+fn arb_dims() -> impl Strategy<Value = Dims> {
+    prop_oneof![
+        (1usize..=24, 1usize..=40).prop_map(|(x, y)| Dims::new2(x, y).unwrap()),
+        (1usize..=7, 1usize..=7, 1usize..=20).prop_map(|(x, y, z)| Dims::new3(x, y, z).unwrap()),
+    ]
+}
+
+fn arb_params() -> impl Strategy<Value = Params> {
+    (0u32..4, 0u32..=150, 1u32..=65535, any::<u64>()).prop_map(|(r, t, a, seed)| {
+        Params::new(Rule::from_number(r).unwrap(), t).with_alpha(AlphaQ16::new(a).unwrap()).with_seed(seed)
+    })
+}
+
+/// A random valid split of `layers` rows into at most `max` layers.
+fn split_from(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
+    let mut bounds: Vec<usize> = cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
+    bounds.sort();
+    bounds.dedup();
+    bounds.truncate(max - 1);
+    bounds.insert(0, 0);
+    bounds.push(layers);
+    Split::from_bounds(layers, bounds).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn fixed_runs_equal_the_sequential_core(
+        dims in arb_dims(), p in arb_params(), seed in any::<u64>(), walls in any::<bool>(),
+        threads in 1usize..=8, cuts in prop::collection::vec(any::<prop::sample::Index>(), 0..8),
+        start in 0u64..50, steps in 1u64..24,
+    ) {
+        let lattice = random_lattice(dims, p.threshold, seed, walls);
+        let mut want = lattice.clone();
+        step::run(&mut want, &p, start, steps);
+        let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
+        let split = split_from(dims.layers(), &cuts, threads);
+        let mut got = lattice.clone();
+        let run = pool.run_split(&mut got, &p, start, start + steps, false, None, split.clone()).unwrap();
+        prop_assert_eq!(run.steps, steps);
+        prop_assert_eq!(got.mass(), want.mass(), "split {:?}", split.bounds());
+        prop_assert_eq!(got.total_mass(), lattice.total_mass());
+        // The balanced split too, on the same pool (a second run).
+        let mut balanced = lattice.clone();
+        pool.run(&mut balanced, &p, start, start + steps, false, None).unwrap();
+        prop_assert_eq!(balanced.mass(), want.mass());
+    }
+
+    #[test]
+    fn runs_to_stability_equal_the_sequential_core(
+        dims in arb_dims(), p in arb_params(), seed in any::<u64>(),
+        threads in 1usize..=6, start in 0u64..10, cap in 1u64..400,
+    ) {
+        let lattice = random_lattice(dims, p.threshold, seed, true);
+        let mut want = lattice.clone();
+        let want_run = step::stabilize(&mut want, &p, start, cap);
+        let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
+        let mut got = lattice.clone();
+        let got_run = pool.run(&mut got, &p, start, start + cap, true, None).unwrap();
+        prop_assert_eq!(got_run, want_run);
+        prop_assert_eq!(got.mass(), want.mass());
+    }
+}
+
+/// A random operation on a 2D lattice of `dims`.
+fn arb_op(nx: i64, ny: i64) -> impl Strategy<Value = Operation> {
+    let point = move || (-1..nx + 1, -1..ny + 1).prop_map(|(x, y)| [x, y, 0]);
+    let shape = move || {
+        prop_oneof![
+            (point(), 1u64..5, 1u64..3).prop_map(|(min, w, h)| Shape::Box { min, size: [w, h, 1] }),
+            (point(), 0u32..3).prop_map(|(center, radius)| Shape::Sphere { center, radius }),
+        ]
+    };
+    let tool = || (0u8..2).prop_map(ToolId);
+    prop_oneof![
+        (tool(), shape()).prop_map(|(tool, shape)| Operation::Place { tool, shape }),
+        (tool(), 0usize..2, any::<bool>()).prop_map(|(tool, a, positive)| Operation::Move {
+            tool,
+            direction: Direction { axis: Axis::from_index(a).unwrap(), positive }
+        }),
+        (tool(), prop::collection::vec(point(), 1..3)).prop_map(|(tool, path)| Operation::Stroke { tool, path }),
+        tool().prop_map(|tool| Operation::Remove { tool }),
+        (shape(), 0u32..200).prop_map(|(shape, amount)| Operation::Deposit { shape, amount }),
+        shape().prop_map(|shape| Operation::Carve { shape }),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// Random histories: operations between runs of random length; the
+    /// engine's state equals the sequential replay of its own history, and
+    /// the history equals what a sequential driver records.
+    #[test]
+    fn engine_histories_replay_bit_for_bit(
+        nx in 4i64..20, ny in 4i64..30, p in arb_params(), seed in any::<u64>(), threads in 1usize..=5,
+        script in prop::collection::vec((arb_op(20, 30), 0u64..30, any::<bool>()), 1..12),
+    ) {
+        let dims = Dims::new2(nx as usize, ny as usize).unwrap();
+        let scene = Scene::new(random_lattice(dims, p.threshold, seed, false));
+        let mut engine = Engine::new(scene.clone(), p, PoolConfig::new(threads)).unwrap();
+        let mut seq = scene;
+        let mut s = 0u64;
+        for (op, steps, to_stability) in script {
+            let before = engine.scene().clone();
+            let a = engine.apply(op.clone());
+            let b = seq.apply(&op);
+            prop_assert_eq!(a.is_ok(), b.is_ok());
+            if a.is_err() {
+                prop_assert_eq!(engine.scene(), &before, "a refused operation changes nothing");
+            }
+            if to_stability {
+                let run = engine.run_until_stable(steps).unwrap();
+                let want = step::stabilize(seq.lattice_mut(), &p, s, steps);
+                if !(run.steps == 0 && run.stable) {
+                    prop_assert_eq!(run, want);
+                }
+                s += run.steps;
+            } else {
+                engine.run(steps).unwrap();
+                step::run(seq.lattice_mut(), &p, s, steps);
+                s += steps;
+            }
+            prop_assert_eq!(engine.step_index(), s);
+            prop_assert_eq!(engine.lattice(), seq.lattice());
+        }
+        let (replayed, _) = engine.history().replay(engine.step_index()).unwrap();
+        prop_assert_eq!(replayed.lattice(), engine.lattice());
+    }
+}
+
+#[test]
+fn a_stable_engine_runs_nothing_until_something_changes() {
+    let dims = Dims::new2(16, 16).unwrap();
+    let mut lattice = clay_core::Lattice::new(dims);
+    lattice.set_mass([8, 8, 0], 1000).unwrap();
+    let p = Params::new(Rule::Bingham, 10);
+    let mut engine = Engine::new(Scene::new(lattice), p, PoolConfig::new(2)).unwrap();
+    let first = engine.run_until_stable(100_000).unwrap();
+    assert!(first.stable && first.steps > 2);
+    let at = engine.step_index();
+    assert_eq!(engine.run_until_stable(100).unwrap(), clay_core::Stabilization { steps: 0, stable: true });
+    assert_eq!(engine.step_index(), at);
+    assert!(engine.changed_since(at).is_empty());
+    engine.apply(Operation::Deposit { shape: Shape::Box { min: [0, 0, 0], size: [2, 2, 1] }, amount: 50 }).unwrap();
+    assert!(!engine.is_stable());
+    assert_eq!(engine.changed_since(at), vec![0..8]);
+    let again = engine.run_until_stable(100_000).unwrap();
+    assert!(again.stable && again.steps > 2, "{again:?}");
+    assert_eq!(engine.lattice().total_mass(), 1000 + 4 * 50);
+}
