@@ -2,15 +2,17 @@
 //! experiments. A thin shell: parsing and validation here, all the work in
 //! `clay-core`.
 
+mod bench_cmd;
 mod picture;
 mod scenario_cmd;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
-use clay_core::{AlphaQ16, Params, Rule, npz, step};
+use clay_core::{AlphaQ16, Params, Rule, npz};
+use clay_engine::{Pool, PoolConfig};
 
 #[derive(Parser)]
 #[command(
@@ -33,6 +35,8 @@ enum Command {
     Scenario(scenario_cmd::ScenarioArgs),
     /// Draw a state file as a PNG picture.
     Render(RenderArgs),
+    /// Thread-scaling table: the token engine against a barrier per step.
+    Bench(bench_cmd::BenchArgs),
 }
 
 /// The automaton's parameters as typed on the command line.
@@ -110,18 +114,17 @@ struct RenderArgs {
     threshold: u32,
 }
 
-fn check_threads(p: usize) -> Result<usize> {
-    if p == 0 {
-        bail!("invalid parameter `threads`: must be at least 1");
-    }
-    Ok(p)
+/// The pipelined engine's worker pool for `--threads P`.
+pub fn pool(p: usize) -> Result<Pool> {
+    Ok(Pool::new(PoolConfig::new(p))?)
 }
 
 fn run_step(a: StepArgs) -> Result<()> {
     let params = a.rule.params()?;
-    check_threads(a.io.threads)?;
+    let mut pool = pool(a.io.threads)?;
     let mut state = npz::load(&a.io.input)?.lattice;
-    step::run(&mut state, &params, a.io.start_step, a.steps);
+    let end = a.io.start_step.checked_add(a.steps).context("invalid parameter `steps`: start + steps overflows")?;
+    pool.run(&mut state, &params, a.io.start_step, end, false, None)?;
     npz::save(&a.io.out, &state)?;
     println!("steps={} total_mass={}", a.steps, state.total_mass());
     Ok(())
@@ -129,9 +132,10 @@ fn run_step(a: StepArgs) -> Result<()> {
 
 fn run_stabilize(a: StabilizeArgs) -> Result<()> {
     let params = a.rule.params()?;
-    check_threads(a.io.threads)?;
+    let mut pool = pool(a.io.threads)?;
     let mut state = npz::load(&a.io.input)?.lattice;
-    let run = step::stabilize(&mut state, &params, a.io.start_step, a.max_steps);
+    let end = a.io.start_step.checked_add(a.max_steps).context("invalid parameter `max-steps`: start + max overflows")?;
+    let run = pool.run(&mut state, &params, a.io.start_step, end, true, None)?;
     npz::save(&a.io.out, &state)?;
     println!("steps={} stable={} total_mass={}", run.steps, run.stable, state.total_mass());
     Ok(())
@@ -157,6 +161,7 @@ fn main() -> ExitCode {
         Command::Stabilize(a) => run_stabilize(a),
         Command::Scenario(a) => scenario_cmd::run(a),
         Command::Render(a) => run_render(a),
+        Command::Bench(a) => bench_cmd::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, ScenarioReport, interior_density_stats, run_scenario};
-use clay_core::{AlphaQ16, Sequential, npz};
+use clay_core::{AlphaQ16, npz};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::picture::{self, Series};
@@ -45,7 +45,7 @@ pub struct ScenarioArgs {
 pub fn run(a: ScenarioArgs) -> Result<()> {
     let kind: ScenarioKind = a.name.parse()?;
     let rules = crate::parse_rules(&a.rule)?;
-    crate::check_threads(a.threads)?;
+    let mut pool = crate::pool(a.threads)?;
     let alpha = AlphaQ16::from_real(a.alpha)?;
     if a.max_steps == 0 {
         bail!("invalid parameter `max-steps`: must be at least 1");
@@ -67,7 +67,7 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
                 .progress_chars("=> "),
         );
         bar.set_prefix(rule.name());
-        let report = run_scenario(&cfg, &mut Sequential, |done, planned| {
+        let report = run_scenario(&cfg, &mut pool, |done, planned| {
             bar.set_length(planned);
             bar.set_position(done);
         })?;

@@ -6,6 +6,8 @@
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
+use crossbeam_channel::Sender;
+
 /// Slots in the ring: more than the largest spread between the slowest and
 /// the fastest worker of a run (neighbours differ by at most two steps, so
 /// the spread is at most `2·(p − 1)`), for every supported `p`.
@@ -22,6 +24,9 @@ pub(crate) struct StepLedger {
     /// The first step not to run: lowered when stability is seen.
     stop_at: AtomicU64,
     stable_at: AtomicU64,
+    /// Wakes every worker when the stop point moves, so that one waiting
+    /// for a token that will never come gives up at once.
+    wake: Vec<Sender<()>>,
 }
 
 fn pack(rel: u64, reports: u64, moved: bool) -> u64 {
@@ -29,7 +34,7 @@ fn pack(rel: u64, reports: u64, moved: bool) -> u64 {
 }
 
 impl StepLedger {
-    pub(crate) fn new(start: u64, end: u64, workers: usize) -> StepLedger {
+    pub(crate) fn new(start: u64, end: u64, workers: usize, wake: Vec<Sender<()>>) -> StepLedger {
         debug_assert!(workers <= MAX_WORKERS);
         StepLedger {
             start,
@@ -37,6 +42,7 @@ impl StepLedger {
             slots: (0..RING).map(|_| AtomicU64::new(u64::MAX)).collect(),
             stop_at: AtomicU64::new(end),
             stable_at: AtomicU64::new(u64::MAX),
+            wake,
         }
     }
 
@@ -71,12 +77,21 @@ impl StepLedger {
         if (done >> 1) & 0x7FFF_FFFF == self.workers && done & 1 == 0 && rel >= 1 && self.quiet(rel - 1) {
             self.stable_at.fetch_min(s, Ordering::AcqRel);
             self.stop_at.fetch_min(s + 1, Ordering::AcqRel);
+            self.wake_all();
         }
     }
 
     /// Stops the run at once (a worker failed): waiting workers give up.
     pub(crate) fn abort(&self) {
         self.stop_at.store(0, Ordering::Release);
+        self.wake_all();
+    }
+
+    fn wake_all(&self) {
+        for w in &self.wake {
+            // A full channel already holds a wake-up: nothing lost.
+            let _ = w.try_send(());
+        }
     }
 
     /// Whether every worker reported relative step `rel` and none moved.
@@ -92,7 +107,7 @@ mod tests {
 
     #[test]
     fn two_quiet_steps_stop_the_run() {
-        let l = StepLedger::new(10, 100, 2);
+        let l = StepLedger::new(10, 100, 2, Vec::new());
         l.report(10, false);
         l.report(10, false);
         assert_eq!(l.stable_at(), None, "one quiet step is not enough");
@@ -109,7 +124,7 @@ mod tests {
 
     #[test]
     fn the_earliest_stable_step_wins_whatever_the_report_order() {
-        let l = StepLedger::new(0, 100, 2);
+        let l = StepLedger::new(0, 100, 2, Vec::new());
         // Worker 1 runs ahead; worker 0 completes steps 1 and 2 later.
         for s in 0..4 {
             l.report(s, false);

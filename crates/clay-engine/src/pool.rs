@@ -13,7 +13,7 @@ use std::time::Duration;
 
 use clay_core::step::step_layers;
 use clay_core::{Automaton, ClayError, Lattice, Params, Stabilization};
-use crossbeam_channel::{Receiver, RecvTimeoutError, Sender, bounded, unbounded};
+use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
 
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
@@ -36,6 +36,9 @@ impl PoolConfig {
         PoolConfig { threads, jitter: false, fault: None }
     }
 }
+
+/// Token polls before a waiting worker blocks (about 20 µs).
+const SPIN_ROUNDS: u32 = 4096;
 
 /// A token: "boundary done with step `.0`".
 #[derive(Clone, Copy, Debug)]
@@ -65,12 +68,14 @@ struct Worker {
     thread: Option<JoinHandle<()>>,
 }
 
-/// Per worker: token channels to and from each neighbour.
+/// Per worker: token channels to and from each neighbour, and the wake-up
+/// that says the run's stop point moved (stability seen, or a failure).
 struct Ports {
     from_below: Receiver<Token>,
     from_above: Receiver<Token>,
     to_below: Sender<Token>,
     to_above: Sender<Token>,
+    stop: Receiver<()>,
 }
 
 pub struct Pool {
@@ -81,6 +86,7 @@ pub struct Pool {
     /// channel (to worker `w`) and the down channel (to worker `w − 1`).
     up: Vec<(Sender<Token>, Receiver<Token>)>,
     down: Vec<(Sender<Token>, Receiver<Token>)>,
+    stops: Vec<(Sender<()>, Receiver<()>)>,
     failed: Option<String>,
 }
 
@@ -93,6 +99,7 @@ impl Pool {
         // Boundary channels; index 0 and p are unused ends.
         let up: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
+        let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
         let (report_tx, reports) = unbounded();
         let mut workers = Vec::with_capacity(p);
         for w in 0..p {
@@ -102,6 +109,7 @@ impl Pool {
                 from_above: down[w + 1].1.clone(),
                 to_below: down[w].0.clone(),
                 to_above: up[w + 1].0.clone(),
+                stop: stops[w].1.clone(),
             };
             let report_tx = report_tx.clone();
             let cfg = config.clone();
@@ -111,7 +119,7 @@ impl Pool {
                 .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
             workers.push(Worker { jobs, thread: Some(thread) });
         }
-        Ok(Pool { config, workers, reports, up, down, failed: None })
+        Ok(Pool { config, workers, reports, up, down, stops, failed: None })
     }
 
     pub fn threads(&self) -> usize {
@@ -162,6 +170,9 @@ impl Pool {
         for (_, rx) in self.up.iter().chain(&self.down) {
             while rx.try_recv().is_ok() {}
         }
+        for (_, rx) in &self.stops {
+            while rx.try_recv().is_ok() {}
+        }
         for b in 1..p {
             let place = if initial_token_with_upper(start) { &self.up[b].0 } else { &self.down[b].0 };
             place.send(Token(start.wrapping_sub(1))).expect("pool holds both ends");
@@ -173,7 +184,7 @@ impl Pool {
             params: *params,
             split,
             start,
-            ledger: StepLedger::new(start, end, p),
+            ledger: StepLedger::new(start, end, p, self.stops[..p].iter().map(|(tx, _)| tx.clone()).collect()),
             detect_stability,
         };
         let workers = &self.workers;
@@ -265,22 +276,35 @@ fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Repo
     }
 }
 
-/// Waits for the token of `side` for step `s`; gives up if the run's stop
-/// point drops to `s` or below meanwhile (the sender has stopped), or if the
-/// neighbour is gone.
-fn take_token(rx: &Receiver<Token>, s: u64, ledger: &StepLedger) -> std::result::Result<bool, String> {
+/// Waits for the token for step `s`; gives up if the run's stop point drops
+/// to `s` or below meanwhile (the neighbour will not send it).
+fn take_token(rx: &Receiver<Token>, stop: &Receiver<()>, s: u64, ledger: &StepLedger) -> std::result::Result<bool, String> {
+    // Spin a little first: on small or quiet lattices a step takes
+    // microseconds, less than it takes to park a thread and wake it again.
+    for i in 0..SPIN_ROUNDS {
+        if let Ok(Token(done)) = rx.try_recv() {
+            debug_assert_eq!(done.wrapping_add(1), s);
+            return Ok(true);
+        }
+        if i % 64 == 63 && s >= ledger.stop_at() {
+            return Ok(false);
+        }
+        std::hint::spin_loop();
+    }
     loop {
-        match rx.recv_timeout(Duration::from_millis(1)) {
-            Ok(Token(done)) => {
-                debug_assert_eq!(done.wrapping_add(1), s, "token for step {} arrived at step {s}", done.wrapping_add(1));
-                return Ok(true);
-            }
-            Err(RecvTimeoutError::Timeout) => {
+        crossbeam_channel::select! {
+            recv(rx) -> token => match token {
+                Ok(Token(done)) => {
+                    debug_assert_eq!(done.wrapping_add(1), s, "token for step {} arrived at step {s}", done.wrapping_add(1));
+                    return Ok(true);
+                }
+                Err(_) => return Err("neighbour worker gone".into()),
+            },
+            recv(stop) -> _ => {
                 if s >= ledger.stop_at() {
                     return Ok(false);
                 }
             }
-            Err(RecvTimeoutError::Disconnected) => return Err("neighbour worker gone".into()),
         }
     }
 }
@@ -307,7 +331,7 @@ fn run_worker(
             None => None,
         };
         if let Some(rx) = rx
-            && !take_token(rx, s, &spec.ledger)?
+            && !take_token(rx, &ports.stop, s, &spec.ledger)?
         {
             return Ok(());
         }
@@ -325,7 +349,8 @@ fn run_worker(
             // The token of the one boundary this region shares is held (net
             // module docs), so no other worker claims these rows now.
             let rows = spec.shared.rows(region.clone());
-            for piece in ChangeLog::pieces(region.clone(), odd) {
+            // Band by band only when someone wants to know which bands changed.
+            for piece in ChangeLog::pieces(region.clone(), odd, spec.shared.changes().is_some()) {
                 let local = (piece.start - region.start) * ll..(piece.end - region.start) * ll;
                 let out = step_layers(&spec.dims, &spec.params, s, &mut rows.mass[local.clone()], &rows.owner[local], piece.start);
                 if out.moved {

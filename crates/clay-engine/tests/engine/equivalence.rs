@@ -163,3 +163,22 @@ fn a_stable_engine_runs_nothing_until_something_changes() {
     assert!(again.stable && again.steps > 2, "{again:?}");
     assert_eq!(engine.lattice().total_mass(), 1000 + 4 * 50);
 }
+
+#[test]
+fn the_barrier_baseline_gives_the_same_bits() {
+    use clay_engine::baseline::run_with_barriers;
+    for threads in [1, 2, 3, 5] {
+        let lattice = random_lattice(Dims::new2(30, 50).unwrap(), 80, threads as u64, true);
+        let p = Params::new(Rule::Prorata, 80);
+        let mut want = lattice.clone();
+        let want_run = step::stabilize(&mut want, &p, 1, 500);
+        let mut got = lattice.clone();
+        assert_eq!(run_with_barriers(&mut got, &p, 1, 500, threads, true), want_run);
+        assert_eq!(got, want);
+        let mut fixed = lattice.clone();
+        run_with_barriers(&mut fixed, &p, 0, 7, threads, false);
+        let mut want = lattice.clone();
+        step::run(&mut want, &p, 0, 7);
+        assert_eq!(fixed, want);
+    }
+}

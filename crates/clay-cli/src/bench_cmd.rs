@@ -1,0 +1,244 @@
+//! `clay bench`: the thread-scaling table. Each workload runs on the token
+//! engine and on the barrier-per-step baseline for p = 1..N threads; medians
+//! of repeated runs, speedup and efficiency against p = 1.
+
+use std::time::{Duration, Instant};
+
+use anyhow::{Result, bail};
+use clap::Args;
+use clay_core::rule::splitmix64;
+use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
+use clay_core::{Dims, Lattice, Params, Rule};
+use clay_engine::baseline::{BarrierAutomaton, run_with_barriers};
+use clay_engine::{Pool, PoolConfig};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+
+#[derive(Args)]
+pub struct BenchArgs {
+    /// dense-2048, dense-256, spot, press2d, dense-3d, or all.
+    #[arg(long, default_value = "all")]
+    workload: String,
+    /// Thread counts, e.g. `1,2,4` (default: 1 up to the cores there are).
+    #[arg(long, value_delimiter = ',')]
+    threads: Vec<usize>,
+    /// Runs per measurement; the median is reported.
+    #[arg(long, default_value_t = 5)]
+    repeat: usize,
+    /// Smaller lattices, for a quick look (and for tests).
+    #[arg(long)]
+    quick: bool,
+    /// One JSON document instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Workload {
+    Dense2048,
+    Dense256,
+    Spot,
+    Press2d,
+    Dense3d,
+}
+
+impl Workload {
+    const ALL: [Workload; 5] = [Workload::Dense2048, Workload::Dense256, Workload::Spot, Workload::Press2d, Workload::Dense3d];
+    fn name(self) -> &'static str {
+        match self {
+            Workload::Dense2048 => "dense-2048",
+            Workload::Dense256 => "dense-256",
+            Workload::Spot => "spot",
+            Workload::Press2d => "press2d",
+            Workload::Dense3d => "dense-3d",
+        }
+    }
+    fn describe(self, quick: bool) -> String {
+        let q = |a: &str, b: &str| if quick { a.to_string() } else { b.to_string() };
+        match self {
+            Workload::Dense2048 => q("512² prorata, masses uniform 0..=2T, 10 steps", "2048² prorata, masses uniform 0..=2T, 10 steps"),
+            Workload::Dense256 => q("256² prorata, 100 steps", "256² prorata, 400 steps"),
+            Workload::Spot => q("512² settled, 32² overloaded spot, 50 steps", "2048² settled, 32² overloaded spot, 50 steps"),
+            Workload::Press2d => q("press2d N=96 bingham, whole experiment", "press2d N=256 bingham, whole experiment"),
+            Workload::Dense3d => q("64³ prorata, 4 steps", "256³ prorata, 3 steps"),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct Row {
+    workload: &'static str,
+    threads: usize,
+    steps: u64,
+    cells: u64,
+    seconds: f64,
+    steps_per_s: f64,
+    cell_updates_per_s: f64,
+    speedup: f64,
+    efficiency: f64,
+    barrier_seconds: f64,
+    barrier_steps_per_s: f64,
+    token_over_barrier: f64,
+}
+
+fn uniform(dims: Dims, max: u32, seed: u64) -> Lattice {
+    let mut z = seed;
+    let mass = (0..dims.len())
+        .map(|_| {
+            z = z.wrapping_add(1);
+            (splitmix64(z) % (max as u64 + 1)) as u32
+        })
+        .collect();
+    Lattice::from_parts(dims, mass, None).expect("benchmark lattices are valid")
+}
+
+/// A prepared workload: the lattice it starts from and how many steps.
+struct Case {
+    lattice: Lattice,
+    params: Params,
+    steps: u64,
+}
+
+fn case(w: Workload, quick: bool) -> Option<Case> {
+    let t = 100;
+    let prorata = Params::new(Rule::Prorata, t);
+    let side = if quick { 512 } else { 2048 };
+    Some(match w {
+        Workload::Dense2048 => Case { lattice: uniform(Dims::new2(side, side).unwrap(), 2 * t, 1), params: prorata, steps: 10 },
+        Workload::Dense256 => {
+            Case { lattice: uniform(Dims::new2(256, 256).unwrap(), 2 * t, 2), params: prorata, steps: if quick { 100 } else { 400 } }
+        }
+        Workload::Spot => {
+            let dims = Dims::new2(side, side).unwrap();
+            let mut lattice = uniform(dims, t, 3);
+            for y in side / 2 - 16..side / 2 + 16 {
+                for x in side / 2 - 16..side / 2 + 16 {
+                    lattice.set_mass([x, y, 0], 4 * t).unwrap();
+                }
+            }
+            Case { lattice, params: prorata, steps: 50 }
+        }
+        Workload::Dense3d => {
+            let n = if quick { 64 } else { 256 };
+            Case { lattice: uniform(Dims::new3(n, n, n).unwrap(), 2 * t, 4), params: prorata, steps: if quick { 4 } else { 3 } }
+        }
+        Workload::Press2d => return None,
+    })
+}
+
+fn median(mut v: Vec<Duration>) -> Duration {
+    v.sort();
+    v[v.len() / 2]
+}
+
+/// Times one workload at one thread count: (steps, cells, token time, barrier time).
+fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u64, u64, Duration, Duration)> {
+    let mut pool = Pool::new(PoolConfig { threads, jitter: false, fault: None })?;
+    if let Some(c) = case(w, quick) {
+        let cells = c.lattice.dims().len() as u64;
+        let mut token = Vec::new();
+        let mut barrier = Vec::new();
+        for _ in 0..repeat {
+            let mut l = c.lattice.clone();
+            let t0 = Instant::now();
+            pool.run(&mut l, &c.params, 0, c.steps, false, None)?;
+            token.push(t0.elapsed());
+            let mut l = c.lattice.clone();
+            let t0 = Instant::now();
+            run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
+            barrier.push(t0.elapsed());
+        }
+        Ok((c.steps, cells, median(token), median(barrier)))
+    } else {
+        let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
+        cfg.size = if quick { 96 } else { 256 };
+        let cells = (cfg.size * cfg.size) as u64;
+        let (mut token, mut barrier, mut steps) = (Vec::new(), Vec::new(), 0);
+        for _ in 0..repeat {
+            let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
+            steps = r.total_steps;
+            token.push(r.wall);
+            let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
+            barrier.push(b.wall);
+        }
+        Ok((steps, cells, median(token), median(barrier)))
+    }
+}
+
+pub fn run(a: BenchArgs) -> Result<()> {
+    let workloads: Vec<Workload> = if a.workload == "all" {
+        Workload::ALL.to_vec()
+    } else {
+        match Workload::ALL.into_iter().find(|w| w.name() == a.workload) {
+            Some(w) => vec![w],
+            None => bail!("unknown workload `{}` (known: dense-2048, dense-256, spot, press2d, dense-3d, all)", a.workload),
+        }
+    };
+    let threads = if a.threads.is_empty() {
+        (1..=std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)).collect()
+    } else {
+        a.threads.clone()
+    };
+    if let Some(&p) = threads.iter().find(|&&p| p == 0 || p > clay_engine::MAX_WORKERS) {
+        bail!("invalid parameter `threads`: {p} is outside 1..={}", clay_engine::MAX_WORKERS);
+    }
+    if a.repeat == 0 {
+        bail!("invalid parameter `repeat`: must be at least 1");
+    }
+    let bar = ProgressBar::new((workloads.len() * threads.len()) as u64).with_style(
+        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len}, {elapsed}").expect("static template").progress_chars("=> "),
+    );
+    let mut rows = Vec::new();
+    for &w in &workloads {
+        let mut base: Option<f64> = None;
+        for &p in &threads {
+            bar.set_message(format!("{} p={p}", w.name()));
+            let (steps, cells, token, barrier) = measure(w, a.quick, p, a.repeat)?;
+            let secs = token.as_secs_f64().max(1e-9);
+            let bsecs = barrier.as_secs_f64().max(1e-9);
+            let sps = steps as f64 / secs;
+            let first = *base.get_or_insert(sps);
+            rows.push(Row {
+                workload: w.name(),
+                threads: p,
+                steps,
+                cells,
+                seconds: secs,
+                steps_per_s: sps,
+                cell_updates_per_s: sps * cells as f64,
+                speedup: sps / first,
+                efficiency: sps / first / p as f64,
+                barrier_seconds: bsecs,
+                barrier_steps_per_s: steps as f64 / bsecs,
+                token_over_barrier: bsecs / secs,
+            });
+            bar.inc(1);
+        }
+    }
+    bar.finish_and_clear();
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+        return Ok(());
+    }
+    for &w in &workloads {
+        println!("{} — {}", w.name(), w.describe(a.quick));
+        println!(
+            "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9}",
+            "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar"
+        );
+        for r in rows.iter().filter(|r| r.workload == w.name()) {
+            println!(
+                "{:>3} {:>10.1} {:>11.1}M {:>7.2}x {:>5.0}% {:>12.1} {:>8.2}x",
+                r.threads,
+                r.steps_per_s,
+                r.cell_updates_per_s / 1e6,
+                r.speedup,
+                100.0 * r.efficiency,
+                r.barrier_steps_per_s,
+                r.token_over_barrier
+            );
+        }
+        println!();
+    }
+    Ok(())
+}
