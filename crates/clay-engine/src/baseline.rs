@@ -30,11 +30,13 @@ pub fn run_with_barriers(
     let moved = AtomicBool::new(false);
     let stop = AtomicBool::new(false);
     let result = AtomicU64::new(u64::MAX);
+    // Shared: the barrier's leader is a different thread from step to step.
+    let quiet_streak = AtomicU64::new(0);
     std::thread::scope(|scope| {
         for w in 0..p {
             let (shared, barrier, split, moved, stop, result) = (&shared, &barrier, &split, &moved, &stop, &result);
+            let quiet_streak = &quiet_streak;
             scope.spawn(move || {
-                let mut quiet_streak = 0;
                 for s in start..start + steps {
                     let region = split.region(w, s % 2 == 1);
                     {
@@ -50,8 +52,9 @@ pub fn run_with_barriers(
                         continue;
                     }
                     if barrier.wait().is_leader() {
-                        quiet_streak = if moved.swap(false, Ordering::AcqRel) { 0 } else { quiet_streak + 1 };
-                        if quiet_streak >= 2 {
+                        let streak = if moved.swap(false, Ordering::AcqRel) { 0 } else { quiet_streak.load(Ordering::Acquire) + 1 };
+                        quiet_streak.store(streak, Ordering::Release);
+                        if streak >= 2 {
                             result.store(s + 1 - start, Ordering::Release);
                             stop.store(true, Ordering::Release);
                         }
