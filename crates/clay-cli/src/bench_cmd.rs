@@ -43,7 +43,8 @@ enum Workload {
 }
 
 impl Workload {
-    const ALL: [Workload; 5] = [Workload::Dense2048, Workload::Dense256, Workload::Spot, Workload::Press2d, Workload::Dense3d];
+    const ALL: [Workload; 5] =
+        [Workload::Dense2048, Workload::Dense256, Workload::Spot, Workload::Press2d, Workload::Dense3d];
     fn name(self) -> &'static str {
         match self {
             Workload::Dense2048 => "dense-2048",
@@ -56,9 +57,13 @@ impl Workload {
     fn describe(self, quick: bool) -> String {
         let q = |a: &str, b: &str| if quick { a.to_string() } else { b.to_string() };
         match self {
-            Workload::Dense2048 => q("512² prorata, masses uniform 0..=2T, 10 steps", "2048² prorata, masses uniform 0..=2T, 10 steps"),
+            Workload::Dense2048 => {
+                q("512² prorata, masses uniform 0..=2T, 10 steps", "2048² prorata, masses uniform 0..=2T, 10 steps")
+            }
             Workload::Dense256 => q("256² prorata, 100 steps", "256² prorata, 400 steps"),
-            Workload::Spot => q("512² settled, 32² overloaded spot, 50 steps", "2048² settled, 32² overloaded spot, 50 steps"),
+            Workload::Spot => {
+                q("512² settled, 32² overloaded spot, 50 steps", "2048² settled, 32² overloaded spot, 50 steps")
+            }
             Workload::Press2d => q("press2d N=96 bingham, whole experiment", "press2d N=256 bingham, whole experiment"),
             Workload::Dense3d => q("64³ prorata, 4 steps", "256³ prorata, 3 steps"),
         }
@@ -104,10 +109,14 @@ fn case(w: Workload, quick: bool) -> Option<Case> {
     let prorata = Params::new(Rule::Prorata, t);
     let side = if quick { 512 } else { 2048 };
     Some(match w {
-        Workload::Dense2048 => Case { lattice: uniform(Dims::new2(side, side).unwrap(), 2 * t, 1), params: prorata, steps: 10 },
-        Workload::Dense256 => {
-            Case { lattice: uniform(Dims::new2(256, 256).unwrap(), 2 * t, 2), params: prorata, steps: if quick { 100 } else { 400 } }
+        Workload::Dense2048 => {
+            Case { lattice: uniform(Dims::new2(side, side).unwrap(), 2 * t, 1), params: prorata, steps: 10 }
         }
+        Workload::Dense256 => Case {
+            lattice: uniform(Dims::new2(256, 256).unwrap(), 2 * t, 2),
+            params: prorata,
+            steps: if quick { 100 } else { 400 },
+        },
         Workload::Spot => {
             let dims = Dims::new2(side, side).unwrap();
             let mut lattice = uniform(dims, t, 3);
@@ -120,7 +129,11 @@ fn case(w: Workload, quick: bool) -> Option<Case> {
         }
         Workload::Dense3d => {
             let n = if quick { 64 } else { 256 };
-            Case { lattice: uniform(Dims::new3(n, n, n).unwrap(), 2 * t, 4), params: prorata, steps: if quick { 4 } else { 3 } }
+            Case {
+                lattice: uniform(Dims::new3(n, n, n).unwrap(), 2 * t, 4),
+                params: prorata,
+                steps: if quick { 4 } else { 3 },
+            }
         }
         Workload::Press2d => return None,
     })
@@ -171,7 +184,9 @@ pub fn run(a: BenchArgs) -> Result<()> {
     } else {
         match Workload::ALL.into_iter().find(|w| w.name() == a.workload) {
             Some(w) => vec![w],
-            None => bail!("unknown workload `{}` (known: dense-2048, dense-256, spot, press2d, dense-3d, all)", a.workload),
+            None => {
+                bail!("unknown workload `{}` (known: dense-2048, dense-256, spot, press2d, dense-3d, all)", a.workload)
+            }
         }
     };
     let threads = if a.threads.is_empty() {
@@ -186,7 +201,9 @@ pub fn run(a: BenchArgs) -> Result<()> {
         bail!("invalid parameter `repeat`: must be at least 1");
     }
     let bar = ProgressBar::new((workloads.len() * threads.len()) as u64).with_style(
-        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len}, {elapsed}").expect("static template").progress_chars("=> "),
+        ProgressStyle::with_template("{msg:>22} [{bar:30}] {pos}/{len}, {elapsed}")
+            .expect("static template")
+            .progress_chars("=> "),
     );
     let mut rows = Vec::new();
     for &w in &workloads {

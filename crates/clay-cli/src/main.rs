@@ -134,7 +134,8 @@ fn run_stabilize(a: StabilizeArgs) -> Result<()> {
     let params = a.rule.params()?;
     let mut pool = pool(a.io.threads)?;
     let mut state = npz::load(&a.io.input)?.lattice;
-    let end = a.io.start_step.checked_add(a.max_steps).context("invalid parameter `max-steps`: start + max overflows")?;
+    let end =
+        a.io.start_step.checked_add(a.max_steps).context("invalid parameter `max-steps`: start + max overflows")?;
     let run = pool.run(&mut state, &params, a.io.start_step, end, true, None)?;
     npz::save(&a.io.out, &state)?;
     println!("steps={} stable={} total_mass={}", run.steps, run.stable, state.total_mass());

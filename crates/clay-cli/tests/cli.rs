@@ -213,3 +213,25 @@ fn render_draws_a_state() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_png(&out);
 }
+
+#[test]
+fn bench_prints_a_scaling_table_and_json() {
+    let o = clay(&["bench", "--quick", "--workload", "dense-256", "--threads", "1,2", "--repeat", "1", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(rows.len(), 2);
+    assert_eq!(rows[0]["threads"], 1);
+    assert_eq!(rows[1]["threads"], 2);
+    assert_eq!(rows[0]["speedup"], 1.0);
+    for r in &rows {
+        assert!(r["steps_per_s"].as_f64().unwrap() > 0.0 && r["barrier_steps_per_s"].as_f64().unwrap() > 0.0);
+        assert_eq!(r["steps"], 100);
+    }
+    let o = clay(&["bench", "--quick", "--workload", "spot", "--threads", "1", "--repeat", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("speedup"));
+    let o = clay(&["bench", "--workload", "nope"]);
+    assert!(!o.status.success() && stderr(&o).contains("unknown workload"));
+    let o = clay(&["bench", "--threads", "0"]);
+    assert!(!o.status.success() && stderr(&o).contains("threads"));
+}

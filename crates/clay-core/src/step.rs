@@ -322,8 +322,13 @@ pub trait Automaton {
     /// Runs from step `start` until stable or `max_steps` steps (SPEC §3).
     /// An error means the automaton failed (a threaded one lost a worker);
     /// the lattice is then not to be trusted.
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64)
-    -> crate::Result<Stabilization>;
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> crate::Result<Stabilization>;
 }
 
 /// The single-threaded automaton of this crate.

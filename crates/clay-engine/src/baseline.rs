@@ -52,7 +52,11 @@ pub fn run_with_barriers(
                         continue;
                     }
                     if barrier.wait().is_leader() {
-                        let streak = if moved.swap(false, Ordering::AcqRel) { 0 } else { quiet_streak.load(Ordering::Acquire) + 1 };
+                        let streak = if moved.swap(false, Ordering::AcqRel) {
+                            0
+                        } else {
+                            quiet_streak.load(Ordering::Acquire) + 1
+                        };
                         quiet_streak.store(streak, Ordering::Release);
                         if streak >= 2 {
                             result.store(s + 1 - start, Ordering::Release);
@@ -79,7 +83,13 @@ pub struct BarrierAutomaton {
 }
 
 impl Automaton for BarrierAutomaton {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> clay_core::Result<Stabilization> {
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> clay_core::Result<Stabilization> {
         Ok(run_with_barriers(lattice, p, start, max_steps, self.threads, true))
     }
 }

@@ -53,7 +53,8 @@ impl ChangeLog {
             if lo >= region.end {
                 return None;
             }
-            let next_cut = if by_band { ((lo + BAND_ROWS - shift) / BAND_ROWS) * BAND_ROWS + shift } else { region.end };
+            let next_cut =
+                if by_band { ((lo + BAND_ROWS - shift) / BAND_ROWS) * BAND_ROWS + shift } else { region.end };
             let hi = next_cut.max(lo + 1).min(region.end);
             let piece = lo..hi;
             lo = hi;

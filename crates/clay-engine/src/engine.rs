@@ -108,7 +108,14 @@ impl Engine {
     fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {
         self.check()?;
         let end = self.step.checked_add(steps).ok_or_else(|| EngineError::param("steps", "step counter overflow"))?;
-        let result = self.pool.run(self.scene.lattice_mut(), &self.params, self.step, end, detect_stability, Some(&self.changes));
+        let result = self.pool.run(
+            self.scene.lattice_mut(),
+            &self.params,
+            self.step,
+            end,
+            detect_stability,
+            Some(&self.changes),
+        );
         match result {
             Ok(run) => {
                 self.step += run.steps;

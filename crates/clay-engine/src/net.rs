@@ -124,12 +124,12 @@ impl Split {
 /// boundary's token before the step and hands it to the neighbour after it;
 /// since each side uses the boundary every other step, the token alternates.
 pub fn shared_boundary(w: usize, p: usize, s: u64) -> Option<Side> {
-    if s % 2 == 0 { (w > 0).then_some(Side::Below) } else { (w + 1 < p).then_some(Side::Above) }
+    if s.is_multiple_of(2) { (w > 0).then_some(Side::Below) } else { (w + 1 < p).then_some(Side::Above) }
 }
 
 /// The initial marking for a run that starts at step `s0`: every boundary's
 /// token says "step `s0 − 1` is done" and sits with the worker whose step
 /// `s0` needs it — the upper worker when `s0` is even, the lower when odd.
 pub fn initial_token_with_upper(s0: u64) -> bool {
-    s0 % 2 == 0
+    s0.is_multiple_of(2)
 }

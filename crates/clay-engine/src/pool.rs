@@ -157,7 +157,10 @@ impl Pool {
             return Err(EngineError::Poisoned(why.clone()));
         }
         if split.layers() != lattice.dims().layers() || split.workers() > self.workers.len() {
-            return Err(EngineError::param("split", format!("{:?} does not fit this lattice and pool", split.bounds())));
+            return Err(EngineError::param(
+                "split",
+                format!("{:?} does not fit this lattice and pool", split.bounds()),
+            ));
         }
         if end <= start {
             return Ok(Stabilization { steps: 0, stable: false });
@@ -244,14 +247,23 @@ impl Drop for Pool {
 }
 
 impl Automaton for Pool {
-    fn stabilize(&mut self, lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> clay_core::Result<Stabilization> {
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> clay_core::Result<Stabilization> {
         self.run(lattice, p, start, start.saturating_add(max_steps), true, None)
             .map_err(|e| ClayError::Automaton(e.to_string()))
     }
 }
 
 fn panic_message(e: &(dyn Any + Send)) -> String {
-    e.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| e.downcast_ref::<String>().cloned()).unwrap_or_else(|| "panic".into())
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
 }
 
 fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Report>, cfg: PoolConfig) {
@@ -278,7 +290,12 @@ fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Repo
 
 /// Waits for the token for step `s`; gives up if the run's stop point drops
 /// to `s` or below meanwhile (the neighbour will not send it).
-fn take_token(rx: &Receiver<Token>, stop: &Receiver<()>, s: u64, ledger: &StepLedger) -> std::result::Result<bool, String> {
+fn take_token(
+    rx: &Receiver<Token>,
+    stop: &Receiver<()>,
+    s: u64,
+    ledger: &StepLedger,
+) -> std::result::Result<bool, String> {
     // Spin a little first: on small or quiet lattices a step takes
     // microseconds, less than it takes to park a thread and wake it again.
     for i in 0..SPIN_ROUNDS {
@@ -352,7 +369,14 @@ fn run_worker(
             // Band by band only when someone wants to know which bands changed.
             for piece in ChangeLog::pieces(region.clone(), odd, spec.shared.changes().is_some()) {
                 let local = (piece.start - region.start) * ll..(piece.end - region.start) * ll;
-                let out = step_layers(&spec.dims, &spec.params, s, &mut rows.mass[local.clone()], &rows.owner[local], piece.start);
+                let out = step_layers(
+                    &spec.dims,
+                    &spec.params,
+                    s,
+                    &mut rows.mass[local.clone()],
+                    &rows.owner[local],
+                    piece.start,
+                );
                 if out.moved {
                     moved = true;
                     if let Some(log) = spec.shared.changes() {
@@ -384,4 +408,3 @@ fn jitter(rng: &mut u64) {
         _ => {}
     }
 }
-

@@ -81,7 +81,11 @@ impl SharedLattice {
     /// Claims rows `rows` and returns them. Panics if a row is out of range
     /// or already claimed by someone else.
     pub(crate) fn rows(&self, rows: Range<usize>) -> Rows<'_> {
-        assert!(rows.start <= rows.end && rows.end <= self.claims.len(), "rows {rows:?} outside 0..{}", self.claims.len());
+        assert!(
+            rows.start <= rows.end && rows.end <= self.claims.len(),
+            "rows {rows:?} outside 0..{}",
+            self.claims.len()
+        );
         let claims = &self.claims[rows.clone()];
         for (k, c) in claims.iter().enumerate() {
             if c.swap(true, Ordering::AcqRel) {
@@ -97,7 +101,10 @@ impl SharedLattice {
         // SAFETY: in bounds (asserted); no other live slice covers these rows
         // (we hold their claims); the memory outlives the run (invariant 1).
         let (mass, owner) = unsafe {
-            (std::slice::from_raw_parts_mut(self.mass.add(start), len), std::slice::from_raw_parts(self.owner.add(start), len))
+            (
+                std::slice::from_raw_parts_mut(self.mass.add(start), len),
+                std::slice::from_raw_parts(self.owner.add(start), len),
+            )
         };
         Rows { mass, owner, claims }
     }

@@ -26,7 +26,8 @@ fn arb_params() -> impl Strategy<Value = Params> {
 
 /// A random valid split of `layers` rows into at most `max` layers.
 fn split_from(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
-    let mut bounds: Vec<usize> = cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
+    let mut bounds: Vec<usize> =
+        cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
     bounds.sort();
     bounds.dedup();
     bounds.truncate(max - 1);

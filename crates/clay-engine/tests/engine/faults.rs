@@ -74,7 +74,9 @@ fn the_engine_recovers_the_exact_state_after_a_failure() {
 #[test]
 fn random_yields_and_sleeps_change_no_bit() {
     within(Duration::from_secs(120), || {
-        for (threads, dims) in [(3, Dims::new2(33, 61).unwrap()), (5, Dims::new3(9, 8, 23).unwrap()), (8, Dims::new2(7, 40).unwrap())] {
+        for (threads, dims) in
+            [(3, Dims::new2(33, 61).unwrap()), (5, Dims::new3(9, 8, 23).unwrap()), (8, Dims::new2(7, 40).unwrap())]
+        {
             for rule in Rule::ALL {
                 let p = Params::new(rule, 60).with_seed(threads as u64);
                 let lattice = random_lattice(dims, 60, threads as u64, true);

@@ -16,7 +16,7 @@ pub fn random_lattice(dims: Dims, t: u32, seed: u64, walls: bool) -> Lattice {
     let mass = (0..dims.len())
         .map(|i| {
             z = splitmix64(z);
-            if walls && z % 13 == 0 {
+            if walls && z.is_multiple_of(13) {
                 wall[i] = 1;
                 0
             } else {

@@ -35,7 +35,7 @@ struct Model {
 impl Model {
     fn boundary(&self, w: usize, s: u64) -> Option<(usize, Token)> {
         match shared_boundary(w, self.split.workers(), s) {
-            Some(Side::Below) => Some((w, Token::Up)),      // boundary w, token travelling up to w
+            Some(Side::Below) => Some((w, Token::Up)), // boundary w, token travelling up to w
             Some(Side::Above) => Some((w + 1, Token::Down)), // boundary w+1, travelling down to w
             None => None,
         }
@@ -61,8 +61,18 @@ impl Model {
                     n.tokens[b] = Token::Held;
                 }
                 for r in region {
-                    assert_eq!(n.holder[r], 0, "row {r} held by worker {} while worker {w} starts step {s}", n.holder[r] as i64 - 1);
-                    assert_eq!(n.version[r], s, "row {r} is at step {} when worker {w} starts step {s}", n.version[r] as i64 - 1);
+                    assert_eq!(
+                        n.holder[r],
+                        0,
+                        "row {r} held by worker {} while worker {w} starts step {s}",
+                        n.holder[r] as i64 - 1
+                    );
+                    assert_eq!(
+                        n.version[r],
+                        s,
+                        "row {r} is at step {} when worker {w} starts step {s}",
+                        n.version[r] as i64 - 1
+                    );
                     n.holder[r] = w as u8 + 1;
                 }
                 n.running[w] = true;
