@@ -418,6 +418,21 @@ impl Scene {
         {
             return Err(ClayError::param("path", format!("point {p:?} has z ≠ 0 on a 2D lattice")));
         }
+        // A tool never needs to travel further than across the lattice and
+        // back out; longer segments are refused before they are rasterized.
+        let reach = 4 * (dims.nx() + dims.ny() + dims.nz()) as u64;
+        let mut at = from;
+        for &to in path {
+            let d = sub(to, at);
+            let len: u64 = d.iter().map(|v| v.unsigned_abs()).sum();
+            if len > reach {
+                return Err(ClayError::param(
+                    "path",
+                    format!("segment to {to:?} is {len} cells long, more than {reach}"),
+                ));
+            }
+            at = to;
+        }
         let mut done = 0u64;
         for &to in path {
             for dir in rasterize(sub(to, from)) {

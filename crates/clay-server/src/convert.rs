@@ -1,0 +1,136 @@
+//! The only place that converts between protobuf messages and core types.
+//! Every conversion validates, and errors name the field that is wrong.
+
+use clay_core::scenario::DensityStats;
+use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
+use clay_core::{AlphaQ16, Params, Rule};
+use clay_proto::v1 as pb;
+
+use crate::error::ServiceError;
+
+type R<T> = Result<T, ServiceError>;
+
+pub fn rule(r: i32) -> R<Rule> {
+    match pb::Rule::try_from(r) {
+        Ok(pb::Rule::Arata) => Ok(Rule::Arata),
+        Ok(pb::Rule::Bingham) => Ok(Rule::Bingham),
+        Ok(pb::Rule::Sorted) => Ok(Rule::Sorted),
+        Ok(pb::Rule::Prorata) => Ok(Rule::Prorata),
+        _ => Err(ServiceError::invalid(
+            "params.rule",
+            format!("{r} is not a rule (1 arata, 2 bingham, 3 sorted, 4 prorata)"),
+        )),
+    }
+}
+
+pub fn rule_to_pb(r: Rule) -> pb::Rule {
+    match r {
+        Rule::Arata => pb::Rule::Arata,
+        Rule::Bingham => pb::Rule::Bingham,
+        Rule::Sorted => pb::Rule::Sorted,
+        Rule::Prorata => pb::Rule::Prorata,
+    }
+}
+
+pub fn params(p: Option<&pb::Params>) -> R<Params> {
+    let p = p.ok_or_else(|| ServiceError::invalid("params", "missing"))?;
+    let alpha = if p.alpha == 0.0 {
+        AlphaQ16::default()
+    } else {
+        AlphaQ16::from_real(p.alpha).map_err(|e| ServiceError::invalid("params.alpha", e))?
+    };
+    Ok(Params::new(rule(p.rule)?, p.threshold).with_alpha(alpha).with_seed(p.seed))
+}
+
+pub fn params_to_pb(p: &Params) -> pb::Params {
+    pb::Params {
+        rule: rule_to_pb(p.rule) as i32,
+        threshold: p.threshold,
+        alpha: p.alpha.q16() as f64 / 65536.0,
+        seed: p.seed,
+    }
+}
+
+pub fn point(p: Option<&pb::Point>, field: &str) -> R<[i64; 3]> {
+    let p = p.ok_or_else(|| ServiceError::invalid(field, "missing"))?;
+    Ok([p.x, p.y, p.z])
+}
+
+pub fn point_to_pb(p: [i64; 3]) -> pb::Point {
+    pb::Point { x: p[0], y: p[1], z: p[2] }
+}
+
+pub fn axis(a: i32, field: &str) -> R<Axis> {
+    match pb::Axis::try_from(a) {
+        Ok(pb::Axis::X) => Ok(Axis::X),
+        Ok(pb::Axis::Y) => Ok(Axis::Y),
+        Ok(pb::Axis::Z) => Ok(Axis::Z),
+        Err(_) => Err(ServiceError::invalid(field, format!("{a} is not an axis"))),
+    }
+}
+
+pub fn shape(s: Option<&pb::Shape>, field: &str) -> R<Shape> {
+    let kind = s.and_then(|s| s.kind.as_ref()).ok_or_else(|| ServiceError::invalid(field, "missing"))?;
+    Ok(match kind {
+        pb::shape::Kind::Box(b) => {
+            let size = point(b.size.as_ref(), &format!("{field}.box.size"))?;
+            if size.iter().any(|&v| v < 0) {
+                return Err(ServiceError::invalid(&format!("{field}.box.size"), "sides must not be negative"));
+            }
+            Shape::Box { min: point(b.min.as_ref(), &format!("{field}.box.min"))?, size: size.map(|v| v as u64) }
+        }
+        pb::shape::Kind::Sphere(s) => {
+            Shape::Sphere { center: point(s.center.as_ref(), &format!("{field}.sphere.center"))?, radius: s.radius }
+        }
+        pb::shape::Kind::Cylinder(c) => Shape::Cylinder {
+            axis: axis(c.axis, &format!("{field}.cylinder.axis"))?,
+            center: point(c.center.as_ref(), &format!("{field}.cylinder.center"))?,
+            radius: c.radius,
+            length: c.length,
+        },
+    })
+}
+
+pub fn tool_id(t: u32, field: &str) -> R<ToolId> {
+    if t as usize >= clay_core::tool::MAX_TOOLS {
+        return Err(ServiceError::invalid(
+            field,
+            format!("tool id {t} is past the limit of {}", clay_core::tool::MAX_TOOLS),
+        ));
+    }
+    Ok(ToolId(t as u8))
+}
+
+/// A command as a core operation; `max_path` bounds stroke paths.
+pub fn operation(c: &pb::ToolCommand, max_path: usize) -> R<Operation> {
+    use pb::tool_command::Command as C;
+    let cmd = c.command.as_ref().ok_or_else(|| ServiceError::invalid("command", "missing"))?;
+    Ok(match cmd {
+        C::Place(p) => {
+            Operation::Place { tool: tool_id(p.tool, "place.tool")?, shape: shape(p.shape.as_ref(), "place.shape")? }
+        }
+        C::Move(m) => {
+            if m.path.is_empty() || m.path.len() > max_path {
+                return Err(ServiceError::invalid(
+                    "move.path",
+                    format!("needs 1 to {max_path} points, got {}", m.path.len()),
+                ));
+            }
+            Operation::Stroke {
+                tool: tool_id(m.tool, "move.tool")?,
+                path: m.path.iter().map(|p| [p.x, p.y, p.z]).collect(),
+            }
+        }
+        C::UnitMove(u) => Operation::Move {
+            tool: tool_id(u.tool, "unit_move.tool")?,
+            direction: Direction { axis: axis(u.axis, "unit_move.axis")?, positive: u.positive },
+        },
+        C::Remove(r) => Operation::Remove { tool: tool_id(r.tool, "remove.tool")? },
+        C::Deposit(d) => Operation::Deposit { shape: shape(d.shape.as_ref(), "deposit.shape")?, amount: d.amount },
+        C::Carve(c) => Operation::Carve { shape: shape(c.shape.as_ref(), "carve.shape")? },
+    })
+}
+
+pub fn stats(s: &DensityStats) -> pb::Stats {
+    pb::Stats { clay_cells: s.cells, mean: s.mean, cv: s.cv, at_threshold: s.at_threshold }
+}

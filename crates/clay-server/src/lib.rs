@@ -1,0 +1,23 @@
+//! `clayd`, the gRPC clay-session server, and the pieces its clients share.
+//!
+//! # Layout
+//! - [`server`]: assembling the tonic server (clay, health, reflection,
+//!   gRPC-web) and draining it.
+//! - [`service`]: the `clay.v1.Clay` RPCs, the session registry, limits.
+//! - [`session`]: one session's actor thread around a `clay_engine::Engine`:
+//!   bounded command queue in, latest-state channel out.
+//! - [`frames`]: keyframes and delta frames for viewers (and their decoding).
+//! - [`convert`]: protobuf ↔ core types, the only place that knows both.
+//! - [`auth`]: owner and viewer tokens, compared in constant time.
+//! - [`error`]: service errors mapped to gRPC codes in one place.
+
+pub mod auth;
+pub mod convert;
+pub mod error;
+pub mod frames;
+pub mod server;
+pub mod service;
+pub mod session;
+
+pub use server::{ServerConfig, serve};
+pub use service::Limits;

@@ -1,0 +1,113 @@
+//! End-to-end tests of `clayd`: a real server on 127.0.0.1:0, a real tonic
+//! client, real sockets. Every result is checked against the core run
+//! directly (identical bits) or against SPEC §5's invariants.
+
+mod api;
+mod streams;
+
+use std::net::SocketAddr;
+use std::time::Duration;
+
+use clay_proto::v1 as pb;
+use clay_proto::v1::clay_client::ClayClient;
+use clay_server::{ServerConfig, serve};
+use tokio::sync::oneshot;
+use tonic::transport::Channel;
+
+pub struct TestServer {
+    pub addr: SocketAddr,
+    stop: Option<oneshot::Sender<()>>,
+    done: tokio::task::JoinHandle<anyhow::Result<()>>,
+}
+
+impl TestServer {
+    pub async fn start(config: ServerConfig) -> TestServer {
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let addr = listener.local_addr().unwrap();
+        let (stop, stopped) = oneshot::channel::<()>();
+        let done = tokio::spawn(serve(listener, config, async {
+            let _ = stopped.await;
+        }));
+        TestServer { addr, stop: Some(stop), done }
+    }
+
+    pub async fn client(&self) -> ClayClient<Channel> {
+        for _ in 0..50 {
+            if let Ok(c) = ClayClient::connect(format!("http://{}", self.addr)).await {
+                return c.max_decoding_message_size(64 << 20);
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        panic!("server did not come up");
+    }
+
+    pub async fn channel(&self) -> Channel {
+        Channel::from_shared(format!("http://{}", self.addr)).unwrap().connect().await.unwrap()
+    }
+
+    /// Triggers the graceful shutdown and waits for the server to stop.
+    pub async fn shutdown(mut self) {
+        let _ = self.stop.take().unwrap().send(());
+        tokio::time::timeout(Duration::from_secs(20), &mut self.done).await.expect("drained in time").unwrap().unwrap();
+    }
+}
+
+/// A request carrying a bearer token.
+pub fn authed<T>(msg: T, token: &str) -> tonic::Request<T> {
+    let mut r = tonic::Request::new(msg);
+    r.metadata_mut().insert("authorization", format!("Bearer {token}").parse().unwrap());
+    r
+}
+
+pub fn params(rule: pb::Rule, threshold: u32) -> Option<pb::Params> {
+    Some(pb::Params { rule: rule as i32, threshold, alpha: 0.0, seed: 0 })
+}
+
+pub async fn create_press(client: &mut ClayClient<Channel>, size: u32, threads: u32) -> pb::CreateSessionResponse {
+    client
+        .create_session(pb::CreateSessionRequest {
+            params: params(pb::Rule::Bingham, 100),
+            threads,
+            initial: Some(pb::create_session_request::Initial::Scenario(pb::ScenarioInit {
+                name: "press2d".into(),
+                size,
+                m0: 0,
+            })),
+        })
+        .await
+        .unwrap()
+        .into_inner()
+}
+
+/// A unit move of tool 0 down along y.
+pub fn press_down(session: &str, id: u64, settle: u64) -> pb::ToolCommand {
+    pb::ToolCommand {
+        session_id: session.into(),
+        command_id: id,
+        command: Some(pb::tool_command::Command::UnitMove(pb::UnitMove {
+            tool: 0,
+            axis: pb::Axis::Y as i32,
+            positive: false,
+        })),
+        settle_max_steps: settle,
+    }
+}
+
+pub async fn export(client: &mut ClayClient<Channel>, session: &str, token: &str) -> clay_core::Lattice {
+    use tokio_stream::StreamExt;
+    let mut stream =
+        client.export(authed(pb::ExportRequest { session_id: session.into() }, token)).await.unwrap().into_inner();
+    let mut bytes = Vec::new();
+    while let Some(chunk) = stream.next().await {
+        let chunk = chunk.unwrap();
+        assert_eq!(chunk.offset as usize, bytes.len());
+        bytes.extend_from_slice(&chunk.data);
+        assert!(bytes.len() as u64 <= chunk.total);
+    }
+    clay_core::npz::from_bytes(&bytes).unwrap().lattice
+}
+
+/// Same masses and obstacles (a state file keeps tools as plain obstacles).
+pub fn same_state(a: &clay_core::Lattice, b: &clay_core::Lattice) -> bool {
+    a.dims() == b.dims() && a.mass() == b.mass() && a.obstacle_flags() == b.obstacle_flags()
+}
