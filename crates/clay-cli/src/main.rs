@@ -4,6 +4,7 @@
 
 mod bench_cmd;
 mod picture;
+mod remote;
 mod scenario_cmd;
 
 use std::path::PathBuf;
@@ -37,6 +38,12 @@ enum Command {
     Render(RenderArgs),
     /// Thread-scaling table: the token engine against a barrier per step.
     Bench(bench_cmd::BenchArgs),
+    /// Talk to a running clayd: create, press, stroke, watch, export.
+    Remote(remote::RemoteArgs),
+    /// Load-test a clayd: sessions × stroking clients × viewers.
+    Load(remote::LoadArgs),
+    /// Start clayd on loopback, press clay through gRPC, write the frames as PNGs.
+    Demo(remote::DemoArgs),
 }
 
 /// The automaton's parameters as typed on the command line.
@@ -163,6 +170,9 @@ fn main() -> ExitCode {
         Command::Scenario(a) => scenario_cmd::run(a),
         Command::Render(a) => run_render(a),
         Command::Bench(a) => bench_cmd::run(a),
+        Command::Remote(a) => remote::run_remote(a),
+        Command::Load(a) => remote::run_load(a),
+        Command::Demo(a) => remote::run_demo(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

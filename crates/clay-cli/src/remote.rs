@@ -1,0 +1,516 @@
+//! The `clay` command as a gRPC client of `clayd`: `clay remote …` for one
+//! session, `clay load` for load tests, `clay demo` for the whole loop on
+//! loopback (server, strokes, frames written as PNGs).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Subcommand};
+use clay_core::{Dims, Lattice};
+use clay_proto::v1 as pb;
+use clay_proto::v1::clay_client::ClayClient;
+use clay_server::frames::{Grid, apply_frame};
+use hdrhistogram::Histogram;
+use indicatif::{ProgressBar, ProgressStyle};
+use tokio_stream::StreamExt;
+use tonic::transport::Channel;
+
+use crate::picture;
+
+#[derive(Args)]
+pub struct RemoteArgs {
+    /// Server address.
+    #[arg(long, env = "CLAY_ADDR", default_value = "http://127.0.0.1:50051")]
+    addr: String,
+    /// Session id (all commands but `create`).
+    #[arg(long, env = "CLAY_SESSION")]
+    session: Option<String>,
+    /// Owner or viewer token of the session.
+    #[arg(long, env = "CLAY_TOKEN")]
+    token: Option<String>,
+    #[command(subcommand)]
+    command: RemoteCommand,
+}
+
+#[derive(Subcommand)]
+enum RemoteCommand {
+    /// Create a session from a scenario or a state file; prints its id and tokens.
+    Create {
+        #[arg(long, conflicts_with = "file")]
+        scenario: Option<String>,
+        /// An .npz state to upload.
+        #[arg(long)]
+        file: Option<PathBuf>,
+        #[arg(long, default_value_t = 0)]
+        size: u32,
+        #[arg(long, default_value = "bingham")]
+        rule: String,
+        #[arg(long, default_value_t = 100)]
+        threshold: u32,
+        #[arg(long, default_value_t = 1)]
+        threads: u32,
+    },
+    /// Print the session's state.
+    Info,
+    /// Press tool 0 down along the vertical axis, one unit at a time.
+    Press {
+        #[arg(long, default_value_t = 8)]
+        moves: u64,
+        /// Run to stability after each move (cap); 0 lets the session run on.
+        #[arg(long, default_value_t = 100_000)]
+        settle: u64,
+    },
+    /// Move a tool along the points of a file (`x y [z]` per line).
+    Stroke {
+        #[arg(long)]
+        points: PathBuf,
+        #[arg(long, default_value_t = 0)]
+        tool: u32,
+        #[arg(long, default_value_t = 100_000)]
+        settle: u64,
+    },
+    /// Watch the session and write each frame as a PNG.
+    Watch {
+        #[arg(long)]
+        out: PathBuf,
+        /// Stop after this many frames.
+        #[arg(long, default_value_t = 30)]
+        frames: u64,
+        #[arg(long, default_value_t = 10.0)]
+        fps: f64,
+    },
+    /// Save the session's state as .npz.
+    Export {
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Args)]
+pub struct LoadArgs {
+    #[arg(long, env = "CLAY_ADDR", default_value = "http://127.0.0.1:50051")]
+    addr: String,
+    /// Sessions to create.
+    #[arg(long, default_value_t = 4)]
+    sessions: usize,
+    /// Stroking clients per session.
+    #[arg(long, default_value_t = 1)]
+    clients: usize,
+    /// Viewers per session.
+    #[arg(long, default_value_t = 2)]
+    viewers: usize,
+    /// Seconds to run.
+    #[arg(long, default_value_t = 10.0)]
+    duration: f64,
+    /// press2d size of each session.
+    #[arg(long, default_value_t = 256)]
+    size: u32,
+    /// Threads per session; several values run one load test each.
+    #[arg(long, value_delimiter = ',', default_value = "1")]
+    threads: Vec<u32>,
+    /// Frames per second each viewer asks for.
+    #[arg(long, default_value_t = 30.0)]
+    fps: f64,
+}
+
+#[derive(Args)]
+pub struct DemoArgs {
+    /// Folder for the frames (PNG) and the final state.
+    #[arg(long, default_value = "out/demo")]
+    out: PathBuf,
+    #[arg(long, default_value_t = 128)]
+    size: u32,
+    /// Unit moves of the plate.
+    #[arg(long, default_value_t = 24)]
+    moves: u64,
+    #[arg(long, default_value_t = 2)]
+    threads: u32,
+}
+
+fn runtime() -> Result<tokio::runtime::Runtime> {
+    Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
+}
+
+fn authed<T>(msg: T, token: &str) -> Result<tonic::Request<T>> {
+    let mut r = tonic::Request::new(msg);
+    r.metadata_mut()
+        .insert("authorization", format!("Bearer {token}").parse().context("the token is not valid ASCII")?);
+    Ok(r)
+}
+
+async fn connect(addr: &str) -> Result<ClayClient<Channel>> {
+    Ok(ClayClient::connect(addr.to_string())
+        .await
+        .with_context(|| format!("connecting to {addr}"))?
+        .max_decoding_message_size(256 << 20))
+}
+
+fn rule_pb(rule: &str) -> Result<i32> {
+    let r: clay_core::Rule = rule.parse()?;
+    Ok(clay_server::convert::rule_to_pb(r) as i32)
+}
+
+fn press_cmd(session: &str, id: u64, vertical: usize, down: bool, settle: u64) -> pb::ToolCommand {
+    pb::ToolCommand {
+        session_id: session.into(),
+        command_id: id,
+        command: Some(pb::tool_command::Command::UnitMove(pb::UnitMove {
+            tool: 0,
+            axis: vertical as i32,
+            positive: !down,
+        })),
+        settle_max_steps: settle,
+    }
+}
+
+/// Writes a frame grid as a PNG (walls grey, tools red).
+fn write_grid(grid: &Grid, threshold: u32, title: &str, path: &Path) -> Result<()> {
+    let dims = Dims::new2(grid.width, grid.height)?;
+    let lattice =
+        Lattice::from_parts(dims, grid.mass.clone(), Some(grid.obstacle.iter().map(|&o| (o != 0) as u8).collect()))?;
+    let tools: Vec<u8> = grid.obstacle.iter().map(|&o| (o == 2) as u8).collect();
+    picture::render_state(&lattice, Some(&tools), threshold, title, path)
+}
+
+pub fn run_remote(a: RemoteArgs) -> Result<()> {
+    runtime()?.block_on(remote(a))
+}
+
+async fn remote(a: RemoteArgs) -> Result<()> {
+    let mut c = connect(&a.addr).await?;
+    let need = |v: &Option<String>, what: &str| {
+        v.clone().with_context(|| format!("--{what} is required (or CLAY_{})", what.to_uppercase()))
+    };
+    match a.command {
+        RemoteCommand::Create { scenario, file, size, rule, threshold, threads } => {
+            use pb::create_session_request::Initial;
+            let initial = match (scenario, file) {
+                (Some(name), None) => Initial::Scenario(pb::ScenarioInit { name, size, m0: 0 }),
+                (None, Some(f)) => Initial::Npz(std::fs::read(&f).with_context(|| format!("reading {}", f.display()))?),
+                _ => bail!("give --scenario NAME or --file S.npz"),
+            };
+            let params = Some(pb::Params { rule: rule_pb(&rule)?, threshold, alpha: 0.0, seed: 0 });
+            let r = c
+                .create_session(pb::CreateSessionRequest { params, threads, initial: Some(initial) })
+                .await?
+                .into_inner();
+            println!("session={} owner={} viewer={}", r.session_id, r.owner_token, r.viewer_token);
+        }
+        RemoteCommand::Info => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let i = c.get_session(authed(pb::GetSessionRequest { session_id: s }, &t)?).await?.into_inner();
+            println!(
+                "session={} sides={:?} threads={} step={} stable={} total_mass={} tools={} viewers={} history={}",
+                i.session_id,
+                i.sides,
+                i.threads,
+                i.step,
+                i.stable,
+                i.total_mass,
+                i.tools.len(),
+                i.viewers,
+                i.history_len
+            );
+        }
+        RemoteCommand::Press { moves, settle } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let info = c.get_session(authed(pb::GetSessionRequest { session_id: s.clone() }, &t)?).await?.into_inner();
+            let vertical = info.sides.len() - 1;
+            let cmds: Vec<_> = (0..moves).map(|k| press_cmd(&s, k, vertical, true, settle)).collect();
+            let mut acks = c.stroke(authed(tokio_stream::iter(cmds), &t)?).await?.into_inner();
+            while let Some(ack) = acks.next().await {
+                let a = ack?;
+                println!(
+                    "command={} step={} refused={} moves={} settle_steps={} stable={} {}",
+                    a.command_id, a.step, a.refused, a.unit_moves, a.settle_steps, a.stable, a.reason
+                );
+            }
+        }
+        RemoteCommand::Stroke { points, tool, settle } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let text = std::fs::read_to_string(&points).with_context(|| format!("reading {}", points.display()))?;
+            let mut path = Vec::new();
+            for (n, line) in
+                text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'))
+            {
+                let v: Vec<i64> = line
+                    .split_whitespace()
+                    .map(|w| w.parse())
+                    .collect::<Result<_, _>>()
+                    .with_context(|| format!("{}:{}: not integers", points.display(), n + 1))?;
+                match v[..] {
+                    [x, y] => path.push(pb::Point { x, y, z: 0 }),
+                    [x, y, z] => path.push(pb::Point { x, y, z }),
+                    _ => bail!("{}:{}: want `x y [z]`", points.display(), n + 1),
+                }
+            }
+            let cmd = pb::ToolCommand {
+                session_id: s.clone(),
+                command_id: 0,
+                command: Some(pb::tool_command::Command::Move(pb::MoveTool { tool, path })),
+                settle_max_steps: settle,
+            };
+            let acks = c
+                .apply_strokes(authed(pb::ApplyStrokesRequest { session_id: s, commands: vec![cmd] }, &t)?)
+                .await?
+                .into_inner()
+                .acks;
+            for a in acks {
+                println!(
+                    "step={} refused={} moves={} settle_steps={} stable={} {}",
+                    a.step, a.refused, a.unit_moves, a.settle_steps, a.stable, a.reason
+                );
+            }
+        }
+        RemoteCommand::Watch { out, frames, fps } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            std::fs::create_dir_all(&out)?;
+            let written = watch_to_pngs(&mut c, &s, &t, &out, frames, fps, 100).await?;
+            println!("wrote {written} frames to {}", out.display());
+        }
+        RemoteCommand::Export { out } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let mut stream = c.export(authed(pb::ExportRequest { session_id: s }, &t)?).await?.into_inner();
+            let mut bytes = Vec::new();
+            while let Some(chunk) = stream.next().await {
+                bytes.extend_from_slice(&chunk?.data);
+            }
+            let state = clay_core::npz::from_bytes(&bytes)?;
+            std::fs::write(&out, &bytes).with_context(|| format!("writing {}", out.display()))?;
+            println!("wrote {} ({} total mass)", out.display(), state.lattice.total_mass());
+        }
+    }
+    Ok(())
+}
+
+/// Watches until `max_frames` frames (or the stream ends), writing PNGs.
+async fn watch_to_pngs(
+    c: &mut ClayClient<Channel>,
+    session: &str,
+    token: &str,
+    out: &Path,
+    max_frames: u64,
+    fps: f64,
+    threshold: u32,
+) -> Result<u64> {
+    let req = pb::WatchRequest { session_id: session.into(), max_fps: fps, slice: None, downsample: 0 };
+    let mut frames = c.watch(authed(req, token)?).await?.into_inner();
+    let mut grid: Option<Grid> = None;
+    let mut n = 0;
+    while n < max_frames {
+        let Some(frame) = frames.next().await else { break };
+        let frame = frame?;
+        apply_frame(&mut grid, &frame).map_err(anyhow::Error::msg)?;
+        let g = grid.as_ref().expect("applied");
+        write_grid(
+            g,
+            threshold,
+            &format!("step {}{}", frame.step, if frame.stable { " (stable)" } else { "" }),
+            &out.join(format!("frame-{n:04}.png")),
+        )?;
+        n += 1;
+    }
+    Ok(n)
+}
+
+pub fn run_demo(a: DemoArgs) -> Result<()> {
+    runtime()?.block_on(demo(a))
+}
+
+async fn demo(a: DemoArgs) -> Result<()> {
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
+    let addr = listener.local_addr()?;
+    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(clay_server::serve(listener, clay_server::ServerConfig::default(), async {
+        let _ = stopped.await;
+    }));
+    println!("clayd on {addr}");
+    let url = format!("http://{addr}");
+    let mut c = connect(&url).await?;
+    let params = Some(pb::Params { rule: pb::Rule::Bingham as i32, threshold: 100, alpha: 0.0, seed: 0 });
+    let scenario =
+        pb::create_session_request::Initial::Scenario(pb::ScenarioInit { name: "press2d".into(), size: a.size, m0: 0 });
+    let s = c
+        .create_session(pb::CreateSessionRequest { params, threads: a.threads, initial: Some(scenario) })
+        .await?
+        .into_inner();
+    println!("session {} ({}² press2d, bingham, {} threads)", s.session_id, a.size, a.threads);
+    let mut viewer = c.clone();
+    let (sid, vtok, out) = (s.session_id.clone(), s.viewer_token.clone(), a.out.clone());
+    let watcher = tokio::spawn(async move {
+        let req = pb::WatchRequest { session_id: sid, max_fps: 20.0, slice: None, downsample: 0 };
+        let mut frames = viewer.watch(authed(req, &vtok)?).await?.into_inner();
+        let mut grid: Option<Grid> = None;
+        let (mut n, mut bytes, mut key_bytes) = (0u64, 0usize, 0usize);
+        while let Some(frame) = frames.next().await {
+            let Ok(frame) = frame else { break };
+            let size: usize = frame.tiles.iter().map(|t| t.mass.len() + t.obstacle.len()).sum();
+            if frame.keyframe {
+                key_bytes = size;
+            } else {
+                bytes += size;
+            }
+            apply_frame(&mut grid, &frame).map_err(anyhow::Error::msg)?;
+            let g = grid.as_ref().expect("applied");
+            write_grid(g, 100, &format!("press2d, step {}", frame.step), &out.join(format!("frame-{n:04}.png")))?;
+            n += 1;
+        }
+        anyhow::Ok((n, bytes, key_bytes))
+    });
+    let bar = ProgressBar::new(a.moves).with_style(
+        ProgressStyle::with_template("pressing [{bar:30}] {pos}/{len} moves").expect("static").progress_chars("=> "),
+    );
+    // Paced like a hand on a plate, so that the viewer sees every move.
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    let (sid, moves) = (s.session_id.clone(), a.moves);
+    tokio::spawn(async move {
+        for k in 0..moves {
+            if tx.send(press_cmd(&sid, k, 1, true, 100_000)).await.is_err() {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(60)).await;
+        }
+    });
+    let mut acks =
+        c.stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token)?).await?.into_inner();
+    let (mut done, mut steps) = (0, 0);
+    while let Some(ack) = acks.next().await {
+        let ack = ack?;
+        if ack.refused {
+            bar.println(format!("move {} refused: {}", ack.command_id, ack.reason));
+            break;
+        }
+        done += 1;
+        steps += ack.settle_steps;
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    // Let the viewer catch the final state, then end the session.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let mut bytes = Vec::new();
+    let mut stream =
+        c.export(authed(pb::ExportRequest { session_id: s.session_id.clone() }, &s.owner_token)?).await?.into_inner();
+    while let Some(chunk) = stream.next().await {
+        bytes.extend_from_slice(&chunk?.data);
+    }
+    std::fs::write(a.out.join("final.npz"), &bytes)?;
+    c.delete_session(authed(pb::DeleteSessionRequest { session_id: s.session_id.clone() }, &s.owner_token)?).await?;
+    let (frames, delta_bytes, key_bytes) = watcher.await??;
+    let _ = stop.send(());
+    server.await??;
+    println!("pressed {done} unit moves ({steps} steps to stability in all) through gRPC");
+    println!(
+        "received {frames} frames; keyframe {key_bytes} B, deltas {:.0} B on average ({:.1}% of a keyframe)",
+        delta_bytes as f64 / (frames.saturating_sub(1)).max(1) as f64,
+        100.0 * delta_bytes as f64 / (frames.saturating_sub(1)).max(1) as f64 / key_bytes.max(1) as f64
+    );
+    println!("wrote {} frame PNGs and final.npz to {}", frames, a.out.display());
+    Ok(())
+}
+
+pub fn run_load(a: LoadArgs) -> Result<()> {
+    if a.sessions == 0 || a.duration <= 0.0 {
+        bail!("invalid parameter: --sessions and --duration must be positive");
+    }
+    runtime()?.block_on(async {
+        for &threads in &a.threads {
+            load(&a, threads).await?;
+        }
+        Ok(())
+    })
+}
+
+fn now_us() -> u64 {
+    SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_micros() as u64).unwrap_or(0)
+}
+
+async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
+    let c = connect(&a.addr).await?;
+    let mut sessions = Vec::new();
+    for _ in 0..a.sessions {
+        let mut c = c.clone();
+        let params = Some(pb::Params { rule: pb::Rule::Bingham as i32, threshold: 100, alpha: 0.0, seed: 0 });
+        let init = pb::create_session_request::Initial::Scenario(pb::ScenarioInit {
+            name: "press2d".into(),
+            size: a.size,
+            m0: 0,
+        });
+        sessions.push(
+            c.create_session(pb::CreateSessionRequest { params, threads, initial: Some(init) }).await?.into_inner(),
+        );
+    }
+    let deadline = Instant::now() + Duration::from_secs_f64(a.duration);
+    let frames = Arc::new(AtomicU64::new(0));
+    let skipped = Arc::new(AtomicU64::new(0));
+    let max_lag_us = Arc::new(AtomicU64::new(0));
+    let mut tasks = Vec::new();
+    for s in &sessions {
+        for _ in 0..a.viewers {
+            let (mut c, s, frames, skipped, lag) =
+                (c.clone(), s.clone(), frames.clone(), skipped.clone(), max_lag_us.clone());
+            let fps = a.fps;
+            tasks.push(tokio::spawn(async move {
+                let req =
+                    pb::WatchRequest { session_id: s.session_id.clone(), max_fps: fps, slice: None, downsample: 0 };
+                let mut stream = c.watch(authed(req, &s.viewer_token)?).await?.into_inner();
+                while Instant::now() < deadline {
+                    let Ok(Some(f)) = tokio::time::timeout_at(deadline.into(), stream.next()).await else { break };
+                    let f = f?;
+                    frames.fetch_add(1, Ordering::Relaxed);
+                    skipped.fetch_add(f.skipped, Ordering::Relaxed);
+                    lag.fetch_max(now_us().saturating_sub(f.published_us), Ordering::Relaxed);
+                }
+                anyhow::Ok(Histogram::<u64>::new(3)?)
+            }));
+        }
+        for k in 0..a.clients {
+            let (mut c, s) = (c.clone(), s.clone());
+            tasks.push(tokio::spawn(async move {
+                let mut hist = Histogram::<u64>::new_with_bounds(1, 60_000_000, 3)?;
+                let mut id = 0u64;
+                while Instant::now() < deadline {
+                    // Down then up: the plate presses and releases, never blocked for long.
+                    let down = id % 2 == 0;
+                    let cmd = press_cmd(&s.session_id, id + 1_000_000 * k as u64, 1, down, 0);
+                    let t0 = Instant::now();
+                    c.apply_strokes(authed(
+                        pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmd] },
+                        &s.owner_token,
+                    )?)
+                    .await?;
+                    hist.record(t0.elapsed().as_micros().max(1) as u64)?;
+                    id += 1;
+                }
+                anyhow::Ok(hist)
+            }));
+        }
+    }
+    let mut latency = Histogram::<u64>::new_with_bounds(1, 60_000_000, 3)?;
+    for t in tasks {
+        latency.add(t.await??)?;
+    }
+    let secs = a.duration;
+    println!(
+        "threads={threads} sessions={} clients/session={} viewers/session={} size={}: strokes/s={:.0} ack p50={}µs p99={}µs max={}µs frames/s={:.0} skipped={} max frame lag={:.1}ms",
+        a.sessions,
+        a.clients,
+        a.viewers,
+        a.size,
+        latency.len() as f64 / secs,
+        latency.value_at_quantile(0.5),
+        latency.value_at_quantile(0.99),
+        latency.max(),
+        frames.load(Ordering::Relaxed) as f64 / secs,
+        skipped.load(Ordering::Relaxed),
+        max_lag_us.load(Ordering::Relaxed) as f64 / 1000.0,
+    );
+    for s in sessions {
+        let mut c = c.clone();
+        let _ = c.delete_session(authed(pb::DeleteSessionRequest { session_id: s.session_id }, &s.owner_token)?).await;
+    }
+    Ok(())
+}
