@@ -242,14 +242,6 @@ async fn shutdown_drains_and_ends_streams() {
     server.shutdown().await;
     assert!(t0.elapsed() < Duration::from_secs(5), "streams ended before the drain timeout");
     // The watch stream ended (cleanly, or with the connection).
-    let end = tokio::time::timeout(LIMIT, async {
-        loop {
-            match frames.next().await {
-                Some(Ok(_)) => continue,
-                _ => break,
-            }
-        }
-    })
-    .await;
+    let end = tokio::time::timeout(LIMIT, async { while let Some(Ok(_)) = frames.next().await {} }).await;
     assert!(end.is_ok());
 }

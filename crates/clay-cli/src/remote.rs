@@ -474,7 +474,7 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
                 let mut id = 0u64;
                 while Instant::now() < deadline {
                     // Down then up: the plate presses and releases, never blocked for long.
-                    let down = id % 2 == 0;
+                    let down = id.is_multiple_of(2);
                     let cmd = press_cmd(&s.session_id, id + 1_000_000 * k as u64, 1, down, 0);
                     let t0 = Instant::now();
                     c.apply_strokes(authed(

@@ -235,3 +235,29 @@ fn bench_prints_a_scaling_table_and_json() {
     let o = clay(&["bench", "--threads", "0"]);
     assert!(!o.status.success() && stderr(&o).contains("threads"));
 }
+
+#[test]
+fn demo_runs_server_client_and_viewer_end_to_end() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = clay(&["demo", "--out", dir.path().to_str().unwrap(), "--size", "32", "--moves", "4", "--threads", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("pressed 4 unit moves"), "{text}");
+    let final_state = npz::load(&dir.path().join("final.npz")).unwrap().lattice;
+    assert_eq!(final_state.total_mass(), 10 * 16 * 50, "the pressed clay keeps its mass");
+    let frames: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with("frame-"))
+        .collect();
+    assert!(!frames.is_empty(), "frames were written");
+    assert_png(&frames[0].path());
+}
+
+#[test]
+fn remote_commands_report_connection_errors_in_one_line() {
+    let o = clay(&["remote", "--addr", "http://127.0.0.1:1", "--session", "x", "--token", "y", "info"]);
+    assert!(!o.status.success());
+    assert_eq!(stderr(&o).trim().lines().count(), 1, "{}", stderr(&o));
+    assert!(stderr(&o).contains("connecting to"), "{}", stderr(&o));
+}

@@ -13,7 +13,7 @@ use crate::error::ServiceError;
 use crate::session::Published;
 
 /// Rows of the grid per tile.
-pub const TILE_ROWS: usize = 8;
+pub const TILE_ROWS: usize = 4;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Cut {
