@@ -267,3 +267,73 @@ async fn health_and_reflection_answer() {
     );
     server.shutdown().await;
 }
+
+/// A browser's gRPC-web call: HTTP/1.1, `application/grpc-web+proto`, the
+/// status in a trailer frame inside the body.
+#[tokio::test]
+async fn grpc_web_is_accepted() {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let server = TestServer::start(ServerConfig::default()).await;
+    let _ = server.client().await;
+    let mut sock = tokio::net::TcpStream::connect(server.addr).await.unwrap();
+    // ListSessionsRequest is empty: a 5-byte frame header with length 0.
+    let body = [0u8, 0, 0, 0, 0];
+    let head = format!(
+        "POST /clay.v1.Clay/ListSessions HTTP/1.1\r\nhost: {}\r\ncontent-type: application/grpc-web+proto\r\nx-grpc-web: 1\r\ncontent-length: {}\r\nconnection: close\r\n\r\n",
+        server.addr,
+        body.len()
+    );
+    sock.write_all(head.as_bytes()).await.unwrap();
+    sock.write_all(&body).await.unwrap();
+    let mut reply = Vec::new();
+    tokio::time::timeout(std::time::Duration::from_secs(10), sock.read_to_end(&mut reply)).await.unwrap().unwrap();
+    let text = String::from_utf8_lossy(&reply);
+    assert!(text.starts_with("HTTP/1.1 200"), "{text}");
+    assert!(text.contains("application/grpc-web"), "{text}");
+    assert!(text.contains("grpc-status:0") || text.contains("grpc-status: 0"), "{text}");
+    server.shutdown().await;
+}
+
+/// The real binary: serves, answers health, drains and exits 0 on SIGTERM.
+#[tokio::test]
+async fn clayd_drains_and_exits_on_sigterm() {
+    use std::process::Stdio;
+    use tokio::io::{AsyncBufReadExt, BufReader};
+    use tonic_health::pb::HealthCheckRequest;
+    use tonic_health::pb::health_client::HealthClient;
+    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
+        .args(["--addr", "127.0.0.1:0", "--drain-seconds", "5"])
+        .env("CLAYD_LOG", "info")
+        .env("NO_COLOR", "1")
+        .stdout(Stdio::piped())
+        .kill_on_drop(true)
+        .spawn()
+        .unwrap();
+    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+    let addr = loop {
+        let line = tokio::time::timeout(std::time::Duration::from_secs(20), lines.next_line())
+            .await
+            .unwrap()
+            .unwrap()
+            .expect("clayd logs its address");
+        if let Some(rest) = line.split("addr=").nth(1) {
+            break rest.split_whitespace().next().unwrap().trim_matches(|c: char| !c.is_ascii_graphic()).to_string();
+        }
+    };
+    let addr: String = addr.chars().filter(|c| c.is_ascii_digit() || *c == '.' || *c == ':').collect();
+    let channel = tonic::transport::Channel::from_shared(format!("http://{addr}")).unwrap().connect().await.unwrap();
+    let status = HealthClient::new(channel)
+        .check(HealthCheckRequest { service: String::new() })
+        .await
+        .unwrap()
+        .into_inner()
+        .status;
+    assert_eq!(status, 1, "SERVING");
+    let pid = child.id().unwrap().to_string();
+    assert!(std::process::Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
+    let exit = tokio::time::timeout(std::time::Duration::from_secs(15), child.wait())
+        .await
+        .expect("exits after draining")
+        .unwrap();
+    assert!(exit.success(), "{exit:?}");
+}

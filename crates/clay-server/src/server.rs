@@ -63,6 +63,8 @@ pub async fn serve(
         });
     };
     let server = tonic::transport::Server::builder()
+        // A span per RPC; each session's actor has its own span too.
+        .trace_fn(|req: &tonic::codegen::http::Request<()>| tracing::info_span!("rpc", path = %req.uri().path()))
         .accept_http1(true)
         .layer(tonic_web::GrpcWebLayer::new())
         .add_service(health_service)
