@@ -1,13 +1,10 @@
 //! Unary RPCs: lifecycle, authentication, bad input, health, reflection.
 
-use clay_core::history::History;
-use clay_core::scenario::{ScenarioConfig, ScenarioKind, setup};
-use clay_core::{Direction, Operation, Rule, ToolId};
 use clay_proto::v1 as pb;
 use clay_server::{Limits, ServerConfig};
 use tonic::Code;
 
-use crate::{TestServer, authed, create_press, export, params, press_down, same_state};
+use crate::{TestServer, authed, create_press, export, params, press_down, replay_press, same_state};
 
 #[tokio::test]
 async fn session_lifecycle() {
@@ -67,13 +64,7 @@ async fn batched_strokes_replay_bit_for_bit_on_the_core() {
     assert!(run.stable);
     let state = export(&mut c, &id, &created.viewer_token).await;
     // The same history, run on the sequential core.
-    let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
-    cfg.size = 48;
-    let mut history = History::new(setup(&cfg).unwrap().scene, cfg.params);
-    for a in &acks {
-        history.record(a.step, Operation::Move { tool: ToolId(0), direction: Direction::DOWN_2D });
-    }
-    let (scene, _) = history.replay(run.step).unwrap();
+    let scene = replay_press(48, &acks, run.step);
     assert!(same_state(&state, scene.lattice()), "server state equals the core's replay of its history");
     assert_eq!(state.total_mass(), 16 * 24 * 50);
     server.shutdown().await;

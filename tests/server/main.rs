@@ -111,3 +111,19 @@ pub async fn export(client: &mut ClayClient<Channel>, session: &str, token: &str
 pub fn same_state(a: &clay_core::Lattice, b: &clay_core::Lattice) -> bool {
     a.dims() == b.dims() && a.mass() == b.mass() && a.obstacle_flags() == b.obstacle_flags()
 }
+
+/// The state a press2d session of `size` reaches by the history its
+/// acknowledgements describe (unit moves of the plate down at each ack's
+/// step), replayed on the sequential core up to step `until`.
+pub fn replay_press(size: u32, acks: &[pb::Ack], until: u64) -> clay_core::Scene {
+    use clay_core::history::History;
+    use clay_core::scenario::{ScenarioConfig, ScenarioKind, setup};
+    use clay_core::{Direction, Operation, Rule, ToolId};
+    let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
+    cfg.size = size as usize;
+    let mut history = History::new(setup(&cfg).unwrap().scene, cfg.params);
+    for a in acks.iter().filter(|a| !a.refused) {
+        history.record(a.step, Operation::Move { tool: ToolId(0), direction: Direction::DOWN_2D });
+    }
+    history.replay(until).unwrap().0
+}

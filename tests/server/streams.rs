@@ -3,15 +3,12 @@
 
 use std::time::Duration;
 
-use clay_core::history::History;
-use clay_core::scenario::{ScenarioConfig, ScenarioKind, setup};
-use clay_core::{Direction, Operation, Rule, ToolId};
 use clay_proto::v1 as pb;
 use clay_server::ServerConfig;
 use clay_server::frames::{Grid, apply_frame};
 use tokio_stream::StreamExt;
 
-use crate::{TestServer, authed, create_press, export, press_down, same_state};
+use crate::{TestServer, authed, create_press, export, press_down, replay_press, same_state};
 
 const LIMIT: Duration = Duration::from_secs(30);
 
@@ -35,14 +32,8 @@ async fn a_stroke_stream_acknowledges_in_order_and_matches_the_core() {
     assert_eq!(got.iter().map(|a| a.command_id).collect::<Vec<_>>(), (0..8).collect::<Vec<_>>());
     assert!(got.iter().all(|a| !a.refused && a.unit_moves == 1 && a.stable), "{got:?}");
     let state = export(&mut c, &id, &s.owner_token).await;
-    let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
-    cfg.size = 40;
-    let mut history = History::new(setup(&cfg).unwrap().scene, cfg.params);
-    for a in &got {
-        history.record(a.step, Operation::Move { tool: ToolId(0), direction: Direction::DOWN_2D });
-    }
     let last = got.last().unwrap();
-    let (scene, _) = history.replay(last.step + last.settle_steps).unwrap();
+    let scene = replay_press(40, &got, last.step + last.settle_steps);
     assert!(same_state(&state, scene.lattice()));
     // Another session's id inside the same stream is refused.
     let other = create_press(&mut c, 16, 1).await;
@@ -66,24 +57,33 @@ async fn frames_conserve_mass_and_deltas_rebuild_the_exported_state() {
     let mut grid: Option<Grid> = None;
     apply_frame(&mut grid, &first).unwrap();
     let key_bytes: usize = first.tiles.iter().map(|t| t.mass.len() + t.obstacle.len()).sum();
-    let mut c2 = c.clone();
-    let (owner, id2) = (s.owner_token.clone(), id.clone());
-    let presser = tokio::spawn(async move {
-        for k in 0..12 {
-            let cmd = vec![press_down(&id2, k, 0)];
-            c2.apply_strokes(authed(pb::ApplyStrokesRequest { session_id: id2.clone(), commands: cmd }, &owner))
-                .await
-                .unwrap();
-            tokio::time::sleep(Duration::from_millis(5)).await;
+    // Frames are read on their own task, in order, while this task presses.
+    let (frame_tx, mut frame_rx) = tokio::sync::mpsc::unbounded_channel();
+    tokio::spawn(async move {
+        while let Some(Ok(f)) = frames.next().await {
+            if frame_tx.send(f).is_err() {
+                return;
+            }
         }
-        c2.run_until_stable(authed(pb::RunUntilStableRequest { session_id: id2.clone(), max_steps: 0 }, &owner))
-            .await
-            .unwrap()
-            .into_inner()
     });
+    for k in 0..12 {
+        let cmd = vec![press_down(&id, k, 0)];
+        c.apply_strokes(authed(pb::ApplyStrokesRequest { session_id: id.clone(), commands: cmd }, &s.owner_token))
+            .await
+            .unwrap();
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    let final_run = c
+        .run_until_stable(authed(pb::RunUntilStableRequest { session_id: id.clone(), max_steps: 0 }, &s.owner_token))
+        .await
+        .unwrap()
+        .into_inner();
+    assert!(final_run.stable);
+    // The session publishes its state after the run; its frame must come.
     let mut delta_bytes = Vec::new();
-    let final_run = loop {
-        let f = tokio::time::timeout(LIMIT, frames.next()).await.unwrap().unwrap().unwrap();
+    loop {
+        let f =
+            tokio::time::timeout(LIMIT, frame_rx.recv()).await.expect("the final frame arrives").expect("stream open");
         assert!(!f.keyframe);
         assert_eq!(f.total_mass, total, "every frame conserves mass");
         apply_frame(&mut grid, &f).unwrap();
@@ -91,19 +91,15 @@ async fn frames_conserve_mass_and_deltas_rebuild_the_exported_state() {
         assert_eq!(g.mass.iter().map(|&m| m as u64).sum::<u64>(), total, "the rebuilt grid holds all the clay");
         assert!(g.mass.iter().zip(&g.obstacle).all(|(&m, &o)| o == 0 || m == 0), "obstacles are empty");
         delta_bytes.push(f.tiles.iter().map(|t| t.mass.len() + t.obstacle.len()).sum::<usize>());
-        if presser.is_finished() && f.stable {
-            let run = presser.await.unwrap();
-            if f.step == run.step {
-                break run;
-            }
-            panic!("a stable frame at step {} after the run ended at {}", f.step, run.step);
+        assert!(f.step <= final_run.step);
+        if f.stable && f.step == final_run.step {
+            break;
         }
-    };
+    }
     let state = export(&mut c, &id, &s.viewer_token).await;
     assert_eq!(grid.as_ref().unwrap().mass, state.mass(), "deltas applied to the keyframe give the exported state");
     let mean_delta = delta_bytes.iter().sum::<usize>() as f64 / delta_bytes.len() as f64;
     assert!(mean_delta < key_bytes as f64, "deltas ({mean_delta:.0} B) are smaller than a keyframe ({key_bytes} B)");
-    assert!(final_run.stable);
     server.shutdown().await;
 }
 
@@ -213,14 +209,8 @@ async fn concurrent_sessions_stay_independent() {
                 .into_inner()
                 .acks;
             let state = export(&mut c, &s.session_id, &s.owner_token).await;
-            let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
-            cfg.size = size as usize;
-            let mut history = History::new(setup(&cfg).unwrap().scene, cfg.params);
-            for a in &acks {
-                history.record(a.step, Operation::Move { tool: ToolId(0), direction: Direction::DOWN_2D });
-            }
             let last = acks.last().unwrap();
-            let (scene, _) = history.replay(last.step + last.settle_steps).unwrap();
+            let scene = replay_press(size, &acks, last.step + last.settle_steps);
             assert!(same_state(&state, scene.lattice()), "session {n}");
         }));
     }

@@ -6,7 +6,6 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Result, bail};
 use clap::Args;
-use clay_core::rule::splitmix64;
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Params, Rule};
 use clay_engine::baseline::{BarrierAutomaton, run_with_barriers};
@@ -86,17 +85,6 @@ struct Row {
     token_over_barrier: f64,
 }
 
-fn uniform(dims: Dims, max: u32, seed: u64) -> Lattice {
-    let mut z = seed;
-    let mass = (0..dims.len())
-        .map(|_| {
-            z = z.wrapping_add(1);
-            (splitmix64(z) % (max as u64 + 1)) as u32
-        })
-        .collect();
-    Lattice::from_parts(dims, mass, None).expect("benchmark lattices are valid")
-}
-
 /// A prepared workload: the lattice it starts from and how many steps.
 struct Case {
     lattice: Lattice,
@@ -110,16 +98,16 @@ fn case(w: Workload, quick: bool) -> Option<Case> {
     let side = if quick { 512 } else { 2048 };
     Some(match w {
         Workload::Dense2048 => {
-            Case { lattice: uniform(Dims::new2(side, side).unwrap(), 2 * t, 1), params: prorata, steps: 10 }
+            Case { lattice: Lattice::uniform(Dims::new2(side, side).unwrap(), 2 * t, 1), params: prorata, steps: 10 }
         }
         Workload::Dense256 => Case {
-            lattice: uniform(Dims::new2(256, 256).unwrap(), 2 * t, 2),
+            lattice: Lattice::uniform(Dims::new2(256, 256).unwrap(), 2 * t, 2),
             params: prorata,
             steps: if quick { 100 } else { 400 },
         },
         Workload::Spot => {
             let dims = Dims::new2(side, side).unwrap();
-            let mut lattice = uniform(dims, t, 3);
+            let mut lattice = Lattice::uniform(dims, t, 3);
             for y in side / 2 - 16..side / 2 + 16 {
                 for x in side / 2 - 16..side / 2 + 16 {
                     lattice.set_mass([x, y, 0], 4 * t).unwrap();
@@ -130,7 +118,7 @@ fn case(w: Workload, quick: bool) -> Option<Case> {
         Workload::Dense3d => {
             let n = if quick { 64 } else { 256 };
             Case {
-                lattice: uniform(Dims::new3(n, n, n).unwrap(), 2 * t, 4),
+                lattice: Lattice::uniform(Dims::new3(n, n, n).unwrap(), 2 * t, 4),
                 params: prorata,
                 steps: if quick { 4 } else { 3 },
             }

@@ -6,26 +6,13 @@
 
 use std::hint::black_box;
 
-use clay_core::rule::splitmix64;
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Params, Rule, Sequential, step};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 
-/// Masses uniform in `0..=max`, deterministic.
-fn uniform(dims: Dims, max: u32, seed: u64) -> Lattice {
-    let mut z = seed;
-    let mass = (0..dims.len())
-        .map(|_| {
-            z = z.wrapping_add(1);
-            (splitmix64(z) % (max as u64 + 1)) as u32
-        })
-        .collect();
-    Lattice::from_parts(dims, mass, None).unwrap()
-}
-
 fn dense(c: &mut Criterion) {
     let dims = Dims::new2(2048, 2048).unwrap();
-    let lattice = uniform(dims, 200, 1);
+    let lattice = Lattice::uniform(dims, 200, 1);
     let mut g = c.benchmark_group("dense-2048");
     g.throughput(Throughput::Elements(dims.len() as u64));
     g.sample_size(20);
@@ -40,7 +27,7 @@ fn dense(c: &mut Criterion) {
 
 fn quiet(c: &mut Criterion) {
     let dims = Dims::new2(2048, 2048).unwrap();
-    let mut lattice = uniform(dims, 100, 2);
+    let mut lattice = Lattice::uniform(dims, 100, 2);
     let p = Params::new(Rule::Prorata, 100);
     let mut g = c.benchmark_group("quiet-2048");
     g.throughput(Throughput::Elements(dims.len() as u64));
@@ -50,7 +37,7 @@ fn quiet(c: &mut Criterion) {
 
 fn dense_3d(c: &mut Criterion) {
     let dims = Dims::new3(128, 128, 128).unwrap();
-    let lattice = uniform(dims, 200, 3);
+    let lattice = Lattice::uniform(dims, 200, 3);
     let mut g = c.benchmark_group("dense-128^3");
     g.throughput(Throughput::Elements(dims.len() as u64));
     g.sample_size(20);

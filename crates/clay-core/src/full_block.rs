@@ -13,7 +13,7 @@
 use crate::rule::{Params, Rule, block_hash};
 
 /// `NTH[mask][rank]`: the position of the `rank`-th set bit of `mask`.
-static NTH: [[u8; 8]; 256] = {
+pub(crate) static NTH: [[u8; 8]; 256] = {
     let mut table = [[0u8; 8]; 256];
     let mut mask = 0;
     while mask < 256 {

@@ -20,28 +20,10 @@
 // shape the vectoriser turns into one instruction per line.
 #![allow(clippy::needless_range_loop)]
 
-use crate::full_block::mod_small;
+use crate::full_block::{NTH, mod_small};
 use crate::rule::{Params, Rule, block_hash};
 
 pub(crate) const LANES: usize = 8;
-
-/// `NTH4[mask][rank]`: position of the `rank`-th set bit of a 4-bit mask.
-static NTH4: [[u8; 4]; 16] = {
-    let mut table = [[0u8; 4]; 16];
-    let mut mask = 0;
-    while mask < 16 {
-        let (mut rank, mut bit) = (0, 0);
-        while bit < 4 {
-            if mask >> bit & 1 == 1 {
-                table[mask][rank] = bit as u8;
-                rank += 1;
-            }
-            bit += 1;
-        }
-        mask += 1;
-    }
-    table
-};
 
 /// Runs the rule on 8 blocks: `row0`, `row1` are 16 cells of the block
 /// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
@@ -164,7 +146,7 @@ pub(crate) fn group8<const RULE: u8>(
         let j = need.trailing_zeros() as usize;
         need &= need - 1;
         let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
-        out[NTH4[mask[j] as usize][rank] as usize][j] += rem[j];
+        out[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
     }
     for j in 0..LANES {
         row0[2 * j] = out[0][j];

@@ -180,6 +180,20 @@ impl Lattice {
         Ok(lattice)
     }
 
+    /// Deterministic benchmark and test data: every cell's mass uniform in
+    /// `0..=max` (by `splitmix64` from `seed`), no obstacle. Panics if the
+    /// total would pass the `u32` limit.
+    pub fn uniform(dims: Dims, max: u32, seed: u64) -> Lattice {
+        let mut z = seed;
+        let mass = (0..dims.len())
+            .map(|_| {
+                z = z.wrapping_add(1);
+                (crate::rule::splitmix64(z) % (max as u64 + 1)) as u32
+            })
+            .collect();
+        Lattice::from_parts(dims, mass, None).expect("uniform masses within the u32 total")
+    }
+
     /// Checks SPEC §1: obstacles empty, total within `u32`.
     pub fn validate(&self) -> Result<()> {
         if let Some(i) = (0..self.mass.len()).find(|&i| self.owner[i] != FREE && self.mass[i] != 0) {
