@@ -9,7 +9,7 @@ use clap::Args;
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Params, Rule};
 use clay_engine::baseline::{BarrierAutomaton, run_with_barriers};
-use clay_engine::{Pool, PoolConfig};
+use clay_engine::{Pool, PoolConfig, RunRequest};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
@@ -142,7 +142,7 @@ fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u
         for _ in 0..repeat {
             let mut l = c.lattice.clone();
             let t0 = Instant::now();
-            pool.run(&mut l, &c.params, 0, c.steps, false, None)?;
+            pool.run(&mut l, RunRequest::steps(&c.params, 0, c.steps))?;
             token.push(t0.elapsed());
             let mut l = c.lattice.clone();
             let t0 = Instant::now();

@@ -13,7 +13,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use clay_core::{AlphaQ16, Params, Rule, npz};
-use clay_engine::{Pool, PoolConfig};
+use clay_engine::{Pool, PoolConfig, RunRequest};
 
 #[derive(Parser)]
 #[command(
@@ -131,7 +131,7 @@ fn run_step(a: StepArgs) -> Result<()> {
     let mut pool = pool(a.io.threads)?;
     let mut state = npz::load(&a.io.input)?.lattice;
     let end = a.io.start_step.checked_add(a.steps).context("invalid parameter `steps`: start + steps overflows")?;
-    pool.run(&mut state, &params, a.io.start_step, end, false, None)?;
+    pool.run(&mut state, RunRequest::steps(&params, a.io.start_step, end - a.io.start_step))?;
     npz::save(&a.io.out, &state)?;
     println!("steps={} total_mass={}", a.steps, state.total_mass());
     Ok(())
@@ -143,7 +143,7 @@ fn run_stabilize(a: StabilizeArgs) -> Result<()> {
     let mut state = npz::load(&a.io.input)?.lattice;
     let end =
         a.io.start_step.checked_add(a.max_steps).context("invalid parameter `max-steps`: start + max overflows")?;
-    let run = pool.run(&mut state, &params, a.io.start_step, end, true, None)?;
+    let run = pool.run(&mut state, RunRequest::until_stable(&params, a.io.start_step, end - a.io.start_step))?;
     npz::save(&a.io.out, &state)?;
     println!("steps={} stable={} total_mass={}", run.steps, run.stable, state.total_mass());
     Ok(())

@@ -7,7 +7,7 @@ use std::hint::black_box;
 use clay_core::rule::splitmix64;
 use clay_core::{Dims, Lattice, Params, Rule};
 use clay_engine::baseline::run_with_barriers;
-use clay_engine::{Pool, PoolConfig};
+use clay_engine::{Pool, PoolConfig, RunRequest};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 
 fn uniform(side: usize) -> Lattice {
@@ -29,7 +29,7 @@ fn scaling(c: &mut Criterion) {
             g.bench_function(format!("token/p{t}"), |b| {
                 b.iter_batched_ref(
                     || lattice.clone(),
-                    |l| black_box(pool.run(l, &p, 0, steps, false, None).unwrap()),
+                    |l| black_box(pool.run(l, RunRequest::steps(&p, 0, steps)).unwrap()),
                     BatchSize::LargeInput,
                 )
             });

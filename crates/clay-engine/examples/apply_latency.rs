@@ -14,12 +14,18 @@ fn main() {
     let mut engine = Engine::new(scene, cfg.params, PoolConfig::new(1)).expect("engine");
     let mut times = Vec::new();
     for k in 0..20_000u32 {
-        let direction = if k % 2 == 0 { Direction::DOWN_2D } else { Direction { positive: true, ..Direction::DOWN_2D } };
+        let direction =
+            if k % 2 == 0 { Direction::DOWN_2D } else { Direction { positive: true, ..Direction::DOWN_2D } };
         let t0 = Instant::now();
         engine.apply(Operation::Move { tool: TOP_PLATE, direction }).expect("the plate moves");
         times.push(t0.elapsed().as_secs_f64() * 1e6);
     }
     times.sort_by(f64::total_cmp);
     let q = |f: f64| times[((times.len() - 1) as f64 * f) as usize];
-    println!("engine.apply(unit move), 256² press2d: p50 {:.1} µs, p99 {:.1} µs, max {:.1} µs", q(0.5), q(0.99), q(1.0));
+    println!(
+        "engine.apply(unit move), 256² press2d: p50 {:.1} µs, p99 {:.1} µs, max {:.1} µs",
+        q(0.5),
+        q(0.99),
+        q(1.0)
+    );
 }

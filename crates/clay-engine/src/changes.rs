@@ -10,6 +10,7 @@ pub const BAND_ROWS: usize = 8;
 
 /// Per band, one more than the last step (or operation boundary) at which
 /// something in it changed; 0 = never since the log began.
+#[derive(Debug)]
 pub struct ChangeLog {
     bands: Vec<AtomicU64>,
     layers: usize,

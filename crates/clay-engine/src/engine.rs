@@ -9,7 +9,7 @@ use clay_core::{Lattice, OpOutcome, Operation, Params, Scene, Stabilization};
 
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
-use crate::pool::{Pool, PoolConfig};
+use crate::pool::{Pool, PoolConfig, RunRequest};
 
 pub struct Engine {
     scene: Scene,
@@ -108,14 +108,14 @@ impl Engine {
     fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {
         self.check()?;
         let end = self.step.checked_add(steps).ok_or_else(|| EngineError::param("steps", "step counter overflow"))?;
-        let result = self.pool.run(
-            self.scene.lattice_mut(),
-            &self.params,
-            self.step,
+        let req = RunRequest {
+            params: &self.params,
+            start: self.step,
             end,
-            detect_stability,
-            Some(&self.changes),
-        );
+            until_stable: detect_stability,
+            changes: Some(&self.changes),
+        };
+        let result = self.pool.run(self.scene.lattice_mut(), req);
         match result {
             Ok(run) => {
                 self.step += run.steps;

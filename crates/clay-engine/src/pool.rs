@@ -40,6 +40,33 @@ impl PoolConfig {
 /// Token polls before a waiting worker blocks (about 20 µs).
 const SPIN_ROUNDS: u32 = 4096;
 
+/// What one run does: steps `start .. end`, or fewer when `until_stable`
+/// and the lattice turns stable (SPEC §3) first; `changes`, if given, learns
+/// which row bands each step changed.
+#[derive(Clone, Copy, Debug)]
+pub struct RunRequest<'a> {
+    pub params: &'a Params,
+    pub start: u64,
+    pub end: u64,
+    pub until_stable: bool,
+    pub changes: Option<&'a ChangeLog>,
+}
+
+impl<'a> RunRequest<'a> {
+    /// Exactly `count` steps from `start`.
+    pub fn steps(params: &'a Params, start: u64, count: u64) -> RunRequest<'a> {
+        RunRequest { params, start, end: start.saturating_add(count), until_stable: false, changes: None }
+    }
+    /// From `start` until stable, at most `max_steps` steps.
+    pub fn until_stable(params: &'a Params, start: u64, max_steps: u64) -> RunRequest<'a> {
+        RunRequest { until_stable: true, ..RunRequest::steps(params, start, max_steps) }
+    }
+    /// Records the changed row bands in `changes`.
+    pub fn tracking(self, changes: &'a ChangeLog) -> RunRequest<'a> {
+        RunRequest { changes: Some(changes), ..self }
+    }
+}
+
 /// A token: "boundary done with step `.0`".
 #[derive(Clone, Copy, Debug)]
 struct Token(u64);
@@ -126,33 +153,15 @@ impl Pool {
         self.config.threads
     }
 
-    /// Runs steps `start .. end` of `lattice` on the workers, with the
-    /// balanced split, or stops early once stable if `detect_stability`.
-    pub fn run(
-        &mut self,
-        lattice: &mut Lattice,
-        params: &Params,
-        start: u64,
-        end: u64,
-        detect_stability: bool,
-        changes: Option<&ChangeLog>,
-    ) -> Result<Stabilization> {
+    /// Runs `req` on `lattice` with the balanced split.
+    pub fn run(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<Stabilization> {
         let split = Split::balanced(lattice.dims().layers(), self.config.threads);
-        self.run_split(lattice, params, start, end, detect_stability, changes, split)
+        self.run_split(lattice, req, split)
     }
 
     /// [`Pool::run`] with a given split (at most `threads` layers).
-    #[allow(clippy::too_many_arguments)]
-    pub fn run_split(
-        &mut self,
-        lattice: &mut Lattice,
-        params: &Params,
-        start: u64,
-        end: u64,
-        detect_stability: bool,
-        changes: Option<&ChangeLog>,
-        split: Split,
-    ) -> Result<Stabilization> {
+    pub fn run_split(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<Stabilization> {
+        let RunRequest { params, start, end, until_stable: detect_stability, changes } = req;
         if let Some(why) = &self.failed {
             return Err(EngineError::Poisoned(why.clone()));
         }
@@ -254,7 +263,7 @@ impl Automaton for Pool {
         start: u64,
         max_steps: u64,
     ) -> clay_core::Result<Stabilization> {
-        self.run(lattice, p, start, start.saturating_add(max_steps), true, None)
+        self.run(lattice, RunRequest::until_stable(p, start, max_steps))
             .map_err(|e| ClayError::Automaton(e.to_string()))
     }
 }

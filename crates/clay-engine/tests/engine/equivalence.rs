@@ -6,7 +6,7 @@ use clay_core::rule::{AlphaQ16, Params, Rule};
 use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
 use clay_core::{Dims, Scene, step};
 use clay_engine::net::Split;
-use clay_engine::{Engine, Pool, PoolConfig};
+use clay_engine::{Engine, Pool, PoolConfig, RunRequest};
 use proptest::prelude::*;
 
 use crate::random_lattice;
@@ -51,13 +51,13 @@ proptest! {
         let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
         let split = split_from(dims.layers(), &cuts, threads);
         let mut got = lattice.clone();
-        let run = pool.run_split(&mut got, &p, start, start + steps, false, None, split.clone()).unwrap();
+        let run = pool.run_split(&mut got, RunRequest::steps(&p, start, steps), split.clone()).unwrap();
         prop_assert_eq!(run.steps, steps);
         prop_assert_eq!(got.mass(), want.mass(), "split {:?}", split.bounds());
         prop_assert_eq!(got.total_mass(), lattice.total_mass());
         // The balanced split too, on the same pool (a second run).
         let mut balanced = lattice.clone();
-        pool.run(&mut balanced, &p, start, start + steps, false, None).unwrap();
+        pool.run(&mut balanced, RunRequest::steps(&p, start, steps)).unwrap();
         prop_assert_eq!(balanced.mass(), want.mass());
     }
 
@@ -71,7 +71,7 @@ proptest! {
         let want_run = step::stabilize(&mut want, &p, start, cap);
         let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
         let mut got = lattice.clone();
-        let got_run = pool.run(&mut got, &p, start, start + cap, true, None).unwrap();
+        let got_run = pool.run(&mut got, RunRequest::until_stable(&p, start, cap)).unwrap();
         prop_assert_eq!(got_run, want_run);
         prop_assert_eq!(got.mass(), want.mass());
     }

@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use clay_core::rule::{Params, Rule};
 use clay_core::{Dims, Scene, step};
-use clay_engine::{Engine, EngineError, Pool, PoolConfig};
+use clay_engine::{Engine, EngineError, Pool, PoolConfig, RunRequest};
 
 use crate::random_lattice;
 
@@ -29,8 +29,8 @@ fn a_panicking_worker_is_an_error_not_a_hang() {
             let mut pool = Pool::new(cfg).unwrap();
             let mut lattice = random_lattice(Dims::new2(40, 64).unwrap(), 100, 1, false);
             let p = Params::new(Rule::Prorata, 100);
-            let first = pool.run(&mut lattice, &p, 0, 50, false, None);
-            let second = pool.run(&mut lattice, &p, 50, 60, false, None);
+            let first = pool.run(&mut lattice, RunRequest::steps(&p, 0, 50));
+            let second = pool.run(&mut lattice, RunRequest::steps(&p, 50, 10));
             (first, second)
         });
         match result.0 {
@@ -86,7 +86,7 @@ fn random_yields_and_sleeps_change_no_bit() {
                 cfg.jitter = true;
                 let mut pool = Pool::new(cfg).unwrap();
                 let mut got = lattice.clone();
-                let got_run = pool.run(&mut got, &p, 3, 303, true, None).unwrap();
+                let got_run = pool.run(&mut got, RunRequest::until_stable(&p, 3, 300)).unwrap();
                 assert_eq!(got_run, want_run, "{rule} with {threads} threads");
                 assert_eq!(got, want, "{rule} with {threads} threads");
             }
