@@ -328,3 +328,27 @@ async fn clayd_drains_and_exits_on_sigterm() {
         .unwrap();
     assert!(exit.success(), "{exit:?}");
 }
+
+#[tokio::test]
+async fn uploads_are_checked_against_the_cell_limit_before_decoding() {
+    let limits = Limits { max_cells_per_session: 64 * 64, ..Limits::default() };
+    let server = TestServer::start(ServerConfig { limits, ..ServerConfig::default() }).await;
+    let mut c = server.client().await;
+    let big = clay_core::npz::to_bytes(&clay_core::Lattice::new(clay_core::Dims::new2(512, 512).unwrap())).unwrap();
+    let req = |npz: Vec<u8>| pb::CreateSessionRequest {
+        // T above every mass: the uploaded state is already stable.
+        params: params(pb::Rule::Prorata, 100),
+        threads: 1,
+        initial: Some(pb::create_session_request::Initial::Npz(npz)),
+    };
+    let e = c.create_session(req(big)).await.unwrap_err();
+    assert_eq!(e.code(), Code::InvalidArgument);
+    assert!(e.message().contains("npz") && e.message().contains("cells"), "{}", e.message());
+    let mut small = clay_core::Lattice::new(clay_core::Dims::new2(32, 16).unwrap());
+    small.set_mass([3, 4, 0], 77).unwrap();
+    let ok = c.create_session(req(clay_core::npz::to_bytes(&small).unwrap())).await.unwrap().into_inner();
+    assert_eq!(ok.info.unwrap().total_mass, 77);
+    let back = export(&mut c, &ok.session_id, &ok.viewer_token).await;
+    assert!(same_state(&back, &small));
+    server.shutdown().await;
+}

@@ -128,3 +128,27 @@ pub fn to_bytes(lattice: &Lattice) -> Result<Vec<u8>> {
 pub fn from_bytes(bytes: &[u8]) -> Result<StateFile> {
     read_state(std::io::Cursor::new(bytes))
 }
+
+/// Room for an `.npy` header beside the data.
+const NPY_HEADER_SLACK: u64 = 64 * 1024;
+
+/// Decodes `.npz` bytes from an untrusted source: before anything is
+/// decompressed, every array's uncompressed size (from the zip directory)
+/// must fit a lattice of at most `max_cells` cells, so a small upload cannot
+/// expand into a huge allocation.
+pub fn from_bytes_limited(bytes: &[u8], max_cells: usize) -> Result<StateFile> {
+    let mut zip = zip::ZipArchive::new(std::io::Cursor::new(bytes))
+        .map_err(|e| ClayError::StateFile(format!("not an .npz archive: {e}")))?;
+    let limit = 4 * max_cells as u64 + NPY_HEADER_SLACK;
+    for i in 0..zip.len() {
+        let entry = zip.by_index_raw(i).map_err(|e| ClayError::StateFile(format!("not an .npz archive: {e}")))?;
+        if entry.size() > limit {
+            return Err(ClayError::StateFile(format!(
+                "array `{}` holds {} bytes, more than a lattice of {max_cells} cells needs",
+                entry.name().trim_end_matches(".npy"),
+                entry.size()
+            )));
+        }
+    }
+    read_state(std::io::Cursor::new(bytes))
+}

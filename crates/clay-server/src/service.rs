@@ -134,9 +134,11 @@ impl ClayService {
                 cfg.m0 = if s.m0 == 0 { 50 } else { s.m0 };
                 setup(&cfg).map_err(|e| ServiceError::invalid("scenario", e))?.scene
             }
-            Initial::Npz(bytes) => {
-                Scene::new(npz::from_bytes(bytes).map_err(|e| ServiceError::invalid("npz", e))?.lattice)
-            }
+            Initial::Npz(bytes) => Scene::new(
+                npz::from_bytes_limited(bytes, self.limits.max_cells_per_session)
+                    .map_err(|e| ServiceError::invalid("npz", e))?
+                    .lattice,
+            ),
             Initial::Empty(e) => {
                 let sides: Vec<usize> = e.sides.iter().map(|&s| s as usize).collect();
                 let dims = Dims::from_sides(&sides).map_err(|e| ServiceError::invalid("empty.sides", e))?;

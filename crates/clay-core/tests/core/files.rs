@@ -108,3 +108,15 @@ fn sizes_are_validated() {
     assert!(Dims::new3(1 << 20, 1 << 20, 1 << 20).is_err());
     assert!(Lattice::from_parts(Dims::new2(2, 2).unwrap(), vec![0; 3], None).is_err());
 }
+
+#[test]
+fn untrusted_uploads_are_checked_before_they_are_decompressed() {
+    // 1000×1000 zeros compress to almost nothing, but decode to 4 MB.
+    let l = Lattice::new(Dims::new2(1000, 1000).unwrap());
+    let bytes = npz::to_bytes(&l).unwrap();
+    assert!(bytes.len() < 100_000, "{} bytes", bytes.len());
+    let e = npz::from_bytes_limited(&bytes, 10_000).unwrap_err();
+    assert!(matches!(e, ClayError::StateFile(_)) && e.to_string().contains("mass"), "{e}");
+    assert_eq!(npz::from_bytes_limited(&bytes, 1_000_000).unwrap().lattice, l);
+    assert!(npz::from_bytes_limited(b"junk", 10).is_err());
+}
