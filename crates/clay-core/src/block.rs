@@ -116,7 +116,7 @@ pub(crate) fn redistribute(p: &Params, m: &mut [u32; MAX_MEMBERS], count: usize,
                 if absorbance > 0 {
                     for (k, mk) in m.iter_mut().enumerate().take(count) {
                         if is_acc(k) {
-                            let g = div_exact(excess * (t - *mk) as u64, absorbance);
+                            let g = floor_div(excess * (t - *mk) as u64, absorbance);
                             *mk += g as u32;
                             placed += g;
                         }
@@ -140,8 +140,8 @@ pub(crate) fn redistribute(p: &Params, m: &mut [u32; MAX_MEMBERS], count: usize,
     true
 }
 
-/// `⌊num / den⌋` for `den ≥ 1`.
+/// `⌊num / den⌋`; the caller has checked `den > 0` for the whole block, once.
 #[inline(always)]
-fn div_exact(num: u64, den: u64) -> u64 {
+fn floor_div(num: u64, den: u64) -> u64 {
     num / den
 }

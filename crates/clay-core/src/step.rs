@@ -33,12 +33,6 @@ pub struct LayerOutcome {
     pub moved: bool,
 }
 
-impl LayerOutcome {
-    pub fn merge(self, other: LayerOutcome) -> LayerOutcome {
-        LayerOutcome { moved: self.moved | other.moved }
-    }
-}
-
 /// Runs step `step` on the blocks of layers `first_layer .. first_layer + n`,
 /// where `mass` and `owner` hold exactly those layers (`n · layer_len` cells).
 /// Both ends of the range must be block boundaries of this step

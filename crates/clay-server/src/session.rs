@@ -243,8 +243,15 @@ impl Actor {
     fn handle(&mut self, cmd: Command) {
         match cmd {
             Command::Apply { commands, reply } => {
-                let acks = commands.iter().map(|c| self.apply_one(c)).collect();
-                self.publish(true);
+                let acks: Vec<pb::Ack> = commands.iter().map(|c| self.apply_one(c)).collect();
+                // A stable result is published at once (nothing else will
+                // publish it); an unstable one at the usual rate, since the
+                // run that follows publishes again and surely at stability.
+                // Publishing copies the lattice, so a burst of strokes on a
+                // big lattice must not copy it once per stroke.
+                if acks.iter().any(|a| !a.refused) {
+                    self.publish(self.engine.is_stable());
+                }
                 let _ = reply.send(acks);
             }
             Command::RunUntilStable { max_steps, reply } => {
