@@ -241,15 +241,52 @@ pub enum OpOutcome {
 }
 
 /// A lattice with the tools on it: what a history's operations act on.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Scene {
     lattice: Lattice,
     tools: Vec<Option<Tool>>,
+    /// The span of linear indices written since the last `take_touched`.
+    touched: Option<(usize, usize)>,
 }
+
+/// Two scenes are equal when their lattices and tools are (the touched span
+/// is bookkeeping).
+impl PartialEq for Scene {
+    fn eq(&self, other: &Scene) -> bool {
+        self.lattice == other.lattice && self.tools == other.tools
+    }
+}
+impl Eq for Scene {}
 
 impl Scene {
     pub fn new(lattice: Lattice) -> Scene {
-        Scene { lattice, tools: Vec::new() }
+        Scene { lattice, tools: Vec::new(), touched: None }
+    }
+
+    /// The span `(first, last)` of linear indices that operations wrote
+    /// since the last call (conservative: everything between may be
+    /// unchanged), and forgets it. What a caller needs to know which rows
+    /// to show again, without comparing the whole lattice.
+    pub fn take_touched(&mut self) -> Option<(usize, usize)> {
+        self.touched.take()
+    }
+
+    fn touch(&mut self, i: usize) {
+        self.touched = Some(match self.touched {
+            None => (i, i),
+            Some((lo, hi)) => (lo.min(i), hi.max(i)),
+        });
+    }
+
+    fn set_owner(&mut self, i: usize, code: u8) {
+        self.touch(i);
+        self.lattice.owner_mut()[i] = code;
+    }
+
+    fn update_mass(&mut self, i: usize, f: impl FnOnce(u32) -> u32) {
+        self.touch(i);
+        let m = &mut self.lattice.mass_mut()[i];
+        *m = f(*m);
     }
     pub fn lattice(&self) -> &Lattice {
         &self.lattice
@@ -319,7 +356,7 @@ impl Scene {
             }
         }
         for &i in &cells {
-            self.lattice.owner_mut()[i] = id.owner_code();
+            self.set_owner(i, id.owner_code());
         }
         if self.tools.len() <= id.0 as usize {
             self.tools.resize(id.0 as usize + 1, None);
@@ -393,16 +430,16 @@ impl Scene {
         // Validated: now mutate.
         let old_cells = tool.cells_at(&dims, before);
         for i in old_cells {
-            self.lattice.owner_mut()[i] = FREE;
+            self.set_owner(i, FREE);
         }
         for &i in &target_cells {
-            self.lattice.owner_mut()[i] = code;
+            self.set_owner(i, code);
         }
         for &(c, _, m) in &transfers {
-            self.lattice.mass_mut()[c] -= m;
+            self.update_mass(c, |v| v - m);
         }
         for (_, t, m) in transfers {
-            self.lattice.mass_mut()[t] += m;
+            self.update_mass(t, |v| v + m);
         }
         self.tools[id.0 as usize].as_mut().expect("tool checked above").position = after;
         Ok(())
@@ -450,7 +487,7 @@ impl Scene {
         let dims = self.lattice.dims();
         let tool = self.existing(id)?;
         for i in tool.cells_at(&dims, tool.position) {
-            self.lattice.owner_mut()[i] = FREE;
+            self.set_owner(i, FREE);
         }
         self.tools[id.0 as usize] = None;
         Ok(OpOutcome::Removed)
@@ -470,7 +507,7 @@ impl Scene {
             return Err(ClayError::MassOverflow { total });
         }
         for i in cells {
-            self.lattice.mass_mut()[i] += amount;
+            self.update_mass(i, |v| v + amount);
         }
         Ok(OpOutcome::Deposited { added })
     }
@@ -480,7 +517,7 @@ impl Scene {
         let mut removed = 0u64;
         for i in cells {
             removed += self.lattice.mass()[i] as u64;
-            self.lattice.mass_mut()[i] = 0;
+            self.update_mass(i, |_| 0);
         }
         Ok(OpOutcome::Carved { removed })
     }

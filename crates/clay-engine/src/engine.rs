@@ -86,19 +86,11 @@ impl Engine {
     /// changes nothing. Accepted operations are recorded in the history.
     pub fn apply(&mut self, op: Operation) -> Result<OpOutcome> {
         self.check()?;
-        let before = self.scene.lattice().clone();
+        self.scene.take_touched();
         let outcome = self.scene.apply(&op)?;
-        let after = self.scene.lattice();
-        let ll = after.dims().layer_len();
-        let mut changed_any = false;
-        for row in 0..after.dims().layers() {
-            let r = row * ll..(row + 1) * ll;
-            if before.mass()[r.clone()] != after.mass()[r.clone()] || before.owner()[r.clone()] != after.owner()[r] {
-                self.changes.mark(row..row + 1, self.step);
-                changed_any = true;
-            }
-        }
-        if changed_any {
+        if let Some((lo, hi)) = self.scene.take_touched() {
+            let ll = self.scene.lattice().dims().layer_len();
+            self.changes.mark(lo / ll..hi / ll + 1, self.step);
             self.stable = false;
         }
         self.history.record(self.step, op);

@@ -182,3 +182,22 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn operations_report_the_span_they_wrote() {
+    let mut scene = Scene::new(Lattice::new(Dims::new2(8, 8).unwrap()));
+    assert_eq!(scene.take_touched(), None);
+    scene.deposit(&bx([2, 3, 0], [2, 2, 1]), 5).unwrap();
+    let d = scene.lattice().dims();
+    assert_eq!(scene.take_touched(), Some((d.index([2, 3, 0]), d.index([3, 4, 0]))));
+    assert_eq!(scene.take_touched(), None, "taking forgets");
+    // A refused operation writes nothing.
+    assert!(scene.place(ToolId(0), bx([2, 3, 0], [1, 1, 1])).is_err());
+    assert_eq!(scene.take_touched(), None);
+    // A push writes the tool's old and new cells and the pushed clay's target.
+    scene.place(ToolId(0), bx([2, 5, 0], [2, 1, 1])).unwrap();
+    scene.take_touched();
+    scene.unit_move(ToolId(0), DOWN).unwrap();
+    let (lo, hi) = scene.take_touched().unwrap();
+    assert!(lo <= d.index([2, 3, 0]) && hi >= d.index([3, 5, 0]), "{lo}..={hi}");
+}
