@@ -11,7 +11,10 @@
 //! in `f64`, and the floor of a correctly rounded quotient is exact whenever
 //! `num + A < 2^53` (a non-integer quotient sits at least `1/A` below the
 //! next integer, more than the rounding error `(q+1)·2^-53`). The same holds
-//! for `x / n`. Measured: an estimate through `1/A` with an integer
+//! for `x / n`. Quotients leave f64 through `floor_to_u32`, a bit trick
+//! with no conversion instruction: AVX2 has none from f64 to u32, and the
+//! plain cast runs lane by lane (this alone took pro-rata from 248 to 302 M
+//! cell-updates/s). Measured: an estimate through `1/A` with an integer
 //! correction is slower here, since AVX2 has no 64-bit lane multiply; so is
 //! an f32 variant for small masses (8 lanes per division).
 //! The property tests compare this kernel with the plain reference.
@@ -24,6 +27,17 @@ use crate::full_block::{NTH, mod_small};
 use crate::rule::{Params, Rule, block_hash};
 
 pub(crate) const LANES: usize = 8;
+
+/// `⌊x⌋` as an integer, for `0 ≤ x < 2^32`, with no conversion
+/// instruction: adding 2^52 to an integer-valued double puts the integer in
+/// the low mantissa bits (exactly, since it is below 2^52), and subtracting
+/// the bits of 2^52 leaves it. AVX2 has no f64 → u32 conversion, so the plain
+/// `as u32` is done lane by lane; this is one add and one integer subtract.
+#[inline(always)]
+fn floor_to_u32(x: f64) -> u32 {
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
+    ((x.floor() + TWO_52).to_bits() - TWO_52.to_bits()) as u32
+}
 
 /// Runs the rule on 8 blocks: `row0`, `row1` are 16 cells of the block
 /// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
@@ -80,14 +94,15 @@ pub(crate) fn group8<const RULE: u8>(
         }
         let mut equal = [0u32; LANES];
         for j in 0..LANES {
-            equal[j] = (excess[j] as f64 / n[j].max(1) as f64) as u32;
+            equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
         }
         let mut placed = [0u32; LANES];
         for l in 0..4 {
             for j in 0..LANES {
                 let ab = t - c[l][j].min(t);
                 // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
-                let q = ((excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64) as u32;
+                let x = (excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64;
+                let q = floor_to_u32(x);
                 let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
                 gain[l][j] = g;
                 placed[j] += g;
@@ -112,7 +127,7 @@ pub(crate) fn group8<const RULE: u8>(
         }
         let mut share = [0u32; LANES];
         for j in 0..LANES {
-            share[j] = (given[j] as f64 / n[j].max(1) as f64) as u32;
+            share[j] = floor_to_u32(given[j] as f64 / n[j].max(1) as f64);
             rem[j] = given[j] - share[j] * n[j];
             moved[j] = active[j] & (given[j] > 0) as u32;
         }
@@ -155,4 +170,31 @@ pub(crate) fn group8<const RULE: u8>(
         row1[2 * j + 1] = out[3][j];
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::floor_to_u32;
+
+    #[test]
+    fn floor_to_u32_is_exact_over_the_whole_range() {
+        for (x, want) in [
+            (0.0, 0),
+            (0.999_999, 0),
+            (1.0, 1),
+            (7.5, 7),
+            (65_535.999, 65_535),
+            (2_147_483_648.0, 2_147_483_648),
+            (4_294_967_294.75, 4_294_967_294),
+            (4_294_967_295.0, u32::MAX),
+        ] {
+            assert_eq!(floor_to_u32(x), want, "{x}");
+        }
+        let mut z = 3u64;
+        for _ in 0..100_000 {
+            z = crate::rule::splitmix64(z);
+            let (num, den) = (z >> 32, (z & 0xFFFF).max(1));
+            assert_eq!(floor_to_u32(num as f64 / den as f64) as u64, num / den);
+        }
+    }
 }
