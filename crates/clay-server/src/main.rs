@@ -17,16 +17,22 @@ struct Args {
     /// Address for Prometheus metrics over HTTP (`/metrics`); off if unset.
     #[arg(long, env = "CLAYD_METRICS_ADDR")]
     metrics_addr: Option<SocketAddr>,
+    /// Sessions the server holds at once.
     #[arg(long, env = "CLAYD_MAX_SESSIONS", default_value_t = 64)]
     max_sessions: usize,
+    /// Lattice cells one session may have.
     #[arg(long, env = "CLAYD_MAX_CELLS_PER_SESSION", default_value_t = 1 << 25)]
     max_cells_per_session: usize,
+    /// Lattice cells of all sessions together.
     #[arg(long, env = "CLAYD_MAX_CELLS_TOTAL", default_value_t = 1 << 27)]
     max_cells_total: usize,
+    /// Worker threads one session may ask for.
     #[arg(long, env = "CLAYD_MAX_THREADS_PER_SESSION", default_value_t = 16)]
     max_threads_per_session: usize,
+    /// Concurrent Watch streams per session.
     #[arg(long, env = "CLAYD_MAX_VIEWERS_PER_SESSION", default_value_t = 32)]
     max_viewers_per_session: u64,
+    /// Largest gRPC message either way (state uploads, exports).
     #[arg(long, env = "CLAYD_MAX_MESSAGE_BYTES", default_value_t = 64 << 20)]
     max_message_bytes: usize,
     /// Seconds that streams get to end after SIGINT/SIGTERM.
