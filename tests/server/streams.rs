@@ -235,3 +235,68 @@ async fn shutdown_drains_and_ends_streams() {
     let end = tokio::time::timeout(LIMIT, async { while let Some(Ok(_)) = frames.next().await {} }).await;
     assert!(end.is_ok());
 }
+
+#[tokio::test]
+async fn three_d_sessions_are_watched_by_slice_or_whole_volume() {
+    let server = TestServer::start(ServerConfig::default()).await;
+    let mut c = server.client().await;
+    let s = c
+        .create_session(pb::CreateSessionRequest {
+            params: crate::params(pb::Rule::Prorata, 100),
+            threads: 2,
+            initial: Some(pb::create_session_request::Initial::Scenario(pb::ScenarioInit {
+                name: "cube-big-plate".into(),
+                size: 24,
+                m0: 0,
+            })),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    let total = s.info.as_ref().unwrap().total_mass;
+    let watch = |slice: Option<pb::SliceSpec>, downsample: u32| pb::WatchRequest {
+        session_id: s.session_id.clone(),
+        max_fps: 30.0,
+        slice,
+        downsample,
+    };
+    let first = |mut st: tonic::Streaming<pb::Frame>| async move { st.next().await.unwrap().unwrap() };
+    // Default: the plane y = ny/2, x across, z up.
+    let f = first(c.watch(authed(watch(None, 0), &s.viewer_token)).await.unwrap().into_inner()).await;
+    assert_eq!((f.width, f.height), (24, 24));
+    // The whole volume: rows run over y, then z; it holds all the clay.
+    let f = first(
+        c.watch(authed(watch(Some(pb::SliceSpec { full_volume: true, axis: 0, index: None }), 0), &s.viewer_token))
+            .await
+            .unwrap()
+            .into_inner(),
+    )
+    .await;
+    assert_eq!((f.width, f.height), (24, 24 * 24));
+    let mut grid = None;
+    apply_frame(&mut grid, &f).unwrap();
+    assert_eq!(grid.unwrap().mass.iter().map(|&m| m as u64).sum::<u64>(), total);
+    // A plane across x, downsampled by 2.
+    let f = first(
+        c.watch(authed(
+            watch(Some(pb::SliceSpec { full_volume: false, axis: pb::Axis::X as i32, index: Some(12) }), 2),
+            &s.viewer_token,
+        ))
+        .await
+        .unwrap()
+        .into_inner(),
+    )
+    .await;
+    assert_eq!((f.width, f.height), (12, 12));
+    // Out-of-range planes are refused, naming the field.
+    let e = c
+        .watch(authed(
+            watch(Some(pb::SliceSpec { full_volume: false, axis: pb::Axis::Z as i32, index: Some(24) }), 0),
+            &s.viewer_token,
+        ))
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument);
+    assert!(e.message().contains("slice.index"), "{}", e.message());
+    server.shutdown().await;
+}
