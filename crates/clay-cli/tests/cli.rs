@@ -78,17 +78,22 @@ fn stabilize_prints_the_spec_last_line() {
     let mut want = l.clone();
     let run = step::stabilize(&mut want, &Params::new(Rule::Bingham, 50), 0, 100_000);
     assert!(run.stable);
-    let o = clay(&[
-        "stabilize",
-        "--in",
-        input.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--rule",
-        "bingham",
-        "--threshold",
-        "50",
-    ]);
+    let stabilize = |extra: &[&str]| {
+        let mut args = vec![
+            "stabilize",
+            "--in",
+            input.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--rule",
+            "bingham",
+            "--threshold",
+            "50",
+        ];
+        args.extend_from_slice(extra);
+        clay(&args)
+    };
+    let o = stabilize(&[]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         stdout(&o).lines().last().unwrap(),
@@ -96,19 +101,7 @@ fn stabilize_prints_the_spec_last_line() {
     );
     assert_eq!(npz::load(&out).unwrap().lattice, want);
     // A cap too small to stabilize is reported as such.
-    let o = clay(&[
-        "stabilize",
-        "--in",
-        input.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--rule",
-        "bingham",
-        "--threshold",
-        "50",
-        "--max-steps",
-        "1",
-    ]);
+    let o = stabilize(&["--max-steps", "1"]);
     assert_eq!(stdout(&o).lines().last().unwrap(), format!("steps=1 stable=false total_mass={}", l.total_mass()));
 }
 
