@@ -9,7 +9,7 @@ use clay_core::{Lattice, OpOutcome, Operation, Params, Scene, Stabilization};
 
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
-use crate::pool::{Pool, PoolConfig, RunRequest};
+use crate::pool::{Pool, PoolConfig, RunOutcome, RunRequest};
 
 pub struct Engine {
     scene: Scene,
@@ -98,6 +98,10 @@ impl Engine {
     }
 
     fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {
+        self.run_pool_outcome(steps, detect_stability, false).map(RunOutcome::stabilization)
+    }
+
+    fn run_pool_outcome(&mut self, steps: u64, detect_stability: bool, quiet_before: bool) -> Result<RunOutcome> {
         self.check()?;
         let end = self.step.checked_add(steps).ok_or_else(|| EngineError::param("steps", "step counter overflow"))?;
         let req = RunRequest {
@@ -105,9 +109,10 @@ impl Engine {
             start: self.step,
             end,
             until_stable: detect_stability,
+            quiet_before,
             changes: Some(&self.changes),
         };
-        let result = self.pool.run(self.scene.lattice_mut(), req);
+        let result = self.pool.run_outcome(self.scene.lattice_mut(), req);
         match result {
             Ok(run) => {
                 self.step += run.steps;
@@ -140,6 +145,33 @@ impl Engine {
         let run = self.run_pool(max_steps, true)?;
         self.stable = run.stable;
         Ok(run)
+    }
+
+    /// One slice of a run to stability that may have begun in an earlier
+    /// slice: at most `max_steps` steps, ending early at SPEC §3 stability.
+    /// `quiet_before` says that the step before this slice belongs to the
+    /// same run and moved nothing, so one quiet step completes the two.
+    /// Unlike [`Engine::run_until_stable`], it runs even if the engine is
+    /// stable: the caller (a session, SPEC §8) decides when a run begins.
+    pub fn run_slice(&mut self, max_steps: u64, quiet_before: bool) -> Result<RunOutcome> {
+        let run = self.run_pool_outcome(max_steps, true, quiet_before)?;
+        self.stable = run.stable;
+        Ok(run)
+    }
+
+    /// SPEC §8 creation: a fresh engine whose first run ended stable after
+    /// exactly two steps was at rest from the start (steps 0 and 1 moved
+    /// nothing, so they changed nothing): its counter goes back to 0, as if
+    /// no step had run. Refused in any other situation.
+    pub fn rewind_initial_quiet_steps(&mut self) -> Result<()> {
+        if !(self.stable && self.step == 2 && self.history.entries.is_empty()) {
+            return Err(EngineError::param(
+                "rewind",
+                "only a fresh engine that became stable in its first two steps is at rest at step 0",
+            ));
+        }
+        self.step = 0;
+        Ok(())
     }
 
     /// After a failed run the lattice may be half-stepped. Rebuilds the state

@@ -24,6 +24,9 @@ pub(crate) struct StepLedger {
     /// The first step not to run: lowered when stability is seen.
     stop_at: AtomicU64,
     stable_at: AtomicU64,
+    /// The step before `start` ran quiet in the same run to stability (a
+    /// run sliced in time): then a quiet `start` already completes §3.
+    quiet_before: bool,
     /// Wakes every worker when the stop point moves, so that one waiting
     /// for a token that will never come gives up at once.
     wake: Vec<Sender<()>>,
@@ -34,10 +37,24 @@ fn pack(rel: u64, reports: u64, moved: bool) -> u64 {
 }
 
 impl StepLedger {
+    #[cfg(test)]
     pub(crate) fn new(start: u64, end: u64, workers: usize, wake: Vec<Sender<()>>) -> StepLedger {
+        StepLedger::continuing(start, end, workers, wake, false)
+    }
+
+    /// A ledger for a run that goes on from an earlier slice of the same run
+    /// to stability, whose last step was quiet if `quiet_before`.
+    pub(crate) fn continuing(
+        start: u64,
+        end: u64,
+        workers: usize,
+        wake: Vec<Sender<()>>,
+        quiet_before: bool,
+    ) -> StepLedger {
         debug_assert!(workers <= MAX_WORKERS);
         StepLedger {
             start,
+            quiet_before,
             workers: workers as u64,
             slots: (0..RING).map(|_| AtomicU64::new(u64::MAX)).collect(),
             stop_at: AtomicU64::new(end),
@@ -74,7 +91,8 @@ impl StepLedger {
                 Err(actual) => cur = actual,
             }
         };
-        if (done >> 1) & 0x7FFF_FFFF == self.workers && done & 1 == 0 && rel >= 1 && self.quiet(rel - 1) {
+        let before_quiet = if rel == 0 { self.quiet_before } else { self.quiet(rel - 1) };
+        if (done >> 1) & 0x7FFF_FFFF == self.workers && done & 1 == 0 && before_quiet {
             self.stable_at.fetch_min(s, Ordering::AcqRel);
             self.stop_at.fetch_min(s + 1, Ordering::AcqRel);
             self.wake_all();
@@ -92,6 +110,11 @@ impl StepLedger {
             // A full channel already holds a wake-up: nothing lost.
             let _ = w.try_send(());
         }
+    }
+
+    /// Whether every worker reported step `s` of this run and none moved.
+    pub(crate) fn step_was_quiet(&self, s: u64) -> bool {
+        s >= self.start && self.quiet(s - self.start)
     }
 
     /// Whether every worker reported relative step `rel` and none moved.
@@ -133,5 +156,18 @@ mod tests {
             l.report(s, false);
         }
         assert_eq!(l.stable_at(), Some(1));
+    }
+
+    #[test]
+    fn a_quiet_step_before_the_slice_counts() {
+        let l = StepLedger::continuing(7, 100, 1, Vec::new(), true);
+        l.report(7, false);
+        assert_eq!(l.stable_at(), Some(7), "step 6 (last slice) and 7 are two quiet steps");
+        let l = StepLedger::continuing(7, 100, 1, Vec::new(), false);
+        l.report(7, false);
+        assert_eq!(l.stable_at(), None);
+        assert!(l.step_was_quiet(7));
+        l.report(8, true);
+        assert!(!l.step_was_quiet(8));
     }
 }

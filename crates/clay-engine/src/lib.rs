@@ -29,4 +29,4 @@ mod shared;
 pub use engine::Engine;
 pub use error::{EngineError, Result};
 pub use ledger::MAX_WORKERS;
-pub use pool::{Pool, PoolConfig, RunRequest};
+pub use pool::{Pool, PoolConfig, RunOutcome, RunRequest};

@@ -49,13 +49,40 @@ pub struct RunRequest<'a> {
     pub start: u64,
     pub end: u64,
     pub until_stable: bool,
+    /// With `until_stable`: step `start − 1` ran quiet in the same run to
+    /// stability (an earlier slice), so a quiet `start` already ends it.
+    pub quiet_before: bool,
     pub changes: Option<&'a ChangeLog>,
+}
+
+/// What a run did, with what the next slice of the same run to stability
+/// needs to know.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunOutcome {
+    pub steps: u64,
+    pub stable: bool,
+    /// Whether the last step run moved no block (meaningful with
+    /// `until_stable`; always true when `stable`).
+    pub last_quiet: bool,
+}
+
+impl RunOutcome {
+    pub fn stabilization(self) -> Stabilization {
+        Stabilization { steps: self.steps, stable: self.stable }
+    }
 }
 
 impl<'a> RunRequest<'a> {
     /// Exactly `count` steps from `start`.
     pub fn steps(params: &'a Params, start: u64, count: u64) -> RunRequest<'a> {
-        RunRequest { params, start, end: start.saturating_add(count), until_stable: false, changes: None }
+        RunRequest {
+            params,
+            start,
+            end: start.saturating_add(count),
+            until_stable: false,
+            quiet_before: false,
+            changes: None,
+        }
     }
     /// From `start` until stable, at most `max_steps` steps.
     pub fn until_stable(params: &'a Params, start: u64, max_steps: u64) -> RunRequest<'a> {
@@ -155,13 +182,22 @@ impl Pool {
 
     /// Runs `req` on `lattice` with the balanced split.
     pub fn run(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<Stabilization> {
+        self.run_outcome(lattice, req).map(RunOutcome::stabilization)
+    }
+
+    /// [`Pool::run`], also telling whether the last step was quiet.
+    pub fn run_outcome(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<RunOutcome> {
         let split = Split::balanced(lattice.dims().layers(), self.config.threads);
-        self.run_split(lattice, req, split)
+        self.run_split_outcome(lattice, req, split)
     }
 
     /// [`Pool::run`] with a given split (at most `threads` layers).
     pub fn run_split(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<Stabilization> {
-        let RunRequest { params, start, end, until_stable: detect_stability, changes } = req;
+        self.run_split_outcome(lattice, req, split).map(RunOutcome::stabilization)
+    }
+
+    fn run_split_outcome(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<RunOutcome> {
+        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes } = req;
         if let Some(why) = &self.failed {
             return Err(EngineError::Poisoned(why.clone()));
         }
@@ -172,7 +208,7 @@ impl Pool {
             ));
         }
         if end <= start {
-            return Ok(Stabilization { steps: 0, stable: false });
+            return Ok(RunOutcome { steps: 0, stable: false, last_quiet: quiet_before });
         }
         if end - start >= 1 << 31 {
             return Err(EngineError::param("steps", "a run is limited to 2^31 steps"));
@@ -196,7 +232,13 @@ impl Pool {
             params: *params,
             split,
             start,
-            ledger: StepLedger::new(start, end, p, self.stops[..p].iter().map(|(tx, _)| tx.clone()).collect()),
+            ledger: StepLedger::continuing(
+                start,
+                end,
+                p,
+                self.stops[..p].iter().map(|(tx, _)| tx.clone()).collect(),
+                detect_stability && quiet_before,
+            ),
             detect_stability,
         };
         let workers = &self.workers;
@@ -234,8 +276,12 @@ impl Pool {
             return Err(e);
         }
         Ok(match spec.ledger.stable_at() {
-            Some(s) if detect_stability => Stabilization { steps: s + 1 - start, stable: true },
-            _ => Stabilization { steps: end - start, stable: false },
+            Some(s) if detect_stability => RunOutcome { steps: s + 1 - start, stable: true, last_quiet: true },
+            _ => RunOutcome {
+                steps: end - start,
+                stable: false,
+                last_quiet: detect_stability && spec.ledger.step_was_quiet(end - 1),
+            },
         })
     }
 }

@@ -5,6 +5,7 @@
 mod equivalence;
 mod faults;
 mod model;
+mod slices;
 
 use clay_core::rule::splitmix64;
 use clay_core::{Dims, Lattice};
