@@ -1,8 +1,26 @@
 //! A session's history (SPEC §4): the initial state, the parameters and the
 //! operations with the step index before which each was applied. Replaying
 //! it reproduces every state bit for bit.
+//!
+//! # Retention
+//! A history may keep at most `max_entries` operations. Older ones are
+//! *folded* into its base: the scene they led to, at the step of the last
+//! one folded. `replay(until)` stays exact for every `until` at or after the
+//! base step; what came before the base can no longer be replayed (nor
+//! undone). Memory is the retained entries plus two scenes: the base and
+//! one checkpoint.
+//!
+//! With a limit `L ≥ 1` and `H = ⌈L/2⌉`: once `H` entries are retained
+//! the history copies the scene the latest operation led to (a
+//! checkpoint); when a record makes `L + 1`, it folds the entries up to the
+//! checkpoint into the base (the checkpoint becomes the base: a move, no
+//! replay) and checkpoints the present. So between `L + 1 − H` and `L`
+//! entries stay after the first fold, and a scene is copied once every
+//! `L + 1 − H` records or so. The copy comes from the caller
+//! ([`History::record_applied`]; the engine passes its live scene) or, for
+//! [`History::record`], from a replay.
 
-use crate::error::Result;
+use crate::error::{ClayError, Result};
 use crate::rule::Params;
 use crate::step;
 use crate::tool::{OpOutcome, Operation, Scene};
@@ -14,34 +32,174 @@ pub struct Entry {
     pub op: Operation,
 }
 
+/// The state after `base` and `entries[..entries]` replayed to `step`, the
+/// step of the last of those entries.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct Checkpoint {
+    scene: Scene,
+    step: u64,
+    entries: usize,
+}
+
+/// The record of a session.
+///
+/// Invariants:
+/// - `base` is the state after steps `0 .. base_step` with the first
+///   `folded` recorded operations applied (the initial scene while nothing
+///   is folded, `base_step = 0`);
+/// - `entries` are the operations recorded since, with non-decreasing steps,
+///   all `≥ base_step`;
+/// - a checkpoint, if any, covers the first `1 ..= entries.len()` entries
+///   (see [`Checkpoint`]), so folding to it leaves at least one;
+/// - with a limit `L`, `entries.len() ≤ L` after every record (a limit set
+///   below the current length applies from the next record on).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct History {
-    /// The initial scene: lattice and any tools already placed.
-    pub initial: Scene,
-    pub params: Params,
+    base: Scene,
+    base_step: u64,
+    params: Params,
+    /// The retained operations, oldest first. Read it; record through
+    /// [`History::record`] or [`History::record_applied`], which keep the
+    /// invariants.
     pub entries: Vec<Entry>,
+    folded: u64,
+    limit: Option<usize>,
+    checkpoint: Option<Checkpoint>,
 }
 
 impl History {
+    /// A history that keeps every operation.
     pub fn new(initial: Scene, params: Params) -> History {
-        History { initial, params, entries: Vec::new() }
+        History { base: initial, base_step: 0, params, entries: Vec::new(), folded: 0, limit: None, checkpoint: None }
+    }
+
+    /// The same history, keeping at most `max_entries` operations.
+    pub fn with_limit(mut self, max_entries: usize) -> History {
+        self.set_limit(max_entries);
+        self
+    }
+
+    /// Keeps at most `max_entries` operations from the next record on
+    /// (`0` folds every operation as it is recorded).
+    pub fn set_limit(&mut self, max_entries: usize) {
+        self.limit = Some(max_entries);
+    }
+
+    /// The retention limit, if any.
+    pub fn limit(&self) -> Option<usize> {
+        self.limit
+    }
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    /// The oldest state the history replays from: the initial scene, or the
+    /// state at [`History::base_step`] with every folded operation applied.
+    pub fn base(&self) -> &Scene {
+        &self.base
+    }
+    /// The oldest replayable step: `replay(until)` is exact for every
+    /// `until ≥ base_step()`.
+    pub fn base_step(&self) -> u64 {
+        self.base_step
+    }
+    /// How many operations have been folded into the base.
+    pub fn folded(&self) -> u64 {
+        self.folded
+    }
+    /// The retained operations.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+    /// Every operation ever recorded, folded or retained.
+    pub fn recorded(&self) -> u64 {
+        self.folded + self.entries.len() as u64
     }
 
     /// Records an accepted operation. Refused operations change nothing and
-    /// need no record.
+    /// need no record. A history with a limit takes its checkpoints by
+    /// replaying; a caller that holds the resulting scene should use
+    /// [`History::record_applied`] instead.
     pub fn record(&mut self, step: u64, op: Operation) {
-        debug_assert!(self.entries.last().is_none_or(|e| e.step <= step), "history goes forward");
-        self.entries.push(Entry { step, op });
+        self.push(step, op, None);
     }
 
-    /// Replays the history sequentially up to `until` steps; returns the scene
-    /// and each operation's outcome.
+    /// Records an accepted operation together with `after`, the scene it led
+    /// to (the state after steps `0 .. step`, this operation and every
+    /// earlier one applied), which the history copies when it needs a
+    /// checkpoint.
+    pub fn record_applied(&mut self, step: u64, op: Operation, after: &Scene) {
+        self.push(step, op, Some(after));
+    }
+
+    fn push(&mut self, step: u64, op: Operation, after: Option<&Scene>) {
+        debug_assert!(self.entries.last().map_or(self.base_step, |e| e.step) <= step, "history goes forward");
+        self.entries.push(Entry { step, op });
+        let Some(limit) = self.limit else { return };
+        let n = self.entries.len();
+        if n > limit {
+            match self.checkpoint.take() {
+                Some(cp) if n - cp.entries <= limit => {
+                    self.fold(cp);
+                    self.checkpoint = self.checkpoint_now(step, after);
+                }
+                // No checkpoint folds enough (the limit was lowered, or is
+                // 0): fold everything into the present.
+                _ => {
+                    if let Some(cp) = self.checkpoint_now(step, after) {
+                        self.fold(cp);
+                    }
+                }
+            }
+        } else if self.checkpoint.is_none() && n >= limit.div_ceil(2) {
+            self.checkpoint = self.checkpoint_now(step, after);
+        }
+    }
+
+    /// A checkpoint of the present, just after the last entry. `None` only
+    /// if the history does not replay (an operation that was refused was
+    /// recorded): then nothing is folded and the replay reports the error.
+    fn checkpoint_now(&self, step: u64, after: Option<&Scene>) -> Option<Checkpoint> {
+        let mut scene = match after {
+            Some(scene) => scene.clone(),
+            None => self.replay(step).ok()?.0,
+        };
+        scene.take_touched();
+        Some(Checkpoint { scene, step, entries: self.entries.len() })
+    }
+
+    fn fold(&mut self, cp: Checkpoint) {
+        self.entries.drain(..cp.entries);
+        self.folded += cp.entries as u64;
+        self.base = cp.scene;
+        self.base_step = cp.step;
+    }
+
+    /// Replays the history sequentially from its base up to `until` steps;
+    /// returns the scene and each retained operation's outcome. Refused if
+    /// `until` is before the base step or before a retained operation.
     pub fn replay(&self, until: u64) -> Result<(Scene, Vec<OpOutcome>)> {
-        let mut scene = self.initial.clone();
+        if until < self.base_step {
+            return Err(ClayError::Param {
+                name: "until",
+                reason: format!(
+                    "step {until} is before step {}, the oldest this history replays ({} operations folded)",
+                    self.base_step, self.folded
+                ),
+            });
+        }
+        if let Some(last) = self.entries.last().filter(|e| e.step > until) {
+            return Err(ClayError::Param {
+                name: "until",
+                reason: format!("an operation was recorded at step {}, past the replay end {until}", last.step),
+            });
+        }
+        let mut scene = self.base.clone();
         let mut outcomes = Vec::with_capacity(self.entries.len());
-        let mut s = 0u64;
+        let mut s = self.base_step;
         for e in &self.entries {
-            assert!(e.step <= until, "entry at step {} is past the replay end {until}", e.step);
             step::run(scene.lattice_mut(), &self.params, s, e.step - s);
             s = e.step;
             outcomes.push(scene.apply(&e.op)?);

@@ -3,8 +3,23 @@
 //!
 //! Every operation validates everything first and mutates only once it
 //! knows it will succeed, so a refused operation leaves the scene untouched.
-
-use std::collections::HashSet;
+//!
+//! # Geometry a client cannot turn against the server
+//! Every number in an operation comes from a client: points are any `i64`,
+//! box sides any `u64`, radii any `u32`. The geometry is therefore done on
+//! a resolved form of the shape, [`Geom`], whose bounds are `i128`: a sum or
+//! difference of two client numbers cannot overflow it, and a square is
+//! taken only of a distance inside the bounding box (`≤ radius < 2^32`).
+//! Two rules keep everything finite:
+//! - a shape whose cells would have a coordinate outside `i64`, and a move
+//!   that would take a tool there, are refused with a reason;
+//! - cells are enumerated over the bounding box ∩ the lattice only (each row's
+//!   span of a round shape is solved for exactly with an integer square
+//!   root), so time and memory are proportional to the in-lattice cells,
+//!   however large the shape.
+//!
+//! A stroke's segments are checked against the reach `4·(nx + ny + nz)`
+//! (in `u128`) before any unit move, and unit moves are generated lazily.
 
 use crate::error::{ClayError, Result};
 use crate::lattice::{Dims, FREE, Lattice, TOOL_BASE, WALL};
@@ -26,6 +41,8 @@ impl Axis {
     }
 }
 
+const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
+
 /// A unit move: one cell along one axis, `+` or `-`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Direction {
@@ -46,6 +63,11 @@ impl Direction {
 
 /// A set of cells, given by the cells whose centre lies inside a solid.
 /// Coordinates are cell indices; integer centres are cell centres.
+///
+/// Every cell of a shape must have `i64` coordinates: a box whose
+/// `min + size − 1` or a sphere whose `center ± radius` leaves that range is
+/// refused, whatever the lattice. Within it, a shape may be of any size: it
+/// is clipped to the lattice before its cells are listed.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum Shape {
     /// Cells `min[a] ≤ c[a] < min[a] + size[a]` (the paper's plate).
@@ -57,7 +79,8 @@ pub enum Shape {
     Cylinder { axis: Axis, center: [i64; 3], radius: u32, length: u64 },
 }
 
-/// The most cells one shape may have before clipping.
+/// The most cells [`Shape::cells`] lists (it does not clip). Operations
+/// clip first and have no such limit.
 pub const MAX_SHAPE_CELLS: u64 = 1 << 26;
 
 impl Shape {
@@ -69,42 +92,111 @@ impl Shape {
         }
     }
 
-    /// All cells of the shape (not clipped), for a lattice of `rank` axes.
+    /// All cells of the shape (not clipped), for a lattice of `rank` axes;
+    /// refused above [`MAX_SHAPE_CELLS`] cells in the bounding box. Boxes
+    /// and spheres list their cells `z`, then `y`, then `x` (fastest);
+    /// cylinders along their axis first, then the two other axes in cyclic
+    /// order.
     pub fn cells(&self, rank: usize) -> Result<Vec<[i64; 3]>> {
-        let span = |c: i64, r: u32| (c - r as i64)..=(c + r as i64);
+        let g = Geom::new(self, rank)?;
+        let count = (0..3).try_fold(1u128, |n, a| n.checked_mul((g.hi[a] - g.lo[a] + 1) as u128));
+        if count.is_none_or(|c| c > MAX_SHAPE_CELLS as u128) {
+            return Err(ClayError::param("shape", format!("a shape may have at most {MAX_SHAPE_CELLS} cells")));
+        }
         let mut out = Vec::new();
-        match *self {
+        // In range: `Geom::new` checked every coordinate against i64.
+        let narrow = |c: [i128; 3]| c.map(|v| v as i64);
+        g.rows([0, 1, 2].map(|a| (g.lo[a], g.hi[a])), |mut c, lo, hi| {
+            let inner = g.order[2];
+            for v in lo..=hi {
+                c[inner] = v;
+                out.push(narrow(c));
+            }
+        });
+        Ok(out)
+    }
+
+    /// The in-lattice cells of the shape, as linear indices in the order of
+    /// [`Shape::cells`]; time and memory are proportional to their number
+    /// (plus the rows of the clipped bounding box), not to the shape's size.
+    pub fn cells_in(&self, dims: &Dims) -> Result<Vec<usize>> {
+        Ok(Geom::new(self, dims.rank())?.cells_in(dims))
+    }
+
+    /// Whether the cell `p` belongs to the shape on a lattice of `rank` axes
+    /// (a shape refused by [`Shape::cells_in`] contains nothing).
+    pub fn contains(&self, rank: usize, p: [i64; 3]) -> bool {
+        Geom::unchecked(self, rank).is_ok_and(|g| g.contains(p))
+    }
+}
+
+/// A shape resolved for a lattice rank: the cells `c` with
+/// `lo[a] ≤ c[a] ≤ hi[a]` on every axis and `Σ (c[a] − center[a])² ≤ r2`
+/// over the `round` axes. In `i128`, so that sums of client numbers never
+/// overflow; squares are only taken inside the bounding box, where a round
+/// axis's distance is at most the radius (< 2^32).
+///
+/// In 2D the `z` bounds are `[0, 0]` whatever the shape's anchor says (as
+/// the lattice's only `z`), and no move changes them (a 2D tool has no z move).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Geom {
+    lo: [i128; 3],
+    hi: [i128; 3],
+    center: [i128; 3],
+    round: [bool; 3],
+    r2: i128,
+    /// The axes from outermost to innermost in the listing order.
+    order: [usize; 3],
+}
+
+const RANGE: std::ops::RangeInclusive<i128> = (i64::MIN as i128)..=(i64::MAX as i128);
+
+impl Geom {
+    /// The geometry of `shape`, or why it is refused (including coordinates
+    /// outside `i64`).
+    fn new(shape: &Shape, rank: usize) -> Result<Geom> {
+        let g = Geom::unchecked(shape, rank)?;
+        if let Some((a, v)) = g.out_of_range() {
+            let name = match shape {
+                Shape::Box { .. } => "shape.size",
+                Shape::Cylinder { axis, .. } if axis.index() == a => "shape.length",
+                Shape::Sphere { .. } | Shape::Cylinder { .. } => "shape.radius",
+            };
+            return Err(ClayError::param(
+                name,
+                format!("the shape would reach {} = {v}, outside the i64 coordinate range", AXIS_NAMES[a]),
+            ));
+        }
+        Ok(g)
+    }
+
+    /// The geometry of `shape`, refusing only what has no meaning (empty
+    /// sides, a cylinder in 2D), not the coordinate range.
+    fn unchecked(shape: &Shape, rank: usize) -> Result<Geom> {
+        let wide = |p: [i64; 3]| p.map(i128::from);
+        Ok(match *shape {
             Shape::Box { min, size } => {
                 let size = if rank == 2 { [size[0], size[1], 1] } else { size };
                 if size.contains(&0) {
                     return Err(ClayError::param("shape.size", "every side of a box must be at least 1"));
                 }
-                let count = size.iter().try_fold(1u64, |a, &s| a.checked_mul(s));
-                check_count(count)?;
-                let z0 = if rank == 2 { 0 } else { min[2] };
-                for z in z0..z0 + size[2] as i64 {
-                    for y in min[1]..min[1] + size[1] as i64 {
-                        for x in min[0]..min[0] + size[0] as i64 {
-                            out.push([x, y, z]);
-                        }
-                    }
+                let mut lo = wide(min);
+                if rank == 2 {
+                    lo[2] = 0;
                 }
+                let hi = [0, 1, 2].map(|a| lo[a] + i128::from(size[a]) - 1);
+                Geom { lo, hi, center: lo, round: [false; 3], r2: 0, order: [2, 1, 0] }
             }
             Shape::Sphere { center, radius } => {
-                let side = 2 * radius as u64 + 1;
-                check_count(side.checked_pow(rank as u32))?;
-                let r2 = (radius as i64).pow(2);
-                let zs = if rank == 2 { 0..=0 } else { span(center[2], radius) };
-                for z in zs {
-                    for y in span(center[1], radius) {
-                        for x in span(center[0], radius) {
-                            let dz = if rank == 2 { 0 } else { z - center[2] };
-                            if (x - center[0]).pow(2) + (y - center[1]).pow(2) + dz.pow(2) <= r2 {
-                                out.push([x, y, z]);
-                            }
-                        }
-                    }
+                let mut c = wide(center);
+                let round = [true, true, rank == 3];
+                if rank == 2 {
+                    c[2] = 0;
                 }
+                let r = i128::from(radius);
+                let lo = [0, 1, 2].map(|a| if round[a] { c[a] - r } else { c[a] });
+                let hi = [0, 1, 2].map(|a| if round[a] { c[a] + r } else { c[a] });
+                Geom { lo, hi, center: c, round, r2: r * r, order: [2, 1, 0] }
             }
             Shape::Cylinder { axis, center, radius, length } => {
                 if rank != 3 {
@@ -113,34 +205,101 @@ impl Shape {
                 if length == 0 {
                     return Err(ClayError::param("shape.length", "a cylinder's length must be at least 1"));
                 }
-                let side = 2 * radius as u64 + 1;
-                check_count(side.checked_mul(side).and_then(|a| a.checked_mul(length)))?;
                 let a = axis.index();
                 let (u, v) = ((a + 1) % 3, (a + 2) % 3);
-                let r2 = (radius as i64).pow(2);
-                for along in center[a]..center[a] + length as i64 {
-                    for cu in span(center[u], radius) {
-                        for cv in span(center[v], radius) {
-                            if (cu - center[u]).pow(2) + (cv - center[v]).pow(2) <= r2 {
-                                let mut c = [0; 3];
-                                c[a] = along;
-                                c[u] = cu;
-                                c[v] = cv;
-                                out.push(c);
-                            }
-                        }
-                    }
+                let c = wide(center);
+                let r = i128::from(radius);
+                let mut round = [true; 3];
+                round[a] = false;
+                let lo = [0, 1, 2].map(|b| if round[b] { c[b] - r } else { c[b] });
+                let hi = [0, 1, 2].map(|b| if round[b] { c[b] + r } else { c[b] + i128::from(length) - 1 });
+                Geom { lo, hi, center: c, round, r2: r * r, order: [a, u, v] }
+            }
+        })
+    }
+
+    /// The first axis whose bounds leave `i64`, with the offending bound.
+    fn out_of_range(&self) -> Option<(usize, i128)> {
+        (0..3).find_map(|a| [self.lo[a], self.hi[a]].into_iter().find(|v| !RANGE.contains(v)).map(|v| (a, v)))
+    }
+
+    /// The same shape moved by `d` (exact; check `out_of_range` after).
+    fn translated(&self, d: [i64; 3]) -> Geom {
+        let shift = |p: [i128; 3]| [0, 1, 2].map(|a| p[a] + i128::from(d[a]));
+        Geom { lo: shift(self.lo), hi: shift(self.hi), center: shift(self.center), ..*self }
+    }
+
+    fn contains(&self, p: [i64; 3]) -> bool {
+        let p = p.map(i128::from);
+        (0..3).all(|a| self.lo[a] <= p[a] && p[a] <= self.hi[a])
+            && (0..3).map(|a| self.square(a, p[a])).sum::<i128>() <= self.r2
+    }
+
+    /// `(c − center)²` on a round axis, 0 on others; `c` within the bounds.
+    fn square(&self, a: usize, c: i128) -> i128 {
+        if self.round[a] { (c - self.center[a]).pow(2) } else { 0 }
+    }
+
+    /// Calls `row(c, lo, hi)` for every row of the shape within `bounds` (a
+    /// sub-box of the bounding box): the cells `c` with `c[inner]` in
+    /// `lo..=hi`, `c`'s outer and middle coordinates set, in listing order.
+    /// Work is proportional to the rows of `bounds` and nothing else.
+    fn rows(&self, bounds: [(i128, i128); 3], mut row: impl FnMut([i128; 3], i128, i128)) {
+        let [o, m, i] = self.order;
+        let mut c = [0i128; 3];
+        for co in bounds[o].0..=bounds[o].1 {
+            let left_o = self.r2 - self.square(o, co);
+            if left_o < 0 {
+                continue;
+            }
+            c[o] = co;
+            for cm in bounds[m].0..=bounds[m].1 {
+                let left = left_o - self.square(m, cm);
+                if left < 0 {
+                    continue;
+                }
+                c[m] = cm;
+                let (mut lo, mut hi) = bounds[i];
+                if self.round[i] {
+                    // (c − center)² ≤ left  ⟺  |c − center| ≤ ⌊√left⌋; left < 2^64.
+                    let w = (left as u128).isqrt() as i128;
+                    lo = lo.max(self.center[i] - w);
+                    hi = hi.min(self.center[i] + w);
+                }
+                if lo <= hi {
+                    row(c, lo, hi);
                 }
             }
         }
-        Ok(out)
     }
-}
 
-fn check_count(count: Option<u64>) -> Result<()> {
-    match count {
-        Some(c) if c <= MAX_SHAPE_CELLS => Ok(()),
-        _ => Err(ClayError::param("shape", format!("a shape may have at most {MAX_SHAPE_CELLS} cells"))),
+    /// The bounding box ∩ the lattice, or `None` if they do not meet.
+    fn clipped(&self, dims: &Dims) -> Option<[(i128, i128); 3]> {
+        let n = dims.sides();
+        let b = [0, 1, 2].map(|a| (self.lo[a].max(0), self.hi[a].min(n[a] as i128 - 1)));
+        b.iter().all(|(lo, hi)| lo <= hi).then_some(b)
+    }
+
+    /// The in-lattice cells, as linear indices in listing order.
+    fn cells_in(&self, dims: &Dims) -> Vec<usize> {
+        let mut out = Vec::new();
+        let Some(bounds) = self.clipped(dims) else { return out };
+        // Within the lattice from here on: every coordinate fits a usize.
+        let at = |c: [i128; 3]| dims.index(c.map(|v| v as usize));
+        let inner = self.order[2];
+        self.rows(bounds, |mut c, lo, hi| {
+            if inner == 0 {
+                c[0] = lo;
+                let first = at(c);
+                out.extend(first..=first + (hi - lo) as usize);
+            } else {
+                for v in lo..=hi {
+                    c[inner] = v;
+                    out.push(at(c));
+                }
+            }
+        });
+        out
     }
 }
 
@@ -157,13 +316,15 @@ impl ToolId {
     }
 }
 
-/// A rigid tool: its cells relative to its position.
+/// A rigid tool: a shape and the position of its anchor. Its cells at any
+/// position are computed from the two (clipped to the lattice), never
+/// stored.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Tool {
     shape: Shape,
-    offsets: Vec<[i64; 3]>,
-    offset_set: HashSet<[i64; 3]>,
     position: [i64; 3],
+    /// The shape's geometry moved to `position`.
+    geom: Geom,
 }
 
 impl Tool {
@@ -174,21 +335,15 @@ impl Tool {
     pub fn position(&self) -> [i64; 3] {
         self.position
     }
-    /// The in-lattice cells the tool covers at `position`.
-    fn cells_at(&self, dims: &Dims, position: [i64; 3]) -> Vec<usize> {
-        self.offsets.iter().filter_map(|o| dims.index_of(add(*o, position))).collect()
+    /// The in-lattice cells the tool covers, as linear indices.
+    pub fn cells_in(&self, dims: &Dims) -> Vec<usize> {
+        self.geom.cells_in(dims)
     }
-    /// Whether the cell `p` belongs to the shape placed at `position`.
-    fn covers_at(&self, position: [i64; 3], p: [i64; 3]) -> bool {
-        self.offset_set.contains(&sub(p, position))
+    /// Whether the tool's shape, where it is, covers the point `p` (in the
+    /// lattice or not).
+    pub fn covers(&self, p: [i64; 3]) -> bool {
+        self.geom.contains(p)
     }
-}
-
-fn add(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: [i64; 3], b: [i64; 3]) -> [i64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// A tool operation (SPEC §4); operations happen between steps.
@@ -334,11 +489,8 @@ impl Scene {
             return Err(ClayError::tool(format!("tool {} is already placed", id.0)));
         }
         let dims = self.lattice.dims();
-        let anchor = shape.anchor();
-        let offsets: Vec<[i64; 3]> = shape.cells(dims.rank())?.into_iter().map(|c| sub(c, anchor)).collect();
-        let offset_set = offsets.iter().copied().collect();
-        let tool = Tool { shape, offsets, offset_set, position: anchor };
-        let cells = tool.cells_at(&dims, anchor);
+        let geom = Geom::new(&shape, dims.rank())?;
+        let cells = geom.cells_in(&dims);
         if cells.is_empty() {
             return Err(ClayError::tool("no cell of the tool lies in the lattice"));
         }
@@ -361,7 +513,8 @@ impl Scene {
         if self.tools.len() <= id.0 as usize {
             self.tools.resize(id.0 as usize + 1, None);
         }
-        self.tools[id.0 as usize] = Some(tool);
+        let position = shape.anchor();
+        self.tools[id.0 as usize] = Some(Tool { shape, position, geom });
         Ok(OpOutcome::Placed { cells: cells.len() })
     }
 
@@ -378,9 +531,16 @@ impl Scene {
         let tool = self.existing(id)?;
         let code = id.owner_code();
         let d = dir.delta();
-        let before = tool.position;
-        let after = add(before, d);
-        let target_cells = tool.cells_at(&dims, after);
+        let moved = tool.geom.translated(d);
+        let after = [0, 1, 2].map(|a| tool.position[a].checked_add(d[a]));
+        let (None, [Some(x), Some(y), Some(z)]) = (moved.out_of_range(), after) else {
+            return Err(ClayError::tool(format!(
+                "the move would take tool {} past the i64 coordinate range (it is at {:?})",
+                id.0, tool.position
+            )));
+        };
+        let after = [x, y, z];
+        let target_cells = moved.cells_in(&dims);
         if target_cells.is_empty() {
             return Err(ClayError::tool("the move would take the tool wholly out of the lattice"));
         }
@@ -402,10 +562,11 @@ impl Scene {
             if mass[i] == 0 {
                 continue;
             }
-            let cp = [c[0] as i64, c[1] as i64, c[2] as i64];
-            let mut t = add(cp, d);
-            while dims.contains(t) && tool.covers_at(after, t) {
-                t = add(t, d);
+            // In the lattice, so these coordinates and their neighbours fit an i64.
+            let step = |p: [i64; 3]| [0, 1, 2].map(|a| p[a] + d[a]);
+            let mut t = step(c.map(|v| v as i64));
+            while dims.contains(t) && moved.contains(t) {
+                t = step(t);
             }
             let Some(ti) = dims.index_of(t) else {
                 return Err(ClayError::tool(format!("blocked: the clay at {c:?} would be pushed out of the lattice")));
@@ -428,7 +589,7 @@ impl Scene {
             transfers.push((i, ti, mass[i]));
         }
         // Validated: now mutate.
-        let old_cells = tool.cells_at(&dims, before);
+        let old_cells = tool.cells_in(&dims);
         for i in old_cells {
             self.set_owner(i, FREE);
         }
@@ -441,7 +602,9 @@ impl Scene {
         for (_, t, m) in transfers {
             self.update_mass(t, |v| v + m);
         }
-        self.tools[id.0 as usize].as_mut().expect("tool checked above").position = after;
+        let tool = self.tools[id.0 as usize].as_mut().expect("tool checked above");
+        tool.position = after;
+        tool.geom = moved;
         Ok(())
     }
 
@@ -456,12 +619,12 @@ impl Scene {
             return Err(ClayError::param("path", format!("point {p:?} has z ≠ 0 on a 2D lattice")));
         }
         // A tool never needs to travel further than across the lattice and
-        // back out; longer segments are refused before they are rasterized.
-        let reach = 4 * (dims.nx() + dims.ny() + dims.nz()) as u64;
+        // back out; longer segments are refused before any move is made.
+        // Lengths in u128: each axis's |to − at| is below 2^64.
+        let reach = 4 * dims.sides().iter().map(|&n| n as u128).sum::<u128>();
         let mut at = from;
         for &to in path {
-            let d = sub(to, at);
-            let len: u64 = d.iter().map(|v| v.unsigned_abs()).sum();
+            let len: u128 = (0..3).map(|a| (i128::from(to[a]) - i128::from(at[a])).unsigned_abs()).sum();
             if len > reach {
                 return Err(ClayError::param(
                     "path",
@@ -472,7 +635,9 @@ impl Scene {
         }
         let mut done = 0u64;
         for &to in path {
-            for dir in rasterize(sub(to, from)) {
+            // Within the reach checked above, so the difference fits an i64.
+            let d = [0, 1, 2].map(|a| (i128::from(to[a]) - i128::from(from[a])) as i64);
+            for dir in UnitMoves::new(d) {
                 if let Err(e) = self.unit_move(id, dir) {
                     return Ok(OpOutcome::Moved { unit_moves: done, refused: Some(e.to_string()) });
                 }
@@ -486,7 +651,7 @@ impl Scene {
     pub fn remove(&mut self, id: ToolId) -> Result<OpOutcome> {
         let dims = self.lattice.dims();
         let tool = self.existing(id)?;
-        for i in tool.cells_at(&dims, tool.position) {
+        for i in tool.cells_in(&dims) {
             self.set_owner(i, FREE);
         }
         self.tools[id.0 as usize] = None;
@@ -494,16 +659,19 @@ impl Scene {
     }
 
     fn free_cells(&self, shape: &Shape) -> Result<Vec<usize>> {
-        let dims = self.lattice.dims();
-        let cells: Vec<usize> = shape.cells(dims.rank())?.into_iter().filter_map(|c| dims.index_of(c)).collect();
-        Ok(cells.into_iter().filter(|&i| self.lattice.owner()[i] == FREE).collect())
+        let mut cells = shape.cells_in(&self.lattice.dims())?;
+        cells.retain(|&i| self.lattice.owner()[i] == FREE);
+        Ok(cells)
     }
 
     pub fn deposit(&mut self, shape: &Shape, amount: u32) -> Result<OpOutcome> {
         let cells = self.free_cells(shape)?;
-        let added = cells.len() as u64 * amount as u64;
-        let total = self.lattice.total_mass() as u64 + added;
-        if total > u32::MAX as u64 {
+        let added = (cells.len() as u64).checked_mul(u64::from(amount));
+        let total = added.and_then(|a| a.checked_add(u64::from(self.lattice.total_mass())));
+        let (Some(added), Some(total)) = (added, total) else {
+            return Err(ClayError::MassOverflow { total: u64::MAX });
+        };
+        if total > u64::from(u32::MAX) {
             return Err(ClayError::MassOverflow { total });
         }
         for i in cells {
@@ -516,31 +684,67 @@ impl Scene {
         let cells = self.free_cells(shape)?;
         let mut removed = 0u64;
         for i in cells {
-            removed += self.lattice.mass()[i] as u64;
+            removed += u64::from(self.lattice.mass()[i]);
             self.update_mass(i, |_| 0);
         }
         Ok(OpOutcome::Carved { removed })
     }
 }
 
-/// The unit moves of one segment (SPEC §4): the `k`-th move along axis `a`
-/// happens at time `(2k − 1) / (2·|d_a|)`; moves sorted by time, exactly,
-/// ties in axis order.
-pub fn rasterize(d: [i64; 3]) -> Vec<Direction> {
-    let mut moves: Vec<(u64, u64, usize)> = Vec::new(); // (numerator, denominator, axis)
-    for (a, &da) in d.iter().enumerate() {
-        let n = da.unsigned_abs();
-        for k in 1..=n {
-            moves.push((2 * k - 1, 2 * n, a));
-        }
+/// The unit moves of one segment (SPEC §4), generated one at a time: the
+/// `k`-th move along axis `a` happens at time `(2k − 1) / (2·|d_a|)`; moves
+/// in order of time, compared exactly, ties in axis order. Each axis's
+/// times increase with `k`, so always taking the earliest next move of the
+/// three axes gives the sorted order without storing it.
+#[derive(Clone, Debug)]
+pub struct UnitMoves {
+    dirs: [Direction; 3],
+    len: [u64; 3],
+    done: [u64; 3],
+}
+
+impl UnitMoves {
+    pub fn new(d: [i64; 3]) -> UnitMoves {
+        let dirs = [0, 1, 2].map(|a| Direction { axis: Axis::from_index(a).expect("axis < 3"), positive: d[a] > 0 });
+        UnitMoves { dirs, len: d.map(i64::unsigned_abs), done: [0; 3] }
     }
-    moves.sort_by(|x, y| {
-        let lhs = x.0 as u128 * y.1 as u128;
-        let rhs = y.0 as u128 * x.1 as u128;
-        lhs.cmp(&rhs).then(x.2.cmp(&y.2))
-    });
-    moves
-        .into_iter()
-        .map(|(_, _, a)| Direction { axis: Axis::from_index(a).expect("axis < 3"), positive: d[a] > 0 })
-        .collect()
+
+    /// The time of axis `a`'s next move as `(numerator, denominator)`; both
+    /// below 2^64 + 1, so a cross product fits a u128.
+    fn next_time(&self, a: usize) -> (u128, u128) {
+        (2 * u128::from(self.done[a]) + 1, 2 * u128::from(self.len[a]))
+    }
+}
+
+impl Iterator for UnitMoves {
+    type Item = Direction;
+
+    fn next(&mut self) -> Option<Direction> {
+        let mut best: Option<usize> = None;
+        for a in (0..3).filter(|&a| self.done[a] < self.len[a]) {
+            let earlier = best.is_none_or(|b| {
+                let ((na, da), (nb, db)) = (self.next_time(a), self.next_time(b));
+                na * db < nb * da
+            });
+            if earlier {
+                best = Some(a);
+            }
+        }
+        let a = best?;
+        self.done[a] += 1;
+        Some(self.dirs[a])
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left: u128 = (0..3).map(|a| u128::from(self.len[a] - self.done[a])).sum();
+        let left = usize::try_from(left);
+        (left.unwrap_or(usize::MAX), left.ok())
+    }
+}
+
+/// The unit moves of one segment, collected: `|dx| + |dy| + |dz|` of them,
+/// so the caller bounds `d` first ([`Scene::stroke`] checks the reach;
+/// [`UnitMoves`] makes them one at a time).
+pub fn rasterize(d: [i64; 3]) -> Vec<Direction> {
+    UnitMoves::new(d).collect()
 }

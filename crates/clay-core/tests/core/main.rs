@@ -2,8 +2,10 @@
 
 mod blocks;
 mod files;
+mod geometry;
 mod props;
 mod reference;
+mod retention;
 mod scenarios;
 mod tools;
 

@@ -201,3 +201,120 @@ fn operations_report_the_span_they_wrote() {
     let (lo, hi) = scene.take_touched().unwrap();
     assert!(lo <= d.index([2, 3, 0]) && hi >= d.index([3, 5, 0]), "{lo}..={hi}");
 }
+
+/// Hostile operations: each is refused (an error, or a stroke stopped before
+/// its first move) with a reason naming what is wrong, and changes nothing.
+/// None may panic, wrap, or run long: the reach and coordinate checks come
+/// before any cell is listed or any move is made.
+#[test]
+fn hostile_operations_are_refused_with_a_reason_and_change_nothing() {
+    const MIN: i64 = i64::MIN;
+    const MAX: i64 = i64::MAX;
+    let sphere = |center: [i64; 3], radius: u32| Shape::Sphere { center, radius };
+    let cylinder =
+        |axis: Axis, center: [i64; 3], radius: u32, length: u64| Shape::Cylinder { axis, center, radius, length };
+    let place = |tool: u8, shape: Shape| Operation::Place { tool: ToolId(tool), shape };
+    let stroke = |tool: u8, path: &[[i64; 3]]| Operation::Stroke { tool: ToolId(tool), path: path.to_vec() };
+    let step = |tool: u8, axis: Axis, positive: bool| Operation::Move {
+        tool: ToolId(tool),
+        direction: Direction { axis, positive },
+    };
+
+    // 64²: clay in the lower rows; tool 0 a plate; tools 1 and 2 rows as
+    // wide as i64, one touching i64::MAX, one touching i64::MIN.
+    let flat = {
+        let mut scene = Scene::new(Lattice::new(Dims::new2(64, 64).unwrap()));
+        scene.deposit(&bx([8, 0, 0], [40, 30, 1]), 50).unwrap();
+        scene.place(ToolId(0), bx([4, 40, 0], [48, 2, 1])).unwrap();
+        scene.place(ToolId(1), bx([MIN + 1, 63, 0], [u64::MAX, 1, 1])).unwrap();
+        scene.place(ToolId(2), bx([MIN, 62, 0], [u64::MAX, 1, 1])).unwrap();
+        scene
+    };
+    let solid = {
+        let mut scene = Scene::new(Lattice::new(Dims::new3(16, 16, 16).unwrap()));
+        scene.deposit(&bx([0, 0, 0], [16, 16, 4]), 7).unwrap();
+        scene.place(ToolId(0), cylinder(Axis::Z, [8, 8, 10], 3, 2)).unwrap();
+        scene
+    };
+    let reach = 4 * (64 + 64 + 1);
+    let cases: Vec<(&str, &Scene, Operation, &str)> = vec![
+        ("stroke to (MIN, MIN)", &flat, stroke(0, &[[MIN, MIN, 0]]), "path"),
+        ("stroke to (MAX, MAX)", &flat, stroke(0, &[[MAX, MAX, 0]]), "path"),
+        ("stroke via MIN and back", &flat, stroke(0, &[[5, 40, 0], [MIN, 40, 0], [4, 40, 0]]), "path"),
+        ("stroke one cell past the reach", &flat, stroke(0, &[[4 + reach + 1, 40, 0]]), "more than 516"),
+        ("stroke in z on a 2D lattice", &flat, stroke(0, &[[4, 40, MAX]]), "z ≠ 0"),
+        ("3D stroke to (MIN, MAX, MIN)", &solid, stroke(0, &[[MIN, MAX, MIN]]), "path"),
+        ("box of u64::MAX sides", &flat, place(3, bx([0, 0, 0], [u64::MAX, u64::MAX, 1])), "shape.size"),
+        ("box past i64::MAX", &flat, place(3, bx([MAX, 0, 0], [2, 1, 1])), "outside the i64"),
+        ("box of u64::MAX sides, 3D", &solid, place(1, bx([MIN, MIN, 0], [u64::MAX; 3])), "shape.size"),
+        (
+            "deposit box of u64::MAX sides",
+            &flat,
+            Operation::Deposit { shape: bx([1, 1, 0], [u64::MAX, 2, 1]), amount: 1 },
+            "shape.size",
+        ),
+        (
+            "carve box of u64::MAX sides",
+            &solid,
+            Operation::Carve { shape: bx([0, 0, 0], [1, 1, u64::MAX]) },
+            "shape.size",
+        ),
+        ("empty box", &flat, place(3, bx([0, 0, 0], [0, 1, 1])), "at least 1"),
+        ("sphere at i64::MAX", &flat, place(3, sphere([MAX, 0, 0], 1)), "shape.radius"),
+        ("sphere of u32::MAX radius at MIN", &flat, place(3, sphere([MIN, 5, 0], u32::MAX)), "shape.radius"),
+        ("sphere of u32::MAX radius on clay", &flat, place(3, sphere([32, 32, 0], u32::MAX)), "holds clay"),
+        (
+            "deposit sphere of u32::MAX radius",
+            &flat,
+            Operation::Deposit { shape: sphere([0, 0, 0], u32::MAX), amount: u32::MAX },
+            "exceeds",
+        ),
+        ("cylinder of u64::MAX length", &solid, place(1, cylinder(Axis::Z, [0, 0, 0], 1, u64::MAX)), "shape.length"),
+        (
+            "cylinder of u64::MAX length at -1",
+            &solid,
+            place(1, cylinder(Axis::X, [-1, 0, 0], 1, u64::MAX)),
+            "shape.length",
+        ),
+        (
+            "cylinder of u32::MAX radius at MAX",
+            &solid,
+            place(1, cylinder(Axis::Y, [0, 0, MAX], u32::MAX, 1)),
+            "shape.radius",
+        ),
+        ("cylinder in 2D", &flat, place(3, cylinder(Axis::X, [0, 0, 0], 1, 1)), "3D"),
+        ("empty cylinder", &solid, place(1, cylinder(Axis::X, [0, 0, 0], 1, 0)), "at least 1"),
+        ("move past i64::MAX", &flat, step(1, Axis::X, true), "i64 coordinate range"),
+        ("move past i64::MIN", &flat, step(2, Axis::X, false), "i64 coordinate range"),
+        ("stroke past i64::MAX", &flat, stroke(1, &[[MIN + 3, 63, 0]]), "i64 coordinate range"),
+        ("z move on a 2D lattice", &flat, step(0, Axis::Z, true), "no z axis"),
+        ("tool id past the limit", &flat, place(u8::MAX, bx([0, 50, 0], [1, 1, 1])), "past the limit"),
+    ];
+    for (name, scene, op, needle) in cases {
+        let mut scene = scene.clone();
+        scene.take_touched();
+        let before = scene.clone();
+        let reason = match scene.apply(&op) {
+            Err(e) => e.to_string(),
+            Ok(OpOutcome::Moved { unit_moves: 0, refused: Some(reason) }) if name.starts_with("stroke") => reason,
+            Ok(other) => panic!("{name}: accepted: {other:?}"),
+        };
+        assert!(reason.contains(needle), "{name}: {needle:?} not in {reason:?}");
+        assert_eq!(scene, before, "{name}: the scene changed");
+        assert_eq!(scene.take_touched(), None, "{name}: a refused operation wrote");
+    }
+}
+
+#[test]
+fn a_tool_as_wide_as_i64_moves_up_to_the_edge_of_the_range() {
+    let mut scene = Scene::new(Lattice::new(Dims::new2(8, 8).unwrap()));
+    scene.place(ToolId(0), bx([i64::MIN, 7, 0], [u64::MAX, 1, 1])).unwrap();
+    let right = Direction { axis: Axis::X, positive: true };
+    scene.unit_move(ToolId(0), right).unwrap();
+    assert_eq!(scene.tool(ToolId(0)).unwrap().position(), [i64::MIN + 1, 7, 0]);
+    let err = scene.unit_move(ToolId(0), right).unwrap_err().to_string();
+    assert!(err.contains("i64 coordinate range"), "{err}");
+    // The way back is open; the row stays covered throughout.
+    scene.unit_move(ToolId(0), Direction { axis: Axis::X, positive: false }).unwrap();
+    assert_eq!(scene.tool(ToolId(0)).unwrap().cells_in(&scene.lattice().dims()), (56..64).collect::<Vec<_>>());
+}
