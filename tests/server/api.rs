@@ -22,8 +22,13 @@ async fn session_lifecycle() {
         .into_inner();
     assert_eq!(got.session_id, created.session_id);
     assert_eq!(got.threads, 2);
-    let list = c.list_sessions(pb::ListSessionsRequest {}).await.unwrap().into_inner();
+    // Listing needs a credential, and shows only the sessions it opens.
+    let e = c.list_sessions(pb::ListSessionsRequest {}).await.unwrap_err();
+    assert_eq!(e.code(), Code::Unauthenticated);
+    let list = c.list_sessions(authed(pb::ListSessionsRequest {}, &created.viewer_token)).await.unwrap().into_inner();
     assert_eq!(list.sessions.len(), 1);
+    let stranger = c.list_sessions(authed(pb::ListSessionsRequest {}, "not-a-token")).await.unwrap().into_inner();
+    assert!(stranger.sessions.is_empty());
     c.delete_session(authed(pb::DeleteSessionRequest { session_id: created.session_id.clone() }, &created.owner_token))
         .await
         .unwrap();
@@ -32,7 +37,14 @@ async fn session_lifecycle() {
         .await
         .unwrap_err();
     assert_eq!(err.code(), Code::NotFound);
-    assert!(c.list_sessions(pb::ListSessionsRequest {}).await.unwrap().into_inner().sessions.is_empty());
+    assert!(
+        c.list_sessions(authed(pb::ListSessionsRequest {}, &created.owner_token))
+            .await
+            .unwrap()
+            .into_inner()
+            .sessions
+            .is_empty()
+    );
     server.shutdown().await;
 }
 
@@ -256,6 +268,23 @@ async fn health_and_reflection_answer() {
         names.contains(&"clay.v1.Clay".to_string()) && names.contains(&"grpc.health.v1.Health".to_string()),
         "{names:?}"
     );
+    // The older v1alpha protocol (grpcio-reflection, Postman, Evans) too.
+    {
+        use tonic_reflection::pb::v1alpha::server_reflection_client::ServerReflectionClient;
+        use tonic_reflection::pb::v1alpha::{
+            ServerReflectionRequest, server_reflection_request::MessageRequest,
+            server_reflection_response::MessageResponse,
+        };
+        let mut reflection = ServerReflectionClient::new(server.channel().await);
+        let req = ServerReflectionRequest {
+            host: String::new(),
+            message_request: Some(MessageRequest::ListServices(String::new())),
+        };
+        let mut replies = reflection.server_reflection_info(tokio_stream::iter(vec![req])).await.unwrap().into_inner();
+        let reply = replies.next().await.unwrap().unwrap();
+        let Some(MessageResponse::ListServicesResponse(list)) = reply.message_response else { panic!("{reply:?}") };
+        assert!(list.service.iter().any(|s| s.name == "clay.v1.Clay"), "{list:?}");
+    }
     server.shutdown().await;
 }
 
@@ -263,26 +292,53 @@ async fn health_and_reflection_answer() {
 /// status in a trailer frame inside the body.
 #[tokio::test]
 async fn grpc_web_is_accepted() {
-    use tokio::io::{AsyncReadExt, AsyncWriteExt};
     let server = TestServer::start(ServerConfig::default()).await;
-    let _ = server.client().await;
-    let mut sock = tokio::net::TcpStream::connect(server.addr).await.unwrap();
+    let mut c = server.client().await;
+    let s = create_press(&mut c, 16, 1).await;
+    let text = grpc_web_list(server.addr, &s.viewer_token, None).await;
+    assert!(text.starts_with("http/1.1 200"), "{text}");
+    assert!(text.contains("application/grpc-web"), "{text}");
+    assert!(text.contains("grpc-status:0") || text.contains("grpc-status: 0"), "{text}");
+    server.shutdown().await;
+}
+
+/// A gRPC-web ListSessions over raw HTTP/1.1, as a browser sends it.
+async fn grpc_web_list(addr: std::net::SocketAddr, token: &str, origin: Option<&str>) -> String {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut sock = tokio::net::TcpStream::connect(addr).await.unwrap();
     // ListSessionsRequest is empty: a 5-byte frame header with length 0.
     let body = [0u8, 0, 0, 0, 0];
+    let origin = origin.map(|o| format!("origin: {o}\r\n")).unwrap_or_default();
     let head = format!(
-        "POST /clay.v1.Clay/ListSessions HTTP/1.1\r\nhost: {}\r\ncontent-type: application/grpc-web+proto\r\nx-grpc-web: 1\r\ncontent-length: {}\r\nconnection: close\r\n\r\n",
-        server.addr,
+        "POST /clay.v1.Clay/ListSessions HTTP/1.1\r\nhost: {addr}\r\n{origin}authorization: Bearer {token}\r\ncontent-type: application/grpc-web+proto\r\nx-grpc-web: 1\r\ncontent-length: {}\r\nconnection: close\r\n\r\n",
         body.len()
     );
     sock.write_all(head.as_bytes()).await.unwrap();
     sock.write_all(&body).await.unwrap();
     let mut reply = Vec::new();
     tokio::time::timeout(std::time::Duration::from_secs(10), sock.read_to_end(&mut reply)).await.unwrap().unwrap();
-    let text = String::from_utf8_lossy(&reply);
-    assert!(text.starts_with("HTTP/1.1 200"), "{text}");
-    assert!(text.contains("application/grpc-web"), "{text}");
-    assert!(text.contains("grpc-status:0") || text.contains("grpc-status: 0"), "{text}");
+    String::from_utf8_lossy(&reply).to_lowercase()
+}
+
+/// CORS: same-origin only by default; an allowed origin gets its grant.
+#[tokio::test]
+async fn grpc_web_from_another_origin_needs_an_allowed_origin() {
+    let allowed = "http://viewer.example";
+    let config = ServerConfig { cors_origins: vec![allowed.into()], ..ServerConfig::default() };
+    let server = TestServer::start(config).await;
+    let mut c = server.client().await;
+    let s = create_press(&mut c, 16, 1).await;
+    let granted = grpc_web_list(server.addr, &s.viewer_token, Some(allowed)).await;
+    assert!(granted.contains(&format!("access-control-allow-origin: {allowed}")), "{granted}");
+    let other = grpc_web_list(server.addr, &s.viewer_token, Some("http://evil.example")).await;
+    assert!(!other.contains("access-control-allow-origin"), "{other}");
     server.shutdown().await;
+    let default = TestServer::start(ServerConfig::default()).await;
+    let mut c = default.client().await;
+    let s = create_press(&mut c, 16, 1).await;
+    let none = grpc_web_list(default.addr, &s.viewer_token, Some(allowed)).await;
+    assert!(!none.contains("access-control-allow-origin"), "{none}");
+    default.shutdown().await;
 }
 
 /// The real binary: serves, answers health, drains and exits 0 on SIGTERM.
@@ -342,7 +398,7 @@ async fn uploads_are_checked_against_the_cell_limit_before_decoding() {
         initial: Some(pb::create_session_request::Initial::Npz(npz)),
     };
     let e = c.create_session(req(big)).await.unwrap_err();
-    assert_eq!(e.code(), Code::InvalidArgument);
+    assert_eq!(e.code(), Code::ResourceExhausted);
     assert!(e.message().contains("npz") && e.message().contains("cells"), "{}", e.message());
     let mut small = clay_core::Lattice::new(clay_core::Dims::new2(32, 16).unwrap());
     small.set_mass([3, 4, 0], 77).unwrap();

@@ -3,6 +3,8 @@
 //! directly (identical bits) or against SPEC §5's invariants.
 
 mod api;
+mod contract;
+mod hostile;
 mod streams;
 
 use std::net::SocketAddr;
@@ -95,8 +97,11 @@ pub fn press_down(session: &str, id: u64, settle: u64) -> pb::ToolCommand {
 
 pub async fn export(client: &mut ClayClient<Channel>, session: &str, token: &str) -> clay_core::Lattice {
     use tokio_stream::StreamExt;
-    let mut stream =
-        client.export(authed(pb::ExportRequest { session_id: session.into() }, token)).await.unwrap().into_inner();
+    let mut stream = client
+        .export(authed(pb::ExportRequest { session_id: session.into(), ..Default::default() }, token))
+        .await
+        .unwrap()
+        .into_inner();
     let mut bytes = Vec::new();
     while let Some(chunk) = stream.next().await {
         let chunk = chunk.unwrap();
@@ -126,4 +131,106 @@ pub fn replay_press(size: u32, acks: &[pb::Ack], until: u64) -> clay_core::Scene
         history.record(a.step, Operation::Move { tool: ToolId(0), direction: Direction::DOWN_2D });
     }
     history.replay(until).unwrap().0
+}
+
+/// A session from any initial state.
+pub async fn create(
+    client: &mut ClayClient<Channel>,
+    params: Option<pb::Params>,
+    threads: u32,
+    initial: pb::create_session_request::Initial,
+) -> Result<pb::CreateSessionResponse, tonic::Status> {
+    client
+        .create_session(pb::CreateSessionRequest { params, threads, initial: Some(initial) })
+        .await
+        .map(|r| r.into_inner())
+}
+
+pub fn scenario(name: &str, size: u32) -> pb::create_session_request::Initial {
+    pb::create_session_request::Initial::Scenario(pb::ScenarioInit { name: name.into(), size, m0: 0 })
+}
+
+pub fn empty(sides: &[u32]) -> pb::create_session_request::Initial {
+    pb::create_session_request::Initial::Empty(pb::EmptyInit { sides: sides.to_vec() })
+}
+
+/// A command of any kind.
+pub fn command(session: &str, id: u64, c: pb::tool_command::Command, settle: u64) -> pb::ToolCommand {
+    pb::ToolCommand { session_id: session.into(), command_id: id, command: Some(c), settle_max_steps: settle }
+}
+
+pub fn point(x: i64, y: i64, z: i64) -> Option<pb::Point> {
+    Some(pb::Point { x, y, z })
+}
+
+pub fn box_shape(min: [i64; 3], size: [i64; 3]) -> Option<pb::Shape> {
+    Some(pb::Shape {
+        kind: Some(pb::shape::Kind::Box(pb::BoxShape {
+            min: point(min[0], min[1], min[2]),
+            size: point(size[0], size[1], size[2]),
+        })),
+    })
+}
+
+pub async fn apply(
+    client: &mut ClayClient<Channel>,
+    s: &pb::CreateSessionResponse,
+    commands: Vec<pb::ToolCommand>,
+) -> Vec<pb::Ack> {
+    let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands };
+    client.apply_strokes(authed(req, &s.owner_token)).await.unwrap().into_inner().acks
+}
+
+pub async fn info(client: &mut ClayClient<Channel>, s: &pb::CreateSessionResponse) -> pb::SessionInfo {
+    let req = pb::GetSessionRequest { session_id: s.session_id.clone() };
+    client.get_session(authed(req, &s.viewer_token)).await.unwrap().into_inner()
+}
+
+/// The real `clayd` binary on 127.0.0.1:0, with its address read from its
+/// log; killed when dropped.
+pub struct Clayd {
+    pub child: tokio::process::Child,
+    pub addr: String,
+}
+
+impl Clayd {
+    pub async fn spawn(args: &[&str]) -> Clayd {
+        use std::process::Stdio;
+        use tokio::io::{AsyncBufReadExt, BufReader};
+        let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
+            .args(["--addr", "127.0.0.1:0"])
+            .args(args)
+            .env("CLAYD_LOG", "info")
+            .env("NO_COLOR", "1")
+            .stdout(Stdio::piped())
+            .kill_on_drop(true)
+            .spawn()
+            .unwrap();
+        let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+        let addr = loop {
+            let line = tokio::time::timeout(Duration::from_secs(20), lines.next_line())
+                .await
+                .unwrap()
+                .unwrap()
+                .expect("clayd logs its address");
+            if let Some(rest) = line.split("addr=").nth(1) {
+                break rest.split_whitespace().next().unwrap().to_string();
+            }
+        };
+        let addr: String = addr.chars().filter(|c| c.is_ascii_digit() || *c == '.' || *c == ':').collect();
+        // Keep reading its log so that it never blocks on a full pipe.
+        tokio::spawn(async move { while let Ok(Some(_)) = lines.next_line().await {} });
+        Clayd { child, addr }
+    }
+
+    pub async fn client(&self) -> ClayClient<Channel> {
+        ClayClient::connect(format!("http://{}", self.addr)).await.unwrap().max_decoding_message_size(64 << 20)
+    }
+
+    /// The process's peak resident memory, in KiB.
+    pub fn peak_rss_kib(&self) -> u64 {
+        let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id().unwrap())).unwrap();
+        let line = status.lines().find(|l| l.starts_with("VmHWM:")).unwrap();
+        line.split_whitespace().nth(1).unwrap().parse().unwrap()
+    }
 }

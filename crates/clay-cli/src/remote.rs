@@ -273,7 +273,8 @@ async fn remote(a: RemoteArgs) -> Result<()> {
         }
         RemoteCommand::Export { out } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let mut stream = c.export(authed(pb::ExportRequest { session_id: s }, &t)?).await?.into_inner();
+            let mut stream =
+                c.export(authed(pb::ExportRequest { session_id: s, ..Default::default() }, &t)?).await?.into_inner();
             let mut bytes = Vec::new();
             while let Some(chunk) = stream.next().await {
                 bytes.extend_from_slice(&chunk?.data);
@@ -392,8 +393,10 @@ async fn demo(a: DemoArgs) -> Result<()> {
     // Let the viewer catch the final state, then end the session.
     tokio::time::sleep(Duration::from_millis(300)).await;
     let mut bytes = Vec::new();
-    let mut stream =
-        c.export(authed(pb::ExportRequest { session_id: s.session_id.clone() }, &s.owner_token)?).await?.into_inner();
+    let mut stream = c
+        .export(authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.owner_token)?)
+        .await?
+        .into_inner();
     while let Some(chunk) = stream.next().await {
         bytes.extend_from_slice(&chunk?.data);
     }

@@ -2,8 +2,9 @@
 //! build time. Only the server and the clients depend on it; the automaton
 //! and the engine know nothing of protobuf.
 
-#![allow(clippy::all, missing_docs)]
+pub mod grid;
 
+#[allow(clippy::all, missing_docs)]
 pub mod v1 {
     tonic::include_proto!("clay.v1");
 }

@@ -1,6 +1,8 @@
-//! Session tokens: random, compared in constant time.
+//! Session tokens: random, kept only as SHA-256 hashes (the plain tokens
+//! leave once, in the CreateSession response), compared in constant time.
 
 use rand::RngExt;
+use sha2::{Digest, Sha256};
 use tonic::metadata::MetadataMap;
 
 use crate::error::ServiceError;
@@ -12,11 +14,20 @@ pub enum Access {
     Own,
 }
 
-/// A session's two tokens.
+/// A token's hash.
+pub type TokenHash = [u8; 32];
+
+/// A session's two tokens, as hashes.
 #[derive(Clone)]
 pub struct Tokens {
-    owner: String,
-    viewer: String,
+    owner: TokenHash,
+    viewer: TokenHash,
+}
+
+/// Plain tokens, handed to the session's creator once.
+pub struct PlainTokens {
+    pub owner: String,
+    pub viewer: String,
 }
 
 fn new_token() -> String {
@@ -24,7 +35,11 @@ fn new_token() -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// Equal strings, in time that depends only on their lengths.
+pub fn hash(token: &str) -> TokenHash {
+    Sha256::digest(token.as_bytes()).into()
+}
+
+/// Equal byte strings, in time that depends only on their lengths.
 pub fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
     if a.len() != b.len() {
         return false;
@@ -32,37 +47,52 @@ pub fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
     a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
 }
 
-impl Tokens {
-    pub fn generate() -> Tokens {
-        Tokens { owner: new_token(), viewer: new_token() }
-    }
-    pub fn owner(&self) -> &str {
-        &self.owner
-    }
-    pub fn viewer(&self) -> &str {
-        &self.viewer
-    }
-
-    /// Checks the request's `authorization: Bearer <token>` against `need`.
-    pub fn check(&self, metadata: &MetadataMap, need: Access) -> Result<Access, ServiceError> {
-        let value = metadata
-            .get("authorization")
-            .ok_or_else(|| ServiceError::Unauthenticated("missing `authorization: Bearer <token>` metadata".into()))?;
+/// The bearer tokens a request presents (every `authorization` entry), as
+/// hashes. Entries that are not `Bearer <token>` are an error, so a typo
+/// is not silently an anonymous request.
+pub fn presented(metadata: &MetadataMap) -> Result<Vec<TokenHash>, ServiceError> {
+    let mut out = Vec::new();
+    for value in metadata.get_all("authorization") {
         let value = value.to_str().map_err(|_| ServiceError::Unauthenticated("`authorization` is not ASCII".into()))?;
         let token = value
             .strip_prefix("Bearer ")
             .ok_or_else(|| ServiceError::Unauthenticated("`authorization` must be `Bearer <token>`".into()))?
             .trim();
-        // Compare with both tokens, always, so timing tells nothing.
-        let is_owner = constant_time_eq(token.as_bytes(), self.owner.as_bytes());
-        let is_viewer = constant_time_eq(token.as_bytes(), self.viewer.as_bytes());
-        let have = if is_owner {
-            Access::Own
+        out.push(hash(token));
+    }
+    if out.is_empty() {
+        return Err(ServiceError::Unauthenticated("missing `authorization: Bearer <token>` metadata".into()));
+    }
+    Ok(out)
+}
+
+impl Tokens {
+    pub fn generate() -> (Tokens, PlainTokens) {
+        let plain = PlainTokens { owner: new_token(), viewer: new_token() };
+        (Tokens { owner: hash(&plain.owner), viewer: hash(&plain.viewer) }, plain)
+    }
+
+    /// What a token with this hash may do here, if anything.
+    pub fn access(&self, presented: &TokenHash) -> Option<Access> {
+        // Compare with both, always, so timing tells nothing.
+        let is_owner = constant_time_eq(presented, &self.owner);
+        let is_viewer = constant_time_eq(presented, &self.viewer);
+        if is_owner {
+            Some(Access::Own)
         } else if is_viewer {
-            Access::View
+            Some(Access::View)
         } else {
-            return Err(ServiceError::Unauthenticated("the token is not valid for this session".into()));
-        };
+            None
+        }
+    }
+
+    /// Checks the request's `authorization: Bearer <token>` against `need`.
+    pub fn check(&self, metadata: &MetadataMap, need: Access) -> Result<Access, ServiceError> {
+        let have = presented(metadata)?
+            .iter()
+            .filter_map(|h| self.access(h))
+            .max()
+            .ok_or_else(|| ServiceError::Unauthenticated("the token is not valid for this session".into()))?;
         if have < need {
             return Err(ServiceError::PermissionDenied(
                 "the viewer token may watch, read and export, not change the session".into(),

@@ -7,6 +7,7 @@ use clay_core::{AlphaQ16, Params, Rule};
 use clay_proto::v1 as pb;
 
 use crate::error::ServiceError;
+use crate::session::{Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
 
 type R<T> = Result<T, ServiceError>;
 
@@ -131,6 +132,97 @@ pub fn operation(c: &pb::ToolCommand, max_path: usize) -> R<Operation> {
     })
 }
 
+/// A command as the actor's request: a conversion error becomes a refusal
+/// acknowledged in order, like any other.
+pub fn op_request(c: &pb::ToolCommand, max_path: usize) -> OpRequest {
+    OpRequest { op: operation(c, max_path).map_err(|e| e.to_string()), settle_max_steps: c.settle_max_steps }
+}
+
+pub fn state_to_pb(s: RunState) -> pb::SessionState {
+    match s {
+        RunState::Running => pb::SessionState::Running,
+        RunState::Stable => pb::SessionState::Stable,
+        RunState::Capped => pb::SessionState::Capped,
+    }
+}
+
+pub fn ack(command_id: u64, r: &OpResult) -> pb::Ack {
+    use clay_core::OpOutcome;
+    let mut ack = pb::Ack {
+        command_id,
+        step: r.step,
+        settle_steps: r.settle_steps,
+        stable: r.settle_steps > 0 && r.state == RunState::Stable,
+        state: state_to_pb(r.state) as i32,
+        ..Default::default()
+    };
+    match &r.outcome {
+        Err(why) => {
+            ack.refused = true;
+            ack.reason = why.clone();
+        }
+        Ok(OpOutcome::Moved { unit_moves, refused }) => {
+            ack.unit_moves = *unit_moves;
+            if let Some(why) = refused {
+                ack.reason = why.clone();
+            }
+        }
+        Ok(OpOutcome::Deposited { added }) => ack.mass_delta = *added as i64,
+        Ok(OpOutcome::Carved { removed }) => ack.mass_delta = -(*removed as i64),
+        Ok(OpOutcome::Placed { .. } | OpOutcome::Removed) => {}
+    }
+    ack
+}
+
+pub fn tool_states(tools: &[ToolPos]) -> Vec<pb::ToolState> {
+    tools.iter().map(|t| pb::ToolState { id: t.id as u32, position: Some(point_to_pb(t.position)) }).collect()
+}
+
+pub fn session_info(s: &Session, status: &Status, life: &Life) -> pb::SessionInfo {
+    let (state, failure) = match life {
+        Life::Failed(why) => (pb::SessionState::Failed, why.clone()),
+        _ => (state_to_pb(status.state), String::new()),
+    };
+    pb::SessionInfo {
+        session_id: s.id.clone(),
+        sides: s.sides.clone(),
+        params: Some(params_to_pb(&s.params)),
+        threads: s.threads as u32,
+        step: status.step,
+        stable: status.state == RunState::Stable,
+        total_mass: status.total_mass,
+        tools: tool_states(&status.tools),
+        viewers: s.viewers() as u32,
+        history_len: status.history_len,
+        state: state as i32,
+        run_steps: status.run_steps,
+        run_cap: s.run_cap,
+        failure,
+    }
+}
+
 pub fn stats(s: &DensityStats) -> pb::Stats {
     pb::Stats { clay_cells: s.cells, mean: s.mean, cv: s.cv, at_threshold: s.at_threshold }
+}
+
+/// A scene as the bytes of an export format.
+pub fn export(scene: &clay_core::Scene, format: pb::ExportFormat, level: u32, threshold: u32) -> R<Vec<u8>> {
+    let _ = (level, threshold);
+    match format {
+        pb::ExportFormat::Npz => {
+            clay_core::npz::scene_to_bytes(scene).map_err(|e| ServiceError::Internal(e.to_string()))
+        }
+        other => Err(ServiceError::invalid("format", format!("{} is not served yet", other.as_str_name()))),
+    }
+}
+
+/// An upload's error: over the cell limit is RESOURCE_EXHAUSTED, anything
+/// else about the file is INVALID_ARGUMENT.
+pub fn upload_error(e: clay_core::ClayError) -> ServiceError {
+    let text = e.to_string();
+    if text.contains("limit") {
+        ServiceError::ResourceExhausted(format!("`npz`: {text}"))
+    } else {
+        ServiceError::invalid("npz", text)
+    }
 }

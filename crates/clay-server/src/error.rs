@@ -1,4 +1,19 @@
-//! The service's errors, mapped to gRPC status codes in one place.
+//! The service's errors, mapped to gRPC status codes in one place (the table
+//! is also in ARCHITECTURE.md):
+//!
+//! | kind                                  | code                |
+//! |---------------------------------------|---------------------|
+//! | invalid input                         | INVALID_ARGUMENT    |
+//! | over a limit (incl. too-large upload) | RESOURCE_EXHAUSTED  |
+//! | no such session (or deleted)          | NOT_FOUND           |
+//! | missing or unknown token              | UNAUTHENTICATED     |
+//! | viewer token on an owner call         | PERMISSION_DENIED   |
+//! | shutting down                         | UNAVAILABLE         |
+//! | the session failed                    | INTERNAL            |
+//! | internal                              | INTERNAL            |
+//!
+//! Refused tool operations are not errors: they are acknowledged as refused,
+//! with the reason, and change nothing.
 
 use thiserror::Error;
 use tonic::{Code, Status};
@@ -9,14 +24,18 @@ pub enum ServiceError {
     InvalidArgument(String),
     #[error("no session `{0}`")]
     NotFound(String),
+    #[error("session `{0}` was deleted")]
+    Deleted(String),
     #[error("{0}")]
     Unauthenticated(String),
     #[error("{0}")]
     PermissionDenied(String),
     #[error("{0}")]
     ResourceExhausted(String),
-    #[error("the server is draining")]
+    #[error("the server is shutting down")]
     Unavailable,
+    #[error("session `{id}` failed: {why}")]
+    SessionFailed { id: String, why: String },
     #[error("{0}")]
     Internal(String),
 }
@@ -25,20 +44,23 @@ impl ServiceError {
     pub fn invalid(field: &str, why: impl std::fmt::Display) -> ServiceError {
         ServiceError::InvalidArgument(format!("`{field}`: {why}"))
     }
-}
 
-impl From<ServiceError> for Status {
-    fn from(e: ServiceError) -> Status {
-        let code = match &e {
+    pub fn code(&self) -> Code {
+        match self {
             ServiceError::InvalidArgument(_) => Code::InvalidArgument,
-            ServiceError::NotFound(_) => Code::NotFound,
+            ServiceError::NotFound(_) | ServiceError::Deleted(_) => Code::NotFound,
             ServiceError::Unauthenticated(_) => Code::Unauthenticated,
             ServiceError::PermissionDenied(_) => Code::PermissionDenied,
             ServiceError::ResourceExhausted(_) => Code::ResourceExhausted,
             ServiceError::Unavailable => Code::Unavailable,
-            ServiceError::Internal(_) => Code::Internal,
-        };
-        Status::new(code, e.to_string())
+            ServiceError::SessionFailed { .. } | ServiceError::Internal(_) => Code::Internal,
+        }
+    }
+}
+
+impl From<ServiceError> for Status {
+    fn from(e: ServiceError) -> Status {
+        Status::new(e.code(), e.to_string())
     }
 }
 
@@ -57,4 +79,20 @@ impl From<clay_engine::EngineError> for ServiceError {
             other => ServiceError::Internal(other.to_string()),
         }
     }
+}
+
+/// tonic refuses a message over the size limit with OUT_OF_RANGE before the
+/// handler sees it; by our table that is RESOURCE_EXHAUSTED (as in gRPC's
+/// own implementations). Rewrites such a trailers-only response.
+pub fn oversize_as_resource_exhausted<B>(mut response: http::Response<B>) -> http::Response<B> {
+    let headers = response.headers_mut();
+    let oversize = headers.get("grpc-status").is_some_and(|v| v == "11")
+        && headers.get("grpc-message").is_some_and(|m| {
+            // grpc-message is percent-encoded on the wire.
+            m.to_str().is_ok_and(|m| m.replace("%20", " ").contains("message length too large"))
+        });
+    if oversize {
+        headers.insert("grpc-status", http::HeaderValue::from_static("8"));
+    }
+    response
 }

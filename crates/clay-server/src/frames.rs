@@ -2,18 +2,26 @@
 //! a 3D plane, or the whole volume; optionally downsampled), sent as a
 //! keyframe and then as deltas carrying only the row tiles that changed
 //! since the frame before. Masses travel as little-endian `u32` bytes and
-//! obstacles as one byte a cell: no per-cell message.
+//! obstacles as one byte a cell: no per-cell message. A frame larger than
+//! the message limit leaves as several messages, split between tiles
+//! (`partial` on all but the last). Decoding is `clay_proto::grid`.
 
 use clay_core::Lattice;
 use clay_core::lattice::{FREE, WALL};
+pub use clay_proto::grid::{Grid, apply_frame};
 use clay_proto::v1 as pb;
 
 use crate::convert;
 use crate::error::ServiceError;
 use crate::session::Published;
 
-/// Rows of the grid per tile.
+/// Rows of the grid per tile (fewer where rows are so wide that a tile
+/// would not fit a message).
 pub const TILE_ROWS: usize = 4;
+/// Bytes per cell on the wire: a `u32` mass and an obstacle byte.
+const CELL_BYTES: usize = 5;
+/// Room in a message for everything but the tiles' cells.
+const FRAME_SLACK: usize = 16 * 1024;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Cut {
@@ -27,10 +35,20 @@ enum Cut {
 pub struct View {
     cut: Cut,
     step: usize,
+    tile_rows: usize,
+    /// Bytes of tiles one message may carry.
+    budget: usize,
 }
 
 impl View {
-    pub fn new(lattice: &Lattice, slice: Option<&pb::SliceSpec>, downsample: u32) -> Result<View, ServiceError> {
+    /// A view of `lattice` whose frames go out in messages of at most
+    /// `max_message_bytes`.
+    pub fn new(
+        lattice: &Lattice,
+        slice: Option<&pb::SliceSpec>,
+        downsample: u32,
+        max_message_bytes: usize,
+    ) -> Result<View, ServiceError> {
         let d = lattice.dims();
         let step = downsample.max(1) as usize;
         if step > 64 {
@@ -53,17 +71,21 @@ impl View {
                 None => Cut::Plane { normal: 1, index: d.ny() / 2 },
             }
         };
-        Ok(View { cut, step })
+        let width = match cut {
+            Cut::Plane { normal: 0, .. } => d.ny(),
+            _ => d.nx(),
+        }
+        .div_ceil(step);
+        let budget = max_message_bytes.saturating_sub(FRAME_SLACK).max(1024);
+        let row_bytes = width * CELL_BYTES;
+        if row_bytes > budget {
+            return Err(ServiceError::ResourceExhausted(format!(
+                "a row of this view holds {row_bytes} bytes, more than the message limit of {max_message_bytes}; \
+                 downsample it"
+            )));
+        }
+        Ok(View { cut, step, tile_rows: (budget / row_bytes).clamp(1, TILE_ROWS), budget })
     }
-}
-
-/// A frame's grid: `width × height` cells, row by row.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Grid {
-    pub width: usize,
-    pub height: usize,
-    pub mass: Vec<u32>,
-    pub obstacle: Vec<u8>,
 }
 
 fn obstacle_code(owner: u8) -> u8 {
@@ -127,9 +149,9 @@ pub fn grid(lattice: &Lattice, view: &View) -> Grid {
     }
 }
 
-fn tile(grid: &Grid, t: usize) -> pb::Tile {
-    let r0 = t * TILE_ROWS;
-    let r1 = (r0 + TILE_ROWS).min(grid.height);
+fn tile(grid: &Grid, t: usize, tile_rows: usize) -> pb::Tile {
+    let r0 = t * tile_rows;
+    let r1 = (r0 + tile_rows).min(grid.height);
     let cells = r0 * grid.width..r1 * grid.width;
     pb::Tile {
         row_start: r0 as u32,
@@ -151,17 +173,19 @@ impl FrameEncoder {
         FrameEncoder { view, last: None, last_seq: None }
     }
 
-    /// The next frame: a keyframe first, then the tiles that differ from the
-    /// grid last sent. `None` when nothing changed (no frame is due).
-    pub fn frame(&mut self, p: &Published) -> Option<pb::Frame> {
+    /// The next frame as one or more messages: a keyframe first, then the
+    /// tiles that differ from the grid last sent. `None` when nothing
+    /// changed (no frame is due).
+    pub fn frame(&mut self, p: &Published) -> Option<Vec<pb::Frame>> {
         let g = grid(&p.lattice, &self.view);
-        let tiles = g.height.div_ceil(TILE_ROWS);
+        let rows = self.view.tile_rows;
+        let tiles = g.height.div_ceil(rows);
         let keyframe = self.last.is_none();
         let changed: Vec<usize> = match &self.last {
             None => (0..tiles).collect(),
             Some(prev) => (0..tiles)
                 .filter(|&t| {
-                    let cells = t * TILE_ROWS * g.width..((t + 1) * TILE_ROWS).min(g.height) * g.width;
+                    let cells = t * rows * g.width..((t + 1) * rows).min(g.height) * g.width;
                     prev.mass[cells.clone()] != g.mass[cells.clone()]
                         || prev.obstacle[cells.clone()] != g.obstacle[cells]
                 })
@@ -172,44 +196,35 @@ impl FrameEncoder {
             return None;
         }
         self.last_seq = Some(p.seq);
-        let frame = pb::Frame {
+        let header = |tiles: Vec<pb::Tile>, first: bool| pb::Frame {
             step: p.step,
-            total_mass: p.lattice.total_mass() as u64,
-            stable: p.stable,
-            keyframe,
+            total_mass: p.total_mass,
+            stable: p.state == crate::session::RunState::Stable,
+            keyframe: keyframe && first,
             width: g.width as u32,
             height: g.height as u32,
-            tiles: changed.iter().map(|&t| tile(&g, t)).collect(),
-            tools: p.tools.clone(),
+            tiles,
+            tools: convert::tool_states(&p.tools),
             skipped,
             published_us: p.published_us,
+            partial: false,
+            state: convert::state_to_pb(p.state) as i32,
         };
+        let tile_bytes = rows * g.width * CELL_BYTES;
+        let per_message = (self.view.budget / tile_bytes.max(1)).max(1);
+        let mut parts: Vec<pb::Frame> = changed
+            .chunks(per_message)
+            .enumerate()
+            .map(|(k, ts)| header(ts.iter().map(|&t| tile(&g, t, rows)).collect(), k == 0))
+            .collect();
+        if parts.is_empty() {
+            parts.push(header(Vec::new(), true));
+        }
+        let last = parts.len() - 1;
+        for f in &mut parts[..last] {
+            f.partial = true;
+        }
         self.last = Some(g);
-        Some(frame)
+        Some(parts)
     }
-}
-
-/// Applies a frame to a viewer's grid (a keyframe replaces it): what a
-/// client does, here for tests and the `clay` client.
-pub fn apply_frame(grid: &mut Option<Grid>, frame: &pb::Frame) -> Result<(), String> {
-    let (w, h) = (frame.width as usize, frame.height as usize);
-    if frame.keyframe || grid.is_none() {
-        *grid = Some(Grid { width: w, height: h, mass: vec![0; w * h], obstacle: vec![0; w * h] });
-    }
-    let g = grid.as_mut().expect("set above");
-    if (g.width, g.height) != (w, h) {
-        return Err(format!("frame is {w}x{h}, the grid {}x{}", g.width, g.height));
-    }
-    for t in &frame.tiles {
-        let r0 = t.row_start as usize;
-        let rows = t.rows as usize;
-        if r0 + rows > h || t.mass.len() != rows * w * 4 || t.obstacle.len() != rows * w {
-            return Err(format!("tile at row {r0} does not fit"));
-        }
-        for (k, m) in t.mass.chunks_exact(4).enumerate() {
-            g.mass[r0 * w + k] = u32::from_le_bytes([m[0], m[1], m[2], m[3]]);
-        }
-        g.obstacle[r0 * w..(r0 + rows) * w].copy_from_slice(&t.obstacle);
-    }
-    Ok(())
 }

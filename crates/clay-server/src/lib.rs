@@ -8,9 +8,11 @@
 //!   bounded command queue in, latest-state channel out.
 //! - [`frames`]: keyframes and delta frames for viewers (and their decoding).
 //! - [`convert`]: protobuf ↔ core types, the only place that knows both.
-//! - [`auth`]: owner and viewer tokens, compared in constant time.
+//! - [`admission`]: atomic admission of sessions and cells against the limits.
+//! - [`auth`]: owner and viewer tokens, kept as hashes, compared in constant time.
 //! - [`error`]: service errors mapped to gRPC codes in one place.
 
+pub mod admission;
 pub mod auth;
 pub mod convert;
 pub mod error;
@@ -20,4 +22,4 @@ pub mod service;
 pub mod session;
 
 pub use server::{ServerConfig, serve};
-pub use service::Limits;
+pub use service::{Limits, ServiceOptions};

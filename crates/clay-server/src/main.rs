@@ -38,6 +38,40 @@ struct Args {
     /// Seconds that streams get to end after SIGINT/SIGTERM.
     #[arg(long, env = "CLAYD_DRAIN_SECONDS", default_value_t = 10)]
     drain_seconds: u64,
+    /// Commands one ApplyStrokes batch may carry.
+    #[arg(long, env = "CLAYD_MAX_COMMANDS_PER_BATCH", default_value_t = 4096)]
+    max_commands_per_batch: usize,
+    /// Points one stroke (MoveTool) path may have.
+    #[arg(long, env = "CLAYD_MAX_PATH_POINTS", default_value_t = 4096)]
+    max_path_points: usize,
+    /// Steps one run of a session may take (after creation or an
+    /// operation) before it rests as capped (SPEC §8).
+    #[arg(long, env = "CLAYD_MAX_RUN_STEPS", default_value_t = 100_000, value_parser = clap::value_parser!(u64).range(2..))]
+    max_run_steps: u64,
+    /// Operations a session keeps in memory; older ones are folded into a
+    /// base state (replay stays exact).
+    #[arg(long, env = "CLAYD_MAX_HISTORY", default_value_t = 1 << 16)]
+    max_history: usize,
+    /// Commands a stroke stream reads ahead of its session.
+    #[arg(long, env = "CLAYD_STROKE_READ_AHEAD", default_value_t = 1024)]
+    stroke_read_ahead: usize,
+    /// HTTP/2 flow-control window per stream, in bytes.
+    #[arg(long, env = "CLAYD_STREAM_WINDOW", default_value_t = 256 << 10)]
+    stream_window: u32,
+    /// HTTP/2 flow-control window per connection, in bytes.
+    #[arg(long, env = "CLAYD_CONNECTION_WINDOW", default_value_t = 8 << 20)]
+    connection_window: u32,
+    /// A token that may list every session; without it, ListSessions shows
+    /// the sessions whose tokens the caller presents.
+    #[arg(long, env = "CLAYD_ADMIN_TOKEN", hide_env_values = true)]
+    admin_token: Option<String>,
+    /// An origin whose pages may call clayd with gRPC-web (CORS); repeat
+    /// or comma-separate; `*` allows any. Default: same-origin only.
+    #[arg(long = "cors-allow-origin", env = "CLAYD_CORS_ALLOW_ORIGINS", value_delimiter = ',')]
+    cors_allow_origins: Vec<String>,
+    /// Test hook: honour the `x-clay-fault` header on CreateSession.
+    #[arg(long, env = "CLAYD_FAULT_INJECTION", hide = true)]
+    fault_injection: bool,
 }
 
 async fn shutdown_signal() {
@@ -82,10 +116,19 @@ async fn main() -> anyhow::Result<()> {
             max_cells_total: args.max_cells_total,
             max_threads_per_session: args.max_threads_per_session,
             max_viewers_per_session: args.max_viewers_per_session,
-            ..Limits::default()
+            max_commands_per_batch: args.max_commands_per_batch,
+            max_path_points: args.max_path_points,
+            max_run_steps: args.max_run_steps,
+            max_history: args.max_history,
+            stroke_read_ahead: args.stroke_read_ahead,
         },
         max_message_bytes: args.max_message_bytes,
         drain_timeout: Duration::from_secs(args.drain_seconds),
+        admin_token: args.admin_token,
+        cors_origins: args.cors_allow_origins,
+        stream_window: args.stream_window,
+        connection_window: args.connection_window,
+        fault_injection: args.fault_injection,
     };
     serve(listener, config, shutdown_signal()).await
 }

@@ -9,21 +9,73 @@ use tokio::net::TcpListener;
 use tokio::sync::watch;
 use tokio_stream::wrappers::TcpListenerStream;
 
-use crate::service::{ClayService, Limits};
+use crate::error::oversize_as_resource_exhausted;
+use crate::service::{ClayService, Limits, ServiceOptions};
 
 #[derive(Clone, Debug)]
 pub struct ServerConfig {
     pub limits: Limits,
-    /// Largest message in either direction (state uploads, exports).
+    /// Largest message in either direction (state uploads; frames and
+    /// export chunks are cut to fit).
     pub max_message_bytes: usize,
     /// How long streams get to end after a shutdown signal.
     pub drain_timeout: Duration,
+    /// A token that may list every session (`ListSessions`).
+    pub admin_token: Option<String>,
+    /// Origins whose pages may call the service with gRPC-web (CORS);
+    /// empty: same-origin only. `*` allows any.
+    pub cors_origins: Vec<String>,
+    /// HTTP/2 flow-control windows, per stream and per connection. A
+    /// stream window small against the connection's keeps a stroke stream
+    /// whose session lags from queuing more small DATA frames than h2's
+    /// flood budget (half the connection window) allows.
+    pub stream_window: u32,
+    pub connection_window: u32,
+    /// Honour the `x-clay-fault` test header (never in production).
+    pub fault_injection: bool,
 }
 
 impl Default for ServerConfig {
     fn default() -> ServerConfig {
-        ServerConfig { limits: Limits::default(), max_message_bytes: 64 << 20, drain_timeout: Duration::from_secs(10) }
+        ServerConfig {
+            limits: Limits::default(),
+            max_message_bytes: 64 << 20,
+            drain_timeout: Duration::from_secs(10),
+            admin_token: None,
+            cors_origins: Vec::new(),
+            stream_window: 256 << 10,
+            connection_window: 8 << 20,
+            fault_injection: false,
+        }
     }
+}
+
+fn cors(origins: &[String]) -> anyhow::Result<tower_http::cors::CorsLayer> {
+    use tower_http::cors::{AllowOrigin, CorsLayer};
+    let origin = if origins.is_empty() {
+        // Same-origin only: no cross-origin grants at all.
+        AllowOrigin::list(Vec::<http::HeaderValue>::new())
+    } else if origins.iter().any(|o| o == "*") {
+        AllowOrigin::any()
+    } else {
+        AllowOrigin::list(origins.iter().map(|o| o.parse()).collect::<Result<Vec<http::HeaderValue>, _>>()?)
+    };
+    Ok(CorsLayer::new()
+        .allow_origin(origin)
+        .allow_methods([http::Method::POST, http::Method::OPTIONS])
+        .allow_headers([
+            http::header::AUTHORIZATION,
+            http::header::CONTENT_TYPE,
+            http::HeaderName::from_static("x-grpc-web"),
+            http::HeaderName::from_static("x-user-agent"),
+            http::HeaderName::from_static("grpc-timeout"),
+        ])
+        .expose_headers([
+            http::HeaderName::from_static("grpc-status"),
+            http::HeaderName::from_static("grpc-message"),
+            http::HeaderName::from_static("grpc-status-details-bin"),
+        ])
+        .max_age(Duration::from_secs(600)))
 }
 
 /// Serves on `listener` until `shutdown` resolves, then drains: health goes
@@ -36,12 +88,22 @@ pub async fn serve(
 ) -> anyhow::Result<()> {
     let (health, health_service) = tonic_health::server::health_reporter();
     health.set_serving::<ClayServer<ClayService>>().await;
-    let reflection = tonic_reflection::server::Builder::configure()
-        .register_encoded_file_descriptor_set(clay_proto::FILE_DESCRIPTOR_SET)
-        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
-        .build_v1()?;
+    // Both reflection versions: grpcurl speaks v1, many tools only v1alpha.
+    let reflection = || {
+        tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(clay_proto::FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+    };
+    let reflection_v1 = reflection().build_v1()?;
+    let reflection_v1alpha = reflection().build_v1alpha()?;
     let (stop_streams, streams_stopped) = watch::channel(false);
-    let service = ClayService::new(config.limits.clone(), streams_stopped);
+    let options = ServiceOptions {
+        limits: config.limits.clone(),
+        max_message_bytes: config.max_message_bytes,
+        admin_token: config.admin_token.clone(),
+        fault_injection: config.fault_injection,
+    };
+    let service = ClayService::new(options, streams_stopped);
     let clay = ClayServer::new(service.clone())
         .max_decoding_message_size(config.max_message_bytes)
         .max_encoding_message_size(config.max_message_bytes);
@@ -65,10 +127,15 @@ pub async fn serve(
     let server = tonic::transport::Server::builder()
         // A span per RPC; each session's actor has its own span too.
         .trace_fn(|req: &tonic::codegen::http::Request<()>| tracing::info_span!("rpc", path = %req.uri().path()))
+        .initial_stream_window_size(config.stream_window)
+        .initial_connection_window_size(config.connection_window)
         .accept_http1(true)
+        .layer(tower::util::MapResponseLayer::new(oversize_as_resource_exhausted))
+        .layer(cors(&config.cors_origins)?)
         .layer(tonic_web::GrpcWebLayer::new())
         .add_service(health_service)
-        .add_service(reflection)
+        .add_service(reflection_v1)
+        .add_service(reflection_v1alpha)
         .add_service(clay)
         .serve_with_incoming_shutdown(TcpListenerStream::new(listener), graceful);
     tokio::select! {

@@ -1,5 +1,12 @@
 //! The `clay.v1.Clay` service: the session registry, limits, authentication
 //! and the RPCs. Conversions live in `convert`, the simulation in `session`.
+//!
+//! Every request costs what it really does: sizes are checked before
+//! anything is allocated (uploads by `clay_core::npz`'s limited reader),
+//! admission of sessions, cells and viewers is atomic, stroke streams are
+//! read ahead into a bounded buffer and applied in batches, frames and
+//! exports are encoded off the async runtime and split to fit the message
+//! limit.
 
 use std::collections::HashMap;
 use std::pin::Pin;
@@ -18,12 +25,14 @@ use tokio_stream::wrappers::ReceiverStream;
 use tokio_stream::{Stream, StreamExt};
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::auth::Access;
+use crate::admission::Admission;
+use crate::auth::{self, Access, Tokens};
+use crate::convert;
 use crate::error::ServiceError;
 use crate::frames::{FrameEncoder, View};
-use crate::session::{Session, viewer_guard};
+use crate::session::{ActorConfig, Fault, Life, OpRequest, Session, SessionSpec};
 
-/// Every limit the server enforces; all configurable.
+/// Every limit the server enforces; all configurable (`clayd --help`).
 #[derive(Clone, Debug)]
 pub struct Limits {
     pub max_sessions: usize,
@@ -33,6 +42,12 @@ pub struct Limits {
     pub max_viewers_per_session: u64,
     pub max_commands_per_batch: usize,
     pub max_path_points: usize,
+    /// Steps one run of a session may take before it rests, capped.
+    pub max_run_steps: u64,
+    /// Operations a session keeps in its in-memory history.
+    pub max_history: usize,
+    /// Commands a stroke stream reads ahead of the session.
+    pub stroke_read_ahead: usize,
 }
 
 impl Default for Limits {
@@ -45,8 +60,23 @@ impl Default for Limits {
             max_viewers_per_session: 32,
             max_commands_per_batch: 4096,
             max_path_points: 4096,
+            max_run_steps: 100_000,
+            max_history: 1 << 16,
+            stroke_read_ahead: 1024,
         }
     }
+}
+
+/// What the service needs beyond its limits.
+#[derive(Clone, Debug, Default)]
+pub struct ServiceOptions {
+    pub limits: Limits,
+    /// Largest message either way: frames and export chunks are cut to fit.
+    pub max_message_bytes: usize,
+    /// A token that may list every session.
+    pub admin_token: Option<String>,
+    /// Honour the `x-clay-fault` test header on CreateSession.
+    pub fault_injection: bool,
 }
 
 type Sessions = HashMap<String, Arc<Session>>;
@@ -54,7 +84,9 @@ type Sessions = HashMap<String, Arc<Session>>;
 #[derive(Clone)]
 pub struct ClayService {
     sessions: Arc<RwLock<Sessions>>,
-    limits: Limits,
+    admission: Admission,
+    options: Arc<ServiceOptions>,
+    admin: Option<auth::TokenHash>,
     draining: Arc<AtomicBool>,
     /// Flips to true when the server drains: streams end.
     shutdown: watch::Receiver<bool>,
@@ -63,11 +95,24 @@ pub struct ClayService {
 type Rpc<T> = Result<Response<T>, Status>;
 type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'static>>;
 
-const EXPORT_CHUNK: usize = 1 << 20;
+/// Commands one actor message carries from a stroke stream.
+const STROKE_BATCH: usize = 256;
 
 impl ClayService {
-    pub fn new(limits: Limits, shutdown: watch::Receiver<bool>) -> ClayService {
-        ClayService { sessions: Arc::default(), limits, draining: Arc::default(), shutdown }
+    pub fn new(options: ServiceOptions, shutdown: watch::Receiver<bool>) -> ClayService {
+        let admission = Admission::new(options.limits.max_sessions, options.limits.max_cells_total);
+        ClayService {
+            sessions: Arc::default(),
+            admission,
+            admin: options.admin_token.as_deref().map(auth::hash),
+            options: Arc::new(options),
+            draining: Arc::default(),
+            shutdown,
+        }
+    }
+
+    fn limits(&self) -> &Limits {
+        &self.options.limits
     }
 
     /// Refuses new work from now on (health goes NOT_SERVING elsewhere).
@@ -75,13 +120,15 @@ impl ClayService {
         self.draining.store(true, Ordering::Release);
     }
 
-    /// Stops every session's actor (after the server stopped serving).
+    /// Ends every session and joins its actor (after the server stopped
+    /// serving); blocking.
     pub fn stop_all(&self) {
         let all: Vec<Arc<Session>> = self.sessions.write().drain().map(|(_, s)| s).collect();
+        for s in &all {
+            s.end(Life::ShuttingDown);
+        }
         for s in all {
-            if let Ok(s) = Arc::try_unwrap(s) {
-                s.stop();
-            }
+            s.join();
         }
     }
 
@@ -102,20 +149,8 @@ impl ClayService {
         Ok(s)
     }
 
-    async fn info(&self, s: &Session) -> Result<pb::SessionInfo, ServiceError> {
-        let i = s.info().await?;
-        Ok(pb::SessionInfo {
-            session_id: s.id.clone(),
-            sides: s.sides.clone(),
-            params: Some(crate::convert::params_to_pb(&s.params)),
-            threads: s.threads as u32,
-            step: i.step,
-            stable: i.stable,
-            total_mass: i.total_mass,
-            tools: i.tools,
-            viewers: s.viewers.load(Ordering::Acquire) as u32,
-            history_len: i.history_len,
-        })
+    fn info(&self, s: &Session) -> pb::SessionInfo {
+        convert::session_info(s, &s.status(), &s.life().borrow())
     }
 
     fn initial_scene(&self, req: &pb::CreateSessionRequest, params: &clay_core::Params) -> Result<Scene, ServiceError> {
@@ -129,20 +164,21 @@ impl ClayService {
                 let mut cfg = ScenarioConfig::new(kind, params.rule);
                 cfg.params = *params;
                 cfg.size = if s.size == 0 { kind.default_size() } else { s.size as usize };
-                let side_cells = if kind.is_3d() { cfg.size.saturating_pow(3) } else { cfg.size.saturating_pow(2) };
-                self.check_cells(side_cells)?;
-                cfg.m0 = if s.m0 == 0 { 50 } else { s.m0 };
+                let cells = if kind.is_3d() { cfg.size.checked_pow(3) } else { cfg.size.checked_pow(2) };
+                self.check_cells(cells.unwrap_or(usize::MAX))?;
+                if s.m0 != 0 {
+                    cfg.m0 = s.m0;
+                }
                 setup(&cfg).map_err(|e| ServiceError::invalid("scenario", e))?.scene
             }
-            Initial::Npz(bytes) => Scene::new(
-                npz::from_bytes_limited(bytes, self.limits.max_cells_per_session)
-                    .map_err(|e| ServiceError::invalid("npz", e))?
-                    .lattice,
-            ),
+            Initial::Npz(bytes) => npz::from_bytes_limited(bytes, self.limits().max_cells_per_session)
+                .and_then(|f| f.into_scene())
+                .map_err(convert::upload_error)?,
             Initial::Empty(e) => {
                 let sides: Vec<usize> = e.sides.iter().map(|&s| s as usize).collect();
+                let cells = sides.iter().try_fold(1usize, |a, &s| a.checked_mul(s)).unwrap_or(usize::MAX);
+                self.check_cells(cells)?;
                 let dims = Dims::from_sides(&sides).map_err(|e| ServiceError::invalid("empty.sides", e))?;
-                self.check_cells(dims.len())?;
                 Scene::new(Lattice::new(dims))
             }
         };
@@ -151,13 +187,54 @@ impl ClayService {
     }
 
     fn check_cells(&self, cells: usize) -> Result<(), ServiceError> {
-        if cells > self.limits.max_cells_per_session {
+        let max = self.limits().max_cells_per_session;
+        if cells > max {
             return Err(ServiceError::ResourceExhausted(format!(
-                "{cells} cells is more than the limit of {} per session",
-                self.limits.max_cells_per_session
+                "{cells} cells is more than the limit of {max} per session"
             )));
         }
         Ok(())
+    }
+
+    fn fault<T>(&self, req: &Request<T>) -> Result<Option<Fault>, ServiceError> {
+        let Some(v) = req.metadata().get("x-clay-fault") else { return Ok(None) };
+        if !self.options.fault_injection {
+            return Err(ServiceError::invalid("x-clay-fault", "fault injection is not enabled on this server"));
+        }
+        let v = v.to_str().unwrap_or_default();
+        match v.split_once('@') {
+            None if v == "actor-panic" => Ok(Some(Fault::ActorPanic)),
+            Some(("worker-panic", step)) => step
+                .parse()
+                .map(|s| Some(Fault::WorkerPanic(s)))
+                .map_err(|_| ServiceError::invalid("x-clay-fault", format!("`{step}` is not a step"))),
+            _ => Err(ServiceError::invalid("x-clay-fault", "expected `actor-panic` or `worker-panic@STEP`")),
+        }
+    }
+
+    /// The status a stream ends with when its session ends.
+    fn ended_status(s: &Session) -> Status {
+        s.check_alive().err().unwrap_or_else(|| ServiceError::Internal("the session stopped".into())).into()
+    }
+}
+
+/// Reads a stroke stream ahead of the session into a bounded buffer, so
+/// HTTP/2 DATA frames never pile up unread in the transport (h2 closes a
+/// connection whose unread small frames pass its budget) while the buffer
+/// bounds what a fast client can queue.
+async fn read_ahead(mut inbound: Streaming<pb::ToolCommand>, tx: mpsc::Sender<Result<pb::ToolCommand, Status>>) {
+    while let Some(msg) = inbound.next().await {
+        let end = msg.is_err();
+        let msg = msg.map_err(|s| {
+            if s.code() == tonic::Code::OutOfRange {
+                ServiceError::ResourceExhausted(s.message().to_string()).into()
+            } else {
+                s
+            }
+        });
+        if tx.send(msg).await.is_err() || end {
+            return;
+        }
     }
 }
 
@@ -165,64 +242,61 @@ impl ClayService {
 impl Clay for ClayService {
     async fn create_session(&self, request: Request<pb::CreateSessionRequest>) -> Rpc<pb::CreateSessionResponse> {
         self.check_open()?;
+        let fault = self.fault(&request)?;
         let req = request.into_inner();
-        let params = crate::convert::params(req.params.as_ref())?;
+        let params = convert::params(req.params.as_ref())?;
         let threads = req.threads.max(1) as usize;
-        if threads > self.limits.max_threads_per_session {
+        if threads > self.limits().max_threads_per_session {
             return Err(ServiceError::ResourceExhausted(format!(
                 "`threads`: {threads} is more than the limit of {} per session",
-                self.limits.max_threads_per_session
+                self.limits().max_threads_per_session
             ))
             .into());
         }
-        let scene = self.initial_scene(&req, &params)?;
-        let cells = scene.lattice().dims().len();
-        {
-            let sessions = self.sessions.read();
-            if sessions.len() >= self.limits.max_sessions {
-                return Err(ServiceError::ResourceExhausted(format!(
-                    "the server holds its limit of {} sessions",
-                    self.limits.max_sessions
-                ))
-                .into());
-            }
-            let total: usize = sessions.values().map(|s| s.cells).sum();
-            if total + cells > self.limits.max_cells_total {
-                return Err(ServiceError::ResourceExhausted(format!(
-                    "{cells} more cells would pass the server's limit of {} cells in all sessions",
-                    self.limits.max_cells_total
-                ))
-                .into());
-            }
-        }
-        let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
-        let session = Arc::new(Session::start(id.clone(), scene, params, threads, self.limits.max_path_points)?);
-        let (owner, viewer) = (session.tokens.owner().to_string(), session.tokens.viewer().to_string());
+        // A slot first, so that parallel creates past the limit cost nothing.
+        let mut reservation = self.admission.reserve_session()?;
+        let service = self.clone();
+        let session = tokio::task::spawn_blocking(move || {
+            let scene = service.initial_scene(&req, &params)?;
+            let cells = scene.lattice().dims().len();
+            reservation.add_cells(cells)?;
+            let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
+            let (tokens, plain) = Tokens::generate();
+            let limits = service.limits();
+            let config = ActorConfig { run_cap: limits.max_run_steps, max_history: limits.max_history, fault };
+            let session = Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation })?;
+            Ok::<_, ServiceError>((Arc::new(session), plain))
+        })
+        .await
+        .map_err(|e| ServiceError::Internal(e.to_string()))??;
+        let (session, plain) = session;
+        let id = session.id.clone();
         self.sessions.write().insert(id.clone(), session.clone());
         metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
-        tracing::info!(session = %id, cells, threads, rule = %params.rule, "session created");
-        let info = self.info(&session).await?;
+        tracing::info!(session = %id, cells = session.cells, threads, rule = %params.rule, "session created");
         Ok(Response::new(pb::CreateSessionResponse {
             session_id: id,
-            owner_token: owner,
-            viewer_token: viewer,
-            info: Some(info),
+            owner_token: plain.owner,
+            viewer_token: plain.viewer,
+            info: Some(self.info(&session)),
         }))
     }
 
     async fn get_session(&self, request: Request<pb::GetSessionRequest>) -> Rpc<pb::SessionInfo> {
         let s = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
-        Ok(Response::new(self.info(&s).await?))
+        s.check_alive()?;
+        Ok(Response::new(self.info(&s)))
     }
 
-    async fn list_sessions(&self, _request: Request<pb::ListSessionsRequest>) -> Rpc<pb::ListSessionsResponse> {
+    async fn list_sessions(&self, request: Request<pb::ListSessionsRequest>) -> Rpc<pb::ListSessionsResponse> {
+        let presented = auth::presented(request.metadata())?;
+        let admin = self.admin.is_some_and(|a| presented.iter().any(|p| auth::constant_time_eq(p, &a)));
         let all: Vec<Arc<Session>> = self.sessions.read().values().cloned().collect();
-        let mut sessions = Vec::with_capacity(all.len());
-        for s in all {
-            if let Ok(i) = self.info(&s).await {
-                sessions.push(i);
-            }
-        }
+        let mut sessions: Vec<pb::SessionInfo> = all
+            .iter()
+            .filter(|s| admin || presented.iter().any(|p| s.tokens.access(p).is_some()))
+            .map(|s| self.info(s))
+            .collect();
         sessions.sort_by(|a, b| a.session_id.cmp(&b.session_id));
         Ok(Response::new(pb::ListSessionsResponse { sessions }))
     }
@@ -233,13 +307,11 @@ impl Clay for ClayService {
         let removed = self.sessions.write().remove(&id);
         metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
         if let Some(s) = removed {
-            // Others may still hold the Arc for a moment (a running RPC);
-            // the actor ends when the last handle drops its queue.
-            tokio::task::spawn_blocking(move || {
-                if let Ok(s) = Arc::try_unwrap(s) {
-                    s.stop();
-                }
-            });
+            s.end(Life::Deleted);
+            // Reply once its threads have ended and its budget is free.
+            s.ended().await;
+            let s2 = s.clone();
+            let _ = tokio::task::spawn_blocking(move || s2.join()).await;
         }
         tracing::info!(session = %id, "session deleted");
         Ok(Response::new(pb::DeleteSessionResponse {}))
@@ -250,54 +322,85 @@ impl Clay for ClayService {
     async fn stroke(&self, request: Request<Streaming<pb::ToolCommand>>) -> Rpc<Self::StrokeStream> {
         self.check_open()?;
         let metadata = request.metadata().clone();
-        let mut inbound = request.into_inner();
-        let (tx, rx) = mpsc::channel::<Result<pb::Ack, Status>>(16);
+        let inbound = request.into_inner();
+        let read_ahead_len = self.limits().stroke_read_ahead.max(1);
+        let (cmd_tx, mut commands) = mpsc::channel(read_ahead_len);
+        tokio::spawn(read_ahead(inbound, cmd_tx));
+        let (tx, rx) = mpsc::channel::<Result<pb::Ack, Status>>(2 * STROKE_BATCH);
         let service = self.clone();
+        let max_path = self.limits().max_path_points;
         tokio::spawn(async move {
             let mut session: Option<Arc<Session>> = None;
-            while let Some(msg) = inbound.next().await {
-                // A client that goes away mid-stream ends the loop; its
-                // applied commands stay applied, nothing else is held.
-                let Ok(cmd) = msg else { break };
-                let s = match &session {
-                    Some(s) if s.id == cmd.session_id => s.clone(),
-                    Some(_) => {
-                        let _ = tx
-                            .send(Err(ServiceError::invalid(
-                                "session_id",
-                                "every command of a stream must name the same session",
-                            )
-                            .into()))
-                            .await;
-                        break;
-                    }
-                    None => {
-                        let s = match service
-                            .session(&cmd.session_id)
-                            .and_then(|s| s.tokens.check(&metadata, Access::Own).map(|_| s))
-                        {
-                            Ok(s) => s,
-                            Err(e) => {
-                                let _ = tx.send(Err(e.into())).await;
-                                break;
-                            }
-                        };
-                        session = Some(s.clone());
-                        s
-                    }
-                };
-                match s.apply(vec![cmd]).await {
-                    Ok(acks) => {
-                        for ack in acks {
-                            if tx.send(Ok(ack)).await.is_err() {
-                                return;
-                            }
+            let mut batch: Vec<pb::ToolCommand> = Vec::with_capacity(STROKE_BATCH);
+            loop {
+                // Everything the client has sent so far, up to a batch: acks
+                // then leave together, in few DATA frames.
+                batch.clear();
+                let Some(first) = commands.recv().await else { return };
+                let mut failure = None;
+                let mut next = Some(first);
+                while let Some(msg) = next.take() {
+                    match msg {
+                        Ok(c) => batch.push(c),
+                        Err(e) => {
+                            failure = Some(e);
+                            break;
                         }
                     }
-                    Err(e) => {
-                        let _ = tx.send(Err(e.into())).await;
-                        break;
+                    if batch.len() < STROKE_BATCH {
+                        next = commands.try_recv().ok();
                     }
+                }
+                let s = match (&session, batch.first()) {
+                    (Some(s), _) => s.clone(),
+                    (None, Some(c)) => match service
+                        .session(&c.session_id)
+                        .and_then(|s| s.tokens.check(&metadata, Access::Own).map(|_| s))
+                    {
+                        Ok(s) => {
+                            session = Some(s.clone());
+                            s
+                        }
+                        Err(e) => {
+                            let _ = tx.send(Err(e.into())).await;
+                            return;
+                        }
+                    },
+                    (None, None) => {
+                        if let Some(e) = failure {
+                            let _ = tx.send(Err(e)).await;
+                        }
+                        return;
+                    }
+                };
+                // Every command of a stream names the same session: the
+                // ones before a stranger are applied, then the stream ends.
+                let same = batch.iter().position(|c| c.session_id != s.id).unwrap_or(batch.len());
+                let ids: Vec<u64> = batch[..same].iter().map(|c| c.command_id).collect();
+                let requests: Vec<OpRequest> = batch[..same].iter().map(|c| convert::op_request(c, max_path)).collect();
+                if !requests.is_empty() {
+                    match s.apply(requests).await {
+                        Ok(results) => {
+                            for (id, r) in ids.iter().zip(&results) {
+                                if tx.send(Ok(convert::ack(*id, r))).await.is_err() {
+                                    return;
+                                }
+                            }
+                        }
+                        Err(e) => {
+                            let _ = tx.send(Err(e.into())).await;
+                            return;
+                        }
+                    }
+                }
+                if same < batch.len() {
+                    let e = ServiceError::invalid("session_id", "every command of a stream must name the same session");
+                    let _ = tx.send(Err(e.into())).await;
+                    return;
+                }
+                if let Some(e) = failure {
+                    let _ = tx.send(Err(e)).await;
+                    return;
                 }
             }
         });
@@ -308,11 +411,11 @@ impl Clay for ClayService {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
         let req = request.into_inner();
-        if req.commands.len() > self.limits.max_commands_per_batch {
+        if req.commands.len() > self.limits().max_commands_per_batch {
             return Err(ServiceError::ResourceExhausted(format!(
                 "`commands`: {} is more than the limit of {} per batch",
                 req.commands.len(),
-                self.limits.max_commands_per_batch
+                self.limits().max_commands_per_batch
             ))
             .into());
         }
@@ -323,7 +426,11 @@ impl Clay for ClayService {
             )
             .into());
         }
-        Ok(Response::new(pb::ApplyStrokesResponse { acks: s.apply(req.commands).await? }))
+        let max_path = self.limits().max_path_points;
+        let requests = req.commands.iter().map(|c| convert::op_request(c, max_path)).collect();
+        let results = s.apply(requests).await?;
+        let acks = req.commands.iter().zip(&results).map(|(c, r)| convert::ack(c.command_id, r)).collect();
+        Ok(Response::new(pb::ApplyStrokesResponse { acks }))
     }
 
     type WatchStream = BoxStream<pb::Frame>;
@@ -331,49 +438,82 @@ impl Clay for ClayService {
     async fn watch(&self, request: Request<pb::WatchRequest>) -> Rpc<Self::WatchStream> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
+        s.check_alive()?;
         let req = request.into_inner();
-        if s.viewers.load(Ordering::Acquire) >= self.limits.max_viewers_per_session {
-            return Err(ServiceError::ResourceExhausted(format!(
-                "the session has its limit of {} viewers",
-                self.limits.max_viewers_per_session
-            ))
-            .into());
-        }
         let fps = if req.max_fps == 0.0 { 30.0 } else { req.max_fps };
         if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
             return Err(ServiceError::invalid("max_fps", format!("{fps} is outside (0, 1000]")).into());
         }
-        let view = View::new(&s.latest().lattice, req.slice.as_ref(), req.downsample)?;
-        let guard = viewer_guard(&s.viewers);
+        let view = View::new(
+            &s.subscribe().borrow().lattice,
+            req.slice.as_ref(),
+            req.downsample,
+            self.options.max_message_bytes,
+        )?;
+        let guard = s.add_viewer(self.limits().max_viewers_per_session)?;
         let mut states = s.subscribe();
+        let mut life = s.life();
         let mut shutdown = self.shutdown.clone();
-        drop(s);
-        let (tx, rx) = mpsc::channel::<Result<pb::Frame, Status>>(1);
+        let (tx, rx) = mpsc::channel::<Result<pb::Frame, Status>>(2);
         let interval = Duration::from_secs_f64(1.0 / fps);
+        // A new viewer gets the current state, not the last one published
+        // for earlier viewers.
+        s.request_publication();
+        let _ = states.changed().await;
         tokio::spawn(async move {
             let _guard = guard;
-            let mut encoder = FrameEncoder::new(view);
+            let mut encoder = Some(FrameEncoder::new(view));
             loop {
+                // Read your writes: a publication older than the last
+                // acknowledgement is refreshed before a frame is cut.
+                if states.borrow().version < s.acked() {
+                    s.request_publication();
+                    tokio::select! {
+                        changed = states.changed() => if changed.is_err() { break },
+                        _ = life.changed() => break,
+                        _ = shutdown.changed() => break,
+                    }
+                    continue;
+                }
                 let state = states.borrow_and_update().clone();
-                if let Some(frame) = encoder.frame(&state) {
+                let mut enc = encoder.take().expect("the encoder comes back from each frame");
+                // Cutting and diffing a large grid is CPU work: off the runtime.
+                let (enc, parts) = match tokio::task::spawn_blocking(move || {
+                    let parts = enc.frame(&state);
+                    (enc, parts)
+                })
+                .await
+                {
+                    Ok(r) => r,
+                    Err(_) => break,
+                };
+                encoder = Some(enc);
+                for frame in parts.into_iter().flatten() {
                     metrics::counter!("clay_frames_sent_total").increment(1);
                     metrics::counter!("clay_frames_skipped_total").increment(frame.skipped);
                     // A slow viewer waits here; the session never does.
                     tokio::select! {
                         sent = tx.send(Ok(frame)) => if sent.is_err() { return },
-                        _ = shutdown.changed() => return,
+                        _ = life.changed() => break,
+                        _ = shutdown.changed() => break,
                     }
                 }
                 tokio::select! {
                     _ = tokio::time::sleep(interval) => {}
-                    _ = shutdown.changed() => return,
+                    _ = life.changed() => break,
+                    _ = shutdown.changed() => break,
                 }
                 tokio::select! {
-                    changed = states.changed() => if changed.is_err() { return },
-                    _ = shutdown.changed() => return,
+                    changed = states.changed() => if changed.is_err() { break },
+                    _ = life.changed() => break,
+                    _ = shutdown.changed() => break,
                     _ = tx.closed() => return,
                 }
             }
+            // The stream ends with a status that says why.
+            let status =
+                if *shutdown.borrow() { ServiceError::Unavailable.into() } else { ClayService::ended_status(&s) };
+            let _ = tx.send(Err(status)).await;
         });
         Ok(Response::new(Box::pin(ReceiverStream::new(rx))))
     }
@@ -382,28 +522,41 @@ impl Clay for ClayService {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
         let max = match request.get_ref().max_steps {
-            0 => 100_000,
+            0 => self.limits().max_run_steps,
             m => m,
         };
-        let (run, step, stats) = s.run_until_stable(max).await?;
-        Ok(Response::new(pb::RunUntilStableResponse { steps: run.steps, stable: run.stable, step, stats: Some(stats) }))
+        let r = s.wait_rest(max).await?;
+        Ok(Response::new(pb::RunUntilStableResponse {
+            steps: r.steps,
+            stable: r.state == crate::session::RunState::Stable,
+            step: r.step,
+            stats: Some(convert::stats(&r.stats)),
+        }))
     }
 
     type ExportStream = BoxStream<pb::ExportChunk>;
 
     async fn export(&self, request: Request<pb::ExportRequest>) -> Rpc<Self::ExportStream> {
         let s = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
-        let state = s.latest();
-        let bytes = tokio::task::spawn_blocking(move || npz::to_bytes(&state.lattice))
+        let req = request.into_inner();
+        let format = pb::ExportFormat::try_from(req.format)
+            .map_err(|_| ServiceError::invalid("format", format!("{} is not an export format", req.format)))?;
+        let (_, scene) = s.scene().await?;
+        let threshold = s.params.threshold;
+        let bytes = tokio::task::spawn_blocking(move || convert::export(&scene, format, req.level, threshold))
             .await
-            .map_err(|e| ServiceError::Internal(e.to_string()))?
-            .map_err(|e| ServiceError::Internal(e.to_string()))?;
+            .map_err(|e| ServiceError::Internal(e.to_string()))??;
         let total = bytes.len() as u64;
-        let chunks: Vec<Result<pb::ExportChunk, Status>> = bytes
-            .chunks(EXPORT_CHUNK)
-            .enumerate()
-            .map(|(i, c)| Ok(pb::ExportChunk { data: c.to_vec(), offset: (i * EXPORT_CHUNK) as u64, total }))
-            .collect();
-        Ok(Response::new(Box::pin(tokio_stream::iter(chunks))))
+        let chunk = self.options.max_message_bytes.saturating_sub(1024).max(1024);
+        let (tx, rx) = mpsc::channel(2);
+        tokio::spawn(async move {
+            for (i, c) in bytes.chunks(chunk).enumerate() {
+                let msg = pb::ExportChunk { data: c.to_vec(), offset: (i * chunk) as u64, total };
+                if tx.send(Ok(msg)).await.is_err() {
+                    return;
+                }
+            }
+        });
+        Ok(Response::new(Box::pin(ReceiverStream::new(rx))))
     }
 }

@@ -1,52 +1,172 @@
-//! A session: an engine on its own thread (the actor), fed through a bounded
-//! command queue, publishing its state through a latest-value channel.
+//! A session (SPEC §8): an engine owned by its own thread (the actor), fed
+//! through two bounded queues, publishing its state through a latest-value
+//! channel and a status snapshot.
 //!
-//! - Strokes enter through the bounded queue: a client that sends faster
-//!   than the engine applies waits on `send`, which holds back its HTTP/2
-//!   stream (flow control), never an unbounded buffer.
-//! - Snapshots leave through a `watch` channel holding only the latest
-//!   state: a slow viewer skips states, never slows the engine.
-//! - While not stable, the actor alternates commands and short runs (about
-//!   2 ms each); once stable it blocks on the queue and uses no CPU.
+//! - **Running or at rest.** After creation and after each applied
+//!   operation the actor runs steps until two consecutive quiet steps (SPEC
+//!   §3) or the per-run cap, in slices of about 2 ms so that it stays
+//!   responsive; a quiet step that ends one slice counts toward the two that
+//!   the next may complete, so the resting step does not depend on the
+//!   slicing. At rest it blocks on its queues and uses no CPU.
+//! - **Where an operation lands.** Operations are applied between slices,
+//!   at the step the engine is at: at rest, the resting step.
+//! - **Read your writes.** The status snapshot (`GetSession`) is updated
+//!   before a batch's acknowledgements leave; exports are cut by the actor at
+//!   the current boundary; publications carry the count of acknowledged
+//!   batches, and a viewer that sees an older one asks for a fresh one.
+//! - **Two queues.** Operations (bounded, not read while a batch waits for
+//!   its settle run) and control (exports, publication requests, waits,
+//!   stop), always read between slices — so reads and deletes never wait
+//!   behind a long run or a settling batch.
+//! - **Faults stay inside.** A failed run or a panic on the actor marks the
+//!   session failed: its calls get INTERNAL, its streams end, the server
+//!   and other sessions go on.
+//!
+//! The actor knows nothing of protobuf: it takes core operations and gives
+//! back core results; `convert` builds the messages.
 
+use std::collections::VecDeque;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
-use clay_core::scenario::density_stats;
-use clay_core::{Lattice, OpOutcome, Params, Scene, Stabilization};
+use clay_core::scenario::{DensityStats, density_stats};
+use clay_core::{Lattice, OpOutcome, Operation, Params, Scene};
 use clay_engine::{Engine, PoolConfig};
-use clay_proto::v1 as pb;
+use parking_lot::Mutex;
 use tokio::sync::{mpsc, oneshot, watch};
 
+use crate::admission::Reservation;
 use crate::auth::Tokens;
-use crate::convert;
 use crate::error::ServiceError;
+
+/// Where a session is in SPEC §8's cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunState {
+    Running,
+    /// At rest: two quiet steps.
+    Stable,
+    /// At rest: the run reached its step cap first.
+    Capped,
+}
+
+impl RunState {
+    pub fn at_rest(self) -> bool {
+        self != RunState::Running
+    }
+}
+
+/// Whether a session lives, and if not, why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Life {
+    Alive,
+    Deleted,
+    ShuttingDown,
+    Failed(String),
+}
+
+/// A tool's id and anchor position.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ToolPos {
+    pub id: u8,
+    pub position: [i64; 3],
+}
+
+/// What `GetSession` reports; updated by the actor before it replies.
+#[derive(Clone, Debug)]
+pub struct Status {
+    pub step: u64,
+    pub state: RunState,
+    pub run_steps: u64,
+    pub total_mass: u64,
+    pub tools: Vec<ToolPos>,
+    pub history_len: u64,
+}
 
 /// The state a session publishes for its viewers.
 pub struct Published {
     /// Increases with every publication: viewers count what they skipped.
     pub seq: u64,
+    /// Batches acknowledged before this publication was cut.
+    pub version: u64,
     pub step: u64,
-    pub stable: bool,
+    pub state: RunState,
+    pub total_mass: u64,
     pub lattice: Arc<Lattice>,
-    pub tools: Vec<pb::ToolState>,
+    pub tools: Vec<ToolPos>,
     pub published_us: u64,
 }
 
-pub enum Command {
-    Apply { commands: Vec<pb::ToolCommand>, reply: oneshot::Sender<Vec<pb::Ack>> },
-    RunUntilStable { max_steps: u64, reply: oneshot::Sender<Result<(Stabilization, u64, pb::Stats), ServiceError>> },
-    Info { reply: oneshot::Sender<Info> },
+/// One command for the actor: a core operation, or why the request could
+/// not become one (acknowledged as refused, in order).
+pub struct OpRequest {
+    pub op: Result<Operation, String>,
+    /// When > 0, the acknowledgement waits until the session rests or this
+    /// many steps have run after the operation.
+    pub settle_max_steps: u64,
 }
 
-/// What `GetSession` reports, read on the actor.
-pub struct Info {
+/// What became of one command.
+#[derive(Clone, Debug)]
+pub struct OpResult {
+    /// The step before which it was applied (or would have been).
     pub step: u64,
-    pub stable: bool,
-    pub total_mass: u64,
-    pub tools: Vec<pb::ToolState>,
-    pub history_len: u64,
+    pub outcome: Result<OpOutcome, String>,
+    /// Steps run after it before the acknowledgement (with settle).
+    pub settle_steps: u64,
+    /// The session's state when the acknowledgement left.
+    pub state: RunState,
+}
+
+/// What a wait for rest (`RunUntilStable`) reports.
+pub struct RestReport {
+    pub steps: u64,
+    pub state: RunState,
+    pub step: u64,
+    pub stats: DensityStats,
+}
+
+/// Test hooks, honoured only when the server was started with fault
+/// injection enabled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fault {
+    /// The actor panics when it applies its first operation.
+    ActorPanic,
+    /// Worker 0 panics at this step.
+    WorkerPanic(u64),
+}
+
+/// How a session's actor behaves.
+#[derive(Clone, Debug)]
+pub struct ActorConfig {
+    /// Steps one run may take before the session rests, capped.
+    pub run_cap: u64,
+    /// Operations kept in the in-memory history (older ones are folded).
+    pub max_history: usize,
+    pub fault: Option<Fault>,
+}
+
+enum Control {
+    Export { reply: oneshot::Sender<(u64, Scene)> },
+    Publish,
+    WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
+    Stop,
+}
+
+struct OpsMsg {
+    batch: Vec<OpRequest>,
+    reply: oneshot::Sender<Vec<OpResult>>,
+}
+
+/// What the handlers and the actor share.
+struct Shared {
+    status: Mutex<Status>,
+    life: watch::Sender<Life>,
+    stop: AtomicBool,
+    /// Batches acknowledged so far.
+    acked: AtomicU64,
+    viewers: AtomicU64,
 }
 
 /// The handle the service keeps per session.
@@ -57,16 +177,21 @@ pub struct Session {
     pub threads: usize,
     pub sides: Vec<u32>,
     pub cells: usize,
-    commands: mpsc::Sender<Command>,
+    pub run_cap: u64,
+    ops: mpsc::Sender<OpsMsg>,
+    control: mpsc::Sender<Control>,
     frames: watch::Receiver<Arc<Published>>,
-    pub viewers: Arc<AtomicU64>,
-    thread: parking_lot::Mutex<Option<std::thread::JoinHandle<()>>>,
+    shared: Arc<Shared>,
+    /// Becomes true when the actor thread has ended and its workers with it.
+    ended: watch::Receiver<bool>,
+    thread: Mutex<Option<std::thread::JoinHandle<()>>>,
 }
 
-/// Queue depth of a session's commands: enough to keep the actor busy,
-/// small enough that a flood waits instead of piling up.
-const QUEUE: usize = 64;
-/// Target length of one run between command checks.
+/// Batches of operations queued per session: each stream or unary call has
+/// at most one in flight, so this bounds waiting callers, not memory.
+const OPS_QUEUE: usize = 16;
+const CONTROL_QUEUE: usize = 64;
+/// Target length of one slice of a run.
 const RUN_SLICE: Duration = Duration::from_millis(2);
 /// Viewers never see more than this many publications a second.
 const MAX_PUBLISH_HZ: f64 = 120.0;
@@ -75,267 +200,574 @@ fn now_us() -> u64 {
     SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_micros() as u64).unwrap_or(0)
 }
 
-fn tool_states(scene: &Scene) -> Vec<pb::ToolState> {
-    scene
-        .tools()
-        .map(|(id, t)| pb::ToolState { id: id.0 as u32, position: Some(convert::point_to_pb(t.position())) })
-        .collect()
+fn tool_positions(scene: &Scene) -> Vec<ToolPos> {
+    scene.tools().map(|(id, t)| ToolPos { id: id.0, position: t.position() }).collect()
+}
+
+/// Everything a new session needs.
+pub struct SessionSpec {
+    pub id: String,
+    pub tokens: Tokens,
+    pub scene: Scene,
+    pub params: Params,
+    pub threads: usize,
+    pub config: ActorConfig,
+    /// The session's share of the server's limits, given back when its
+    /// threads have ended.
+    pub reservation: Reservation,
 }
 
 impl Session {
-    pub fn start(
-        id: String,
-        scene: Scene,
-        params: Params,
-        threads: usize,
-        max_path: usize,
-    ) -> Result<Session, ServiceError> {
+    pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
+        let SessionSpec { id, tokens, scene, params, threads, config, reservation } = spec;
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
-        let engine = Engine::new(scene, params, PoolConfig::new(threads))?;
+        let mut pool = PoolConfig::new(threads);
+        if let Some(Fault::WorkerPanic(step)) = config.fault {
+            pool.fault = Some((0, step));
+        }
+        let mut engine = Engine::new(scene, params, pool)?;
+        engine.set_history_limit(config.max_history);
+        let run_cap = config.run_cap.max(2);
+        let run = first_steps(&mut engine, run_cap)?;
+        let total_mass = engine.lattice().total_mass() as u64;
+        let status = Status {
+            step: engine.step_index(),
+            state: run.state,
+            run_steps: run.steps,
+            total_mass,
+            tools: tool_positions(engine.scene()),
+            history_len: 0,
+        };
         let first = Arc::new(Published {
             seq: 0,
-            step: 0,
-            stable: false,
+            version: 0,
+            step: engine.step_index(),
+            state: run.state,
+            total_mass,
             lattice: Arc::new(engine.lattice().clone()),
-            tools: tool_states(engine.scene()),
+            tools: status.tools.clone(),
             published_us: now_us(),
         });
         let (frames_tx, frames) = watch::channel(first);
-        let (commands, rx) = mpsc::channel(QUEUE);
+        let (ops, ops_rx) = mpsc::channel(OPS_QUEUE);
+        let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
+        let (life, _) = watch::channel(Life::Alive);
+        let shared = Arc::new(Shared {
+            status: Mutex::new(status),
+            life,
+            stop: AtomicBool::new(false),
+            acked: AtomicU64::new(0),
+            viewers: AtomicU64::new(0),
+        });
+        let (ended_tx, ended) = watch::channel(false);
         let span = tracing::info_span!("session", id = %id);
+        let actor_shared = shared.clone();
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .build()
+            .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
         let thread = std::thread::Builder::new()
             .name(format!("session-{}", &id[..8.min(id.len())]))
             .spawn(move || {
                 let _enter = span.enter();
-                Actor {
+                let shared = actor_shared;
+                let actor = Actor {
                     engine,
-                    commands: rx,
+                    ops: ops_rx,
+                    control: control_rx,
                     frames: frames_tx,
+                    shared: shared.clone(),
+                    runtime,
+                    config: ActorConfig { run_cap, ..config },
                     seq: 0,
                     last_publish: None,
-                    max_path,
                     steps_per_slice: 1,
+                    total_mass,
+                    run,
+                    pending: None,
+                    waiters: Vec::new(),
+                };
+                let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
+                let failure = match outcome {
+                    Ok(Ok(())) => None,
+                    Ok(Err(why)) => Some(why),
+                    Err(panic) => Some(format!("the session's actor panicked: {}", panic_message(&*panic))),
+                };
+                if let Some(why) = failure {
+                    tracing::error!(error = %why, "session failed");
+                    shared.life.send_if_modified(|l| {
+                        let alive = *l == Life::Alive;
+                        if alive {
+                            *l = Life::Failed(why);
+                        }
+                        alive
+                    });
                 }
-                .run()
+                // The engine (and its workers) are gone by now: give the
+                // limits back, then say so.
+                drop(reservation);
+                let _ = ended_tx.send(true);
             })
             .map_err(|e| ServiceError::Internal(format!("cannot start session thread: {e}")))?;
         Ok(Session {
             id,
-            tokens: Tokens::generate(),
+            tokens,
             params,
             threads,
             sides,
             cells: dims.len(),
-            commands,
+            run_cap,
+            ops,
+            control,
             frames,
-            viewers: Arc::new(AtomicU64::new(0)),
-            thread: parking_lot::Mutex::new(Some(thread)),
+            shared,
+            ended,
+            thread: Mutex::new(Some(thread)),
         })
     }
 
-    async fn ask<T>(&self, make: impl FnOnce(oneshot::Sender<T>) -> Command) -> Result<T, ServiceError> {
-        let (tx, rx) = oneshot::channel();
-        self.commands.send(make(tx)).await.map_err(|_| ServiceError::NotFound(self.id.clone()))?;
-        rx.await.map_err(|_| ServiceError::Internal("the session stopped".into()))
+    /// The error a call gets from a session that no longer lives.
+    pub fn check_alive(&self) -> Result<(), ServiceError> {
+        match &*self.shared.life.borrow() {
+            Life::Alive => Ok(()),
+            Life::Deleted => Err(ServiceError::Deleted(self.id.clone())),
+            Life::ShuttingDown => Err(ServiceError::Unavailable),
+            Life::Failed(why) => Err(ServiceError::SessionFailed { id: self.id.clone(), why: why.clone() }),
+        }
     }
 
-    pub async fn apply(&self, commands: Vec<pb::ToolCommand>) -> Result<Vec<pb::Ack>, ServiceError> {
-        self.ask(|reply| Command::Apply { commands, reply }).await
+    /// Why a reply did not come: the session ended meanwhile. A reply is
+    /// dropped only by an actor on its way out, which records why before
+    /// its thread ends.
+    async fn gone(&self) -> ServiceError {
+        self.ended().await;
+        self.check_alive().err().unwrap_or_else(|| ServiceError::Internal("the session stopped".into()))
     }
 
-    pub async fn run_until_stable(&self, max_steps: u64) -> Result<(Stabilization, u64, pb::Stats), ServiceError> {
-        self.ask(|reply| Command::RunUntilStable { max_steps, reply }).await?
+    pub fn life(&self) -> watch::Receiver<Life> {
+        self.shared.life.subscribe()
     }
 
-    pub async fn info(&self) -> Result<Info, ServiceError> {
-        self.ask(|reply| Command::Info { reply }).await
+    pub async fn apply(&self, batch: Vec<OpRequest>) -> Result<Vec<OpResult>, ServiceError> {
+        self.check_alive()?;
+        let (reply, rx) = oneshot::channel();
+        if self.ops.send(OpsMsg { batch, reply }).await.is_err() {
+            return Err(self.gone().await);
+        }
+        match rx.await {
+            Ok(r) => Ok(r),
+            Err(_) => Err(self.gone().await),
+        }
     }
 
-    /// A receiver of published states; the first `borrow` is the latest.
+    async fn ask<T>(&self, make: impl FnOnce(oneshot::Sender<T>) -> Control) -> Result<T, ServiceError> {
+        self.check_alive()?;
+        let (reply, rx) = oneshot::channel();
+        if self.control.send(make(reply)).await.is_err() {
+            return Err(self.gone().await);
+        }
+        match rx.await {
+            Ok(r) => Ok(r),
+            Err(_) => Err(self.gone().await),
+        }
+    }
+
+    /// Waits until the session rests, at most `max_steps` more steps; a
+    /// session at rest because its last run was capped runs again.
+    pub async fn wait_rest(&self, max_steps: u64) -> Result<RestReport, ServiceError> {
+        self.ask(|reply| Control::WaitRest { max_steps, reply }).await
+    }
+
+    /// The scene at the current step boundary, with every acknowledged
+    /// operation in it.
+    pub async fn scene(&self) -> Result<(u64, Scene), ServiceError> {
+        self.ask(|reply| Control::Export { reply }).await
+    }
+
+    pub fn status(&self) -> Status {
+        self.shared.status.lock().clone()
+    }
+
+    /// A receiver of published states.
     pub fn subscribe(&self) -> watch::Receiver<Arc<Published>> {
         self.frames.clone()
     }
 
-    /// The latest published state.
-    pub fn latest(&self) -> Arc<Published> {
-        self.frames.borrow().clone()
+    /// Batches acknowledged so far: a publication older than this misses
+    /// some of them.
+    pub fn acked(&self) -> u64 {
+        self.shared.acked.load(Ordering::Acquire)
     }
 
-    /// Stops the actor (dropping the queue ends its loop) and waits for it.
-    pub fn stop(self) {
-        let thread = self.thread.lock().take();
-        drop(self.commands);
-        if let Some(t) = thread {
+    /// Asks the actor for a fresh publication (a new viewer, or one that
+    /// saw a publication older than an acknowledgement).
+    pub fn request_publication(&self) {
+        // A full queue already holds work that wakes the actor, and it
+        // publishes after every slice while viewers watch.
+        let _ = self.control.try_send(Control::Publish);
+    }
+
+    pub fn viewers(&self) -> u64 {
+        self.shared.viewers.load(Ordering::Acquire)
+    }
+
+    /// Counts a new viewer unless the session has `max` already.
+    pub fn add_viewer(&self, max: u64) -> Result<ViewerGuard, ServiceError> {
+        self.shared
+            .viewers
+            .fetch_update(Ordering::AcqRel, Ordering::Acquire, |v| (v < max).then_some(v + 1))
+            .map_err(|_| ServiceError::ResourceExhausted(format!("the session has its limit of {max} viewers")))?;
+        metrics::gauge!("clay_viewers").increment(1.0);
+        Ok(ViewerGuard(self.shared.clone()))
+    }
+
+    /// Ends the session: from now on its calls get `why`'s error, its
+    /// streams end with it, and its actor stops after the current slice.
+    pub fn end(&self, why: Life) {
+        self.shared.life.send_if_modified(|l| {
+            let alive = *l == Life::Alive;
+            if alive {
+                *l = why;
+            }
+            alive
+        });
+        self.shared.stop.store(true, Ordering::Release);
+        let _ = self.control.try_send(Control::Stop);
+    }
+
+    /// Waits until the actor thread and its workers have ended.
+    pub async fn ended(&self) {
+        let mut ended = self.ended.clone();
+        let _ = ended.wait_for(|e| *e).await;
+    }
+
+    /// Joins the actor thread (after `end`); blocking.
+    pub fn join(&self) {
+        if let Some(t) = self.thread.lock().take() {
             let _ = t.join();
         }
     }
 }
 
+/// Counts a viewer while alive.
+pub struct ViewerGuard(Arc<Shared>);
+
+impl Drop for ViewerGuard {
+    fn drop(&mut self) {
+        self.0.viewers.fetch_sub(1, Ordering::AcqRel);
+        metrics::gauge!("clay_viewers").decrement(1.0);
+    }
+}
+
+fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
+}
+
+/// The current run (SPEC §8: after creation or the last applied operation).
+struct Run {
+    /// Steps of this run so far.
+    steps: u64,
+    cap: u64,
+    /// The last step of this run moved nothing.
+    quiet: bool,
+    state: RunState,
+}
+
+/// SPEC §8 creation, before the session answers anything: the first two
+/// steps tell whether the initial state is at rest (neither parity moves),
+/// in which case the session rests at step 0 as if no step had run.
+/// Otherwise the run goes on from where these steps left it.
+fn first_steps(engine: &mut Engine, cap: u64) -> Result<Run, ServiceError> {
+    let first = engine.run_slice(1, false)?;
+    let mut run = Run { steps: 1, cap, quiet: first.last_quiet, state: RunState::Running };
+    if first.last_quiet {
+        let second = engine.run_slice(1, true)?;
+        if second.stable {
+            engine.rewind_initial_quiet_steps()?;
+            return Ok(Run { steps: 0, cap, quiet: true, state: RunState::Stable });
+        }
+        run.steps = 2;
+        run.quiet = second.last_quiet;
+    }
+    Ok(run)
+}
+
+/// A batch whose next command waits for the run after the one before it.
+struct PendingBatch {
+    done: Vec<OpResult>,
+    rest: VecDeque<OpRequest>,
+    reply: oneshot::Sender<Vec<OpResult>>,
+    /// The run steps at which the waiting command's ack is due.
+    due_at: u64,
+}
+
+struct Waiter {
+    reply: oneshot::Sender<RestReport>,
+    from: u64,
+    due_at: u64,
+}
+
 struct Actor {
     engine: Engine,
-    commands: mpsc::Receiver<Command>,
+    ops: mpsc::Receiver<OpsMsg>,
+    control: mpsc::Receiver<Control>,
     frames: watch::Sender<Arc<Published>>,
+    shared: Arc<Shared>,
+    /// Blocks on both queues at rest (no I/O, no timers, no threads).
+    runtime: tokio::runtime::Runtime,
+    config: ActorConfig,
     seq: u64,
     last_publish: Option<Instant>,
-    max_path: usize,
-    /// Steps per run, adapted so that a run lasts about `RUN_SLICE`.
+    /// Steps per slice, adapted so that a slice lasts about `RUN_SLICE`.
     steps_per_slice: u64,
+    total_mass: u64,
+    run: Run,
+    pending: Option<PendingBatch>,
+    waiters: Vec<Waiter>,
+}
+
+enum Wake {
+    Ops(OpsMsg),
+    Control(Control),
+    Closed,
 }
 
 impl Actor {
-    fn run(mut self) {
+    /// The actor's loop; `Err` marks the session failed.
+    fn run(mut self) -> Result<(), String> {
+        self.update_status();
         loop {
-            let cmd = if self.engine.is_stable() {
-                match self.commands.blocking_recv() {
-                    Some(c) => Some(c),
-                    None => return,
-                }
-            } else {
-                match self.commands.try_recv() {
-                    Ok(c) => Some(c),
-                    Err(mpsc::error::TryRecvError::Empty) => None,
-                    Err(mpsc::error::TryRecvError::Disconnected) => return,
-                }
-            };
-            if let Some(cmd) = cmd {
-                self.handle(cmd);
+            if self.shared.stop.load(Ordering::Acquire) {
+                return Ok(());
+            }
+            if self.pending.as_ref().is_some_and(|p| self.run.state.at_rest() || self.run.steps >= p.due_at) {
+                let p = self.pending.take().expect("checked");
+                self.continue_batch(p)?;
                 continue;
             }
-            if let Err(e) = self.advance() {
-                tracing::error!(error = %e, "session engine failed; recovering from its history");
-                if let Err(e) = self.engine.recover() {
-                    tracing::error!(error = %e, "recovery failed; the session stops");
-                    return;
+            while let Ok(c) = self.control.try_recv() {
+                if !self.on_control(c)? {
+                    return Ok(());
                 }
+            }
+            if self.pending.is_none() {
+                match self.ops.try_recv() {
+                    Ok(msg) => {
+                        self.start_batch(msg)?;
+                        continue;
+                    }
+                    Err(mpsc::error::TryRecvError::Disconnected) => return Ok(()),
+                    Err(mpsc::error::TryRecvError::Empty) => {}
+                }
+            }
+            if self.run.state == RunState::Running {
+                self.slice()?;
+                continue;
+            }
+            // At rest with nothing to do: block until a command comes.
+            let wake = if self.pending.is_some() {
+                self.runtime.block_on(async { self.control.recv().await.map_or(Wake::Closed, Wake::Control) })
+            } else {
+                let (ops, control) = (&mut self.ops, &mut self.control);
+                self.runtime.block_on(async {
+                    tokio::select! {
+                        c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
+                        m = ops.recv() => m.map_or(Wake::Closed, Wake::Ops),
+                    }
+                })
+            };
+            match wake {
+                Wake::Ops(msg) => self.start_batch(msg)?,
+                Wake::Control(c) => {
+                    if !self.on_control(c)? {
+                        return Ok(());
+                    }
+                }
+                Wake::Closed => return Ok(()),
             }
         }
     }
 
-    /// One short run toward stability.
-    fn advance(&mut self) -> Result<(), ServiceError> {
-        let t0 = Instant::now();
-        let run = self.engine.run_until_stable(self.steps_per_slice)?;
-        metrics::counter!("clay_steps_total").increment(run.steps);
-        let per_step = t0.elapsed().as_secs_f64() / run.steps.max(1) as f64;
-        self.steps_per_slice = ((RUN_SLICE.as_secs_f64() / per_step.max(1e-9)) as u64).clamp(1, 4096);
-        self.publish(run.stable);
+    /// Handles a control message; false means stop.
+    fn on_control(&mut self, c: Control) -> Result<bool, String> {
+        match c {
+            Control::Stop => return Ok(false),
+            Control::Publish => self.publish(),
+            Control::Export { reply } => {
+                let _ = reply.send((self.engine.step_index(), self.engine.scene().clone()));
+            }
+            Control::WaitRest { max_steps, reply } => {
+                if self.run.state == RunState::Capped {
+                    // Asked to go on: a new run, capped by the request.
+                    self.run = Run {
+                        steps: 0,
+                        cap: max_steps.clamp(1, self.config.run_cap),
+                        quiet: false,
+                        state: RunState::Running,
+                    };
+                    self.update_status();
+                }
+                let waiter = Waiter { reply, from: self.run.steps, due_at: self.run.steps.saturating_add(max_steps) };
+                if self.run.state.at_rest() {
+                    self.resolve(waiter);
+                } else {
+                    self.waiters.push(waiter);
+                }
+            }
+        }
+        Ok(true)
+    }
+
+    fn resolve(&self, w: Waiter) {
+        let stats = density_stats(self.engine.lattice(), self.engine.params().threshold);
+        let _ = w.reply.send(RestReport {
+            steps: self.run.steps.saturating_sub(w.from),
+            state: self.run.state,
+            step: self.engine.step_index(),
+            stats,
+        });
+    }
+
+    fn start_batch(&mut self, msg: OpsMsg) -> Result<(), String> {
+        let p = PendingBatch {
+            done: Vec::with_capacity(msg.batch.len()),
+            rest: msg.batch.into(),
+            reply: msg.reply,
+            due_at: 0,
+        };
+        self.continue_batch(p)
+    }
+
+    /// Applies the batch's commands in order until one has to wait for its
+    /// settle run; replies once all are done.
+    fn continue_batch(&mut self, mut p: PendingBatch) -> Result<(), String> {
+        if let Some(last) = p.done.last_mut()
+            && last.outcome.is_ok()
+            && last.settle_steps == u64::MAX
+        {
+            // The command that waited: its settle run is over.
+            last.settle_steps = self.run.steps;
+            last.state = self.run.state;
+        }
+        while let Some(req) = p.rest.pop_front() {
+            let step = self.engine.step_index();
+            let outcome = match req.op {
+                Err(why) => Err(why),
+                Ok(op) => self.apply(op)?,
+            };
+            let applied = outcome.is_ok();
+            let waits = applied && req.settle_max_steps > 0;
+            p.done.push(OpResult {
+                step,
+                outcome,
+                settle_steps: if waits { u64::MAX } else { 0 },
+                state: self.run.state,
+            });
+            if waits {
+                p.due_at = req.settle_max_steps;
+                self.pending = Some(p);
+                self.update_status();
+                return Ok(());
+            }
+        }
+        self.update_status();
+        // Acknowledged from here on: publications cut earlier miss it.
+        self.shared.acked.fetch_add(1, Ordering::AcqRel);
+        if self.shared.viewers.load(Ordering::Acquire) > 0 && self.run.state.at_rest() {
+            self.publish();
+        }
+        let _ = p.reply.send(p.done);
         Ok(())
     }
 
-    fn publish(&mut self, force: bool) {
-        let due = self.last_publish.is_none_or(|t| t.elapsed().as_secs_f64() >= 1.0 / MAX_PUBLISH_HZ);
-        if !(due || force) {
-            return;
+    /// Applies one operation; an applied one begins a new run.
+    fn apply(&mut self, op: Operation) -> Result<Result<OpOutcome, String>, String> {
+        metrics::counter!("clay_strokes_total").increment(1);
+        if self.config.fault == Some(Fault::ActorPanic) {
+            panic!("injected fault: the actor panics on its first operation");
         }
+        match self.engine.apply(op) {
+            Ok(outcome) => {
+                match outcome {
+                    OpOutcome::Deposited { added } => self.total_mass += added as u64,
+                    OpOutcome::Carved { removed } => self.total_mass -= removed as u64,
+                    _ => {}
+                }
+                self.run = Run { steps: 0, cap: self.config.run_cap, quiet: false, state: RunState::Running };
+                Ok(Ok(outcome))
+            }
+            Err(clay_engine::EngineError::Clay(e)) => Ok(Err(e.to_string())),
+            Err(e @ clay_engine::EngineError::Param { .. }) => Ok(Err(e.to_string())),
+            Err(e) => Err(format!("the engine failed: {e}")),
+        }
+    }
+
+    /// One slice of the current run.
+    fn slice(&mut self) -> Result<(), String> {
+        let mut n = self.steps_per_slice.min(self.run.cap - self.run.steps);
+        if let Some(p) = &self.pending {
+            n = n.min(p.due_at.saturating_sub(self.run.steps).max(1));
+        }
+        for w in &self.waiters {
+            n = n.min(w.due_at.saturating_sub(self.run.steps).max(1));
+        }
+        let t0 = Instant::now();
+        let out = self.engine.run_slice(n, self.run.quiet).map_err(|e| format!("the engine failed: {e}"))?;
+        metrics::counter!("clay_steps_total").increment(out.steps);
+        let per_step = t0.elapsed().as_secs_f64() / out.steps.max(1) as f64;
+        self.steps_per_slice = ((RUN_SLICE.as_secs_f64() / per_step.max(1e-9)) as u64).clamp(1, 1 << 16);
+        self.run.steps += out.steps;
+        self.run.quiet = out.last_quiet;
+        if out.stable {
+            self.run.state = RunState::Stable;
+        } else if self.run.steps >= self.run.cap {
+            self.run.state = RunState::Capped;
+        }
+        self.update_status();
+        let due: Vec<Waiter> = {
+            let (due, wait): (Vec<Waiter>, Vec<Waiter>) = std::mem::take(&mut self.waiters)
+                .into_iter()
+                .partition(|w| self.run.state.at_rest() || self.run.steps >= w.due_at);
+            self.waiters = wait;
+            due
+        };
+        for w in due {
+            self.resolve(w);
+        }
+        if self.shared.viewers.load(Ordering::Acquire) > 0 {
+            let due = self.last_publish.is_none_or(|t| t.elapsed().as_secs_f64() >= 1.0 / MAX_PUBLISH_HZ);
+            if due || self.run.state.at_rest() {
+                self.publish();
+            }
+        }
+        Ok(())
+    }
+
+    fn update_status(&self) {
+        let mut s = self.shared.status.lock();
+        s.step = self.engine.step_index();
+        s.state = self.run.state;
+        s.run_steps = self.run.steps;
+        s.total_mass = self.total_mass;
+        s.tools = tool_positions(self.engine.scene());
+        s.history_len = self.engine.history().entries.len() as u64;
+    }
+
+    fn publish(&mut self) {
         self.seq += 1;
         self.last_publish = Some(Instant::now());
         let _ = self.frames.send(Arc::new(Published {
             seq: self.seq,
+            version: self.shared.acked.load(Ordering::Acquire),
             step: self.engine.step_index(),
-            stable: self.engine.is_stable(),
+            state: self.run.state,
+            total_mass: self.total_mass,
             lattice: Arc::new(self.engine.lattice().clone()),
-            tools: tool_states(self.engine.scene()),
+            tools: tool_positions(self.engine.scene()),
             published_us: now_us(),
         }));
-    }
-
-    fn handle(&mut self, cmd: Command) {
-        match cmd {
-            Command::Apply { commands, reply } => {
-                let acks: Vec<pb::Ack> = commands.iter().map(|c| self.apply_one(c)).collect();
-                // A stable result is published at once (nothing else will
-                // publish it); an unstable one at the usual rate, since the
-                // run that follows publishes again and surely at stability.
-                // Publishing copies the lattice, so a burst of strokes on a
-                // big lattice must not copy it once per stroke.
-                if acks.iter().any(|a| !a.refused) {
-                    self.publish(self.engine.is_stable());
-                }
-                let _ = reply.send(acks);
-            }
-            Command::RunUntilStable { max_steps, reply } => {
-                let result = self.engine.run_until_stable(max_steps).map_err(ServiceError::from).map(|run| {
-                    metrics::counter!("clay_steps_total").increment(run.steps);
-                    let stats = density_stats(self.engine.lattice(), self.engine.params().threshold);
-                    (run, self.engine.step_index(), convert::stats(&stats))
-                });
-                if result.is_err() {
-                    let _ = self.engine.recover();
-                }
-                self.publish(true);
-                let _ = reply.send(result);
-            }
-            Command::Info { reply } => {
-                let _ = reply.send(Info {
-                    step: self.engine.step_index(),
-                    stable: self.engine.is_stable(),
-                    total_mass: self.engine.lattice().total_mass() as u64,
-                    tools: tool_states(self.engine.scene()),
-                    history_len: self.engine.history().entries.len() as u64,
-                });
-            }
-        }
-    }
-
-    fn apply_one(&mut self, c: &pb::ToolCommand) -> pb::Ack {
-        metrics::counter!("clay_strokes_total").increment(1);
-        let step = self.engine.step_index();
-        let mut ack = pb::Ack { command_id: c.command_id, step, ..Default::default() };
-        let op = match convert::operation(c, self.max_path) {
-            Ok(op) => op,
-            Err(e) => {
-                ack.refused = true;
-                ack.reason = e.to_string();
-                return ack;
-            }
-        };
-        match self.engine.apply(op) {
-            Ok(OpOutcome::Moved { unit_moves, refused }) => {
-                ack.unit_moves = unit_moves;
-                if let Some(why) = refused {
-                    ack.reason = why;
-                }
-            }
-            Ok(OpOutcome::Deposited { added }) => ack.mass_delta = added as i64,
-            Ok(OpOutcome::Carved { removed }) => ack.mass_delta = -(removed as i64),
-            Ok(OpOutcome::Placed { .. } | OpOutcome::Removed) => {}
-            Err(e) => {
-                ack.refused = true;
-                ack.reason = e.to_string();
-                return ack;
-            }
-        }
-        if c.settle_max_steps > 0 {
-            match self.engine.run_until_stable(c.settle_max_steps) {
-                Ok(run) => {
-                    metrics::counter!("clay_steps_total").increment(run.steps);
-                    ack.settle_steps = run.steps;
-                    ack.stable = run.stable;
-                }
-                Err(e) => {
-                    ack.reason = format!("applied, but the run after it failed: {e}");
-                    let _ = self.engine.recover();
-                }
-            }
-        }
-        ack
-    }
-}
-
-/// The session's published state's bookkeeping for viewers.
-pub fn viewer_guard(viewers: &Arc<AtomicU64>) -> ViewerGuard {
-    viewers.fetch_add(1, Ordering::AcqRel);
-    metrics::gauge!("clay_viewers").increment(1.0);
-    ViewerGuard(viewers.clone())
-}
-
-/// Counts a viewer while alive.
-pub struct ViewerGuard(Arc<AtomicU64>);
-
-impl Drop for ViewerGuard {
-    fn drop(&mut self) {
-        self.0.fetch_sub(1, Ordering::AcqRel);
-        metrics::gauge!("clay_viewers").decrement(1.0);
     }
 }
