@@ -83,7 +83,9 @@ impl Engine {
     }
 
     /// Applies an operation before step `step_index()`, or refuses it and
-    /// changes nothing. Accepted operations are recorded in the history.
+    /// changes nothing. Accepted operations are recorded in the history
+    /// (with the scene they led to, which a bounded history may copy as a
+    /// checkpoint).
     pub fn apply(&mut self, op: Operation) -> Result<OpOutcome> {
         self.check()?;
         self.scene.take_touched();
@@ -93,8 +95,16 @@ impl Engine {
             self.changes.mark(lo / ll..hi / ll + 1, self.step);
             self.stable = false;
         }
-        self.history.record(self.step, op);
+        self.history.record_applied(self.step, op, &self.scene);
         Ok(outcome)
+    }
+
+    /// Keeps at most `max_entries` operations in the history from the next
+    /// operation on; older ones are folded into its base (see
+    /// `clay_core::history`), so replay and [`Engine::recover`] stay exact
+    /// from `history().base_step()` on. Unbounded until called.
+    pub fn set_history_limit(&mut self, max_entries: usize) {
+        self.history.set_limit(max_entries);
     }
 
     fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {

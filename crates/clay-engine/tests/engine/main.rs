@@ -6,6 +6,7 @@ mod equivalence;
 mod faults;
 mod model;
 mod slices;
+mod soak;
 
 use clay_core::rule::splitmix64;
 use clay_core::{Dims, Lattice};
