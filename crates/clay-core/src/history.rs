@@ -14,9 +14,9 @@
 //! the history copies the scene the latest operation led to (a
 //! checkpoint); when a record makes `L + 1`, it folds the entries up to the
 //! checkpoint into the base (the checkpoint becomes the base: a move, no
-//! replay) and checkpoints the present. So between `L + 1 − H` and `L`
-//! entries stay after the first fold, and a scene is copied once every
-//! `L + 1 − H` records or so. The copy comes from the caller
+//! replay) and checkpoints the present. So after the first fold between
+//! `H` and `L` entries stay, and each fold, one scene copy, comes about
+//! every `L/2` records. The copy comes from the caller
 //! ([`History::record_applied`]; the engine passes its live scene) or, for
 //! [`History::record`], from a replay.
 
@@ -49,8 +49,11 @@ struct Checkpoint {
 ///   is folded, `base_step = 0`);
 /// - `entries` are the operations recorded since, with non-decreasing steps,
 ///   all `≥ base_step`;
-/// - a checkpoint, if any, covers the first `1 ..= entries.len()` entries
-///   (see [`Checkpoint`]), so folding to it leaves at least one;
+/// - a checkpoint, if any, is the state after the first `k` entries
+///   (`1 ≤ k ≤ entries.len()`) at the step of the `k`-th; a fold uses it
+///   only after a later record, so a fold leaves at least one entry
+///   (unless no checkpoint folds enough, after the limit was lowered or
+///   with limit 0: then everything is folded into the present);
 /// - with a limit `L`, `entries.len() ≤ L` after every record (a limit set
 ///   below the current length applies from the next record on).
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -7,7 +7,7 @@
 //! # Geometry a client cannot turn against the server
 //! Every number in an operation comes from a client: points are any `i64`,
 //! box sides any `u64`, radii any `u32`. The geometry is therefore done on
-//! a resolved form of the shape, [`Geom`], whose bounds are `i128`: a sum or
+//! a resolved form of the shape, `Geom`, whose bounds are `i128`: a sum or
 //! difference of two client numbers cannot overflow it, and a square is
 //! taken only of a distance inside the bounding box (`≤ radius < 2^32`).
 //! Two rules keep everything finite:
@@ -124,7 +124,8 @@ impl Shape {
     }
 
     /// Whether the cell `p` belongs to the shape on a lattice of `rank` axes
-    /// (a shape refused by [`Shape::cells_in`] contains nothing).
+    /// (exact for any numbers; a shape without meaning there, an empty box
+    /// or a cylinder in 2D, contains nothing).
     pub fn contains(&self, rank: usize, p: [i64; 3]) -> bool {
         Geom::unchecked(self, rank).is_ok_and(|g| g.contains(p))
     }
