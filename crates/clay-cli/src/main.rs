@@ -3,6 +3,7 @@
 //! `clay-core`.
 
 mod bench_cmd;
+mod export_cmd;
 mod picture;
 mod remote;
 mod scenario_cmd;
@@ -34,8 +35,10 @@ enum Command {
     Stabilize(StabilizeArgs),
     /// Run one of the paper's experiments and print its figure-6 table.
     Scenario(scenario_cmd::ScenarioArgs),
-    /// Draw a state file as a PNG picture.
+    /// Draw a state file as a PNG picture (3D: the middle slice and the shaded clay surface).
     Render(RenderArgs),
+    /// Export a state file as npz, png, vti, or its clay surface as stl, obj or ply.
+    Export(export_cmd::ExportArgs),
     /// Thread-scaling table: the token engine against a barrier per step.
     Bench(bench_cmd::BenchArgs),
     /// Talk to a running clayd: create, press, stroke, watch, export.
@@ -169,6 +172,7 @@ fn main() -> ExitCode {
         Command::Stabilize(a) => run_stabilize(a),
         Command::Scenario(a) => scenario_cmd::run(a),
         Command::Render(a) => run_render(a),
+        Command::Export(a) => export_cmd::run(a),
         Command::Bench(a) => bench_cmd::run(a),
         Command::Remote(a) => remote::run_remote(a),
         Command::Load(a) => remote::run_load(a),

@@ -1,15 +1,13 @@
-//! Pictures: density maps of states and line plots, drawn on an RGB canvas
-//! and written as PNG. Text uses embedded-graphics' built-in bitmap fonts, so
-//! no font file is needed on any machine.
+//! Pictures on disk: state pictures (drawn by `clay_export::picture`, the
+//! same code the server's `png` export uses) and line plots, drawn on its RGB
+//! canvas with embedded-graphics' built-in bitmap fonts.
 
-use std::convert::Infallible;
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use anyhow::{Context, Result};
 use clay_core::Lattice;
-use clay_core::lattice::{FREE, TOOL_BASE, WALL};
+use clay_export::picture::{Canvas, INK};
+use clay_export::{State, default_level};
 use embedded_graphics::mono_font::MonoTextStyle;
 use embedded_graphics::mono_font::ascii::{FONT_6X10, FONT_8X13};
 use embedded_graphics::pixelcolor::Rgb888;
@@ -17,161 +15,19 @@ use embedded_graphics::prelude::*;
 use embedded_graphics::primitives::{Line, PrimitiveStyle, Rectangle};
 use embedded_graphics::text::{Alignment, Text};
 
-/// An RGB image that embedded-graphics can draw on.
-pub struct Canvas {
-    width: u32,
-    height: u32,
-    rgb: Vec<u8>,
+fn write_png(canvas: &Canvas, path: &Path) -> Result<()> {
+    let bytes = canvas.encode_png().with_context(|| format!("writing {}", path.display()))?;
+    std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
 }
 
-impl Canvas {
-    pub fn new(width: u32, height: u32, background: Rgb888) -> Canvas {
-        let mut rgb = Vec::with_capacity((width * height * 3) as usize);
-        for _ in 0..width * height {
-            rgb.extend_from_slice(&[background.r(), background.g(), background.b()]);
-        }
-        Canvas { width, height, rgb }
-    }
-
-    pub fn set(&mut self, x: u32, y: u32, c: Rgb888) {
-        if x < self.width && y < self.height {
-            let i = ((y * self.width + x) * 3) as usize;
-            self.rgb[i..i + 3].copy_from_slice(&[c.r(), c.g(), c.b()]);
-        }
-    }
-
-    pub fn write_png(&self, path: &Path) -> Result<()> {
-        let file = File::create(path).with_context(|| format!("creating {}", path.display()))?;
-        let mut encoder = png::Encoder::new(BufWriter::new(file), self.width, self.height);
-        encoder.set_color(png::ColorType::Rgb);
-        encoder.set_depth(png::BitDepth::Eight);
-        let mut writer = encoder.write_header().with_context(|| format!("writing {}", path.display()))?;
-        writer.write_image_data(&self.rgb).with_context(|| format!("writing {}", path.display()))?;
-        writer.finish().with_context(|| format!("writing {}", path.display()))?;
-        Ok(())
-    }
-}
-
-impl OriginDimensions for Canvas {
-    fn size(&self) -> Size {
-        Size::new(self.width, self.height)
-    }
-}
-
-impl DrawTarget for Canvas {
-    type Color = Rgb888;
-    type Error = Infallible;
-    fn draw_iter<I: IntoIterator<Item = Pixel<Rgb888>>>(&mut self, pixels: I) -> Result<(), Infallible> {
-        for Pixel(p, c) in pixels {
-            if p.x >= 0 && p.y >= 0 {
-                self.set(p.x as u32, p.y as u32, c);
-            }
-        }
-        Ok(())
-    }
-}
-
-const EMPTY: Rgb888 = Rgb888::new(250, 250, 246);
-const WALL_COLOUR: Rgb888 = Rgb888::new(90, 90, 90);
-const TOOL_COLOUR: Rgb888 = Rgb888::new(200, 40, 40);
-const INK: Rgb888 = Rgb888::new(20, 20, 20);
-
-/// Colour of a mass relative to the threshold: a perceptual ramp from pale
-/// (little clay) through green (T) to deep purple (2T and over).
-fn density_colour(m: u32, t: u32) -> Rgb888 {
-    if m == 0 {
-        return EMPTY;
-    }
-    const STOPS: [(f64, [f64; 3]); 5] = [
-        (0.0, [253.0, 231.0, 37.0]),
-        (0.5, [94.0, 201.0, 98.0]),
-        (1.0, [33.0, 145.0, 140.0]),
-        (1.5, [59.0, 82.0, 139.0]),
-        (2.0, [68.0, 1.0, 84.0]),
-    ];
-    let v = (m as f64 / t.max(1) as f64).min(2.0);
-    let k = STOPS.iter().rposition(|s| s.0 <= v).unwrap_or(0).min(STOPS.len() - 2);
-    let (a, b) = (STOPS[k], STOPS[k + 1]);
-    let f = (v - a.0) / (b.0 - a.0);
-    let c = |i: usize| (a.1[i] + f * (b.1[i] - a.1[i])).round() as u8;
-    Rgb888::new(c(0), c(1), c(2))
-}
-
-/// A vertical cut of a lattice: the whole 2D lattice, or in 3D the plane
-/// `y = index` (x across, z up).
-pub struct Slice {
-    pub width: usize,
-    pub height: usize,
-    /// Linear indices, row by row from the top (highest vertical) down.
-    cells: Vec<usize>,
-    pub label: String,
-}
-
-impl Slice {
-    pub fn middle(lattice: &Lattice) -> Slice {
-        let d = lattice.dims();
-        if d.rank() == 2 {
-            let cells = (0..d.ny()).rev().flat_map(|y| (0..d.nx()).map(move |x| d.index([x, y, 0]))).collect();
-            Slice { width: d.nx(), height: d.ny(), cells, label: format!("{d}") }
-        } else {
-            let y = d.ny() / 2;
-            let cells = (0..d.nz()).rev().flat_map(|z| (0..d.nx()).map(move |x| d.index([x, y, z]))).collect();
-            Slice { width: d.nx(), height: d.nz(), cells, label: format!("{d}, slice y = {y}") }
-        }
-    }
-}
-
-/// Draws a state: density colours, walls grey, tools red, with a legend.
-/// `tools` marks tool cells (nonzero) where the owner codes do not (a state
-/// read back from a file has only walls).
+/// Draws a state: density colours, walls grey, tools red, with a legend; a
+/// 3D state gets its middle slice and, beside it, the shaded surface of the
+/// cells at or above `T / 2`. `tools` marks tool cells (nonzero) where the
+/// owner codes do not (a state read back from a file has only walls).
 pub fn render_state(lattice: &Lattice, tools: Option<&[u8]>, threshold: u32, title: &str, path: &Path) -> Result<()> {
-    let slice = Slice::middle(lattice);
-    let longest = slice.width.max(slice.height);
-    let scale = (640 / longest).clamp(1, 16) as u32;
-    let (w, h) = (slice.width as u32 * scale, slice.height as u32 * scale);
-    let (margin, top, legend) = (16u32, 30u32, 56u32);
-    let mut canvas = Canvas::new(w.max(360) + 2 * margin, h + top + legend, Rgb888::WHITE);
-    let owner = lattice.owner();
-    for (k, &i) in slice.cells.iter().enumerate() {
-        let is_tool = owner[i] >= TOOL_BASE || tools.is_some_and(|t| t[i] != 0);
-        let colour = match owner[i] {
-            FREE => density_colour(lattice.mass()[i], threshold),
-            WALL if !is_tool => WALL_COLOUR,
-            _ => TOOL_COLOUR,
-        };
-        let (x, y) = ((k % slice.width) as u32 * scale, (k / slice.width) as u32 * scale);
-        for dy in 0..scale {
-            for dx in 0..scale {
-                canvas.set(margin + x + dx, top + y + dy, colour);
-            }
-        }
-    }
-    let text = MonoTextStyle::new(&FONT_8X13, INK);
-    let small = MonoTextStyle::new(&FONT_6X10, INK);
-    let _ = Text::new(&format!("{title}  ({})", slice.label), Point::new(margin as i32, 20), text).draw(&mut canvas);
-    // Legend: the ramp 0..2T, then the obstacle swatches.
-    let ly = (top + h + 12) as i32;
-    let ramp_w = 200;
-    for x in 0..ramp_w {
-        let m = ((x as f64 / ramp_w as f64) * 2.0 * threshold as f64).round() as u32;
-        for y in 0..12 {
-            canvas.set(margin + x, ly as u32 + y, density_colour(m.max(1), threshold));
-        }
-    }
-    for (frac, label) in [(0.0, "0"), (0.5, "T"), (1.0, "2T")] {
-        let x = margin as i32 + (frac * ramp_w as f64) as i32;
-        let _ = Text::with_alignment(label, Point::new(x, ly + 24), small, Alignment::Center).draw(&mut canvas);
-    }
-    let mut sx = margin as i32 + ramp_w as i32 + 24;
-    for (colour, label) in [(WALL_COLOUR, "wall"), (TOOL_COLOUR, "tool")] {
-        let _ = Rectangle::new(Point::new(sx, ly), Size::new(12, 12))
-            .into_styled(PrimitiveStyle::with_fill(colour))
-            .draw(&mut canvas);
-        let _ = Text::new(label, Point::new(sx + 16, ly + 10), small).draw(&mut canvas);
-        sx += 64;
-    }
-    let _ = Text::new(&format!("T = {threshold}"), Point::new(sx, ly + 10), small).draw(&mut canvas);
-    canvas.write_png(path)
+    let state = State::new(lattice, tools)?;
+    let bytes = clay_export::picture::state_png(state, threshold, default_level(threshold), title)?;
+    std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
 }
 
 /// One line of a plot.
@@ -253,5 +109,5 @@ pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], p
     let _ = Text::with_alignment(x_label, Point::new(left + pw / 2, h as i32 - 18), text, Alignment::Center)
         .draw(&mut canvas);
     let _ = Text::new(y_label, Point::new(8, top - 10), small).draw(&mut canvas);
-    canvas.write_png(path)
+    write_png(&canvas, path)
 }

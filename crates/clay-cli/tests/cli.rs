@@ -254,3 +254,59 @@ fn remote_commands_report_connection_errors_in_one_line() {
     assert_eq!(stderr(&o).trim().lines().count(), 1, "{}", stderr(&o));
     assert!(stderr(&o).contains("connecting to"), "{}", stderr(&o));
 }
+
+#[test]
+fn export_writes_every_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cube = Lattice::new(Dims::new3(12, 12, 12).unwrap());
+    for z in 0..6 {
+        for y in 3..9 {
+            for x in 3..9 {
+                cube.set_mass([x, y, z], 100).unwrap();
+            }
+        }
+    }
+    let input = write(dir.path(), "cube.npz", &cube);
+    let export = |format: &str, extra: &[&str]| {
+        let out = dir.path().join(format!("cube.{format}"));
+        let mut args = vec!["export", input.to_str().unwrap(), "--format", format, "--out", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        (clay(&args), out)
+    };
+    for format in ["npz", "png", "vti", "stl", "obj", "ply"] {
+        let (o, out) = export(format, &[]);
+        assert!(o.status.success(), "{format}: {}", stderr(&o));
+        let line = stdout(&o);
+        let bytes = std::fs::read(&out).unwrap();
+        assert!(line.starts_with(&format!("wrote {} ({format}, {} bytes)", out.display(), bytes.len())), "{line}");
+        if ["stl", "obj", "ply"].contains(&format) {
+            assert!(
+                line.contains("watertight=yes") && line.contains("cells=216") && line.contains("level=50"),
+                "{line}"
+            );
+        }
+        if format == "stl" {
+            let triangles: usize = line.split("triangles=").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+            assert_eq!(bytes.len(), 84 + 50 * triangles, "binary STL of {triangles} triangles");
+        }
+    }
+    assert_eq!(npz::load(&dir.path().join("cube.npz")).unwrap().lattice, cube);
+    assert_png(&dir.path().join("cube.png"));
+    assert!(std::fs::read(dir.path().join("cube.vti")).unwrap().starts_with(b"<?xml"));
+    // Above every mass, the surface is empty; level 0 and unknown formats are refused.
+    let (o, _) = export("stl", &["--level", "101"]);
+    assert!(o.status.success() && stdout(&o).contains("triangles=0"), "{}", stdout(&o));
+    let (o, _) = export("obj", &["--level", "0"]);
+    assert!(!o.status.success() && stderr(&o).contains("level"), "{}", stderr(&o));
+    let (o, _) = export("gltf", &[]);
+    assert!(!o.status.success() && stderr(&o).contains("gltf"), "{}", stderr(&o));
+    // A 2D state has pictures and volumes but no surface.
+    let flat = write(dir.path(), "flat.npz", &random_lattice(&[9, 7], 100, 2));
+    let vti = dir.path().join("flat.vti");
+    let o = clay(&["export", flat.to_str().unwrap(), "--format", "vti", "--out", vti.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stl = dir.path().join("flat.stl");
+    let o = clay(&["export", flat.to_str().unwrap(), "--format", "stl", "--out", stl.to_str().unwrap()]);
+    assert!(!o.status.success() && stderr(&o).contains("3D"), "{}", stderr(&o));
+    assert_eq!(stderr(&o).lines().count(), 1, "one-line error: {}", stderr(&o));
+}

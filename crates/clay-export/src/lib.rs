@@ -5,7 +5,7 @@
 //!
 //! | format | what | how |
 //! |---|---|---|
-//! | `npz` | the state file of SPEC §1 | [`clay_core::npz::to_bytes`] |
+//! | `npz` | the state file of SPEC §1 | [`clay_core::npz::scene_to_bytes`] for a scene (its tools' shapes kept), else [`clay_core::npz::to_bytes`] |
 //! | `png` | the picture of `clay render` | [`picture`]: the density map of the lattice (2D) or of the middle slice `y = ny/2` (3D), and in 3D a shaded view of the clay's surface beside it |
 //! | `vti` | VTK XML image data, for ParaView | [`vti`]: `mass`, `obstacle` (and `tool`) as **cell data**, raw appended binary |
 //! | `stl`, `obj`, `ply` | the clay's surface (3D only) | [`mesh()`](mesh()) then [`encode_mesh`] |
@@ -174,6 +174,8 @@ pub fn default_level(threshold: u32) -> u32 {
 pub struct State<'a> {
     lattice: &'a Lattice,
     tools: Option<&'a [u8]>,
+    /// The scene, when the state is one: its `npz` keeps the tools' shapes.
+    scene: Option<&'a Scene>,
 }
 
 impl<'a> State<'a> {
@@ -184,7 +186,7 @@ impl<'a> State<'a> {
         {
             return Err(ExportError::ToolArray { len: t.len(), cells: lattice.dims().len() });
         }
-        Ok(State { lattice, tools })
+        Ok(State { lattice, tools, scene: None })
     }
 
     pub fn lattice(&self) -> &'a Lattice {
@@ -205,13 +207,13 @@ impl<'a> State<'a> {
 
 impl<'a> From<&'a Lattice> for State<'a> {
     fn from(lattice: &'a Lattice) -> State<'a> {
-        State { lattice, tools: None }
+        State { lattice, tools: None, scene: None }
     }
 }
 
 impl<'a> From<&'a Scene> for State<'a> {
     fn from(scene: &'a Scene) -> State<'a> {
-        State { lattice: scene.lattice(), tools: None }
+        State { lattice: scene.lattice(), tools: None, scene: Some(scene) }
     }
 }
 
@@ -237,7 +239,10 @@ pub fn export<'a>(state: impl Into<State<'a>>, format: Format, opts: &ExportOpti
     let state = state.into();
     let level = opts.level()?;
     match format {
-        Format::Npz => Ok(clay_core::npz::to_bytes(state.lattice)?),
+        Format::Npz => Ok(match state.scene {
+            Some(scene) => clay_core::npz::scene_to_bytes(scene)?,
+            None => clay_core::npz::to_bytes(state.lattice)?,
+        }),
         Format::Png => picture::state_png(state, opts.threshold, level, &opts.title),
         Format::Vti => vti::to_bytes(state),
         Format::Stl | Format::Obj | Format::Ply => encode_mesh(&mesh(state.lattice, level)?, format),

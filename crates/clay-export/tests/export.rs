@@ -365,6 +365,13 @@ fn npz_export_is_the_core_state_file() {
     let l = random_lattice(Dims::new3(6, 5, 4).unwrap(), 9, true);
     let bytes = export(&l, Format::Npz, &ExportOptions::new(100)).unwrap();
     assert_eq!(clay_core::npz::from_bytes(&bytes).unwrap().lattice, l);
+    // A scene's file keeps its tools: read back, it is the same scene.
+    let mut scene = Scene::new(block([10, 10, 10], [2, 2, 0], [6, 6, 4], 50));
+    scene.place(ToolId(1), Shape::Box { min: [1, 1, 4], size: [8, 8, 2] }).unwrap();
+    let bytes = export(&scene, Format::Npz, &ExportOptions::new(100)).unwrap();
+    let back = clay_core::npz::from_bytes(&bytes).unwrap().into_scene().unwrap();
+    assert_eq!(back.lattice(), scene.lattice());
+    assert_eq!(back.tool(ToolId(1)).unwrap().position(), scene.tool(ToolId(1)).unwrap().position());
 }
 
 proptest! {
