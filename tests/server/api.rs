@@ -408,3 +408,51 @@ async fn uploads_are_checked_against_the_cell_limit_before_decoding() {
     assert!(same_state(&back, &small));
     server.shutdown().await;
 }
+
+/// Export formats over gRPC: the same bytes as `clay_export` gives for the
+/// exported state; meshes need 3D; re-uploading an npz export restores its
+/// tools as tools.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn exports_come_in_every_format_and_keep_tools() {
+    use tokio_stream::StreamExt;
+    let server = TestServer::start(ServerConfig::default()).await;
+    let mut c = server.client().await;
+    let cube =
+        crate::create(&mut c, params(pb::Rule::Bingham, 100), 2, crate::scenario("cube-big-plate", 12)).await.unwrap();
+    let client = c.clone();
+    let fetch = |format: pb::ExportFormat, id: String, token: String| {
+        let mut c = client.clone();
+        async move {
+            let req = pb::ExportRequest { session_id: id, format: format as i32, level: 0 };
+            let mut stream = c.export(authed(req, &token)).await?.into_inner();
+            let mut bytes = Vec::new();
+            while let Some(chunk) = stream.next().await {
+                bytes.extend_from_slice(&chunk?.data);
+            }
+            Ok::<_, tonic::Status>(bytes)
+        }
+    };
+    let npz = fetch(pb::ExportFormat::Npz, cube.session_id.clone(), cube.viewer_token.clone()).await.unwrap();
+    let scene = clay_core::npz::from_bytes(&npz).unwrap().into_scene().unwrap();
+    assert_eq!(scene.tools().count(), 1, "the plate is a tool, not a wall");
+    for (format, name) in [
+        (pb::ExportFormat::Png, clay_export::Format::Png),
+        (pb::ExportFormat::Vti, clay_export::Format::Vti),
+        (pb::ExportFormat::Stl, clay_export::Format::Stl),
+        (pb::ExportFormat::Obj, clay_export::Format::Obj),
+        (pb::ExportFormat::Ply, clay_export::Format::Ply),
+    ] {
+        let got = fetch(format, cube.session_id.clone(), cube.viewer_token.clone()).await.unwrap();
+        let want = clay_export::export(&scene, name, &clay_export::ExportOptions::new(100)).unwrap();
+        assert_eq!(got, want, "{name}");
+    }
+    // A re-upload of the export continues with the plate as a tool.
+    let again = crate::create(&mut c, params(pb::Rule::Bingham, 100), 1, pb::create_session_request::Initial::Npz(npz))
+        .await
+        .unwrap();
+    assert_eq!(again.info.unwrap().tools.len(), 1);
+    let flat = create_press(&mut c, 16, 1).await;
+    let e = fetch(pb::ExportFormat::Stl, flat.session_id.clone(), flat.viewer_token.clone()).await.unwrap_err();
+    assert_eq!(e.code(), Code::InvalidArgument, "{e:?}");
+    server.shutdown().await;
+}

@@ -205,15 +205,23 @@ pub fn stats(s: &DensityStats) -> pb::Stats {
     pb::Stats { clay_cells: s.cells, mean: s.mean, cv: s.cv, at_threshold: s.at_threshold }
 }
 
-/// A scene as the bytes of an export format.
+/// A scene as the bytes of an export format (`clay_export`, the same code
+/// as `clay export`); meshes need a 3D state.
 pub fn export(scene: &clay_core::Scene, format: pb::ExportFormat, level: u32, threshold: u32) -> R<Vec<u8>> {
-    let _ = (level, threshold);
-    match format {
-        pb::ExportFormat::Npz => {
-            clay_core::npz::scene_to_bytes(scene).map_err(|e| ServiceError::Internal(e.to_string()))
-        }
-        other => Err(ServiceError::invalid("format", format!("{} is not served yet", other.as_str_name()))),
+    use clay_export::Format;
+    let format = match format {
+        pb::ExportFormat::Npz => Format::Npz,
+        pb::ExportFormat::Png => Format::Png,
+        pb::ExportFormat::Vti => Format::Vti,
+        pb::ExportFormat::Stl => Format::Stl,
+        pb::ExportFormat::Obj => Format::Obj,
+        pb::ExportFormat::Ply => Format::Ply,
+    };
+    let mut opts = clay_export::ExportOptions::new(threshold);
+    if level > 0 {
+        opts = opts.with_level(level);
     }
+    clay_export::export(scene, format, &opts).map_err(|e| ServiceError::invalid("format", e))
 }
 
 /// An upload's error: over the cell limit is RESOURCE_EXHAUSTED, anything
