@@ -40,27 +40,28 @@ struct Camera {
 }
 
 impl Camera {
-    fn new(dims: Dims, panel: Panel) -> Camera {
+    /// A camera that fits the box `[lo, hi]` into the panel.
+    fn new(lo: [f64; 3], hi: [f64; 3], panel: Panel) -> Camera {
         let (az, el) = (35f64.to_radians(), 30f64.to_radians());
         let toward = [az.sin() * el.cos(), -az.cos() * el.cos(), el.sin()];
         let right = unit(cross([0.0, 0.0, 1.0], toward));
         let up = cross(toward, right);
-        let [nx, ny, nz] = dims.sides().map(|s| s as f64);
-        let centre = [nx / 2.0, ny / 2.0, nz / 2.0];
-        let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+        let centre = [0, 1, 2].map(|a| (lo[a] + hi[a]) / 2.0);
+        let size = sub(hi, lo);
+        let (mut slo, mut shi) = ([f64::MAX; 2], [f64::MIN; 2]);
         for k in 0..8 {
-            let p = [nx * (k & 1) as f64, ny * (k >> 1 & 1) as f64, nz * (k >> 2) as f64];
+            let p = [0, 1, 2].map(|a| lo[a] + size[a] * (k >> a & 1) as f64);
             let d = sub(p, centre);
             let s = [dot(d, right), dot(d, up)];
             for a in 0..2 {
-                lo[a] = lo[a].min(s[a]);
-                hi[a] = hi[a].max(s[a]);
+                slo[a] = slo[a].min(s[a]);
+                shi[a] = shi[a].max(s[a]);
             }
         }
-        let scale = 0.94 * (panel.width as f64 / (hi[0] - lo[0])).min(panel.height as f64 / (hi[1] - lo[1]));
+        let scale = 0.9 * (panel.width as f64 / (shi[0] - slo[0])).min(panel.height as f64 / (shi[1] - slo[1]));
         let origin = [
-            panel.x as f64 + panel.width as f64 / 2.0 - scale * (lo[0] + hi[0]) / 2.0,
-            panel.y as f64 + panel.height as f64 / 2.0 + scale * (lo[1] + hi[1]) / 2.0,
+            panel.x as f64 + panel.width as f64 / 2.0 - scale * (slo[0] + shi[0]) / 2.0,
+            panel.y as f64 + panel.height as f64 / 2.0 + scale * (slo[1] + shi[1]) / 2.0,
         ];
         // Light from over the viewer's left shoulder.
         let light = unit(add(add(toward, right.map(|c| -0.45 * c)), up.map(|c| 0.8 * c)));
@@ -145,9 +146,21 @@ pub(crate) fn draw(canvas: &mut Canvas, panel: Panel, dims: Dims, layers: &[Laye
             canvas.set(px, py, BACKGROUND);
         }
     }
-    let camera = Camera::new(dims, panel);
+    // Fit what is drawn, from the floor up (the whole lattice when nothing is).
+    let [nx, ny, nz] = dims.sides().map(|s| s as f64);
+    let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+    for v in layers.iter().flat_map(|l| l.mesh.vertices()) {
+        for a in 0..3 {
+            lo[a] = lo[a].min(v[a] as f64);
+            hi[a] = hi[a].max(v[a] as f64);
+        }
+    }
+    if lo[0] > hi[0] {
+        (lo, hi) = ([0.0; 3], [nx, ny, nz]);
+    }
+    lo[2] = 0.0;
+    let camera = Camera::new(lo, hi, panel);
     let mut target = Target { canvas, panel, depth: vec![f64::MIN; panel.width as usize * panel.height as usize] };
-    let [nx, ny, _] = dims.sides().map(|s| s as f64);
     let up = [[0.0, 0.0, 1.0]; 3];
     let floor = [[0.0, 0.0, 0.0], [nx, 0.0, 0.0], [nx, ny, 0.0], [0.0, ny, 0.0]].map(|q| camera.project(q));
     target.triangle([floor[0], floor[1], floor[2]], up, &camera, FLOOR, 1.0);
