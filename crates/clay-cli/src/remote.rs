@@ -10,9 +10,9 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 use clay_core::{Dims, Lattice};
+use clay_proto::grid::{Grid, apply_frame};
 use clay_proto::v1 as pb;
 use clay_proto::v1::clay_client::ClayClient;
-use clay_server::frames::{Grid, apply_frame};
 use hdrhistogram::Histogram;
 use indicatif::{ProgressBar, ProgressStyle};
 use tokio_stream::StreamExt;
@@ -150,7 +150,12 @@ async fn connect(addr: &str) -> Result<ClayClient<Channel>> {
 
 fn rule_pb(rule: &str) -> Result<i32> {
     let r: clay_core::Rule = rule.parse()?;
-    Ok(clay_server::convert::rule_to_pb(r) as i32)
+    Ok(match r {
+        clay_core::Rule::Arata => pb::Rule::Arata,
+        clay_core::Rule::Bingham => pb::Rule::Bingham,
+        clay_core::Rule::Sorted => pb::Rule::Sorted,
+        clay_core::Rule::Prorata => pb::Rule::Prorata,
+    } as i32)
 }
 
 fn press_cmd(session: &str, id: u64, vertical: usize, down: bool, settle: u64) -> pb::ToolCommand {
@@ -304,7 +309,11 @@ async fn watch_to_pngs(
     while n < max_frames {
         let Some(frame) = frames.next().await else { break };
         let frame = frame?;
-        apply_frame(&mut grid, &frame).map_err(anyhow::Error::msg)?;
+        apply_frame(&mut grid, &frame)?;
+        if frame.partial {
+            // More messages of this frame follow.
+            continue;
+        }
         let g = grid.as_ref().expect("applied");
         write_grid(
             g,
@@ -355,7 +364,10 @@ async fn demo(a: DemoArgs) -> Result<()> {
             } else {
                 bytes += size;
             }
-            apply_frame(&mut grid, &frame).map_err(anyhow::Error::msg)?;
+            apply_frame(&mut grid, &frame)?;
+            if frame.partial {
+                continue;
+            }
             let g = grid.as_ref().expect("applied");
             write_grid(g, 100, &format!("press2d, step {}", frame.step), &out.join(format!("frame-{n:04}.png")))?;
             n += 1;
