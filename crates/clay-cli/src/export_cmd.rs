@@ -39,7 +39,7 @@ pub fn run(a: ExportArgs) -> Result<()> {
     let mut opts = ExportOptions::new(a.threshold).with_title(title);
     opts.level = a.level;
     let (bytes, summary) = if a.format.is_mesh() {
-        let level = opts.level()?;
+        let level = opts.surface_level()?;
         let m = mesh(state.lattice(), level)?;
         let (volume, cells) = (m.signed_volume(), m.cells());
         let off = if cells > 0 {

@@ -152,7 +152,7 @@ impl ExportOptions {
     }
 
     /// The level in force: the one given (at least 1), or `max(T / 2, 1)`.
-    pub fn level(&self) -> Result<u32> {
+    pub fn surface_level(&self) -> Result<u32> {
         match self.level {
             Some(0) => Err(ExportError::Level),
             Some(l) => Ok(l),
@@ -237,7 +237,7 @@ impl<'a> TryFrom<&'a StateFile> for State<'a> {
 /// ```
 pub fn export<'a>(state: impl Into<State<'a>>, format: Format, opts: &ExportOptions) -> Result<Vec<u8>> {
     let state = state.into();
-    let level = opts.level()?;
+    let level = opts.surface_level()?;
     match format {
         Format::Npz => Ok(match state.scene {
             Some(scene) => clay_core::npz::scene_to_bytes(scene)?,

@@ -127,21 +127,43 @@ pub fn density_colour(m: u32, t: u32) -> Rgb888 {
 struct Slice {
     width: usize,
     height: usize,
-    /// Linear indices, row by row from the top (highest vertical) down.
-    cells: Vec<usize>,
     label: String,
+    dims: clay_core::Dims,
 }
 
 impl Slice {
     fn middle(lattice: &Lattice) -> Slice {
         let d = lattice.dims();
         if d.rank() == 2 {
-            let cells = (0..d.ny()).rev().flat_map(|y| (0..d.nx()).map(move |x| d.index([x, y, 0]))).collect();
-            Slice { width: d.nx(), height: d.ny(), cells, label: format!("{d}") }
+            Slice { width: d.nx(), height: d.ny(), label: format!("{d}"), dims: d }
         } else {
-            let y = d.ny() / 2;
-            let cells = (0..d.nz()).rev().flat_map(|z| (0..d.nx()).map(move |x| d.index([x, y, z]))).collect();
-            Slice { width: d.nx(), height: d.nz(), cells, label: format!("{d}, slice y = {y}") }
+            Slice { width: d.nx(), height: d.nz(), label: format!("{d}, slice y = {}", d.ny() / 2), dims: d }
+        }
+    }
+
+    /// The linear index of the cell in column `col`, row `row` counted from
+    /// the top (the highest vertical coordinate).
+    fn cell(&self, col: usize, row: usize) -> usize {
+        let up = self.height - 1 - row;
+        if self.dims.rank() == 2 {
+            self.dims.index([col, up, 0])
+        } else {
+            self.dims.index([col, self.dims.ny() / 2, up])
+        }
+    }
+
+    /// The slice's size in pixels when its longest side is fitted to about
+    /// `fit`: whole pixels per cell (at most 16) for small slices, and for
+    /// large ones one cell per pixel sampled (so a picture's size is bounded
+    /// whatever the lattice).
+    fn pixels(&self, fit: usize) -> (u32, u32) {
+        let longest = self.width.max(self.height);
+        if longest <= fit {
+            let scale = (fit / longest).clamp(1, 16);
+            ((self.width * scale) as u32, (self.height * scale) as u32)
+        } else {
+            let shrink = |side: usize| ((side as u64 * fit as u64 / longest as u64).max(1)) as u32;
+            (shrink(self.width), shrink(self.height))
         }
     }
 }
@@ -158,28 +180,24 @@ pub fn state_png(state: State<'_>, threshold: u32, level: u32, title: &str) -> R
     let lattice = state.lattice();
     let three_d = lattice.dims().rank() == 3;
     let slice = Slice::middle(lattice);
-    let longest = slice.width.max(slice.height);
-    let fit = if three_d { 480 } else { 640 };
-    let scale = (fit / longest).clamp(1, 16) as u32;
-    let (w, h) = (slice.width as u32 * scale, slice.height as u32 * scale);
+    let (w, h) = slice.pixels(if three_d { 480 } else { 640 });
     let left = w.max(360);
     let (view_w, view_h) = if three_d { (h.max(320) * 5 / 4, h.max(320)) } else { (0, 0) };
     let width = 2 * MARGIN + left + if three_d { GAP + view_w } else { 0 };
     let height = TOP + h.max(view_h) + LEGEND;
     let mut canvas = Canvas::new(width, height, Rgb888::WHITE);
     let owner = lattice.owner();
-    for (k, &i) in slice.cells.iter().enumerate() {
-        let colour = match owner[i] {
-            _ if state.tool_code(i) != 0 => TOOL_COLOUR,
-            FREE => density_colour(lattice.mass()[i], threshold),
-            WALL => WALL_COLOUR,
-            _ => TOOL_COLOUR,
-        };
-        let (x, y) = ((k % slice.width) as u32 * scale, (k / slice.width) as u32 * scale);
-        for dy in 0..scale {
-            for dx in 0..scale {
-                canvas.set(MARGIN + x + dx, TOP + y + dy, colour);
-            }
+    for py in 0..h {
+        let row = (py as u64 * slice.height as u64 / h as u64) as usize;
+        for px in 0..w {
+            let i = slice.cell((px as u64 * slice.width as u64 / w as u64) as usize, row);
+            let colour = match owner[i] {
+                _ if state.tool_code(i) != 0 => TOOL_COLOUR,
+                FREE => density_colour(lattice.mass()[i], threshold),
+                WALL => WALL_COLOUR,
+                _ => TOOL_COLOUR,
+            };
+            canvas.set(MARGIN + px, TOP + py, colour);
         }
     }
     let text = MonoTextStyle::new(&FONT_8X13, INK);

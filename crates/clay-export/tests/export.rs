@@ -234,8 +234,8 @@ fn mesh_formats_need_a_3d_state_and_a_level() {
     let cube = block([4, 4, 4], [1, 1, 1], [2, 2, 2], 100);
     let e = export(&cube, Format::Stl, &ExportOptions::new(100).with_level(0)).unwrap_err();
     assert!(e.to_string().contains("level"), "{e}");
-    assert_eq!(ExportOptions::new(100).level().unwrap(), 50);
-    assert_eq!(ExportOptions::new(1).level().unwrap(), 1, "the default level is at least 1");
+    assert_eq!(ExportOptions::new(100).surface_level().unwrap(), 50);
+    assert_eq!(ExportOptions::new(1).surface_level().unwrap(), 1, "the default level is at least 1");
     // Nothing at or above the level: an empty but valid mesh.
     let stl = export(&cube, Format::Stl, &ExportOptions::new(100).with_level(1000)).unwrap();
     assert_eq!(stl_triangles(&stl).faces.len(), 0);
@@ -337,6 +337,13 @@ fn pictures_decode_to_the_expected_size() {
     let flat = random_lattice(Dims::new2(64, 32).unwrap(), 3, false);
     let (w, h) = png_size(&export(&flat, Format::Png, &ExportOptions::new(100)).unwrap());
     assert_eq!((w, h), (2 * 16 + 640, 30 + 320 + 56));
+    // A long lattice is sampled down: the picture's size is bounded.
+    let long = random_lattice(Dims::new2(20_000, 3).unwrap(), 5, true);
+    let (w, h) = png_size(&export(&long, Format::Png, &ExportOptions::new(100)).unwrap());
+    assert_eq!((w, h), (2 * 16 + 640, 30 + 1 + 56));
+    let tall = random_lattice(Dims::new3(2, 2, 3000).unwrap(), 5, false);
+    let (w, h) = png_size(&export(&tall, Format::Png, &ExportOptions::new(100)).unwrap());
+    assert_eq!((w, h), (2 * 16 + 360 + 24 + 600, 30 + 480 + 56));
     // 3D: the slice (16 pixels a cell at most) and the surface beside it.
     let scene = pressed(ScenarioKind::CubeBigPlate, 24);
     let png = export(&scene, Format::Png, &ExportOptions::new(100).with_title("cube")).unwrap();
