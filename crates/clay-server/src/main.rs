@@ -18,48 +18,48 @@ struct Args {
     #[arg(long, env = "CLAYD_METRICS_ADDR")]
     metrics_addr: Option<SocketAddr>,
     /// Sessions the server holds at once.
-    #[arg(long, env = "CLAYD_MAX_SESSIONS", default_value_t = 64)]
+    #[arg(long, env = "CLAYD_MAX_SESSIONS", default_value_t = Limits::default().max_sessions)]
     max_sessions: usize,
     /// Lattice cells one session may have.
-    #[arg(long, env = "CLAYD_MAX_CELLS_PER_SESSION", default_value_t = 1 << 25)]
+    #[arg(long, env = "CLAYD_MAX_CELLS_PER_SESSION", default_value_t = Limits::default().max_cells_per_session)]
     max_cells_per_session: usize,
     /// Lattice cells of all sessions together.
-    #[arg(long, env = "CLAYD_MAX_CELLS_TOTAL", default_value_t = 1 << 27)]
+    #[arg(long, env = "CLAYD_MAX_CELLS_TOTAL", default_value_t = Limits::default().max_cells_total)]
     max_cells_total: usize,
     /// Worker threads one session may ask for.
-    #[arg(long, env = "CLAYD_MAX_THREADS_PER_SESSION", default_value_t = 16)]
+    #[arg(long, env = "CLAYD_MAX_THREADS_PER_SESSION", default_value_t = Limits::default().max_threads_per_session)]
     max_threads_per_session: usize,
     /// Concurrent Watch streams per session.
-    #[arg(long, env = "CLAYD_MAX_VIEWERS_PER_SESSION", default_value_t = 32)]
+    #[arg(long, env = "CLAYD_MAX_VIEWERS_PER_SESSION", default_value_t = Limits::default().max_viewers_per_session)]
     max_viewers_per_session: u64,
     /// Largest gRPC message either way (state uploads, exports).
-    #[arg(long, env = "CLAYD_MAX_MESSAGE_BYTES", default_value_t = 64 << 20)]
+    #[arg(long, env = "CLAYD_MAX_MESSAGE_BYTES", default_value_t = ServerConfig::default().max_message_bytes)]
     max_message_bytes: usize,
     /// Seconds that streams get to end after SIGINT/SIGTERM.
     #[arg(long, env = "CLAYD_DRAIN_SECONDS", default_value_t = 10)]
     drain_seconds: u64,
     /// Commands one ApplyStrokes batch may carry.
-    #[arg(long, env = "CLAYD_MAX_COMMANDS_PER_BATCH", default_value_t = 4096)]
+    #[arg(long, env = "CLAYD_MAX_COMMANDS_PER_BATCH", default_value_t = Limits::default().max_commands_per_batch)]
     max_commands_per_batch: usize,
     /// Points one stroke (MoveTool) path may have.
-    #[arg(long, env = "CLAYD_MAX_PATH_POINTS", default_value_t = 4096)]
+    #[arg(long, env = "CLAYD_MAX_PATH_POINTS", default_value_t = Limits::default().max_path_points)]
     max_path_points: usize,
     /// Steps one run of a session may take (after creation or an
     /// operation) before it rests as capped (SPEC §8).
-    #[arg(long, env = "CLAYD_MAX_RUN_STEPS", default_value_t = 100_000, value_parser = clap::value_parser!(u64).range(2..))]
+    #[arg(long, env = "CLAYD_MAX_RUN_STEPS", default_value_t = Limits::default().max_run_steps, value_parser = clap::value_parser!(u64).range(2..))]
     max_run_steps: u64,
     /// Operations a session keeps in memory; older ones are folded into a
     /// base state (replay stays exact).
-    #[arg(long, env = "CLAYD_MAX_HISTORY", default_value_t = 1 << 16)]
+    #[arg(long, env = "CLAYD_MAX_HISTORY", default_value_t = Limits::default().max_history)]
     max_history: usize,
     /// Commands a stroke stream reads ahead of its session.
-    #[arg(long, env = "CLAYD_STROKE_READ_AHEAD", default_value_t = 1024)]
+    #[arg(long, env = "CLAYD_STROKE_READ_AHEAD", default_value_t = Limits::default().stroke_read_ahead)]
     stroke_read_ahead: usize,
     /// HTTP/2 flow-control window per stream, in bytes.
-    #[arg(long, env = "CLAYD_STREAM_WINDOW", default_value_t = 256 << 10)]
+    #[arg(long, env = "CLAYD_STREAM_WINDOW", default_value_t = ServerConfig::default().stream_window)]
     stream_window: u32,
     /// HTTP/2 flow-control window per connection, in bytes.
-    #[arg(long, env = "CLAYD_CONNECTION_WINDOW", default_value_t = 8 << 20)]
+    #[arg(long, env = "CLAYD_CONNECTION_WINDOW", default_value_t = ServerConfig::default().connection_window)]
     connection_window: u32,
     /// A token that may list every session; without it, ListSessions shows
     /// the sessions whose tokens the caller presents.
