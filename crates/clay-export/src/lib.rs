@@ -12,18 +12,20 @@
 //!
 //! Everything here is synchronous, pure (bytes in memory, no file or
 //! network), and bounded by the lattice: no buffer grows beyond a constant
-//! times the number of cells (padded by one layer on each side).
+//! times the number of cells (of the lattice padded for meshing), and a
+//! picture's size is bounded whatever the lattice.
 //!
 //! # The surface
 //! A cell counts as clay where `mass ≥ level`; the level defaults to `T / 2`
-//! (at least 1). The lattice is padded with one layer of empty cells, so the
-//! surface is closed, and meshed with Naive Surface Nets from the
+//! (at least 1). The lattice is padded with empty cells (one layer below it
+//! on each axis, two above, as surface nets makes no face in its grid's last
+//! plane), so the surface is closed, and meshed with Naive Surface Nets from the
 //! `fast-surface-nets` crate over the binary field "clay or not": each vertex
 //! is the centroid of the midpoints of the cell-centre edges that cross the
 //! boundary, so a flat face lies exactly on the faces of the boundary cells,
-//! and the enclosed volume stays within a fraction of a percent of the number
-//! of clay cells for compact shapes (edges and corners are chamfered, bumps of
-//! one cell are smoothed). Surface nets gives an edge shared by four faces
+//! and the enclosed volume is close to the number of clay cells: edges and
+//! corners are chamfered (a box of side `s` loses about `3/s²` of its volume:
+//! 1.2% at 16, 0.3% at 32), bumps and dents of one cell are smoothed. Surface nets gives an edge shared by four faces
 //! where two clay cells touch only along an edge (a checkerboard 2×2 square),
 //! and a vertex shared by two cones where two cells (or two holes) touch only
 //! at a corner. Before meshing, such configurations are removed by filling one
