@@ -88,6 +88,8 @@ struct IoArgs {
     /// Worker threads P.
     #[arg(long, default_value_t = 1)]
     threads: usize,
+    #[command(flatten)]
+    limit: LimitArgs,
 }
 
 #[derive(Args)]
@@ -122,6 +124,27 @@ struct RenderArgs {
     /// Threshold T that the colour ramp is centred on.
     #[arg(long, default_value_t = 100)]
     threshold: u32,
+    #[command(flatten)]
+    limit: LimitArgs,
+}
+
+/// The most cells a state file may declare unless `--max-cells` says otherwise.
+const DEFAULT_MAX_CELLS: usize = 1 << 28;
+
+/// How large a state file the command will read.
+#[derive(Args, Clone, Copy)]
+pub(crate) struct LimitArgs {
+    /// Refuse state files whose arrays hold more than this many cells, before
+    /// reading their data (a file's header cannot make `clay` allocate more).
+    #[arg(long, env = "CLAY_MAX_CELLS", default_value_t = DEFAULT_MAX_CELLS)]
+    pub(crate) max_cells: usize,
+}
+
+impl LimitArgs {
+    /// Reads a state file, refusing one larger than the limit.
+    pub(crate) fn load(self, path: &std::path::Path) -> Result<npz::StateFile> {
+        Ok(npz::load_limited(path, self.max_cells)?)
+    }
 }
 
 /// The pipelined engine's worker pool for `--threads P`.
@@ -132,7 +155,7 @@ pub fn pool(p: usize) -> Result<Pool> {
 fn run_step(a: StepArgs) -> Result<()> {
     let params = a.rule.params()?;
     let mut pool = pool(a.io.threads)?;
-    let mut state = npz::load(&a.io.input)?.lattice;
+    let mut state = a.io.limit.load(&a.io.input)?.lattice;
     let end = a.io.start_step.checked_add(a.steps).context("invalid parameter `steps`: start + steps overflows")?;
     pool.run(&mut state, RunRequest::steps(&params, a.io.start_step, end - a.io.start_step))?;
     npz::save(&a.io.out, &state)?;
@@ -143,7 +166,7 @@ fn run_step(a: StepArgs) -> Result<()> {
 fn run_stabilize(a: StabilizeArgs) -> Result<()> {
     let params = a.rule.params()?;
     let mut pool = pool(a.io.threads)?;
-    let mut state = npz::load(&a.io.input)?.lattice;
+    let mut state = a.io.limit.load(&a.io.input)?.lattice;
     let end =
         a.io.start_step.checked_add(a.max_steps).context("invalid parameter `max-steps`: start + max overflows")?;
     let run = pool.run(&mut state, RunRequest::until_stable(&params, a.io.start_step, end - a.io.start_step))?;
@@ -153,7 +176,7 @@ fn run_stabilize(a: StabilizeArgs) -> Result<()> {
 }
 
 fn run_render(a: RenderArgs) -> Result<()> {
-    let state = npz::load(&a.input)?;
+    let state = a.limit.load(&a.input)?;
     let title = a.input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     picture::render_state(&state.lattice, state.tools.as_deref(), a.threshold, &title, &a.out)
         .with_context(|| format!("rendering {}", a.input.display()))?;

@@ -310,3 +310,119 @@ fn export_writes_every_format() {
     assert!(!o.status.success() && stderr(&o).contains("3D"), "{}", stderr(&o));
     assert_eq!(stderr(&o).lines().count(), 1, "one-line error: {}", stderr(&o));
 }
+
+/// A zip archive of stored (uncompressed) entries, built byte by byte so
+/// that its arrays can lie about their shapes.
+fn stored_zip(entries: &[(&str, Vec<u8>)]) -> Vec<u8> {
+    fn crc32(data: &[u8]) -> u32 {
+        let mut c = !0u32;
+        for &b in data {
+            c ^= b as u32;
+            for _ in 0..8 {
+                c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+            }
+        }
+        !c
+    }
+    let (mut out, mut dir) = (Vec::new(), Vec::new());
+    for (name, data) in entries {
+        let offset = out.len() as u32;
+        for (w, central) in [(&mut out, false), (&mut dir, true)] {
+            w.extend_from_slice(&(if central { 0x0201_4b50u32 } else { 0x0403_4b50 }).to_le_bytes());
+            if central {
+                w.extend_from_slice(&20u16.to_le_bytes());
+            }
+            for v in [20u16, 0, 0, 0, 0x21] {
+                w.extend_from_slice(&v.to_le_bytes()); // version, flags, stored, time, date
+            }
+            for v in [crc32(data), data.len() as u32, data.len() as u32] {
+                w.extend_from_slice(&v.to_le_bytes());
+            }
+            w.extend_from_slice(&(name.len() as u16).to_le_bytes());
+            w.extend_from_slice(&0u16.to_le_bytes());
+            if central {
+                w.extend_from_slice(&[0; 10]); // comment, disk, attributes
+                w.extend_from_slice(&offset.to_le_bytes());
+            }
+            w.extend_from_slice(name.as_bytes());
+        }
+        out.extend_from_slice(data);
+    }
+    let dir_offset = out.len() as u32;
+    out.extend_from_slice(&dir);
+    out.extend_from_slice(&0x0605_4b50u32.to_le_bytes());
+    for v in [0u16, 0, entries.len() as u16, entries.len() as u16] {
+        out.extend_from_slice(&v.to_le_bytes());
+    }
+    out.extend_from_slice(&(dir.len() as u32).to_le_bytes());
+    out.extend_from_slice(&dir_offset.to_le_bytes());
+    out.extend_from_slice(&0u16.to_le_bytes());
+    out
+}
+
+/// An `.npy` header with no data after it.
+fn npy_header(descr: &str, shape: &str) -> Vec<u8> {
+    let dict = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape}, }}\n");
+    let mut out = b"\x93NUMPY\x01\x00".to_vec();
+    out.extend_from_slice(&(dict.len() as u16).to_le_bytes());
+    out.extend_from_slice(dict.as_bytes());
+    out
+}
+
+#[test]
+fn hostile_state_files_are_refused_before_they_are_read() {
+    let dir = tempfile::tempdir().unwrap();
+    // A few hundred bytes whose `mass` header claims 10^6 × 10^6 cells (4 TB).
+    let hostile = dir.path().join("hostile.npz");
+    std::fs::write(&hostile, stored_zip(&[("mass.npy", npy_header("<u4", "(1000000, 1000000)"))])).unwrap();
+    assert!(std::fs::metadata(&hostile).unwrap().len() < 320);
+    let hostile = hostile.to_str().unwrap();
+    refused(hostile, &[], "array `mass`: shape (1000000, 1000000) is 1000000000000 cells");
+    // Refused, not aborted: a plain exit 1.
+    let out = dir.path().join("out.npz");
+    let o = clay(&["step", "--in", hostile, "--out", out.to_str().unwrap(), "--rule", "bingham", "--threshold", "1"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    // An obstacle array that claims more cells than the mass has.
+    let mut mass = npy_header("<u4", "(2, 2)");
+    mass.extend_from_slice(&[0; 16]);
+    let obstacle = dir.path().join("obstacle.npz");
+    std::fs::write(
+        &obstacle,
+        stored_zip(&[("mass.npy", mass), ("obstacle.npy", npy_header("|u1", "(1000000, 1000000)"))]),
+    )
+    .unwrap();
+    refused(obstacle.to_str().unwrap(), &[], "array `obstacle`: shape (1000000, 1000000) does not match");
+    // Every command that reads a state uses the limit.
+    let png = dir.path().join("x.png");
+    let o = clay(&["render", hostile, "--out", png.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).trim().lines().count() == 1 && stderr(&o).contains("`mass`"), "{}", stderr(&o));
+    let o =
+        clay(&["stabilize", "--in", hostile, "--out", out.to_str().unwrap(), "--rule", "sorted", "--threshold", "1"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("`mass`"), "{}", stderr(&o));
+}
+
+#[test]
+fn max_cells_bounds_the_state_files_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(dir.path(), "in.npz", &random_lattice(&[33, 17], 100, 4));
+    let input = input.to_str().unwrap();
+    refused(input, &["--max-cells", "560"], "shape (17, 33) is 561 cells, more than the limit of 560");
+    let out = dir.path().join("out.npz");
+    let step = |extra: &[&str], env: Option<&str>| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_clay"));
+        c.args(["step", "--in", input, "--out", out.to_str().unwrap(), "--rule", "bingham", "--threshold", "10"]);
+        c.args(extra);
+        if let Some(v) = env {
+            c.env("CLAY_MAX_CELLS", v);
+        }
+        c.output().unwrap()
+    };
+    assert!(step(&["--max-cells", "561"], None).status.success());
+    let o = step(&[], Some("100"));
+    assert!(!o.status.success() && stderr(&o).contains("limit of 100"), "{}", stderr(&o));
+    // The flag wins over the environment.
+    assert!(step(&["--max-cells", "1000"], Some("100")).status.success());
+    assert!(step(&[], None).status.success(), "the default limit is far above 561 cells");
+}
