@@ -225,7 +225,7 @@ async fn reads_and_other_sessions_proceed_during_a_long_run() {
     let long = create(&mut c, params(pb::Rule::Sorted, 1), 1, empty(&[512, 512])).await.unwrap();
     let deposit = C::Deposit(pb::Deposit { shape: box_shape([0, 0, 0], [512, 64, 1]), amount: 10_000 });
     apply(&mut c, &long, vec![command(&long.session_id, 1, deposit, 0)]).await;
-    let mut waiting = {
+    let waiting = {
         let mut c = c.clone();
         let req = pb::RunUntilStableRequest { session_id: long.session_id.clone(), max_steps: 0 };
         let token = long.owner_token.clone();
@@ -241,7 +241,8 @@ async fn reads_and_other_sessions_proceed_during_a_long_run() {
         let ack = apply(&mut c, &other, vec![press_down(&other.session_id, k, 100_000)]).await;
         assert!(ack[0].stable, "{:?}", ack[0]);
     }
-    assert!(tokio::time::timeout(Duration::from_millis(1), &mut waiting).await.is_err(), "the long run still runs");
+    assert_eq!(info(&mut c, &long).await.state, pb::SessionState::Running as i32, "the long run still runs");
+    assert!(!waiting.is_finished());
     waiting.abort();
     c.delete_session(authed(pb::DeleteSessionRequest { session_id: long.session_id.clone() }, &long.owner_token))
         .await

@@ -71,7 +71,6 @@ async fn frames_conserve_mass_and_deltas_rebuild_the_exported_state() {
         c.apply_strokes(authed(pb::ApplyStrokesRequest { session_id: id.clone(), commands: cmd }, &s.owner_token))
             .await
             .unwrap();
-        tokio::time::sleep(Duration::from_millis(5)).await;
     }
     let final_run = c
         .run_until_stable(authed(pb::RunUntilStableRequest { session_id: id.clone(), max_steps: 0 }, &s.owner_token))
@@ -163,8 +162,10 @@ async fn a_client_killed_mid_stream_releases_what_it_held() {
         tx.send(press_down(&id, 2, 0)).await.unwrap();
         // Everything (stream, watch, connection) drops here.
     }
+    // The viewer's stream task notices the closed connection and drops its
+    // guard; ask until it has (bounded, no sleeping).
     let mut viewers = u32::MAX;
-    for _ in 0..100 {
+    for _ in 0..20_000 {
         viewers = c
             .get_session(authed(pb::GetSessionRequest { session_id: id.clone() }, &s.owner_token))
             .await
@@ -174,7 +175,7 @@ async fn a_client_killed_mid_stream_releases_what_it_held() {
         if viewers == 0 {
             break;
         }
-        tokio::time::sleep(Duration::from_millis(20)).await;
+        tokio::task::yield_now().await;
     }
     assert_eq!(viewers, 0, "the vanished viewer was released");
     let acks = c
@@ -222,18 +223,29 @@ async fn concurrent_sessions_stay_independent() {
 
 #[tokio::test]
 async fn shutdown_drains_and_ends_streams() {
+    // A drain timeout far past the shutdown guard of `TestServer::shutdown`:
+    // the server can only stop in time if the streams end by themselves.
     let server =
-        TestServer::start(ServerConfig { drain_timeout: Duration::from_secs(5), ..ServerConfig::default() }).await;
+        TestServer::start(ServerConfig { drain_timeout: Duration::from_secs(120), ..ServerConfig::default() }).await;
     let mut c = server.client().await;
     let s = create_press(&mut c, 32, 1).await;
     let mut frames = c.watch(authed(watch_req(&s.session_id, 30.0), &s.viewer_token)).await.unwrap().into_inner();
     assert!(frames.next().await.unwrap().is_ok());
-    let t0 = std::time::Instant::now();
     server.shutdown().await;
-    assert!(t0.elapsed() < Duration::from_secs(5), "streams ended before the drain timeout");
-    // The watch stream ended (cleanly, or with the connection).
-    let end = tokio::time::timeout(LIMIT, async { while let Some(Ok(_)) = frames.next().await {} }).await;
-    assert!(end.is_ok());
+    // The watch stream ended with a status that says why.
+    let end = tokio::time::timeout(LIMIT, async {
+        loop {
+            match frames.next().await {
+                Some(Ok(_)) => continue,
+                Some(Err(e)) => return Some(e),
+                None => return None,
+            }
+        }
+    })
+    .await
+    .unwrap();
+    let end = end.expect("a status, not a silent end");
+    assert_eq!(end.code(), tonic::Code::Unavailable, "{end:?}");
 }
 
 #[tokio::test]
