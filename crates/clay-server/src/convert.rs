@@ -221,7 +221,11 @@ pub fn export(scene: &clay_core::Scene, format: pb::ExportFormat, level: u32, th
     if level > 0 {
         opts = opts.with_level(level);
     }
-    clay_export::export(scene, format, &opts).map_err(|e| ServiceError::invalid("format", e))
+    clay_export::export(scene, format, &opts).map_err(|e| match e {
+        clay_export::ExportError::TooLarge { .. } => ServiceError::ResourceExhausted(e.to_string()),
+        clay_export::ExportError::Level => ServiceError::invalid("level", e),
+        e => ServiceError::invalid("format", e),
+    })
 }
 
 /// An upload's error: over the cell limit is RESOURCE_EXHAUSTED, anything
