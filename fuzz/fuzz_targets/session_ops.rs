@@ -4,17 +4,17 @@
 //! runs, on `clay_engine::Engine`. After every operation: mass changes by
 //! exactly what deposit/carve report (and not at all otherwise), a refused
 //! operation changes nothing, obstacle cells hold 0. At the end the
-//! history replayed sequentially gives the engine's scene bit for bit.
-//!
-//! Shape sizes are either small or absurd (far past the core's cell limit):
-//! sizes just under the limit are legal and merely slow, which is not what
-//! this target looks for.
+//! history replayed sequentially gives the engine's scene bit for bit, and
+//! the scene written as `.npz` and read back (`scene_to_bytes`,
+//! `from_bytes_limited`, `into_scene`) has the same lattice and the same
+//! tools at the same positions.
 
 #![no_main]
 
 use arbitrary::Arbitrary;
 use clay_core::lattice::FREE;
-use clay_core::{AlphaQ16, Axis, Dims, Direction, Lattice, OpOutcome, Operation, Params, Rule, Shape, ToolId};
+use clay_core::npz;
+use clay_core::{AlphaQ16, Axis, Dims, Direction, Lattice, OpOutcome, Operation, Params, Rule, Scene, Shape, ToolId};
 use clay_engine::{Engine, PoolConfig};
 use libfuzzer_sys::fuzz_target;
 
@@ -59,7 +59,8 @@ enum Extent {
 
 impl Extent {
     fn size(self) -> u64 {
-        const ABSURD: [u64; 8] = [0, u64::MAX, 1 << 63, 1 << 40, 1 << 32, u32::MAX as u64, (1 << 26) + 1, 1 << 27];
+        const ABSURD: [u64; 10] =
+            [0, u64::MAX, 1 << 63, i64::MAX as u64, 1 << 62, 1 << 40, 1 << 32, u32::MAX as u64, 1 << 26, 1 << 27];
         match self {
             Extent::Small(v) => v as u64 % 9,
             Extent::Absurd(i) => ABSURD[i as usize % ABSURD.len()],
@@ -206,8 +207,7 @@ fuzz_target!(|input: Input| {
     let rule = Rule::ALL[input.rule as usize % 4];
     let params = Params::new(rule, threshold).with_alpha(alpha).with_seed(input.seed);
     let threads = input.threads as usize % 4 + 1;
-    let mut engine =
-        Engine::new(clay_core::Scene::new(initial), params, PoolConfig::new(threads)).expect("a pool of 1-4 workers");
+    let mut engine = Engine::new(Scene::new(initial), params, PoolConfig::new(threads)).expect("a pool of 1-4 workers");
     for (k, act) in input.acts.iter().take(32).enumerate() {
         let before = engine.scene().clone();
         let mass = total(before.lattice());
@@ -257,4 +257,26 @@ fuzz_target!(|input: Input| {
     let (replayed, _) = engine.history().replay(engine.step_index()).expect("the history replays");
     assert!(replayed.lattice() == engine.lattice(), "replay differs from the engine's lattice");
     assert!(replayed == *engine.scene(), "replay differs from the engine's scene (tools)");
+
+    // Exports keep the tools.
+    let scene = engine.scene();
+    let bytes = npz::scene_to_bytes(scene).expect("any scene can be written");
+    let back = npz::from_bytes_limited(&bytes, dims.len())
+        .expect("and read back")
+        .into_scene()
+        .unwrap_or_else(|e| panic!("an export restores ({e})"));
+    assert!(back.lattice() == scene.lattice(), "the export's lattice differs");
+    let tools = |s: &Scene| -> Vec<(ToolId, [i64; 3], Vec<usize>)> {
+        s.tools().map(|(id, t)| (id, t.position(), moved(t.shape(), t.position()).cells_in(&dims).unwrap())).collect()
+    };
+    assert_eq!(tools(&back), tools(scene), "the export's tools differ");
 });
+
+/// `shape` with its anchor moved to `to`.
+fn moved(shape: &Shape, to: [i64; 3]) -> Shape {
+    match shape.clone() {
+        Shape::Box { size, .. } => Shape::Box { min: to, size },
+        Shape::Sphere { radius, .. } => Shape::Sphere { center: to, radius },
+        Shape::Cylinder { axis, radius, length, .. } => Shape::Cylinder { axis, center: to, radius, length },
+    }
+}

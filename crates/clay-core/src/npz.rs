@@ -15,7 +15,7 @@
 //! | 0 | tool id (0 ..= 253) |
 //! | 1 | shape kind: 0 box, 1 sphere (a disk in 2D), 2 cylinder |
 //! | 2, 3, 4 | the shape's anchor as placed, `x, y, z`: a box's `min`, a sphere's or cylinder's `center` |
-//! | 5, 6, 7 | box: `size` in `x, y, z`; sphere: `radius, 0, 0`; cylinder: `radius, length, axis` (axis 0 = x, 1 = y, 2 = z) |
+//! | 5, 6, 7 | box: `size` in `x, y, z`; sphere: `radius, 0, 0`; cylinder: `radius, length, axis` (axis 0 = x, 1 = y, 2 = z). Sizes and lengths are `u64`s stored by their bit pattern (a value past `i64::MAX` reads as negative; `.view(np.uint64)` shows it) |
 //! | 8, 9, 10 | the tool's current position (where its anchor is now), `x, y, z` |
 //!
 //! Readers that only know the SPEC's two arrays ignore both (to them a
@@ -48,15 +48,10 @@ use zip::ZipArchive;
 use self::npy::Kind;
 use crate::error::{ClayError, Result};
 use crate::lattice::{Dims, FREE, Lattice, MAX_CELLS, TOOL_BASE};
-use crate::tool::{Axis, MAX_SHAPE_CELLS, MAX_TOOLS, Operation, Scene, Shape, ToolId};
+use crate::tool::{Axis, MAX_TOOLS, Operation, Scene, Shape, ToolId};
 
 /// Columns of one `tool_shapes` row (see the module docs for the layout).
 pub const TOOL_ROW: usize = 11;
-
-/// The largest coordinate magnitude a `tool_shapes` row may hold: far
-/// beyond any lattice side, small enough that no sum of a coordinate and a
-/// shape extent comes near `i64`'s limits.
-pub const MAX_TOOL_COORD: i64 = 1 << 32;
 
 /// A state as read from a file.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -338,55 +333,45 @@ fn read_tool_shapes(entry: &mut impl Read) -> Result<Vec<ToolRecord>> {
         .collect()
 }
 
-/// Decodes one `tool_shapes` row, checking every field's range.
+/// Decodes one `tool_shapes` row, checking what a row alone can say (the
+/// id, the kind, the unused columns, the axis, the radius); the geometry is
+/// checked where the tool is placed again ([`StateFile::into_scene`]).
 fn tool_record(row: &[i64; TOOL_ROW]) -> std::result::Result<ToolRecord, String> {
     let id = u8::try_from(row[0])
         .ok()
         .filter(|&id| (id as usize) < MAX_TOOLS)
         .ok_or_else(|| format!("tool id {} is not in 0..{MAX_TOOLS}", row[0]))?;
-    let coords = |at: usize, what: &str| -> std::result::Result<[i64; 3], String> {
-        let c = [row[at], row[at + 1], row[at + 2]];
-        if c.iter().any(|v| v.unsigned_abs() > MAX_TOOL_COORD as u64) {
-            return Err(format!("{what} {c:?} is further than {MAX_TOOL_COORD} from the origin"));
-        }
-        Ok(c)
-    };
-    let anchor = coords(2, "anchor")?;
-    let position = coords(8, "position")?;
+    let anchor = [row[2], row[3], row[4]];
+    let position = [row[8], row[9], row[10]];
     let p = [row[5], row[6], row[7]];
-    let extent = |v: i64, what: &str| -> std::result::Result<u64, String> {
-        u64::try_from(v)
-            .ok()
-            .filter(|&v| (1..=MAX_SHAPE_CELLS).contains(&v))
-            .ok_or_else(|| format!("{what} {v} is not in 1..={MAX_SHAPE_CELLS}"))
-    };
+    // Extents are `u64`s stored by their bit pattern.
+    let extent = |v: i64| v as u64;
     let radius = |v: i64| u32::try_from(v).map_err(|_| format!("radius {v} is not in 0..={}", u32::MAX));
     let shape = match row[1] {
-        0 => Shape::Box { min: anchor, size: [extent(p[0], "size")?, extent(p[1], "size")?, extent(p[2], "size")?] },
+        0 => Shape::Box { min: anchor, size: p.map(extent) },
         1 if p[1] == 0 && p[2] == 0 => Shape::Sphere { center: anchor, radius: radius(p[0])? },
+        1 => return Err(format!("a sphere's columns 6 and 7 must be 0, not {} and {}", p[1], p[2])),
         2 => {
             let axis = usize::try_from(p[2])
                 .ok()
                 .and_then(Axis::from_index)
                 .ok_or_else(|| format!("cylinder axis {} is not 0, 1 or 2", p[2]))?;
-            Shape::Cylinder { axis, center: anchor, radius: radius(p[0])?, length: extent(p[1], "length")? }
+            Shape::Cylinder { axis, center: anchor, radius: radius(p[0])?, length: extent(p[1]) }
         }
-        1 => return Err(format!("a sphere's columns 6 and 7 must be 0, not {} and {}", p[1], p[2])),
         k => return Err(format!("shape kind {k} is not 0 (box), 1 (sphere) or 2 (cylinder)")),
     };
     Ok(ToolRecord { id: ToolId(id), shape, position })
 }
 
 /// One `tool_shapes` row for a tool.
-fn tool_row(id: ToolId, shape: &Shape, position: [i64; 3]) -> Result<[i64; TOOL_ROW]> {
-    let wide = |v: u64| {
-        i64::try_from(v).map_err(|_| ClayError::StateFile(format!("tool {}: a shape extent of {v} cells", id.0)))
-    };
+fn tool_row(id: ToolId, shape: &Shape, position: [i64; 3]) -> [i64; TOOL_ROW] {
+    // A `u64` extent goes in by its bit pattern: exact for every value.
+    let extent = |v: u64| v as i64;
     let (kind, anchor, params) = match *shape {
-        Shape::Box { min, size } => (0, min, [wide(size[0])?, wide(size[1])?, wide(size[2])?]),
+        Shape::Box { min, size } => (0, min, size.map(extent)),
         Shape::Sphere { center, radius } => (1, center, [radius as i64, 0, 0]),
         Shape::Cylinder { axis, center, radius, length } => {
-            (2, center, [radius as i64, wide(length)?, axis.index() as i64])
+            (2, center, [radius as i64, extent(length), axis.index() as i64])
         }
     };
     let mut row = [0i64; TOOL_ROW];
@@ -395,7 +380,7 @@ fn tool_row(id: ToolId, shape: &Shape, position: [i64; 3]) -> Result<[i64; TOOL_
     row[2..5].copy_from_slice(&anchor);
     row[5..8].copy_from_slice(&params);
     row[8..11].copy_from_slice(&position);
-    Ok(row)
+    row
 }
 
 /// Writes a lattice as an `.npz` archive (deflate-compressed).
@@ -406,7 +391,7 @@ pub fn write_state<W: Write + Seek>(writer: W, lattice: &Lattice) -> Result<W> {
 /// Writes a scene as an `.npz` archive: its lattice, and with tools the
 /// `tool` and `tool_shapes` arrays.
 pub fn write_scene<W: Write + Seek>(writer: W, scene: &Scene) -> Result<W> {
-    let rows = scene.tools().map(|(id, t)| tool_row(id, t.shape(), t.position())).collect::<Result<Vec<_>>>()?;
+    let rows: Vec<_> = scene.tools().map(|(id, t)| tool_row(id, t.shape(), t.position())).collect();
     write_arrays(writer, scene.lattice(), (!rows.is_empty()).then_some(rows))
 }
 

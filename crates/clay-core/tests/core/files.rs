@@ -543,17 +543,52 @@ fn tool_shapes_that_disagree_with_the_file_are_refused() {
     row(0, 254, "tool id 254");
     row(0, -1, "tool id -1");
     row(1, 7, "shape kind 7");
-    row(5, 0, "size 0");
-    row(8, i64::MIN, "further than");
-    row(2, i64::MAX, "further than");
+    row(5, 0, "every side of a box must be at least 1");
+    row(5, -1, "outside the i64 coordinate range"); // a side of 2^64 - 1
+    row(8, i64::MIN, "no cell of the tool lies in the lattice");
+    row(6, 3, "where the `tool` array has no tool"); // one row higher than the tool is
+    row(1, 1, "columns 6 and 7 must be 0");
     row(1, 2, "needs a 3D lattice"); // a cylinder (radius 2, length 2, axis y) on a 2D lattice
+    cases.push(([0, 1, 4, 4, 0, 1 << 40, 0, 0, 5, 4, 0], "radius 1099511627776 is not in"));
     for (r, says) in cases {
         let e = restore(&[r]);
         assert!(matches!(e, ClayError::StateArray { array: "tool_shapes", .. }), "{e}");
         assert!(e.to_string().contains(says), "{says}: {e}");
     }
+    // In 2D a box's z side and the z of its anchor mean nothing.
+    for (col, v) in [(7, -5), (4, i64::MIN), (10, 0)] {
+        let mut r = good;
+        r[col] = v;
+        assert!(npz::from_bytes(&with_rows(&scene, &[r])).unwrap().into_scene().is_ok(), "{r:?}");
+    }
     let e = restore(&[good, good]);
     assert!(e.to_string().contains("listed twice"), "{e}");
     let e = restore(&[]);
     assert!(e.to_string().contains("where the `tool` array has tool 0"), "{e}");
+}
+
+#[test]
+fn absurd_but_legal_tools_come_back_too() {
+    // Shapes any size and anywhere in i64, as long as a cell is in the lattice.
+    let mut l = Lattice::new(Dims::new2(8, 8).unwrap());
+    l.set_mass([6, 0, 0], 30).unwrap();
+    let mut scene = Scene::new(l);
+    let tall = (i64::MAX - 5) as u64 + 1; // from y = 5 to y = i64::MAX
+    scene.place(ToolId(7), Shape::Box { min: [2, 5, i64::MIN], size: [3, tall, u64::MAX] }).unwrap();
+    scene.place(ToolId(9), Shape::Sphere { center: [-3, 1, 99], radius: 4 }).unwrap();
+    scene.unit_move(ToolId(9), Direction { axis: clay_core::Axis::X, positive: true }).unwrap();
+    let mut restored = npz::from_bytes(&npz::scene_to_bytes(&scene).unwrap()).unwrap().into_scene().unwrap();
+    assert_eq!((restored.lattice(), tools_of(&restored)), (scene.lattice(), tools_of(&scene)));
+    // The same moves are allowed and refused on both.
+    let up = Direction { axis: clay_core::Axis::Y, positive: true };
+    let mut outcomes = Vec::new();
+    for s in [&mut scene, &mut restored] {
+        assert!(s.unit_move(ToolId(7), Direction::DOWN_2D).is_ok());
+        assert!(s.unit_move(ToolId(7), up).is_ok());
+        assert!(s.unit_move(ToolId(7), up).unwrap_err().to_string().contains("i64"));
+        // The sphere sits at z = 99 of a 2D lattice: its strokes fail alike.
+        outcomes.push(format!("{:?}", s.apply(&Operation::Stroke { tool: ToolId(9), path: vec![[-1, 1, 0]] })));
+    }
+    assert_eq!(outcomes[0], outcomes[1]);
+    assert_eq!((restored.lattice(), tools_of(&restored)), (scene.lattice(), tools_of(&scene)));
 }
