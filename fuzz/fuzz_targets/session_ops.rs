@@ -18,6 +18,9 @@ use clay_core::{AlphaQ16, Axis, Dims, Direction, Lattice, OpOutcome, Operation, 
 use clay_engine::{Engine, PoolConfig};
 use libfuzzer_sys::fuzz_target;
 
+/// The most steps one input runs.
+const STEP_BUDGET: u64 = 600;
+
 const EXTREMES: [i64; 10] =
     [i64::MIN, i64::MIN + 1, -(1 << 62), -(1 << 32), -1_000_000, 1_000_000, 1 << 32, 1 << 62, i64::MAX - 1, i64::MAX];
 
@@ -208,19 +211,27 @@ fuzz_target!(|input: Input| {
     let params = Params::new(rule, threshold).with_alpha(alpha).with_seed(input.seed);
     let threads = input.threads as usize % 4 + 1;
     let mut engine = Engine::new(Scene::new(initial), params, PoolConfig::new(threads)).expect("a pool of 1-4 workers");
+    // Steps per input, all runs together: with more workers than free cores
+    // a step is a few context switches, and a long run finds nothing more.
+    let mut budget = STEP_BUDGET;
+    let mut steps = |want: u64| {
+        let n = want.min(budget);
+        budget -= n;
+        n
+    };
     for (k, act) in input.acts.iter().take(32).enumerate() {
         let before = engine.scene().clone();
         let mass = total(before.lattice());
         let what = What(k, act);
         let op = match act {
-            Act::Run { steps } => {
-                engine.run(*steps as u64 % 33).expect("run");
+            Act::Run { steps: n } => {
+                engine.run(steps(*n as u64 % 33)).expect("run");
                 assert_eq!(total(engine.lattice()), mass, "{what}: steps conserve mass");
                 check_obstacles(engine.lattice(), &what);
                 continue;
             }
             Act::RunUntilStable { cap } => {
-                engine.run_until_stable(*cap as u64).expect("run until stable");
+                engine.run_until_stable(steps(*cap as u64)).expect("run until stable");
                 assert_eq!(total(engine.lattice()), mass, "{what}: steps conserve mass");
                 check_obstacles(engine.lattice(), &what);
                 continue;
