@@ -18,6 +18,10 @@
 //! | 5, 6, 7 | box: `size` in `x, y, z`; sphere: `radius, 0, 0`; cylinder: `radius, length, axis` (axis 0 = x, 1 = y, 2 = z). Sizes and lengths are `u64`s stored by their bit pattern (a value past `i64::MAX` reads as negative; `.view(np.uint64)` shows it) |
 //! | 8, 9, 10 | the tool's current position (where its anchor is now), `x, y, z` |
 //!
+//! Every number is written as the scene holds it (in 2D too, where `z`
+//! columns mean nothing to the cells); a row is checked for what it alone
+//! can say, and the geometry where the tool is placed again.
+//!
 //! Readers that only know the SPEC's two arrays ignore both (to them a
 //! tool's cells are obstacles). A file with a `tool` array but no
 //! `tool_shapes` (written before it existed) reads as before: its tool
@@ -34,6 +38,13 @@
 //! declares, plus one to detect excess (an error). Arrays it does not know
 //! are never inflated. Every refusal is a `ClayError::StateArray` naming
 //! the array, or `ClayError::StateFile` for the archive itself.
+//!
+//! [`from_bytes_limited`], [`load_limited`] and [`read_state_limited`] are
+//! for files from anyone. [`from_bytes`], [`load`] and [`read_state`], for
+//! files the caller trusts, are the same reader with the limit at the
+//! largest lattice there is ([`MAX_CELLS`]): one parser and one set of
+//! checks for both, so a trusted file is refused for exactly what an
+//! untrusted one would be, size apart.
 
 mod npy;
 
