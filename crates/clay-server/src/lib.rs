@@ -11,6 +11,7 @@
 //! - [`admission`]: atomic admission of sessions and cells against the limits.
 //! - [`auth`]: owner and viewer tokens, kept as hashes, compared in constant time.
 //! - [`error`]: service errors mapped to gRPC codes in one place.
+//! - [`web`]: the browser viewer's page (embedded), served on the gRPC port.
 
 pub mod admission;
 pub mod auth;
@@ -20,6 +21,7 @@ pub mod frames;
 pub mod server;
 pub mod service;
 pub mod session;
+pub mod web;
 
 pub use server::{ServerConfig, serve};
 pub use service::{Limits, ServiceOptions};

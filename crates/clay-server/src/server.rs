@@ -132,6 +132,8 @@ pub async fn serve(
         .accept_http1(true)
         .layer(tower::util::MapResponseLayer::new(oversize_as_resource_exhausted))
         .layer(cors(&config.cors_origins)?)
+        // The browser viewer's page (GETs), before gRPC-web turns HTTP/1.1 GETs away.
+        .layer(crate::web::PageLayer)
         .layer(tonic_web::GrpcWebLayer::new())
         .add_service(health_service)
         .add_service(reflection_v1)

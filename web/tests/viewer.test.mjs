@@ -1,0 +1,267 @@
+// The viewer in a real browser (headless Debian chromium driven by
+// playwright-core) against the real clayd binary: create a press2d session
+// through the page, press the plate, watch the canvas change, and check that
+// a viewer link cannot sculpt. Screenshots go to $SCREENSHOTS (default
+// web/test-results/; docs/img/viewer-*.png are copies of them).
+//
+// CLAYD: the clayd binary (default target/release/clayd); CHROMIUM: the
+// browser (default /usr/bin/chromium).
+
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { spawn, spawnSync } from "node:child_process";
+import { createServer } from "node:net";
+import { mkdirSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+
+const root = fileURLToPath(new URL("../../", import.meta.url));
+const clayd = process.env.CLAYD ?? `${root}target/release/clayd`;
+const executablePath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const shots = process.env.SCREENSHOTS ?? `${root}web/test-results/`;
+const WAIT = 60_000;
+
+let server;
+let browser;
+let base;
+let serverLog = "";
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once("error", reject);
+    s.listen(0, "127.0.0.1", () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+/** Polls until the page serves (bounded), instead of sleeping a fixed time. */
+async function waitForServer(url, exited) {
+  const deadline = Date.now() + WAIT;
+  for (;;) {
+    if (exited()) throw new Error(`clayd exited:\n${serverLog}`);
+    try {
+      const r = await fetch(url);
+      if (r.ok) return;
+    } catch {
+      // not listening yet
+    }
+    if (Date.now() > deadline) throw new Error(`clayd did not serve ${url} in ${WAIT} ms:\n${serverLog}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
+}
+
+before(async () => {
+  mkdirSync(shots, { recursive: true });
+  const port = await freePort();
+  base = `http://127.0.0.1:${port}`;
+  // Keep no data on disk where this clayd has the option (durable sessions).
+  const help = spawnSync(clayd, ["--help"], { encoding: "utf8" });
+  if (help.error) throw new Error(`cannot run ${clayd}: ${help.error.message}`);
+  const args = ["--addr", `127.0.0.1:${port}`, ...(help.stdout.includes("--ephemeral") ? ["--ephemeral"] : [])];
+  server = spawn(clayd, args, { stdio: ["ignore", "pipe", "pipe"] });
+  let exited = false;
+  server.on("exit", () => (exited = true));
+  server.stdout.on("data", (d) => (serverLog += d));
+  server.stderr.on("data", (d) => (serverLog += d));
+  await waitForServer(`${base}/`, () => exited);
+  browser = await chromium.launch({
+    executablePath,
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.kill("SIGTERM");
+});
+
+/** The canvas' data-* attributes. */
+const attrs = (page) =>
+  page.$eval("#heatmap", (c) => ({
+    step: c.dataset.step,
+    mass: c.dataset.totalMass,
+    state: c.dataset.state,
+    fps: c.dataset.fps,
+    lag: c.dataset.lagMs,
+    role: c.dataset.role,
+  }));
+
+/** A digest of the canvas' pixels. */
+const pixels = (page) =>
+  page.$eval("#heatmap", (c) => {
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let h = 2166136261;
+    for (let i = 0; i < d.length; i++) h = Math.imul(h ^ d[i], 16777619);
+    return `${c.width}x${c.height}:${h >>> 0}`;
+  });
+
+/** Requests whose URL carries a token (there must be none). */
+function watchUrls(page, tokens) {
+  const leaked = [];
+  page.on("request", (r) => {
+    if (tokens().some((t) => t && r.url().includes(t))) leaked.push(r.url());
+  });
+  return leaked;
+}
+
+let ownerLink;
+let viewerLink;
+let pressedStep;
+
+test("create a press2d session, see it at rest, press the plate", async () => {
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  const tokens = [];
+  const leaked = watchUrls(page, () => tokens);
+  await page.goto(`${base}/`);
+  await page.selectOption("#scenario", "press2d");
+  await page.fill("#size", "64");
+  await page.click("#create");
+  // The new session opens; its first frame arrives and the run comes to rest.
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+  const rest = await attrs(page);
+  assert.equal(rest.role, "owner");
+  assert.equal(rest.mass, String((64 / 3 | 0) * (64 / 2) * 50), "press2d's clay is N/3 × N/2 cells of 50");
+  assert.equal(await page.$eval("#heatmap", (c) => `${c.width}x${c.height}`), "64x64");
+  ownerLink = await page.$eval("#owner-link", (a) => a.href);
+  viewerLink = await page.$eval("#viewer-link", (a) => a.href);
+  assert.match(ownerLink, /\?session=[^#]+#token=.+/);
+  assert.match(viewerLink, /\?session=[^#]+#token=.+/);
+  tokens.push(new URL(ownerLink).hash.slice(7), new URL(viewerLink).hash.slice(7));
+  await page.screenshot({ path: `${shots}viewer-press2d-rest.png` });
+
+  // Hovering a clay cell reads its mass.
+  const box = await page.$eval("#heatmap", (c) => {
+    const r = c.getBoundingClientRect();
+    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  });
+  await page.mouse.move(box.x + box.w / 2, box.y + box.h * 0.9);
+  assert.match(await page.textContent("#hover"), /mass \d+/);
+
+  // Press the plate several units: each press lands and settles.
+  const before = await pixels(page);
+  let step = Number(rest.step);
+  for (let k = 0; k < 6; k++) {
+    await page.click("#press");
+    await page.waitForFunction(
+      (s) => {
+        const c = document.querySelector("#heatmap");
+        return Number(c.dataset.step) > s && c.dataset.state === "stable";
+      },
+      step,
+      { timeout: WAIT },
+    );
+    const ack = await page.textContent("#ack");
+    assert.match(ack, /applied at step \d+, 1 unit moves/, ack);
+    step = Number((await attrs(page)).step);
+  }
+  pressedStep = step;
+  assert.ok(step > Number(rest.step), `step moved on from ${rest.step} to ${step}`);
+  assert.notEqual(await pixels(page), before, "the canvas changed");
+  assert.equal((await attrs(page)).mass, rest.mass, "pressing conserves mass");
+  await page.screenshot({ path: `${shots}viewer-press2d-pressed.png` });
+  assert.deepEqual(errors, []);
+  assert.deepEqual(leaked, [], "no request URL carries a token");
+  await page.close();
+});
+
+test("a viewer link watches the same session and cannot sculpt", async () => {
+  assert.ok(viewerLink, "the first test made a session");
+  const ctx = await browser.newContext({ viewport: { width: 1000, height: 760 } });
+  const page = await ctx.newPage();
+  const token = new URL(viewerLink).hash.slice(7);
+  const leaked = watchUrls(page, () => [token]);
+  await page.goto(viewerLink);
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return c?.dataset.role === "viewer" && Number(c.dataset.step) === s;
+    },
+    pressedStep,
+    { timeout: WAIT },
+  );
+  assert.equal(await page.isVisible("#press"), false, "no press button");
+  assert.equal(await page.isVisible("#sculpt"), false, "no sculpting controls");
+  assert.equal(await page.isVisible("#readonly"), true, "the page says it is read-only");
+  // Dragging over the canvas sends nothing and changes nothing.
+  const before = await attrs(page);
+  const box = await page.$eval("#heatmap", (c) => {
+    const r = c.getBoundingClientRect();
+    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  });
+  let strokes = 0;
+  page.on("request", (r) => r.url().includes("ApplyStrokes") && strokes++);
+  await page.mouse.move(box.x + box.w / 2, box.y + box.h * 0.4);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.w / 2, box.y + box.h * 0.7, { steps: 8 });
+  await page.mouse.up();
+  assert.equal(strokes, 0, "a viewer's drag sends no strokes");
+  assert.equal((await attrs(page)).step, before.step);
+  await page.screenshot({ path: `${shots}viewer-press2d-readonly.png` });
+  assert.deepEqual(leaked, []);
+  await ctx.close();
+});
+
+test("the owner link in a fresh browser drags the plate and lists the session", async () => {
+  assert.ok(ownerLink, "the first test made a session");
+  const ctx = await browser.newContext({ viewport: { width: 1000, height: 760 } });
+  const page = await ctx.newPage();
+  await page.goto(ownerLink);
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.role === "owner", null, {
+    timeout: WAIT,
+  });
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+  const id = new URL(ownerLink).searchParams.get("session");
+  await page.waitForSelector(`#sessions li[data-session="${id}"]`, { timeout: WAIT });
+  // Drag the plate down a few cells: the move goes out as ApplyStrokes.
+  const start = Number((await attrs(page)).step);
+  // Find the plate (the tool's red) on the canvas and grab its middle.
+  const plate = await page.$eval("#heatmap", (c) => {
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let top = Infinity, bottom = -1, left = Infinity, right = -1;
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        if (d[i] === 200 && d[i + 1] === 40 && d[i + 2] === 40) {
+          top = Math.min(top, y), bottom = Math.max(bottom, y), left = Math.min(left, x), right = Math.max(right, x);
+        }
+      }
+    const r = c.getBoundingClientRect();
+    const cell = r.height / c.height;
+    return { found: bottom >= 0, x: r.left + ((left + right + 1) / 2) * cell, y: r.top + ((top + bottom + 1) / 2) * cell, cell };
+  });
+  assert.ok(plate.found, "the plate is drawn in the tool colour");
+  await page.mouse.move(plate.x, plate.y);
+  await page.mouse.down();
+  await page.mouse.move(plate.x, plate.y + 3 * plate.cell, { steps: 6 });
+  await page.mouse.up();
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return Number(c.dataset.step) > s;
+    },
+    start,
+    { timeout: WAIT },
+  );
+  await page.waitForFunction(() => /applied|refused/.test(document.querySelector("#ack")?.textContent ?? ""), null, {
+    timeout: WAIT,
+  });
+  await ctx.close();
+});
