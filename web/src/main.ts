@@ -345,13 +345,13 @@ class Viewer {
   // ---- pointer: hover, drag a tool, brush ----
 
   /** The grid cell under a pointer event, or null outside the canvas. */
-  private cellAt(ev: MouseEvent): { col: number; row: number } | null {
+  private cellAt(ev: MouseEvent, inside = true): { col: number; row: number } | null {
     const g = this.grid;
     if (!g) return null;
     const r = this.canvas.getBoundingClientRect();
     const col = Math.floor(((ev.clientX - r.left) / r.width) * g.width);
     const top = Math.floor(((ev.clientY - r.top) / r.height) * g.height);
-    if (col < 0 || col >= g.width || top < 0 || top >= g.height) return null;
+    if (inside && (col < 0 || col >= g.width || top < 0 || top >= g.height)) return null;
     return { col, row: g.height - 1 - top };
   }
 
@@ -370,10 +370,12 @@ class Viewer {
       null;
     let brushing = false;
     const mode = () => (document.querySelector<HTMLInputElement>("input[name=mode]:checked")?.value ?? "tool");
-    c.onmousemove = (ev) => {
-      const cell = this.cellAt(ev);
+    // A drag holds the pointer: past the canvas' edge the tool is asked to
+    // leave the lattice, and the acknowledgement says why it stopped.
+    c.onpointermove = (ev) => {
+      const cell = this.cellAt(ev, !drag);
       const g = this.grid;
-      if (cell && g) {
+      if (cell && g && !drag) {
         const i = cell.row * g.width + cell.col;
         const kind = ["", " (wall)", " (tool)"][g.obstacle[i]] ?? "";
         const p = this.point(cell.col, cell.row);
@@ -397,10 +399,11 @@ class Viewer {
         this.brush(cell);
       }
     };
-    c.onmousedown = (ev) => {
+    c.onpointerdown = (ev) => {
       const cell = this.cellAt(ev);
       if (!cell || this.role !== "owner") return;
       ev.preventDefault();
+      c.setPointerCapture(ev.pointerId);
       if (mode() === "tool") {
         const tool = this.nearestTool(cell);
         if (tool) drag = { tool: tool.id, start: cell, anchor: tool.position!, last: "", path: [] };
@@ -414,8 +417,8 @@ class Viewer {
       drag = null;
       brushing = false;
     };
-    c.onmouseup = end;
-    c.onmouseleave = end;
+    c.onpointerup = end;
+    c.onpointercancel = end;
   }
 
   /** The tool whose anchor is nearest the cell in the plane shown. */

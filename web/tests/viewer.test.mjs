@@ -263,5 +263,85 @@ test("the owner link in a fresh browser drags the plate and lists the session", 
   await page.waitForFunction(() => /applied|refused/.test(document.querySelector("#ack")?.textContent ?? ""), null, {
     timeout: WAIT,
   });
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+
+  // Dragging the plate up out of the lattice stops at the edge, and the page says why.
+  const top = await page.$eval("#heatmap", (c) => c.getBoundingClientRect().top);
+  await page.mouse.move(plate.x, plate.y + 3 * plate.cell);
+  await page.mouse.down();
+  await page.mouse.move(plate.x, top + 1, { steps: 4 });
+  await page.mouse.move(plate.x, top - 10 * plate.cell, { steps: 2 });
+  await page.mouse.up();
+  await page
+    .waitForFunction(() => document.querySelector("#ack")?.dataset.refused === "true" || / — /.test(document.querySelector("#ack")?.textContent ?? ""), null, { timeout: 10000 })
+    .catch(async (e) => {
+      throw new Error(`${e.message}; ack: ${await page.textContent("#ack")}; hover: ${await page.textContent("#hover")}`);
+    });
+  console.log(`drag out of the lattice: ${await page.textContent("#ack")}`);
+
+  // Deposit with the brush in empty space: the total mass grows; carving takes it away again.
+  const mass0 = Number((await attrs(page)).mass);
+  await page.check("input[name=mode][value=deposit]");
+  await page.fill("#radius", "2");
+  await page.fill("#amount", "40");
+  const r = await page.$eval("#heatmap", (c) => c.getBoundingClientRect().toJSON());
+  await page.mouse.click(r.x + r.width * 0.1, r.y + r.height * 0.95);
+  await page.waitForFunction((m) => Number(document.querySelector("#heatmap").dataset.totalMass) > m, mass0, {
+    timeout: WAIT,
+  });
+  assert.match(await page.textContent("#ack"), /mass \+\d+/);
+  const mass1 = Number((await attrs(page)).mass);
+  await page.check("input[name=mode][value=carve]");
+  await page.mouse.click(r.x + r.width * 0.1, r.y + r.height * 0.95);
+  await page.waitForFunction((m) => Number(document.querySelector("#heatmap").dataset.totalMass) < m, mass1, {
+    timeout: WAIT,
+  });
+  assert.match(await page.textContent("#ack"), /mass -\d+/);
   await ctx.close();
+});
+
+test("a 3D session shows the slice chosen, and presses", async () => {
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  await page.goto(`${base}/`);
+  await page.selectOption("#scenario", "cube-small-plate");
+  await page.fill("#size", "24");
+  await page.click("#create");
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+  assert.equal((await attrs(page)).mass, String(8 * 8 * 8 * 50), "the cube is (N/3)³ cells of 50");
+  assert.equal(await page.isVisible("#slice-controls"), true);
+  // Default: the plane y = N/2 (x across, z up).
+  const side = await pixels(page);
+  assert.match(side, /^24x24:/);
+  // A horizontal cut through the cube (normal z, index 4).
+  const frames = () => page.$eval("#heatmap", (c) => Number(c.dataset.frames));
+  let f = await frames();
+  await page.selectOption("#axis", "2");
+  await page.waitForFunction((n) => Number(document.querySelector("#heatmap").dataset.frames) > n, f, { timeout: WAIT });
+  f = await frames();
+  await page.$eval("#slice-index", (e) => {
+    e.value = "4";
+    e.dispatchEvent(new Event("input"));
+  });
+  await page.waitForFunction((n) => Number(document.querySelector("#heatmap").dataset.frames) > n, f, { timeout: WAIT });
+  assert.notEqual(await pixels(page), side, "the horizontal cut differs from the vertical one");
+  await page.screenshot({ path: `${shots}viewer-cube-slice.png` });
+  // Back to the side view and press the plate.
+  await page.selectOption("#axis", "1");
+  const step = Number((await attrs(page)).step);
+  await page.click("#press");
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return Number(c.dataset.step) > s && c.dataset.state === "stable";
+    },
+    step,
+    { timeout: WAIT },
+  );
+  assert.match(await page.textContent("#ack"), /applied at step \d+, 1 unit moves/);
+  await page.screenshot({ path: `${shots}viewer-cube-pressed.png` });
+  await page.close();
 });

@@ -268,7 +268,8 @@ export type SessionInfo = Message<"clay.v1.SessionInfo"> & {
   viewers: number;
 
   /**
-   * Operations recorded in the session's history.
+   * Operations applied in the session's life (its history's length; the
+   * server keeps the newest --max-history of them in memory).
    *
    * @generated from field: uint64 history_len = 10;
    */
