@@ -349,7 +349,7 @@ async fn clayd_drains_and_exits_on_sigterm() {
     use tonic_health::pb::HealthCheckRequest;
     use tonic_health::pb::health_client::HealthClient;
     let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
-        .args(["--addr", "127.0.0.1:0", "--drain-seconds", "5"])
+        .args(["--addr", "127.0.0.1:0", "--drain-seconds", "5", "--ephemeral"])
         .env("CLAYD_LOG", "info")
         .env("NO_COLOR", "1")
         .stdout(Stdio::piped())

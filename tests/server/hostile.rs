@@ -347,5 +347,5 @@ async fn a_flood_of_small_commands_is_slowed_not_dropped() {
     assert!(peak < rss_at_tenth + 32 * 1024, "memory flat: {rss_at_tenth} KiB at 10%, {peak} KiB at the end");
     let end = info(&mut c, &s).await;
     assert_eq!(end.tools[0].position, point(10, 10, 0), "an even number of moves back and forth, all applied");
-    assert!(end.history_len <= 2000, "history retention is bounded: {}", end.history_len);
+    assert_eq!(end.history_len, n + 1, "every operation recorded (memory stays flat: retention is 1000)");
 }

@@ -4,6 +4,7 @@
 
 mod api;
 mod contract;
+mod durable;
 mod hostile;
 mod streams;
 
@@ -199,6 +200,7 @@ impl Clayd {
         use tokio::io::{AsyncBufReadExt, BufReader};
         let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
             .args(["--addr", "127.0.0.1:0"])
+            .args(if args.contains(&"--data-dir") { &[][..] } else { &["--ephemeral"][..] })
             .args(args)
             .env("CLAYD_LOG", "info")
             .env("NO_COLOR", "1")

@@ -76,6 +76,29 @@ impl History {
         History { base: initial, base_step: 0, params, entries: Vec::new(), folded: 0, limit: None, checkpoint: None }
     }
 
+    /// A history whose base is `base` at step `base_step` (a state restored
+    /// from a snapshot): it replays from there on.
+    pub fn starting_at(base: Scene, base_step: u64, params: Params) -> History {
+        History { base_step, ..History::new(base, params) }
+    }
+
+    /// Forgets the retained operations after the first `keep` (operations
+    /// that turned out not to be kept, e.g. not stored). Refused if fewer
+    /// than `keep` are retained.
+    pub fn truncate(&mut self, keep: usize) -> Result<()> {
+        if keep > self.entries.len() {
+            return Err(ClayError::Param {
+                name: "keep",
+                reason: format!("only {} operations are retained", self.entries.len()),
+            });
+        }
+        self.entries.truncate(keep);
+        if self.checkpoint.as_ref().is_some_and(|cp| cp.entries > keep) {
+            self.checkpoint = None;
+        }
+        Ok(())
+    }
+
     /// The same history, keeping at most `max_entries` operations.
     pub fn with_limit(mut self, max_entries: usize) -> History {
         self.set_limit(max_entries);

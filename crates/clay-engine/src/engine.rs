@@ -184,6 +184,32 @@ impl Engine {
         Ok(())
     }
 
+    /// A fresh engine (nothing run, nothing applied) whose state is at step
+    /// `step` — a state restored from a snapshot taken there.
+    pub fn start_at(&mut self, step: u64) -> Result<()> {
+        if self.step != 0 || !self.history.entries.is_empty() || self.history.folded() > 0 {
+            return Err(EngineError::param("start_at", "only a fresh engine can start at another step"));
+        }
+        self.history = History::starting_at(self.scene.clone(), step, self.params)
+            .with_limit(self.history.limit().unwrap_or(usize::MAX));
+        self.step = step;
+        Ok(())
+    }
+
+    /// Takes back every operation after the first `keep` retained ones and
+    /// the steps after `step`: the state becomes the history's replay to
+    /// `step` (operations that were applied but could not be kept, e.g.
+    /// not stored). Refused if those operations were already folded.
+    pub fn roll_back(&mut self, keep: usize, step: u64) -> Result<()> {
+        self.history.truncate(keep)?;
+        let (scene, _) = self.history.replay(step)?;
+        self.scene = scene;
+        self.step = step;
+        self.stable = false;
+        self.changes.mark(0..self.scene.lattice().dims().layers(), step);
+        Ok(())
+    }
+
     /// After a failed run the lattice may be half-stepped. Rebuilds the state
     /// at the last consistent boundary (`step_index()`, which a failed run
     /// does not advance) by replaying the history, and starts a fresh pool.

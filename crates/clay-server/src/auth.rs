@@ -72,6 +72,27 @@ impl Tokens {
         (Tokens { owner: hash(&plain.owner), viewer: hash(&plain.viewer) }, plain)
     }
 
+    /// The tokens' hashes, as kept by the store (hex).
+    pub fn hashes_hex(&self) -> (String, String) {
+        let hex = |h: &TokenHash| h.iter().map(|b| format!("{b:02x}")).collect::<String>();
+        (hex(&self.owner), hex(&self.viewer))
+    }
+
+    /// Tokens from the hashes the store kept.
+    pub fn from_hashes_hex(owner: &str, viewer: &str) -> Option<Tokens> {
+        let parse = |s: &str| -> Option<TokenHash> {
+            if s.len() != 64 {
+                return None;
+            }
+            let mut h = [0u8; 32];
+            for (i, b) in h.iter_mut().enumerate() {
+                *b = u8::from_str_radix(s.get(2 * i..2 * i + 2)?, 16).ok()?;
+            }
+            Some(h)
+        };
+        Some(Tokens { owner: parse(owner)?, viewer: parse(viewer)? })
+    }
+
     /// What a token with this hash may do here, if anything.
     pub fn access(&self, presented: &TokenHash) -> Option<Access> {
         // Compare with both, always, so timing tells nothing.

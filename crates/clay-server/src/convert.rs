@@ -238,3 +238,56 @@ pub fn upload_error(e: clay_core::ClayError) -> ServiceError {
         ServiceError::invalid("npz", text)
     }
 }
+
+pub fn axis_to_pb(a: Axis) -> pb::Axis {
+    match a {
+        Axis::X => pb::Axis::X,
+        Axis::Y => pb::Axis::Y,
+        Axis::Z => pb::Axis::Z,
+    }
+}
+
+pub fn shape_to_pb(s: &Shape) -> pb::Shape {
+    use pb::shape::Kind;
+    let kind = match s {
+        Shape::Box { min, size } => Kind::Box(pb::BoxShape {
+            min: Some(point_to_pb(*min)),
+            size: Some(pb::Point { x: size[0] as i64, y: size[1] as i64, z: size[2] as i64 }),
+        }),
+        Shape::Sphere { center, radius } => {
+            Kind::Sphere(pb::SphereShape { center: Some(point_to_pb(*center)), radius: *radius })
+        }
+        Shape::Cylinder { axis, center, radius, length } => Kind::Cylinder(pb::CylinderShape {
+            axis: axis_to_pb(*axis) as i32,
+            center: Some(point_to_pb(*center)),
+            radius: *radius,
+            length: *length,
+        }),
+    };
+    pb::Shape { kind: Some(kind) }
+}
+
+/// A core operation as a command (for the operation log and histories);
+/// `operation` turns it back into the same operation.
+pub fn operation_to_pb(op: &Operation) -> pb::ToolCommand {
+    use pb::tool_command::Command as C;
+    let command = match op {
+        Operation::Place { tool, shape } => {
+            C::Place(pb::PlaceTool { tool: tool.0 as u32, shape: Some(shape_to_pb(shape)) })
+        }
+        Operation::Move { tool, direction } => C::UnitMove(pb::UnitMove {
+            tool: tool.0 as u32,
+            axis: axis_to_pb(direction.axis) as i32,
+            positive: direction.positive,
+        }),
+        Operation::Stroke { tool, path } => {
+            C::Move(pb::MoveTool { tool: tool.0 as u32, path: path.iter().map(|p| point_to_pb(*p)).collect() })
+        }
+        Operation::Remove { tool } => C::Remove(pb::RemoveTool { tool: tool.0 as u32 }),
+        Operation::Deposit { shape, amount } => {
+            C::Deposit(pb::Deposit { shape: Some(shape_to_pb(shape)), amount: *amount })
+        }
+        Operation::Carve { shape } => C::Carve(pb::Carve { shape: Some(shape_to_pb(shape)) }),
+    };
+    pb::ToolCommand { command: Some(command), ..Default::default() }
+}

@@ -9,6 +9,8 @@
 //! | missing or unknown token              | UNAUTHENTICATED     |
 //! | viewer token on an owner call         | PERMISSION_DENIED   |
 //! | shutting down                         | UNAVAILABLE         |
+//! | the store cannot write (not full)     | UNAVAILABLE         |
+//! | the store is full                     | RESOURCE_EXHAUSTED  |
 //! | the session failed                    | INTERNAL            |
 //! | internal                              | INTERNAL            |
 //!
@@ -34,6 +36,9 @@ pub enum ServiceError {
     ResourceExhausted(String),
     #[error("the server is shutting down")]
     Unavailable,
+    /// The store could not make a command durable (it was not applied).
+    #[error("not stored, not applied: {0}")]
+    StoreUnavailable(String),
     #[error("session `{id}` failed: {why}")]
     SessionFailed { id: String, why: String },
     #[error("{0}")]
@@ -52,7 +57,7 @@ impl ServiceError {
             ServiceError::Unauthenticated(_) => Code::Unauthenticated,
             ServiceError::PermissionDenied(_) => Code::PermissionDenied,
             ServiceError::ResourceExhausted(_) => Code::ResourceExhausted,
-            ServiceError::Unavailable => Code::Unavailable,
+            ServiceError::Unavailable | ServiceError::StoreUnavailable(_) => Code::Unavailable,
             ServiceError::SessionFailed { .. } | ServiceError::Internal(_) => Code::Internal,
         }
     }
@@ -61,6 +66,17 @@ impl ServiceError {
 impl From<ServiceError> for Status {
     fn from(e: ServiceError) -> Status {
         Status::new(e.code(), e.to_string())
+    }
+}
+
+impl From<crate::store::StoreError> for ServiceError {
+    fn from(e: crate::store::StoreError) -> ServiceError {
+        match e {
+            crate::store::StoreError::Full(why) => {
+                ServiceError::ResourceExhausted(format!("not stored, not applied: {why}"))
+            }
+            other => ServiceError::StoreUnavailable(other.to_string()),
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 //! - [`service`]: the `clay.v1.Clay` RPCs, the session registry, limits.
 //! - [`session`]: one session's actor thread around a `clay_engine::Engine`:
 //!   bounded command queue in, latest-state channel out.
+//! - [`store`]: durable sessions (operation log, snapshots) behind one trait; redb.
 //! - [`frames`]: keyframes and delta frames for viewers (and their decoding).
 //! - [`convert`]: protobuf ↔ core types, the only place that knows both.
 //! - [`admission`]: atomic admission of sessions and cells against the limits.
@@ -21,6 +22,7 @@ pub mod frames;
 pub mod server;
 pub mod service;
 pub mod session;
+pub mod store;
 pub mod web;
 
 pub use server::{ServerConfig, serve};

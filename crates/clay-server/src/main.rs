@@ -69,6 +69,18 @@ struct Args {
     /// or comma-separate; `*` allows any. Default: same-origin only.
     #[arg(long = "cors-allow-origin", env = "CLAYD_CORS_ALLOW_ORIGINS", value_delimiter = ',')]
     cors_allow_origins: Vec<String>,
+    /// Where sessions are kept (operation log, snapshots), so that they
+    /// survive a restart; an Ack is sent only once its operation is
+    /// durably committed.
+    #[arg(long, env = "CLAYD_DATA_DIR", default_value = "clayd-data", conflicts_with = "ephemeral")]
+    data_dir: std::path::PathBuf,
+    /// Keep sessions in memory only: a restart loses them.
+    #[arg(long, env = "CLAYD_EPHEMERAL")]
+    ephemeral: bool,
+    /// A snapshot of a session every this many operations (bounds the log
+    /// that recovery replays).
+    #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = ServerConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
+    snapshot_every: u64,
     /// Test hook: honour the `x-clay-fault` header on CreateSession.
     #[arg(long, env = "CLAYD_FAULT_INJECTION", hide = true)]
     fault_injection: bool,
@@ -129,6 +141,8 @@ async fn main() -> anyhow::Result<()> {
         stream_window: args.stream_window,
         connection_window: args.connection_window,
         fault_injection: args.fault_injection,
+        data_dir: (!args.ephemeral).then_some(args.data_dir),
+        snapshot_every: args.snapshot_every,
     };
     serve(listener, config, shutdown_signal()).await
 }

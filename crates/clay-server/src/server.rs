@@ -33,6 +33,10 @@ pub struct ServerConfig {
     pub connection_window: u32,
     /// Honour the `x-clay-fault` test header (never in production).
     pub fault_injection: bool,
+    /// Where sessions are kept; `None` keeps them in memory only.
+    pub data_dir: Option<std::path::PathBuf>,
+    /// A snapshot every this many operations of a session.
+    pub snapshot_every: u64,
 }
 
 impl Default for ServerConfig {
@@ -46,6 +50,8 @@ impl Default for ServerConfig {
             stream_window: 256 << 10,
             connection_window: 8 << 20,
             fault_injection: false,
+            data_dir: None,
+            snapshot_every: 1000,
         }
     }
 }
@@ -102,8 +108,22 @@ pub async fn serve(
         max_message_bytes: config.max_message_bytes,
         admin_token: config.admin_token.clone(),
         fault_injection: config.fault_injection,
+        store: match &config.data_dir {
+            Some(dir) => {
+                Some(std::sync::Arc::new(crate::store::RedbStore::open(dir)?) as std::sync::Arc<dyn crate::store::Store>)
+            }
+            None => None,
+        },
+        snapshot_every: config.snapshot_every,
     };
     let service = ClayService::new(options, streams_stopped);
+    let recovered = {
+        let s = service.clone();
+        tokio::task::spawn_blocking(move || s.recover()).await??
+    };
+    if recovered > 0 {
+        tracing::info!(recovered, "sessions back from the store");
+    }
     let clay = ClayServer::new(service.clone())
         .max_decoding_message_size(config.max_message_bytes)
         .max_encoding_message_size(config.max_message_bytes);

@@ -30,7 +30,8 @@ use crate::auth::{self, Access, Tokens};
 use crate::convert;
 use crate::error::ServiceError;
 use crate::frames::{FrameEncoder, View};
-use crate::session::{ActorConfig, Fault, Life, OpRequest, Session, SessionSpec};
+use crate::session::{ActorConfig, Fault, Life, OpRequest, Origin, Session, SessionSpec};
+use crate::store::{SessionRecord, Store};
 
 /// Every limit the server enforces; all configurable (`clayd --help`).
 #[derive(Clone, Debug)]
@@ -68,13 +69,17 @@ impl Default for Limits {
 }
 
 /// What the service needs beyond its limits.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct ServiceOptions {
     pub limits: Limits,
     /// Largest message either way: frames and export chunks are cut to fit.
     pub max_message_bytes: usize,
     /// A token that may list every session.
     pub admin_token: Option<String>,
+    /// Where sessions are kept (`None`: ephemeral).
+    pub store: Option<Arc<dyn Store>>,
+    /// A snapshot every this many operations of a session.
+    pub snapshot_every: u64,
     /// Honour the `x-clay-fault` test header on CreateSession.
     pub fault_injection: bool,
 }
@@ -113,6 +118,69 @@ impl ClayService {
 
     fn limits(&self) -> &Limits {
         &self.options.limits
+    }
+
+    fn actor_config(&self, fault: Option<Fault>) -> ActorConfig {
+        let limits = self.limits();
+        ActorConfig {
+            run_cap: limits.max_run_steps,
+            max_history: limits.max_history,
+            fault,
+            store: self.options.store.clone(),
+            snapshot_every: self.options.snapshot_every,
+        }
+    }
+
+    /// Brings back every stored session (newest snapshot plus the log after
+    /// it, SPEC §8 replay); one that cannot be read is logged and skipped
+    /// without stopping the others. Returns how many came back.
+    pub fn recover(&self) -> Result<usize, ServiceError> {
+        let Some(store) = self.options.store.clone() else { return Ok(0) };
+        let t0 = std::time::Instant::now();
+        let mut n = 0;
+        for stored in store.load()? {
+            let stored = match stored {
+                Ok(s) => s,
+                Err((id, why)) => {
+                    tracing::error!(session = %id, error = %why, "cannot recover the session; it is left in the store");
+                    continue;
+                }
+            };
+            let id = stored.record.id.clone();
+            match self.recover_one(stored) {
+                Ok(s) => {
+                    self.sessions.write().insert(id, Arc::new(s));
+                    n += 1;
+                }
+                Err(e) => tracing::error!(session = %id, error = %e, "cannot recover the session"),
+            }
+        }
+        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
+        tracing::info!(sessions = n, seconds = t0.elapsed().as_secs_f64(), "sessions recovered");
+        Ok(n)
+    }
+
+    fn recover_one(&self, stored: crate::store::StoredSession) -> Result<Session, ServiceError> {
+        let r = &stored.record;
+        let rule = clay_core::Rule::from_number(r.rule)
+            .ok_or_else(|| ServiceError::Internal(format!("stored rule {} is not a rule", r.rule)))?;
+        let alpha = clay_core::AlphaQ16::new(r.alpha_q16).map_err(|e| ServiceError::Internal(e.to_string()))?;
+        let params = clay_core::Params::new(rule, r.threshold).with_alpha(alpha).with_seed(r.seed);
+        let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
+            .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
+        let mut reservation = self.admission.reserve_session()?;
+        reservation.add_cells(stored.snapshot.lattice().dims().len())?;
+        let origin = Origin::Recovered { seq: stored.snapshot_seq, step: stored.snapshot_step, tail: stored.tail };
+        Session::start(SessionSpec {
+            id: r.id.clone(),
+            tokens,
+            scene: stored.snapshot,
+            params,
+            threads: r.threads,
+            config: self.actor_config(None),
+            reservation,
+            origin,
+        })
     }
 
     /// Refuses new work from now on (health goes NOT_SERVING elsewhere).
@@ -262,9 +330,29 @@ impl Clay for ClayService {
             reservation.add_cells(cells)?;
             let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
             let (tokens, plain) = Tokens::generate();
-            let limits = service.limits();
-            let config = ActorConfig { run_cap: limits.max_run_steps, max_history: limits.max_history, fault };
-            let session = Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation })?;
+            let config = service.actor_config(fault);
+            let (owner_hash, viewer_hash) = tokens.hashes_hex();
+            let record = SessionRecord {
+                id: id.clone(),
+                rule: params.rule as u32,
+                threshold: params.threshold,
+                alpha_q16: params.alpha.q16() as u32,
+                seed: params.seed,
+                threads,
+                sides: scene.lattice().dims().sides()[..scene.lattice().dims().rank()]
+                    .iter()
+                    .map(|&s| s as u32)
+                    .collect(),
+                created_unix_ms: std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map(|d| d.as_millis() as u64)
+                    .unwrap_or(0),
+                owner_hash,
+                viewer_hash,
+            };
+            let origin = Origin::New(record);
+            let session =
+                Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation, origin })?;
             Ok::<_, ServiceError>((Arc::new(session), plain))
         })
         .await
@@ -312,6 +400,13 @@ impl Clay for ClayService {
             s.ended().await;
             let s2 = s.clone();
             let _ = tokio::task::spawn_blocking(move || s2.join()).await;
+            if let Some(store) = self.options.store.clone() {
+                let gone = id.clone();
+                tokio::task::spawn_blocking(move || store.delete(&gone))
+                    .await
+                    .map_err(|e| ServiceError::Internal(e.to_string()))?
+                    .map_err(ServiceError::from)?;
+            }
         }
         tracing::info!(session = %id, "session deleted");
         Ok(Response::new(pb::DeleteSessionResponse {}))

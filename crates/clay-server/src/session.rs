@@ -40,6 +40,7 @@ use tokio::sync::{mpsc, oneshot, watch};
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::error::ServiceError;
+use crate::store::{LogEntry, SessionRecord, Store};
 
 /// Where a session is in SPEC §8's cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -145,6 +146,17 @@ pub struct ActorConfig {
     /// Operations kept in the in-memory history (older ones are folded).
     pub max_history: usize,
     pub fault: Option<Fault>,
+    /// Where operations are made durable before they are acknowledged
+    /// (`None`: ephemeral).
+    pub store: Option<Arc<dyn Store>>,
+    /// A snapshot every this many operations (bounds recovery's replay).
+    pub snapshot_every: u64,
+}
+
+impl std::fmt::Debug for dyn Store {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Store")
+    }
 }
 
 enum Control {
@@ -156,7 +168,7 @@ enum Control {
 
 struct OpsMsg {
     batch: Vec<OpRequest>,
-    reply: oneshot::Sender<Vec<OpResult>>,
+    reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
 }
 
 /// What the handlers and the actor share.
@@ -215,21 +227,65 @@ pub struct SessionSpec {
     /// The session's share of the server's limits, given back when its
     /// threads have ended.
     pub reservation: Reservation,
+    /// A new session (stored at start) or one recovered from the store.
+    pub origin: Origin,
+}
+
+/// Where a session comes from.
+pub enum Origin {
+    /// Created now; stored (with this record) before it answers anything.
+    New(SessionRecord),
+    /// Recovered: `scene` is the state right after operation `seq` at
+    /// `step`; `tail` are the operations logged after it.
+    Recovered { seq: u64, step: u64, tail: Vec<LogEntry> },
 }
 
 impl Session {
     pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
-        let SessionSpec { id, tokens, scene, params, threads, config, reservation } = spec;
+        let SessionSpec { id, tokens, scene, params, threads, config, reservation, origin } = spec;
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
         let mut pool = PoolConfig::new(threads);
         if let Some(Fault::WorkerPanic(step)) = config.fault {
             pool.fault = Some((0, step));
         }
-        let mut engine = Engine::new(scene, params, pool)?;
-        engine.set_history_limit(config.max_history);
         let run_cap = config.run_cap.max(2);
-        let run = first_steps(&mut engine, run_cap)?;
+        let (engine, run, seq) = match origin {
+            Origin::New(record) => {
+                if let Some(store) = &config.store {
+                    store.create(&record, &scene)?;
+                }
+                let mut engine = Engine::new(scene, params, pool)?;
+                engine.set_history_limit(config.max_history);
+                let run = first_steps(&mut engine, run_cap)?;
+                (engine, run, 0)
+            }
+            Origin::Recovered { seq, step, tail } => {
+                let mut engine = Engine::new(scene, params, pool)?;
+                engine.set_history_limit(config.max_history);
+                engine.start_at(step)?;
+                let mut last = seq;
+                for e in tail {
+                    let gap = e.step.checked_sub(engine.step_index()).ok_or_else(|| {
+                        ServiceError::Internal(format!(
+                            "log entry {} is at step {}, before the state it follows",
+                            e.seq, e.step
+                        ))
+                    })?;
+                    engine.run(gap)?;
+                    engine.apply(e.op).map_err(|e| ServiceError::Internal(format!("replaying the log: {e}")))?;
+                    last = e.seq;
+                }
+                // After the creation state, the creation run; after an
+                // operation, the run it began (SPEC §8 replay).
+                let run = if last == 0 {
+                    first_steps(&mut engine, run_cap)?
+                } else {
+                    Run { steps: 0, cap: run_cap, quiet: false, state: RunState::Running }
+                };
+                (engine, run, last)
+            }
+        };
         let total_mass = engine.lattice().total_mass() as u64;
         let status = Status {
             step: engine.step_index(),
@@ -237,7 +293,7 @@ impl Session {
             run_steps: run.steps,
             total_mass,
             tools: tool_positions(engine.scene()),
-            history_len: 0,
+            history_len: seq,
         };
         let first = Arc::new(Published {
             seq: 0,
@@ -263,6 +319,7 @@ impl Session {
         let (ended_tx, ended) = watch::channel(false);
         let span = tracing::info_span!("session", id = %id);
         let actor_shared = shared.clone();
+        let actor_id = id.clone();
         let runtime = tokio::runtime::Builder::new_current_thread()
             .build()
             .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
@@ -272,6 +329,8 @@ impl Session {
                 let _enter = span.enter();
                 let shared = actor_shared;
                 let actor = Actor {
+                    id: actor_id,
+                    seq,
                     engine,
                     ops: ops_rx,
                     control: control_rx,
@@ -279,7 +338,7 @@ impl Session {
                     shared: shared.clone(),
                     runtime,
                     config: ActorConfig { run_cap, ..config },
-                    seq: 0,
+                    publications: 0,
                     last_publish: None,
                     steps_per_slice: 1,
                     total_mass,
@@ -355,7 +414,7 @@ impl Session {
             return Err(self.gone().await);
         }
         match rx.await {
-            Ok(r) => Ok(r),
+            Ok(r) => r,
             Err(_) => Err(self.gone().await),
         }
     }
@@ -467,6 +526,7 @@ fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// The current run (SPEC §8: after creation or the last applied operation).
+#[derive(Clone, Copy)]
 struct Run {
     /// Steps of this run so far.
     steps: u64,
@@ -499,9 +559,24 @@ fn first_steps(engine: &mut Engine, cap: u64) -> Result<Run, ServiceError> {
 struct PendingBatch {
     done: Vec<OpResult>,
     rest: VecDeque<OpRequest>,
-    reply: oneshot::Sender<Vec<OpResult>>,
+    reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
     /// The run steps at which the waiting command's ack is due.
     due_at: u64,
+    /// The accepted operations, for the store.
+    log: Vec<LogEntry>,
+    /// A snapshot cut right after one of them, stored once they are.
+    snapshot: Option<(u64, u64, Scene)>,
+    /// What to return to if the store refuses the batch.
+    before: Before,
+}
+
+/// The session as a batch found it.
+struct Before {
+    history_len: usize,
+    step: u64,
+    run: Run,
+    seq: u64,
+    total_mass: u64,
 }
 
 struct Waiter {
@@ -511,6 +586,9 @@ struct Waiter {
 }
 
 struct Actor {
+    id: String,
+    /// Operations accepted so far (the store's sequence numbers).
+    seq: u64,
     engine: Engine,
     ops: mpsc::Receiver<OpsMsg>,
     control: mpsc::Receiver<Control>,
@@ -519,7 +597,7 @@ struct Actor {
     /// Blocks on both queues at rest (no I/O, no timers, no threads).
     runtime: tokio::runtime::Runtime,
     config: ActorConfig,
-    seq: u64,
+    publications: u64,
     last_publish: Option<Instant>,
     /// Steps per slice, adapted so that a slice lasts about `RUN_SLICE`.
     steps_per_slice: u64,
@@ -632,11 +710,21 @@ impl Actor {
     }
 
     fn start_batch(&mut self, msg: OpsMsg) -> Result<(), String> {
+        let before = Before {
+            history_len: self.engine.history().len(),
+            step: self.engine.step_index(),
+            run: self.run,
+            seq: self.seq,
+            total_mass: self.total_mass,
+        };
         let p = PendingBatch {
             done: Vec::with_capacity(msg.batch.len()),
             rest: msg.batch.into(),
             reply: msg.reply,
             due_at: 0,
+            log: Vec::new(),
+            snapshot: None,
+            before,
         };
         self.continue_batch(p)
     }
@@ -656,7 +744,21 @@ impl Actor {
             let step = self.engine.step_index();
             let outcome = match req.op {
                 Err(why) => Err(why),
-                Ok(op) => self.apply(op)?,
+                Ok(op) => {
+                    let logged = self.config.store.is_some().then(|| op.clone());
+                    let outcome = self.apply(op)?;
+                    if outcome.is_ok() {
+                        self.seq += 1;
+                        if let Some(op) = logged {
+                            p.log.push(LogEntry { seq: self.seq, step, op });
+                            if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
+                                // Right after the operation, before any step.
+                                p.snapshot = Some((self.seq, step, self.engine.scene().clone()));
+                            }
+                        }
+                    }
+                    outcome
+                }
             };
             let applied = outcome.is_ok();
             let waits = applied && req.settle_max_steps > 0;
@@ -673,13 +775,36 @@ impl Actor {
                 return Ok(());
             }
         }
+        if let Some(store) = self.config.store.clone()
+            && !p.log.is_empty()
+        {
+            let log = std::mem::take(&mut p.log);
+            if let Err(e) = store.append(&self.id, log) {
+                // Not durable, so not applied: back to where the batch began.
+                tracing::warn!(error = %e, "the store refused a batch; it is taken back");
+                let b = &p.before;
+                self.engine.roll_back(b.history_len, b.step).map_err(|e| format!("cannot take back a batch: {e}"))?;
+                self.run = b.run;
+                self.seq = b.seq;
+                self.total_mass = b.total_mass;
+                self.update_status();
+                let _ = p.reply.send(Err(e.into()));
+                return Ok(());
+            }
+            if let Some((seq, step, scene)) = p.snapshot.take()
+                && let Err(e) = store.snapshot(&self.id, seq, step, &scene)
+            {
+                // The log still holds everything: recovery replays more.
+                tracing::warn!(error = %e, seq, "snapshot failed");
+            }
+        }
         self.update_status();
         // Acknowledged from here on: publications cut earlier miss it.
         self.shared.acked.fetch_add(1, Ordering::AcqRel);
         if self.shared.viewers.load(Ordering::Acquire) > 0 && self.run.state.at_rest() {
             self.publish();
         }
-        let _ = p.reply.send(p.done);
+        let _ = p.reply.send(Ok(p.done));
         Ok(())
     }
 
@@ -753,14 +878,14 @@ impl Actor {
         s.run_steps = self.run.steps;
         s.total_mass = self.total_mass;
         s.tools = tool_positions(self.engine.scene());
-        s.history_len = self.engine.history().entries.len() as u64;
+        s.history_len = self.seq;
     }
 
     fn publish(&mut self) {
-        self.seq += 1;
+        self.publications += 1;
         self.last_publish = Some(Instant::now());
         let _ = self.frames.send(Arc::new(Published {
-            seq: self.seq,
+            seq: self.publications,
             version: self.shared.acked.load(Ordering::Acquire),
             step: self.engine.step_index(),
             state: self.run.state,
