@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the hot paths: one step on a dense 2048² lattice
-//! (every block active) per rule, a quiet 2048² lattice (no donor), a dense
-//! 3D lattice, and the press2d experiment end to end.
+//! (every block active: the 2D lane kernels) per rule, a quiet 2048² lattice
+//! (no donor), a dense 128³ lattice per rule (the 3D lane kernels), and the
+//! press2d experiment end to end per rule.
 //!
 //! `cargo bench -p clay-core --bench automaton`; throughput is in cells/s.
 
@@ -41,7 +42,7 @@ fn dense_3d(c: &mut Criterion) {
     let mut g = c.benchmark_group("dense-128^3");
     g.throughput(Throughput::Elements(dims.len() as u64));
     g.sample_size(20);
-    for rule in [Rule::Bingham, Rule::Prorata] {
+    for rule in Rule::ALL {
         let p = Params::new(rule, 100);
         g.bench_function(rule.name(), |b| {
             b.iter_batched_ref(|| lattice.clone(), |l| black_box(step::step(l, &p, 1)), BatchSize::LargeInput)
@@ -53,7 +54,7 @@ fn dense_3d(c: &mut Criterion) {
 fn press2d(c: &mut Criterion) {
     let mut g = c.benchmark_group("press2d-256");
     g.sample_size(10);
-    for rule in [Rule::Arata, Rule::Prorata] {
+    for rule in Rule::ALL {
         let cfg = ScenarioConfig::new(ScenarioKind::Press2d, rule);
         g.bench_function(rule.name(), |b| {
             b.iter(|| run_scenario(&cfg, &mut Sequential, |_, _| {}).unwrap().total_steps)

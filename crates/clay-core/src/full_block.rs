@@ -7,8 +7,9 @@
 //! are mixed at random, so the per-cell `if donor` of the plain code
 //! mispredicts several times a block. Here every per-cell decision is a
 //! select (`saturating_sub`, `min`, a 0/1 mask), the quotient by the acceptor
-//! count is done in floating point (exact, see [`div_small`]), and the
-//! pro-rata quotient in floating point with an exact integer correction.
+//! count is done in floating point (exact, see [`div_small`]), the
+//! pro-rata quotient in floating point with an exact integer correction, and
+//! the sorted rule's greedy fill by comparisons instead of a sort.
 
 use crate::rule::{Params, Rule, block_hash};
 
@@ -87,7 +88,6 @@ pub(crate) fn mod_small(h: u64, n: u32) -> u32 {
 /// order). Returns whether any mass changed.
 #[inline(always)]
 pub(crate) fn full_block<const N: usize, const RULE: u8>(p: &Params, step: u64, key: u64, m: &mut [u32; N]) -> bool {
-    debug_assert!(RULE != Rule::Sorted as u8, "sorted blocks take the general path");
     let t = p.threshold;
     let mut acc_mask = 0u32;
     for (k, &mk) in m.iter().enumerate() {
@@ -100,7 +100,34 @@ pub(crate) fn full_block<const N: usize, const RULE: u8>(p: &Params, step: u64, 
     let is_acc = |k: usize| (acc_mask >> k & 1) as u64;
     let mut gain = [0u64; N];
     let rem: u64;
-    if RULE == Rule::Prorata as u8 {
+    if RULE == Rule::Sorted as u8 {
+        // The greedy fill without a sort (the reasoning is in `lanes`): each
+        // acceptor gains `min(ab, max(0, E − P))`, `P` the absorbance of the
+        // acceptors visited before it; when `E > A` that fills every acceptor
+        // to `T` and `⌊(E−A)/n⌋` goes on top. Donors have `ab = 0`.
+        let orig = *m;
+        let mut ab = [0u64; N];
+        let mut excess = 0u64;
+        let mut absorbance = 0u64;
+        for (k, mk) in m.iter_mut().enumerate() {
+            let ex = mk.saturating_sub(t);
+            ab[k] = t.saturating_sub(*mk) as u64;
+            excess += ex as u64;
+            absorbance += ab[k];
+            *mk -= ex;
+        }
+        let over = excess.saturating_sub(absorbance);
+        let share = div_small(over, n);
+        for (l, g) in gain.iter_mut().enumerate() {
+            let mut before = 0u64;
+            for k in 0..N {
+                let first = if k < l { orig[k] <= orig[l] } else { orig[k] < orig[l] };
+                before += ab[k] * (k != l && first) as u64;
+            }
+            *g = ab[l].min(excess.saturating_sub(before)) + share * is_acc(l);
+        }
+        rem = over - share * n as u64;
+    } else if RULE == Rule::Prorata as u8 {
         let mut excess = 0u64;
         let mut absorbance = 0u64;
         for (g, mk) in gain.iter_mut().zip(m.iter_mut()) {

@@ -1,23 +1,38 @@
-//! Eight 2D blocks at once, one per SIMD lane: the dense-lattice kernel.
+//! Eight blocks at once, one per SIMD lane: the dense-lattice kernels.
 //!
-//! A group is 8 consecutive full, free blocks of one 2D block line: 16
-//! cells of each of its two rows. The cells are dealt into four arrays by
-//! local index (`c[l][j]` = cell `l` of block `j`), and every step of the rule
-//! is a loop over the 8 lanes with no branch, which the compiler turns into
-//! 256-bit vector code. Only the hash that places a remainder is scalar.
+//! A group is 8 consecutive full, free blocks of one block line: 16 cells of
+//! each of its rows (2 rows in 2D, 4 in 3D). The cells are dealt into `C`
+//! arrays by local index (`c[l][j]` = cell `l` of block `j`, `C = 4` in 2D,
+//! 8 in 3D), and every step of the rule is a loop over the 8 lanes with no
+//! branch, which the compiler turns into 256-bit vector code. Only the hash
+//! that places a remainder is scalar. [`group8`] (2D) and [`group8_3d`]
+//! deal the rows and call the same [`kernel`], monomorphised per `C`.
 //!
 //! Exactness. With `T < 2^20` (the caller checks) and a total mass below
-//! `2^32`: `E`, `A` fit `u32`; pro-rata numerators `E·(T−m) < 2^52` are exact
-//! in `f64`, and the floor of a correctly rounded quotient is exact whenever
-//! `num + A < 2^53` (a non-integer quotient sits at least `1/A` below the
-//! next integer, more than the rounding error `(q+1)·2^-53`). The same holds
-//! for `x / n`. Quotients leave f64 through `floor_to_u32`, a bit trick
-//! with no conversion instruction: AVX2 has none from f64 to u32, and the
-//! plain cast runs lane by lane (this alone took pro-rata from 248 to 302 M
-//! cell-updates/s). Measured: an estimate through `1/A` with an integer
-//! correction is slower here, since AVX2 has no 64-bit lane multiply; so is
-//! an f32 variant for small masses (8 lanes per division).
-//! The property tests compare this kernel with the plain reference.
+//! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators
+//! `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
+//! quotient is exact whenever `num + A < 2^53` (a non-integer quotient sits
+//! at least `1/A` below the next integer, more than the rounding error
+//! `(q+1)·2^-53`). The same holds for `x / n`. Quotients leave f64 through
+//! `floor_to_u32`, a bit trick with no conversion instruction: AVX2 has none
+//! from f64 to u32, and the plain cast runs lane by lane (this alone took
+//! pro-rata from 248 to 302 M cell-updates/s). Arata's `⌊m·a / 2^16⌋` is
+//! done in 32-bit lanes by splitting `m` into 16-bit halves (see
+//! [`alpha_share`]): AVX2 has no 64-bit lane multiply. Measured: an estimate
+//! through `1/A` with an integer correction is slower here, for the same
+//! reason; so is an f32 variant for small masses (8 lanes per division).
+//!
+//! The sorted rule without a sort: with `ab = T − m` for acceptors (0 for
+//! donors), the greedy fill gives acceptor `l` exactly
+//! `min(ab_l, max(0, E − P_l))`, where `P_l` is the absorbance of the
+//! acceptors visited before it (smaller mass, or equal mass and smaller local
+//! index): after visiting a set of acceptors with total absorbance `P`, what
+//! is left of the excess is `max(0, E − P)`. `P_l` is a sum over the other
+//! cells of `ab_k` masked by one comparison, the same in every lane. When
+//! `E > A` that formula fills every acceptor to `T`, and `⌊(E−A)/n⌋` plus the
+//! remainder go on top, as SPEC §2 says; when `E ≤ A`, `E − A` saturates to
+//! 0 and adds nothing. The property tests compare these kernels with the
+//! plain reference.
 
 // Lane loops index several parallel arrays by lane on purpose: that is the
 // shape the vectoriser turns into one instruction per line.
@@ -39,7 +54,16 @@ fn floor_to_u32(x: f64) -> u32 {
     ((x.floor() + TWO_52).to_bits() - TWO_52.to_bits()) as u32
 }
 
-/// Runs the rule on 8 blocks: `row0`, `row1` are 16 cells of the block
+/// `⌊m·a / 2^16⌋` for `m < 2^32`, `a < 2^16`, in 32-bit arithmetic: with
+/// `m = h·2^16 + l`, `m·a = h·a·2^16 + l·a`, and the first term is a multiple
+/// of `2^16`, so the floor is `h·a + ⌊l·a / 2^16⌋`; each product is below
+/// `2^32` and so is the sum (at most `(2^16−1)·2^16`).
+#[inline(always)]
+pub(crate) fn alpha_share(m: u32, a: u32) -> u32 {
+    (m >> 16) * a + (((m & 0xFFFF) * a) >> 16)
+}
+
+/// Runs the rule on 8 2D blocks: `row0`, `row1` are 16 cells of the block
 /// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
 /// whether any mass changed.
 #[inline(always)]
@@ -50,8 +74,6 @@ pub(crate) fn group8<const RULE: u8>(
     row0: &mut [u32; 2 * LANES],
     row1: &mut [u32; 2 * LANES],
 ) -> bool {
-    debug_assert!(RULE != Rule::Sorted as u8);
-    let t = p.threshold;
     let mut c = [[0u32; LANES]; 4];
     for j in 0..LANES {
         c[0][j] = row0[2 * j];
@@ -59,6 +81,48 @@ pub(crate) fn group8<const RULE: u8>(
         c[2][j] = row1[2 * j];
         c[3][j] = row1[2 * j + 1];
     }
+    if !kernel::<4, RULE>(p, step, key0, &mut c) {
+        return false;
+    }
+    for j in 0..LANES {
+        row0[2 * j] = c[0][j];
+        row0[2 * j + 1] = c[1][j];
+        row1[2 * j] = c[2][j];
+        row1[2 * j + 1] = c[3][j];
+    }
+    true
+}
+
+/// Runs the rule on 8 3D blocks: `rows[r]` holds 16 cells of the block
+/// line's row `r` (`r = dy + 2·dz`); block `j`'s key is `key0 + 2j`.
+/// Returns whether any mass changed.
+#[inline(always)]
+pub(crate) fn group8_3d<const RULE: u8>(p: &Params, step: u64, key0: u64, rows: &mut [[u32; 2 * LANES]; 4]) -> bool {
+    let mut c = [[0u32; LANES]; 8];
+    for (r, row) in rows.iter().enumerate() {
+        for j in 0..LANES {
+            c[2 * r][j] = row[2 * j];
+            c[2 * r + 1][j] = row[2 * j + 1];
+        }
+    }
+    if !kernel::<8, RULE>(p, step, key0, &mut c) {
+        return false;
+    }
+    for (r, row) in rows.iter_mut().enumerate() {
+        for j in 0..LANES {
+            row[2 * j] = c[2 * r][j];
+            row[2 * j + 1] = c[2 * r + 1][j];
+        }
+    }
+    true
+}
+
+/// The rule on 8 full free blocks of `C` cells, dealt by local index:
+/// `c[l][j]` is cell `l` of block `j`, whose key is `key0 + 2j`. Rewrites
+/// `c` and returns true if any mass changed (`c` is untouched otherwise).
+#[inline(always)]
+fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &mut [[u32; LANES]; C]) -> bool {
+    let t = p.threshold;
     let mut n = [0u32; LANES];
     let mut mask = [0u32; LANES];
     for (l, cl) in c.iter().enumerate() {
@@ -70,54 +134,89 @@ pub(crate) fn group8<const RULE: u8>(
     }
     let mut active = [0u32; LANES];
     for j in 0..LANES {
-        active[j] = (n[j] != 0 && n[j] != 4) as u32;
+        active[j] = (n[j] != 0 && n[j] != C as u32) as u32;
     }
     if active.iter().all(|&a| a == 0) {
         return false;
     }
     // Per lane: what each cell keeps (`keep`), what it gains (`gain`), and the
     // remainder for the chosen acceptor.
-    let mut keep = c;
-    let mut gain = [[0u32; LANES]; 4];
+    let mut keep = *c;
+    let mut gain = [[0u32; LANES]; C];
     let mut rem = [0u32; LANES];
     let mut moved = [0u32; LANES];
-    if RULE == Rule::Prorata as u8 {
+    if RULE == Rule::Prorata as u8 || RULE == Rule::Sorted as u8 {
         let mut excess = [0u32; LANES];
         let mut absorbance = [0u32; LANES];
-        for l in 0..4 {
+        let mut ab = [[0u32; LANES]; C];
+        for l in 0..C {
             for j in 0..LANES {
                 let ex = c[l][j].max(t) - t;
+                ab[l][j] = t - c[l][j].min(t);
                 excess[j] += ex;
-                absorbance[j] += t - c[l][j].min(t);
+                absorbance[j] += ab[l][j];
                 keep[l][j] = c[l][j] - ex;
             }
         }
-        let mut equal = [0u32; LANES];
-        for j in 0..LANES {
-            equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
-        }
-        let mut placed = [0u32; LANES];
-        for l in 0..4 {
+        if RULE == Rule::Prorata as u8 {
+            let mut equal = [0u32; LANES];
             for j in 0..LANES {
-                let ab = t - c[l][j].min(t);
-                // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
-                let x = (excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64;
-                let q = floor_to_u32(x);
-                let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
-                gain[l][j] = g;
-                placed[j] += g;
+                equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
+            }
+            let mut placed = [0u32; LANES];
+            for l in 0..C {
+                for j in 0..LANES {
+                    // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
+                    let x = (excess[j] as f64 * ab[l][j] as f64) / absorbance[j].max(1) as f64;
+                    let q = floor_to_u32(x);
+                    let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
+                    gain[l][j] = g;
+                    placed[j] += g;
+                }
+            }
+            for j in 0..LANES {
+                rem[j] = excess[j] - placed[j];
+            }
+        } else {
+            // Greedy fill without a sort (module notes). `ab < 2^20`, so it
+            // compares as i32; masses of equal `ab` are equal masses, except
+            // donors, whose `ab = 0` adds nothing and gains nothing.
+            for l in 0..C {
+                let mut before = [0u32; LANES];
+                for k in 0..C {
+                    if k == l {
+                        continue;
+                    }
+                    for j in 0..LANES {
+                        let (abk, abl) = (ab[k][j] as i32, ab[l][j] as i32);
+                        let first = if k < l { abk >= abl } else { abk > abl };
+                        before[j] += if first { ab[k][j] } else { 0 };
+                    }
+                }
+                for j in 0..LANES {
+                    gain[l][j] = ab[l][j].min(excess[j].max(before[j]) - before[j]);
+                }
+            }
+            let mut share = [0u32; LANES];
+            for j in 0..LANES {
+                let over = excess[j].max(absorbance[j]) - absorbance[j];
+                share[j] = floor_to_u32(over as f64 / n[j].max(1) as f64);
+                rem[j] = over - share[j] * n[j];
+            }
+            for l in 0..C {
+                for j in 0..LANES {
+                    gain[l][j] += share[j] * (c[l][j] <= t) as u32;
+                }
             }
         }
-        for j in 0..LANES {
-            rem[j] = excess[j] - placed[j];
-            moved[j] = active[j];
-        }
+        moved = active;
     } else {
+        let a = p.alpha.q16();
         let mut given = [0u32; LANES];
-        for l in 0..4 {
+        for l in 0..C {
             for j in 0..LANES {
                 let d = if RULE == Rule::Arata as u8 {
-                    (((c[l][j] as u64 * p.alpha.q16() as u64) >> 16) as u32) * (c[l][j] > t) as u32
+                    alpha_share(c[l][j], a) * (c[l][j] > t) as u32
                 } else {
                     c[l][j].max(t) - t
                 };
@@ -131,7 +230,7 @@ pub(crate) fn group8<const RULE: u8>(
             rem[j] = given[j] - share[j] * n[j];
             moved[j] = active[j] & (given[j] > 0) as u32;
         }
-        for l in 0..4 {
+        for l in 0..C {
             for j in 0..LANES {
                 gain[l][j] = share[j] * (c[l][j] <= t) as u32;
             }
@@ -144,11 +243,10 @@ pub(crate) fn group8<const RULE: u8>(
     if any == 0 {
         return false;
     }
-    let mut out = c;
-    for l in 0..4 {
+    for l in 0..C {
         for j in 0..LANES {
             let new = keep[l][j] + gain[l][j];
-            out[l][j] = if moved[j] != 0 { new } else { c[l][j] };
+            c[l][j] = if moved[j] != 0 { new } else { c[l][j] };
         }
     }
     // Only lanes with a remainder need the hash: walk their bits, so the
@@ -161,20 +259,14 @@ pub(crate) fn group8<const RULE: u8>(
         let j = need.trailing_zeros() as usize;
         need &= need - 1;
         let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
-        out[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
-    }
-    for j in 0..LANES {
-        row0[2 * j] = out[0][j];
-        row0[2 * j + 1] = out[1][j];
-        row1[2 * j] = out[2][j];
-        row1[2 * j + 1] = out[3][j];
+        c[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
     }
     true
 }
 
 #[cfg(test)]
 mod tests {
-    use super::floor_to_u32;
+    use super::{alpha_share, floor_to_u32};
 
     #[test]
     fn floor_to_u32_is_exact_over_the_whole_range() {
@@ -195,6 +287,22 @@ mod tests {
             z = crate::rule::splitmix64(z);
             let (num, den) = (z >> 32, (z & 0xFFFF).max(1));
             assert_eq!(floor_to_u32(num as f64 / den as f64) as u64, num / den);
+        }
+    }
+
+    #[test]
+    fn alpha_share_is_the_q16_product_floor() {
+        let want = |m: u32, a: u32| ((m as u64 * a as u64) >> 16) as u32;
+        for m in [0, 1, 0xFFFF, 0x1_0000, 0x1_FFFF, u32::MAX - 1, u32::MAX] {
+            for a in [1, 2, 0x7FFF, 0x8000, 0xFFFE, 0xFFFF] {
+                assert_eq!(alpha_share(m, a), want(m, a), "{m}·{a}");
+            }
+        }
+        let mut z = 5u64;
+        for _ in 0..200_000 {
+            z = crate::rule::splitmix64(z);
+            let (m, a) = (z as u32, ((z >> 32) as u32 % 65535) + 1);
+            assert_eq!(alpha_share(m, a), want(m, a), "{m}·{a}");
         }
     }
 }

@@ -13,7 +13,7 @@
 //! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`.
 //! - `block`: the per-block redistribution of any block (SPEC §2).
 //! - `full_block`: the branch-free kernel for blocks wholly inside and free.
-//! - `lanes`: eight 2D blocks at once, one per SIMD lane (dense lattices).
+//! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
 //! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
 //! - [`history`]: a session's replayable record (SPEC §4).

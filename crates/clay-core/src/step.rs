@@ -8,7 +8,7 @@
 
 use crate::block::{MAX_MEMBERS, redistribute};
 use crate::full_block::full_block;
-use crate::lanes::{LANES, group8};
+use crate::lanes::{LANES, group8, group8_3d};
 use crate::lattice::{Dims, FREE, Lattice};
 use crate::rule::{Params, Rule, block_hash};
 
@@ -16,7 +16,7 @@ use crate::rule::{Params, Rule, block_hash};
 /// cells proves all of them quiet at once.
 const SEGMENT_BLOCKS: usize = 16;
 
-/// The lane kernel's exactness argument needs `T < 2^20` (see `lanes`).
+/// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
 /// Whether a layer index starts a block of the step with offset `o`
@@ -161,14 +161,18 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 for r in rows.iter().take(NR) {
                     walls |= self.owner[r + xa..r + xb].iter().fold(0, |a, &b| a | b);
                 }
-                let fast = RULE != Rule::Sorted as u8 && NR == self.full_rows;
-                let lanes = fast && NR == 2 && walls == 0 && t < LANE_THRESHOLD_LIMIT;
+                let fast = NR == self.full_rows;
+                let lanes = fast && walls == 0 && t < LANE_THRESHOLD_LIMIT;
                 let mut k = k0;
                 while k < k1 {
                     let x = (2 * k).wrapping_sub(self.o);
                     let interior = 2 * k >= self.o && x + 2 <= nx;
                     if lanes && interior && k + LANES <= k1 && x + 2 * LANES <= nx {
-                        self.group(&rows, x);
+                        if NR == 2 {
+                            self.group(&rows, x);
+                        } else {
+                            self.group_3d(&rows, x);
+                        }
                         k += LANES;
                         continue;
                     }
@@ -199,6 +203,23 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             self.moved = true;
             self.mass[rows[0] + x..rows[0] + x + span].copy_from_slice(&row0);
             self.mass[rows[1] + x..rows[1] + x + span].copy_from_slice(&row1);
+        }
+    }
+
+    /// Eight full, free 3D blocks from `x`, one per SIMD lane.
+    #[inline(always)]
+    fn group_3d(&mut self, rows: &[usize; 4], x: usize) {
+        let span = 2 * LANES;
+        let mut cells = [[0u32; 2 * LANES]; 4];
+        for (cr, &r) in cells.iter_mut().zip(rows) {
+            cr.copy_from_slice(&self.mass[r + x..r + x + span]);
+        }
+        let key0 = (self.base_index + rows[0] + x) as u64;
+        if group8_3d::<RULE>(self.p, self.step, key0, &mut cells) {
+            self.moved = true;
+            for (cr, &r) in cells.iter().zip(rows) {
+                self.mass[r + x..r + x + span].copy_from_slice(cr);
+            }
         }
     }
 

@@ -146,3 +146,87 @@ proptest! {
         prop_assert_eq!(fast.mass(), &reference_step(&lattice, &p, s)[..]);
     }
 }
+
+/// A lattice of the given sides with masses drawn by `cell` from a
+/// splitmix64 stream, and a wall at every `wall_every + 7`-th cell
+/// (none when `wall_every` is 0).
+fn drawn_lattice(sides: &[usize], seed: u64, wall_every: usize, mut cell: impl FnMut(u64) -> u32) -> Lattice {
+    let dims = Dims::from_sides(sides).unwrap();
+    let mut z = seed;
+    let mut walls = vec![0u8; dims.len()];
+    let mass = (0..dims.len())
+        .map(|i| {
+            z = clay_core::rule::splitmix64(z);
+            if wall_every > 0 && i % (wall_every + 7) == 3 {
+                walls[i] = 1;
+                0
+            } else {
+                cell(z)
+            }
+        })
+        .collect();
+    Lattice::from_parts(dims, mass, Some(walls)).unwrap()
+}
+
+fn one_step_equals_the_reference(lattice: &Lattice, p: &Params, s: u64) -> Result<(), TestCaseError> {
+    let mut fast = lattice.clone();
+    step(&mut fast, p, s);
+    prop_assert_eq!(fast.mass(), &reference_step(lattice, p, s)[..], "rule {} T {} step {}", p.rule, p.threshold, s);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Wide 3D lattices exercise the 3D lane kernel (8 cells a block) with
+    /// walls, clipped ends in every axis, 1-wide sides and both offsets.
+    #[test]
+    fn lane_kernel_3d_equals_the_reference(
+        nx in 16usize..=40, ny in 1usize..=5, nz in 1usize..=5, t in 0u32..=300,
+        seed in any::<u64>(), s in 0u64..4, walls in any::<bool>(), wall_every in 0usize..40,
+        rule in 0u32..4, alpha in 1u32..=65535,
+    ) {
+        // Half the cases wall-free: a segment with a wall leaves the lanes.
+        let wall_every = if walls { wall_every } else { 0 };
+        let lattice = drawn_lattice(&[nx, ny, nz], seed, wall_every, |z| (z % (2 * t as u64 + 2)) as u32);
+        let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed).with_alpha(AlphaQ16::new(alpha).unwrap());
+        one_step_equals_the_reference(&lattice, &p, s)?;
+    }
+
+    /// Thresholds just under the lane kernels' limit (2^20) and a few huge
+    /// masses: the lanes' u32 sums, the sorted fill's i32 comparisons and
+    /// Arata's split Q16 product at their widest, 2D and 3D.
+    #[test]
+    fn lane_kernels_equal_the_reference_near_their_limits(
+        nx in 16usize..=40, ny in 1usize..=4, nz in 0usize..=4,
+        t in (1u32 << 19)..(1u32 << 20), seed in any::<u64>(), s in 0u64..4,
+        rule in 0u32..4, alpha in 1u32..=65535,
+    ) {
+        let sides: Vec<usize> = if nz == 0 { vec![nx, ny] } else { vec![nx, ny, nz] };
+        // At most 640 cells: masses below 2^22 keep the total under 2^32.
+        let lattice = drawn_lattice(&sides, seed, 0, |z| match z % 16 {
+            0 => ((z >> 8) % (1 << 22)) as u32,
+            1 => t,
+            _ => ((z >> 8) % (2 * t as u64 + 2)) as u32,
+        });
+        let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed).with_alpha(AlphaQ16::new(alpha).unwrap());
+        one_step_equals_the_reference(&lattice, &p, s)?;
+    }
+
+    /// The sorted rule with many equal masses: the fill order's ties go by
+    /// local index, in the lane kernels (wide sides), the full-block kernel
+    /// (walls nearby) and the general path, 2D and 3D, small and large T.
+    #[test]
+    fn sorted_ties_equal_the_reference(
+        nx in 1usize..=36, ny in 1usize..=5, nz in 0usize..=4,
+        small_t in 1u32..=12, large in any::<bool>(), seed in any::<u64>(), s in 0u64..4,
+        walls in any::<bool>(), wall_every in 0usize..40,
+    ) {
+        let wall_every = if walls { wall_every } else { 0 };
+        let t = if large { (1 << 20) + small_t } else { small_t };
+        let sides: Vec<usize> = if nz == 0 { vec![nx, ny] } else { vec![nx, ny, nz] };
+        let levels = [0, 1, t / 2, t - 1, t, t + 1, t + t / 2, 2 * t];
+        let lattice = drawn_lattice(&sides, seed, wall_every, |z| levels[(z % 8) as usize]);
+        one_step_equals_the_reference(&lattice, &Params::new(Rule::Sorted, t).with_seed(seed), s)?;
+    }
+}
