@@ -85,14 +85,14 @@ fn trial_ops(id: &str, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
             z = clay_core::rule::splitmix64(z);
             let cmd = if k == 0 {
                 C::Place(pb::PlaceTool { tool: 0, shape: box_shape([20, 20, 0], [3, 3, 1]) })
-            } else if z % 3 == 0 {
+            } else if z.is_multiple_of(3) {
                 let (x, y) = ((z >> 8) % 40, (z >> 16) % 40);
                 C::Deposit(pb::Deposit {
                     shape: box_shape([x as i64, y as i64, 0], [3, 2, 1]),
                     amount: 90 + (z >> 24) as u32 % 60,
                 })
             } else {
-                C::UnitMove(pb::UnitMove { tool: 0, axis: ((z >> 4) % 2) as i32, positive: (z >> 5) % 2 == 0 })
+                C::UnitMove(pb::UnitMove { tool: 0, axis: ((z >> 4) % 2) as i32, positive: (z >> 5).is_multiple_of(2) })
             };
             command(id, k, cmd, 100_000)
         })

@@ -817,8 +817,8 @@ impl Actor {
         match self.engine.apply(op) {
             Ok(outcome) => {
                 match outcome {
-                    OpOutcome::Deposited { added } => self.total_mass += added as u64,
-                    OpOutcome::Carved { removed } => self.total_mass -= removed as u64,
+                    OpOutcome::Deposited { added } => self.total_mass += added,
+                    OpOutcome::Carved { removed } => self.total_mass -= removed,
                     _ => {}
                 }
                 self.run = Run { steps: 0, cap: self.config.run_cap, quiet: false, state: RunState::Running };

@@ -101,6 +101,9 @@ pub struct StoredSession {
     pub tail: Vec<LogEntry>,
 }
 
+/// A stored session, or the id of one that cannot be read and why.
+pub type Loaded = Result<StoredSession, (String, String)>;
+
 /// Where sessions are kept. The actor calls it from its own thread; every
 /// call is blocking and returns once the data is durable.
 pub trait Store: Send + Sync + 'static {
@@ -110,7 +113,7 @@ pub trait Store: Send + Sync + 'static {
     fn delete(&self, id: &str) -> Result<(), StoreError>;
     /// Every stored session; one that cannot be read comes back as its id
     /// and the reason, without stopping the others.
-    fn load(&self) -> Result<Vec<Result<StoredSession, (String, String)>>, StoreError>;
+    fn load(&self) -> Result<Vec<Loaded>, StoreError>;
 }
 
 enum Request {
@@ -320,8 +323,7 @@ impl Store for RedbStore {
             let mut log = tx.open_table(LOG).map_err(failed)?;
             log.retain_in((id, 0)..=(id, u64::MAX), |_, _| false).map_err(failed)?;
             let mut snaps = tx.open_table(SNAPSHOTS).map_err(failed)?;
-            let snap = snaps.remove(id).map_err(failed)?.and_then(|v| Self::parse_ref(v.value()));
-            snap
+            snaps.remove(id).map_err(failed)?.and_then(|v| Self::parse_ref(v.value()))
         };
         tx.commit().map_err(failed)?;
         if let Some((_, _, file)) = snap {
@@ -330,7 +332,7 @@ impl Store for RedbStore {
         Ok(())
     }
 
-    fn load(&self) -> Result<Vec<Result<StoredSession, (String, String)>>, StoreError> {
+    fn load(&self) -> Result<Vec<Loaded>, StoreError> {
         let tx = self.db.begin_read().map_err(failed)?;
         let sessions = tx.open_table(SESSIONS).map_err(failed)?;
         let log = tx.open_table(LOG).map_err(failed)?;

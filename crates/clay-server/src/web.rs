@@ -126,4 +126,24 @@ mod tests {
         assert_eq!(page("/", true).headers()[header::CONTENT_TYPE], "text/html; charset=utf-8");
         assert_eq!(page("/clay.v1.Clay/GetSession", false).status(), StatusCode::NOT_FOUND);
     }
+
+    #[tokio::test]
+    async fn gets_are_answered_here_and_the_rest_goes_on_to_grpc() {
+        use tower::{Layer, ServiceExt};
+        let grpc = tower::service_fn(|_: Request<()>| async {
+            let mut r = Response::new(Body::empty());
+            r.headers_mut().insert("x-inner", HeaderValue::from_static("1"));
+            Ok::<_, std::convert::Infallible>(r)
+        });
+        let svc = PageLayer.layer(grpc);
+        let call = |method: Method, path: &str| {
+            let req = Request::builder().method(method).uri(path).body(()).expect("request");
+            svc.clone().oneshot(req)
+        };
+        let r = call(Method::GET, "/").await.expect("infallible");
+        assert_eq!(r.headers()[header::CONTENT_TYPE], "text/html; charset=utf-8");
+        assert!(r.headers().get("x-inner").is_none());
+        let r = call(Method::POST, "/clay.v1.Clay/GetSession").await.expect("infallible");
+        assert_eq!(r.headers()["x-inner"], "1");
+    }
 }
