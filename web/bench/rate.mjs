@@ -55,6 +55,30 @@ if (process.env.DEPOSIT) {
   console.log("deposit:", await page.textContent("#ack"));
   await page.waitForFunction(() => document.querySelector("#heatmap").dataset.state !== "running", null, { timeout: 10_000 }).catch(() => {});
 }
+// Or drag the plate DRAG cells down in one stroke (acknowledged at once; the
+// session then runs by itself to rest), watched for up to 60 s.
+if (process.env.DRAG) {
+  const plate = await page.$eval("#heatmap", (c) => {
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let top = Infinity, bottom = -1, left = Infinity, right = -1;
+    for (let y = 0; y < c.height; y++)
+      for (let x = 0; x < c.width; x++) {
+        const i = 4 * (y * c.width + x);
+        if (d[i] === 200 && d[i + 1] === 40 && d[i + 2] === 40)
+          (top = Math.min(top, y)), (bottom = Math.max(bottom, y)), (left = Math.min(left, x)), (right = Math.max(right, x));
+      }
+    const r = c.getBoundingClientRect();
+    const cell = r.height / c.height;
+    return { x: r.left + ((left + right + 1) / 2) * cell, y: r.top + ((top + bottom + 1) / 2) * cell, cell };
+  });
+  await page.mouse.move(plate.x, plate.y);
+  await page.mouse.down();
+  await page.mouse.move(plate.x, plate.y + Number(process.env.DRAG) * plate.cell, { steps: Number(process.env.DRAG) });
+  await page.mouse.up();
+  await page.waitForFunction(() => document.querySelector("#heatmap").dataset.state === "running", null, { timeout: 5_000 }).catch(() => {});
+  await page.waitForFunction(() => document.querySelector("#heatmap").dataset.state !== "running" && /applied|refused/.test(document.querySelector("#ack").textContent), null, { timeout: 60_000 }).catch(() => {});
+  console.log("drag:", await page.textContent("#ack"));
+}
 const secs = (Date.now() - t0) / 1000;
 const { samples, lags, step, frames } = await page.evaluate(() => ({
   samples: window.samples, lags: window.lags,
