@@ -100,8 +100,16 @@ const stateName = (s: SessionState, stable: boolean): string => {
   }
 };
 
+let listing: Promise<void> | null = null;
+
+/** Refreshes the session list (one refresh at a time; calls meanwhile are dropped). */
+function refreshList(): Promise<void> {
+  listing ??= listSessions().finally(() => (listing = null));
+  return listing;
+}
+
 /** Each held token asks for its own session (a browser joins repeated headers into one). */
-async function refreshList(): Promise<void> {
+async function listSessions(): Promise<void> {
   const list = $("sessions");
   const entries = Object.entries(held());
   if (entries.length === 0) {
@@ -147,10 +155,14 @@ async function create(ev: Event): Promise<void> {
   button.disabled = true;
   try {
     const size = Number($<HTMLInputElement>("size").value || 0);
+    const file = $<HTMLInputElement>("npz").files?.[0];
+    const initial = file
+      ? { case: "npz" as const, value: new Uint8Array(await file.arrayBuffer()) }
+      : { case: "scenario" as const, value: { name: $<HTMLSelectElement>("scenario").value, size } };
     const res = await client.createSession({
       params: { rule: Number($<HTMLSelectElement>("rule").value) as Rule },
       threads: Number($<HTMLInputElement>("threads").value || 1),
-      initial: { case: "scenario", value: { name: $<HTMLSelectElement>("scenario").value, size } },
+      initial,
     });
     hold(res.sessionId, { token: res.ownerToken, role: "owner" });
     viewerTokens.set(res.sessionId, res.viewerToken);
@@ -407,6 +419,8 @@ class Viewer {
       if (mode() === "tool") {
         const tool = this.nearestTool(cell);
         if (tool) drag = { tool: tool.id, start: cell, anchor: tool.position!, last: "", path: [] };
+      } else if (mode() === "place") {
+        this.place(cell);
       } else {
         brushing = true;
         this.brush(cell);
@@ -459,6 +473,17 @@ class Viewer {
     );
   }
 
+  /** Places a new box tool (the next free id) of the brush's radius around the cell. */
+  private place(cell: { col: number; row: number }): void {
+    const r = BigInt(Number($<HTMLInputElement>("radius").value || 0));
+    const c = this.point(cell.col, cell.row);
+    const three = this.info!.sides.length === 3;
+    const min = { x: c.x - r, y: c.y - r, z: three ? c.z - r : 0n } as Point;
+    const size = { x: 2n * r + 1n, y: 2n * r + 1n, z: three ? 2n * r + 1n : 1n } as Point;
+    const tool = this.tools.reduce((m, t) => Math.max(m, t.id + 1), 0);
+    this.enqueue(() => this.send([{ command: { case: "place", value: { tool, shape: { kind: { case: "box", value: { min, size } } } } } }], 0n));
+  }
+
   /** Presses the scenario's plate (tool 0) one unit down the vertical axis; a second plate (tool 1) one unit up. */
   press(): void {
     const three = this.info!.sides.length === 3;
@@ -496,6 +521,7 @@ class Viewer {
     const full = commands.map((c) => ({ ...c, commandId: this.commandId++, settleMaxSteps: settle }));
     const res = await client.applyStrokes({ sessionId: this.id, commands: full }, auth(this.token));
     showAck(res.acks.map(ackText).join("; "), res.acks.some((a) => a.refused));
+    void refreshList();
   }
 }
 

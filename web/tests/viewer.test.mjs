@@ -299,6 +299,27 @@ test("the owner link in a fresh browser drags the plate and lists the session", 
     timeout: WAIT,
   });
   assert.match(await page.textContent("#ack"), /mass -\d+/);
+
+  // Place a new box tool in empty space: more of the canvas is tool-red.
+  const red = () =>
+    page.$eval("#heatmap", (c) => {
+      const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) n += d[i] === 200 && d[i + 1] === 40 && d[i + 2] === 40 ? 1 : 0;
+      return n;
+    });
+  const red0 = await red();
+  await page.check("input[name=mode][value=place]");
+  await page.fill("#radius", "1");
+  await page.mouse.click(r.x + r.width * 0.9, r.y + r.height * 0.9);
+  await page.waitForFunction((n) => {
+    const c = document.querySelector("#heatmap");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let k = 0;
+    for (let i = 0; i < d.length; i += 4) k += d[i] === 200 && d[i + 1] === 40 && d[i + 2] === 40 ? 1 : 0;
+    return k === n + 9;
+  }, red0, { timeout: WAIT });
+  assert.equal(await red(), red0 + 9, "a 3×3 box tool appeared");
   await ctx.close();
 });
 
