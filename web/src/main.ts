@@ -267,6 +267,22 @@ class Viewer {
     $<HTMLSelectElement>("axis").value = String(normal);
   }
 
+  /** Display zoom over the fitted size (whole pixels per cell where they fit 512 px). */
+  zoom = 1;
+
+  resize(): void {
+    const c = this.canvas;
+    const longest = Math.max(c.width, c.height, 1);
+    const fit = longest <= 512 ? Math.max(1, Math.floor(512 / longest)) : 512 / longest;
+    c.style.width = `${c.width * fit * this.zoom}px`;
+    c.style.height = `${c.height * fit * this.zoom}px`;
+  }
+
+  setZoom(z: number): void {
+    this.zoom = Math.min(16, Math.max(1, z));
+    this.resize();
+  }
+
   close(): void {
     this.abort?.abort();
     clearInterval(this.ticker);
@@ -321,10 +337,7 @@ class Viewer {
       c.width = g.width;
       c.height = g.height;
       this.image = this.ctx.createImageData(g.width, g.height);
-      const longest = Math.max(g.width, g.height);
-      const scale = longest <= 512 ? Math.max(1, Math.floor(512 / longest)) : 512 / longest;
-      c.style.width = `${g.width * scale}px`;
-      c.style.height = `${g.height * scale}px`;
+      this.resize();
     }
     const px = new Uint32Array(this.image.data.buffer);
     const { width: w, height: h } = g;
@@ -603,6 +616,18 @@ function main(): void {
     current.setPlane(current.plane.normal, Number($<HTMLInputElement>("slice-index").value));
     current.watch();
   });
+  $("zoom-in").addEventListener("click", () => current?.setZoom(current.zoom * 2));
+  $("zoom-out").addEventListener("click", () => current?.setZoom(current.zoom / 2));
+  $("zoom-fit").addEventListener("click", () => current?.setZoom(1));
+  $("canvas-box").addEventListener(
+    "wheel",
+    (ev) => {
+      if (!ev.ctrlKey || !current) return;
+      ev.preventDefault();
+      current.setZoom(current.zoom * (ev.deltaY < 0 ? 1.25 : 0.8));
+    },
+    { passive: false },
+  );
   window.addEventListener("popstate", fromLocation);
   fromLocation();
   void refreshList();

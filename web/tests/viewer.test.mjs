@@ -228,6 +228,13 @@ test("the owner link in a fresh browser drags the plate and lists the session", 
   await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
     timeout: WAIT,
   });
+  // Zoom in and back out: the canvas doubles on the page, then fits again.
+  const cssWidth = () => page.$eval("#heatmap", (c) => c.getBoundingClientRect().width);
+  const fitted = await cssWidth();
+  await page.click("#zoom-in");
+  assert.equal(await cssWidth(), 2 * fitted);
+  await page.click("#zoom-fit");
+  assert.equal(await cssWidth(), fitted);
   const id = new URL(ownerLink).searchParams.get("session");
   await page.waitForSelector(`#sessions li[data-session="${id}"]`, { timeout: WAIT });
   // Drag the plate down a few cells: the move goes out as ApplyStrokes.
