@@ -209,3 +209,63 @@ async fn a_quiet_large_session_is_at_rest_at_step_zero() {
     assert_eq!((r.steps, r.stable, r.step), (0, true, 2));
     server.shutdown().await;
 }
+
+/// SPEC §8 replay through the history: a fork before operation i is a
+/// fresh session given the first i − 1 operations (p = 1..4), and the
+/// history lists what was applied, in pages.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn forks_and_histories_follow_the_replay() {
+    let server = TestServer::start(ServerConfig::default()).await;
+    let mut c = server.client().await;
+    let p = params(pb::Rule::Bingham, 100);
+    let src = create(&mut c, p, 2, empty(&[32, 40])).await.unwrap();
+    let cmds = script(&src.session_id);
+    let acks = apply(&mut c, &src, cmds.clone()).await;
+    assert!(acks.iter().all(|a| !a.refused));
+    // The history, two entries a page.
+    let mut seen = Vec::new();
+    let mut next = 1;
+    while next != 0 {
+        let req = pb::ListHistoryRequest { session_id: src.session_id.clone(), start_seq: next, limit: 2 };
+        let page = c.list_history(authed(req, &src.viewer_token)).await.unwrap().into_inner();
+        assert!(page.entries.len() <= 2);
+        seen.extend(page.entries);
+        next = page.next_seq;
+    }
+    assert_eq!(seen.iter().map(|e| e.seq).collect::<Vec<_>>(), (1..=cmds.len() as u64).collect::<Vec<_>>());
+    assert_eq!(seen.iter().map(|e| e.step).collect::<Vec<_>>(), acks.iter().map(|a| a.step).collect::<Vec<_>>());
+    for (i, threads) in (1..=cmds.len()).zip([1u32, 2, 3, 4].into_iter().cycle()) {
+        let req = pb::ForkSessionRequest { session_id: src.session_id.clone(), before_seq: i as u64, threads };
+        let fork = c.fork_session(authed(req, &src.viewer_token)).await.unwrap().into_inner();
+        let fresh = create(&mut c, p, threads, empty(&[32, 40])).await.unwrap();
+        let mut head = script(&fresh.session_id);
+        head.truncate(i - 1);
+        if !head.is_empty() {
+            apply(&mut c, &fresh, head).await;
+        }
+        let (a, b) = (info(&mut c, &fork).await, info(&mut c, &fresh).await);
+        assert_eq!((a.step, a.state), (b.step, b.state), "fork before {i}");
+        assert_eq!(a.step, acks[i - 1].step, "the fork is at the step operation {i} landed at");
+        let (sa, sb) = (
+            export(&mut c, &fork.session_id, &fork.viewer_token).await,
+            export(&mut c, &fresh.session_id, &fresh.viewer_token).await,
+        );
+        assert!(same_state(&sa, &sb), "fork before {i}: bits differ");
+        // Both go on alike.
+        let tail = script(&fork.session_id)[i - 1..].to_vec();
+        let mut tail_b = script(&fresh.session_id)[i - 1..].to_vec();
+        let ra = apply(&mut c, &fork, tail).await;
+        tail_b.iter_mut().for_each(|c| c.session_id = fresh.session_id.clone());
+        let rb = apply(&mut c, &fresh, tail_b).await;
+        assert_eq!(
+            ra.iter().map(|a| (a.step, a.settle_steps)).collect::<Vec<_>>(),
+            rb.iter().map(|a| (a.step, a.settle_steps)).collect::<Vec<_>>()
+        );
+        for s in [&fork, &fresh] {
+            c.delete_session(authed(pb::DeleteSessionRequest { session_id: s.session_id.clone() }, &s.owner_token))
+                .await
+                .unwrap();
+        }
+    }
+    server.shutdown().await;
+}

@@ -174,13 +174,14 @@ impl Engine {
     /// nothing, so they changed nothing): its counter goes back to 0, as if
     /// no step had run. Refused in any other situation.
     pub fn rewind_initial_quiet_steps(&mut self) -> Result<()> {
-        if !(self.stable && self.step == 2 && self.history.entries.is_empty()) {
+        let start = self.history.base_step();
+        if !(self.stable && self.step == start + 2 && self.history.entries.is_empty() && self.history.folded() == 0) {
             return Err(EngineError::param(
                 "rewind",
                 "only a fresh engine that became stable in its first two steps is at rest at step 0",
             ));
         }
-        self.step = 0;
+        self.step = start;
         Ok(())
     }
 

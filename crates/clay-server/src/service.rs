@@ -120,6 +120,68 @@ impl ClayService {
         &self.options.limits
     }
 
+    fn check_threads(&self, asked: u32) -> Result<usize, ServiceError> {
+        let threads = asked.max(1) as usize;
+        if threads > self.limits().max_threads_per_session {
+            return Err(ServiceError::ResourceExhausted(format!(
+                "`threads`: {threads} is more than the limit of {} per session",
+                self.limits().max_threads_per_session
+            )));
+        }
+        Ok(threads)
+    }
+
+    /// Starts a new session from `scene` at `step` (stored first when there
+    /// is a store); blocking.
+    fn start_session(
+        &self,
+        scene: Scene,
+        step: u64,
+        params: clay_core::Params,
+        threads: usize,
+        fault: Option<Fault>,
+        mut reservation: crate::admission::Reservation,
+    ) -> Result<(Arc<Session>, auth::PlainTokens), ServiceError> {
+        reservation.add_cells(scene.lattice().dims().len())?;
+        let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
+        let (tokens, plain) = Tokens::generate();
+        let (owner_hash, viewer_hash) = tokens.hashes_hex();
+        let dims = scene.lattice().dims();
+        let record = SessionRecord {
+            id: id.clone(),
+            rule: params.rule as u32,
+            threshold: params.threshold,
+            alpha_q16: params.alpha.q16() as u32,
+            seed: params.seed,
+            threads,
+            sides: dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect(),
+            created_unix_ms: std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_millis() as u64)
+                .unwrap_or(0),
+            owner_hash,
+            viewer_hash,
+        };
+        let config = self.actor_config(fault);
+        let origin = Origin::New { record, step };
+        let session = Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation, origin })?;
+        Ok((Arc::new(session), plain))
+    }
+
+    /// Puts a started session in the registry; its creation response.
+    fn register(&self, (session, plain): (Arc<Session>, auth::PlainTokens)) -> pb::CreateSessionResponse {
+        let id = session.id.clone();
+        self.sessions.write().insert(id.clone(), session.clone());
+        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
+        tracing::info!(session = %id, cells = session.cells, threads = session.threads, rule = %session.params.rule, "session created");
+        pb::CreateSessionResponse {
+            session_id: id,
+            owner_token: plain.owner,
+            viewer_token: plain.viewer,
+            info: Some(self.info(&session)),
+        }
+    }
+
     fn actor_config(&self, fault: Option<Fault>) -> ActorConfig {
         let limits = self.limits();
         ActorConfig {
@@ -313,61 +375,57 @@ impl Clay for ClayService {
         let fault = self.fault(&request)?;
         let req = request.into_inner();
         let params = convert::params(req.params.as_ref())?;
-        let threads = req.threads.max(1) as usize;
-        if threads > self.limits().max_threads_per_session {
-            return Err(ServiceError::ResourceExhausted(format!(
-                "`threads`: {threads} is more than the limit of {} per session",
-                self.limits().max_threads_per_session
-            ))
-            .into());
-        }
+        let threads = self.check_threads(req.threads)?;
         // A slot first, so that parallel creates past the limit cost nothing.
-        let mut reservation = self.admission.reserve_session()?;
+        let reservation = self.admission.reserve_session()?;
         let service = self.clone();
-        let session = tokio::task::spawn_blocking(move || {
+        let created = tokio::task::spawn_blocking(move || {
             let scene = service.initial_scene(&req, &params)?;
-            let cells = scene.lattice().dims().len();
-            reservation.add_cells(cells)?;
-            let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
-            let (tokens, plain) = Tokens::generate();
-            let config = service.actor_config(fault);
-            let (owner_hash, viewer_hash) = tokens.hashes_hex();
-            let record = SessionRecord {
-                id: id.clone(),
-                rule: params.rule as u32,
-                threshold: params.threshold,
-                alpha_q16: params.alpha.q16() as u32,
-                seed: params.seed,
-                threads,
-                sides: scene.lattice().dims().sides()[..scene.lattice().dims().rank()]
-                    .iter()
-                    .map(|&s| s as u32)
-                    .collect(),
-                created_unix_ms: std::time::SystemTime::now()
-                    .duration_since(std::time::UNIX_EPOCH)
-                    .map(|d| d.as_millis() as u64)
-                    .unwrap_or(0),
-                owner_hash,
-                viewer_hash,
-            };
-            let origin = Origin::New(record);
-            let session =
-                Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation, origin })?;
-            Ok::<_, ServiceError>((Arc::new(session), plain))
+            service.start_session(scene, 0, params, threads, fault, reservation)
         })
         .await
         .map_err(|e| ServiceError::Internal(e.to_string()))??;
-        let (session, plain) = session;
-        let id = session.id.clone();
-        self.sessions.write().insert(id.clone(), session.clone());
-        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
-        tracing::info!(session = %id, cells = session.cells, threads, rule = %params.rule, "session created");
-        Ok(Response::new(pb::CreateSessionResponse {
-            session_id: id,
-            owner_token: plain.owner,
-            viewer_token: plain.viewer,
-            info: Some(self.info(&session)),
-        }))
+        Ok(Response::new(self.register(created)))
+    }
+
+    async fn list_history(&self, request: Request<pb::ListHistoryRequest>) -> Rpc<pb::ListHistoryResponse> {
+        let s = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
+        let req = request.into_inner();
+        let limit = match req.limit {
+            0 => 100,
+            l => l.min(1000) as usize,
+        };
+        let (first_seq, page) = s.history(req.start_seq.max(1), limit + 1).await?;
+        let more = page.len() > limit;
+        let entries: Vec<pb::HistoryEntry> = page
+            .iter()
+            .take(limit)
+            .map(|(seq, step, op)| pb::HistoryEntry {
+                seq: *seq,
+                step: *step,
+                command: Some(convert::operation_to_pb(op)),
+                undone: false,
+            })
+            .collect();
+        let next_seq = if more { page[limit].0 } else { 0 };
+        Ok(Response::new(pb::ListHistoryResponse { entries, next_seq, first_seq }))
+    }
+
+    async fn fork_session(&self, request: Request<pb::ForkSessionRequest>) -> Rpc<pb::CreateSessionResponse> {
+        self.check_open()?;
+        let source = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
+        let req = request.into_inner();
+        let threads = if req.threads == 0 { source.threads } else { self.check_threads(req.threads)? };
+        let reservation = self.admission.reserve_session()?;
+        let (scene, step) = source.fork_state(req.before_seq).await?;
+        let params = source.params;
+        let service = self.clone();
+        let created =
+            tokio::task::spawn_blocking(move || service.start_session(scene, step, params, threads, None, reservation))
+                .await
+                .map_err(|e| ServiceError::Internal(e.to_string()))??;
+        tracing::info!(source = %source.id, before_seq = req.before_seq, step, "session forked");
+        Ok(Response::new(self.register(created)))
     }
 
     async fn get_session(&self, request: Request<pb::GetSessionRequest>) -> Rpc<pb::SessionInfo> {

@@ -159,8 +159,14 @@ impl std::fmt::Debug for dyn Store {
     }
 }
 
+/// A page of a session's history: the oldest seq kept, and entries
+/// `(seq, step, operation)`.
+pub type HistoryPage = (u64, Vec<(u64, u64, Operation)>);
+
 enum Control {
     Export { reply: oneshot::Sender<(u64, Scene)> },
+    History { start_seq: u64, limit: usize, reply: oneshot::Sender<HistoryPage> },
+    ForkState { before_seq: u64, reply: oneshot::Sender<Result<(Scene, u64), String>> },
     Publish,
     WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
     Stop,
@@ -233,8 +239,9 @@ pub struct SessionSpec {
 
 /// Where a session comes from.
 pub enum Origin {
-    /// Created now; stored (with this record) before it answers anything.
-    New(SessionRecord),
+    /// Created now at `step` (0, or a fork's step); stored (with this
+    /// record) before it answers anything.
+    New { record: SessionRecord, step: u64 },
     /// Recovered: `scene` is the state right after operation `seq` at
     /// `step`; `tail` are the operations logged after it.
     Recovered { seq: u64, step: u64, tail: Vec<LogEntry> },
@@ -251,12 +258,13 @@ impl Session {
         }
         let run_cap = config.run_cap.max(2);
         let (engine, run, seq) = match origin {
-            Origin::New(record) => {
+            Origin::New { record, step } => {
                 if let Some(store) = &config.store {
-                    store.create(&record, &scene)?;
+                    store.create(&record, &scene, step)?;
                 }
                 let mut engine = Engine::new(scene, params, pool)?;
                 engine.set_history_limit(config.max_history);
+                engine.start_at(step)?;
                 let run = first_steps(&mut engine, run_cap)?;
                 (engine, run, 0)
             }
@@ -435,6 +443,19 @@ impl Session {
     /// session at rest because its last run was capped runs again.
     pub async fn wait_rest(&self, max_steps: u64) -> Result<RestReport, ServiceError> {
         self.ask(|reply| Control::WaitRest { max_steps, reply }).await
+    }
+
+    /// A page of the history from `start_seq`.
+    pub async fn history(&self, start_seq: u64, limit: usize) -> Result<HistoryPage, ServiceError> {
+        self.ask(|reply| Control::History { start_seq, limit, reply }).await
+    }
+
+    /// The state just before operation `before_seq` landed (0: now), and
+    /// its step.
+    pub async fn fork_state(&self, before_seq: u64) -> Result<(Scene, u64), ServiceError> {
+        self.ask(|reply| Control::ForkState { before_seq, reply })
+            .await?
+            .map_err(|e| ServiceError::invalid("before_seq", e))
     }
 
     /// The scene at the current step boundary, with every acknowledged
@@ -677,6 +698,23 @@ impl Actor {
             Control::Export { reply } => {
                 let _ = reply.send((self.engine.step_index(), self.engine.scene().clone()));
             }
+            Control::History { start_seq, limit, reply } => {
+                let entries = &self.engine.history().entries;
+                let first = self.seq + 1 - entries.len() as u64;
+                let from = start_seq.max(first);
+                let page = entries
+                    .iter()
+                    .enumerate()
+                    .map(|(k, e)| (first + k as u64, e))
+                    .skip_while(|(seq, _)| *seq < from)
+                    .take(limit)
+                    .map(|(seq, e)| (seq, e.step, e.op.clone()))
+                    .collect();
+                let _ = reply.send((first, page));
+            }
+            Control::ForkState { before_seq, reply } => {
+                let _ = reply.send(self.state_before(before_seq));
+            }
             Control::WaitRest { max_steps, reply } => {
                 if self.run.state == RunState::Capped {
                     // Asked to go on: a new run, capped by the request.
@@ -697,6 +735,29 @@ impl Actor {
             }
         }
         Ok(true)
+    }
+
+    /// The state just before operation `before_seq` landed, at its step,
+    /// by replaying the retained history (SPEC §8 replay).
+    fn state_before(&self, before_seq: u64) -> Result<(Scene, u64), String> {
+        if before_seq == 0 {
+            return Ok((self.engine.scene().clone(), self.engine.step_index()));
+        }
+        let history = self.engine.history();
+        let first = self.seq + 1 - history.len() as u64;
+        if before_seq > self.seq {
+            return Err(format!("the session has {} operations", self.seq));
+        }
+        if before_seq < first {
+            return Err(format!("operations before {first} are folded into the base state; the history starts there"));
+        }
+        let k = (before_seq - first) as usize;
+        let step = history.entries[k].step;
+        let mut prefix = history.clone();
+        prefix.truncate(k).map_err(|e| e.to_string())?;
+        let (mut scene, _) = prefix.replay(step).map_err(|e| e.to_string())?;
+        scene.take_touched();
+        Ok((scene, step))
     }
 
     fn resolve(&self, w: Waiter) {

@@ -107,7 +107,8 @@ pub type Loaded = Result<StoredSession, (String, String)>;
 /// Where sessions are kept. The actor calls it from its own thread; every
 /// call is blocking and returns once the data is durable.
 pub trait Store: Send + Sync + 'static {
-    fn create(&self, record: &SessionRecord, initial: &Scene) -> Result<(), StoreError>;
+    /// Stores a new session whose initial state is `initial` at `step`.
+    fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError>;
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError>;
     fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene) -> Result<(), StoreError>;
     fn delete(&self, id: &str) -> Result<(), StoreError>;
@@ -287,8 +288,8 @@ fn group_commit(db: &Database, requests: Receiver<Request>) {
 }
 
 impl Store for RedbStore {
-    fn create(&self, record: &SessionRecord, initial: &Scene) -> Result<(), StoreError> {
-        self.set_snapshot(&record.id, 0, 0, initial)?;
+    fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
+        self.set_snapshot(&record.id, 0, step, initial)?;
         let tx = self.db.begin_write().map_err(failed)?;
         {
             let mut sessions = tx.open_table(SESSIONS).map_err(failed)?;
