@@ -4,12 +4,70 @@
 //! press2d experiment end to end per rule.
 //!
 //! `cargo bench -p clay-core --bench automaton`; throughput is in cells/s.
+//! With `CLAY_BENCH_CLOCK=cpu` the clock is the benchmarking thread's
+//! on-CPU time (`/proc/thread-self/schedstat`, Linux) instead of wall time:
+//! on a shared, oversubscribed machine it leaves out the time the thread
+//! waited for a core, which wall time counts (it still counts what sharing
+//! the caches costs).
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Params, Rule, Sequential, step};
-use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use criterion::{BatchSize, Throughput, criterion_group, criterion_main};
+
+type Criterion = criterion::Criterion<Clock>;
+
+/// Wall time, or the thread's on-CPU time (`CLAY_BENCH_CLOCK=cpu`), in ns.
+struct Clock {
+    cpu: bool,
+    origin: Instant,
+    wall: WallTime,
+}
+
+impl Clock {
+    fn from_env() -> Clock {
+        let cpu = std::env::var("CLAY_BENCH_CLOCK").is_ok_and(|v| v == "cpu");
+        if cpu {
+            assert!(on_cpu_ns().is_some(), "CLAY_BENCH_CLOCK=cpu needs /proc/thread-self/schedstat");
+        }
+        Clock { cpu, origin: Instant::now(), wall: WallTime }
+    }
+
+    fn now(&self) -> u64 {
+        if self.cpu { on_cpu_ns().expect("schedstat") } else { self.origin.elapsed().as_nanos() as u64 }
+    }
+}
+
+/// Nanoseconds this thread has run on a CPU (the first field of schedstat).
+fn on_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+}
+
+impl Measurement for Clock {
+    type Intermediate = u64;
+    type Value = Duration;
+    fn start(&self) -> u64 {
+        self.now()
+    }
+    fn end(&self, start: u64) -> Duration {
+        Duration::from_nanos(self.now() - start)
+    }
+    fn add(&self, a: &Duration, b: &Duration) -> Duration {
+        *a + *b
+    }
+    fn zero(&self) -> Duration {
+        Duration::ZERO
+    }
+    fn to_f64(&self, v: &Duration) -> f64 {
+        v.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        self.wall.formatter()
+    }
+}
 
 fn dense(c: &mut Criterion) {
     let dims = Dims::new2(2048, 2048).unwrap();
@@ -63,5 +121,9 @@ fn press2d(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, dense, quiet, dense_3d, press2d);
+criterion_group! {
+    name = benches;
+    config = criterion::Criterion::default().with_measurement(Clock::from_env());
+    targets = dense, quiet, dense_3d, press2d
+}
 criterion_main!(benches);

@@ -187,7 +187,11 @@ pub(crate) fn full_block<const N: usize, const RULE: u8>(p: &Params, step: u64, 
         *mk += g as u32;
     }
     // Unconditional: whether a remainder is left is a coin toss on a dense
-    // lattice, and a mispredicted branch costs more than the hash.
+    // lattice, and a mispredicted branch costs more than the hash. Not so
+    // for sorted, whose remainder is rare (only when `E > A`).
+    if RULE == Rule::Sorted as u8 && rem == 0 {
+        return true;
+    }
     let rank = mod_small(block_hash(p.seed, step, key), n);
     m[NTH[acc_mask as usize][rank as usize] as usize] += rem as u32;
     true

@@ -5,8 +5,9 @@
 //! arrays by local index (`c[l][j]` = cell `l` of block `j`, `C = 4` in 2D,
 //! 8 in 3D), and every step of the rule is a loop over the 8 lanes with no
 //! branch, which the compiler turns into 256-bit vector code. Only the hash
-//! that places a remainder is scalar. [`group8`] (2D) and [`group8_3d`]
-//! deal the rows and call the same [`kernel`], monomorphised per `C`.
+//! that places a remainder is scalar. [`group8_3d`] deals the rows and calls
+//! [`kernel`], generic in `C`; [`group8`] (2D) has its own copy of the
+//! arithmetic for every rule but sorted (measured faster, see there).
 //!
 //! Exactness. With `T < 2^20` (the caller checks) and a total mass below
 //! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators
@@ -16,11 +17,10 @@
 //! `(q+1)·2^-53`). The same holds for `x / n`. Quotients leave f64 through
 //! `floor_to_u32`, a bit trick with no conversion instruction: AVX2 has none
 //! from f64 to u32, and the plain cast runs lane by lane (this alone took
-//! pro-rata from 248 to 302 M cell-updates/s). Arata's `⌊m·a / 2^16⌋` is
-//! done in 32-bit lanes by splitting `m` into 16-bit halves (see
-//! [`alpha_share`]): AVX2 has no 64-bit lane multiply. Measured: an estimate
-//! through `1/A` with an integer correction is slower here, for the same
-//! reason; so is an f32 variant for small masses (8 lanes per division).
+//! pro-rata from 248 to 302 M cell-updates/s). Measured: an estimate
+//! through `1/A` with an integer correction is slower here, since AVX2 has
+//! no 64-bit lane multiply; so is an f32 variant for small masses (8 lanes
+//! per division), and so is Arata's `⌊m·a / 2^16⌋` in 32-bit halves.
 //!
 //! The sorted rule without a sort: with `ab = T − m` for acceptors (0 for
 //! donors), the greedy fill gives acceptor `l` exactly
@@ -54,18 +54,11 @@ fn floor_to_u32(x: f64) -> u32 {
     ((x.floor() + TWO_52).to_bits() - TWO_52.to_bits()) as u32
 }
 
-/// `⌊m·a / 2^16⌋` for `m < 2^32`, `a < 2^16`, in 32-bit arithmetic: with
-/// `m = h·2^16 + l`, `m·a = h·a·2^16 + l·a`, and the first term is a multiple
-/// of `2^16`, so the floor is `h·a + ⌊l·a / 2^16⌋`; each product is below
-/// `2^32` and so is the sum (at most `(2^16−1)·2^16`).
-#[inline(always)]
-pub(crate) fn alpha_share(m: u32, a: u32) -> u32 {
-    (m >> 16) * a + (((m & 0xFFFF) * a) >> 16)
-}
-
 /// Runs the rule on 8 2D blocks: `row0`, `row1` are 16 cells of the block
 /// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
-/// whether any mass changed.
+/// whether any mass changed. Arata, Bingham and pro-rata are written out
+/// here rather than through [`kernel`]: the generic version measured 4–30 %
+/// slower on 2D (docs/BENCHMARKS.md); sorted goes through [`kernel`].
 #[inline(always)]
 pub(crate) fn group8<const RULE: u8>(
     p: &Params,
@@ -74,6 +67,7 @@ pub(crate) fn group8<const RULE: u8>(
     row0: &mut [u32; 2 * LANES],
     row1: &mut [u32; 2 * LANES],
 ) -> bool {
+    let t = p.threshold;
     let mut c = [[0u32; LANES]; 4];
     for j in 0..LANES {
         c[0][j] = row0[2 * j];
@@ -81,14 +75,127 @@ pub(crate) fn group8<const RULE: u8>(
         c[2][j] = row1[2 * j];
         c[3][j] = row1[2 * j + 1];
     }
-    if !kernel::<4, RULE>(p, step, key0, &mut c) {
+    if RULE == Rule::Sorted as u8 {
+        if !kernel::<4, RULE>(p, step, key0, &mut c) {
+            return false;
+        }
+        for j in 0..LANES {
+            row0[2 * j] = c[0][j];
+            row0[2 * j + 1] = c[1][j];
+            row1[2 * j] = c[2][j];
+            row1[2 * j + 1] = c[3][j];
+        }
+        return true;
+    }
+    let mut n = [0u32; LANES];
+    let mut mask = [0u32; LANES];
+    for (l, cl) in c.iter().enumerate() {
+        for j in 0..LANES {
+            let acc = (cl[j] <= t) as u32;
+            n[j] += acc;
+            mask[j] |= acc << l;
+        }
+    }
+    let mut active = [0u32; LANES];
+    for j in 0..LANES {
+        active[j] = (n[j] != 0 && n[j] != 4) as u32;
+    }
+    if active.iter().all(|&a| a == 0) {
         return false;
     }
+    // Per lane: what each cell keeps (`keep`), what it gains (`gain`), and the
+    // remainder for the chosen acceptor.
+    let mut keep = c;
+    let mut gain = [[0u32; LANES]; 4];
+    let mut rem = [0u32; LANES];
+    let mut moved = [0u32; LANES];
+    if RULE == Rule::Prorata as u8 {
+        let mut excess = [0u32; LANES];
+        let mut absorbance = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let ex = c[l][j].max(t) - t;
+                excess[j] += ex;
+                absorbance[j] += t - c[l][j].min(t);
+                keep[l][j] = c[l][j] - ex;
+            }
+        }
+        let mut equal = [0u32; LANES];
+        for j in 0..LANES {
+            equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
+        }
+        let mut placed = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let ab = t - c[l][j].min(t);
+                // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
+                let x = (excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64;
+                let q = floor_to_u32(x);
+                let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
+                gain[l][j] = g;
+                placed[j] += g;
+            }
+        }
+        for j in 0..LANES {
+            rem[j] = excess[j] - placed[j];
+            moved[j] = active[j];
+        }
+    } else {
+        let mut given = [0u32; LANES];
+        for l in 0..4 {
+            for j in 0..LANES {
+                let d = if RULE == Rule::Arata as u8 {
+                    (((c[l][j] as u64 * p.alpha.q16() as u64) >> 16) as u32) * (c[l][j] > t) as u32
+                } else {
+                    c[l][j].max(t) - t
+                };
+                given[j] += d;
+                keep[l][j] = c[l][j] - d;
+            }
+        }
+        let mut share = [0u32; LANES];
+        for j in 0..LANES {
+            share[j] = floor_to_u32(given[j] as f64 / n[j].max(1) as f64);
+            rem[j] = given[j] - share[j] * n[j];
+            moved[j] = active[j] & (given[j] > 0) as u32;
+        }
+        for l in 0..4 {
+            for j in 0..LANES {
+                gain[l][j] = share[j] * (c[l][j] <= t) as u32;
+            }
+        }
+    }
+    let mut any = 0u32;
     for j in 0..LANES {
-        row0[2 * j] = c[0][j];
-        row0[2 * j + 1] = c[1][j];
-        row1[2 * j] = c[2][j];
-        row1[2 * j + 1] = c[3][j];
+        any |= moved[j];
+    }
+    if any == 0 {
+        return false;
+    }
+    let mut out = c;
+    for l in 0..4 {
+        for j in 0..LANES {
+            let new = keep[l][j] + gain[l][j];
+            out[l][j] = if moved[j] != 0 { new } else { c[l][j] };
+        }
+    }
+    // Only lanes with a remainder need the hash: walk their bits, so the
+    // one unpredictable branch is the loop's exit, once per group.
+    let mut need = 0u32;
+    for j in 0..LANES {
+        need |= ((moved[j] != 0 && rem[j] != 0) as u32) << j;
+    }
+    while need != 0 {
+        let j = need.trailing_zeros() as usize;
+        need &= need - 1;
+        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
+        out[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
+    }
+    for j in 0..LANES {
+        row0[2 * j] = out[0][j];
+        row0[2 * j + 1] = out[1][j];
+        row1[2 * j] = out[2][j];
+        row1[2 * j + 1] = out[3][j];
     }
     true
 }
@@ -216,7 +323,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
         for l in 0..C {
             for j in 0..LANES {
                 let d = if RULE == Rule::Arata as u8 {
-                    alpha_share(c[l][j], a) * (c[l][j] > t) as u32
+                    (((c[l][j] as u64 * a as u64) >> 16) as u32) * (c[l][j] > t) as u32
                 } else {
                     c[l][j].max(t) - t
                 };
@@ -266,7 +373,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
 
 #[cfg(test)]
 mod tests {
-    use super::{alpha_share, floor_to_u32};
+    use super::floor_to_u32;
 
     #[test]
     fn floor_to_u32_is_exact_over_the_whole_range() {
@@ -287,22 +394,6 @@ mod tests {
             z = crate::rule::splitmix64(z);
             let (num, den) = (z >> 32, (z & 0xFFFF).max(1));
             assert_eq!(floor_to_u32(num as f64 / den as f64) as u64, num / den);
-        }
-    }
-
-    #[test]
-    fn alpha_share_is_the_q16_product_floor() {
-        let want = |m: u32, a: u32| ((m as u64 * a as u64) >> 16) as u32;
-        for m in [0, 1, 0xFFFF, 0x1_0000, 0x1_FFFF, u32::MAX - 1, u32::MAX] {
-            for a in [1, 2, 0x7FFF, 0x8000, 0xFFFE, 0xFFFF] {
-                assert_eq!(alpha_share(m, a), want(m, a), "{m}·{a}");
-            }
-        }
-        let mut z = 5u64;
-        for _ in 0..200_000 {
-            z = crate::rule::splitmix64(z);
-            let (m, a) = (z as u32, ((z >> 32) as u32 % 65535) + 1);
-            assert_eq!(alpha_share(m, a), want(m, a), "{m}·{a}");
         }
     }
 }
