@@ -55,6 +55,23 @@ enum RemoteCommand {
     },
     /// Print the session's state.
     Info,
+    /// List the operations applied to the session, oldest first.
+    History {
+        /// The first operation (seq) to list.
+        #[arg(long, default_value_t = 1)]
+        from: u64,
+        /// At most this many.
+        #[arg(long, default_value_t = 1000)]
+        limit: u64,
+    },
+    /// A new session from this one's state just before operation `--before`
+    /// (0: its current state); prints its id and tokens.
+    Fork {
+        #[arg(long, default_value_t = 0)]
+        before: u64,
+        #[arg(long, default_value_t = 0)]
+        threads: u32,
+    },
     /// Press tool 0 down along the vertical axis, one unit at a time.
     Press {
         #[arg(long, default_value_t = 8)]
@@ -203,6 +220,27 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                 .await?
                 .into_inner();
             println!("session={} owner={} viewer={}", r.session_id, r.owner_token, r.viewer_token);
+        }
+        RemoteCommand::History { from, limit } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let (mut next, mut left) = (from.max(1), limit);
+            while next != 0 && left > 0 {
+                let req =
+                    pb::ListHistoryRequest { session_id: s.clone(), start_seq: next, limit: left.min(1000) as u32 };
+                let page = c.list_history(authed(req, &t)?).await?.into_inner();
+                for e in &page.entries {
+                    println!("seq={} step={} {:?}", e.seq, e.step, e.command.as_ref().and_then(|c| c.command.as_ref()));
+                }
+                left = left.saturating_sub(page.entries.len() as u64);
+                next = page.next_seq;
+            }
+        }
+        RemoteCommand::Fork { before, threads } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let req = pb::ForkSessionRequest { session_id: s, before_seq: before, threads };
+            let r = c.fork_session(authed(req, &t)?).await?.into_inner();
+            let step = r.info.as_ref().map_or(0, |i| i.step);
+            println!("session={} owner={} viewer={} step={step}", r.session_id, r.owner_token, r.viewer_token);
         }
         RemoteCommand::Info => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
