@@ -150,7 +150,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             // On odd steps block 0 is a clipped one-cell-wide block: alone in
             // its segment, it leaves the others starting at a full block,
             // so that two lane groups fit each of them.
-            let k1 = if k0 == 0 && self.o == 1 { 1 } else { (k0 + SEGMENT_BLOCKS).min(nblocks) };
+            let k1 = (k0 + SEGMENT_BLOCKS).min(nblocks);
             let xa = (2 * k0).saturating_sub(self.o);
             let xb = (2 * k1 - self.o).min(nx);
             let mut peak = 0u32;
