@@ -99,18 +99,24 @@ fn trial_ops(id: &str, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
         .collect()
 }
 
-/// The state a session reaches by the first `h` trial operations, each
-/// applied at rest and followed by its run to rest, on the sequential core.
-fn replay_trial(cmds: &[pb::ToolCommand], h: usize) -> (Scene, u64) {
+/// The state a session reaches by the trial operations up to the `h`-th
+/// applied one (refused ones leave no record), each applied at rest and
+/// followed by its run to rest, on the sequential core.
+fn replay_trial(cmds: &[pb::ToolCommand], h: u64) -> (Scene, u64) {
     let p = Params::new(Rule::Bingham, 100);
     let mut scene = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(48, 48).unwrap()));
-    let mut s = 0u64;
-    for c in &cmds[..h] {
+    let (mut s, mut applied) = (0u64, 0u64);
+    for c in cmds {
+        if applied == h {
+            break;
+        }
         let op: Operation = clay_server::convert::operation(c, 4096).unwrap();
         if scene.apply(&op).is_ok() {
+            applied += 1;
             s += step::stabilize(scene.lattice_mut(), &p, s, 100_000).steps;
         }
     }
+    assert_eq!(applied, h, "the server recorded more operations than were sent");
     (scene, s)
 }
 
@@ -123,8 +129,8 @@ async fn a_crash_loses_no_acknowledged_operation() {
         let mut clayd = Clayd::spawn(&["--data-dir", data, "--snapshot-every", "5"]).await;
         let mut c = clayd.client().await;
         let s = create(&mut c, params(pb::Rule::Bingham, 100), 1 + (trial % 3) as u32, empty(&[48, 48])).await.unwrap();
-        let cmds = trial_ops(&s.session_id, 60, trial);
-        let kill_after = 3 + clay_core::rule::splitmix64(trial ^ 0xC1A7) % 40;
+        let cmds = trial_ops(&s.session_id, 2000, trial);
+        let kill_after = 3 + clay_core::rule::splitmix64(trial ^ 0xC1A7) % 400;
         let mut acks = c.stroke(authed(tokio_stream::iter(cmds.clone()), &s.owner_token)).await.unwrap().into_inner();
         let (mut acked, mut acked_applied) = (0u64, 0u64);
         while let Some(Ok(a)) = acks.next().await {
@@ -142,16 +148,8 @@ async fn a_crash_loses_no_acknowledged_operation() {
         let r = rest(&mut c, &s.session_id, &s.owner_token).await;
         let h = info(&mut c, &s).await.history_len;
         assert!(h >= acked_applied, "trial {trial}: {acked_applied} acknowledged operations, {h} recovered");
-        // The recovered history is the first h applied operations sent (a
-        // refused one leaves no record): find the prefix that holds them.
-        let mut scene = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(48, 48).unwrap()));
-        let (mut applied, mut upto) = (0, 0);
-        while applied < h {
-            let op: Operation = clay_server::convert::operation(&cmds[upto], 4096).unwrap();
-            applied += scene.apply(&op).is_ok() as u64;
-            upto += 1;
-        }
-        let (want, want_step) = replay_trial(&cmds, upto);
+        // The recovered history is the first h applied operations sent.
+        let (want, want_step) = replay_trial(&cmds, h);
         let state = export(&mut c, &s.session_id, &s.viewer_token).await;
         assert_eq!(
             state.mass(),
