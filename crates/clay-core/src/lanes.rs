@@ -205,11 +205,19 @@ pub(crate) fn group8<const RULE: u8>(
 /// Returns whether any mass changed.
 #[inline(always)]
 pub(crate) fn group8_3d<const RULE: u8>(p: &Params, step: u64, key0: u64, rows: &mut [[u32; 2 * LANES]; 4]) -> bool {
+    // Deal through u64 pairs: the low and high halves of each pair are a
+    // truncation and a shift, which vectorise, where the stride-2 copy was
+    // assembled element by element (4–8 % on dense 128³; the same in the 2D
+    // group measured no gain).
     let mut c = [[0u32; LANES]; 8];
     for (r, row) in rows.iter().enumerate() {
+        let mut pair = [0u64; LANES];
         for j in 0..LANES {
-            c[2 * r][j] = row[2 * j];
-            c[2 * r + 1][j] = row[2 * j + 1];
+            pair[j] = row[2 * j] as u64 | (row[2 * j + 1] as u64) << 32;
+        }
+        for j in 0..LANES {
+            c[2 * r][j] = pair[j] as u32;
+            c[2 * r + 1][j] = (pair[j] >> 32) as u32;
         }
     }
     if !kernel::<8, RULE>(p, step, key0, &mut c) {
