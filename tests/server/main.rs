@@ -20,7 +20,7 @@ use tonic::transport::Channel;
 pub struct TestServer {
     pub addr: SocketAddr,
     stop: Option<oneshot::Sender<()>>,
-    done: tokio::task::JoinHandle<anyhow::Result<()>>,
+    done: tokio::task::JoinHandle<Result<(), clay_server::ServeError>>,
 }
 
 impl TestServer {

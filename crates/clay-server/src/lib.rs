@@ -25,5 +25,5 @@ pub mod session;
 pub mod store;
 pub mod web;
 
-pub use server::{ServerConfig, serve};
+pub use server::{ServeError, ServerConfig, serve};
 pub use service::{Limits, ServiceOptions};

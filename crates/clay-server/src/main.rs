@@ -144,5 +144,5 @@ async fn main() -> anyhow::Result<()> {
         data_dir: (!args.ephemeral).then_some(args.data_dir),
         snapshot_every: args.snapshot_every,
     };
-    serve(listener, config, shutdown_signal()).await
+    Ok(serve(listener, config, shutdown_signal()).await?)
 }

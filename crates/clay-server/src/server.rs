@@ -56,7 +56,26 @@ impl Default for ServerConfig {
     }
 }
 
-fn cors(origins: &[String]) -> anyhow::Result<tower_http::cors::CorsLayer> {
+/// Why the server could not start or stopped abnormally.
+#[derive(Debug, thiserror::Error)]
+pub enum ServeError {
+    #[error("`--cors-allow-origin`: {0}")]
+    Cors(#[from] http::header::InvalidHeaderValue),
+    #[error("reflection: {0}")]
+    Reflection(#[from] tonic_reflection::server::Error),
+    #[error(transparent)]
+    Store(#[from] crate::store::StoreError),
+    #[error("recovering the stored sessions: {0}")]
+    Recovery(#[from] crate::error::ServiceError),
+    #[error("the listener: {0}")]
+    Io(#[from] std::io::Error),
+    #[error("serving: {0}")]
+    Transport(#[from] tonic::transport::Error),
+    #[error("a server task failed: {0}")]
+    Task(#[from] tokio::task::JoinError),
+}
+
+fn cors(origins: &[String]) -> Result<tower_http::cors::CorsLayer, ServeError> {
     use tower_http::cors::{AllowOrigin, CorsLayer};
     let origin = if origins.is_empty() {
         // Same-origin only: no cross-origin grants at all.
@@ -91,7 +110,7 @@ pub async fn serve(
     listener: TcpListener,
     config: ServerConfig,
     shutdown: impl Future<Output = ()> + Send,
-) -> anyhow::Result<()> {
+) -> Result<(), ServeError> {
     let (health, health_service) = tonic_health::server::health_reporter();
     health.set_serving::<ClayServer<ClayService>>().await;
     // Both reflection versions: grpcurl speaks v1, many tools only v1alpha.
