@@ -151,7 +151,7 @@ impl ClayService {
             id: id.clone(),
             rule: params.rule as u32,
             threshold: params.threshold,
-            alpha_q16: params.alpha.q16() as u32,
+            alpha_q16: params.alpha.q16(),
             seed: params.seed,
             threads,
             sides: dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect(),
