@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use clay_core::npz;
 use clay_export::{ExportOptions, Format, State, encode_mesh, export, mesh};
 
 #[derive(Args)]
@@ -24,10 +23,12 @@ pub struct ExportArgs {
     /// Threshold T: centres a picture's colour ramp and sets the default level.
     #[arg(long, default_value_t = 100)]
     threshold: u32,
+    #[command(flatten)]
+    limit: crate::LimitArgs,
 }
 
 pub fn run(a: ExportArgs) -> Result<()> {
-    let file = npz::load(&a.input)?;
+    let file = a.limit.load(&a.input)?;
     // A file that records its tools' shapes comes back as a scene, so that
     // an npz export keeps them; otherwise its `tool` array marks the tools.
     let scene = if file.tool_shapes.is_some() { Some(file.clone().into_scene()?) } else { None };

@@ -401,6 +401,10 @@ fn hostile_state_files_are_refused_before_they_are_read() {
         clay(&["stabilize", "--in", hostile, "--out", out.to_str().unwrap(), "--rule", "sorted", "--threshold", "1"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("`mass`"), "{}", stderr(&o));
+    let stl = dir.path().join("x.stl");
+    let o = clay(&["export", hostile, "--format", "stl", "--out", stl.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("`mass`"), "{}", stderr(&o));
 }
 
 #[test]
