@@ -344,30 +344,9 @@ async fn grpc_web_from_another_origin_needs_an_allowed_origin() {
 /// The real binary: serves, answers health, drains and exits 0 on SIGTERM.
 #[tokio::test]
 async fn clayd_drains_and_exits_on_sigterm() {
-    use std::process::Stdio;
-    use tokio::io::{AsyncBufReadExt, BufReader};
     use tonic_health::pb::HealthCheckRequest;
     use tonic_health::pb::health_client::HealthClient;
-    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
-        .args(["--addr", "127.0.0.1:0", "--drain-seconds", "5", "--ephemeral"])
-        .env("CLAYD_LOG", "info")
-        .env("NO_COLOR", "1")
-        .stdout(Stdio::piped())
-        .kill_on_drop(true)
-        .spawn()
-        .unwrap();
-    let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
-    let addr = loop {
-        let line = tokio::time::timeout(std::time::Duration::from_secs(20), lines.next_line())
-            .await
-            .unwrap()
-            .unwrap()
-            .expect("clayd logs its address");
-        if let Some(rest) = line.split("addr=").nth(1) {
-            break rest.split_whitespace().next().unwrap().trim_matches(|c: char| !c.is_ascii_graphic()).to_string();
-        }
-    };
-    let addr: String = addr.chars().filter(|c| c.is_ascii_digit() || *c == '.' || *c == ':').collect();
+    let crate::Clayd { mut child, addr } = crate::Clayd::spawn(&["--drain-seconds", "5"]).await;
     let channel = tonic::transport::Channel::from_shared(format!("http://{addr}")).unwrap().connect().await.unwrap();
     let status = HealthClient::new(channel)
         .check(HealthCheckRequest { service: String::new() })
