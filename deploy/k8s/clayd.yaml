@@ -31,6 +31,11 @@ spec:
             - { name: CLAYD_MAX_SESSIONS, value: "64" }
             - { name: CLAYD_MAX_THREADS_PER_SESSION, value: "4" }
             - { name: CLAYD_DRAIN_SECONDS, value: "20" }
+            # Sessions are stored here (operation log, snapshots) and come
+            # back when the container restarts. An emptyDir outlives a
+            # crash of the container, not the pod: surviving the loss of a
+            # pod needs the replicated log (issue 11) or a PersistentVolume.
+            - { name: CLAYD_DATA_DIR, value: /var/lib/clayd }
           resources:
             requests: { cpu: "2", memory: 2Gi }
             limits: { cpu: "4", memory: 8Gi }
@@ -42,10 +47,15 @@ spec:
             grpc: { port: 50051 }
             periodSeconds: 10
             failureThreshold: 3
+          volumeMounts:
+            - { name: sessions, mountPath: /var/lib/clayd }
           securityContext:
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true
             capabilities: { drop: [ALL] }
+      volumes:
+        - name: sessions
+          emptyDir: {}
 ---
 apiVersion: v1
 kind: Service
