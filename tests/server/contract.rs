@@ -17,21 +17,8 @@ use crate::{
     TestServer, apply, authed, box_shape, command, create, empty, export, info, params, point, same_state, scenario,
 };
 
-fn pb_rule(r: Rule) -> pb::Rule {
-    match r {
-        Rule::Arata => pb::Rule::Arata,
-        Rule::Bingham => pb::Rule::Bingham,
-        Rule::Sorted => pb::Rule::Sorted,
-        Rule::Prorata => pb::Rule::Prorata,
-    }
-}
-
 fn unit(session: &str, id: u64, tool: u8, d: clay_core::Direction, settle: u64) -> pb::ToolCommand {
-    let axis = match d.axis {
-        clay_core::tool::Axis::X => pb::Axis::X,
-        clay_core::tool::Axis::Y => pb::Axis::Y,
-        clay_core::tool::Axis::Z => pb::Axis::Z,
-    };
+    let axis = clay_server::convert::axis_to_pb(d.axis);
     command(
         session,
         id,
@@ -60,8 +47,14 @@ async fn scenarios_pressed_through_the_server_pass_through_clay_scenarios_states
             cfg.size = size;
             let report = run_scenario(&cfg, &mut Sequential, |_, _| {}).unwrap();
             let moves = setup(&cfg).unwrap().moves;
-            let s =
-                create(&mut c, params(pb_rule(rule), 100), threads, scenario(kind.name(), size as u32)).await.unwrap();
+            let s = create(
+                &mut c,
+                params(clay_server::convert::rule_to_pb(rule), 100),
+                threads,
+                scenario(kind.name(), size as u32),
+            )
+            .await
+            .unwrap();
             let first = s.info.clone().unwrap();
             assert_eq!((first.step, first.state), (0, pb::SessionState::Stable as i32), "{kind:?} at rest at step 0");
             let mut step = 0;
