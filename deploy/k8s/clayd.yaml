@@ -1,6 +1,7 @@
 # clayd on Kubernetes: a Deployment with gRPC health probes, a headless
-# Service for the replicas, and an Envoy front that keeps each session on one
-# replica (see deploy/README.md).
+# Service for the replicas, sessions kept in NATS JetStream (k8s/nats.yaml)
+# so that any replica can take a session over, and an Envoy front that
+# hashes on the session id (see deploy/README.md).
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -31,11 +32,19 @@ spec:
             - { name: CLAYD_MAX_SESSIONS, value: "64" }
             - { name: CLAYD_MAX_THREADS_PER_SESSION, value: "4" }
             - { name: CLAYD_DRAIN_SECONDS, value: "20" }
-            # Sessions are stored here (operation log, snapshots) and come
-            # back when the container restarts. An emptyDir outlives a
-            # crash of the container, not the pod: surviving the loss of a
-            # pod needs the replicated log (issue 11) or a PersistentVolume.
-            - { name: CLAYD_DATA_DIR, value: /var/lib/clayd }
+            # Sessions live in JetStream (k8s/nats.yaml), replicated 3 ways:
+            # when a replica dies or drains, the next call for one of its
+            # sessions takes it over on another replica.
+            - name: CLAYD_STORE
+              value: nats://nats-0.nats:4222,nats://nats-1.nats:4222,nats://nats-2.nats:4222
+            - { name: CLAYD_STORE_REPLICAS, value: "3" }
+            # A dead replica's sessions move after this long.
+            - { name: CLAYD_LEASE_MS, value: "3000" }
+            # What other replicas tell clients (`x-clay-holder`) while this
+            # pod holds a session.
+            - name: POD_IP
+              valueFrom: { fieldRef: { fieldPath: status.podIP } }
+            - { name: CLAYD_ADVERTISE_ADDR, value: "$(POD_IP):50051" }
           resources:
             requests: { cpu: "2", memory: 2Gi }
             limits: { cpu: "4", memory: 8Gi }
@@ -47,15 +56,10 @@ spec:
             grpc: { port: 50051 }
             periodSeconds: 10
             failureThreshold: 3
-          volumeMounts:
-            - { name: sessions, mountPath: /var/lib/clayd }
           securityContext:
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true
             capabilities: { drop: [ALL] }
-      volumes:
-        - name: sessions
-          emptyDir: {}
 ---
 apiVersion: v1
 kind: Service

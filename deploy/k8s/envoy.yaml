@@ -1,7 +1,10 @@
 # Envoy in front of the clayd replicas: consistent hashing (ring hash) on the
-# `x-clay-session` header keeps every RPC of a session on the replica that
-# holds it. The client picks that header's value before CreateSession and
-# sends it on every call of the session (deploy/README.md).
+# `x-clay-session` header — the session id (any random string on
+# CreateSession) — sends every RPC of a session to the same replica, so a
+# session stays where it runs. When that replica dies or drains, the ring
+# moves the key to another replica, which takes the session over from
+# JetStream. A refusal naming the holder (UNAVAILABLE with `x-clay-holder`:
+# the session was not touched) is retried on another host (deploy/README.md).
 static_resources:
   listeners:
     - name: grpc
@@ -24,6 +27,20 @@ static_resources:
                             timeout: 0s   # streams are long-lived
                             hash_policy:
                               - header: { header_name: x-clay-session }
+                            retry_policy:
+                              # Only refusals that say nothing was applied:
+                              # the replica named another holder.
+                              retry_on: retriable-headers
+                              retriable_headers:
+                                - { name: x-clay-holder, present_match: true }
+                              num_retries: 3
+                              per_try_timeout: 10s
+                              retry_back_off: { base_interval: 0.25s, max_interval: 2s }
+                              retry_host_predicate:
+                                - name: envoy.retry_host_predicates.previous_hosts
+                                  typed_config:
+                                    "@type": type.googleapis.com/envoy.extensions.retry.host.previous_hosts.v3.PreviousHostsPredicate
+                              host_selection_retry_max_attempts: 3
                 http_filters:
                   - name: envoy.filters.http.grpc_web
                     typed_config: { "@type": type.googleapis.com/envoy.extensions.filters.http.grpc_web.v3.GrpcWeb }

@@ -1,0 +1,711 @@
+//! The replicated store: sessions kept in NATS JetStream, so that any
+//! replica can take a session over (`clayd --store nats://HOST:PORT`).
+//!
+//! Layout (all file-backed, replicated `--store-replicas` ways):
+//! - stream `CLAY_OPS`, subject `clay.ops.<id>` per session: the operation
+//!   log. One message per append (a batch is cut into messages of at most
+//!   [`MAX_MESSAGE`] bytes), each published with a message id
+//!   (`<id>.<writer instance>.<expected>`, so a retried publish is
+//!   deduplicated, and only the writer's own retry is) and with
+//!   the subject's last sequence it expects (the fence: a replica that lost
+//!   the session cannot append). A message is an [`Record`]: operations,
+//!   an undo mark, or the claim a replica writes when it takes a session
+//!   over (which moves the subject on, fencing the former holder).
+//! - key-value bucket `clay-sessions`, key `<id>`: the session's [`Meta`]
+//!   (its record with the token hashes, the newest snapshot's reference).
+//!   Updated with compare-and-set on its revision.
+//! - object store `clay-snapshots`, object `<id>/<seq>-<stream seq>`: state
+//!   files (`clay_core::npz`), each the state right after operation `seq`.
+//! - key-value bucket `clay-leases` (see `ownership`): who steps a session.
+//!
+//! Invariants:
+//! - An append returns only once JetStream acknowledged every message of
+//!   it (stored on a majority of the stream's replicas; `sync_interval:
+//!   always` on the servers makes that an fsync).
+//! - A snapshot's object is stored before the reference to it; the log
+//!   before the message holding its operation is purged only after the
+//!   reference is stored. So loading (the reference, its object, the
+//!   subject from the reference's stream sequence on) always finds what it
+//!   needs.
+//! - A session's messages are appended only by the holder of its lease, at
+//!   the position the holder last wrote or read; anything else is refused
+//!   by JetStream (wrong last sequence) and the session is dropped here.
+//!
+//! Every method blocks its caller (the session's actor thread) and runs
+//! its I/O on the store's own tokio runtime.
+
+use std::collections::HashMap;
+use std::future::Future;
+use std::sync::Arc;
+use std::time::Duration;
+
+use async_nats::jetstream::{self, kv, object_store, stream};
+use bytes::Bytes;
+use clay_core::Scene;
+use parking_lot::Mutex;
+use serde::{Deserialize, Serialize};
+use tokio::io::AsyncReadExt;
+
+use crate::error::ServiceError;
+use crate::ownership::{LEASE_BUCKET, Leases, TakeError};
+use crate::session::RunState;
+use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot};
+
+pub const STREAM: &str = "CLAY_OPS";
+pub const META_BUCKET: &str = "clay-sessions";
+pub const SNAPSHOT_BUCKET: &str = "clay-snapshots";
+/// Largest log message (NATS's default `max_payload` is 1 MiB).
+pub const MAX_MESSAGE: usize = 512 << 10;
+/// The format of log messages and metadata.
+const FORMAT: u8 = 1;
+
+/// How to reach and lay out the store.
+#[derive(Clone, Debug)]
+pub struct JetStreamConfig {
+    /// `nats://HOST:PORT` (several separated by commas).
+    pub url: String,
+    /// Where this replica serves: what the holder metadata names.
+    pub advertise: String,
+    /// A lease lives this long without renewal.
+    pub lease_ttl: Duration,
+    /// Replicas of the stream and buckets (1 for a single NATS server).
+    pub replicas: usize,
+    /// How long one publish waits for JetStream's acknowledgement.
+    pub ack_timeout: Duration,
+}
+
+fn failed(e: impl std::fmt::Display) -> StoreError {
+    StoreError::Failed(format!("NATS: {e}"))
+}
+
+fn subject(id: &str) -> String {
+    format!("clay.ops.{id}")
+}
+
+/// A snapshot's reference.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct SnapshotRef {
+    pub seq: u64,
+    pub step: u64,
+    pub object: String,
+    /// The log is read from this stream sequence on (the message holding
+    /// operation `seq`; 0 for the initial state).
+    pub from: u64,
+}
+
+/// What the `clay-sessions` bucket keeps per session.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Meta {
+    pub format: u8,
+    pub record: SessionRecord,
+    /// The kept snapshots, oldest (the base) first. One of an operation
+    /// that a later append replaced (after an undo) is ignored on load.
+    pub snapshots: Vec<SnapshotRef>,
+}
+
+/// One message of a session's subject.
+#[derive(Debug)]
+pub enum Record {
+    /// Operations with consecutive seqs.
+    Ops(Vec<LogEntry>),
+    /// Entries from this seq on are undone (`None`: none).
+    Undone(Option<u64>),
+    /// A replica took the session over (its instance), moving the subject on.
+    Claim(String),
+}
+
+fn put_u64(out: &mut Vec<u8>, v: u64) {
+    out.extend_from_slice(&v.to_le_bytes());
+}
+
+struct Reader<'a>(&'a [u8]);
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+        if self.0.len() < n {
+            return Err("truncated".into());
+        }
+        let (a, b) = self.0.split_at(n);
+        self.0 = b;
+        Ok(a)
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
+}
+
+fn encode_entry(out: &mut Vec<u8>, e: &LogEntry) {
+    use prost::Message;
+    put_u64(out, e.seq);
+    put_u64(out, e.step);
+    put_u64(out, e.landed.run_steps);
+    let state = match e.landed.state {
+        RunState::Running => 0,
+        RunState::Stable => 1,
+        RunState::Capped => 2,
+    };
+    out.push(u8::from(e.landed.quiet) | (state << 1));
+    let op = crate::convert::operation_to_pb(&e.op).encode_to_vec();
+    put_u64(out, op.len() as u64);
+    out.extend_from_slice(&op);
+}
+
+fn decode_entry(r: &mut Reader) -> Result<LogEntry, String> {
+    use prost::Message;
+    let seq = r.u64()?;
+    let step = r.u64()?;
+    let run_steps = r.u64()?;
+    let flags = r.u8()?;
+    let state = match flags >> 1 {
+        0 => RunState::Running,
+        1 => RunState::Stable,
+        2 => RunState::Capped,
+        n => return Err(format!("entry {seq}: run state {n} is not one")),
+    };
+    let landed = Landed { state, run_steps, quiet: flags & 1 == 1 };
+    let len = r.u64()? as usize;
+    let cmd = clay_proto::v1::ToolCommand::decode(r.take(len)?).map_err(|e| format!("entry {seq}: {e}"))?;
+    let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("entry {seq}: {e}"))?;
+    Ok(LogEntry { seq, step, op, landed })
+}
+
+impl Record {
+    pub fn encode(&self) -> Vec<u8> {
+        let mut out = vec![FORMAT];
+        match self {
+            Record::Ops(entries) => {
+                out.push(1);
+                put_u64(&mut out, entries.len() as u64);
+                for e in entries {
+                    encode_entry(&mut out, e);
+                }
+            }
+            Record::Undone(from) => {
+                out.push(2);
+                put_u64(&mut out, from.map_or(0, |f| f));
+            }
+            Record::Claim(instance) => {
+                out.push(3);
+                out.extend_from_slice(instance.as_bytes());
+            }
+        }
+        out
+    }
+
+    pub fn decode(bytes: &[u8]) -> Result<Record, String> {
+        let mut r = Reader(bytes);
+        let format = r.u8()?;
+        if format > FORMAT {
+            return Err(format!("log format {format} is newer than this clayd's ({FORMAT})"));
+        }
+        match r.u8()? {
+            1 => {
+                let n = r.u64()?;
+                let mut entries = Vec::new();
+                for _ in 0..n {
+                    entries.push(decode_entry(&mut r)?);
+                }
+                Ok(Record::Ops(entries))
+            }
+            2 => Ok(Record::Undone(Some(r.u64()?).filter(|&f| f > 0))),
+            3 => Ok(Record::Claim(String::from_utf8_lossy(r.0).into_owned())),
+            k => Err(format!("unknown log record kind {k}")),
+        }
+    }
+}
+
+/// What this replica knows of a session it holds.
+struct Held {
+    meta: Meta,
+    meta_revision: u64,
+    /// The subject's last stream sequence, as this replica wrote or read it.
+    last: u64,
+    /// Messages of operations since the base snapshot: (stream seq, first
+    /// op seq, last op seq), to find the message holding a snapshot's
+    /// operation.
+    recent: Vec<(u64, u64, u64)>,
+    /// The undo mark as this replica last wrote or read it.
+    undone: Option<u64>,
+}
+
+/// The JetStream store.
+pub struct JetStreamStore {
+    /// `None` only while dropping (a runtime is shut down in the background).
+    runtime: Option<tokio::runtime::Runtime>,
+    js: jetstream::Context,
+    stream: stream::Stream,
+    meta: kv::Store,
+    snapshots: object_store::ObjectStore,
+    leases: Arc<Leases>,
+    held: Mutex<HashMap<String, Held>>,
+    config: JetStreamConfig,
+}
+
+impl Drop for JetStreamStore {
+    fn drop(&mut self) {
+        if let Some(rt) = self.runtime.take() {
+            rt.shutdown_background();
+        }
+    }
+}
+
+impl std::fmt::Debug for JetStreamStore {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("JetStreamStore").field("url", &self.config.url).finish()
+    }
+}
+
+impl JetStreamStore {
+    /// Connects, and creates the stream and buckets if they are missing.
+    /// NATS must be reachable now; later outages are ridden out (commands
+    /// get UNAVAILABLE meanwhile).
+    pub fn connect(config: JetStreamConfig) -> Result<JetStreamStore, StoreError> {
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .thread_name("clayd-nats")
+            .enable_all()
+            .build()
+            .map_err(|e| StoreError::Unusable(format!("the store's runtime: {e}")))?;
+        let unusable = |e: &dyn std::fmt::Display| StoreError::Unusable(format!("{}: {e}", config.url));
+        let c = config.clone();
+        let (js, stream, meta, snapshots, leases) = runtime
+            .block_on(async move {
+                let client = async_nats::ConnectOptions::new()
+                    .name(format!("clayd {}", c.advertise))
+                    .connection_timeout(Duration::from_secs(5))
+                    .reconnect_delay_callback(|n| Duration::from_millis((100 * n as u64).min(1000)))
+                    .max_reconnects(None)
+                    .connect(c.url.as_str())
+                    .await
+                    .map_err(|e| format!("cannot connect: {e}"))?;
+                let js = jetstream::ContextBuilder::new().timeout(c.ack_timeout).build(client);
+                let stream = js
+                    .get_or_create_stream(stream::Config {
+                        name: STREAM.into(),
+                        subjects: vec!["clay.ops.*".into()],
+                        storage: stream::StorageType::File,
+                        num_replicas: c.replicas,
+                        duplicate_window: Duration::from_secs(120),
+                        ..Default::default()
+                    })
+                    .await
+                    .map_err(|e| format!("stream {STREAM}: {e}"))?;
+                let bucket = |name: &str, max_age: Duration| kv::Config {
+                    bucket: name.into(),
+                    history: 1,
+                    max_age,
+                    storage: stream::StorageType::File,
+                    num_replicas: c.replicas,
+                    ..Default::default()
+                };
+                let meta = match js.get_key_value(META_BUCKET).await {
+                    Ok(kv) => kv,
+                    Err(_) => js
+                        .create_key_value(bucket(META_BUCKET, Duration::ZERO))
+                        .await
+                        .map_err(|e| format!("bucket {META_BUCKET}: {e}"))?,
+                };
+                let lease_kv = match js.get_key_value(LEASE_BUCKET).await {
+                    Ok(kv) => kv,
+                    Err(_) => js
+                        .create_key_value(bucket(LEASE_BUCKET, c.lease_ttl))
+                        .await
+                        .map_err(|e| format!("bucket {LEASE_BUCKET}: {e}"))?,
+                };
+                let snapshots = match js.get_object_store(SNAPSHOT_BUCKET).await {
+                    Ok(o) => o,
+                    Err(_) => js
+                        .create_object_store(object_store::Config {
+                            bucket: SNAPSHOT_BUCKET.into(),
+                            storage: stream::StorageType::File,
+                            num_replicas: c.replicas,
+                            ..Default::default()
+                        })
+                        .await
+                        .map_err(|e| format!("object store {SNAPSHOT_BUCKET}: {e}"))?,
+                };
+                let leases = Arc::new(Leases::new(lease_kv, c.advertise.clone(), c.lease_ttl));
+                Ok::<_, String>((js, stream, meta, snapshots, leases))
+            })
+            .map_err(|e| unusable(&e))?;
+        let renewing = Arc::downgrade(&leases);
+        let every = config.lease_ttl / 4;
+        runtime.spawn(async move {
+            let mut tick = tokio::time::interval(every);
+            tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+            loop {
+                tick.tick().await;
+                let Some(leases) = renewing.upgrade() else { return };
+                leases.renew_all().await;
+            }
+        });
+        Ok(JetStreamStore {
+            runtime: Some(runtime),
+            js,
+            stream,
+            meta,
+            snapshots,
+            leases,
+            held: Mutex::default(),
+            config,
+        })
+    }
+
+    pub fn url(&self) -> &str {
+        &self.config.url
+    }
+
+    pub fn leases(&self) -> &Leases {
+        &self.leases
+    }
+
+    /// Runs `f` on the store's runtime and waits for it: callable from any
+    /// thread, including (inside `block_in_place`) the server's runtime.
+    fn block<T: Send + 'static>(&self, f: impl Future<Output = T> + Send + 'static) -> T {
+        let (tx, rx) = std::sync::mpsc::sync_channel(1);
+        self.runtime.as_ref().expect("the runtime lives until drop").spawn(async move {
+            let _ = tx.send(f.await);
+        });
+        rx.recv().expect("the store's runtime finishes what it started")
+    }
+
+    /// Publishes `record` on `id`'s subject expecting `last` there; the new
+    /// last sequence. A retry after a lost acknowledgement is deduplicated
+    /// by the message id. `Ok(Err(()))`: fenced (the subject moved on).
+    async fn publish(
+        js: &jetstream::Context,
+        writer: &str,
+        id: &str,
+        last: u64,
+        payload: Bytes,
+        attempts: usize,
+    ) -> Result<Result<u64, ()>, StoreError> {
+        let mut why = String::new();
+        for _ in 0..attempts.max(1) {
+            let msg = jetstream::message::PublishMessage::build()
+                .payload(payload.clone())
+                .message_id(format!("{id}.{writer}.{last}"))
+                .expected_last_subject_sequence(last);
+            let sent = match js.send_publish(subject(id), msg).await {
+                Ok(ack) => ack.await,
+                Err(e) => Err(e),
+            };
+            match sent {
+                Ok(ack) => return Ok(Ok(ack.sequence)),
+                Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => return Ok(Err(())),
+                Err(e) => why = e.to_string(),
+            }
+        }
+        Err(failed(why))
+    }
+
+    /// Takes `id` over: its lease, then its metadata, newest snapshot and
+    /// the log after it, then a claim on its subject so that a former
+    /// holder can no longer append. The session as the actor recovers it.
+    pub fn take_over(&self, id: &str) -> Result<StoredSession, ServiceError> {
+        let (leases, meta) = (self.leases.clone(), self.meta.clone());
+        let key = id.to_string();
+        self.block(async move {
+            // An unknown id costs one read, not a lease.
+            match meta.entry(&key).await {
+                Ok(Some(e)) if e.operation == kv::Operation::Put => {}
+                Ok(_) => return Err(ServiceError::NotFound(key)),
+                Err(e) => return Err(failed(e).into()),
+            }
+            leases.take(&key).await.map_err(ServiceError::from)
+        })?;
+        match self.load_held(id) {
+            Ok(s) => Ok(s),
+            Err(e) => {
+                let (leases, key) = (self.leases.clone(), id.to_string());
+                self.block(async move { leases.release(&key).await });
+                Err(e)
+            }
+        }
+    }
+
+    fn load_held(&self, id: &str) -> Result<StoredSession, ServiceError> {
+        let (meta_kv, stream, js, snapshots) =
+            (self.meta.clone(), self.stream.clone(), self.js.clone(), self.snapshots.clone());
+        let instance = self.leases.instance().to_string();
+        let key = id.to_string();
+        let loaded = self.block(async move {
+            let entry = meta_kv.entry(&key).await.map_err(failed)?;
+            let Some(entry) = entry.filter(|e| e.operation == kv::Operation::Put) else {
+                return Ok(Err(ServiceError::NotFound(key)));
+            };
+            let meta: Meta =
+                serde_json::from_slice(&entry.value).map_err(|e| failed(format!("`{key}`'s metadata: {e}")))?;
+            let base = meta.snapshots.first().ok_or_else(|| failed(format!("`{key}` has no snapshot")))?;
+            // The subject from the base snapshot's message on, read at the
+            // stream's leader.
+            let mut records = Vec::new();
+            let mut last = 0;
+            let mut from = base.from.max(1);
+            loop {
+                let m = stream.raw_message_builder().sequence(from).next_by_subject(subject(&key)).send().await;
+                match m {
+                    Ok(m) => {
+                        last = m.sequence;
+                        from = m.sequence + 1;
+                        records.push((m.sequence, Record::decode(&m.payload).map_err(failed)?));
+                    }
+                    Err(e) if e.kind() == stream::RawMessageErrorKind::NoMessageFound => break,
+                    Err(e) => return Err(failed(e)),
+                }
+            }
+            let mut objects = HashMap::new();
+            for r in &meta.snapshots {
+                let mut object = snapshots.get(&r.object).await.map_err(failed)?;
+                let mut bytes = Vec::new();
+                object.read_to_end(&mut bytes).await.map_err(failed)?;
+                objects.insert(r.object.clone(), bytes);
+            }
+            // The claim moves the subject on: a former holder is fenced.
+            let claim: Bytes = Record::Claim(instance.clone()).encode().into();
+            let Ok(claimed) = Self::publish(&js, &instance, &key, last, claim, 3).await? else {
+                return Ok(Err(ServiceError::Held { holder: "another replica (it wrote meanwhile)".into() }));
+            };
+            Ok(Ok((meta, entry.revision, objects, records, claimed)))
+        });
+        let (mut meta, meta_revision, mut objects, records, claimed) = loaded.map_err(ServiceError::from)??;
+        let base_seq = meta.snapshots[0].seq;
+        // Replay the records: an append at seq s replaces what was logged
+        // from s on and clears the undo mark; a snapshot of an operation so
+        // replaced belongs to a discarded branch.
+        let mut log: Vec<LogEntry> = Vec::new();
+        let mut recent = Vec::new();
+        let mut undone = None;
+        for (stream_seq, r) in records {
+            match r {
+                Record::Ops(entries) => {
+                    let (Some(first), Some(lastop)) = (entries.first(), entries.last()) else { continue };
+                    let (a, b) = (first.seq, lastop.seq);
+                    recent.push((stream_seq, a, b));
+                    log.retain(|e| e.seq < a);
+                    log.extend(entries.into_iter().filter(|e| e.seq > base_seq));
+                    undone = None;
+                    meta.snapshots.retain(|r| r.seq == base_seq || r.seq < a || r.from >= stream_seq);
+                }
+                Record::Undone(from) => undone = from,
+                Record::Claim(_) => {}
+            }
+        }
+        if let Some(gap) = log.iter().zip(base_seq + 1..).find(|(e, seq)| e.seq != *seq) {
+            return Err(ServiceError::Internal(format!(
+                "the log of `{id}` misses operation {} (it goes on at {})",
+                gap.1, gap.0.seq
+            )));
+        }
+        let cells = meta.record.sides.iter().map(|&s| s as usize).product::<usize>();
+        let mut scene = |r: &SnapshotRef| -> Result<StoredSnapshot, ServiceError> {
+            let bytes = objects.remove(&r.object).unwrap_or_default();
+            let scene = clay_core::npz::from_bytes_limited(&bytes, cells.max(1))
+                .and_then(|f| f.into_scene())
+                .map_err(|e| ServiceError::Internal(format!("snapshot {}: {e}", r.object)))?;
+            Ok(StoredSnapshot { seq: r.seq, step: r.step, scene })
+        };
+        let base = scene(&meta.snapshots[0])?;
+        let latest = match meta.snapshots[1..].iter().rev().find(|r| undone.is_none_or(|u| r.seq < u)) {
+            Some(r) => Some(scene(r)?),
+            None => None,
+        };
+        let stored = StoredSession { record: meta.record.clone(), base, latest, log, undone_from: undone };
+        tracing::info!(session = %id, base = base_seq, log = stored.log.len(), "session taken over");
+        self.held.lock().insert(id.to_string(), Held { meta, meta_revision, last: claimed, recent, undone });
+        Ok(stored)
+    }
+
+    /// Releases every lease this replica holds (the sessions have stopped).
+    pub fn release_all(&self) {
+        let leases = self.leases.clone();
+        self.block(async move {
+            for id in leases.ids() {
+                leases.release(&id).await;
+            }
+        });
+        self.held.lock().clear();
+    }
+
+    /// The outcome of a publish on `id`'s subject: its sequence, or the
+    /// session dropped (fenced, or whether it landed is unknown, so that it
+    /// is reloaded from the log before it is served again).
+    fn published(&self, id: &str, outcome: Result<Result<u64, ()>, StoreError>) -> Result<u64, StoreError> {
+        let e = match outcome {
+            Ok(Ok(seq)) => return Ok(seq),
+            Ok(Err(())) => {
+                tracing::warn!(session = %id, "append fenced: another replica took the session over");
+                StoreError::Failed(format!("session `{id}` was taken over by another replica; this one dropped it"))
+            }
+            Err(e) => e,
+        };
+        self.leases.lose(id);
+        self.held.lock().remove(id);
+        Err(e)
+    }
+
+    fn not_held(id: &str) -> StoreError {
+        StoreError::Failed(format!("session `{id}` is no longer held by this replica"))
+    }
+}
+
+impl Store for JetStreamStore {
+    fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
+        let id = record.id.clone();
+        let bytes = clay_core::npz::scene_to_bytes(initial).map_err(failed)?;
+        let object = format!("{id}/0-0");
+        let meta = Meta {
+            format: FORMAT,
+            record: record.clone(),
+            snapshots: vec![SnapshotRef { seq: 0, step, object: object.clone(), from: 0 }],
+        };
+        let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
+        let (leases, snapshots, meta_kv) = (self.leases.clone(), self.snapshots.clone(), self.meta.clone());
+        let (key, name) = (id.clone(), object);
+        let revision = self.block(async move {
+            leases.take(&key).await.map_err(|e| match e {
+                TakeError::Held(h) => StoreError::Failed(format!("session id `{key}` is taken (by {h})")),
+                TakeError::Store(e) => e,
+            })?;
+            snapshots.put(name.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
+            meta_kv.create(&key, json).await.map_err(failed)
+        })?;
+        self.held.lock().insert(id, Held { meta, meta_revision: revision, last: 0, recent: Vec::new(), undone: None });
+        Ok(())
+    }
+
+    fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
+        if entries.is_empty() {
+            return Ok(());
+        }
+        if !self.leases.holds(id) {
+            return Err(Self::not_held(id));
+        }
+        let mut last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
+        // Messages of at most MAX_MESSAGE bytes, in order.
+        let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
+        let mut part: Vec<LogEntry> = Vec::new();
+        let mut size = 0;
+        let flush = |part: &mut Vec<LogEntry>, chunks: &mut Vec<(u64, u64, Vec<u8>)>| {
+            if let (Some(a), Some(b)) = (part.first(), part.last()) {
+                let (a, b) = (a.seq, b.seq);
+                chunks.push((a, b, Record::Ops(std::mem::take(part)).encode()));
+            }
+        };
+        for e in entries {
+            let mut one = Vec::new();
+            encode_entry(&mut one, &e);
+            if size + one.len() > MAX_MESSAGE && !part.is_empty() {
+                flush(&mut part, &mut chunks);
+                size = 0;
+            }
+            size += one.len();
+            part.push(e);
+        }
+        flush(&mut part, &mut chunks);
+        for (first, lastop, payload) in chunks {
+            let (js, writer) = (self.js.clone(), self.leases.instance().to_string());
+            let key = id.to_string();
+            let published = self.block(async move { Self::publish(&js, &writer, &key, last, payload.into(), 3).await });
+            let seq = self.published(id, published)?;
+            last = seq;
+            if let Some(h) = self.held.lock().get_mut(id) {
+                h.last = seq;
+                h.recent.retain(|r| r.1 < first);
+                h.recent.push((seq, first, lastop));
+                // What an undo left to redo is gone, with its snapshots.
+                let base = h.meta.snapshots[0].seq;
+                h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
+                h.undone = None;
+            }
+        }
+        Ok(())
+    }
+
+    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
+        let (mut meta, revision, from) = {
+            let held = self.held.lock();
+            let h = held.get(id).ok_or_else(|| Self::not_held(id))?;
+            let from =
+                h.recent.iter().rev().find(|(_, a, b)| (*a..=*b).contains(&seq)).map(|r| r.0).ok_or_else(|| {
+                    StoreError::Failed(format!("operation {seq} of `{id}` is not in this replica's log"))
+                })?;
+            (h.meta.clone(), h.meta_revision, from)
+        };
+        let bytes = clay_core::npz::scene_to_bytes(scene).map_err(failed)?;
+        let object = format!("{id}/{seq}-{from}");
+        meta.snapshots.retain(|r| r.seq != seq);
+        meta.snapshots.push(SnapshotRef { seq, step, object: object.clone(), from });
+        meta.snapshots.sort_by_key(|r| r.seq);
+        // The base: the newest snapshot that replays operation `keep_from`
+        // on; older snapshots and the log before its message may go.
+        let floor = meta.snapshots.iter().rposition(|r| r.seq <= keep_from.saturating_sub(1).min(seq)).unwrap_or(0);
+        let dropped: Vec<String> = meta.snapshots.drain(..floor).map(|r| r.object).collect();
+        let purge_before = meta.snapshots[0].from;
+        let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
+        let (snapshots, meta_kv, stream) = (self.snapshots.clone(), self.meta.clone(), self.stream.clone());
+        let key = id.to_string();
+        let new_revision = self.block(async move {
+            snapshots.put(object.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
+            let revision = meta_kv.update(&key, json, revision).await.map_err(failed)?;
+            if purge_before > 1
+                && let Err(e) = stream.purge().filter(subject(&key)).sequence(purge_before).await
+            {
+                tracing::debug!(session = %key, error = %e, "purging the old log failed");
+            }
+            for old in dropped {
+                if let Err(e) = snapshots.delete(&old).await {
+                    tracing::debug!(session = %key, error = %e, "deleting an old snapshot failed");
+                }
+            }
+            Ok::<_, StoreError>(revision)
+        })?;
+        if let Some(h) = self.held.lock().get_mut(id) {
+            h.meta = meta;
+            h.meta_revision = new_revision;
+            h.recent.retain(|r| r.0 >= purge_before);
+        }
+        Ok(())
+    }
+
+    fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
+        if !self.leases.holds(id) {
+            return Err(Self::not_held(id));
+        }
+        let last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
+        let (js, writer) = (self.js.clone(), self.leases.instance().to_string());
+        let key = id.to_string();
+        let payload: Bytes = Record::Undone(from).encode().into();
+        let published = self.block(async move { Self::publish(&js, &writer, &key, last, payload, 3).await });
+        self.published(id, published)?;
+        if let Some(h) = self.held.lock().get_mut(id) {
+            h.undone = from;
+        }
+        Ok(())
+    }
+
+    fn delete(&self, id: &str) -> Result<(), StoreError> {
+        let held = self.held.lock().remove(id);
+        let (snapshots, meta_kv, stream, leases) =
+            (self.snapshots.clone(), self.meta.clone(), self.stream.clone(), self.leases.clone());
+        let key = id.to_string();
+        self.block(async move {
+            stream.purge().filter(subject(&key)).await.map_err(failed)?;
+            for r in held.map(|h| h.meta.snapshots).unwrap_or_default() {
+                let _ = snapshots.delete(&r.object).await;
+            }
+            meta_kv.purge(&key).await.map_err(failed)?;
+            leases.release(&key).await;
+            Ok(())
+        })
+    }
+
+    /// Sessions are not loaded at start: each is taken over by the first
+    /// replica that gets a call for it ([`JetStreamStore::take_over`]).
+    fn load(&self) -> Result<Vec<crate::store::Loaded>, StoreError> {
+        Ok(Vec::new())
+    }
+}

@@ -1,0 +1,284 @@
+//! Who steps a session when several replicas share one JetStream store: a
+//! lease per session in a key-value bucket, renewed while it is held.
+//!
+//! - **The lease.** Key `<session id>` of the bucket `clay-leases`, whose
+//!   entries age out after the lease's time to live (the bucket's `max_age`,
+//!   enforced by the NATS server, so no two replicas' clocks are compared).
+//!   Its value names the holder (the address clients should retry at) and
+//!   the holding process (a random instance id). Taking a lease is a
+//!   create (only if absent or expired); renewing it is an update with the
+//!   last revision (a compare-and-set); releasing it deletes it, with the
+//!   revision too.
+//! - **Held, locally.** A replica counts a lease as held only while its last
+//!   renewal began less than three quarters of the time to live ago (on the
+//!   monotonic clock, which also runs while the process is stopped): past
+//!   that, another replica may have taken it, and the local copy of the
+//!   session is not to be served.
+//! - **The last word.** A lease can be lost while a replica does not know it
+//!   (paused, partitioned): every append names the subject's sequence it
+//!   expects (see `jetstream`), and a replica that takes a session over
+//!   writes to the subject first, so a former holder's next append is
+//!   refused by JetStream itself. A refused append drops the session here.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use async_nats::jetstream::kv;
+use parking_lot::Mutex;
+use serde::{Deserialize, Serialize};
+
+use crate::error::ServiceError;
+use crate::jetstream::JetStreamStore;
+use crate::session::{Life, Session};
+use crate::store::{StoreError, StoredSession};
+
+/// The bucket of leases.
+pub const LEASE_BUCKET: &str = "clay-leases";
+
+/// What a lease says.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq, Eq)]
+pub struct LeaseValue {
+    /// Where the holder serves (`--advertise-addr`).
+    pub holder: String,
+    /// The holding process: a restarted replica with the same address is
+    /// another holder.
+    pub instance: String,
+}
+
+struct Held {
+    revision: u64,
+    /// When the last successful renewal (or the take) began.
+    renewed: Instant,
+    /// False once the lease is known lost (renewal refused, append fenced,
+    /// or the log position is uncertain): the session must be reloaded.
+    valid: bool,
+}
+
+/// This replica's leases.
+pub struct Leases {
+    kv: kv::Store,
+    me: LeaseValue,
+    ttl: Duration,
+    held: Mutex<HashMap<String, Held>>,
+}
+
+/// Why a lease could not be taken.
+#[derive(Debug)]
+pub enum TakeError {
+    /// Another replica holds it (its address).
+    Held(String),
+    /// NATS did not answer.
+    Store(StoreError),
+}
+
+impl From<TakeError> for ServiceError {
+    fn from(e: TakeError) -> ServiceError {
+        match e {
+            TakeError::Held(holder) => ServiceError::Held { holder },
+            TakeError::Store(e) => e.into(),
+        }
+    }
+}
+
+fn failed(e: impl std::fmt::Display) -> StoreError {
+    StoreError::Failed(format!("NATS: {e}"))
+}
+
+impl Leases {
+    pub fn new(kv: kv::Store, holder: String, ttl: Duration) -> Leases {
+        let instance: String = rand::random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
+        Leases { kv, me: LeaseValue { holder, instance }, ttl, held: Mutex::default() }
+    }
+
+    pub fn holder(&self) -> &str {
+        &self.me.holder
+    }
+
+    /// This process's instance id (a replica restarted is another one).
+    pub fn instance(&self) -> &str {
+        &self.me.instance
+    }
+
+    pub fn ttl(&self) -> Duration {
+        self.ttl
+    }
+
+    fn value(&self) -> bytes::Bytes {
+        serde_json::to_vec(&self.me).expect("a lease encodes").into()
+    }
+
+    /// Whether this replica may serve `id` from its own copy now.
+    pub fn holds(&self, id: &str) -> bool {
+        self.held.lock().get(id).is_some_and(|h| h.valid && h.renewed.elapsed() < self.ttl * 3 / 4)
+    }
+
+    /// Marks `id` as not held (fenced, renewal refused, or the log position
+    /// uncertain); the next call reloads it or finds its holder.
+    pub fn lose(&self, id: &str) {
+        if let Some(h) = self.held.lock().get_mut(id) {
+            h.valid = false;
+        }
+    }
+
+    /// Takes the lease of `id`: if nobody holds it, its lease expired, or
+    /// this process already holds it.
+    pub async fn take(&self, id: &str) -> Result<(), TakeError> {
+        let started = Instant::now();
+        for _ in 0..3 {
+            match self.kv.create(id, self.value()).await {
+                Ok(revision) => {
+                    self.held.lock().insert(id.to_string(), Held { revision, renewed: started, valid: true });
+                    return Ok(());
+                }
+                Err(e) if e.kind() == kv::CreateErrorKind::AlreadyExists => {}
+                Err(e) => return Err(TakeError::Store(failed(e))),
+            }
+            let entry = self.kv.entry(id).await.map_err(|e| TakeError::Store(failed(e)))?;
+            let Some(entry) = entry.filter(|e| e.operation == kv::Operation::Put) else {
+                continue; // expired or released in between: create again
+            };
+            let value: Option<LeaseValue> = serde_json::from_slice(&entry.value).ok();
+            match value {
+                Some(v) if v == self.me => match self.kv.update(id, self.value(), entry.revision).await {
+                    Ok(revision) => {
+                        self.held.lock().insert(id.to_string(), Held { revision, renewed: started, valid: true });
+                        return Ok(());
+                    }
+                    Err(e) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => continue,
+                    Err(e) => return Err(TakeError::Store(failed(e))),
+                },
+                Some(v) => return Err(TakeError::Held(v.holder)),
+                None => return Err(TakeError::Held("unknown".into())),
+            }
+        }
+        Err(TakeError::Store(StoreError::Failed(format!("the lease of `{id}` kept changing"))))
+    }
+
+    /// Renews every valid lease once; the renewal loop calls this every
+    /// quarter of the time to live.
+    pub async fn renew_all(&self) {
+        let due: Vec<(String, u64)> =
+            self.held.lock().iter().filter(|(_, h)| h.valid).map(|(id, h)| (id.clone(), h.revision)).collect();
+        for (id, revision) in due {
+            let started = Instant::now();
+            let renewed = tokio::time::timeout(self.ttl / 4, self.kv.update(&id, self.value(), revision)).await;
+            let mut held = self.held.lock();
+            let Some(h) = held.get_mut(&id) else { continue };
+            if h.revision != revision {
+                continue; // taken again meanwhile
+            }
+            match renewed {
+                Ok(Ok(revision)) => {
+                    h.revision = revision;
+                    h.renewed = started;
+                }
+                Ok(Err(e)) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => {
+                    tracing::warn!(session = %id, "lease lost to another replica");
+                    h.valid = false;
+                }
+                // NATS unreachable: the lease runs out on its own.
+                Ok(Err(e)) => tracing::debug!(session = %id, error = %e, "lease renewal failed"),
+                Err(_) => tracing::debug!(session = %id, "lease renewal timed out"),
+            }
+        }
+    }
+
+    /// Gives the lease of `id` up (after its session stopped).
+    pub async fn release(&self, id: &str) {
+        let held = self.held.lock().remove(id);
+        if let Some(h) = held
+            && h.valid
+            && let Err(e) = self.kv.delete_expect_revision(id, Some(h.revision)).await
+        {
+            tracing::debug!(session = %id, error = %e, "lease release failed; it expires on its own");
+        }
+    }
+
+    /// The sessions whose leases this replica holds or held.
+    pub fn ids(&self) -> Vec<String> {
+        self.held.lock().keys().cloned().collect()
+    }
+}
+
+/// The service's side of a takeover: its registry of running sessions.
+pub trait Registry {
+    /// The session running here, if any.
+    fn running(&self, id: &str) -> Option<Arc<Session>>;
+    /// Takes a session out of the registry.
+    fn forget(&self, id: &str) -> Option<Arc<Session>>;
+    /// Starts a session from what the store holds (SPEC §8 replay) and
+    /// registers it.
+    fn adopt(&self, stored: StoredSession) -> Result<Arc<Session>, ServiceError>;
+}
+
+/// Sessions shared between replicas: a call for a session is served from
+/// the local copy while this replica holds its lease; otherwise the session
+/// is taken over, or the call is told who holds it.
+pub struct Replicas {
+    store: Arc<JetStreamStore>,
+    /// One takeover at a time per session.
+    takeovers: Mutex<HashMap<String, Arc<Mutex<()>>>>,
+}
+
+/// Runs blocking work from a handler: off the runtime's cooperative part
+/// when there is a multi-threaded runtime (there always is in `clayd`).
+fn in_place<T>(f: impl FnOnce() -> T) -> T {
+    match tokio::runtime::Handle::try_current() {
+        Ok(h) if h.runtime_flavor() == tokio::runtime::RuntimeFlavor::MultiThread => tokio::task::block_in_place(f),
+        _ => f(),
+    }
+}
+
+impl Replicas {
+    pub fn new(store: Arc<JetStreamStore>) -> Replicas {
+        Replicas { store, takeovers: Mutex::default() }
+    }
+
+    pub fn store(&self) -> &Arc<JetStreamStore> {
+        &self.store
+    }
+
+    /// The session `id` as this replica may serve it: its own copy while
+    /// it holds the lease, or the session taken over now. A copy whose
+    /// lease was lost is stopped first (it is reloaded from the log if the
+    /// lease is still free). UNAVAILABLE with the holder if another
+    /// replica holds it.
+    pub fn session(&self, registry: &impl Registry, id: &str) -> Result<Arc<Session>, ServiceError> {
+        if let Some(s) = registry.running(id)
+            && self.store.leases().holds(id)
+        {
+            return Ok(s);
+        }
+        let one = self.takeovers.lock().entry(id.to_string()).or_default().clone();
+        let taken = in_place(|| {
+            let _one = one.lock();
+            if let Some(s) = registry.running(id) {
+                if self.store.leases().holds(id) {
+                    return Ok(s);
+                }
+                registry.forget(id);
+                tracing::info!(session = %id, "lease lost: the local copy stops");
+                s.end(Life::ShuttingDown);
+                s.join();
+            }
+            let t0 = Instant::now();
+            let stored = self.store.take_over(id)?;
+            let s = registry.adopt(stored)?;
+            metrics::histogram!("clay_takeover_seconds").record(t0.elapsed().as_secs_f64());
+            tracing::info!(session = %id, seconds = t0.elapsed().as_secs_f64(), "session running here");
+            Ok(s)
+        });
+        let mut takeovers = self.takeovers.lock();
+        if Arc::strong_count(&one) == 2 {
+            takeovers.remove(id);
+        }
+        taken
+    }
+}
+
+impl std::fmt::Debug for Replicas {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Replicas").field("holder", &self.store.leases().holder()).finish()
+    }
+}
