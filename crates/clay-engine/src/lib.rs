@@ -12,7 +12,11 @@
 //! - `shared`: the one `unsafe` module — lending the lattice to the workers.
 //! - `ledger`: barrier-free stability detection.
 //! - [`changes`]: which row bands changed since a step (for delta frames).
-//! - [`pool`]: the worker threads and the run loop.
+//! - [`pool`]: the worker threads and the run loop (a run as a chain of
+//!   measured chunks; waiting workers poll briefly, then park).
+//! - [`width`]: the busy-cores policy — fewer workers while they do not get
+//!   their cores, more again when trying them pays.
+//! - `thread_clock`: a thread's on-CPU and run-queue time (schedstat).
 //! - [`engine`]: a session's engine — scene, step counter, operations at
 //!   exact step boundaries, history, snapshots.
 //! - [`baseline`]: the same work with a barrier per step, for benchmarks.
@@ -25,8 +29,11 @@ mod ledger;
 pub mod net;
 pub mod pool;
 mod shared;
+mod thread_clock;
+pub mod width;
 
 pub use engine::Engine;
 pub use error::{EngineError, Result};
 pub use ledger::MAX_WORKERS;
-pub use pool::{Pool, PoolConfig, RunOutcome, RunRequest};
+pub use pool::{Pool, PoolConfig, RunOutcome, RunRequest, Schedule, WorkerGauge};
+pub use width::WindowStats;

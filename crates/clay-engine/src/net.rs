@@ -97,6 +97,19 @@ impl Split {
         self.bounds.len() - 1
     }
 
+    /// The same cut with at most `workers` layers, each a run of whole
+    /// layers of this split (so every interior boundary is one of its
+    /// boundaries, still even): what a pool runs when it uses fewer workers
+    /// than the split has layers. Groups differ by at most one layer.
+    pub fn coarsen(&self, workers: usize) -> Split {
+        let p = self.workers();
+        let q = workers.clamp(1, p);
+        if q == p {
+            return self.clone();
+        }
+        Split { bounds: (0..=q).map(|i| self.bounds[i * p / q]).collect() }
+    }
+
     pub fn bounds(&self) -> &[usize] {
         &self.bounds
     }

@@ -5,11 +5,23 @@
 //! `step_layers` per band, one token send, one ledger report. No lock, no
 //! barrier, no allocation. Between runs the workers block on their job
 //! channel and use no CPU.
+//!
+//! A worker waiting for a token polls for a while, then parks; how long it
+//! polls adapts (`Spin`): halved after a wait that outlasted the poll by
+//! far (the neighbour was off its CPU: polling only took a core from it),
+//! doubled after a wait the poll caught.
+//!
+//! With more than one worker, a run is a chain of chunks of a few
+//! milliseconds, each measured, and the pool uses fewer workers (a coarser
+//! split, the same bits) while its workers do not get their cores: the
+//! policy is in `width`.
 
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::thread::JoinHandle;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use clay_core::step::step_layers;
 use clay_core::{Automaton, ClayError, Lattice, Params, Stabilization};
@@ -20,25 +32,77 @@ use crate::error::{EngineError, Result};
 use crate::ledger::{MAX_WORKERS, StepLedger};
 use crate::net::{Side, Split, initial_token_with_upper, shared_boundary};
 use crate::shared::{Lent, SharedLattice, lend};
+use crate::thread_clock::ThreadClock;
+use crate::width::{Change, Sample, WidthPolicy, WindowStats};
 
 /// How a pool behaves; the defaults suit production.
 #[derive(Clone, Debug)]
 pub struct PoolConfig {
+    /// Worker threads: the most workers a run uses.
     pub threads: usize,
+    /// Run on fewer workers while they do not get their cores (`width`
+    /// module); on by default. Needs the scheduler's per-thread account
+    /// (Linux); without it, and with `fault` set, the width stays fixed.
+    pub adapt: bool,
+    /// Where the pool publishes how many workers it runs on. Pools made
+    /// from clones of one config share it: a session that keeps a clone
+    /// reads the width of whatever pool its engine runs now.
+    pub gauge: WorkerGauge,
     /// Test hook: yield or sleep at random between transitions.
     pub jitter: bool,
     /// Test hook: worker `.0` panics when it reaches step `.1`.
     pub fault: Option<(usize, u64)>,
+    /// Test hook: a fixed chain of chunks instead of the policy.
+    pub schedule: Option<Schedule>,
 }
 
 impl PoolConfig {
     pub fn new(threads: usize) -> PoolConfig {
-        PoolConfig { threads, jitter: false, fault: None }
+        PoolConfig {
+            threads,
+            adapt: true,
+            gauge: WorkerGauge::new(threads),
+            jitter: false,
+            fault: None,
+            schedule: None,
+        }
     }
 }
 
-/// Token polls before a waiting worker blocks (about 20 µs).
-const SPIN_ROUNDS: u32 = 4096;
+/// A test hook: runs are cut into chunks of `chunk_steps` steps, the `k`-th
+/// chunk of the pool's life on `widths[k % widths.len()]` workers (clamped to
+/// what the split allows; the split coarsened to that many layers).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Schedule {
+    pub chunk_steps: u64,
+    pub widths: Vec<usize>,
+}
+
+/// How many workers a pool runs on now (see [`PoolConfig::gauge`]).
+#[derive(Clone, Debug)]
+pub struct WorkerGauge(Arc<AtomicUsize>);
+
+impl WorkerGauge {
+    pub fn new(workers: usize) -> WorkerGauge {
+        WorkerGauge(Arc::new(AtomicUsize::new(workers)))
+    }
+    /// Workers the pool's next run uses (a lattice with few layers may
+    /// allow fewer).
+    pub fn effective(&self) -> usize {
+        self.0.load(Ordering::Relaxed)
+    }
+    fn set(&self, workers: usize) {
+        self.0.store(workers, Ordering::Relaxed);
+    }
+}
+
+/// Token polls before a waiting worker parks, at most (about 20 µs) and at
+/// least.
+const SPIN_MAX: u32 = 4096;
+const SPIN_MIN: u32 = 64;
+/// A park longer than this means the token's sender was not running: the
+/// next wait polls half as long.
+const LONG_PARK: Duration = Duration::from_micros(200);
 
 /// What one run does: steps `start .. end`, or fewer when `until_stable`
 /// and the lattice turns stable (SPEC §3) first; `changes`, if given, learns
@@ -107,6 +171,8 @@ struct RunSpec {
     start: u64,
     ledger: StepLedger,
     detect_stability: bool,
+    /// Read the workers' scheduler accounts for the width policy.
+    measure: bool,
 }
 
 /// A run lent to a worker.
@@ -115,6 +181,23 @@ type Job = Lent<RunSpec>;
 struct Report {
     worker: usize,
     outcome: std::result::Result<(), (u64, String)>,
+    stats: WorkerStats,
+}
+
+/// One worker's account of one run.
+#[derive(Clone, Copy, Debug, Default)]
+struct WorkerStats {
+    on_cpu_ns: u64,
+    queued_ns: u64,
+    spin_ns: u64,
+    parked_ns: u64,
+}
+
+/// Time a worker spent waiting for tokens in one run, and how long it polls.
+struct Waits {
+    spin_rounds: u32,
+    spin_ns: u64,
+    parked_ns: u64,
 }
 
 struct Worker {
@@ -142,6 +225,18 @@ pub struct Pool {
     down: Vec<(Sender<Token>, Receiver<Token>)>,
     stops: Vec<(Sender<()>, Receiver<()>)>,
     failed: Option<String>,
+    /// The busy-cores policy; `None`: every run on every worker it allows.
+    policy: Option<WidthPolicy>,
+    /// The policy's clock.
+    origin: Instant,
+    /// Chunks run so far (for the test schedule).
+    chunks: u64,
+    /// One-worker runs happen on the calling thread (no handoff, no
+    /// wake-ups): its ports (never used: one worker shares no boundary),
+    /// jitter state and scheduler account.
+    inline_ports: Ports,
+    inline_rng: u64,
+    caller_clock: Option<(std::thread::ThreadId, ThreadClock)>,
 }
 
 impl Pool {
@@ -173,11 +268,51 @@ impl Pool {
                 .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
             workers.push(Worker { jobs, thread: Some(thread) });
         }
-        Ok(Pool { config, workers, reports, up, down, stops, failed: None })
+        let adaptive = config.adapt && config.fault.is_none() && p > 1 && ThreadClock::open().read().is_some();
+        config.gauge.set(p);
+        Ok(Pool {
+            policy: adaptive.then(|| WidthPolicy::new(p)),
+            config,
+            workers,
+            reports,
+            up,
+            down,
+            stops,
+            failed: None,
+            origin: Instant::now(),
+            chunks: 0,
+            inline_ports: Ports {
+                from_below: bounded(1).1,
+                from_above: bounded(1).1,
+                to_below: bounded(1).0,
+                to_above: bounded(1).0,
+                stop: bounded(1).1,
+            },
+            inline_rng: 0x9E37_79B9_7F4A_7C15,
+            caller_clock: None,
+        })
     }
 
+    /// The configured worker threads.
     pub fn threads(&self) -> usize {
         self.config.threads
+    }
+
+    /// Workers the next run uses: `threads()`, or fewer while the busy-cores
+    /// policy has shrunk the pool (a lattice with few layers may allow
+    /// fewer still).
+    pub fn effective_workers(&self) -> usize {
+        self.policy.as_ref().map_or(self.config.threads, WidthPolicy::width)
+    }
+
+    /// Whether the pool adapts its width (see [`PoolConfig::adapt`]).
+    pub fn adapts(&self) -> bool {
+        self.policy.is_some()
+    }
+
+    /// The busy-cores policy's last measured window, if any.
+    pub fn last_window(&self) -> Option<WindowStats> {
+        self.policy.as_ref().and_then(WidthPolicy::last_window)
     }
 
     /// Runs `req` on `lattice` with the balanced split.
@@ -187,32 +322,91 @@ impl Pool {
 
     /// [`Pool::run`], also telling whether the last step was quiet.
     pub fn run_outcome(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<RunOutcome> {
-        let split = Split::balanced(lattice.dims().layers(), self.config.threads);
-        self.run_split_outcome(lattice, req, split)
+        self.run_split_outcome(lattice, req, None)
     }
 
-    /// [`Pool::run`] with a given split (at most `threads` layers).
+    /// [`Pool::run`] with a given split (at most `threads` layers). A
+    /// shrunk pool runs it coarsened ([`Split::coarsen`]).
     pub fn run_split(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<Stabilization> {
-        self.run_split_outcome(lattice, req, split).map(RunOutcome::stabilization)
+        self.run_split_outcome(lattice, req, Some(split)).map(RunOutcome::stabilization)
     }
 
-    fn run_split_outcome(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<RunOutcome> {
-        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes } = req;
+    /// Runs `req` as a chain of chunks (one chunk when the width is fixed):
+    /// each chunk is a run of its own, the next one starting where it
+    /// ended, carrying whether its last step was quiet — so the chain ends
+    /// at the step and with the bits of one run (the same argument as the
+    /// engine's time slices).
+    fn run_split_outcome(
+        &mut self,
+        lattice: &mut Lattice,
+        req: RunRequest<'_>,
+        split: Option<Split>,
+    ) -> Result<RunOutcome> {
         if let Some(why) = &self.failed {
             return Err(EngineError::Poisoned(why.clone()));
         }
-        if split.layers() != lattice.dims().layers() || split.workers() > self.workers.len() {
+        let layers = lattice.dims().layers();
+        if let Some(split) = &split
+            && (split.layers() != layers || split.workers() > self.workers.len())
+        {
             return Err(EngineError::param(
                 "split",
                 format!("{:?} does not fit this lattice and pool", split.bounds()),
             ));
         }
-        if end <= start {
-            return Ok(RunOutcome { steps: 0, stable: false, last_quiet: quiet_before });
+        if req.end <= req.start {
+            return Ok(RunOutcome { steps: 0, stable: false, last_quiet: req.quiet_before });
         }
-        if end - start >= 1 << 31 {
+        if req.end - req.start >= 1 << 31 {
             return Err(EngineError::param("steps", "a run is limited to 2^31 steps"));
         }
+        let balanced = |w: usize| Split::balanced(layers, w);
+        let cap = split.as_ref().map_or_else(|| balanced(self.config.threads).workers(), Split::workers);
+        if self.policy.is_none() && self.config.schedule.is_none() {
+            let split = split.unwrap_or_else(|| balanced(self.config.threads));
+            return self.run_chunk(lattice, req, &split).map(|(out, _)| out);
+        }
+        let mut at = req.start;
+        let mut quiet_before = req.quiet_before;
+        loop {
+            let remaining = req.end - at;
+            let (width, steps) = match (&self.config.schedule, &self.policy) {
+                (Some(s), _) => {
+                    let w = s.widths.get(self.chunks as usize % s.widths.len().max(1)).copied().unwrap_or(cap);
+                    (w, s.chunk_steps.clamp(1, remaining))
+                }
+                (None, Some(policy)) => (policy.width(), policy.chunk_steps(remaining)),
+                (None, None) => unreachable!("handled above"),
+            };
+            self.chunks += 1;
+            let width = width.clamp(1, cap);
+            let chunk_split = match &split {
+                Some(given) => given.coarsen(width),
+                None => balanced(width),
+            };
+            let chunk = RunRequest { start: at, end: at + steps, quiet_before, ..req };
+            let t0 = Instant::now();
+            let (out, mut sample) = self.run_chunk(lattice, chunk, &chunk_split)?;
+            sample.wall_ns = t0.elapsed().as_nanos() as u64;
+            sample.cap = cap;
+            if let Some(policy) = &mut self.policy
+                && let Some(change) = policy.record(sample, self.origin.elapsed().as_nanos() as u64)
+            {
+                log_change(&change);
+                self.config.gauge.set(policy.width());
+            }
+            at += out.steps;
+            if out.stable || at >= req.end {
+                return Ok(RunOutcome { steps: at - req.start, ..out });
+            }
+            quiet_before = out.last_quiet;
+        }
+    }
+
+    /// One run on `split` exactly, with the workers' accounts summed.
+    fn run_chunk(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: &Split) -> Result<(RunOutcome, Sample)> {
+        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes } = req;
+        let split = split.clone();
         let p = split.workers();
         // Workers are idle: drain stale tokens, then lay the initial marking.
         for (_, rx) in self.up.iter().chain(&self.down) {
@@ -240,20 +434,73 @@ impl Pool {
                 detect_stability && quiet_before,
             ),
             detect_stability,
+            measure: self.policy.is_some(),
         };
+        let mut sample = Sample { workers: p, ..Sample::default() };
+        let failure =
+            if p == 1 { self.run_inline(&spec, &mut sample) } else { self.run_on_workers(&spec, &mut sample) };
+        if let Some(e) = failure {
+            self.failed = Some(e.to_string());
+            return Err(e);
+        }
+        let out = match spec.ledger.stable_at() {
+            Some(s) if detect_stability => RunOutcome { steps: s + 1 - start, stable: true, last_quiet: true },
+            _ => RunOutcome {
+                steps: end - start,
+                stable: false,
+                last_quiet: detect_stability && spec.ledger.step_was_quiet(end - 1),
+            },
+        };
+        sample.steps = out.steps;
+        Ok((out, sample))
+    }
+
+    /// A one-worker run on the calling thread.
+    fn run_inline(&mut self, spec: &RunSpec, sample: &mut Sample) -> Option<EngineError> {
+        let me = std::thread::current().id();
+        if self.caller_clock.as_ref().is_none_or(|(id, _)| *id != me) {
+            self.caller_clock = Some((me, ThreadClock::open()));
+        }
+        let clock = &self.caller_clock.as_ref().expect("just set").1;
+        let before = if spec.measure { clock.read() } else { None };
+        let mut waits = Waits { spin_rounds: SPIN_MIN, spin_ns: 0, parked_ns: 0 };
+        let mut at = spec.start;
+        let (ports, cfg, rng) = (&self.inline_ports, &self.config, &mut self.inline_rng);
+        let outcome = catch_unwind(AssertUnwindSafe(|| run_worker(0, spec, ports, cfg, rng, &mut at, &mut waits)));
+        if let Some(d) = before.and_then(|b| clock.read().map(|a| b.until(a))) {
+            sample.on_cpu_ns += d.on_cpu_ns;
+            sample.queued_ns += d.queued_ns;
+        }
+        match outcome {
+            Ok(Ok(())) => None,
+            Ok(Err(message)) => Some(EngineError::WorkerPanicked { worker: 0, step: at, message }),
+            Err(panic) => Some(EngineError::WorkerPanicked { worker: 0, step: at, message: panic_message(&*panic) }),
+        }
+    }
+
+    /// A run lent to `spec.split.workers()` worker threads.
+    fn run_on_workers(&self, spec: &RunSpec, sample: &mut Sample) -> Option<EngineError> {
+        let p = spec.split.workers();
         let workers = &self.workers;
         let reports = &self.reports;
-        let failure = lend(
-            &spec,
+        lend(
+            spec,
             p,
             |w, job| workers[w].jobs.send(job).map_err(|e| e.into_inner()),
             |delivered| {
                 // Wait for every worker that got the job, whatever happens.
                 let mut failure: Option<EngineError> = None;
                 for _ in 0..delivered {
-                    match reports.recv() {
+                    let report = reports.recv();
+                    if let Ok(Report { stats, .. }) = &report {
+                        sample.on_cpu_ns += stats.on_cpu_ns;
+                        sample.queued_ns += stats.queued_ns;
+                        sample.spin_ns += stats.spin_ns;
+                        sample.parked_ns += stats.parked_ns;
+                    }
+                    match report {
                         Ok(Report { outcome: Ok(()), .. }) => {}
-                        Ok(Report { worker, outcome: Err((step, message)) }) => {
+                        Ok(Report { worker, outcome: Err((step, message)), .. }) => {
                             // Keep the root cause, not the neighbours it stopped.
                             if failure.is_none() || message.contains("injected") || !message.contains("stopped") {
                                 failure = Some(EngineError::WorkerPanicked { worker, step, message });
@@ -270,19 +517,38 @@ impl Pool {
                 }
                 failure
             },
-        );
-        if let Some(e) = failure {
-            self.failed = Some(e.to_string());
-            return Err(e);
+        )
+    }
+}
+
+fn log_change(change: &Change) {
+    match *change {
+        Change::Shrink { from, to, window: w } => tracing::info!(
+            from,
+            to,
+            busy_cores = w.busy_cores,
+            share = w.share,
+            waiting = w.waiting,
+            "pool shrinks: its workers do not get their cores"
+        ),
+        Change::Try { from, to, window: w } => {
+            tracing::debug!(from, to, busy_cores = w.busy_cores, share = w.share, "pool tries more workers")
         }
-        Ok(match spec.ledger.stable_at() {
-            Some(s) if detect_stability => RunOutcome { steps: s + 1 - start, stable: true, last_quiet: true },
-            _ => RunOutcome {
-                steps: end - start,
-                stable: false,
-                last_quiet: detect_stability && spec.ledger.step_was_quiet(end - 1),
-            },
-        })
+        Change::Keep { from, to, window: w } => tracing::info!(
+            from,
+            to,
+            busy_cores = w.busy_cores,
+            share = w.share,
+            "pool grows: the workers get their cores again"
+        ),
+        Change::Revert { from, to, window: w, backoff } => tracing::debug!(
+            from,
+            to,
+            busy_cores = w.busy_cores,
+            share = w.share,
+            backoff_ms = backoff.as_millis() as u64,
+            "pool stays shrunk: more workers did not pay"
+        ),
     }
 }
 
@@ -323,10 +589,23 @@ fn panic_message(e: &(dyn Any + Send)) -> String {
 
 fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Report>, cfg: PoolConfig) {
     let mut rng = 0x9E37_79B9_7F4A_7C15u64 ^ w as u64;
+    let clock = ThreadClock::open();
+    let mut spin_rounds = SPIN_MAX;
     for job in jobs {
         let spec = job.get();
         let mut at = spec.start;
-        let outcome = catch_unwind(AssertUnwindSafe(|| run_worker(w, spec, &ports, &cfg, &mut rng, &mut at)));
+        let before = if spec.measure { clock.read() } else { None };
+        let mut waits = Waits { spin_rounds, spin_ns: 0, parked_ns: 0 };
+        let outcome =
+            catch_unwind(AssertUnwindSafe(|| run_worker(w, spec, &ports, &cfg, &mut rng, &mut at, &mut waits)));
+        spin_rounds = waits.spin_rounds;
+        let sched = before.and_then(|b| clock.read().map(|a| b.until(a))).unwrap_or_default();
+        let stats = WorkerStats {
+            on_cpu_ns: sched.on_cpu_ns,
+            queued_ns: sched.queued_ns,
+            spin_ns: waits.spin_ns,
+            parked_ns: waits.parked_ns,
+        };
         let outcome = match outcome {
             Ok(Ok(())) => Ok(()),
             Ok(Err(message)) => Err((at, message)),
@@ -337,7 +616,7 @@ fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Repo
             }
         };
         drop(job);
-        if reports.send(Report { worker: w, outcome }).is_err() {
+        if reports.send(Report { worker: w, outcome, stats }).is_err() {
             return;
         }
     }
@@ -350,30 +629,54 @@ fn take_token(
     stop: &Receiver<()>,
     s: u64,
     ledger: &StepLedger,
+    waits: &mut Waits,
 ) -> std::result::Result<bool, String> {
-    // Spin a little first: on small or quiet lattices a step takes
+    if let Ok(Token(done)) = rx.try_recv() {
+        debug_assert_eq!(done.wrapping_add(1), s);
+        return Ok(true);
+    }
+    // Poll a little first: on small or quiet lattices a step takes
     // microseconds, less than it takes to park a thread and wake it again.
-    for i in 0..SPIN_ROUNDS {
+    let t0 = Instant::now();
+    for i in 0..waits.spin_rounds {
         if let Ok(Token(done)) = rx.try_recv() {
             debug_assert_eq!(done.wrapping_add(1), s);
+            waits.spin_ns += t0.elapsed().as_nanos() as u64;
+            waits.spin_rounds = (waits.spin_rounds * 2).min(SPIN_MAX);
             return Ok(true);
         }
         if i % 64 == 63 && s >= ledger.stop_at() {
+            waits.spin_ns += t0.elapsed().as_nanos() as u64;
             return Ok(false);
         }
         std::hint::spin_loop();
     }
+    let t1 = Instant::now();
+    waits.spin_ns += (t1 - t0).as_nanos() as u64;
+    let parked = |waits: &mut Waits| {
+        let d = t1.elapsed();
+        waits.parked_ns += d.as_nanos() as u64;
+        // A long park: the sender was off its CPU, and polling for it only
+        // kept a core from it. A short one: polling longer would have
+        // caught the token.
+        waits.spin_rounds =
+            if d > LONG_PARK { (waits.spin_rounds / 2).max(SPIN_MIN) } else { (waits.spin_rounds * 2).min(SPIN_MAX) };
+    };
     loop {
         crossbeam_channel::select! {
-            recv(rx) -> token => match token {
-                Ok(Token(done)) => {
-                    debug_assert_eq!(done.wrapping_add(1), s, "token for step {} arrived at step {s}", done.wrapping_add(1));
-                    return Ok(true);
+            recv(rx) -> token => {
+                parked(waits);
+                match token {
+                    Ok(Token(done)) => {
+                        debug_assert_eq!(done.wrapping_add(1), s, "token for step {} arrived at step {s}", done.wrapping_add(1));
+                        return Ok(true);
+                    }
+                    Err(_) => return Err("neighbour worker gone".into()),
                 }
-                Err(_) => return Err("neighbour worker gone".into()),
             },
             recv(stop) -> _ => {
                 if s >= ledger.stop_at() {
+                    parked(waits);
                     return Ok(false);
                 }
             }
@@ -388,6 +691,7 @@ fn run_worker(
     cfg: &PoolConfig,
     rng: &mut u64,
     at: &mut u64,
+    waits: &mut Waits,
 ) -> std::result::Result<(), String> {
     let p = spec.split.workers();
     let mut s = spec.start;
@@ -403,7 +707,7 @@ fn run_worker(
             None => None,
         };
         if let Some(rx) = rx
-            && !take_token(rx, &ports.stop, s, &spec.ledger)?
+            && !take_token(rx, &ports.stop, s, &spec.ledger, waits)?
         {
             return Ok(());
         }

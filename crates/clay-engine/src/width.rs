@@ -1,0 +1,370 @@
+//! How many of its workers a pool runs on: the busy-cores policy.
+//!
+//! The token net keeps neighbours within two steps of each other, so a run
+//! goes only as fast as its workers are on a CPU *together*. When other
+//! threads take the cores (other sessions, other processes), each worker
+//! gets slices at random times and the pipeline spends them waiting for a
+//! neighbour that is off the CPU; on two busy cores a two-worker `press2d`
+//! took 4–5 times as long as one worker. Fewer workers with larger layers
+//! (a coarser [`Split`](crate::net::Split), the same bits) then do better.
+//!
+//! The pool runs a long run as a chain of *chunks* (a few milliseconds of
+//! steps each; a chunk boundary is an ordinary run boundary, so the bits
+//! are those of one run) and measures each chunk: its wall time, and per
+//! worker the scheduler's account of time on a CPU and time waiting for one
+//! (`thread_clock`), and the time spent spinning for tokens. Over a window
+//! of about 10 ms:
+//!
+//! - `busy_cores` = (on-CPU time − spinning) / wall: cores' worth of useful
+//!   work. One worker on a core of its own reaches 1; two on two free cores
+//!   about 1.7–1.97.
+//! - `share` = on-CPU / (on-CPU + queued): how much of the time the workers
+//!   wanted a core they had one.
+//!
+//! **Shrink** from `q` workers to `q / 2` when `busy_cores < share · q / 2`:
+//! the `q` workers do less than half of them would with the same share of
+//! a core and no waiting — for `q = 2`, less than one worker would do. Two
+//! workers on free cores are far above that line (or, on a run whose work
+//! sits in one layer, at it: then one worker loses nothing).
+//!
+//! **Grow back** only by trying: when fewer workers than configured run,
+//! their share is at least [`GROW_SHARE`] (they get their cores: there may
+//! be a free one) and a back-off has passed, one window runs on twice as
+//! many; it is kept if it did [`GROW_GAIN`] times the useful work of the
+//! window before, else the pool goes back and the back-off doubles (50 ms
+//! to 5 s). While the machine stays oversubscribed the share stays low and
+//! nothing is tried, so a shrunk pool pays nothing for the chance to grow.
+//!
+//! The policy is a pure state machine over samples and a clock, so its
+//! tests feed it numbers.
+
+use std::time::Duration;
+
+/// Wall time over which a decision is made.
+pub(crate) const WINDOW_NS: u64 = 10_000_000;
+/// Wall time a chunk aims at: long against a chunk's fixed cost (waking the
+/// workers, about 10–40 µs), short against a window.
+pub(crate) const TARGET_CHUNK_NS: u64 = 4_000_000;
+/// Steps of a chunk at a width whose speed is not known yet.
+pub(crate) const FIRST_CHUNK_STEPS: u64 = 16;
+const MAX_CHUNK_STEPS: u64 = 1 << 20;
+/// The share of a core the running workers need before more are tried.
+pub const GROW_SHARE: f64 = 0.85;
+/// How much more useful work a trial with more workers must do to be kept.
+pub const GROW_GAIN: f64 = 1.15;
+const BACKOFF_MIN_NS: u64 = 50_000_000;
+const BACKOFF_MAX_NS: u64 = 5_000_000_000;
+
+/// One chunk measured: sums over its workers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Sample {
+    /// Workers the chunk ran on.
+    pub workers: usize,
+    /// The most workers the chunk's lattice and split allowed.
+    pub cap: usize,
+    pub steps: u64,
+    pub wall_ns: u64,
+    pub on_cpu_ns: u64,
+    pub queued_ns: u64,
+    /// Wall time spent spinning for a token (on a CPU, doing nothing).
+    pub spin_ns: u64,
+    /// Wall time spent parked for a token.
+    pub parked_ns: u64,
+}
+
+impl Sample {
+    fn add(&mut self, s: &Sample) {
+        self.cap = s.cap;
+        self.steps += s.steps;
+        self.wall_ns += s.wall_ns;
+        self.on_cpu_ns += s.on_cpu_ns;
+        self.queued_ns += s.queued_ns;
+        self.spin_ns += s.spin_ns;
+        self.parked_ns += s.parked_ns;
+    }
+
+    fn stats(&self) -> WindowStats {
+        let wall = self.wall_ns.max(1) as f64;
+        let runnable = (self.on_cpu_ns + self.queued_ns) as f64;
+        WindowStats {
+            workers: self.workers,
+            steps: self.steps,
+            wall: Duration::from_nanos(self.wall_ns),
+            busy_cores: self.on_cpu_ns.saturating_sub(self.spin_ns) as f64 / wall,
+            share: if runnable > 0.0 { self.on_cpu_ns as f64 / runnable } else { 1.0 },
+            waiting: (self.spin_ns + self.parked_ns) as f64 / (wall * self.workers.max(1) as f64),
+        }
+    }
+}
+
+/// What a window of chunks measured (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowStats {
+    /// Workers the window ran on.
+    pub workers: usize,
+    pub steps: u64,
+    pub wall: Duration,
+    /// Cores' worth of useful work: (on-CPU − spinning) / wall.
+    pub busy_cores: f64,
+    /// Of the time the workers were runnable, the fraction on a CPU.
+    pub share: f64,
+    /// Of the workers' wall time, the fraction spent waiting for a token.
+    pub waiting: f64,
+}
+
+/// A change of width, for the pool to log.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Change {
+    /// The workers did not get their cores together.
+    Shrink { from: usize, to: usize, window: WindowStats },
+    /// A trial with more workers begins.
+    Try { from: usize, to: usize, window: WindowStats },
+    /// The trial paid: its width stays.
+    Keep { from: usize, to: usize, window: WindowStats },
+    /// The trial did not pay: back to `to`, next trial after `backoff`.
+    Revert { from: usize, to: usize, window: WindowStats, backoff: Duration },
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Trial {
+    from: usize,
+    /// `busy_cores` of the window before the trial.
+    before: f64,
+}
+
+#[derive(Debug)]
+pub(crate) struct WidthPolicy {
+    configured: usize,
+    width: usize,
+    window: Sample,
+    trial: Option<Trial>,
+    backoff_ns: u64,
+    next_trial_ns: u64,
+    /// Wall time per step at the current width, from the last chunk.
+    ns_per_step: Option<f64>,
+    last: Option<WindowStats>,
+}
+
+impl WidthPolicy {
+    pub(crate) fn new(configured: usize) -> WidthPolicy {
+        WidthPolicy {
+            configured,
+            width: configured,
+            window: Sample::default(),
+            trial: None,
+            backoff_ns: BACKOFF_MIN_NS,
+            next_trial_ns: 0,
+            ns_per_step: None,
+            last: None,
+        }
+    }
+
+    /// Workers the next chunk runs on (before the lattice's cap).
+    pub(crate) fn width(&self) -> usize {
+        self.width
+    }
+
+    pub(crate) fn last_window(&self) -> Option<WindowStats> {
+        self.last
+    }
+
+    /// Steps of the next chunk, `remaining` steps being left in the run: as
+    /// many as take about [`TARGET_CHUNK_NS`] at the last chunk's speed, and
+    /// the whole rest if that is less than half a chunk more.
+    pub(crate) fn chunk_steps(&self, remaining: u64) -> u64 {
+        let n = match self.ns_per_step {
+            Some(ns) => ((TARGET_CHUNK_NS as f64 / ns.max(1.0)) as u64).clamp(FIRST_CHUNK_STEPS, MAX_CHUNK_STEPS),
+            None => FIRST_CHUNK_STEPS,
+        };
+        if remaining <= n + n / 2 { remaining } else { n }
+    }
+
+    /// Takes one chunk's measurement at `now_ns` (a monotonic clock); says
+    /// if the width changes.
+    pub(crate) fn record(&mut self, sample: Sample, now_ns: u64) -> Option<Change> {
+        if sample.workers != self.window.workers {
+            self.window = Sample { workers: sample.workers, ..Sample::default() };
+        }
+        self.window.add(&sample);
+        if sample.steps > 0 {
+            self.ns_per_step = Some(sample.wall_ns as f64 / sample.steps as f64);
+        }
+        if self.window.wall_ns < WINDOW_NS {
+            return None;
+        }
+        let window = self.window.stats();
+        self.window = Sample { workers: sample.workers, ..Sample::default() };
+        self.last = Some(window);
+        let q = window.workers;
+        if let Some(trial) = self.trial.take() {
+            if window.busy_cores >= trial.before * GROW_GAIN {
+                self.backoff_ns = (self.backoff_ns / 2).max(BACKOFF_MIN_NS);
+                self.next_trial_ns = now_ns + self.backoff_ns;
+                return Some(Change::Keep { from: trial.from, to: q, window });
+            }
+            self.set_width(trial.from);
+            self.backoff_ns = (self.backoff_ns * 2).min(BACKOFF_MAX_NS);
+            self.next_trial_ns = now_ns + self.backoff_ns;
+            return Some(Change::Revert {
+                from: q,
+                to: trial.from,
+                window,
+                backoff: Duration::from_nanos(self.backoff_ns),
+            });
+        }
+        if q > 1 && window.busy_cores < window.share * q as f64 / 2.0 {
+            let to = (q / 2).max(1);
+            self.set_width(to);
+            self.next_trial_ns = now_ns + self.backoff_ns;
+            return Some(Change::Shrink { from: q, to, window });
+        }
+        if q < self.configured && q < sample.cap && window.share >= GROW_SHARE && now_ns >= self.next_trial_ns {
+            let to = (2 * q).min(self.configured).min(sample.cap);
+            self.trial = Some(Trial { from: q, before: window.busy_cores });
+            self.set_width(to);
+            return Some(Change::Try { from: q, to, window });
+        }
+        None
+    }
+
+    fn set_width(&mut self, width: usize) {
+        if width != self.width {
+            self.width = width;
+            self.ns_per_step = None;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MS: u64 = 1_000_000;
+
+    /// A window's worth of one chunk: `workers` each on a CPU for `on_cpu`
+    /// of the 10 ms (summed), queued for `queued`, spinning for `spin`.
+    fn chunk(workers: usize, on_cpu: f64, queued: f64, spin: f64) -> Sample {
+        let w = WINDOW_NS as f64;
+        Sample {
+            workers,
+            cap: 8,
+            steps: 100,
+            wall_ns: WINDOW_NS,
+            on_cpu_ns: (on_cpu * w) as u64,
+            queued_ns: (queued * w) as u64,
+            spin_ns: (spin * w) as u64,
+            parked_ns: 0,
+        }
+    }
+
+    #[test]
+    fn free_cores_keep_the_width() {
+        let mut p = WidthPolicy::new(2);
+        for i in 0..20 {
+            assert_eq!(p.record(chunk(2, 1.8, 0.02, 0.1), i * 10 * MS), None);
+        }
+        assert_eq!(p.width(), 2);
+        let w = p.last_window().unwrap();
+        assert!((w.busy_cores - 1.7).abs() < 1e-9 && w.share > 0.98, "{w:?}");
+    }
+
+    #[test]
+    fn workers_without_their_cores_shrink_and_stay_shrunk_while_busy() {
+        let mut p = WidthPolicy::new(2);
+        // Two workers, each on a CPU a third of the time, queued another
+        // third: 0.4 cores of useful work, share 0.5.
+        let c = p.record(chunk(2, 0.5, 0.5, 0.1), 0);
+        assert!(matches!(c, Some(Change::Shrink { from: 2, to: 1, .. })), "{c:?}");
+        assert_eq!(p.width(), 1);
+        // One worker now gets 0.6 of a core: share 0.6 < GROW_SHARE, never tried.
+        for i in 1..1000 {
+            assert_eq!(p.record(chunk(1, 0.6, 0.4, 0.0), i * 10 * MS), None);
+        }
+        assert_eq!(p.width(), 1);
+    }
+
+    #[test]
+    fn a_run_whose_work_is_in_one_layer_keeps_two_workers_above_the_line() {
+        let mut p = WidthPolicy::new(2);
+        // One worker busy, one mostly waiting (parked): 1.05 cores.
+        assert_eq!(p.record(chunk(2, 1.1, 0.0, 0.05), 0), None);
+        assert_eq!(p.width(), 2);
+    }
+
+    #[test]
+    fn freed_cores_are_tried_and_kept_when_they_pay() {
+        let mut p = WidthPolicy::new(4);
+        assert!(matches!(p.record(chunk(4, 1.0, 1.0, 0.2), 0), Some(Change::Shrink { from: 4, to: 2, .. })));
+        // Before the back-off, no trial even on free cores.
+        assert_eq!(p.record(chunk(2, 1.9, 0.0, 0.1), 10 * MS), None);
+        let c = p.record(chunk(2, 1.9, 0.0, 0.1), 60 * MS);
+        assert!(matches!(c, Some(Change::Try { from: 2, to: 4, .. })), "{c:?}");
+        assert_eq!(p.width(), 4);
+        let c = p.record(chunk(4, 3.6, 0.0, 0.2), 70 * MS);
+        assert!(matches!(c, Some(Change::Keep { from: 2, to: 4, .. })), "{c:?}");
+        assert_eq!(p.width(), 4);
+    }
+
+    #[test]
+    fn a_trial_that_does_not_pay_backs_off_doubling() {
+        let mut p = WidthPolicy::new(2);
+        p.record(chunk(2, 0.5, 0.5, 0.1), 0);
+        let mut now = 0;
+        let mut backoffs = Vec::new();
+        for _ in 0..12 {
+            // Wait for the next trial.
+            loop {
+                now += 10 * MS;
+                if let Some(c) = p.record(chunk(1, 0.95, 0.05, 0.0), now) {
+                    assert!(matches!(c, Change::Try { from: 1, to: 2, .. }), "{c:?}");
+                    break;
+                }
+            }
+            now += 10 * MS;
+            match p.record(chunk(2, 1.0, 0.3, 0.1), now) {
+                Some(Change::Revert { to: 1, backoff, .. }) => backoffs.push(backoff.as_millis()),
+                c => panic!("{c:?}"),
+            }
+        }
+        assert_eq!(&backoffs[..4], &[100, 200, 400, 800]);
+        assert_eq!(*backoffs.last().unwrap(), 5000);
+    }
+
+    #[test]
+    fn windows_accumulate_short_chunks_and_restart_when_the_width_changes() {
+        let mut p = WidthPolicy::new(2);
+        let small = Sample { wall_ns: WINDOW_NS / 4, ..chunk(2, 0.5, 0.5, 0.1) };
+        let small = Sample {
+            on_cpu_ns: small.on_cpu_ns / 4,
+            queued_ns: small.queued_ns / 4,
+            spin_ns: small.spin_ns / 4,
+            ..small
+        };
+        for _ in 0..3 {
+            assert_eq!(p.record(small, 0), None);
+        }
+        assert!(matches!(p.record(small, 0), Some(Change::Shrink { .. })));
+        // A chunk at another width than the window's starts a new window.
+        assert_eq!(p.record(Sample { workers: 1, ..small }, 0), None);
+        assert_eq!(p.window.workers, 1);
+        assert_eq!(p.window.steps, small.steps);
+    }
+
+    #[test]
+    fn chunks_aim_at_a_few_milliseconds() {
+        let mut p = WidthPolicy::new(2);
+        assert_eq!(p.chunk_steps(1000), FIRST_CHUNK_STEPS);
+        assert_eq!(p.chunk_steps(20), 20, "a short rest is not cut");
+        p.record(Sample { workers: 2, cap: 2, steps: 100, wall_ns: 1_000_000, ..Sample::default() }, 0);
+        assert_eq!(p.chunk_steps(1_000_000), 400);
+        assert_eq!(p.chunk_steps(500), 500);
+    }
+
+    #[test]
+    fn the_lattice_caps_trials() {
+        let mut p = WidthPolicy::new(4);
+        p.record(chunk(4, 1.0, 1.0, 0.2), 0);
+        let capped = Sample { cap: 2, ..chunk(2, 1.9, 0.0, 0.1) };
+        assert_eq!(p.record(capped, 100 * MS), None, "no trial beyond what the lattice allows");
+    }
+}
