@@ -17,7 +17,7 @@ use crate::{
     TestServer, apply, authed, box_shape, command, create, empty, export, info, params, point, same_state, scenario,
 };
 
-fn unit(session: &str, id: u64, tool: u8, d: clay_core::Direction, settle: u64) -> pb::ToolCommand {
+pub(crate) fn unit(session: &str, id: u64, tool: u8, d: clay_core::Direction, settle: u64) -> pb::ToolCommand {
     let axis = clay_server::convert::axis_to_pb(d.axis);
     command(
         session,

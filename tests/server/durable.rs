@@ -66,7 +66,7 @@ async fn sessions_survive_a_restart_bit_for_bit() {
     let more = apply(&mut c, &s, vec![press_down(&id, 99, 100_000)]).await;
     assert!(!more[0].refused);
     c.delete_session(authed(pb::DeleteSessionRequest { session_id: id.clone() }, &s.owner_token)).await.unwrap();
-    drop(clayd);
+    clayd.kill().await;
     let snapshots: Vec<_> = std::fs::read_dir(dir.path().join("snapshots")).unwrap().collect();
     assert!(snapshots.is_empty(), "{snapshots:?}");
     let clayd = Clayd::spawn(&["--data-dir", data]).await;
@@ -194,4 +194,137 @@ async fn a_store_that_cannot_be_used_is_refused_naming_the_file() {
     // Not a directory one can write.
     let text = run("/dev/null/clayd-data".into()).await;
     assert!(text.contains("/dev/null/clayd-data"), "{text}");
+}
+
+/// The recovered history, in full, and a sequential replay of it run to
+/// rest: the state and resting step a restarted session must show.
+async fn replay_history(
+    c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
+    s: &pb::CreateSessionResponse,
+    initial: Scene,
+    p: &Params,
+) -> (Scene, u64, u64) {
+    let (mut scene, mut step, mut next, mut n) = (initial, 0u64, 1u64, 0u64);
+    while next != 0 {
+        let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: next, limit: 1000 };
+        let page = c.list_history(authed(req, &s.viewer_token)).await.unwrap().into_inner();
+        for e in &page.entries {
+            assert_eq!(e.seq, n + 1, "the history has no hole");
+            n += 1;
+            step::run(scene.lattice_mut(), p, step, e.step - step);
+            step = e.step;
+            let op = clay_server::convert::operation(e.command.as_ref().unwrap(), 4096).unwrap();
+            scene.apply(&op).unwrap();
+        }
+        next = page.next_seq;
+    }
+    step += step::stabilize(scene.lattice_mut(), p, step, 1 << 20).steps;
+    (scene, step, n)
+}
+
+/// A full disk (every file capped by RLIMIT_FSIZE): commands are refused
+/// with RESOURCE_EXHAUSTED or UNAVAILABLE, reads go on, and after a
+/// restart with room every acknowledged operation is there, the state the
+/// sequential replay of the recovered history.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_full_disk_refuses_commands_and_loses_nothing_acknowledged() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().to_str().unwrap();
+    let clayd = Clayd::spawn_with_file_limit(768, &["--data-dir", data, "--snapshot-every", "1000000"]).await;
+    let mut c = clayd.client().await;
+    let s = create(&mut c, params(pb::Rule::Bingham, 100), 2, empty(&[48, 48])).await.unwrap();
+    // Small deposits that do not wait: cheap to apply, each a log entry.
+    let cmds: Vec<pb::ToolCommand> = (0..400_000u64)
+        .map(|k| {
+            let z = clay_core::rule::splitmix64(k);
+            let shape = box_shape([(z % 46) as i64, ((z >> 8) % 46) as i64, 0], [2, 2, 1]);
+            command(&s.session_id, k, C::Deposit(pb::Deposit { shape, amount: 1 + (z >> 16) as u32 % 7 }), 0)
+        })
+        .collect();
+    let (mut acked, mut refusal) = (0u64, None);
+    for chunk in cmds.chunks(256) {
+        let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: chunk.to_vec() };
+        match c.apply_strokes(authed(req, &s.owner_token)).await {
+            Ok(r) => acked += r.into_inner().acks.iter().filter(|a| !a.refused).count() as u64,
+            Err(e) => {
+                refusal = Some(e);
+                break;
+            }
+        }
+    }
+    let e = refusal.expect("the store filled up");
+    assert!(
+        matches!(e.code(), tonic::Code::ResourceExhausted | tonic::Code::Unavailable),
+        "{:?}: {}",
+        e.code(),
+        e.message()
+    );
+    eprintln!("full disk after {acked} acknowledged operations: {:?} {}", e.code(), e.message());
+    // Reads go on, and show only what was acknowledged.
+    let i = info(&mut c, &s).await;
+    assert_eq!(i.history_len, acked, "a refused batch is taken back");
+    let state = export(&mut c, &s.session_id, &s.viewer_token).await;
+    assert_eq!(state.total_mass() as u64, i.total_mass);
+    let mut refused =
+        c.stroke(authed(tokio_stream::iter(cmds[..1].to_vec()), &s.owner_token)).await.unwrap().into_inner();
+    let first = refused.next().await.unwrap();
+    assert!(first.is_err(), "still full: {first:?}");
+    drop(c);
+    clayd.kill().await;
+
+    let clayd = Clayd::spawn(&["--data-dir", data]).await;
+    let mut c = clayd.client().await;
+    let r = rest(&mut c, &s.session_id, &s.owner_token).await;
+    let p = Params::new(Rule::Bingham, 100);
+    let initial = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(48, 48).unwrap()));
+    let (want, want_step, h) = replay_history(&mut c, &s, initial, &p).await;
+    assert!(h >= acked, "{acked} acknowledged, {h} recovered");
+    let state = export(&mut c, &s.session_id, &s.viewer_token).await;
+    assert_eq!(state.mass(), want.lattice().mass(), "the recovered state is the replay of its history");
+    assert_eq!(r.step, want_step, "the same resting step");
+    // With room again, it takes commands.
+    let more = apply(&mut c, &s, vec![cmds[0].clone()]).await;
+    assert!(!more[0].refused, "{:?}", more[0]);
+}
+
+/// One stored session whose snapshot file is damaged comes back FAILED
+/// (its owner sees why and can delete it); the others come back alive.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_unreadable_session_is_marked_failed_and_the_others_recover() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().to_str().unwrap();
+    let clayd = Clayd::spawn(&["--data-dir", data]).await;
+    let mut c = clayd.client().await;
+    let good = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 24)).await.unwrap();
+    let bad = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 24)).await.unwrap();
+    apply(&mut c, &good, vec![press_down(&good.session_id, 0, 100_000)]).await;
+    let before = export(&mut c, &good.session_id, &good.viewer_token).await;
+    drop(c);
+    clayd.kill().await;
+    let snap = dir.path().join("snapshots").join(format!("{}-0.npz", bad.session_id));
+    std::fs::write(&snap, b"not an npz").unwrap();
+
+    let clayd = Clayd::spawn(&["--data-dir", data]).await;
+    let mut c = clayd.client().await;
+    let after = export(&mut c, &good.session_id, &good.viewer_token).await;
+    assert_eq!(after.mass(), before.mass());
+    let e = c
+        .get_session(authed(pb::GetSessionRequest { session_id: bad.session_id.clone() }, &bad.owner_token))
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::Internal, "{e:?}");
+    assert!(e.message().contains(&format!("{}-0.npz", bad.session_id)), "names the file: {}", e.message());
+    let listed = c.list_sessions(authed(pb::ListSessionsRequest {}, &bad.owner_token)).await.unwrap().into_inner();
+    assert_eq!(listed.sessions.len(), 1);
+    assert_eq!(listed.sessions[0].state, pb::SessionState::Failed as i32);
+    let e = c.stroke(authed(tokio_stream::iter(vec![press_down(&bad.session_id, 0, 0)]), &bad.owner_token)).await;
+    let refused = match e {
+        Err(e) => e.code(),
+        Ok(r) => r.into_inner().next().await.unwrap().unwrap_err().code(),
+    };
+    assert_eq!(refused, tonic::Code::Internal);
+    c.delete_session(authed(pb::DeleteSessionRequest { session_id: bad.session_id.clone() }, &bad.owner_token))
+        .await
+        .unwrap();
+    assert!(!snap.exists(), "delete removes its files");
 }

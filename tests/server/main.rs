@@ -6,7 +6,9 @@ mod api;
 mod contract;
 mod durable;
 mod hostile;
+mod power;
 mod streams;
+mod undo;
 
 use std::net::SocketAddr;
 use std::time::Duration;
@@ -196,9 +198,21 @@ pub struct Clayd {
 
 impl Clayd {
     pub async fn spawn(args: &[&str]) -> Clayd {
+        Self::spawn_in(tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd")), args).await
+    }
+
+    /// `clayd` unable to grow any file past `kib` KiB (RLIMIT_FSIZE, with
+    /// SIGXFSZ ignored, so a write past it fails with EFBIG): a full disk.
+    pub async fn spawn_with_file_limit(kib: u64, args: &[&str]) -> Clayd {
+        let mut cmd = tokio::process::Command::new("bash");
+        cmd.args(["-c", &format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""), env!("CARGO_BIN_EXE_clayd")]);
+        Self::spawn_in(cmd, args).await
+    }
+
+    async fn spawn_in(mut cmd: tokio::process::Command, args: &[&str]) -> Clayd {
         use std::process::Stdio;
         use tokio::io::{AsyncBufReadExt, BufReader};
-        let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd"))
+        let mut child = cmd
             .args(["--addr", "127.0.0.1:0"])
             .args(if args.contains(&"--data-dir") { &[][..] } else { &["--ephemeral"][..] })
             .args(args)
@@ -223,6 +237,11 @@ impl Clayd {
         // Keep reading its log so that it never blocks on a full pipe.
         tokio::spawn(async move { while let Ok(Some(_)) = lines.next_line().await {} });
         Clayd { child, addr }
+    }
+
+    /// SIGKILL, and wait until the process is gone (and its store's lock).
+    pub async fn kill(mut self) {
+        let _ = self.child.kill().await;
     }
 
     pub async fn client(&self) -> ClayClient<Channel> {

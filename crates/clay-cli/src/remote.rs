@@ -64,6 +64,17 @@ enum RemoteCommand {
         #[arg(long, default_value_t = 1000)]
         limit: u64,
     },
+    /// Take back the last `--count` operations (owner token): the session
+    /// returns to the state just before the earliest of them landed.
+    Undo {
+        #[arg(long, default_value_t = 1)]
+        count: u64,
+    },
+    /// Apply again the first `--count` undone operations (owner token).
+    Redo {
+        #[arg(long, default_value_t = 1)]
+        count: u64,
+    },
     /// A new session from this one's state just before operation `--before`
     /// (0: its current state); prints its id and tokens.
     Fork {
@@ -131,6 +142,12 @@ pub struct LoadArgs {
     /// Frames per second each viewer asks for.
     #[arg(long, default_value_t = 30.0)]
     fps: f64,
+    /// 0: each client sends one command and waits for its ack (unary
+    /// `ApplyStrokes`, closed loop). N > 0: each client keeps N commands in
+    /// flight on one `Stroke` stream, as a drawing client does; latency is
+    /// from sending a command to its ack.
+    #[arg(long, default_value_t = 0)]
+    in_flight: usize,
 }
 
 #[derive(Args)]
@@ -229,11 +246,30 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                     pb::ListHistoryRequest { session_id: s.clone(), start_seq: next, limit: left.min(1000) as u32 };
                 let page = c.list_history(authed(req, &t)?).await?.into_inner();
                 for e in &page.entries {
-                    println!("seq={} step={} {:?}", e.seq, e.step, e.command.as_ref().and_then(|c| c.command.as_ref()));
+                    let undone = if e.undone { " undone" } else { "" };
+                    let cmd = e.command.as_ref().and_then(|c| c.command.as_ref());
+                    println!("seq={} step={}{undone} {cmd:?}", e.seq, e.step);
                 }
                 left = left.saturating_sub(page.entries.len() as u64);
                 next = page.next_seq;
             }
+        }
+        RemoteCommand::Undo { count } | RemoteCommand::Redo { count } => {
+            let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
+            let i = if matches!(a.command, RemoteCommand::Undo { .. }) {
+                c.undo(authed(pb::UndoRequest { session_id: s, count }, &t)?).await?.into_inner()
+            } else {
+                c.redo(authed(pb::RedoRequest { session_id: s, count }, &t)?).await?.into_inner()
+            };
+            println!(
+                "step={} state={:?} total_mass={} history={} undo={} redo={}",
+                i.step,
+                pb::SessionState::try_from(i.state).unwrap_or_default(),
+                i.total_mass,
+                i.history_len,
+                i.undo_len,
+                i.redo_len
+            );
         }
         RemoteCommand::Fork { before, threads } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
@@ -477,6 +513,48 @@ pub fn run_load(a: LoadArgs) -> Result<()> {
     })
 }
 
+/// A drawing client: `in_flight` commands outstanding on one stream until
+/// the deadline; the latency of each from its send to its ack.
+async fn stream_client(
+    mut c: ClayClient<Channel>,
+    s: pb::CreateSessionResponse,
+    k: usize,
+    in_flight: usize,
+    deadline: Instant,
+) -> Result<Histogram<u64>> {
+    use std::collections::VecDeque;
+    let (tx, rx) = tokio::sync::mpsc::channel::<pb::ToolCommand>(in_flight);
+    let sent = Arc::new(std::sync::Mutex::new(VecDeque::<Instant>::new()));
+    let permits = Arc::new(tokio::sync::Semaphore::new(in_flight));
+    let sender = {
+        let (sent, permits, session) = (sent.clone(), permits.clone(), s.session_id.clone());
+        tokio::spawn(async move {
+            let mut id = 0u64;
+            while Instant::now() < deadline {
+                let Ok(Ok(permit)) = tokio::time::timeout_at(deadline.into(), permits.acquire()).await else { break };
+                permit.forget();
+                let cmd = press_cmd(&session, id + 1_000_000_000 * k as u64, 1, id.is_multiple_of(2), 0);
+                sent.lock().expect("not poisoned").push_back(Instant::now());
+                if tx.send(cmd).await.is_err() {
+                    break;
+                }
+                id += 1;
+            }
+        })
+    };
+    let stream = tokio_stream::wrappers::ReceiverStream::new(rx);
+    let mut acks = c.stroke(authed(stream, &s.owner_token)?).await?.into_inner();
+    let mut hist = Histogram::<u64>::new_with_bounds(1, 60_000_000, 3)?;
+    while let Some(ack) = acks.next().await {
+        ack?;
+        let t0 = sent.lock().expect("not poisoned").pop_front().context("an ack for a command never sent")?;
+        hist.record(t0.elapsed().as_micros().max(1) as u64)?;
+        permits.add_permits(1);
+    }
+    sender.await?;
+    Ok(hist)
+}
+
 fn now_us() -> u64 {
     SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_micros() as u64).unwrap_or(0)
 }
@@ -522,6 +600,10 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
         }
         for k in 0..a.clients {
             let (mut c, s) = (c.clone(), s.clone());
+            if a.in_flight > 0 {
+                tasks.push(tokio::spawn(stream_client(c, s, k, a.in_flight, deadline)));
+                continue;
+            }
             tasks.push(tokio::spawn(async move {
                 let mut hist = Histogram::<u64>::new_with_bounds(1, 60_000_000, 3)?;
                 let mut id = 0u64;

@@ -82,6 +82,42 @@ impl History {
         History { base_step, ..History::new(base, params) }
     }
 
+    /// A history rebuilt from stored parts (a session recovered from its
+    /// store): `base` at `base_step` with `folded` operations already in it,
+    /// the operations retained after it, and optionally a checkpoint — the
+    /// state right after the first `k` of them, at the step of the `k`-th
+    /// (a newer snapshot), which a later fold can move into the base without
+    /// a replay. Refused if the parts break the invariants (steps going
+    /// back, a checkpoint that is not after one of the entries).
+    pub fn restored(
+        base: Scene,
+        base_step: u64,
+        folded: u64,
+        entries: Vec<Entry>,
+        params: Params,
+        checkpoint: Option<(Scene, u64, usize)>,
+    ) -> Result<History> {
+        let bad = |reason: String| ClayError::Param { name: "history", reason };
+        let mut last = base_step;
+        for (k, e) in entries.iter().enumerate() {
+            if e.step < last {
+                return Err(bad(format!("operation {} is at step {}, before step {last}", k + 1, e.step)));
+            }
+            last = e.step;
+        }
+        let checkpoint = match checkpoint {
+            None => None,
+            Some((mut scene, step, k)) => {
+                if k == 0 || k > entries.len() || entries[k - 1].step != step {
+                    return Err(bad(format!("a checkpoint after {k} operations at step {step} does not fit")));
+                }
+                scene.take_touched();
+                Some(Checkpoint { scene, step, entries: k })
+            }
+        };
+        Ok(History { base, base_step, params, entries, folded, limit: None, checkpoint })
+    }
+
     /// Forgets the retained operations after the first `keep` (operations
     /// that turned out not to be kept, e.g. not stored). Refused if fewer
     /// than `keep` are retained.

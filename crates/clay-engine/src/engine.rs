@@ -197,6 +197,21 @@ impl Engine {
         Ok(())
     }
 
+    /// Replaces the history by `history`, which must record the same
+    /// operations as the present one and more before them (an older base:
+    /// a recovered session's undo window). Keeps the current limit.
+    pub fn extend_history(&mut self, mut history: History) -> Result<()> {
+        let (new, old) = (&history.entries, &self.history.entries);
+        if !new.ends_with(old) || history.recorded() < self.history.recorded() {
+            return Err(EngineError::param("history", "does not end with the operations this engine applied"));
+        }
+        if let Some(limit) = self.history.limit() {
+            history.set_limit(limit);
+        }
+        self.history = history;
+        Ok(())
+    }
+
     /// Takes back every operation after the first `keep` retained ones and
     /// the steps after `step`: the state becomes the history's replay to
     /// `step` (operations that were applied but could not be kept, e.g.

@@ -178,7 +178,7 @@ pub fn tool_states(tools: &[ToolPos]) -> Vec<pb::ToolState> {
     tools.iter().map(|t| pb::ToolState { id: t.id as u32, position: Some(point_to_pb(t.position)) }).collect()
 }
 
-pub fn session_info(s: &Session, status: &Status, life: &Life) -> pb::SessionInfo {
+pub fn session_info(s: &Session, status: &Status, life: &Life, role: pb::Role) -> pb::SessionInfo {
     let (state, failure) = match life {
         Life::Failed(why) => (pb::SessionState::Failed, why.clone()),
         _ => (state_to_pb(status.state), String::new()),
@@ -198,6 +198,9 @@ pub fn session_info(s: &Session, status: &Status, life: &Life) -> pb::SessionInf
         run_steps: status.run_steps,
         run_cap: s.run_cap,
         failure,
+        caller_role: role as i32,
+        redo_len: status.redo_len,
+        undo_len: status.undo_len,
     }
 }
 

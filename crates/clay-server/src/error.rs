@@ -8,7 +8,9 @@
 //! | no such session (or deleted)          | NOT_FOUND           |
 //! | missing or unknown token              | UNAUTHENTICATED     |
 //! | viewer token on an owner call         | PERMISSION_DENIED   |
+//! | nothing to undo / redo, beyond history | FAILED_PRECONDITION |
 //! | shutting down                         | UNAVAILABLE         |
+//! | the session is held by another replica| UNAVAILABLE, `x-clay-holder: ADDR` |
 //! | the store cannot write (not full)     | UNAVAILABLE         |
 //! | the store is full                     | RESOURCE_EXHAUSTED  |
 //! | the session failed                    | INTERNAL            |
@@ -34,8 +36,15 @@ pub enum ServiceError {
     PermissionDenied(String),
     #[error("{0}")]
     ResourceExhausted(String),
+    /// The session is not in a state that allows the call (undo with
+    /// nothing to undo, a fork of an undone operation).
+    #[error("{0}")]
+    FailedPrecondition(String),
     #[error("the server is shutting down")]
     Unavailable,
+    /// Another replica steps the session (`--store nats://…`): retry there.
+    #[error("the session is held by the replica at {holder}; retry there")]
+    Held { holder: String },
     /// The store could not make a command durable (it was not applied).
     #[error("not stored, not applied: {0}")]
     StoreUnavailable(String),
@@ -57,7 +66,10 @@ impl ServiceError {
             ServiceError::Unauthenticated(_) => Code::Unauthenticated,
             ServiceError::PermissionDenied(_) => Code::PermissionDenied,
             ServiceError::ResourceExhausted(_) => Code::ResourceExhausted,
-            ServiceError::Unavailable | ServiceError::StoreUnavailable(_) => Code::Unavailable,
+            ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
+            ServiceError::Unavailable | ServiceError::StoreUnavailable(_) | ServiceError::Held { .. } => {
+                Code::Unavailable
+            }
             ServiceError::SessionFailed { .. } | ServiceError::Internal(_) => Code::Internal,
         }
     }
@@ -65,7 +77,13 @@ impl ServiceError {
 
 impl From<ServiceError> for Status {
     fn from(e: ServiceError) -> Status {
-        Status::new(e.code(), e.to_string())
+        let mut status = Status::new(e.code(), e.to_string());
+        if let ServiceError::Held { holder } = &e
+            && let Ok(v) = holder.parse()
+        {
+            status.metadata_mut().insert("x-clay-holder", v);
+        }
+        status
     }
 }
 

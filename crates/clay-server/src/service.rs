@@ -178,7 +178,7 @@ impl ClayService {
             session_id: id,
             owner_token: plain.owner,
             viewer_token: plain.viewer,
-            info: Some(self.info(&session)),
+            info: Some(self.info(&session, pb::Role::Owner)),
         }
     }
 
@@ -193,50 +193,79 @@ impl ClayService {
         }
     }
 
-    /// Brings back every stored session (newest snapshot plus the log after
-    /// it, SPEC §8 replay); one that cannot be read is logged and skipped
-    /// without stopping the others. Returns how many came back.
+    /// Brings back every stored session (its newest snapshot before any
+    /// undone operation plus the log after it, SPEC §8 replay; the undo
+    /// window from its base). One that cannot be rebuilt is kept as a
+    /// failed session — its owner sees why and can delete it — without
+    /// stopping the others. Returns how many came back alive.
     pub fn recover(&self) -> Result<usize, ServiceError> {
         let Some(store) = self.options.store.clone() else { return Ok(0) };
         let t0 = std::time::Instant::now();
         let mut n = 0;
         for stored in store.load()? {
-            let stored = match stored {
-                Ok(s) => s,
-                Err((id, why)) => {
-                    tracing::error!(session = %id, error = %why, "cannot recover the session; it is left in the store");
-                    continue;
+            let (id, session) = match stored {
+                Ok(stored) => {
+                    let id = stored.record.id.clone();
+                    let record = stored.record.clone();
+                    match self.recover_one(stored) {
+                        Ok(s) => {
+                            n += 1;
+                            (id, s)
+                        }
+                        Err(e) => {
+                            tracing::error!(session = %id, error = %e, "cannot recover the session; it is marked failed");
+                            (id.clone(), self.failed_session(id, Some(record), format!("cannot be recovered: {e}")))
+                        }
+                    }
+                }
+                Err(bad) => {
+                    tracing::error!(session = %bad.id, error = %bad.why, "cannot read the stored session; it is marked failed");
+                    let why = format!("its stored data cannot be read: {}", bad.why);
+                    (bad.id.clone(), self.failed_session(bad.id, bad.record, why))
                 }
             };
-            let id = stored.record.id.clone();
-            match self.recover_one(stored) {
-                Ok(s) => {
-                    self.sessions.write().insert(id, Arc::new(s));
-                    n += 1;
-                }
-                Err(e) => tracing::error!(session = %id, error = %e, "cannot recover the session"),
-            }
+            self.sessions.write().insert(id, Arc::new(session));
         }
         metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
         tracing::info!(sessions = n, seconds = t0.elapsed().as_secs_f64(), "sessions recovered");
         Ok(n)
     }
 
+    fn failed_session(&self, id: String, record: Option<SessionRecord>, why: String) -> Session {
+        let tokens = record
+            .as_ref()
+            .and_then(|r| Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash))
+            .unwrap_or_else(|| Tokens::generate().0);
+        let params = record
+            .as_ref()
+            .and_then(|r| record_params(r).ok())
+            .unwrap_or_else(|| clay_core::Params::new(clay_core::Rule::Bingham, 1));
+        let sides = record.map(|r| r.sides).unwrap_or_default();
+        Session::failed(id, tokens, params, sides, why)
+    }
+
     fn recover_one(&self, stored: crate::store::StoredSession) -> Result<Session, ServiceError> {
         let r = &stored.record;
-        let rule = clay_core::Rule::from_number(r.rule)
-            .ok_or_else(|| ServiceError::Internal(format!("stored rule {} is not a rule", r.rule)))?;
-        let alpha = clay_core::AlphaQ16::new(r.alpha_q16).map_err(|e| ServiceError::Internal(e.to_string()))?;
-        let params = clay_core::Params::new(rule, r.threshold).with_alpha(alpha).with_seed(r.seed);
+        let params = record_params(r)?;
         let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
             .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
         let mut reservation = self.admission.reserve_session()?;
-        reservation.add_cells(stored.snapshot.lattice().dims().len())?;
-        let origin = Origin::Recovered { seq: stored.snapshot_seq, step: stored.snapshot_step, tail: stored.tail };
+        reservation.add_cells(stored.base.scene.lattice().dims().len())?;
+        let (start, base) = match stored.latest {
+            Some(latest) => (latest, Some(stored.base)),
+            None => (stored.base, None),
+        };
+        let origin = Origin::Recovered {
+            seq: start.seq,
+            step: start.step,
+            base,
+            log: stored.log,
+            undone_from: stored.undone_from,
+        };
         Session::start(SessionSpec {
             id: r.id.clone(),
             tokens,
-            scene: stored.snapshot,
+            scene: start.scene,
             params,
             threads: r.threads,
             config: self.actor_config(None),
@@ -279,8 +308,24 @@ impl ClayService {
         Ok(s)
     }
 
-    fn info(&self, s: &Session) -> pb::SessionInfo {
-        convert::session_info(s, &s.status(), &s.life().borrow())
+    fn info(&self, s: &Session, role: pb::Role) -> pb::SessionInfo {
+        convert::session_info(s, &s.status(), &s.life().borrow(), role)
+    }
+
+    /// What the request's credential may do in `s` (the admin token counts
+    /// only where no session token does).
+    fn role<T>(&self, req: &Request<T>, s: &Session) -> pb::Role {
+        let presented = auth::presented(req.metadata()).unwrap_or_default();
+        match presented.iter().filter_map(|p| s.tokens.access(p)).max() {
+            Some(Access::Own) => pb::Role::Owner,
+            Some(Access::View) => pb::Role::Viewer,
+            None if self.is_admin(&presented) => pb::Role::Admin,
+            None => pb::Role::Unspecified,
+        }
+    }
+
+    fn is_admin(&self, presented: &[auth::TokenHash]) -> bool {
+        self.admin.is_some_and(|a| presented.iter().any(|p| auth::constant_time_eq(p, &a)))
     }
 
     fn initial_scene(&self, req: &pb::CreateSessionRequest, params: &clay_core::Params) -> Result<Scene, ServiceError> {
@@ -352,6 +397,13 @@ impl ClayService {
 /// HTTP/2 DATA frames never pile up unread in the transport (h2 closes a
 /// connection whose unread small frames pass its budget) while the buffer
 /// bounds what a fast client can queue.
+fn record_params(r: &SessionRecord) -> Result<clay_core::Params, ServiceError> {
+    let rule = clay_core::Rule::from_number(r.rule)
+        .ok_or_else(|| ServiceError::Internal(format!("stored rule {} is not a rule", r.rule)))?;
+    let alpha = clay_core::AlphaQ16::new(r.alpha_q16).map_err(|e| ServiceError::Internal(e.to_string()))?;
+    Ok(clay_core::Params::new(rule, r.threshold).with_alpha(alpha).with_seed(r.seed))
+}
+
 async fn read_ahead(mut inbound: Streaming<pb::ToolCommand>, tx: mpsc::Sender<Result<pb::ToolCommand, Status>>) {
     while let Some(msg) = inbound.next().await {
         let end = msg.is_err();
@@ -400,14 +452,14 @@ impl Clay for ClayService {
         let entries: Vec<pb::HistoryEntry> = page
             .iter()
             .take(limit)
-            .map(|(seq, step, op)| pb::HistoryEntry {
-                seq: *seq,
-                step: *step,
-                command: Some(convert::operation_to_pb(op)),
-                undone: false,
+            .map(|e| pb::HistoryEntry {
+                seq: e.seq,
+                step: e.step,
+                command: Some(convert::operation_to_pb(&e.op)),
+                undone: e.undone,
             })
             .collect();
-        let next_seq = if more { page[limit].0 } else { 0 };
+        let next_seq = if more { page[limit].seq } else { 0 };
         Ok(Response::new(pb::ListHistoryResponse { entries, next_seq, first_seq }))
     }
 
@@ -428,20 +480,35 @@ impl Clay for ClayService {
         Ok(Response::new(self.register(created)))
     }
 
+    async fn undo(&self, request: Request<pb::UndoRequest>) -> Rpc<pb::SessionInfo> {
+        self.check_open()?;
+        let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
+        s.undo(request.get_ref().count).await?;
+        Ok(Response::new(self.info(&s, pb::Role::Owner)))
+    }
+
+    async fn redo(&self, request: Request<pb::RedoRequest>) -> Rpc<pb::SessionInfo> {
+        self.check_open()?;
+        let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
+        s.redo(request.get_ref().count).await?;
+        Ok(Response::new(self.info(&s, pb::Role::Owner)))
+    }
+
     async fn get_session(&self, request: Request<pb::GetSessionRequest>) -> Rpc<pb::SessionInfo> {
         let s = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
         s.check_alive()?;
-        Ok(Response::new(self.info(&s)))
+        let role = self.role(&request, &s);
+        Ok(Response::new(self.info(&s, role)))
     }
 
     async fn list_sessions(&self, request: Request<pb::ListSessionsRequest>) -> Rpc<pb::ListSessionsResponse> {
         let presented = auth::presented(request.metadata())?;
-        let admin = self.admin.is_some_and(|a| presented.iter().any(|p| auth::constant_time_eq(p, &a)));
+        let admin = self.is_admin(&presented);
         let all: Vec<Arc<Session>> = self.sessions.read().values().cloned().collect();
         let mut sessions: Vec<pb::SessionInfo> = all
             .iter()
             .filter(|s| admin || presented.iter().any(|p| s.tokens.access(p).is_some()))
-            .map(|s| self.info(s))
+            .map(|s| self.info(s, self.role(&request, s)))
             .collect();
         sessions.sort_by(|a, b| a.session_id.cmp(&b.session_id));
         Ok(Response::new(pb::ListSessionsResponse { sessions }))

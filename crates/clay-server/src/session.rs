@@ -40,7 +40,7 @@ use tokio::sync::{mpsc, oneshot, watch};
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::error::ServiceError;
-use crate::store::{LogEntry, SessionRecord, Store};
+use crate::store::{Landed, LogEntry, SessionRecord, Store, StoredSnapshot};
 
 /// Where a session is in SPEC §8's cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -83,6 +83,10 @@ pub struct Status {
     pub total_mass: u64,
     pub tools: Vec<ToolPos>,
     pub history_len: u64,
+    /// Operations Undo can take back (the retained history).
+    pub undo_len: u64,
+    /// Undone operations Redo can apply again.
+    pub redo_len: u64,
 }
 
 /// The state a session publishes for its viewers.
@@ -159,22 +163,32 @@ impl std::fmt::Debug for dyn Store {
     }
 }
 
-/// A page of a session's history: the oldest seq kept, and entries
-/// `(seq, step, operation)`.
-pub type HistoryPage = (u64, Vec<(u64, u64, Operation)>);
+/// One entry of a history page.
+pub struct HistoryItem {
+    pub seq: u64,
+    pub step: u64,
+    pub op: Operation,
+    /// Undone: Redo can apply it again.
+    pub undone: bool,
+}
+
+/// A page of a session's history: the oldest seq kept, and its entries.
+pub type HistoryPage = (u64, Vec<HistoryItem>);
 
 enum Control {
     Export { reply: oneshot::Sender<(u64, Scene)> },
     History { start_seq: u64, limit: usize, reply: oneshot::Sender<HistoryPage> },
-    ForkState { before_seq: u64, reply: oneshot::Sender<Result<(Scene, u64), String>> },
+    ForkState { before_seq: u64, reply: oneshot::Sender<Result<(Scene, u64), ServiceError>> },
     Publish,
     WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
     Stop,
 }
 
-struct OpsMsg {
-    batch: Vec<OpRequest>,
-    reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
+/// What changes a session, in the order it arrives.
+enum OpsMsg {
+    Batch { batch: Vec<OpRequest>, reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>> },
+    Undo { count: u64, reply: oneshot::Sender<Result<(), ServiceError>> },
+    Redo { count: u64, reply: oneshot::Sender<Result<(), ServiceError>> },
 }
 
 /// What the handlers and the actor share.
@@ -243,8 +257,88 @@ pub enum Origin {
     /// record) before it answers anything.
     New { record: SessionRecord, step: u64 },
     /// Recovered: `scene` is the state right after operation `seq` at
-    /// `step`; `tail` are the operations logged after it.
-    Recovered { seq: u64, step: u64, tail: Vec<LogEntry> },
+    /// `step`; `log` are the operations logged after `base` (or after the
+    /// scene when there is no older base), undone ones from `undone_from`.
+    Recovered { seq: u64, step: u64, base: Option<StoredSnapshot>, log: Vec<LogEntry>, undone_from: Option<u64> },
+}
+
+/// A recovered session's engine and where it stands.
+struct Restored {
+    engine: Engine,
+    run: Run,
+    seq: u64,
+    landed: VecDeque<(u64, Landed)>,
+    redo: Vec<LogEntry>,
+}
+
+fn internal(e: impl std::fmt::Display) -> ServiceError {
+    ServiceError::Internal(format!("replaying the log: {e}"))
+}
+
+/// SPEC §8 replay of a stored session: the operations after the scene's
+/// snapshot applied at their steps; then, with an undo in effect, the run
+/// to the first undone operation's step, in the run it found. The undo
+/// window goes back to `base` when there is an older one.
+#[allow(clippy::too_many_arguments)]
+fn restore(
+    scene: Scene,
+    params: Params,
+    pool: PoolConfig,
+    config: &ActorConfig,
+    (seq, step): (u64, u64),
+    base: Option<StoredSnapshot>,
+    log: Vec<LogEntry>,
+    undone_from: Option<u64>,
+) -> Result<Restored, ServiceError> {
+    let checkpoint = base.as_ref().map(|_| scene.clone());
+    let mut engine = Engine::new(scene, params, pool)?;
+    engine.start_at(step)?;
+    let mut run = if seq == 0 {
+        first_steps(&mut engine, config.run_cap)?
+    } else {
+        Run { steps: 0, cap: config.run_cap, quiet: false, state: RunState::Running }
+    };
+    let (active, undone): (Vec<LogEntry>, Vec<LogEntry>) =
+        log.into_iter().partition(|e| undone_from.is_none_or(|u| e.seq < u));
+    let mut last = seq;
+    for e in active.iter().filter(|e| e.seq > seq) {
+        let gap = e
+            .step
+            .checked_sub(engine.step_index())
+            .ok_or_else(|| internal(format!("entry {} is at step {}, before the state it follows", e.seq, e.step)))?;
+        engine.run(gap)?;
+        engine.apply(e.op.clone()).map_err(internal)?;
+        run = Run { steps: 0, cap: config.run_cap, quiet: false, state: RunState::Running };
+        last = e.seq;
+    }
+    if let Some(first) = undone.first() {
+        let gap = first.step.checked_sub(engine.step_index()).ok_or_else(|| {
+            internal(format!("undone entry {} is at step {}, before the state it follows", first.seq, first.step))
+        })?;
+        engine.run(gap)?;
+        run = run_of(first.landed, config.run_cap);
+    }
+    let (folded, base_scene, base_step) = match base {
+        Some(b) => (b.seq, b.scene, b.step),
+        None => (seq, engine.history().base().clone(), step),
+    };
+    let entries: Vec<clay_core::history::Entry> = active
+        .iter()
+        .filter(|e| e.seq > folded)
+        .map(|e| clay_core::history::Entry { step: e.step, op: e.op.clone() })
+        .collect();
+    let checkpoint = checkpoint.map(|scene| (scene, step, (seq - folded) as usize)).filter(|c| c.2 > 0);
+    let history = clay_core::history::History::restored(base_scene, base_step, folded, entries, params, checkpoint)
+        .map_err(internal)?;
+    engine.extend_history(history).map_err(internal)?;
+    engine.set_history_limit(config.max_history);
+    let landed = active.iter().filter(|e| e.seq > folded).map(|e| (e.seq, e.landed)).collect();
+    Ok(Restored { engine, run, seq: last, landed, redo: undone })
+}
+
+/// The run a landed operation found, to go on with.
+fn run_of(l: Landed, cap: u64) -> Run {
+    Run { steps: l.run_steps, cap, quiet: l.quiet, state: l.state }
 }
 
 impl Session {
@@ -257,6 +351,8 @@ impl Session {
             pool.fault = Some((0, step));
         }
         let run_cap = config.run_cap.max(2);
+        let mut landed = VecDeque::new();
+        let mut redo = Vec::new();
         let (engine, run, seq) = match origin {
             Origin::New { record, step } => {
                 if let Some(store) = &config.store {
@@ -268,30 +364,20 @@ impl Session {
                 let run = first_steps(&mut engine, run_cap)?;
                 (engine, run, 0)
             }
-            Origin::Recovered { seq, step, tail } => {
-                let mut engine = Engine::new(scene, params, pool)?;
-                engine.set_history_limit(config.max_history);
-                engine.start_at(step)?;
-                let mut last = seq;
-                for e in tail {
-                    let gap = e.step.checked_sub(engine.step_index()).ok_or_else(|| {
-                        ServiceError::Internal(format!(
-                            "log entry {} is at step {}, before the state it follows",
-                            e.seq, e.step
-                        ))
-                    })?;
-                    engine.run(gap)?;
-                    engine.apply(e.op).map_err(|e| ServiceError::Internal(format!("replaying the log: {e}")))?;
-                    last = e.seq;
-                }
-                // After the creation state, the creation run; after an
-                // operation, the run it began (SPEC §8 replay).
-                let run = if last == 0 {
-                    first_steps(&mut engine, run_cap)?
-                } else {
-                    Run { steps: 0, cap: run_cap, quiet: false, state: RunState::Running }
-                };
-                (engine, run, last)
+            Origin::Recovered { seq, step, base, log, undone_from } => {
+                let r = restore(
+                    scene,
+                    params,
+                    pool,
+                    &ActorConfig { run_cap, ..config.clone() },
+                    (seq, step),
+                    base,
+                    log,
+                    undone_from,
+                )?;
+                landed = r.landed;
+                redo = r.redo;
+                (r.engine, r.run, r.seq)
             }
         };
         let total_mass = engine.lattice().total_mass() as u64;
@@ -302,6 +388,8 @@ impl Session {
             total_mass,
             tools: tool_positions(engine.scene()),
             history_len: seq,
+            undo_len: engine.history().len() as u64,
+            redo_len: redo.len() as u64,
         };
         let first = Arc::new(Published {
             seq: 0,
@@ -353,6 +441,8 @@ impl Session {
                     run,
                     pending: None,
                     waiters: Vec::new(),
+                    landed,
+                    redo,
                 };
                 let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
                 let failure = match outcome {
@@ -393,6 +483,59 @@ impl Session {
         })
     }
 
+    /// A stored session that could not be rebuilt: it answers every call
+    /// with its failure (INTERNAL, naming why) until it is deleted. No
+    /// engine, no threads, no cells reserved.
+    pub fn failed(id: String, tokens: Tokens, params: Params, sides: Vec<u32>, why: String) -> Session {
+        let lattice = Lattice::new(clay_core::Dims::new2(2, 2).expect("2 × 2 is a lattice"));
+        let status = Status {
+            step: 0,
+            state: RunState::Stable,
+            run_steps: 0,
+            total_mass: 0,
+            tools: Vec::new(),
+            history_len: 0,
+            undo_len: 0,
+            redo_len: 0,
+        };
+        let (_, frames) = watch::channel(Arc::new(Published {
+            seq: 0,
+            version: 0,
+            step: 0,
+            state: RunState::Stable,
+            total_mass: 0,
+            lattice: Arc::new(lattice),
+            tools: Vec::new(),
+            published_us: now_us(),
+        }));
+        let (ops, _) = mpsc::channel(1);
+        let (control, _) = mpsc::channel(1);
+        let (life, _) = watch::channel(Life::Failed(why));
+        let (_, ended) = watch::channel(true);
+        let shared = Arc::new(Shared {
+            status: Mutex::new(status),
+            life,
+            stop: AtomicBool::new(true),
+            acked: AtomicU64::new(0),
+            viewers: AtomicU64::new(0),
+        });
+        Session {
+            id,
+            tokens,
+            params,
+            threads: 1,
+            cells: 0,
+            sides,
+            run_cap: 0,
+            ops,
+            control,
+            frames,
+            shared,
+            ended,
+            thread: Mutex::new(None),
+        }
+    }
+
     /// The error a call gets from a session that no longer lives.
     pub fn check_alive(&self) -> Result<(), ServiceError> {
         match &*self.shared.life.borrow() {
@@ -416,9 +559,26 @@ impl Session {
     }
 
     pub async fn apply(&self, batch: Vec<OpRequest>) -> Result<Vec<OpResult>, ServiceError> {
+        self.change(|reply| OpsMsg::Batch { batch, reply }).await
+    }
+
+    /// Takes back the last `count` operations (SPEC §8 undo).
+    pub async fn undo(&self, count: u64) -> Result<(), ServiceError> {
+        self.change(|reply| OpsMsg::Undo { count, reply }).await
+    }
+
+    /// Applies again the first `count` undone operations.
+    pub async fn redo(&self, count: u64) -> Result<(), ServiceError> {
+        self.change(|reply| OpsMsg::Redo { count, reply }).await
+    }
+
+    async fn change<T>(
+        &self,
+        make: impl FnOnce(oneshot::Sender<Result<T, ServiceError>>) -> OpsMsg,
+    ) -> Result<T, ServiceError> {
         self.check_alive()?;
         let (reply, rx) = oneshot::channel();
-        if self.ops.send(OpsMsg { batch, reply }).await.is_err() {
+        if self.ops.send(make(reply)).await.is_err() {
             return Err(self.gone().await);
         }
         match rx.await {
@@ -453,9 +613,7 @@ impl Session {
     /// The state just before operation `before_seq` landed (0: now), and
     /// its step.
     pub async fn fork_state(&self, before_seq: u64) -> Result<(Scene, u64), ServiceError> {
-        self.ask(|reply| Control::ForkState { before_seq, reply })
-            .await?
-            .map_err(|e| ServiceError::invalid("before_seq", e))
+        self.ask(|reply| Control::ForkState { before_seq, reply }).await?
     }
 
     /// The scene at the current step boundary, with every acknowledged
@@ -585,8 +743,9 @@ struct PendingBatch {
     due_at: u64,
     /// The accepted operations, for the store.
     log: Vec<LogEntry>,
-    /// A snapshot cut right after one of them, stored once they are.
-    snapshot: Option<(u64, u64, Scene)>,
+    /// A snapshot cut right after one of them (seq, step, state, the
+    /// oldest seq undo can reach), stored once they are.
+    snapshot: Option<(u64, u64, Scene, u64)>,
     /// What to return to if the store refuses the batch.
     before: Before,
 }
@@ -598,6 +757,9 @@ struct Before {
     run: Run,
     seq: u64,
     total_mass: u64,
+    landed_len: usize,
+    /// The redo branch the batch's first operation discarded.
+    redo: Option<Vec<LogEntry>>,
 }
 
 struct Waiter {
@@ -626,6 +788,10 @@ struct Actor {
     run: Run,
     pending: Option<PendingBatch>,
     waiters: Vec<Waiter>,
+    /// The run each retained operation found, by seq, oldest first.
+    landed: VecDeque<(u64, Landed)>,
+    /// Undone operations, oldest first: what Redo applies again.
+    redo: Vec<LogEntry>,
 }
 
 enum Wake {
@@ -655,7 +821,7 @@ impl Actor {
             if self.pending.is_none() {
                 match self.ops.try_recv() {
                     Ok(msg) => {
-                        self.start_batch(msg)?;
+                        self.on_ops(msg)?;
                         continue;
                     }
                     Err(mpsc::error::TryRecvError::Disconnected) => return Ok(()),
@@ -679,7 +845,7 @@ impl Actor {
                 })
             };
             match wake {
-                Wake::Ops(msg) => self.start_batch(msg)?,
+                Wake::Ops(msg) => self.on_ops(msg)?,
                 Wake::Control(c) => {
                     if !self.on_control(c)? {
                         return Ok(());
@@ -702,13 +868,13 @@ impl Actor {
                 let entries = &self.engine.history().entries;
                 let first = self.seq + 1 - entries.len() as u64;
                 let from = start_seq.max(first);
-                let page = entries
-                    .iter()
-                    .enumerate()
-                    .map(|(k, e)| (first + k as u64, e))
-                    .skip_while(|(seq, _)| *seq < from)
+                let active = entries.iter().enumerate().map(|(k, e)| (first + k as u64, e.step, &e.op, false));
+                let undone = self.redo.iter().map(|e| (e.seq, e.step, &e.op, true));
+                let page = active
+                    .chain(undone)
+                    .skip_while(|(seq, ..)| *seq < from)
                     .take(limit)
-                    .map(|(seq, e)| (seq, e.step, e.op.clone()))
+                    .map(|(seq, step, op, undone)| HistoryItem { seq, step, op: op.clone(), undone })
                     .collect();
                 let _ = reply.send((first, page));
             }
@@ -739,23 +905,31 @@ impl Actor {
 
     /// The state just before operation `before_seq` landed, at its step,
     /// by replaying the retained history (SPEC §8 replay).
-    fn state_before(&self, before_seq: u64) -> Result<(Scene, u64), String> {
+    fn state_before(&self, before_seq: u64) -> Result<(Scene, u64), ServiceError> {
+        let invalid = |why: String| ServiceError::invalid("before_seq", why);
         if before_seq == 0 {
             return Ok((self.engine.scene().clone(), self.engine.step_index()));
         }
         let history = self.engine.history();
         let first = self.seq + 1 - history.len() as u64;
+        if self.redo.first().is_some_and(|e| before_seq >= e.seq) {
+            return Err(ServiceError::FailedPrecondition(format!(
+                "`before_seq`: operation {before_seq} is undone; redo it, or fork before an operation in effect"
+            )));
+        }
         if before_seq > self.seq {
-            return Err(format!("the session has {} operations", self.seq));
+            return Err(invalid(format!("the session has {} operations", self.seq)));
         }
         if before_seq < first {
-            return Err(format!("operations before {first} are folded into the base state; the history starts there"));
+            return Err(ServiceError::FailedPrecondition(format!(
+                "`before_seq`: operations before {first} are folded into the base state; the history starts there"
+            )));
         }
         let k = (before_seq - first) as usize;
         let step = history.entries[k].step;
         let mut prefix = history.clone();
-        prefix.truncate(k).map_err(|e| e.to_string())?;
-        let (mut scene, _) = prefix.replay(step).map_err(|e| e.to_string())?;
+        prefix.truncate(k).map_err(|e| ServiceError::Internal(e.to_string()))?;
+        let (mut scene, _) = prefix.replay(step).map_err(|e| ServiceError::Internal(e.to_string()))?;
         scene.take_touched();
         Ok((scene, step))
     }
@@ -770,18 +944,167 @@ impl Actor {
         });
     }
 
-    fn start_batch(&mut self, msg: OpsMsg) -> Result<(), String> {
+    fn on_ops(&mut self, msg: OpsMsg) -> Result<(), String> {
+        match msg {
+            OpsMsg::Batch { batch, reply } => self.start_batch(batch, reply),
+            OpsMsg::Undo { count, reply } => {
+                let r = self.undo(count)?;
+                let _ = reply.send(r);
+                Ok(())
+            }
+            OpsMsg::Redo { count, reply } => {
+                let r = self.redo_ops(count)?;
+                let _ = reply.send(r);
+                Ok(())
+            }
+        }
+    }
+
+    /// The first retained operation's seq.
+    fn first_retained(&self) -> u64 {
+        self.seq + 1 - self.engine.history().len() as u64
+    }
+
+    fn landed_of(&self, seq: u64) -> Result<Landed, String> {
+        self.landed
+            .iter()
+            .find(|(s, _)| *s == seq)
+            .map(|(_, l)| *l)
+            .ok_or_else(|| format!("no record of the run operation {seq} found"))
+    }
+
+    /// SPEC §8 undo: back to exactly the state just before the earliest of
+    /// the last `count` operations landed, at its step, in the run it found.
+    /// The mark is stored first: if the store refuses, nothing changes.
+    fn undo(&mut self, count: u64) -> Result<Result<(), ServiceError>, String> {
+        let k = count.max(1);
+        let retained = self.engine.history().len() as u64;
+        if self.seq == 0 || retained == 0 {
+            return Ok(Err(ServiceError::FailedPrecondition(
+                "nothing to undo: no operation is retained since the session began or its base state".into(),
+            )));
+        }
+        if k > retained {
+            return Ok(Err(ServiceError::FailedPrecondition(format!(
+                "`count`: {k} is more than the {retained} operations that can be undone (older ones are folded \
+                 into the base state; see --max-history)"
+            ))));
+        }
+        let keep = (retained - k) as usize;
+        let first = self.seq - k + 1;
+        let mut undone = Vec::with_capacity(k as usize);
+        for (e, seq) in self.engine.history().entries[keep..].iter().zip(first..) {
+            undone.push(LogEntry { seq, step: e.step, op: e.op.clone(), landed: self.landed_of(seq)? });
+        }
+        if let Some(store) = &self.config.store
+            && let Err(e) = store.set_undone(&self.id, Some(first))
+        {
+            return Ok(Err(e.into()));
+        }
+        let step = undone[0].step;
+        self.engine.roll_back(keep, step).map_err(|e| format!("cannot undo: {e}"))?;
+        self.run = run_of(undone[0].landed, self.config.run_cap);
+        undone.append(&mut self.redo);
+        self.redo = undone;
+        self.landed.retain(|(s, _)| *s < first);
+        self.seq = first - 1;
+        tracing::info!(count = k, step, "undone");
+        self.changed_outside_batch();
+        Ok(Ok(()))
+    }
+
+    /// SPEC §8 redo: the first `count` undone operations applied again at
+    /// their own steps; the session then stands where undoing the rest
+    /// would have left it (or, all redone, runs on after the last).
+    fn redo_ops(&mut self, count: u64) -> Result<Result<(), ServiceError>, String> {
+        let j = count.max(1);
+        if self.redo.is_empty() {
+            return Ok(Err(ServiceError::FailedPrecondition("nothing to redo".into())));
+        }
+        if j > self.redo.len() as u64 {
+            return Ok(Err(ServiceError::FailedPrecondition(format!(
+                "`count`: {j} is more than the {} undone operations",
+                self.redo.len()
+            ))));
+        }
+        let j = j as usize;
+        if let Some(store) = &self.config.store
+            && let Err(e) = store.set_undone(&self.id, self.redo.get(j).map(|e| e.seq))
+        {
+            return Ok(Err(e.into()));
+        }
+        let start = self.redo[0].step;
+        if self.engine.step_index() != start {
+            // The session ran on after the undo: back to where it left it.
+            let len = self.engine.history().len();
+            self.engine.roll_back(len, start).map_err(|e| format!("cannot redo: {e}"))?;
+        }
+        let again: Vec<LogEntry> = self.redo.drain(..j).collect();
+        for e in again {
+            let gap = e.step.checked_sub(self.engine.step_index()).ok_or("an undone operation goes back in time")?;
+            self.engine.run(gap).map_err(|e| format!("the engine failed: {e}"))?;
+            self.engine.apply(e.op).map_err(|err| format!("redoing operation {}: {err}", e.seq))?;
+            self.landed.push_back((e.seq, e.landed));
+            self.seq = e.seq;
+        }
+        self.run = match self.redo.first() {
+            Some(next) => {
+                let gap =
+                    next.step.checked_sub(self.engine.step_index()).ok_or("an undone operation goes back in time")?;
+                self.engine.run(gap).map_err(|e| format!("the engine failed: {e}"))?;
+                run_of(next.landed, self.config.run_cap)
+            }
+            None => Run { steps: 0, cap: self.config.run_cap, quiet: false, state: RunState::Running },
+        };
+        let first = self.first_retained();
+        while self.landed.front().is_some_and(|(s, _)| *s < first) {
+            self.landed.pop_front();
+        }
+        tracing::info!(count = j, step = self.engine.step_index(), "redone");
+        self.changed_outside_batch();
+        Ok(Ok(()))
+    }
+
+    /// After an undo or redo: the mass from the lattice, waits and viewers
+    /// told, the status before the reply.
+    fn changed_outside_batch(&mut self) {
+        self.total_mass = self.engine.lattice().total_mass() as u64;
+        let at_rest = self.run.state.at_rest();
+        let steps = self.run.steps;
+        let (due, wait): (Vec<Waiter>, Vec<Waiter>) =
+            std::mem::take(&mut self.waiters).into_iter().partition(|_| at_rest);
+        self.waiters = wait
+            .into_iter()
+            .map(|w| Waiter { from: steps, due_at: steps.saturating_add(w.due_at - w.from), ..w })
+            .collect();
+        self.update_status();
+        for w in due {
+            self.resolve(w);
+        }
+        self.shared.acked.fetch_add(1, Ordering::AcqRel);
+        if self.shared.viewers.load(Ordering::Acquire) > 0 {
+            self.publish();
+        }
+    }
+
+    fn start_batch(
+        &mut self,
+        batch: Vec<OpRequest>,
+        reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
+    ) -> Result<(), String> {
         let before = Before {
             history_len: self.engine.history().len(),
             step: self.engine.step_index(),
             run: self.run,
             seq: self.seq,
             total_mass: self.total_mass,
+            landed_len: self.landed.len(),
+            redo: None,
         };
         let p = PendingBatch {
-            done: Vec::with_capacity(msg.batch.len()),
-            rest: msg.batch.into(),
-            reply: msg.reply,
+            done: Vec::with_capacity(batch.len()),
+            rest: batch.into(),
+            reply,
             due_at: 0,
             log: Vec::new(),
             snapshot: None,
@@ -807,14 +1130,24 @@ impl Actor {
                 Err(why) => Err(why),
                 Ok(op) => {
                     let logged = self.config.store.is_some().then(|| op.clone());
+                    let found = Landed { state: self.run.state, run_steps: self.run.steps, quiet: self.run.quiet };
                     let outcome = self.apply(op)?;
                     if outcome.is_ok() {
                         self.seq += 1;
+                        if p.before.redo.is_none() {
+                            // A new operation discards the redo branch.
+                            p.before.redo = Some(std::mem::take(&mut self.redo));
+                        }
+                        self.landed.push_back((self.seq, found));
+                        let first = self.first_retained();
+                        while self.landed.front().is_some_and(|(s, _)| *s < first) {
+                            self.landed.pop_front();
+                        }
                         if let Some(op) = logged {
-                            p.log.push(LogEntry { seq: self.seq, step, op });
+                            p.log.push(LogEntry { seq: self.seq, step, op, landed: found });
                             if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
                                 // Right after the operation, before any step.
-                                p.snapshot = Some((self.seq, step, self.engine.scene().clone()));
+                                p.snapshot = Some((self.seq, step, self.engine.scene().clone(), first));
                             }
                         }
                     }
@@ -848,15 +1181,13 @@ impl Actor {
                 self.run = b.run;
                 self.seq = b.seq;
                 self.total_mass = b.total_mass;
+                self.landed.truncate(b.landed_len);
+                if let Some(redo) = p.before.redo.take() {
+                    self.redo = redo;
+                }
                 self.update_status();
                 let _ = p.reply.send(Err(e.into()));
                 return Ok(());
-            }
-            if let Some((seq, step, scene)) = p.snapshot.take()
-                && let Err(e) = store.snapshot(&self.id, seq, step, &scene)
-            {
-                // The log still holds everything: recovery replays more.
-                tracing::warn!(error = %e, seq, "snapshot failed");
             }
         }
         self.update_status();
@@ -866,6 +1197,19 @@ impl Actor {
             self.publish();
         }
         let _ = p.reply.send(Ok(p.done));
+        // After the acks left (their operations are in the log already),
+        // before anything else changes the session, so that the store sees
+        // snapshots and undo marks in the session's own order.
+        if let Some(store) = &self.config.store
+            && let Some((seq, step, scene, keep_from)) = p.snapshot.take()
+        {
+            let t0 = Instant::now();
+            match store.snapshot(&self.id, seq, step, &scene, keep_from) {
+                Ok(()) => tracing::debug!(seq, seconds = t0.elapsed().as_secs_f64(), "snapshot stored"),
+                // The log still holds everything: recovery replays more.
+                Err(e) => tracing::warn!(error = %e, seq, "snapshot failed"),
+            }
+        }
         Ok(())
     }
 
@@ -940,6 +1284,8 @@ impl Actor {
         s.total_mass = self.total_mass;
         s.tools = tool_positions(self.engine.scene());
         s.history_len = self.seq;
+        s.undo_len = self.engine.history().len() as u64;
+        s.redo_len = self.redo.len() as u64;
     }
 
     fn publish(&mut self) {

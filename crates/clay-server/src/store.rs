@@ -6,9 +6,13 @@
 //!   - `meta`: `"format"` → the store's format version ([`FORMAT`]);
 //!   - `sessions`: session id → its record (JSON: params, sides, threads,
 //!     creation time, token *hashes* — never the tokens);
-//!   - `log`: (session id, seq) → the operation's step (8 bytes LE) and the
-//!     operation (a `clay.v1.ToolCommand`, protobuf);
-//!   - `snapshots`: session id → the newest snapshot's (seq, step, file);
+//!   - `log`: (session id, seq) → the operation's step (8 bytes LE), the
+//!     run it found (steps 8 bytes LE, then a flags byte: bit 0 quiet,
+//!     bits 1–2 running/stable/capped) and the operation (a
+//!     `clay.v1.ToolCommand`, protobuf);
+//!   - `snapshot_refs`: (session id, seq) → the step (8 bytes LE) and the
+//!     file name of the snapshot cut right after operation `seq`;
+//!   - `undone`: session id → the first undone seq (absent: none undone);
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
 //! Invariants:
@@ -18,12 +22,18 @@
 //! - A snapshot is the state right after operation `seq` was applied,
 //!   before any step after it; its file is written to a temporary name,
 //!   fsynced, renamed and the directory fsynced before its reference is
-//!   committed, and the file it replaces is removed only after that. So
-//!   recovery (the newest snapshot, then the log after it) always finds
-//!   what the reference names, and replays a tail bounded by the snapshot
-//!   interval.
-//! - The log holds every acknowledged operation after the snapshot, in seq
-//!   order; deleting a session removes its record, log, reference and files.
+//!   committed, and a file is removed only after the commit that dropped
+//!   its reference. So recovery always finds what the references name.
+//! - Kept per session: the newest snapshot from which the whole undo window
+//!   replays (the *base*), every newer snapshot, and every logged operation
+//!   after the base, undone ones included, in seq order. Recovery rebuilds
+//!   the state from the newest snapshot before the undone operations plus
+//!   the log after it (a tail bounded by the snapshot interval), and the
+//!   undo window from the base.
+//! - Appending operation `s` discards what is stored from `s` on (the redo
+//!   branch an undo left) and the undo mark, in the same transaction; an
+//!   undo or redo commits its mark before the session changes.
+//! - Deleting a session removes its record, log, references, mark and files.
 
 use std::fs::File;
 use std::io::Write;
@@ -32,17 +42,24 @@ use std::sync::Arc;
 
 use clay_core::{Operation, Scene};
 use crossbeam_channel::{Receiver, Sender, unbounded};
+
+use crate::session::RunState;
 use redb::{Database, ReadableDatabase, ReadableTable, TableDefinition};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 /// The store's format version: a store written by a newer clayd is refused.
-pub const FORMAT: u64 = 1;
+/// Format 1 (one snapshot per session, no run in the log) is upgraded in
+/// place on open.
+pub const FORMAT: u64 = 2;
 
 const META: TableDefinition<&str, u64> = TableDefinition::new("meta");
 const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
 const LOG: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("log");
-const SNAPSHOTS: TableDefinition<&str, &[u8]> = TableDefinition::new("snapshots");
+const SNAPSHOT_REFS: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("snapshot_refs");
+const UNDONE: TableDefinition<&str, u64> = TableDefinition::new("undone");
+/// Format 1's table: session id → the one snapshot's (seq, step, file).
+const SNAPSHOTS_V1: TableDefinition<&str, &[u8]> = TableDefinition::new("snapshots");
 
 #[derive(Debug, Error, Clone)]
 pub enum StoreError {
@@ -59,11 +76,9 @@ pub enum StoreError {
 
 fn failed(e: impl std::fmt::Display) -> StoreError {
     let text = e.to_string();
-    if text.contains("No space left") || text.contains("os error 28") || text.contains("quota") {
-        StoreError::Full(text)
-    } else {
-        StoreError::Failed(text)
-    }
+    // ENOSPC, EDQUOT, and EFBIG (a file-size limit: full as far as we can tell).
+    let full = ["No space left", "os error 28", "os error 122", "quota", "os error 27", "File too large"];
+    if full.iter().any(|f| text.contains(f)) { StoreError::Full(text) } else { StoreError::Failed(text) }
 }
 
 /// What is kept of a session besides its log.
@@ -81,36 +96,76 @@ pub struct SessionRecord {
     pub viewer_hash: String,
 }
 
+/// The run an operation found when it landed (SPEC §8: undoing it returns
+/// the session to this run, at rest or running).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Landed {
+    pub state: RunState,
+    /// Steps that run had taken.
+    pub run_steps: u64,
+    /// Its last step moved nothing.
+    pub quiet: bool,
+}
+
 /// One logged operation.
 #[derive(Clone, Debug)]
 pub struct LogEntry {
     pub seq: u64,
     pub step: u64,
     pub op: Operation,
+    pub landed: Landed,
+}
+
+/// A stored state: right after operation `seq` (0: the initial state), at
+/// `step`.
+pub struct StoredSnapshot {
+    pub seq: u64,
+    pub step: u64,
+    pub scene: Scene,
 }
 
 /// A session as recovery finds it.
 pub struct StoredSession {
     pub record: SessionRecord,
-    /// The state right after operation `snapshot_seq` (0: the initial
-    /// state), at `snapshot_step`.
-    pub snapshot: Scene,
-    pub snapshot_seq: u64,
-    pub snapshot_step: u64,
-    /// The operations after the snapshot, in order.
-    pub tail: Vec<LogEntry>,
+    /// The oldest kept snapshot: the undo window starts after it.
+    pub base: StoredSnapshot,
+    /// The newest snapshot before the undone operations, when newer than
+    /// the base: the state is rebuilt from it.
+    pub latest: Option<StoredSnapshot>,
+    /// Every kept operation after the base, in order, undone ones included.
+    pub log: Vec<LogEntry>,
+    /// The first undone seq, if an undo is in effect.
+    pub undone_from: Option<u64>,
 }
 
-/// A stored session, or the id of one that cannot be read and why.
-pub type Loaded = Result<StoredSession, (String, String)>;
+/// A stored session that cannot be rebuilt: it is shown failed, so that
+/// its owner (if its record is readable) or an admin can see why and
+/// delete it.
+#[derive(Debug)]
+pub struct Unreadable {
+    pub id: String,
+    pub record: Option<SessionRecord>,
+    pub why: String,
+}
+
+/// A stored session, or one that cannot be read and why.
+pub type Loaded = Result<StoredSession, Unreadable>;
 
 /// Where sessions are kept. The actor calls it from its own thread; every
 /// call is blocking and returns once the data is durable.
 pub trait Store: Send + Sync + 'static {
     /// Stores a new session whose initial state is `initial` at `step`.
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError>;
+    /// Stores operations with consecutive seqs. Appending seq `s` discards
+    /// whatever is stored from `s` on and the undo mark (a new operation
+    /// after an undo discards the redo branch).
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError>;
-    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene) -> Result<(), StoreError>;
+    /// Stores `scene`, the state right after operation `seq` at `step`.
+    /// What replays operations `keep_from..` must stay; older snapshots and
+    /// log entries may go.
+    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError>;
+    /// Marks the operations from seq `from` on as undone (`None`: none).
+    fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError>;
     fn delete(&self, id: &str) -> Result<(), StoreError>;
     /// Every stored session; one that cannot be read comes back as its id
     /// and the reason, without stopping the others.
@@ -141,26 +196,93 @@ impl Drop for RedbStore {
     }
 }
 
+fn landed_flags(l: &Landed) -> u8 {
+    let state = match l.state {
+        RunState::Running => 0,
+        RunState::Stable => 1,
+        RunState::Capped => 2,
+    };
+    u8::from(l.quiet) | (state << 1)
+}
+
 fn encode_op(e: &LogEntry) -> Vec<u8> {
     use prost::Message;
-    let mut out = e.step.to_le_bytes().to_vec();
+    let mut out = Vec::with_capacity(64);
+    out.extend_from_slice(&e.step.to_le_bytes());
+    out.extend_from_slice(&e.landed.run_steps.to_le_bytes());
+    out.push(landed_flags(&e.landed));
     crate::convert::operation_to_pb(&e.op).encode(&mut out).expect("a Vec grows");
     out
 }
 
+/// The part of a log value before the operation.
+const ENTRY_HEAD: usize = 17;
+
 fn decode_op(seq: u64, bytes: &[u8]) -> Result<LogEntry, String> {
     use prost::Message;
-    if bytes.len() < 8 {
+    if bytes.len() < ENTRY_HEAD {
         return Err(format!("log entry {seq} is truncated"));
     }
-    let step = u64::from_le_bytes(bytes[..8].try_into().expect("8 bytes"));
-    let cmd = clay_proto::v1::ToolCommand::decode(&bytes[8..]).map_err(|e| format!("log entry {seq}: {e}"))?;
+    let word = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"));
+    let flags = bytes[16];
+    let state = match flags >> 1 {
+        0 => RunState::Running,
+        1 => RunState::Stable,
+        2 => RunState::Capped,
+        n => return Err(format!("log entry {seq}: run state {n} is not one")),
+    };
+    let landed = Landed { state, run_steps: word(8), quiet: flags & 1 == 1 };
+    let cmd = clay_proto::v1::ToolCommand::decode(&bytes[ENTRY_HEAD..]).map_err(|e| format!("log entry {seq}: {e}"))?;
     let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("log entry {seq}: {e}"))?;
-    Ok(LogEntry { seq, step, op })
+    Ok(LogEntry { seq, step: word(0), op, landed })
 }
 
 fn sync_dir(dir: &Path) -> std::io::Result<()> {
     File::open(dir)?.sync_all()
+}
+
+fn snapshot_ref(step: u64, file: &str) -> Vec<u8> {
+    let mut v = step.to_le_bytes().to_vec();
+    v.extend_from_slice(file.as_bytes());
+    v
+}
+
+fn parse_ref(v: &[u8]) -> Option<(u64, String)> {
+    (v.len() > 8)
+        .then(|| (u64::from_le_bytes(v[..8].try_into().expect("8")), String::from_utf8_lossy(&v[8..]).into_owned()))
+}
+
+/// Format 1 → 2: the one snapshot reference per session moves to
+/// `snapshot_refs`, and log entries get a run ("running, 0 steps": format 1
+/// did not record it, so undoing to such an entry resumes a run there).
+fn upgrade_from_v1(tx: &redb::WriteTransaction) -> Result<(), redb::Error> {
+    {
+        let old = tx.open_table(SNAPSHOTS_V1)?;
+        let mut refs = tx.open_table(SNAPSHOT_REFS)?;
+        for row in old.iter()? {
+            let (k, v) = row?;
+            let v = v.value();
+            if v.len() > 16 {
+                let seq = u64::from_le_bytes(v[..8].try_into().expect("8"));
+                refs.insert((k.value(), seq), &v[8..])?;
+            }
+        }
+    }
+    tx.delete_table(SNAPSHOTS_V1)?;
+    let mut log = tx.open_table(LOG)?;
+    let rows: Vec<((String, u64), Vec<u8>)> = log
+        .iter()?
+        .map(|row| row.map(|(k, v)| ((k.value().0.to_string(), k.value().1), v.value().to_vec())))
+        .collect::<Result<_, _>>()?;
+    for ((id, seq), v) in rows {
+        if v.len() >= 8 {
+            let mut new = v[..8].to_vec();
+            new.extend_from_slice(&[0; 9]);
+            new.extend_from_slice(&v[8..]);
+            log.insert((id.as_str(), seq), new.as_slice())?;
+        }
+    }
+    Ok(())
 }
 
 impl RedbStore {
@@ -168,6 +290,15 @@ impl RedbStore {
     /// format or an unwritable directory is refused with a message naming
     /// the file.
     pub fn open(dir: &Path) -> Result<RedbStore, StoreError> {
+        Self::open_with(dir, |file| Database::create(file))
+    }
+
+    /// Opens the store with `open` making the database (a test gives it a
+    /// storage backend of its own).
+    pub fn open_with(
+        dir: &Path,
+        open: impl FnOnce(&Path) -> Result<Database, redb::DatabaseError>,
+    ) -> Result<RedbStore, StoreError> {
         let unusable =
             |what: &Path, e: &dyn std::fmt::Display| StoreError::Unusable(format!("{}: {e}", what.display()));
         std::fs::create_dir_all(dir.join("snapshots")).map_err(|e| unusable(dir, &e))?;
@@ -175,7 +306,7 @@ impl RedbStore {
         std::fs::write(&probe, b"").map_err(|e| unusable(dir, &format!("not writable: {e}")))?;
         let _ = std::fs::remove_file(&probe);
         let file = dir.join("clayd.redb");
-        let db = Database::create(&file).map_err(|e| unusable(&file, &format!("cannot open the store: {e}")))?;
+        let db = open(&file).map_err(|e| unusable(&file, &format!("cannot open the store: {e}")))?;
         let tx = db.begin_write().map_err(|e| unusable(&file, &e))?;
         {
             let mut meta = tx.open_table(META).map_err(|e| unusable(&file, &e))?;
@@ -187,109 +318,164 @@ impl RedbStore {
                         &format!("store format {f} is newer than this clayd's ({FORMAT}); use a newer clayd"),
                     ));
                 }
-                Some(_) => {}
+                Some(FORMAT) => {}
+                Some(1) => {
+                    upgrade_from_v1(&tx).map_err(|e| unusable(&file, &format!("upgrading from format 1: {e}")))?;
+                    meta.insert("format", FORMAT).map_err(|e| unusable(&file, &e))?;
+                    tracing::info!(file = %file.display(), "store upgraded from format 1 to {FORMAT}");
+                }
+                Some(f) => return Err(unusable(&file, &format!("store format {f} is not one this clayd reads"))),
                 None => {
                     meta.insert("format", FORMAT).map_err(|e| unusable(&file, &e))?;
                 }
             }
             tx.open_table(SESSIONS).map_err(|e| unusable(&file, &e))?;
             tx.open_table(LOG).map_err(|e| unusable(&file, &e))?;
-            tx.open_table(SNAPSHOTS).map_err(|e| unusable(&file, &e))?;
+            tx.open_table(SNAPSHOT_REFS).map_err(|e| unusable(&file, &e))?;
+            tx.open_table(UNDONE).map_err(|e| unusable(&file, &e))?;
         }
         tx.commit().map_err(|e| unusable(&file, &e))?;
         let db = Arc::new(db);
         let (appends, requests) = unbounded();
         let committer = db.clone();
+        let snapshots = dir.join("snapshots");
         let committer = std::thread::Builder::new()
             .name("clayd-store".into())
-            .spawn(move || group_commit(&committer, requests))
+            .spawn(move || group_commit(&committer, &snapshots, requests))
             .map_err(|e| unusable(dir, &e))?;
         Ok(RedbStore { db, dir: dir.to_path_buf(), appends: Some(appends), committer: Some(committer) })
     }
 
-    fn snapshot_path(&self, id: &str, seq: u64) -> PathBuf {
-        self.dir.join("snapshots").join(format!("{id}-{seq}.npz"))
+    fn snapshots_dir(&self) -> PathBuf {
+        self.dir.join("snapshots")
     }
 
     fn write_snapshot_file(&self, id: &str, seq: u64, scene: &Scene) -> Result<String, StoreError> {
         let bytes = clay_core::npz::scene_to_bytes(scene).map_err(failed)?;
-        let path = self.snapshot_path(id, seq);
+        let path = self.snapshots_dir().join(format!("{id}-{seq}.npz"));
         let tmp = path.with_extension("npz.tmp");
         let mut f = File::create(&tmp).map_err(failed)?;
         f.write_all(&bytes).map_err(failed)?;
         f.sync_all().map_err(failed)?;
         std::fs::rename(&tmp, &path).map_err(failed)?;
-        sync_dir(&self.dir.join("snapshots")).map_err(failed)?;
+        sync_dir(&self.snapshots_dir()).map_err(failed)?;
         Ok(path.file_name().expect("a file name").to_string_lossy().into_owned())
     }
 
-    fn snapshot_ref(seq: u64, step: u64, file: &str) -> Vec<u8> {
-        let mut v = seq.to_le_bytes().to_vec();
-        v.extend_from_slice(&step.to_le_bytes());
-        v.extend_from_slice(file.as_bytes());
-        v
-    }
-
-    fn parse_ref(v: &[u8]) -> Option<(u64, u64, String)> {
-        (v.len() > 16).then(|| {
-            (
-                u64::from_le_bytes(v[..8].try_into().expect("8")),
-                u64::from_le_bytes(v[8..16].try_into().expect("8")),
-                String::from_utf8_lossy(&v[16..]).into_owned(),
-            )
-        })
-    }
-
-    fn set_snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene) -> Result<(), StoreError> {
+    fn set_snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
         let file = self.write_snapshot_file(id, seq, scene)?;
         let tx = self.db.begin_write().map_err(failed)?;
-        let old = {
-            let mut snaps = tx.open_table(SNAPSHOTS).map_err(failed)?;
-            let old = snaps.get(id).map_err(failed)?.and_then(|v| Self::parse_ref(v.value()));
-            snaps.insert(id, Self::snapshot_ref(seq, step, &file).as_slice()).map_err(failed)?;
-            // The log before the snapshot is no longer needed for recovery.
-            let mut log = tx.open_table(LOG).map_err(failed)?;
-            log.retain_in((id, 0)..=(id, seq), |_, _| false).map_err(failed)?;
-            old
+        let dropped = {
+            let mut refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
+            refs.insert((id, seq), snapshot_ref(step, &file).as_slice()).map_err(failed)?;
+            // The base: the newest snapshot that replays operation
+            // `keep_from` on. What is older is no longer needed.
+            let floor = refs
+                .range((id, 0)..=(id, keep_from.saturating_sub(1).min(seq)))
+                .map_err(failed)?
+                .next_back()
+                .transpose()
+                .map_err(failed)?
+                .map(|(k, _)| k.value().1);
+            let mut dropped = Vec::new();
+            if let Some(floor) = floor {
+                for row in refs.range((id, 0)..(id, floor)).map_err(failed)? {
+                    let (k, v) = row.map_err(failed)?;
+                    dropped.push((k.value().1, parse_ref(v.value()).map(|r| r.1)));
+                }
+                for (seq, _) in &dropped {
+                    refs.remove((id, *seq)).map_err(failed)?;
+                }
+                let mut log = tx.open_table(LOG).map_err(failed)?;
+                log.retain_in((id, 0)..=(id, floor), |_, _| false).map_err(failed)?;
+            }
+            dropped
         };
         tx.commit().map_err(failed)?;
-        if let Some((_, _, old_file)) = old
-            && old_file != file
-        {
-            let _ = std::fs::remove_file(self.dir.join("snapshots").join(old_file));
+        for (_, name) in dropped {
+            if let Some(name) = name.filter(|n| *n != file) {
+                let _ = std::fs::remove_file(self.snapshots_dir().join(name));
+            }
         }
         Ok(())
     }
 }
 
+/// The snapshot references of session `id` from seq `from` on, removed in
+/// `tx`; returns their files, to delete once `tx` committed.
+fn drop_refs_from(
+    refs: &mut redb::Table<(&'static str, u64), &'static [u8]>,
+    id: &str,
+    from: u64,
+) -> Result<Vec<String>, StoreError> {
+    let mut gone = Vec::new();
+    for row in refs.range((id, from)..=(id, u64::MAX)).map_err(failed)? {
+        let (k, v) = row.map_err(failed)?;
+        gone.push((k.value().1, parse_ref(v.value()).map(|r| r.1)));
+    }
+    for (seq, _) in &gone {
+        refs.remove((id, *seq)).map_err(failed)?;
+    }
+    Ok(gone.into_iter().filter_map(|(_, f)| f).collect())
+}
+
 /// The committer: takes every append waiting now, writes them in one
 /// transaction, commits (fsync), then answers each.
-fn group_commit(db: &Database, requests: Receiver<Request>) {
+fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
     while let Ok(first) = requests.recv() {
         let mut batch = vec![first];
         batch.extend(requests.try_iter());
+        let mut stale = Vec::new();
         let result = (|| {
             let tx = db.begin_write().map_err(failed)?;
             {
                 let mut log = tx.open_table(LOG).map_err(failed)?;
+                let mut refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
+                let mut undone = tx.open_table(UNDONE).map_err(failed)?;
                 for Request::Append { id, entries, .. } in &batch {
+                    let Some(first) = entries.first() else { continue };
+                    let id = id.as_str();
+                    // A redo branch left by an undo, now discarded.
+                    if undone.remove(id).map_err(failed)?.is_some() {
+                        log.retain_in((id, first.seq)..=(id, u64::MAX), |_, _| false).map_err(failed)?;
+                        stale.extend(drop_refs_from(&mut refs, id, first.seq)?);
+                    }
                     for e in entries {
-                        log.insert((id.as_str(), e.seq), encode_op(e).as_slice()).map_err(failed)?;
+                        log.insert((id, e.seq), encode_op(e).as_slice()).map_err(failed)?;
                     }
                 }
             }
             tx.commit().map_err(failed)
         })();
         metrics::counter!("clay_store_commits_total").increment(1);
+        if result.is_ok() {
+            for f in stale {
+                let _ = std::fs::remove_file(snapshots.join(f));
+            }
+        }
         for Request::Append { reply, .. } in batch {
             let _ = reply.send(result.clone());
         }
     }
 }
 
+impl RedbStore {
+    fn load_snapshot(&self, id: &str, seq: u64, v: &[u8], cells: usize) -> Result<StoredSnapshot, String> {
+        let (step, file) = parse_ref(v).ok_or_else(|| format!("snapshot reference {seq} is malformed"))?;
+        let path = self.snapshots_dir().join(&file);
+        if !file.starts_with(id) || file.contains('/') {
+            return Err(format!("snapshot reference {seq} names `{file}`, not one of this session's files"));
+        }
+        let scene = clay_core::npz::load_limited(&path, cells.max(1))
+            .and_then(|f| f.into_scene())
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(StoredSnapshot { seq, step, scene })
+    }
+}
+
 impl Store for RedbStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
-        self.set_snapshot(&record.id, 0, step, initial)?;
+        self.set_snapshot(&record.id, 0, step, initial, 1)?;
         let tx = self.db.begin_write().map_err(failed)?;
         {
             let mut sessions = tx.open_table(SESSIONS).map_err(failed)?;
@@ -312,23 +498,37 @@ impl Store for RedbStore {
         rx.recv().map_err(|_| StoreError::Failed("the store's committer stopped".into()))?
     }
 
-    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene) -> Result<(), StoreError> {
-        self.set_snapshot(id, seq, step, scene)
+    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
+        self.set_snapshot(id, seq, step, scene, keep_from)
+    }
+
+    fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
+        let tx = self.db.begin_write().map_err(failed)?;
+        {
+            let mut undone = tx.open_table(UNDONE).map_err(failed)?;
+            match from {
+                Some(seq) => undone.insert(id, seq).map_err(failed)?,
+                None => undone.remove(id).map_err(failed)?,
+            };
+        }
+        tx.commit().map_err(failed)
     }
 
     fn delete(&self, id: &str) -> Result<(), StoreError> {
         let tx = self.db.begin_write().map_err(failed)?;
-        let snap = {
+        let files = {
             let mut sessions = tx.open_table(SESSIONS).map_err(failed)?;
             sessions.remove(id).map_err(failed)?;
             let mut log = tx.open_table(LOG).map_err(failed)?;
             log.retain_in((id, 0)..=(id, u64::MAX), |_, _| false).map_err(failed)?;
-            let mut snaps = tx.open_table(SNAPSHOTS).map_err(failed)?;
-            snaps.remove(id).map_err(failed)?.and_then(|v| Self::parse_ref(v.value()))
+            let mut undone = tx.open_table(UNDONE).map_err(failed)?;
+            undone.remove(id).map_err(failed)?;
+            let mut refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
+            drop_refs_from(&mut refs, id, 0)?
         };
         tx.commit().map_err(failed)?;
-        if let Some((_, _, file)) = snap {
-            let _ = std::fs::remove_file(self.dir.join("snapshots").join(file));
+        for file in files {
+            let _ = std::fs::remove_file(self.snapshots_dir().join(file));
         }
         Ok(())
     }
@@ -337,32 +537,49 @@ impl Store for RedbStore {
         let tx = self.db.begin_read().map_err(failed)?;
         let sessions = tx.open_table(SESSIONS).map_err(failed)?;
         let log = tx.open_table(LOG).map_err(failed)?;
-        let snaps = tx.open_table(SNAPSHOTS).map_err(failed)?;
+        let refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
+        let undone = tx.open_table(UNDONE).map_err(failed)?;
         let mut out = Vec::new();
         for row in sessions.iter().map_err(failed)? {
             let (k, v) = row.map_err(failed)?;
             let id = k.value().to_string();
-            let one = (|| -> Result<StoredSession, String> {
-                let record: SessionRecord =
-                    serde_json::from_slice(v.value()).map_err(|e| format!("session record: {e}"))?;
-                let (seq, step, file) = snaps
-                    .get(id.as_str())
-                    .map_err(|e| e.to_string())?
-                    .and_then(|v| Self::parse_ref(v.value()))
-                    .ok_or("no snapshot reference")?;
-                let path = self.dir.join("snapshots").join(&file);
-                let cells = record.sides.iter().map(|&s| s as usize).product::<usize>();
-                let scene = clay_core::npz::load_limited(&path, cells.max(1))
-                    .and_then(|f| f.into_scene())
-                    .map_err(|e| format!("{}: {e}", path.display()))?;
-                let mut tail = Vec::new();
-                for row in log.range((id.as_str(), seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())? {
-                    let (k, v) = row.map_err(|e| e.to_string())?;
-                    tail.push(decode_op(k.value().1, v.value())?);
+            let record: SessionRecord = match serde_json::from_slice(v.value()) {
+                Ok(r) => r,
+                Err(e) => {
+                    out.push(Err(Unreadable { id, record: None, why: format!("session record: {e}") }));
+                    continue;
                 }
-                Ok(StoredSession { record, snapshot: scene, snapshot_seq: seq, snapshot_step: step, tail })
+            };
+            let one = (|| -> Result<StoredSession, String> {
+                let record = record.clone();
+                let cells = record.sides.iter().map(|&s| s as usize).product::<usize>();
+                let undone_from = undone.get(id.as_str()).map_err(|e| e.to_string())?.map(|v| v.value());
+                let mut kept = Vec::new();
+                for row in refs.range((id.as_str(), 0)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())? {
+                    let (k, v) = row.map_err(|e| e.to_string())?;
+                    kept.push((k.value().1, v.value().to_vec()));
+                }
+                let (base_seq, base_ref) = kept.first().ok_or("no snapshot reference")?;
+                let base = self.load_snapshot(&id, *base_seq, base_ref, cells)?;
+                let latest = kept
+                    .iter()
+                    .rev()
+                    .find(|(seq, _)| *seq > base.seq && undone_from.is_none_or(|u| *seq < u))
+                    .map(|(seq, v)| self.load_snapshot(&id, *seq, v, cells))
+                    .transpose()?;
+                let mut entries = Vec::new();
+                for row in
+                    log.range((id.as_str(), base.seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())?
+                {
+                    let (k, v) = row.map_err(|e| e.to_string())?;
+                    entries.push(decode_op(k.value().1, v.value())?);
+                }
+                if let Some(gap) = entries.iter().zip(base.seq + 1..).find(|(e, seq)| e.seq != *seq) {
+                    return Err(format!("the log misses operation {} (it goes on at {})", gap.1, gap.0.seq));
+                }
+                Ok(StoredSession { record, base, latest, log: entries, undone_from })
             })();
-            out.push(one.map_err(|why| (id, why)));
+            out.push(one.map_err(|why| Unreadable { id, record: Some(record), why }));
         }
         Ok(out)
     }

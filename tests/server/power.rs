@@ -1,0 +1,208 @@
+//! Power loss: the embedded store on a storage backend that loses every
+//! write not yet synced when the power goes (and, harsher, keeps a random
+//! part of them, as a disk that flushed some dirty pages would). Whatever
+//! the moment, every operation whose append returned (whose ack would have
+//! left) is there after the restart, the log has no hole, and the snapshot
+//! references name files that exist.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use clay_core::{Dims, Lattice, Operation, Scene, Shape};
+use clay_server::session::RunState;
+use clay_server::store::{Landed, LogEntry, RedbStore, SessionRecord, Store};
+use parking_lot::Mutex;
+use rand::{RngExt, SeedableRng};
+use redb::{BackendError, StorageBackend};
+
+/// The storage as the disk holds it (`durable`) and as the OS shows it
+/// (`current`, with the writes since the last sync, by offset).
+#[derive(Debug, Default)]
+struct Disk {
+    durable: Vec<u8>,
+    current: Vec<u8>,
+    unsynced: BTreeMap<u64, Vec<u8>>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct LossyBackend {
+    disk: Arc<Mutex<Disk>>,
+    dead: Arc<AtomicBool>,
+}
+
+fn gone() -> BackendError {
+    BackendError::Io(std::io::Error::other("the power is off"))
+}
+
+impl LossyBackend {
+    fn from_image(image: Vec<u8>) -> LossyBackend {
+        let disk = Disk { durable: image.clone(), current: image, unsynced: BTreeMap::new() };
+        LossyBackend { disk: Arc::new(Mutex::new(disk)), dead: Arc::default() }
+    }
+
+    /// Cuts the power: from now on every call fails; returns what the disk
+    /// holds: the synced image, plus (when `keep_some`) a random part of
+    /// the writes not synced.
+    fn cut(&self, keep_some: Option<&mut rand::rngs::StdRng>) -> Vec<u8> {
+        self.dead.store(true, Ordering::SeqCst);
+        let disk = self.disk.lock();
+        let mut image = disk.durable.clone();
+        if let Some(rng) = keep_some {
+            for (&offset, data) in &disk.unsynced {
+                if rng.random_bool(0.5) {
+                    let end = offset as usize + data.len();
+                    if image.len() < end {
+                        image.resize(end, 0);
+                    }
+                    image[offset as usize..end].copy_from_slice(data);
+                }
+            }
+        }
+        image
+    }
+}
+
+impl StorageBackend for LossyBackend {
+    fn len(&self) -> Result<u64, BackendError> {
+        if self.dead.load(Ordering::SeqCst) {
+            return Err(gone());
+        }
+        Ok(self.disk.lock().current.len() as u64)
+    }
+
+    fn read(&self, offset: u64, out: &mut [u8]) -> Result<(), BackendError> {
+        if self.dead.load(Ordering::SeqCst) {
+            return Err(gone());
+        }
+        let disk = self.disk.lock();
+        let end = offset as usize + out.len();
+        if end > disk.current.len() {
+            return Err(BackendError::Io(std::io::Error::from(std::io::ErrorKind::UnexpectedEof)));
+        }
+        out.copy_from_slice(&disk.current[offset as usize..end]);
+        Ok(())
+    }
+
+    fn set_len(&self, len: u64) -> Result<(), BackendError> {
+        if self.dead.load(Ordering::SeqCst) {
+            return Err(gone());
+        }
+        // A length change counts as synced metadata: the model loses data
+        // writes, which is what a commit protocol has to survive.
+        let mut disk = self.disk.lock();
+        disk.current.resize(len as usize, 0);
+        disk.durable.resize(len as usize, 0);
+        disk.unsynced.retain(|&o, _| o < len);
+        Ok(())
+    }
+
+    fn sync_data(&self) -> Result<(), BackendError> {
+        if self.dead.load(Ordering::SeqCst) {
+            return Err(gone());
+        }
+        let mut disk = self.disk.lock();
+        disk.durable = disk.current.clone();
+        disk.unsynced.clear();
+        Ok(())
+    }
+
+    fn write(&self, offset: u64, data: &[u8]) -> Result<(), BackendError> {
+        if self.dead.load(Ordering::SeqCst) {
+            return Err(gone());
+        }
+        let mut disk = self.disk.lock();
+        let end = offset as usize + data.len();
+        if disk.current.len() < end {
+            disk.current.resize(end, 0);
+        }
+        disk.current[offset as usize..end].copy_from_slice(data);
+        disk.unsynced.insert(offset, data.to_vec());
+        Ok(())
+    }
+}
+
+fn open(dir: &std::path::Path, backend: LossyBackend) -> RedbStore {
+    RedbStore::open_with(dir, move |_| redb::Database::builder().create_with_backend(backend)).unwrap()
+}
+
+fn record(id: &str) -> SessionRecord {
+    SessionRecord {
+        id: id.into(),
+        rule: 1,
+        threshold: 100,
+        alpha_q16: 32768,
+        seed: 0,
+        threads: 1,
+        sides: vec![16, 16],
+        created_unix_ms: 0,
+        owner_hash: "00".repeat(32),
+        viewer_hash: "11".repeat(32),
+    }
+}
+
+fn deposit(k: u64) -> Operation {
+    let x = (k % 14) as i64;
+    Operation::Deposit { shape: Shape::Box { min: [x, x, 0], size: [2, 2, 1] }, amount: 1 + (k % 50) as u32 }
+}
+
+fn entry(seq: u64) -> LogEntry {
+    LogEntry {
+        seq,
+        step: seq * 3,
+        op: deposit(seq),
+        landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
+    }
+}
+
+#[test]
+fn a_power_cut_loses_only_unacknowledged_operations() {
+    let trials: u64 = std::env::var("CLAY_POWER_TRIALS").ok().and_then(|v| v.parse().ok()).unwrap_or(12);
+    let seed: u64 = std::env::var("CLAY_POWER_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(7);
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let scene = Scene::new(Lattice::new(Dims::new2(16, 16).unwrap()));
+    for trial in 0..trials {
+        let dir = tempfile::tempdir().unwrap();
+        let backend = LossyBackend::default();
+        let store = Arc::new(open(dir.path(), backend.clone()));
+        store.create(&record("s"), &scene, 0).unwrap();
+        let acked = Arc::new(Mutex::new(0u64));
+        let writer = {
+            let (store, acked, scene) = (store.clone(), acked.clone(), scene.clone());
+            std::thread::spawn(move || {
+                for seq in 1.. {
+                    if store.append("s", vec![entry(seq)]).is_err() {
+                        return;
+                    }
+                    *acked.lock() = seq;
+                    if seq % 10 == 0 && store.snapshot("s", seq, seq * 3, &scene, seq.saturating_sub(15)).is_err() {
+                        return;
+                    }
+                }
+            })
+        };
+        std::thread::sleep(std::time::Duration::from_millis(rng.random_range(5..80)));
+        let harsh = trial % 2 == 1;
+        let image = backend.cut(harsh.then_some(&mut rng));
+        writer.join().unwrap();
+        // The writer stopped at its first failure: every append that
+        // returned before it had synced, so before the cut.
+        let acked_before_cut = *acked.lock();
+        drop(store);
+
+        let store = open(dir.path(), LossyBackend::from_image(image));
+        let loaded = store.load().unwrap();
+        assert_eq!(loaded.len(), 1, "trial {trial}");
+        let s = loaded.into_iter().next().unwrap().unwrap_or_else(|e| panic!("trial {trial}: {e:?}"));
+        let last = s.log.last().map_or(s.base.seq, |e| e.seq);
+        assert!(
+            last >= acked_before_cut,
+            "trial {trial} (harsh: {harsh}): acknowledged {acked_before_cut}, recovered up to {last}"
+        );
+        for (e, seq) in s.log.iter().zip(s.base.seq + 1..) {
+            assert_eq!(e.seq, seq, "trial {trial}: a hole in the log");
+            assert_eq!((e.step, &e.op), (seq * 3, &deposit(seq)), "trial {trial}: entry {seq}");
+        }
+        assert!(acked_before_cut > 0, "trial {trial}: the cut came before anything was written; lengthen it");
+    }
+}
