@@ -1,8 +1,12 @@
 //! The token engine against the barrier-per-step baseline, on a dense 256²
-//! lattice (where synchronisation dominates) and a dense 2048² one.
-//! `cargo bench -p clay-engine`; `clay bench` prints the full scaling table.
+//! lattice (where synchronisation dominates) and a dense 2048² one; the
+//! token handoff itself (steps that cost almost nothing), waking a parked
+//! pool, and what measuring chunks for the busy-cores policy costs.
+//! `cargo bench -p clay-engine`; `clay bench` prints the full scaling table
+//! (`--workload oversubscribed`: busy cores).
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use clay_core::rule::splitmix64;
 use clay_core::{Dims, Lattice, Params, Rule};
@@ -11,7 +15,10 @@ use clay_engine::{Pool, PoolConfig, RunRequest};
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 
 fn uniform(side: usize) -> Lattice {
-    let dims = Dims::new2(side, side).unwrap();
+    uniform_dims(Dims::new2(side, side).unwrap())
+}
+
+fn uniform_dims(dims: Dims) -> Lattice {
     let mass = (0..dims.len() as u64).map(|i| (splitmix64(i) % 201) as u32).collect();
     Lattice::from_parts(dims, mass, None).unwrap()
 }
@@ -25,7 +32,7 @@ fn scaling(c: &mut Criterion) {
         g.sample_size(10);
         let threads = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1).min(4);
         for t in 1..=threads {
-            let mut pool = Pool::new(PoolConfig::new(t)).unwrap();
+            let mut pool = Pool::new(fixed(t)).unwrap();
             g.bench_function(format!("token/p{t}"), |b| {
                 b.iter_batched_ref(
                     || lattice.clone(),
@@ -45,5 +52,73 @@ fn scaling(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, scaling);
+/// Fixed width: these measure the handoff, not the policy.
+fn fixed(threads: usize) -> PoolConfig {
+    PoolConfig { adapt: false, ..PoolConfig::new(threads) }
+}
+
+fn handoff(c: &mut Criterion) {
+    let p = Params::new(Rule::Prorata, 100);
+    // 16 × 8: two layers of four rows; a step is a few blocks, so a step's
+    // time is the token handoff (p = 2) or the bare step (p = 1, inline).
+    let tiny = uniform_dims(Dims::new2(16, 8).unwrap());
+    let steps = 1000;
+    let mut g = c.benchmark_group("handoff");
+    g.throughput(Throughput::Elements(steps));
+    g.sample_size(20);
+    for t in [1usize, 2] {
+        let mut pool = Pool::new(fixed(t)).unwrap();
+        g.bench_function(format!("tiny-16x8/p{t}"), |b| {
+            b.iter_batched_ref(
+                || tiny.clone(),
+                |l| black_box(pool.run(l, RunRequest::steps(&p, 0, steps)).unwrap()),
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    g.finish();
+
+    // A run of two steps on a pool whose workers have parked on their job
+    // channel (idle for 1 ms first, not timed): the cost of waking them.
+    let small = uniform(64);
+    let mut g = c.benchmark_group("wake");
+    g.sample_size(20);
+    for t in [1usize, 2, 4] {
+        let mut pool = Pool::new(fixed(t)).unwrap();
+        g.bench_function(format!("parked/p{t}"), |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let mut l = small.clone();
+                    std::thread::sleep(Duration::from_millis(1));
+                    let t0 = Instant::now();
+                    black_box(pool.run(&mut l, RunRequest::steps(&p, 0, 2)).unwrap());
+                    total += t0.elapsed();
+                }
+                total
+            })
+        });
+    }
+    g.finish();
+
+    // dense 256², 100 steps at p = 2: one run (fixed width) against chunks
+    // of ~4 ms with the workers' scheduler accounts read per chunk.
+    let dense = uniform(256);
+    let mut g = c.benchmark_group("chunks");
+    g.throughput(Throughput::Elements(256 * 256 * 100));
+    g.sample_size(10);
+    for (name, adapt) in [("fixed/p2", false), ("measured/p2", true)] {
+        let mut pool = Pool::new(PoolConfig { adapt, ..PoolConfig::new(2) }).unwrap();
+        g.bench_function(name, |b| {
+            b.iter_batched_ref(
+                || dense.clone(),
+                |l| black_box(pool.run(l, RunRequest::steps(&p, 0, 100)).unwrap()),
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, scaling, handoff);
 criterion_main!(benches);

@@ -231,6 +231,8 @@ pub struct Pool {
     origin: Instant,
     /// Chunks run so far (for the test schedule).
     chunks: u64,
+    /// Width changes so far: (shrinks, trials, trials kept).
+    changes: (u64, u64, u64),
     /// One-worker runs happen on the calling thread (no handoff, no
     /// wake-ups): its ports (never used: one worker shares no boundary),
     /// jitter state and scheduler account.
@@ -281,6 +283,7 @@ impl Pool {
             failed: None,
             origin: Instant::now(),
             chunks: 0,
+            changes: (0, 0, 0),
             inline_ports: Ports {
                 from_below: bounded(1).1,
                 from_above: bounded(1).1,
@@ -308,6 +311,12 @@ impl Pool {
     /// Whether the pool adapts its width (see [`PoolConfig::adapt`]).
     pub fn adapts(&self) -> bool {
         self.policy.is_some()
+    }
+
+    /// How often the width changed so far: (shrinks, trials of more
+    /// workers, trials kept).
+    pub fn width_changes(&self) -> (u64, u64, u64) {
+        self.changes
     }
 
     /// The busy-cores policy's last measured window, if any.
@@ -393,6 +402,12 @@ impl Pool {
                 && let Some(change) = policy.record(sample, self.origin.elapsed().as_nanos() as u64)
             {
                 log_change(&change);
+                match change {
+                    Change::Shrink { .. } => self.changes.0 += 1,
+                    Change::Try { .. } => self.changes.1 += 1,
+                    Change::Keep { .. } => self.changes.2 += 1,
+                    Change::Revert { .. } => {}
+                }
                 self.config.gauge.set(policy.width());
             }
             at += out.steps;

@@ -28,12 +28,16 @@
 //! sits in one layer, at it: then one worker loses nothing).
 //!
 //! **Grow back** only by trying: when fewer workers than configured run,
-//! their share is at least [`GROW_SHARE`] (they get their cores: there may
-//! be a free one) and a back-off has passed, one window runs on twice as
-//! many; it is kept if it did [`GROW_GAIN`] times the useful work of the
-//! window before, else the pool goes back and the back-off doubles (50 ms
-//! to 5 s). While the machine stays oversubscribed the share stays low and
-//! nothing is tried, so a shrunk pool pays nothing for the chance to grow.
+//! their share (a moving average over at least [`STEADY_WINDOWS`] windows at
+//! this width) is at least [`GROW_SHARE`] — they get their cores: there may
+//! be a free one — and a back-off has passed, one window runs on twice as
+//! many; it is kept if it ran [`GROW_GAIN`] times the steps per second of
+//! the moving average before, else the pool goes back and the back-off
+//! doubles (50 ms to 5 s). A width that was kept and shrinks again within a
+//! second doubles the back-off too, so noise cannot make the pool flap at
+//! the back-off's rate. While the machine stays oversubscribed the share
+//! stays low and nothing is tried, so a shrunk pool pays nothing for the
+//! chance to grow.
 //!
 //! The policy is a pure state machine over samples and a clock, so its
 //! tests feed it numbers.
@@ -52,8 +56,14 @@ const MAX_CHUNK_STEPS: u64 = 1 << 20;
 pub const GROW_SHARE: f64 = 0.85;
 /// How much more useful work a trial with more workers must do to be kept.
 pub const GROW_GAIN: f64 = 1.15;
+/// Windows at one width before its moving averages are trusted for a trial.
+pub const STEADY_WINDOWS: u32 = 3;
+/// Weight of the newest window in the moving averages.
+const EWMA: f64 = 0.3;
 const BACKOFF_MIN_NS: u64 = 50_000_000;
 const BACKOFF_MAX_NS: u64 = 5_000_000_000;
+/// A width kept after a trial that shrinks again within this is a flap.
+const PROBATION_NS: u64 = 1_000_000_000;
 
 /// One chunk measured: sums over its workers.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -128,8 +138,29 @@ pub(crate) enum Change {
 #[derive(Clone, Copy, Debug)]
 struct Trial {
     from: usize,
-    /// `busy_cores` of the window before the trial.
+    /// Steps per second at `from` (moving average) before the trial.
     before: f64,
+}
+
+/// Moving averages over the windows at the current width.
+#[derive(Clone, Copy, Debug, Default)]
+struct Steady {
+    windows: u32,
+    share: f64,
+    steps_per_s: f64,
+}
+
+impl Steady {
+    fn add(&mut self, w: &WindowStats) {
+        let rate = w.steps as f64 / w.wall.as_secs_f64().max(1e-9);
+        if self.windows == 0 {
+            (self.share, self.steps_per_s) = (w.share, rate);
+        } else {
+            self.share += EWMA * (w.share - self.share);
+            self.steps_per_s += EWMA * (rate - self.steps_per_s);
+        }
+        self.windows += 1;
+    }
 }
 
 #[derive(Debug)]
@@ -138,8 +169,13 @@ pub(crate) struct WidthPolicy {
     width: usize,
     window: Sample,
     trial: Option<Trial>,
+    steady: Steady,
     backoff_ns: u64,
     next_trial_ns: u64,
+    /// When the last trial was kept.
+    kept_ns: Option<u64>,
+    /// When the width last changed.
+    changed_ns: u64,
     /// Wall time per step at the current width, from the last chunk.
     ns_per_step: Option<f64>,
     last: Option<WindowStats>,
@@ -152,8 +188,11 @@ impl WidthPolicy {
             width: configured,
             window: Sample::default(),
             trial: None,
+            steady: Steady::default(),
             backoff_ns: BACKOFF_MIN_NS,
             next_trial_ns: 0,
+            kept_ns: None,
+            changed_ns: 0,
             ns_per_step: None,
             last: None,
         }
@@ -197,12 +236,15 @@ impl WidthPolicy {
         self.last = Some(window);
         let q = window.workers;
         if let Some(trial) = self.trial.take() {
-            if window.busy_cores >= trial.before * GROW_GAIN {
-                self.backoff_ns = (self.backoff_ns / 2).max(BACKOFF_MIN_NS);
+            let rate = window.steps as f64 / window.wall.as_secs_f64().max(1e-9);
+            if rate >= trial.before * GROW_GAIN {
+                self.kept_ns = Some(now_ns);
                 self.next_trial_ns = now_ns + self.backoff_ns;
+                self.steady = Steady::default();
+                self.steady.add(&window);
                 return Some(Change::Keep { from: trial.from, to: q, window });
             }
-            self.set_width(trial.from);
+            self.set_width(trial.from, now_ns);
             self.backoff_ns = (self.backoff_ns * 2).min(BACKOFF_MAX_NS);
             self.next_trial_ns = now_ns + self.backoff_ns;
             return Some(Change::Revert {
@@ -214,23 +256,41 @@ impl WidthPolicy {
         }
         if q > 1 && window.busy_cores < window.share * q as f64 / 2.0 {
             let to = (q / 2).max(1);
-            self.set_width(to);
+            if self.kept_ns.take().is_some_and(|k| now_ns < k + PROBATION_NS) {
+                self.backoff_ns = (self.backoff_ns * 2).min(BACKOFF_MAX_NS);
+            }
+            self.set_width(to, now_ns);
             self.next_trial_ns = now_ns + self.backoff_ns;
             return Some(Change::Shrink { from: q, to, window });
         }
-        if q < self.configured && q < sample.cap && window.share >= GROW_SHARE && now_ns >= self.next_trial_ns {
+        self.steady.add(&window);
+        if q == self.configured && now_ns >= self.changed_ns + BACKOFF_MAX_NS {
+            // Long at full width: whatever made it flap is over.
+            self.backoff_ns = BACKOFF_MIN_NS;
+        }
+        if q < self.configured
+            && q < sample.cap
+            && self.steady.windows >= STEADY_WINDOWS
+            && self.steady.share >= GROW_SHARE
+            && now_ns >= self.next_trial_ns
+        {
             let to = (2 * q).min(self.configured).min(sample.cap);
-            self.trial = Some(Trial { from: q, before: window.busy_cores });
-            self.set_width(to);
+            self.trial = Some(Trial { from: q, before: self.steady.steps_per_s });
+            self.set_width(to, now_ns);
             return Some(Change::Try { from: q, to, window });
         }
         None
     }
 
-    fn set_width(&mut self, width: usize) {
+    fn set_width(&mut self, width: usize, now_ns: u64) {
         if width != self.width {
             self.width = width;
             self.ns_per_step = None;
+            self.changed_ns = now_ns;
+            if self.trial.is_none() {
+                // A trial's window is judged against the width it left.
+                self.steady = Steady::default();
+            }
         }
     }
 }
@@ -244,6 +304,14 @@ mod tests {
     /// A window's worth of one chunk: `workers` each on a CPU for `on_cpu`
     /// of the 10 ms (summed), queued for `queued`, spinning for `spin`.
     fn chunk(workers: usize, on_cpu: f64, queued: f64, spin: f64) -> Sample {
+        steps(100, chunk_of(workers, on_cpu, queued, spin))
+    }
+
+    fn steps(steps: u64, s: Sample) -> Sample {
+        Sample { steps, ..s }
+    }
+
+    fn chunk_of(workers: usize, on_cpu: f64, queued: f64, spin: f64) -> Sample {
         let w = WINDOW_NS as f64;
         Sample {
             workers,
@@ -295,12 +363,15 @@ mod tests {
     fn freed_cores_are_tried_and_kept_when_they_pay() {
         let mut p = WidthPolicy::new(4);
         assert!(matches!(p.record(chunk(4, 1.0, 1.0, 0.2), 0), Some(Change::Shrink { from: 4, to: 2, .. })));
-        // Before the back-off, no trial even on free cores.
-        assert_eq!(p.record(chunk(2, 1.9, 0.0, 0.1), 10 * MS), None);
+        // Before the back-off (50 ms) and three windows, no trial even on free cores.
+        for t in [10, 20, 30] {
+            assert_eq!(p.record(chunk(2, 1.9, 0.0, 0.1), t * MS), None);
+        }
         let c = p.record(chunk(2, 1.9, 0.0, 0.1), 60 * MS);
         assert!(matches!(c, Some(Change::Try { from: 2, to: 4, .. })), "{c:?}");
         assert_eq!(p.width(), 4);
-        let c = p.record(chunk(4, 3.6, 0.0, 0.2), 70 * MS);
+        // Twice the steps per second: kept.
+        let c = p.record(steps(200, chunk(4, 3.6, 0.0, 0.2)), 70 * MS);
         assert!(matches!(c, Some(Change::Keep { from: 2, to: 4, .. })), "{c:?}");
         assert_eq!(p.width(), 4);
     }
@@ -328,6 +399,32 @@ mod tests {
         }
         assert_eq!(&backoffs[..4], &[100, 200, 400, 800]);
         assert_eq!(*backoffs.last().unwrap(), 5000);
+    }
+
+    #[test]
+    fn one_lucky_window_neither_starts_a_trial_nor_keeps_flapping() {
+        let mut p = WidthPolicy::new(2);
+        p.record(chunk(2, 0.5, 0.5, 0.1), 0);
+        // Shares 0.5, 0.5, then one window at 1.0: the average stays low.
+        for (i, on) in [(1, 0.5), (2, 0.5), (3, 1.0), (4, 0.5)] {
+            assert_eq!(p.record(chunk(1, on, 1.0 - on, 0.0), i * 100 * MS), None);
+        }
+        // A trial kept by luck that shrinks again at once doubles the back-off.
+        let mut p = WidthPolicy::new(2);
+        p.record(chunk(2, 0.5, 0.5, 0.1), 0);
+        let mut now = 0;
+        let c = loop {
+            now += 10 * MS;
+            if let Some(c) = p.record(chunk(1, 0.95, 0.05, 0.0), now) {
+                break c;
+            }
+        };
+        assert!(matches!(c, Change::Try { .. }));
+        now += 10 * MS;
+        assert!(matches!(p.record(steps(150, chunk(2, 1.2, 0.0, 0.1)), now), Some(Change::Keep { .. })));
+        now += 10 * MS;
+        assert!(matches!(p.record(chunk(2, 0.5, 0.5, 0.1), now), Some(Change::Shrink { .. })));
+        assert_eq!(p.backoff_ns, 2 * BACKOFF_MIN_NS);
     }
 
     #[test]
