@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The viewer's browser test: builds clayd (release) if needed, installs
-# Debian's chromium and the npm packages if missing, runs web/tests/ against
-# the real binary, and ends with `N passed, M failed`.
+# The viewer's browser test: builds clayd and clay (release) if needed,
+# installs Debian's chromium and the npm packages if missing, runs web/tests/
+# against the real binaries, and ends with `N passed, M failed`.
 set -euo pipefail
 cd "$(dirname "$0")"
 root=$(cd .. && pwd)
 target=${CARGO_TARGET_DIR:-$root/target}
 export CLAYD=${CLAYD:-$target/release/clayd}
+export CLAY=${CLAY:-$(dirname "$CLAYD")/clay}
 if [ "${CLAYD_SKIP_BUILD:-}" != 1 ]; then
-  (cd "$root" && cargo build --release -p clay-server --bin clayd)
+  (cd "$root" && cargo build --release -p clay-server -p clay-cli --bin clayd --bin clay)
 fi
 export CHROMIUM=${CHROMIUM:-/usr/bin/chromium}
 if [ ! -x "$CHROMIUM" ]; then

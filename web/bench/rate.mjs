@@ -35,6 +35,7 @@ await page.evaluate(() => {
   }, 100);
 });
 const f0 = await page.$eval("#heatmap", (c) => Number(c.dataset.frames));
+const sf0 = await page.$eval("#surface", (c) => Number(c.dataset.frames ?? 0)).catch(() => 0);
 const t0 = Date.now();
 for (let k = 0; k < Number(presses); k++) {
   const step = await page.$eval("#heatmap", (c) => Number(c.dataset.step));
@@ -80,6 +81,11 @@ if (process.env.DRAG) {
   console.log("drag:", await page.textContent("#ack"));
 }
 const secs = (Date.now() - t0) / 1000;
+// 3D: the surface view's own frames (a downsampled full-volume stream) and its meshing time.
+const surf = await page.$eval("#surface", (c) => ({ ...c.dataset })).catch(() => null);
+if (surf?.frames) {
+  console.log(`  3D view: ${surf.grid} samples, ${Number(surf.frames) - sf0} volume frames meshed over the presses (${((Number(surf.frames) - sf0) / secs).toFixed(1)}/s), last mesh ${surf.meshMs} ms, ${surf.triangles} triangles`);
+}
 const { samples, lags, step, frames } = await page.evaluate(() => ({
   samples: window.samples, lags: window.lags,
   step: document.querySelector("#heatmap").dataset.step, frames: document.querySelector("#heatmap").dataset.frames,

@@ -8,6 +8,7 @@ import { createGrpcWebTransport } from "@connectrpc/connect-web";
 import {
   Axis,
   Clay,
+  Role as PbRole,
   Rule,
   SessionState,
   type Ack,
@@ -15,9 +16,12 @@ import {
   type Point,
   type SessionInfo,
   type ToolState,
+  type WatchRequestSchema,
 } from "./gen/clay/v1/clay_pb.js";
+import type { MessageInitShape } from "@bufbuild/protobuf";
 import { Palette } from "./colour.js";
 import { Grid, applyFrame } from "./grid.js";
+import { SurfaceView, surfaceStep } from "./surface.js";
 
 type Role = "owner" | "viewer";
 interface Held {
@@ -72,16 +76,8 @@ function shareLink(id: string, token: string): string {
   return `${location.origin}/?session=${encodeURIComponent(id)}#token=${encodeURIComponent(token)}`;
 }
 
-/** Owner or viewer: an empty ApplyStrokes batch changes nothing and needs the owner's token. */
-async function probeRole(id: string, token: string): Promise<Role> {
-  try {
-    await client.applyStrokes({ sessionId: id, commands: [] }, auth(token));
-    return "owner";
-  } catch (e) {
-    if (e instanceof ConnectError && e.code === Code.PermissionDenied) return "viewer";
-    throw e;
-  }
-}
+/** What the page lets a credential do: only an owner sculpts (an admin token reads). */
+const roleOf = (info: SessionInfo): Role => (info.callerRole === PbRole.OWNER ? "owner" : "viewer");
 
 // ---- the session list -----------------------------------------------------
 
@@ -128,7 +124,7 @@ async function listSessions(): Promise<void> {
       li.append(a);
       try {
         const info = await client.getSession({ sessionId: id }, auth(h.token));
-        li.append(` ${info.sides.join("×")} · step ${info.step} · ${stateName(info.state, info.stable)} · ${h.role ?? "?"}`);
+        li.append(` ${info.sides.join("×")} · step ${info.step} · ${stateName(info.state, info.stable)} · ${roleOf(info)}`);
       } catch (e) {
         if (e instanceof ConnectError && e.code === Code.NotFound) {
           forget(id);
@@ -181,6 +177,39 @@ const viewerTokens = new Map<string, string>();
 
 // ---- watching -------------------------------------------------------------
 
+/**
+ * Runs a Watch stream until `signal` aborts, handing each message to
+ * `frame`; a dropped stream is retried after a second (with `reset` first,
+ * since the next stream begins with a keyframe).
+ */
+function watchLoop(
+  req: MessageInitShape<typeof WatchRequestSchema>,
+  token: string,
+  signal: AbortSignal,
+  frame: (f: Frame) => void,
+  reset: () => void,
+  status: (text: string, error?: boolean) => void,
+): void {
+  void (async () => {
+    while (!signal.aborted) {
+      try {
+        status("watching");
+        for await (const f of client.watch(req, { ...auth(token), signal })) frame(f);
+        if (!signal.aborted) status("stream ended; reconnecting");
+      } catch (e) {
+        if (signal.aborted) return;
+        if (e instanceof ConnectError && (e.code === Code.NotFound || e.code === Code.PermissionDenied)) {
+          status(describe(e), true);
+          return;
+        }
+        status(`${describe(e)}; reconnecting`, true);
+      }
+      reset();
+      await new Promise((r) => setTimeout(r, 1000));
+    }
+  })();
+}
+
 interface Plane {
   /** The lattice axes along the canvas' columns and rows, and the normal. */
   u: number;
@@ -201,6 +230,8 @@ class Viewer {
   info: SessionInfo | null = null;
   role: Role = "viewer";
   plane: Plane = { u: 0, v: 1, normal: 2, index: 0 };
+  private surface: SurfaceView | null = null;
+  private volumeAbort: AbortController | null = null;
   private busy = false;
   private pending: (() => Promise<void>) | null = null;
   private commandId = 1n;
@@ -222,13 +253,16 @@ class Viewer {
     const info = await client.getSession({ sessionId: this.id }, auth(this.token));
     this.info = info;
     this.palette = new Palette(info.params?.threshold || 100);
-    const h = held()[this.id];
-    this.role = h?.token === this.token && h.role ? h.role : await probeRole(this.id, this.token);
+    this.role = roleOf(info);
     hold(this.id, { token: this.token, role: this.role });
     this.showRole();
-    if (info.sides.length === 3) {
-      $("slice-controls").hidden = false;
+    this.showHistory(info);
+    const three = info.sides.length === 3;
+    $("slice-controls").hidden = !three;
+    $("surface-box").hidden = !three;
+    if (three) {
       this.setPlane(1, Math.floor(info.sides[1] / 2));
+      this.watchVolume();
     } else {
       this.plane = { u: 0, v: 1, normal: 2, index: 0 };
     }
@@ -285,7 +319,40 @@ class Viewer {
 
   close(): void {
     this.abort?.abort();
+    this.volumeAbort?.abort();
+    this.surface?.dispose();
     clearInterval(this.ticker);
+  }
+
+  /** Undo and redo are enabled while there is something to take back or apply again. */
+  showHistory(info: SessionInfo): void {
+    const owner = this.role === "owner";
+    const undo = $<HTMLButtonElement>("undo");
+    const redo = $<HTMLButtonElement>("redo");
+    undo.disabled = !owner || info.undoLen === 0n;
+    redo.disabled = !owner || info.redoLen === 0n;
+    undo.textContent = info.undoLen > 0n ? `Undo (${info.undoLen})` : "Undo";
+    redo.textContent = info.redoLen > 0n ? `Redo (${info.redoLen})` : "Redo";
+    undo.dataset.len = info.undoLen.toString();
+    redo.dataset.len = info.redoLen.toString();
+  }
+
+  private async refreshInfo(): Promise<void> {
+    const info = await client.getSession({ sessionId: this.id }, auth(this.token));
+    this.info = info;
+    this.showHistory(info);
+  }
+
+  /** Takes back the newest operation (undo) or applies the first undone one again (redo). */
+  undoRedo(redo: boolean): void {
+    this.enqueue(async () => {
+      const req = { sessionId: this.id, count: 1n };
+      const info = await (redo ? client.redo(req, auth(this.token)) : client.undo(req, auth(this.token)));
+      this.info = info;
+      this.showHistory(info);
+      showAck(`${redo ? "redone" : "undone"}: at step ${info.step} (${stateName(info.state, info.stable)})`, false);
+      void refreshList();
+    });
   }
 
   /** Frames drawn in the last second (it falls to 0 while the session rests). */
@@ -295,7 +362,7 @@ class Viewer {
     $("fps").textContent = String(this.frameTimes.length);
   }
 
-  /** (Re)starts the frame stream; a dropped stream is retried after a second. */
+  /** (Re)starts the frame stream of the slice view; a dropped stream is retried after a second. */
   watch(): void {
     this.abort?.abort();
     const abort = new AbortController();
@@ -307,27 +374,54 @@ class Viewer {
       maxFps: 30,
       slice: three ? { axis: this.plane.normal as Axis, index: this.plane.index } : undefined,
     };
-    void (async () => {
-      while (!abort.signal.aborted) {
-        try {
-          setStatus("watching");
-          for await (const frame of client.watch(req, { ...auth(this.token), signal: abort.signal })) {
-            this.grid = applyFrame(this.grid, frame);
-            if (!frame.partial) this.draw(frame);
-          }
-          if (!abort.signal.aborted) setStatus("stream ended; reconnecting");
-        } catch (e) {
-          if (abort.signal.aborted) return;
-          if (e instanceof ConnectError && (e.code === Code.NotFound || e.code === Code.PermissionDenied)) {
-            setStatus(describe(e), true);
-            return;
-          }
-          setStatus(`${describe(e)}; reconnecting`, true);
-        }
-        this.grid = null;
-        await new Promise((r) => setTimeout(r, 1000));
-      }
-    })();
+    this.surface?.setSlice(this.plane.normal, this.plane.index);
+    watchLoop(
+      req,
+      this.token,
+      abort.signal,
+      (frame) => {
+        this.grid = applyFrame(this.grid, frame);
+        if (!frame.partial) this.draw(frame);
+      },
+      () => (this.grid = null),
+      setStatus,
+    );
+  }
+
+  /**
+   * The 3D view: a second Watch stream of the whole volume, every k-th cell
+   * along each axis (at most 48 per axis), at most 10 frames a second.
+   */
+  private watchVolume(): void {
+    const sides = this.info!.sides;
+    // A fresh canvas per session: a WebGL context and its listeners stay with their canvas.
+    const canvas = Object.assign(document.createElement("canvas"), { id: "surface", width: 420, height: 420 });
+    $("surface").replaceWith(canvas);
+    let surface: SurfaceView;
+    try {
+      surface = new SurfaceView(canvas, sides, this.info!.params?.threshold || 100);
+    } catch (e) {
+      $("surface-grid").textContent = `– (no 3D view: ${describe(e)})`;
+      return;
+    }
+    this.surface = surface;
+    const k = surfaceStep(sides);
+    const dims = sides.map((n) => Math.ceil(n / k)) as [number, number, number];
+    $("surface-grid").textContent = `${dims.join("×")}${k > 1 ? ` (every ${k}th)` : ""}`;
+    const abort = new AbortController();
+    this.volumeAbort = abort;
+    let grid: Grid | null = null;
+    watchLoop(
+      { sessionId: this.id, maxFps: 10, slice: { fullVolume: true }, downsample: k },
+      this.token,
+      abort.signal,
+      (frame) => {
+        grid = applyFrame(grid, frame);
+        if (!frame.partial) surface.setVolume({ grid, dims, k, step: frame.step });
+      },
+      () => (grid = null),
+      (text, error) => error && setStatus(`3D view: ${text}`, true),
+    );
   }
 
   private draw(frame: Frame): void {
@@ -534,6 +628,7 @@ class Viewer {
     const full = commands.map((c) => ({ ...c, commandId: this.commandId++, settleMaxSteps: settle }));
     const res = await client.applyStrokes({ sessionId: this.id, commands: full }, auth(this.token));
     showAck(res.acks.map(ackText).join("; "), res.acks.some((a) => a.refused));
+    await this.refreshInfo();
     void refreshList();
   }
 }
@@ -605,6 +700,8 @@ function main(): void {
   $("create-form").addEventListener("submit", (ev) => void create(ev));
   $("refresh").addEventListener("click", () => void refreshList());
   $("press").addEventListener("click", () => current?.press());
+  $("undo").addEventListener("click", () => current?.undoRedo(false));
+  $("redo").addEventListener("click", () => current?.undoRedo(true));
   $("axis").addEventListener("change", () => {
     if (!current?.info) return;
     const n = Number($<HTMLSelectElement>("axis").value);

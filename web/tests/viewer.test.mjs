@@ -1,22 +1,27 @@
 // The viewer in a real browser (headless Debian chromium driven by
 // playwright-core) against the real clayd binary: create a press2d session
-// through the page, press the plate, watch the canvas change, and check that
-// a viewer link cannot sculpt. Screenshots go to $SCREENSHOTS (default
-// web/test-results/; docs/img/viewer-*.png are copies of them).
+// through the page, press the plate, watch the canvas change, check that a
+// viewer link cannot sculpt, undo and redo, create a session from an
+// uploaded .npz (made by the `clay` CLI), and rotate and zoom the 3D view
+// of a cube. Screenshots go to $SCREENSHOTS (default web/test-results/;
+// docs/img/viewer-*.png are copies of them).
 //
-// CLAYD: the clayd binary (default target/release/clayd); CHROMIUM: the
-// browser (default /usr/bin/chromium).
+// CLAYD: the clayd binary (default target/release/clayd); CLAY: the clay CLI
+// (default: beside CLAYD); CHROMIUM: the browser (default /usr/bin/chromium).
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, spawnSync } from "node:child_process";
 import { createServer } from "node:net";
-import { mkdirSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readdirSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
 const clayd = process.env.CLAYD ?? `${root}target/release/clayd`;
+const clay = process.env.CLAY ?? join(dirname(clayd), "clay");
 const executablePath = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const shots = process.env.SCREENSHOTS ?? `${root}web/test-results/`;
 const WAIT = 60_000;
@@ -372,4 +377,223 @@ test("a 3D session shows the slice chosen, and presses", async () => {
   assert.match(await page.textContent("#ack"), /applied at step \d+, 1 unit moves/);
   await page.screenshot({ path: `${shots}viewer-cube-pressed.png` });
   await page.close();
+});
+
+/** The surface canvas' data-* attributes. */
+const surface = (page) =>
+  page.$eval("#surface", (c) => ({
+    step: c.dataset.step,
+    triangles: Number(c.dataset.triangles ?? 0),
+    tools: Number(c.dataset.toolTriangles ?? 0),
+    grid: c.dataset.grid,
+    renders: Number(c.dataset.renders ?? 0),
+  }));
+
+test("a 3D session's surface view follows the frames, rotates with a drag and zooms with the wheel", async () => {
+  const page = await browser.newPage({ viewport: { width: 1300, height: 900 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(`${base}/`);
+  await page.selectOption("#scenario", "cube-big-plate");
+  await page.fill("#size", "24");
+  await page.click("#create");
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+  assert.equal(await page.isVisible("#surface"), true, "the 3D view is shown beside the slice");
+  const stable = (await attrs(page)).step;
+  await page.waitForFunction((s) => document.querySelector("#surface")?.dataset.step === s, stable, { timeout: WAIT });
+  const s0 = await surface(page);
+  assert.equal(s0.grid, "24x24x24", "a 24³ lattice is shown whole");
+  assert.ok(s0.triangles > 100, `the clay's surface is meshed (${s0.triangles} triangles)`);
+  assert.ok(s0.tools > 0, "the plate is meshed");
+  const view = page.locator("#surface");
+  const shot = () => view.screenshot();
+  const rendered = (n) =>
+    page.waitForFunction((r) => Number(document.querySelector("#surface").dataset.renders) > r, n, { timeout: WAIT });
+  // Two presses: the surface follows the session to each new resting step.
+  let img = await shot();
+  for (let k = 0; k < 2; k++) {
+    const { step: pressed } = await pressOnce(page);
+    await page.waitForFunction((s) => document.querySelector("#surface")?.dataset.step === s, pressed, { timeout: WAIT });
+    const next = await shot();
+    assert.notDeepEqual(next, img, "the pressed clay looks different");
+    img = next;
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: `${shots}viewer-cube-surface.png` });
+  // Drag across the view: the camera orbits and the pixels change.
+  const r = await view.boundingBox();
+  let n = (await surface(page)).renders;
+  await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(r.x + r.width / 2 + 120, r.y + r.height / 2 + 30, { steps: 8 });
+  await page.mouse.up();
+  await rendered(n);
+  const img1 = await shot();
+  assert.notDeepEqual(img1, img, "rotating changes the picture");
+  // The wheel zooms (and does not scroll the page).
+  n = (await surface(page)).renders;
+  const scroll = await page.evaluate(() => window.scrollY);
+  await page.mouse.move(r.x + r.width / 2, r.y + r.height / 2);
+  await page.mouse.wheel(0, -400);
+  await rendered(n);
+  const img2 = await shot();
+  assert.notDeepEqual(img2, img1, "zooming changes the picture");
+  assert.equal(await page.evaluate(() => window.scrollY), scroll, "the wheel zooms the view, not the page");
+  await page.screenshot({ path: `${shots}viewer-cube-surface-rotated.png` });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a large 3D session's surface is downsampled to at most 48 cells a side", async () => {
+  const page = await browser.newPage({ viewport: { width: 1300, height: 860 } });
+  await page.goto(`${base}/`);
+  await page.selectOption("#scenario", "cube-small-plate");
+  await page.fill("#size", "50");
+  await page.click("#create");
+  await page.waitForFunction(() => Number(document.querySelector("#surface")?.dataset.triangles ?? 0) > 0, null, {
+    timeout: WAIT,
+  });
+  assert.equal((await surface(page)).grid, "25x25x25", "every 2nd cell of 50³");
+  await page.close();
+});
+
+/** Presses the plate once through the page and waits for the session to rest after it. */
+async function pressOnce(page) {
+  const step = Number((await attrs(page)).step);
+  await page.click("#press");
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return Number(c.dataset.step) > s && c.dataset.state === "stable" && /applied/.test(document.querySelector("#ack").textContent);
+    },
+    step,
+    { timeout: WAIT },
+  );
+  return { step: (await attrs(page)).step, pixels: await pixels(page) };
+}
+
+test("undo takes a press back and redo applies it again, bit for bit", async () => {
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(`${base}/`);
+  await page.selectOption("#scenario", "press2d");
+  await page.fill("#size", "48");
+  await page.click("#create");
+  await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, {
+    timeout: WAIT,
+  });
+  const enabled = async () => ({
+    undo: !(await page.isDisabled("#undo")),
+    redo: !(await page.isDisabled("#redo")),
+  });
+  assert.deepEqual(await enabled(), { undo: false, redo: false }, "nothing to undo or redo yet");
+  const one = await pressOnce(page);
+  const two = await pressOnce(page);
+  await page.waitForFunction(() => document.querySelector("#undo").dataset.len === "2", null, { timeout: WAIT });
+  assert.deepEqual(await enabled(), { undo: true, redo: false });
+  assert.notEqual(two.pixels, one.pixels);
+
+  await page.click("#undo");
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return c.dataset.step === s && c.dataset.state === "stable";
+    },
+    one.step,
+    { timeout: WAIT },
+  );
+  assert.equal(await pixels(page), one.pixels, "undo gives back the state after the first press");
+  assert.match(await page.textContent("#ack"), /undone: at step/);
+  await page.waitForFunction(() => document.querySelector("#redo").dataset.len === "1", null, { timeout: WAIT });
+  assert.deepEqual(await enabled(), { undo: true, redo: true });
+  await page.screenshot({ path: `${shots}viewer-press2d-undone.png` });
+
+  await page.click("#redo");
+  await page.waitForFunction(
+    (s) => {
+      const c = document.querySelector("#heatmap");
+      return c.dataset.step === s && c.dataset.state === "stable";
+    },
+    two.step,
+    { timeout: WAIT },
+  );
+  assert.equal(await pixels(page), two.pixels, "redo gives back the state after the second press");
+  await page.waitForFunction(() => document.querySelector("#redo").dataset.len === "0", null, { timeout: WAIT });
+  assert.deepEqual(await enabled(), { undo: true, redo: false });
+
+  // Undo both, then a new press: nothing is left to redo.
+  await page.click("#undo");
+  await page.waitForFunction(() => document.querySelector("#undo").dataset.len === "1", null, { timeout: WAIT });
+  await page.click("#undo");
+  await page.waitForFunction(() => document.querySelector("#undo").dataset.len === "0", null, { timeout: WAIT });
+  assert.deepEqual(await enabled(), { undo: false, redo: true });
+  await pressOnce(page);
+  await page.waitForFunction(() => document.querySelector("#redo").dataset.len === "0", null, { timeout: WAIT });
+  assert.deepEqual(await enabled(), { undo: true, redo: false }, "a new operation discards the redo list");
+
+  // A viewer link of the same session has no undo button.
+  const viewer = await page.$eval("#viewer-link", (a) => a.href);
+  const ctx = await browser.newContext({ viewport: { width: 1000, height: 760 } });
+  const vp = await ctx.newPage();
+  await vp.goto(viewer);
+  await vp.waitForFunction(() => document.querySelector("#heatmap")?.dataset.role === "viewer", null, { timeout: WAIT });
+  assert.equal(await vp.isVisible("#undo"), false);
+  assert.equal(await vp.isVisible("#redo"), false);
+  await ctx.close();
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a session from an uploaded .npz (written by `clay scenario`) shows that state and sculpts", async () => {
+  const dir = mkdtempSync(join(tmpdir(), "clay-npz-"));
+  try {
+    const made = spawnSync(clay, ["scenario", "press2d", "--size", "40", "--rule", "arata", "--out", dir], {
+      encoding: "utf8",
+    });
+    assert.equal(made.status, 0, `clay scenario failed: ${made.error?.message ?? ""}${made.stderr}`);
+    const npz = readdirSync(dir).find((f) => f.endsWith(".npz"));
+    assert.ok(npz, `clay scenario wrote a .npz in ${dir}: ${readdirSync(dir)}`);
+    const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    await page.goto(`${base}/`);
+    await page.setInputFiles("#npz", join(dir, npz));
+    await page.selectOption("#rule", "1");
+    await page.click("#create");
+    await page
+      .waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, { timeout: WAIT })
+      .catch(async (e) => {
+        throw new Error(`${e.message}; create: ${await page.textContent("#create-error")}; status: ${await page.textContent("#status")}`);
+      });
+    const a = await attrs(page);
+    assert.equal(a.role, "owner");
+    assert.equal(await page.$eval("#heatmap", (c) => `${c.width}x${c.height}`), "40x40");
+    assert.equal(a.mass, String(13 * 20 * 50), "the pressed clay's mass (N/3 × N/2 cells of 50)");
+    // `clay scenario` writes no tool shapes: the file's plate comes back as a wall (grey).
+    const grey = await page.$eval("#heatmap", (c) => {
+      const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) n += d[i] === 90 && d[i + 1] === 90 && d[i + 2] === 90 ? 1 : 0;
+      return n;
+    });
+    assert.ok(grey > 0, "the file's plate is drawn as a wall");
+    await page.screenshot({ path: `${shots}viewer-npz-upload.png` });
+    // The uploaded session sculpts: a deposit in empty space adds mass.
+    await page.check("input[name=mode][value=deposit]");
+    await page.fill("#radius", "1");
+    await page.fill("#amount", "30");
+    const r = await page.$eval("#heatmap", (c) => c.getBoundingClientRect().toJSON());
+    await page.mouse.click(r.x + r.width * 0.9, r.y + r.height * 0.1);
+    await page.waitForFunction((m) => Number(document.querySelector("#heatmap").dataset.totalMass) > m, Number(a.mass), {
+      timeout: WAIT,
+    });
+    assert.match(await page.textContent("#ack"), /applied at step \d+, mass \+\d+/);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 });

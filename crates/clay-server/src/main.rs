@@ -121,6 +121,7 @@ async fn main() -> anyhow::Result<()> {
         tracing::info!(%addr, "metrics on /metrics");
     }
     let listener = tokio::net::TcpListener::bind(args.addr).await.with_context(|| format!("binding {}", args.addr))?;
+    tracing::info!("viewer at http://{}/", listener.local_addr().unwrap_or(args.addr));
     let config = ServerConfig {
         limits: Limits {
             max_sessions: args.max_sessions,

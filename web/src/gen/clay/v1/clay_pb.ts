@@ -25,7 +25,7 @@ import type { Message } from "@bufbuild/protobuf";
  * Describes the file clay/v1/clay.proto.
  */
 export const file_clay_v1_clay: GenFile = /*@__PURE__*/
-  fileDesc("ChJjbGF5L3YxL2NsYXkucHJvdG8SB2NsYXkudjEiVQoGUGFyYW1zEhsKBHJ1bGUYASABKA4yDS5jbGF5LnYxLlJ1bGUSEQoJdGhyZXNob2xkGAIgASgNEg0KBWFscGhhGAMgASgBEgwKBHNlZWQYBCABKAQiNgoMU2NlbmFyaW9Jbml0EgwKBG5hbWUYASABKAkSDAoEc2l6ZRgCIAEoDRIKCgJtMBgDIAEoDSIaCglFbXB0eUluaXQSDQoFc2lkZXMYASADKA0isgEKFENyZWF0ZVNlc3Npb25SZXF1ZXN0Eh8KBnBhcmFtcxgBIAEoCzIPLmNsYXkudjEuUGFyYW1zEg8KB3RocmVhZHMYAiABKA0SKQoIc2NlbmFyaW8YCiABKAsyFS5jbGF5LnYxLlNjZW5hcmlvSW5pdEgAEg0KA25wehgLIAEoDEgAEiMKBWVtcHR5GAwgASgLMhIuY2xheS52MS5FbXB0eUluaXRIAEIJCgdpbml0aWFsInoKFUNyZWF0ZVNlc3Npb25SZXNwb25zZRISCgpzZXNzaW9uX2lkGAEgASgJEhMKC293bmVyX3Rva2VuGAIgASgJEhQKDHZpZXdlcl90b2tlbhgDIAEoCRIiCgRpbmZvGAQgASgLMhQuY2xheS52MS5TZXNzaW9uSW5mbyI5CglUb29sU3RhdGUSCgoCaWQYASABKA0SIAoIcG9zaXRpb24YAiABKAsyDi5jbGF5LnYxLlBvaW50IrgCCgtTZXNzaW9uSW5mbxISCgpzZXNzaW9uX2lkGAEgASgJEg0KBXNpZGVzGAIgAygNEh8KBnBhcmFtcxgDIAEoCzIPLmNsYXkudjEuUGFyYW1zEg8KB3RocmVhZHMYBCABKA0SDAoEc3RlcBgFIAEoBBIOCgZzdGFibGUYBiABKAgSEgoKdG90YWxfbWFzcxgHIAEoBBIhCgV0b29scxgIIAMoCzISLmNsYXkudjEuVG9vbFN0YXRlEg8KB3ZpZXdlcnMYCSABKA0SEwoLaGlzdG9yeV9sZW4YCiABKAQSJAoFc3RhdGUYCyABKA4yFS5jbGF5LnYxLlNlc3Npb25TdGF0ZRIRCglydW5fc3RlcHMYDCABKAQSDwoHcnVuX2NhcBgNIAEoBBIPCgdmYWlsdXJlGA4gASgJIicKEUdldFNlc3Npb25SZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkiFQoTTGlzdFNlc3Npb25zUmVxdWVzdCI+ChRMaXN0U2Vzc2lvbnNSZXNwb25zZRImCghzZXNzaW9ucxgBIAMoCzIULmNsYXkudjEuU2Vzc2lvbkluZm8iKgoURGVsZXRlU2Vzc2lvblJlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCSIXChVEZWxldGVTZXNzaW9uUmVzcG9uc2UiKAoFUG9pbnQSCQoBeBgBIAEoAxIJCgF5GAIgASgDEgkKAXoYAyABKAMiRQoIQm94U2hhcGUSGwoDbWluGAEgASgLMg4uY2xheS52MS5Qb2ludBIcCgRzaXplGAIgASgLMg4uY2xheS52MS5Qb2ludCI9CgtTcGhlcmVTaGFwZRIeCgZjZW50ZXIYASABKAsyDi5jbGF5LnYxLlBvaW50Eg4KBnJhZGl1cxgCIAEoDSJsCg1DeWxpbmRlclNoYXBlEhsKBGF4aXMYASABKA4yDS5jbGF5LnYxLkF4aXMSHgoGY2VudGVyGAIgASgLMg4uY2xheS52MS5Qb2ludBIOCgZyYWRpdXMYAyABKA0SDgoGbGVuZ3RoGAQgASgEIoUBCgVTaGFwZRIgCgNib3gYASABKAsyES5jbGF5LnYxLkJveFNoYXBlSAASJgoGc3BoZXJlGAIgASgLMhQuY2xheS52MS5TcGhlcmVTaGFwZUgAEioKCGN5bGluZGVyGAMgASgLMhYuY2xheS52MS5DeWxpbmRlclNoYXBlSABCBgoEa2luZCI4CglQbGFjZVRvb2wSDAoEdG9vbBgBIAEoDRIdCgVzaGFwZRgCIAEoCzIOLmNsYXkudjEuU2hhcGUiNgoITW92ZVRvb2wSDAoEdG9vbBgBIAEoDRIcCgRwYXRoGAIgAygLMg4uY2xheS52MS5Qb2ludCJHCghVbml0TW92ZRIMCgR0b29sGAEgASgNEhsKBGF4aXMYAiABKA4yDS5jbGF5LnYxLkF4aXMSEAoIcG9zaXRpdmUYAyABKAgiGgoKUmVtb3ZlVG9vbBIMCgR0b29sGAEgASgNIjgKB0RlcG9zaXQSHQoFc2hhcGUYASABKAsyDi5jbGF5LnYxLlNoYXBlEg4KBmFtb3VudBgCIAEoDSImCgVDYXJ2ZRIdCgVzaGFwZRgBIAEoCzIOLmNsYXkudjEuU2hhcGUitwIKC1Rvb2xDb21tYW5kEhIKCnNlc3Npb25faWQYASABKAkSEgoKY29tbWFuZF9pZBgCIAEoBBIjCgVwbGFjZRgKIAEoCzISLmNsYXkudjEuUGxhY2VUb29sSAASIQoEbW92ZRgLIAEoCzIRLmNsYXkudjEuTW92ZVRvb2xIABImCgl1bml0X21vdmUYDCABKAsyES5jbGF5LnYxLlVuaXRNb3ZlSAASJQoGcmVtb3ZlGA0gASgLMhMuY2xheS52MS5SZW1vdmVUb29sSAASIwoHZGVwb3NpdBgOIAEoCzIQLmNsYXkudjEuRGVwb3NpdEgAEh8KBWNhcnZlGA8gASgLMg4uY2xheS52MS5DYXJ2ZUgAEhgKEHNldHRsZV9tYXhfc3RlcHMYFCABKARCCQoHY29tbWFuZCK8AQoDQWNrEhIKCmNvbW1hbmRfaWQYASABKAQSDAoEc3RlcBgCIAEoBBIPCgdyZWZ1c2VkGAMgASgIEg4KBnJlYXNvbhgEIAEoCRISCgp1bml0X21vdmVzGAUgASgEEhIKCm1hc3NfZGVsdGEYBiABKAMSFAoMc2V0dGxlX3N0ZXBzGAcgASgEEg4KBnN0YWJsZRgIIAEoCBIkCgVzdGF0ZRgJIAEoDjIVLmNsYXkudjEuU2Vzc2lvblN0YXRlIlEKE0FwcGx5U3Ryb2tlc1JlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRImCghjb21tYW5kcxgCIAMoCzIULmNsYXkudjEuVG9vbENvbW1hbmQiMgoUQXBwbHlTdHJva2VzUmVzcG9uc2USGgoEYWNrcxgBIAMoCzIMLmNsYXkudjEuQWNrIlsKCVNsaWNlU3BlYxITCgtmdWxsX3ZvbHVtZRgBIAEoCBIbCgRheGlzGAIgASgOMg0uY2xheS52MS5BeGlzEhIKBWluZGV4GAMgASgNSACIAQFCCAoGX2luZGV4ImoKDFdhdGNoUmVxdWVzdBISCgpzZXNzaW9uX2lkGAEgASgJEg8KB21heF9mcHMYAiABKAESIQoFc2xpY2UYAyABKAsyEi5jbGF5LnYxLlNsaWNlU3BlYxISCgpkb3duc2FtcGxlGAQgASgNIkcKBFRpbGUSEQoJcm93X3N0YXJ0GAEgASgNEgwKBHJvd3MYAiABKA0SDAoEbWFzcxgDIAEoDBIQCghvYnN0YWNsZRgEIAEoDCKJAgoFRnJhbWUSDAoEc3RlcBgBIAEoBBISCgp0b3RhbF9tYXNzGAIgASgEEg4KBnN0YWJsZRgDIAEoCBIQCghrZXlmcmFtZRgEIAEoCBINCgV3aWR0aBgFIAEoDRIOCgZoZWlnaHQYBiABKA0SHAoFdGlsZXMYByADKAsyDS5jbGF5LnYxLlRpbGUSIQoFdG9vbHMYCCADKAsyEi5jbGF5LnYxLlRvb2xTdGF0ZRIPCgdza2lwcGVkGAkgASgEEhQKDHB1Ymxpc2hlZF91cxgKIAEoBBIPCgdwYXJ0aWFsGAsgASgIEiQKBXN0YXRlGAwgASgOMhUuY2xheS52MS5TZXNzaW9uU3RhdGUiPgoVUnVuVW50aWxTdGFibGVSZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkSEQoJbWF4X3N0ZXBzGAIgASgEIksKBVN0YXRzEhIKCmNsYXlfY2VsbHMYASABKAQSDAoEbWVhbhgCIAEoARIKCgJjdhgDIAEoARIUCgxhdF90aHJlc2hvbGQYBCABKAEiZAoWUnVuVW50aWxTdGFibGVSZXNwb25zZRINCgVzdGVwcxgBIAEoBBIOCgZzdGFibGUYAiABKAgSDAoEc3RlcBgDIAEoBBIdCgVzdGF0cxgEIAEoCzIOLmNsYXkudjEuU3RhdHMiWQoNRXhwb3J0UmVxdWVzdBISCgpzZXNzaW9uX2lkGAEgASgJEiUKBmZvcm1hdBgCIAEoDjIVLmNsYXkudjEuRXhwb3J0Rm9ybWF0Eg0KBWxldmVsGAMgASgNIjoKC0V4cG9ydENodW5rEgwKBGRhdGEYASABKAwSDgoGb2Zmc2V0GAIgASgEEg0KBXRvdGFsGAMgASgEIkoKEkxpc3RIaXN0b3J5UmVxdWVzdBISCgpzZXNzaW9uX2lkGAEgASgJEhEKCXN0YXJ0X3NlcRgCIAEoBBINCgVsaW1pdBgDIAEoDSJgCgxIaXN0b3J5RW50cnkSCwoDc2VxGAEgASgEEgwKBHN0ZXAYAiABKAQSJQoHY29tbWFuZBgDIAEoCzIULmNsYXkudjEuVG9vbENvbW1hbmQSDgoGdW5kb25lGAQgASgIImIKE0xpc3RIaXN0b3J5UmVzcG9uc2USJgoHZW50cmllcxgBIAMoCzIVLmNsYXkudjEuSGlzdG9yeUVudHJ5EhAKCG5leHRfc2VxGAIgASgEEhEKCWZpcnN0X3NlcRgDIAEoBCJNChJGb3JrU2Vzc2lvblJlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRISCgpiZWZvcmVfc2VxGAIgASgEEg8KB3RocmVhZHMYAyABKA0qlgEKDFNlc3Npb25TdGF0ZRIdChlTRVNTSU9OX1NUQVRFX1VOU1BFQ0lGSUVEEAASGQoVU0VTU0lPTl9TVEFURV9SVU5OSU5HEAESGAoUU0VTU0lPTl9TVEFURV9TVEFCTEUQAhIYChRTRVNTSU9OX1NUQVRFX0NBUFBFRBADEhgKFFNFU1NJT05fU1RBVEVfRkFJTEVEEAQqYQoEUnVsZRIUChBSVUxFX1VOU1BFQ0lGSUVEEAASDgoKUlVMRV9BUkFUQRABEhAKDFJVTEVfQklOR0hBTRACEg8KC1JVTEVfU09SVEVEEAMSEAoMUlVMRV9QUk9SQVRBEAQqKgoEQXhpcxIKCgZBWElTX1gQABIKCgZBWElTX1kQARIKCgZBWElTX1oQAiqYAQoMRXhwb3J0Rm9ybWF0EhUKEUVYUE9SVF9GT1JNQVRfTlBaEAASFQoRRVhQT1JUX0ZPUk1BVF9QTkcQARIVChFFWFBPUlRfRk9STUFUX1ZUSRACEhUKEUVYUE9SVF9GT1JNQVRfU1RMEAMSFQoRRVhQT1JUX0ZPUk1BVF9PQkoQBBIVChFFWFBPUlRfRk9STUFUX1BMWRAFMocGCgRDbGF5Ek4KDUNyZWF0ZVNlc3Npb24SHS5jbGF5LnYxLkNyZWF0ZVNlc3Npb25SZXF1ZXN0Gh4uY2xheS52MS5DcmVhdGVTZXNzaW9uUmVzcG9uc2USPgoKR2V0U2Vzc2lvbhIaLmNsYXkudjEuR2V0U2Vzc2lvblJlcXVlc3QaFC5jbGF5LnYxLlNlc3Npb25JbmZvEksKDExpc3RTZXNzaW9ucxIcLmNsYXkudjEuTGlzdFNlc3Npb25zUmVxdWVzdBodLmNsYXkudjEuTGlzdFNlc3Npb25zUmVzcG9uc2USTgoNRGVsZXRlU2Vzc2lvbhIdLmNsYXkudjEuRGVsZXRlU2Vzc2lvblJlcXVlc3QaHi5jbGF5LnYxLkRlbGV0ZVNlc3Npb25SZXNwb25zZRIwCgZTdHJva2USFC5jbGF5LnYxLlRvb2xDb21tYW5kGgwuY2xheS52MS5BY2soATABEksKDEFwcGx5U3Ryb2tlcxIcLmNsYXkudjEuQXBwbHlTdHJva2VzUmVxdWVzdBodLmNsYXkudjEuQXBwbHlTdHJva2VzUmVzcG9uc2USMAoFV2F0Y2gSFS5jbGF5LnYxLldhdGNoUmVxdWVzdBoOLmNsYXkudjEuRnJhbWUwARJRCg5SdW5VbnRpbFN0YWJsZRIeLmNsYXkudjEuUnVuVW50aWxTdGFibGVSZXF1ZXN0Gh8uY2xheS52MS5SdW5VbnRpbFN0YWJsZVJlc3BvbnNlEkgKC0xpc3RIaXN0b3J5EhsuY2xheS52MS5MaXN0SGlzdG9yeVJlcXVlc3QaHC5jbGF5LnYxLkxpc3RIaXN0b3J5UmVzcG9uc2USSgoLRm9ya1Nlc3Npb24SGy5jbGF5LnYxLkZvcmtTZXNzaW9uUmVxdWVzdBoeLmNsYXkudjEuQ3JlYXRlU2Vzc2lvblJlc3BvbnNlEjgKBkV4cG9ydBIWLmNsYXkudjEuRXhwb3J0UmVxdWVzdBoULmNsYXkudjEuRXhwb3J0Q2h1bmswAWIGcHJvdG8z");
+  fileDesc("ChJjbGF5L3YxL2NsYXkucHJvdG8SB2NsYXkudjEiVQoGUGFyYW1zEhsKBHJ1bGUYASABKA4yDS5jbGF5LnYxLlJ1bGUSEQoJdGhyZXNob2xkGAIgASgNEg0KBWFscGhhGAMgASgBEgwKBHNlZWQYBCABKAQiNgoMU2NlbmFyaW9Jbml0EgwKBG5hbWUYASABKAkSDAoEc2l6ZRgCIAEoDRIKCgJtMBgDIAEoDSIaCglFbXB0eUluaXQSDQoFc2lkZXMYASADKA0isgEKFENyZWF0ZVNlc3Npb25SZXF1ZXN0Eh8KBnBhcmFtcxgBIAEoCzIPLmNsYXkudjEuUGFyYW1zEg8KB3RocmVhZHMYAiABKA0SKQoIc2NlbmFyaW8YCiABKAsyFS5jbGF5LnYxLlNjZW5hcmlvSW5pdEgAEg0KA25wehgLIAEoDEgAEiMKBWVtcHR5GAwgASgLMhIuY2xheS52MS5FbXB0eUluaXRIAEIJCgdpbml0aWFsInoKFUNyZWF0ZVNlc3Npb25SZXNwb25zZRISCgpzZXNzaW9uX2lkGAEgASgJEhMKC293bmVyX3Rva2VuGAIgASgJEhQKDHZpZXdlcl90b2tlbhgDIAEoCRIiCgRpbmZvGAQgASgLMhQuY2xheS52MS5TZXNzaW9uSW5mbyI5CglUb29sU3RhdGUSCgoCaWQYASABKA0SIAoIcG9zaXRpb24YAiABKAsyDi5jbGF5LnYxLlBvaW50IoADCgtTZXNzaW9uSW5mbxISCgpzZXNzaW9uX2lkGAEgASgJEg0KBXNpZGVzGAIgAygNEh8KBnBhcmFtcxgDIAEoCzIPLmNsYXkudjEuUGFyYW1zEg8KB3RocmVhZHMYBCABKA0SDAoEc3RlcBgFIAEoBBIOCgZzdGFibGUYBiABKAgSEgoKdG90YWxfbWFzcxgHIAEoBBIhCgV0b29scxgIIAMoCzISLmNsYXkudjEuVG9vbFN0YXRlEg8KB3ZpZXdlcnMYCSABKA0SEwoLaGlzdG9yeV9sZW4YCiABKAQSJAoFc3RhdGUYCyABKA4yFS5jbGF5LnYxLlNlc3Npb25TdGF0ZRIRCglydW5fc3RlcHMYDCABKAQSDwoHcnVuX2NhcBgNIAEoBBIPCgdmYWlsdXJlGA4gASgJEiIKC2NhbGxlcl9yb2xlGA8gASgOMg0uY2xheS52MS5Sb2xlEhAKCHJlZG9fbGVuGBAgASgEEhAKCHVuZG9fbGVuGBEgASgEIjAKC1VuZG9SZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkSDQoFY291bnQYAiABKAQiMAoLUmVkb1JlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRINCgVjb3VudBgCIAEoBCInChFHZXRTZXNzaW9uUmVxdWVzdBISCgpzZXNzaW9uX2lkGAEgASgJIhUKE0xpc3RTZXNzaW9uc1JlcXVlc3QiPgoUTGlzdFNlc3Npb25zUmVzcG9uc2USJgoIc2Vzc2lvbnMYASADKAsyFC5jbGF5LnYxLlNlc3Npb25JbmZvIioKFERlbGV0ZVNlc3Npb25SZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkiFwoVRGVsZXRlU2Vzc2lvblJlc3BvbnNlIigKBVBvaW50EgkKAXgYASABKAMSCQoBeRgCIAEoAxIJCgF6GAMgASgDIkUKCEJveFNoYXBlEhsKA21pbhgBIAEoCzIOLmNsYXkudjEuUG9pbnQSHAoEc2l6ZRgCIAEoCzIOLmNsYXkudjEuUG9pbnQiPQoLU3BoZXJlU2hhcGUSHgoGY2VudGVyGAEgASgLMg4uY2xheS52MS5Qb2ludBIOCgZyYWRpdXMYAiABKA0ibAoNQ3lsaW5kZXJTaGFwZRIbCgRheGlzGAEgASgOMg0uY2xheS52MS5BeGlzEh4KBmNlbnRlchgCIAEoCzIOLmNsYXkudjEuUG9pbnQSDgoGcmFkaXVzGAMgASgNEg4KBmxlbmd0aBgEIAEoBCKFAQoFU2hhcGUSIAoDYm94GAEgASgLMhEuY2xheS52MS5Cb3hTaGFwZUgAEiYKBnNwaGVyZRgCIAEoCzIULmNsYXkudjEuU3BoZXJlU2hhcGVIABIqCghjeWxpbmRlchgDIAEoCzIWLmNsYXkudjEuQ3lsaW5kZXJTaGFwZUgAQgYKBGtpbmQiOAoJUGxhY2VUb29sEgwKBHRvb2wYASABKA0SHQoFc2hhcGUYAiABKAsyDi5jbGF5LnYxLlNoYXBlIjYKCE1vdmVUb29sEgwKBHRvb2wYASABKA0SHAoEcGF0aBgCIAMoCzIOLmNsYXkudjEuUG9pbnQiRwoIVW5pdE1vdmUSDAoEdG9vbBgBIAEoDRIbCgRheGlzGAIgASgOMg0uY2xheS52MS5BeGlzEhAKCHBvc2l0aXZlGAMgASgIIhoKClJlbW92ZVRvb2wSDAoEdG9vbBgBIAEoDSI4CgdEZXBvc2l0Eh0KBXNoYXBlGAEgASgLMg4uY2xheS52MS5TaGFwZRIOCgZhbW91bnQYAiABKA0iJgoFQ2FydmUSHQoFc2hhcGUYASABKAsyDi5jbGF5LnYxLlNoYXBlIrcCCgtUb29sQ29tbWFuZBISCgpzZXNzaW9uX2lkGAEgASgJEhIKCmNvbW1hbmRfaWQYAiABKAQSIwoFcGxhY2UYCiABKAsyEi5jbGF5LnYxLlBsYWNlVG9vbEgAEiEKBG1vdmUYCyABKAsyES5jbGF5LnYxLk1vdmVUb29sSAASJgoJdW5pdF9tb3ZlGAwgASgLMhEuY2xheS52MS5Vbml0TW92ZUgAEiUKBnJlbW92ZRgNIAEoCzITLmNsYXkudjEuUmVtb3ZlVG9vbEgAEiMKB2RlcG9zaXQYDiABKAsyEC5jbGF5LnYxLkRlcG9zaXRIABIfCgVjYXJ2ZRgPIAEoCzIOLmNsYXkudjEuQ2FydmVIABIYChBzZXR0bGVfbWF4X3N0ZXBzGBQgASgEQgkKB2NvbW1hbmQivAEKA0FjaxISCgpjb21tYW5kX2lkGAEgASgEEgwKBHN0ZXAYAiABKAQSDwoHcmVmdXNlZBgDIAEoCBIOCgZyZWFzb24YBCABKAkSEgoKdW5pdF9tb3ZlcxgFIAEoBBISCgptYXNzX2RlbHRhGAYgASgDEhQKDHNldHRsZV9zdGVwcxgHIAEoBBIOCgZzdGFibGUYCCABKAgSJAoFc3RhdGUYCSABKA4yFS5jbGF5LnYxLlNlc3Npb25TdGF0ZSJRChNBcHBseVN0cm9rZXNSZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkSJgoIY29tbWFuZHMYAiADKAsyFC5jbGF5LnYxLlRvb2xDb21tYW5kIjIKFEFwcGx5U3Ryb2tlc1Jlc3BvbnNlEhoKBGFja3MYASADKAsyDC5jbGF5LnYxLkFjayJbCglTbGljZVNwZWMSEwoLZnVsbF92b2x1bWUYASABKAgSGwoEYXhpcxgCIAEoDjINLmNsYXkudjEuQXhpcxISCgVpbmRleBgDIAEoDUgAiAEBQggKBl9pbmRleCJqCgxXYXRjaFJlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRIPCgdtYXhfZnBzGAIgASgBEiEKBXNsaWNlGAMgASgLMhIuY2xheS52MS5TbGljZVNwZWMSEgoKZG93bnNhbXBsZRgEIAEoDSJHCgRUaWxlEhEKCXJvd19zdGFydBgBIAEoDRIMCgRyb3dzGAIgASgNEgwKBG1hc3MYAyABKAwSEAoIb2JzdGFjbGUYBCABKAwiiQIKBUZyYW1lEgwKBHN0ZXAYASABKAQSEgoKdG90YWxfbWFzcxgCIAEoBBIOCgZzdGFibGUYAyABKAgSEAoIa2V5ZnJhbWUYBCABKAgSDQoFd2lkdGgYBSABKA0SDgoGaGVpZ2h0GAYgASgNEhwKBXRpbGVzGAcgAygLMg0uY2xheS52MS5UaWxlEiEKBXRvb2xzGAggAygLMhIuY2xheS52MS5Ub29sU3RhdGUSDwoHc2tpcHBlZBgJIAEoBBIUCgxwdWJsaXNoZWRfdXMYCiABKAQSDwoHcGFydGlhbBgLIAEoCBIkCgVzdGF0ZRgMIAEoDjIVLmNsYXkudjEuU2Vzc2lvblN0YXRlIj4KFVJ1blVudGlsU3RhYmxlUmVxdWVzdBISCgpzZXNzaW9uX2lkGAEgASgJEhEKCW1heF9zdGVwcxgCIAEoBCJLCgVTdGF0cxISCgpjbGF5X2NlbGxzGAEgASgEEgwKBG1lYW4YAiABKAESCgoCY3YYAyABKAESFAoMYXRfdGhyZXNob2xkGAQgASgBImQKFlJ1blVudGlsU3RhYmxlUmVzcG9uc2USDQoFc3RlcHMYASABKAQSDgoGc3RhYmxlGAIgASgIEgwKBHN0ZXAYAyABKAQSHQoFc3RhdHMYBCABKAsyDi5jbGF5LnYxLlN0YXRzIlkKDUV4cG9ydFJlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRIlCgZmb3JtYXQYAiABKA4yFS5jbGF5LnYxLkV4cG9ydEZvcm1hdBINCgVsZXZlbBgDIAEoDSI6CgtFeHBvcnRDaHVuaxIMCgRkYXRhGAEgASgMEg4KBm9mZnNldBgCIAEoBBINCgV0b3RhbBgDIAEoBCJKChJMaXN0SGlzdG9yeVJlcXVlc3QSEgoKc2Vzc2lvbl9pZBgBIAEoCRIRCglzdGFydF9zZXEYAiABKAQSDQoFbGltaXQYAyABKA0iYAoMSGlzdG9yeUVudHJ5EgsKA3NlcRgBIAEoBBIMCgRzdGVwGAIgASgEEiUKB2NvbW1hbmQYAyABKAsyFC5jbGF5LnYxLlRvb2xDb21tYW5kEg4KBnVuZG9uZRgEIAEoCCJiChNMaXN0SGlzdG9yeVJlc3BvbnNlEiYKB2VudHJpZXMYASADKAsyFS5jbGF5LnYxLkhpc3RvcnlFbnRyeRIQCghuZXh0X3NlcRgCIAEoBBIRCglmaXJzdF9zZXEYAyABKAQiTQoSRm9ya1Nlc3Npb25SZXF1ZXN0EhIKCnNlc3Npb25faWQYASABKAkSEgoKYmVmb3JlX3NlcRgCIAEoBBIPCgd0aHJlYWRzGAMgASgNKpYBCgxTZXNzaW9uU3RhdGUSHQoZU0VTU0lPTl9TVEFURV9VTlNQRUNJRklFRBAAEhkKFVNFU1NJT05fU1RBVEVfUlVOTklORxABEhgKFFNFU1NJT05fU1RBVEVfU1RBQkxFEAISGAoUU0VTU0lPTl9TVEFURV9DQVBQRUQQAxIYChRTRVNTSU9OX1NUQVRFX0ZBSUxFRBAEKmEKBFJ1bGUSFAoQUlVMRV9VTlNQRUNJRklFRBAAEg4KClJVTEVfQVJBVEEQARIQCgxSVUxFX0JJTkdIQU0QAhIPCgtSVUxFX1NPUlRFRBADEhAKDFJVTEVfUFJPUkFUQRAEKioKBEF4aXMSCgoGQVhJU19YEAASCgoGQVhJU19ZEAESCgoGQVhJU19aEAIqTQoEUm9sZRIUChBST0xFX1VOU1BFQ0lGSUVEEAASDwoLUk9MRV9WSUVXRVIQARIOCgpST0xFX09XTkVSEAISDgoKUk9MRV9BRE1JThADKpgBCgxFeHBvcnRGb3JtYXQSFQoRRVhQT1JUX0ZPUk1BVF9OUFoQABIVChFFWFBPUlRfRk9STUFUX1BORxABEhUKEUVYUE9SVF9GT1JNQVRfVlRJEAISFQoRRVhQT1JUX0ZPUk1BVF9TVEwQAxIVChFFWFBPUlRfRk9STUFUX09CShAEEhUKEUVYUE9SVF9GT1JNQVRfUExZEAUy7wYKBENsYXkSTgoNQ3JlYXRlU2Vzc2lvbhIdLmNsYXkudjEuQ3JlYXRlU2Vzc2lvblJlcXVlc3QaHi5jbGF5LnYxLkNyZWF0ZVNlc3Npb25SZXNwb25zZRI+CgpHZXRTZXNzaW9uEhouY2xheS52MS5HZXRTZXNzaW9uUmVxdWVzdBoULmNsYXkudjEuU2Vzc2lvbkluZm8SSwoMTGlzdFNlc3Npb25zEhwuY2xheS52MS5MaXN0U2Vzc2lvbnNSZXF1ZXN0Gh0uY2xheS52MS5MaXN0U2Vzc2lvbnNSZXNwb25zZRJOCg1EZWxldGVTZXNzaW9uEh0uY2xheS52MS5EZWxldGVTZXNzaW9uUmVxdWVzdBoeLmNsYXkudjEuRGVsZXRlU2Vzc2lvblJlc3BvbnNlEjAKBlN0cm9rZRIULmNsYXkudjEuVG9vbENvbW1hbmQaDC5jbGF5LnYxLkFjaygBMAESSwoMQXBwbHlTdHJva2VzEhwuY2xheS52MS5BcHBseVN0cm9rZXNSZXF1ZXN0Gh0uY2xheS52MS5BcHBseVN0cm9rZXNSZXNwb25zZRIwCgVXYXRjaBIVLmNsYXkudjEuV2F0Y2hSZXF1ZXN0Gg4uY2xheS52MS5GcmFtZTABElEKDlJ1blVudGlsU3RhYmxlEh4uY2xheS52MS5SdW5VbnRpbFN0YWJsZVJlcXVlc3QaHy5jbGF5LnYxLlJ1blVudGlsU3RhYmxlUmVzcG9uc2USSAoLTGlzdEhpc3RvcnkSGy5jbGF5LnYxLkxpc3RIaXN0b3J5UmVxdWVzdBocLmNsYXkudjEuTGlzdEhpc3RvcnlSZXNwb25zZRJKCgtGb3JrU2Vzc2lvbhIbLmNsYXkudjEuRm9ya1Nlc3Npb25SZXF1ZXN0Gh4uY2xheS52MS5DcmVhdGVTZXNzaW9uUmVzcG9uc2USMgoEVW5kbxIULmNsYXkudjEuVW5kb1JlcXVlc3QaFC5jbGF5LnYxLlNlc3Npb25JbmZvEjIKBFJlZG8SFC5jbGF5LnYxLlJlZG9SZXF1ZXN0GhQuY2xheS52MS5TZXNzaW9uSW5mbxI4CgZFeHBvcnQSFi5jbGF5LnYxLkV4cG9ydFJlcXVlc3QaFC5jbGF5LnYxLkV4cG9ydENodW5rMAFiBnByb3RvMw");
 
 /**
  * @generated from message clay.v1.Params
@@ -300,6 +300,27 @@ export type SessionInfo = Message<"clay.v1.SessionInfo"> & {
    * @generated from field: string failure = 14;
    */
   failure: string;
+
+  /**
+   * What the caller's credential allows in this session.
+   *
+   * @generated from field: clay.v1.Role caller_role = 15;
+   */
+  callerRole: Role;
+
+  /**
+   * Undone operations that Redo can apply again.
+   *
+   * @generated from field: uint64 redo_len = 16;
+   */
+  redoLen: bigint;
+
+  /**
+   * Operations that Undo can take back (the retained history).
+   *
+   * @generated from field: uint64 undo_len = 17;
+   */
+  undoLen: bigint;
 };
 
 /**
@@ -308,6 +329,54 @@ export type SessionInfo = Message<"clay.v1.SessionInfo"> & {
  */
 export const SessionInfoSchema: GenMessage<SessionInfo> = /*@__PURE__*/
   messageDesc(file_clay_v1_clay, 6);
+
+/**
+ * @generated from message clay.v1.UndoRequest
+ */
+export type UndoRequest = Message<"clay.v1.UndoRequest"> & {
+  /**
+   * @generated from field: string session_id = 1;
+   */
+  sessionId: string;
+
+  /**
+   * How many of the newest operations to take back; 0 means 1.
+   *
+   * @generated from field: uint64 count = 2;
+   */
+  count: bigint;
+};
+
+/**
+ * Describes the message clay.v1.UndoRequest.
+ * Use `create(UndoRequestSchema)` to create a new message.
+ */
+export const UndoRequestSchema: GenMessage<UndoRequest> = /*@__PURE__*/
+  messageDesc(file_clay_v1_clay, 7);
+
+/**
+ * @generated from message clay.v1.RedoRequest
+ */
+export type RedoRequest = Message<"clay.v1.RedoRequest"> & {
+  /**
+   * @generated from field: string session_id = 1;
+   */
+  sessionId: string;
+
+  /**
+   * How many undone operations to apply again; 0 means 1.
+   *
+   * @generated from field: uint64 count = 2;
+   */
+  count: bigint;
+};
+
+/**
+ * Describes the message clay.v1.RedoRequest.
+ * Use `create(RedoRequestSchema)` to create a new message.
+ */
+export const RedoRequestSchema: GenMessage<RedoRequest> = /*@__PURE__*/
+  messageDesc(file_clay_v1_clay, 8);
 
 /**
  * @generated from message clay.v1.GetSessionRequest
@@ -324,7 +393,7 @@ export type GetSessionRequest = Message<"clay.v1.GetSessionRequest"> & {
  * Use `create(GetSessionRequestSchema)` to create a new message.
  */
 export const GetSessionRequestSchema: GenMessage<GetSessionRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 7);
+  messageDesc(file_clay_v1_clay, 9);
 
 /**
  * @generated from message clay.v1.ListSessionsRequest
@@ -337,7 +406,7 @@ export type ListSessionsRequest = Message<"clay.v1.ListSessionsRequest"> & {
  * Use `create(ListSessionsRequestSchema)` to create a new message.
  */
 export const ListSessionsRequestSchema: GenMessage<ListSessionsRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 8);
+  messageDesc(file_clay_v1_clay, 10);
 
 /**
  * @generated from message clay.v1.ListSessionsResponse
@@ -354,7 +423,7 @@ export type ListSessionsResponse = Message<"clay.v1.ListSessionsResponse"> & {
  * Use `create(ListSessionsResponseSchema)` to create a new message.
  */
 export const ListSessionsResponseSchema: GenMessage<ListSessionsResponse> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 9);
+  messageDesc(file_clay_v1_clay, 11);
 
 /**
  * @generated from message clay.v1.DeleteSessionRequest
@@ -371,7 +440,7 @@ export type DeleteSessionRequest = Message<"clay.v1.DeleteSessionRequest"> & {
  * Use `create(DeleteSessionRequestSchema)` to create a new message.
  */
 export const DeleteSessionRequestSchema: GenMessage<DeleteSessionRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 10);
+  messageDesc(file_clay_v1_clay, 12);
 
 /**
  * @generated from message clay.v1.DeleteSessionResponse
@@ -384,7 +453,7 @@ export type DeleteSessionResponse = Message<"clay.v1.DeleteSessionResponse"> & {
  * Use `create(DeleteSessionResponseSchema)` to create a new message.
  */
 export const DeleteSessionResponseSchema: GenMessage<DeleteSessionResponse> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 11);
+  messageDesc(file_clay_v1_clay, 13);
 
 /**
  * @generated from message clay.v1.Point
@@ -411,7 +480,7 @@ export type Point = Message<"clay.v1.Point"> & {
  * Use `create(PointSchema)` to create a new message.
  */
 export const PointSchema: GenMessage<Point> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 12);
+  messageDesc(file_clay_v1_clay, 14);
 
 /**
  * @generated from message clay.v1.BoxShape
@@ -433,7 +502,7 @@ export type BoxShape = Message<"clay.v1.BoxShape"> & {
  * Use `create(BoxShapeSchema)` to create a new message.
  */
 export const BoxShapeSchema: GenMessage<BoxShape> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 13);
+  messageDesc(file_clay_v1_clay, 15);
 
 /**
  * @generated from message clay.v1.SphereShape
@@ -455,7 +524,7 @@ export type SphereShape = Message<"clay.v1.SphereShape"> & {
  * Use `create(SphereShapeSchema)` to create a new message.
  */
 export const SphereShapeSchema: GenMessage<SphereShape> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 14);
+  messageDesc(file_clay_v1_clay, 16);
 
 /**
  * @generated from message clay.v1.CylinderShape
@@ -487,7 +556,7 @@ export type CylinderShape = Message<"clay.v1.CylinderShape"> & {
  * Use `create(CylinderShapeSchema)` to create a new message.
  */
 export const CylinderShapeSchema: GenMessage<CylinderShape> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 15);
+  messageDesc(file_clay_v1_clay, 17);
 
 /**
  * @generated from message clay.v1.Shape
@@ -522,7 +591,7 @@ export type Shape = Message<"clay.v1.Shape"> & {
  * Use `create(ShapeSchema)` to create a new message.
  */
 export const ShapeSchema: GenMessage<Shape> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 16);
+  messageDesc(file_clay_v1_clay, 18);
 
 /**
  * @generated from message clay.v1.PlaceTool
@@ -544,7 +613,7 @@ export type PlaceTool = Message<"clay.v1.PlaceTool"> & {
  * Use `create(PlaceToolSchema)` to create a new message.
  */
 export const PlaceToolSchema: GenMessage<PlaceTool> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 17);
+  messageDesc(file_clay_v1_clay, 19);
 
 /**
  * Moves the tool's anchor through the points in turn, from where it is.
@@ -568,7 +637,7 @@ export type MoveTool = Message<"clay.v1.MoveTool"> & {
  * Use `create(MoveToolSchema)` to create a new message.
  */
 export const MoveToolSchema: GenMessage<MoveTool> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 18);
+  messageDesc(file_clay_v1_clay, 20);
 
 /**
  * @generated from message clay.v1.UnitMove
@@ -595,7 +664,7 @@ export type UnitMove = Message<"clay.v1.UnitMove"> & {
  * Use `create(UnitMoveSchema)` to create a new message.
  */
 export const UnitMoveSchema: GenMessage<UnitMove> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 19);
+  messageDesc(file_clay_v1_clay, 21);
 
 /**
  * @generated from message clay.v1.RemoveTool
@@ -612,7 +681,7 @@ export type RemoveTool = Message<"clay.v1.RemoveTool"> & {
  * Use `create(RemoveToolSchema)` to create a new message.
  */
 export const RemoveToolSchema: GenMessage<RemoveTool> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 20);
+  messageDesc(file_clay_v1_clay, 22);
 
 /**
  * @generated from message clay.v1.Deposit
@@ -634,7 +703,7 @@ export type Deposit = Message<"clay.v1.Deposit"> & {
  * Use `create(DepositSchema)` to create a new message.
  */
 export const DepositSchema: GenMessage<Deposit> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 21);
+  messageDesc(file_clay_v1_clay, 23);
 
 /**
  * @generated from message clay.v1.Carve
@@ -651,7 +720,7 @@ export type Carve = Message<"clay.v1.Carve"> & {
  * Use `create(CarveSchema)` to create a new message.
  */
 export const CarveSchema: GenMessage<Carve> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 22);
+  messageDesc(file_clay_v1_clay, 24);
 
 /**
  * @generated from message clay.v1.ToolCommand
@@ -725,7 +794,7 @@ export type ToolCommand = Message<"clay.v1.ToolCommand"> & {
  * Use `create(ToolCommandSchema)` to create a new message.
  */
 export const ToolCommandSchema: GenMessage<ToolCommand> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 23);
+  messageDesc(file_clay_v1_clay, 25);
 
 /**
  * @generated from message clay.v1.Ack
@@ -795,7 +864,7 @@ export type Ack = Message<"clay.v1.Ack"> & {
  * Use `create(AckSchema)` to create a new message.
  */
 export const AckSchema: GenMessage<Ack> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 24);
+  messageDesc(file_clay_v1_clay, 26);
 
 /**
  * @generated from message clay.v1.ApplyStrokesRequest
@@ -817,7 +886,7 @@ export type ApplyStrokesRequest = Message<"clay.v1.ApplyStrokesRequest"> & {
  * Use `create(ApplyStrokesRequestSchema)` to create a new message.
  */
 export const ApplyStrokesRequestSchema: GenMessage<ApplyStrokesRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 25);
+  messageDesc(file_clay_v1_clay, 27);
 
 /**
  * @generated from message clay.v1.ApplyStrokesResponse
@@ -834,7 +903,7 @@ export type ApplyStrokesResponse = Message<"clay.v1.ApplyStrokesResponse"> & {
  * Use `create(ApplyStrokesResponseSchema)` to create a new message.
  */
 export const ApplyStrokesResponseSchema: GenMessage<ApplyStrokesResponse> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 26);
+  messageDesc(file_clay_v1_clay, 28);
 
 /**
  * @generated from message clay.v1.SliceSpec
@@ -865,7 +934,7 @@ export type SliceSpec = Message<"clay.v1.SliceSpec"> & {
  * Use `create(SliceSpecSchema)` to create a new message.
  */
 export const SliceSpecSchema: GenMessage<SliceSpec> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 27);
+  messageDesc(file_clay_v1_clay, 29);
 
 /**
  * @generated from message clay.v1.WatchRequest
@@ -901,7 +970,7 @@ export type WatchRequest = Message<"clay.v1.WatchRequest"> & {
  * Use `create(WatchRequestSchema)` to create a new message.
  */
 export const WatchRequestSchema: GenMessage<WatchRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 28);
+  messageDesc(file_clay_v1_clay, 30);
 
 /**
  * A band of rows of the frame grid: `rows` rows of `width` cells from row
@@ -937,7 +1006,7 @@ export type Tile = Message<"clay.v1.Tile"> & {
  * Use `create(TileSchema)` to create a new message.
  */
 export const TileSchema: GenMessage<Tile> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 29);
+  messageDesc(file_clay_v1_clay, 31);
 
 /**
  * @generated from message clay.v1.Frame
@@ -1016,7 +1085,7 @@ export type Frame = Message<"clay.v1.Frame"> & {
  * Use `create(FrameSchema)` to create a new message.
  */
 export const FrameSchema: GenMessage<Frame> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 30);
+  messageDesc(file_clay_v1_clay, 32);
 
 /**
  * @generated from message clay.v1.RunUntilStableRequest
@@ -1040,7 +1109,7 @@ export type RunUntilStableRequest = Message<"clay.v1.RunUntilStableRequest"> & {
  * Use `create(RunUntilStableRequestSchema)` to create a new message.
  */
 export const RunUntilStableRequestSchema: GenMessage<RunUntilStableRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 31);
+  messageDesc(file_clay_v1_clay, 33);
 
 /**
  * @generated from message clay.v1.Stats
@@ -1072,7 +1141,7 @@ export type Stats = Message<"clay.v1.Stats"> & {
  * Use `create(StatsSchema)` to create a new message.
  */
 export const StatsSchema: GenMessage<Stats> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 32);
+  messageDesc(file_clay_v1_clay, 34);
 
 /**
  * @generated from message clay.v1.RunUntilStableResponse
@@ -1104,7 +1173,7 @@ export type RunUntilStableResponse = Message<"clay.v1.RunUntilStableResponse"> &
  * Use `create(RunUntilStableResponseSchema)` to create a new message.
  */
 export const RunUntilStableResponseSchema: GenMessage<RunUntilStableResponse> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 33);
+  messageDesc(file_clay_v1_clay, 35);
 
 /**
  * @generated from message clay.v1.ExportRequest
@@ -1133,7 +1202,7 @@ export type ExportRequest = Message<"clay.v1.ExportRequest"> & {
  * Use `create(ExportRequestSchema)` to create a new message.
  */
 export const ExportRequestSchema: GenMessage<ExportRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 34);
+  messageDesc(file_clay_v1_clay, 36);
 
 /**
  * @generated from message clay.v1.ExportChunk
@@ -1160,7 +1229,7 @@ export type ExportChunk = Message<"clay.v1.ExportChunk"> & {
  * Use `create(ExportChunkSchema)` to create a new message.
  */
 export const ExportChunkSchema: GenMessage<ExportChunk> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 35);
+  messageDesc(file_clay_v1_clay, 37);
 
 /**
  * @generated from message clay.v1.ListHistoryRequest
@@ -1191,7 +1260,7 @@ export type ListHistoryRequest = Message<"clay.v1.ListHistoryRequest"> & {
  * Use `create(ListHistoryRequestSchema)` to create a new message.
  */
 export const ListHistoryRequestSchema: GenMessage<ListHistoryRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 36);
+  messageDesc(file_clay_v1_clay, 38);
 
 /**
  * @generated from message clay.v1.HistoryEntry
@@ -1225,7 +1294,7 @@ export type HistoryEntry = Message<"clay.v1.HistoryEntry"> & {
  * Use `create(HistoryEntrySchema)` to create a new message.
  */
 export const HistoryEntrySchema: GenMessage<HistoryEntry> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 37);
+  messageDesc(file_clay_v1_clay, 39);
 
 /**
  * @generated from message clay.v1.ListHistoryResponse
@@ -1256,7 +1325,7 @@ export type ListHistoryResponse = Message<"clay.v1.ListHistoryResponse"> & {
  * Use `create(ListHistoryResponseSchema)` to create a new message.
  */
 export const ListHistoryResponseSchema: GenMessage<ListHistoryResponse> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 38);
+  messageDesc(file_clay_v1_clay, 40);
 
 /**
  * @generated from message clay.v1.ForkSessionRequest
@@ -1285,7 +1354,7 @@ export type ForkSessionRequest = Message<"clay.v1.ForkSessionRequest"> & {
  * Use `create(ForkSessionRequestSchema)` to create a new message.
  */
 export const ForkSessionRequestSchema: GenMessage<ForkSessionRequest> = /*@__PURE__*/
-  messageDesc(file_clay_v1_clay, 39);
+  messageDesc(file_clay_v1_clay, 41);
 
 /**
  * Where a session is in SPEC §8's cycle.
@@ -1396,6 +1465,45 @@ export const AxisSchema: GenEnum<Axis> = /*@__PURE__*/
   enumDesc(file_clay_v1_clay, 2);
 
 /**
+ * What a credential allows in a session.
+ *
+ * @generated from enum clay.v1.Role
+ */
+export enum Role {
+  /**
+   * @generated from enum value: ROLE_UNSPECIFIED = 0;
+   */
+  UNSPECIFIED = 0,
+
+  /**
+   * Reads only: info, history, frames, exports, forks.
+   *
+   * @generated from enum value: ROLE_VIEWER = 1;
+   */
+  VIEWER = 1,
+
+  /**
+   * Everything, including commands, undo, redo and delete.
+   *
+   * @generated from enum value: ROLE_OWNER = 2;
+   */
+  OWNER = 2,
+
+  /**
+   * The server's admin token: reads every session, deletes any.
+   *
+   * @generated from enum value: ROLE_ADMIN = 3;
+   */
+  ADMIN = 3,
+}
+
+/**
+ * Describes the enum clay.v1.Role.
+ */
+export const RoleSchema: GenEnum<Role> = /*@__PURE__*/
+  enumDesc(file_clay_v1_clay, 3);
+
+/**
  * @generated from enum clay.v1.ExportFormat
  */
 export enum ExportFormat {
@@ -1436,7 +1544,7 @@ export enum ExportFormat {
  * Describes the enum clay.v1.ExportFormat.
  */
 export const ExportFormatSchema: GenEnum<ExportFormat> = /*@__PURE__*/
-  enumDesc(file_clay_v1_clay, 3);
+  enumDesc(file_clay_v1_clay, 4);
 
 /**
  * @generated from service clay.v1.Clay
@@ -1540,6 +1648,31 @@ export const Clay: GenService<{
     methodKind: "unary";
     input: typeof ForkSessionRequestSchema;
     output: typeof CreateSessionResponseSchema;
+  },
+  /**
+   * Takes back the last `count` operations (owner only): the session
+   * returns to exactly the state just before the earliest of them landed,
+   * at its step, at rest or running as it was then (SPEC §8). Durable like
+   * any operation: the reply leaves once the undo is committed.
+   *
+   * @generated from rpc clay.v1.Clay.Undo
+   */
+  undo: {
+    methodKind: "unary";
+    input: typeof UndoRequestSchema;
+    output: typeof SessionInfoSchema;
+  },
+  /**
+   * Applies again the first `count` undone operations at their own steps
+   * (owner only), so the session goes on bit for bit as before the undo.
+   * A new operation after an undo discards what could have been redone.
+   *
+   * @generated from rpc clay.v1.Clay.Redo
+   */
+  redo: {
+    methodKind: "unary";
+    input: typeof RedoRequestSchema;
+    output: typeof SessionInfoSchema;
   },
   /**
    * The current state (including every acknowledged operation) as a file,
