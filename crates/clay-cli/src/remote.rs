@@ -148,6 +148,10 @@ pub struct LoadArgs {
     /// from sending a command to its ack.
     #[arg(long, default_value_t = 0)]
     in_flight: usize,
+    /// Keep the sessions at the end (prints their ids and owner tokens), e.g.
+    /// to time a restart's recovery.
+    #[arg(long)]
+    keep: bool,
 }
 
 #[derive(Args)]
@@ -644,6 +648,10 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
         max_lag_us.load(Ordering::Relaxed) as f64 / 1000.0,
     );
     for s in sessions {
+        if a.keep {
+            println!("kept session={} owner={} viewer={}", s.session_id, s.owner_token, s.viewer_token);
+            continue;
+        }
         let mut c = c.clone();
         let _ = c.delete_session(authed(pb::DeleteSessionRequest { session_id: s.session_id }, &s.owner_token)?).await;
     }

@@ -404,6 +404,17 @@ fn record_params(r: &SessionRecord) -> Result<clay_core::Params, ServiceError> {
     Ok(clay_core::Params::new(rule, r.threshold).with_alpha(alpha).with_seed(r.seed))
 }
 
+/// A stream's batch on its way: submitted to the session (its results to
+/// come, in order), or the status that ends the stream after the batches
+/// before it are acknowledged.
+enum InFlight {
+    Batch(Arc<Session>, Vec<u64>, crate::session::Submitted),
+    End(Status),
+}
+
+/// Batches of one stream applied while earlier ones commit, at most.
+const STROKE_IN_FLIGHT: usize = 4;
+
 async fn read_ahead(mut inbound: Streaming<pb::ToolCommand>, tx: mpsc::Sender<Result<pb::ToolCommand, Status>>) {
     while let Some(msg) = inbound.next().await {
         let end = msg.is_err();
@@ -549,6 +560,32 @@ impl Clay for ClayService {
         let (tx, rx) = mpsc::channel::<Result<pb::Ack, Status>>(2 * STROKE_BATCH);
         let service = self.clone();
         let max_path = self.limits().max_path_points;
+        // Batches submitted and not yet acknowledged, in order.
+        let (in_flight, mut submitted) = mpsc::channel::<InFlight>(STROKE_IN_FLIGHT);
+        let acks = tx.clone();
+        tokio::spawn(async move {
+            while let Some(next) = submitted.recv().await {
+                match next {
+                    InFlight::Batch(s, ids, sub) => match s.results(sub).await {
+                        Ok(results) => {
+                            for (id, r) in ids.iter().zip(&results) {
+                                if acks.send(Ok(convert::ack(*id, r))).await.is_err() {
+                                    return;
+                                }
+                            }
+                        }
+                        Err(e) => {
+                            let _ = acks.send(Err(e.into())).await;
+                            return;
+                        }
+                    },
+                    InFlight::End(status) => {
+                        let _ = acks.send(Err(status)).await;
+                        return;
+                    }
+                }
+            }
+        });
         tokio::spawn(async move {
             let mut session: Option<Arc<Session>> = None;
             let mut batch: Vec<pb::ToolCommand> = Vec::with_capacity(STROKE_BATCH);
@@ -582,13 +619,13 @@ impl Clay for ClayService {
                             s
                         }
                         Err(e) => {
-                            let _ = tx.send(Err(e.into())).await;
+                            let _ = in_flight.send(InFlight::End(e.into())).await;
                             return;
                         }
                     },
                     (None, None) => {
                         if let Some(e) = failure {
-                            let _ = tx.send(Err(e)).await;
+                            let _ = in_flight.send(InFlight::End(e)).await;
                         }
                         return;
                     }
@@ -599,27 +636,24 @@ impl Clay for ClayService {
                 let ids: Vec<u64> = batch[..same].iter().map(|c| c.command_id).collect();
                 let requests: Vec<OpRequest> = batch[..same].iter().map(|c| convert::op_request(c, max_path)).collect();
                 if !requests.is_empty() {
-                    match s.apply(requests).await {
-                        Ok(results) => {
-                            for (id, r) in ids.iter().zip(&results) {
-                                if tx.send(Ok(convert::ack(*id, r))).await.is_err() {
-                                    return;
-                                }
-                            }
-                        }
-                        Err(e) => {
-                            let _ = tx.send(Err(e.into())).await;
-                            return;
-                        }
+                    // Submitted now, acknowledged by the acking task once
+                    // committed: the next batch is applied meanwhile.
+                    let submitted = match s.submit(requests).await {
+                        Ok(sub) => InFlight::Batch(s.clone(), ids, sub),
+                        Err(e) => InFlight::End(e.into()),
+                    };
+                    let ended = matches!(submitted, InFlight::End(_));
+                    if in_flight.send(submitted).await.is_err() || ended {
+                        return;
                     }
                 }
                 if same < batch.len() {
                     let e = ServiceError::invalid("session_id", "every command of a stream must name the same session");
-                    let _ = tx.send(Err(e.into())).await;
+                    let _ = in_flight.send(InFlight::End(e.into())).await;
                     return;
                 }
                 if let Some(e) = failure {
-                    let _ = tx.send(Err(e)).await;
+                    let _ = in_flight.send(InFlight::End(e)).await;
                     return;
                 }
             }

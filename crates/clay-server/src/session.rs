@@ -40,7 +40,7 @@ use tokio::sync::{mpsc, oneshot, watch};
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::error::ServiceError;
-use crate::store::{Landed, LogEntry, SessionRecord, Store, StoredSnapshot};
+use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSnapshot};
 
 /// Where a session is in SPEC §8's cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -183,6 +183,9 @@ enum Control {
     WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
     Stop,
 }
+
+/// A batch queued with [`Session::submit`].
+pub struct Submitted(oneshot::Receiver<Result<Vec<OpResult>, ServiceError>>);
 
 /// What changes a session, in the order it arrives.
 enum OpsMsg {
@@ -443,6 +446,7 @@ impl Session {
                     waiters: Vec::new(),
                     landed,
                     redo,
+                    committing: VecDeque::new(),
                 };
                 let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
                 let failure = match outcome {
@@ -560,6 +564,26 @@ impl Session {
 
     pub async fn apply(&self, batch: Vec<OpRequest>) -> Result<Vec<OpResult>, ServiceError> {
         self.change(|reply| OpsMsg::Batch { batch, reply }).await
+    }
+
+    /// Queues a batch and returns at once: its results come on the
+    /// receiver, after those of every batch submitted before it (a stream
+    /// keeps several in flight while they commit).
+    pub async fn submit(&self, batch: Vec<OpRequest>) -> Result<Submitted, ServiceError> {
+        self.check_alive()?;
+        let (reply, rx) = oneshot::channel();
+        if self.ops.send(OpsMsg::Batch { batch, reply }).await.is_err() {
+            return Err(self.gone().await);
+        }
+        Ok(Submitted(rx))
+    }
+
+    /// The results of a submitted batch.
+    pub async fn results(&self, s: Submitted) -> Result<Vec<OpResult>, ServiceError> {
+        match s.0.await {
+            Ok(r) => r,
+            Err(_) => Err(self.gone().await),
+        }
     }
 
     /// Takes back the last `count` operations (SPEC §8 undo).
@@ -750,6 +774,21 @@ struct PendingBatch {
     before: Before,
 }
 
+/// A batch applied and waiting for its commit (acks leave in order).
+struct Committing {
+    reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
+    done: Vec<OpResult>,
+    before: Before,
+    /// `None`: nothing to store (ephemeral, or nothing accepted), or the
+    /// commit's result already taken into `result`.
+    commit: Option<oneshot::Receiver<Result<(), StoreError>>>,
+    result: Option<Result<(), StoreError>>,
+    snapshot: Option<(u64, u64, Scene, u64)>,
+}
+
+/// Batches applied before the first of them is committed, at most.
+const MAX_COMMITTING: usize = 4;
+
 /// The session as a batch found it.
 struct Before {
     history_len: usize,
@@ -792,11 +831,14 @@ struct Actor {
     landed: VecDeque<(u64, Landed)>,
     /// Undone operations, oldest first: what Redo applies again.
     redo: Vec<LogEntry>,
+    /// Batches applied, their commits in flight, oldest first.
+    committing: VecDeque<Committing>,
 }
 
 enum Wake {
     Ops(OpsMsg),
     Control(Control),
+    Committed(Result<(), StoreError>),
     Closed,
 }
 
@@ -804,10 +846,19 @@ impl Actor {
     /// The actor's loop; `Err` marks the session failed.
     fn run(mut self) -> Result<(), String> {
         self.update_status();
+        let out = self.serve();
+        // What was applied and is committing still gets its acks (or its
+        // refusal) before the actor ends.
+        let last = self.finish_commits(true);
+        out.and(last)
+    }
+
+    fn serve(&mut self) -> Result<(), String> {
         loop {
             if self.shared.stop.load(Ordering::Acquire) {
                 return Ok(());
             }
+            self.finish_commits(false)?;
             if self.pending.as_ref().is_some_and(|p| self.run.state.at_rest() || self.run.steps >= p.due_at) {
                 let p = self.pending.take().expect("checked");
                 self.continue_batch(p)?;
@@ -818,7 +869,8 @@ impl Actor {
                     return Ok(());
                 }
             }
-            if self.pending.is_none() {
+            let can_take = self.pending.is_none() && self.committing.len() < MAX_COMMITTING;
+            if can_take {
                 match self.ops.try_recv() {
                     Ok(msg) => {
                         self.on_ops(msg)?;
@@ -832,23 +884,36 @@ impl Actor {
                 self.slice()?;
                 continue;
             }
-            // At rest with nothing to do: block until a command comes.
-            let wake = if self.pending.is_some() {
-                self.runtime.block_on(async { self.control.recv().await.map_or(Wake::Closed, Wake::Control) })
-            } else {
-                let (ops, control) = (&mut self.ops, &mut self.control);
-                self.runtime.block_on(async {
-                    tokio::select! {
-                        c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
-                        m = ops.recv() => m.map_or(Wake::Closed, Wake::Ops),
+            // At rest with nothing to do: block until a command comes or
+            // the oldest commit is done.
+            let (ops, control, runtime) = (&mut self.ops, &mut self.control, &self.runtime);
+            let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
+            let wake = runtime.block_on(async {
+                let committed = async {
+                    match commit {
+                        Some(rx) => (&mut *rx)
+                            .await
+                            .unwrap_or_else(|_| Err(StoreError::Failed("the store's committer stopped".into()))),
+                        None => std::future::pending().await,
                     }
-                })
-            };
+                };
+                tokio::select! {
+                    c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
+                    m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
+                    r = committed => Wake::Committed(r),
+                }
+            });
             match wake {
                 Wake::Ops(msg) => self.on_ops(msg)?,
                 Wake::Control(c) => {
                     if !self.on_control(c)? {
                         return Ok(());
+                    }
+                }
+                Wake::Committed(r) => {
+                    if let Some(front) = self.committing.front_mut() {
+                        front.commit = None;
+                        front.result = Some(r);
                     }
                 }
                 Wake::Closed => return Ok(()),
@@ -948,11 +1013,14 @@ impl Actor {
         match msg {
             OpsMsg::Batch { batch, reply } => self.start_batch(batch, reply),
             OpsMsg::Undo { count, reply } => {
+                // The store sees the undo mark after every append before it.
+                self.finish_commits(true)?;
                 let r = self.undo(count)?;
                 let _ = reply.send(r);
                 Ok(())
             }
             OpsMsg::Redo { count, reply } => {
+                self.finish_commits(true)?;
                 let r = self.redo_ops(count)?;
                 let _ = reply.send(r);
                 Ok(())
@@ -1169,39 +1237,67 @@ impl Actor {
                 return Ok(());
             }
         }
-        if let Some(store) = self.config.store.clone()
-            && !p.log.is_empty()
-        {
-            let log = std::mem::take(&mut p.log);
-            if let Err(e) = store.append(&self.id, log) {
-                // Not durable, so not applied: back to where the batch began.
-                tracing::warn!(error = %e, "the store refused a batch; it is taken back");
-                let b = &p.before;
-                self.engine.roll_back(b.history_len, b.step).map_err(|e| format!("cannot take back a batch: {e}"))?;
-                self.run = b.run;
-                self.seq = b.seq;
-                self.total_mass = b.total_mass;
-                self.landed.truncate(b.landed_len);
-                if let Some(redo) = p.before.redo.take() {
-                    self.redo = redo;
+        // Committed in the background: the next batch may be applied while
+        // this one commits (its acks leave in order, once it has).
+        let commit = match &self.config.store {
+            Some(store) if !p.log.is_empty() => Some(store.append_async(&self.id, std::mem::take(&mut p.log))),
+            _ => None,
+        };
+        self.update_status();
+        self.committing.push_back(Committing {
+            reply: p.reply,
+            done: p.done,
+            before: p.before,
+            commit,
+            result: None,
+            snapshot: p.snapshot.take(),
+        });
+        self.finish_commits(false)
+    }
+
+    /// Acknowledges the batches whose commits are done, oldest first;
+    /// with `block`, waits for all of them.
+    fn finish_commits(&mut self, block: bool) -> Result<(), String> {
+        while let Some(front) = self.committing.front_mut() {
+            let result = if let Some(r) = front.result.take() {
+                r
+            } else {
+                match front.commit.as_mut() {
+                    None => Ok(()),
+                    Some(rx) => match rx.try_recv() {
+                        Ok(r) => r,
+                        Err(oneshot::error::TryRecvError::Empty) if !block => return Ok(()),
+                        Err(oneshot::error::TryRecvError::Empty) => {
+                            let rx = front.commit.take().expect("checked");
+                            self.runtime
+                                .block_on(rx)
+                                .unwrap_or_else(|_| Err(StoreError::Failed("the store's committer stopped".into())))
+                        }
+                        Err(oneshot::error::TryRecvError::Closed) => {
+                            Err(StoreError::Failed("the store's committer stopped".into()))
+                        }
+                    },
                 }
-                self.update_status();
-                let _ = p.reply.send(Err(e.into()));
-                return Ok(());
+            };
+            let done = self.committing.pop_front().expect("checked");
+            match result {
+                Ok(()) => self.acknowledge(done),
+                Err(e) => self.take_back(done, e)?,
             }
         }
-        self.update_status();
+        Ok(())
+    }
+
+    /// A batch is durable: its acks leave, then its snapshot is stored.
+    fn acknowledge(&mut self, c: Committing) {
         // Acknowledged from here on: publications cut earlier miss it.
         self.shared.acked.fetch_add(1, Ordering::AcqRel);
         if self.shared.viewers.load(Ordering::Acquire) > 0 && self.run.state.at_rest() {
             self.publish();
         }
-        let _ = p.reply.send(Ok(p.done));
-        // After the acks left (their operations are in the log already),
-        // before anything else changes the session, so that the store sees
-        // snapshots and undo marks in the session's own order.
+        let _ = c.reply.send(Ok(c.done));
         if let Some(store) = &self.config.store
-            && let Some((seq, step, scene, keep_from)) = p.snapshot.take()
+            && let Some((seq, step, scene, keep_from)) = c.snapshot
         {
             let t0 = Instant::now();
             match store.snapshot(&self.id, seq, step, &scene, keep_from) {
@@ -1209,6 +1305,28 @@ impl Actor {
                 // The log still holds everything: recovery replays more.
                 Err(e) => tracing::warn!(error = %e, seq, "snapshot failed"),
             }
+        }
+    }
+
+    /// A batch the store refused: not durable, so not applied. The session
+    /// goes back to where the batch began, and every batch applied after it
+    /// (committing behind it) is refused with it.
+    fn take_back(&mut self, mut c: Committing, e: StoreError) -> Result<(), String> {
+        tracing::warn!(error = %e, "the store refused a batch; it is taken back");
+        let later: Vec<Committing> = self.committing.drain(..).collect();
+        let b = &c.before;
+        self.engine.roll_back(b.history_len, b.step).map_err(|e| format!("cannot take back a batch: {e}"))?;
+        self.run = b.run;
+        self.seq = b.seq;
+        self.total_mass = b.total_mass;
+        self.landed.truncate(b.landed_len);
+        if let Some(redo) = c.before.redo.take() {
+            self.redo = redo;
+        }
+        self.update_status();
+        let _ = c.reply.send(Err(e.clone().into()));
+        for l in later {
+            let _ = l.reply.send(Err(e.clone().into()));
         }
         Ok(())
     }

@@ -160,6 +160,17 @@ pub trait Store: Send + Sync + 'static {
     /// whatever is stored from `s` on and the undo mark (a new operation
     /// after an undo discards the redo branch).
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError>;
+    /// [`Store::append`] without waiting: the result comes on the receiver,
+    /// so that a session can apply its next batch while this one commits.
+    /// Appends of one session are committed in the order they are made; an
+    /// append that does not follow the last committed one of its session
+    /// (`seq` past last + 1, after a failed commit) is refused, so the log
+    /// never has a hole.
+    fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> tokio::sync::oneshot::Receiver<Result<(), StoreError>> {
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        let _ = tx.send(self.append(id, entries));
+        rx
+    }
     /// Stores `scene`, the state right after operation `seq` at `step`.
     /// What replays operations `keep_from..` must stay; older snapshots and
     /// log entries may go.
@@ -172,8 +183,26 @@ pub trait Store: Send + Sync + 'static {
     fn load(&self) -> Result<Vec<Loaded>, StoreError>;
 }
 
+enum Reply {
+    Wait(Sender<Result<(), StoreError>>),
+    Later(tokio::sync::oneshot::Sender<Result<(), StoreError>>),
+}
+
+impl Reply {
+    fn send(self, r: Result<(), StoreError>) {
+        match self {
+            Reply::Wait(tx) => {
+                let _ = tx.send(r);
+            }
+            Reply::Later(tx) => {
+                let _ = tx.send(r);
+            }
+        }
+    }
+}
+
 enum Request {
-    Append { id: String, entries: Vec<LogEntry>, reply: Sender<Result<(), StoreError>> },
+    Append { id: String, entries: Vec<LogEntry>, reply: Reply },
 }
 
 /// The embedded store.
@@ -422,9 +451,31 @@ fn drop_refs_from(
 /// The committer: takes every append waiting now, writes them in one
 /// transaction, commits (fsync), then answers each.
 fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
+    // The last committed seq of each session seen: a later append must
+    // follow it (or go back, after an undo), never skip past it.
+    let mut last: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
     while let Ok(first) = requests.recv() {
-        let mut batch = vec![first];
-        batch.extend(requests.try_iter());
+        // Each append must follow the last committed one of its session,
+        // or the one before it in this transaction.
+        let mut batch = Vec::new();
+        let mut next: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
+        for r in std::iter::once(first).chain(requests.try_iter()) {
+            let Request::Append { id, entries, reply } = r;
+            let bound = next.get(&id).copied().or_else(|| last.get(&id).map(|l| l + 1));
+            match (entries.first(), entries.last()) {
+                (Some(f), Some(l)) if bound.is_none_or(|b| f.seq <= b) => {
+                    next.insert(id.clone(), l.seq + 1);
+                    batch.push(Request::Append { id, entries, reply });
+                }
+                (Some(_), _) => reply.send(Err(StoreError::Failed(format!(
+                    "session {id}: an append after a failed one is refused until the session takes it back"
+                )))),
+                _ => reply.send(Ok(())),
+            }
+        }
+        if batch.is_empty() {
+            continue;
+        }
         let mut stale = Vec::new();
         let result = (|| {
             let tx = db.begin_write().map_err(failed)?;
@@ -453,8 +504,20 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
                 let _ = std::fs::remove_file(snapshots.join(f));
             }
         }
-        for Request::Append { reply, .. } in batch {
-            let _ = reply.send(result.clone());
+        for Request::Append { id, entries, reply } in batch {
+            match (&result, entries.first(), entries.last()) {
+                (Ok(()), _, Some(e)) => {
+                    last.insert(id, e.seq);
+                }
+                // Not committed: whatever comes next must start at or
+                // before this one's first seq.
+                (Err(_), Some(f), _) => {
+                    let l = last.entry(id).or_insert(f.seq - 1);
+                    *l = (*l).min(f.seq - 1);
+                }
+                _ => {}
+            }
+            reply.send(result.clone());
         }
     }
 }
@@ -493,9 +556,31 @@ impl Store for RedbStore {
         self.appends
             .as_ref()
             .ok_or_else(|| StoreError::Failed("the store is closing".into()))?
-            .send(Request::Append { id: id.to_string(), entries, reply })
+            .send(Request::Append { id: id.to_string(), entries, reply: Reply::Wait(reply) })
             .map_err(|_| StoreError::Failed("the store's committer stopped".into()))?;
         rx.recv().map_err(|_| StoreError::Failed("the store's committer stopped".into()))?
+    }
+
+    fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> tokio::sync::oneshot::Receiver<Result<(), StoreError>> {
+        let (tx, rx) = tokio::sync::oneshot::channel();
+        if entries.is_empty() {
+            let _ = tx.send(Ok(()));
+            return rx;
+        }
+        let request = Request::Append { id: id.to_string(), entries, reply: Reply::Later(tx) };
+        match self.appends.as_ref() {
+            Some(appends) => {
+                if let Err(e) = appends.send(request) {
+                    let Request::Append { reply, .. } = e.into_inner();
+                    reply.send(Err(StoreError::Failed("the store's committer stopped".into())));
+                }
+            }
+            None => {
+                let Request::Append { reply, .. } = request;
+                reply.send(Err(StoreError::Failed("the store is closing".into())));
+            }
+        }
+        rx
     }
 
     fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
