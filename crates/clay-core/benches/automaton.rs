@@ -94,19 +94,23 @@ fn quiet(c: &mut Criterion) {
     g.finish();
 }
 
+/// Dense 3D lattices: `dense-128^3` at step 1 (odd: clipped blocks at every
+/// line's ends), `dense-128^3-even` at step 0, `dense-256^3` at step 1.
 fn dense_3d(c: &mut Criterion) {
-    let dims = Dims::new3(128, 128, 128).unwrap();
-    let lattice = Lattice::uniform(dims, 200, 3);
-    let mut g = c.benchmark_group("dense-128^3");
-    g.throughput(Throughput::Elements(dims.len() as u64));
-    g.sample_size(20);
-    for rule in Rule::ALL {
-        let p = Params::new(rule, 100);
-        g.bench_function(rule.name(), |b| {
-            b.iter_batched_ref(|| lattice.clone(), |l| black_box(step::step(l, &p, 1)), BatchSize::LargeInput)
-        });
+    for (name, side, step) in [("dense-128^3", 128, 1), ("dense-128^3-even", 128, 0), ("dense-256^3", 256, 1)] {
+        let dims = Dims::new3(side, side, side).unwrap();
+        let lattice = Lattice::uniform(dims, 200, 3);
+        let mut g = c.benchmark_group(name);
+        g.throughput(Throughput::Elements(dims.len() as u64));
+        g.sample_size(if side > 128 { 10 } else { 20 });
+        for rule in Rule::ALL {
+            let p = Params::new(rule, 100);
+            g.bench_function(rule.name(), |b| {
+                b.iter_batched_ref(|| lattice.clone(), |l| black_box(step::step(l, &p, step)), BatchSize::LargeInput)
+            });
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 fn press2d(c: &mut Criterion) {

@@ -76,7 +76,7 @@ pub(crate) fn group8<const RULE: u8>(
         c[3][j] = row1[2 * j + 1];
     }
     if RULE == Rule::Sorted as u8 {
-        if !kernel::<4, RULE>(p, step, key0, &mut c) {
+        if !kernel::<4, RULE, false>(p, step, key0, &mut c, &[[0; LANES]; 4]) {
             return false;
         }
         for j in 0..LANES {
@@ -220,7 +220,7 @@ pub(crate) fn group8_3d<const RULE: u8>(p: &Params, step: u64, key0: u64, rows: 
             c[2 * r + 1][j] = (pair[j] >> 32) as u32;
         }
     }
-    if !kernel::<8, RULE>(p, step, key0, &mut c) {
+    if !kernel::<8, RULE, false>(p, step, key0, &mut c, &[[0; LANES]; 8]) {
         return false;
     }
     for (r, row) in rows.iter_mut().enumerate() {
@@ -232,24 +232,78 @@ pub(crate) fn group8_3d<const RULE: u8>(p: &Params, step: u64, key0: u64, rows: 
     true
 }
 
-/// The rule on 8 full free blocks of `C` cells, dealt by local index:
-/// `c[l][j]` is cell `l` of block `j`, whose key is `key0 + 2j`. Rewrites
-/// `c` and returns true if any mass changed (`c` is untouched otherwise).
+/// Runs the rule on up to 8 blocks of any shape: clipped by the lattice's
+/// ends, holding obstacles, or fewer than 8. `rows[s]` holds 16 cells of
+/// the block line's row slot `s` (`S` = 2 slots in 2D, 4 in 3D, `C = 2S`),
+/// `member[s][i]` is 1 where that cell is a member (in the lattice and
+/// free) and 0 elsewhere; a non-member holds mass 0, and the kernel leaves
+/// it 0. A clipped block keeps its present rows in their order (slots
+/// `0..`), so its members keep their order of local index, which is all the
+/// rules use of it. Block `j`'s key is `key0 + 2j` (the caller starts a
+/// group at a block's first column, never outside the lattice). Returns
+/// whether any mass changed.
 #[inline(always)]
-fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &mut [[u32; LANES]; C]) -> bool {
+pub(crate) fn group8_masked<const S: usize, const C: usize, const RULE: u8>(
+    p: &Params,
+    step: u64,
+    key0: u64,
+    rows: &mut [[u32; 2 * LANES]; S],
+    member: &[[u32; 2 * LANES]; S],
+) -> bool {
+    debug_assert_eq!(C, 2 * S);
+    let mut c = [[0u32; LANES]; C];
+    let mut mc = [[0u32; LANES]; C];
+    for s in 0..S {
+        for j in 0..LANES {
+            c[2 * s][j] = rows[s][2 * j];
+            c[2 * s + 1][j] = rows[s][2 * j + 1];
+            mc[2 * s][j] = member[s][2 * j];
+            mc[2 * s + 1][j] = member[s][2 * j + 1];
+        }
+    }
+    if !kernel::<C, RULE, true>(p, step, key0, &mut c, &mc) {
+        return false;
+    }
+    for s in 0..S {
+        for j in 0..LANES {
+            rows[s][2 * j] = c[2 * s][j];
+            rows[s][2 * j + 1] = c[2 * s + 1][j];
+        }
+    }
+    true
+}
+
+/// The rule on 8 blocks of `C` cells, dealt by local index: `c[l][j]` is
+/// cell `l` of block `j`, whose key is `key0 + 2j`. With `MASKED`, `member[l][j]` (0 or 1) says which cells are
+/// members (non-members hold 0); without, every cell is, and `member` is not
+/// read. Rewrites `c` and returns true if any mass changed (`c` is untouched
+/// otherwise).
+#[inline(always)]
+fn kernel<const C: usize, const RULE: u8, const MASKED: bool>(
+    p: &Params,
+    step: u64,
+    key0: u64,
+    c: &mut [[u32; LANES]; C],
+    member: &[[u32; LANES]; C],
+) -> bool {
     let t = p.threshold;
     let mut n = [0u32; LANES];
+    let mut donors = [0u32; LANES];
     let mut mask = [0u32; LANES];
+    // `accf[l][j]`: 1 for an acceptor (a member with m ≤ T).
+    let mut accf = [[0u32; LANES]; C];
     for (l, cl) in c.iter().enumerate() {
         for j in 0..LANES {
-            let acc = (cl[j] <= t) as u32;
+            let acc = if MASKED { (cl[j] <= t) as u32 & member[l][j] } else { (cl[j] <= t) as u32 };
+            accf[l][j] = acc;
             n[j] += acc;
+            donors[j] += (cl[j] > t) as u32;
             mask[j] |= acc << l;
         }
     }
     let mut active = [0u32; LANES];
     for j in 0..LANES {
-        active[j] = (n[j] != 0 && n[j] != C as u32) as u32;
+        active[j] = if MASKED { (n[j] != 0 && donors[j] != 0) as u32 } else { (n[j] != 0 && n[j] != C as u32) as u32 };
     }
     if active.iter().all(|&a| a == 0) {
         return false;
@@ -267,7 +321,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
         for l in 0..C {
             for j in 0..LANES {
                 let ex = c[l][j].max(t) - t;
-                ab[l][j] = t - c[l][j].min(t);
+                ab[l][j] = (t - c[l][j].min(t)) * if MASKED { member[l][j] } else { 1 };
                 excess[j] += ex;
                 absorbance[j] += ab[l][j];
                 keep[l][j] = c[l][j] - ex;
@@ -284,7 +338,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
                     // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
                     let x = (excess[j] as f64 * ab[l][j] as f64) / absorbance[j].max(1) as f64;
                     let q = floor_to_u32(x);
-                    let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
+                    let g = if absorbance[j] > 0 { q } else { equal[j] * accf[l][j] };
                     gain[l][j] = g;
                     placed[j] += g;
                 }
@@ -320,7 +374,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
             }
             for l in 0..C {
                 for j in 0..LANES {
-                    gain[l][j] += share[j] * (c[l][j] <= t) as u32;
+                    gain[l][j] += share[j] * accf[l][j];
                 }
             }
         }
@@ -347,7 +401,7 @@ fn kernel<const C: usize, const RULE: u8>(p: &Params, step: u64, key0: u64, c: &
         }
         for l in 0..C {
             for j in 0..LANES {
-                gain[l][j] = share[j] * (c[l][j] <= t) as u32;
+                gain[l][j] = share[j] * accf[l][j];
             }
         }
     }

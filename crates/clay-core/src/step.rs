@@ -8,7 +8,7 @@
 
 use crate::block::{MAX_MEMBERS, redistribute};
 use crate::full_block::full_block;
-use crate::lanes::{LANES, group8, group8_3d};
+use crate::lanes::{LANES, group8, group8_3d, group8_masked};
 use crate::lattice::{Dims, FREE, Lattice};
 use crate::rule::{Params, Rule, block_hash};
 
@@ -149,8 +149,9 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         while k0 < nblocks {
             // On odd steps block 0 is a clipped one-cell-wide block: alone in
             // its segment, it leaves the others starting at a full block,
-            // so that two lane groups fit each of them.
-            let k1 = (k0 + SEGMENT_BLOCKS).min(nblocks);
+            // so that two lane groups fit each of them and only the line's
+            // last group holds a clipped block.
+            let k1 = if k0 == 0 && self.o == 1 { 1 } else { (k0 + SEGMENT_BLOCKS).min(nblocks) };
             let xa = (2 * k0).saturating_sub(self.o);
             let xb = (2 * k1 - self.o).min(nx);
             let mut peak = 0u32;
@@ -165,20 +166,38 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                     walls |= self.owner[r + xa..r + xb].iter().fold(0, |a, &b| a | b);
                 }
                 let fast = NR == self.full_rows;
-                let lanes = fast && walls == 0 && t < LANE_THRESHOLD_LIMIT;
+                if t < LANE_THRESHOLD_LIMIT {
+                    // Every block goes through a lane group: eight full free
+                    // blocks through the plain one, anything else (line ends,
+                    // clipped rows, walls, a short run) through the masked one.
+                    let mut k = k0;
+                    while k < k1 {
+                        if k + 1 == k1 {
+                            // One block left: not worth a group of eight.
+                            self.block::<NR>(&rows, k);
+                            break;
+                        }
+                        let x = (2 * k).wrapping_sub(self.o);
+                        if fast && walls == 0 && 2 * k >= self.o && k + LANES <= k1 && x + 2 * LANES <= nx {
+                            if NR == 2 {
+                                self.group(&rows, x);
+                            } else {
+                                self.group_3d(&rows, x);
+                            }
+                        } else if self.full_rows == 2 {
+                            self.group_masked::<NR, 2, 4>(&rows, k, k1);
+                        } else {
+                            self.group_masked::<NR, 4, 8>(&rows, k, k1);
+                        }
+                        k += LANES;
+                    }
+                    k0 = k1;
+                    continue;
+                }
                 let mut k = k0;
                 while k < k1 {
                     let x = (2 * k).wrapping_sub(self.o);
                     let interior = 2 * k >= self.o && x + 2 <= nx;
-                    if lanes && interior && k + LANES <= k1 && x + 2 * LANES <= nx {
-                        if NR == 2 {
-                            self.group(&rows, x);
-                        } else {
-                            self.group_3d(&rows, x);
-                        }
-                        k += LANES;
-                        continue;
-                    }
                     if fast && interior && (walls == 0 || self.free(&rows[..NR], x)) {
                         if NR == 2 {
                             self.full::<4>(&rows, x);
@@ -226,6 +245,39 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         }
     }
 
+    /// Blocks `k .. min(k + 8, k1)` through the masked lane group: the `NR`
+    /// present rows go to slots `0..NR` of `S`, cells outside the lattice,
+    /// past block `k1` or not free are non-members (see `lanes`).
+    #[inline(always)]
+    fn group_masked<const NR: usize, const S: usize, const C: usize>(
+        &mut self,
+        rows: &[usize; 4],
+        k: usize,
+        k1: usize,
+    ) {
+        // Block 0 of an odd step (clipped on the left) has a segment of its
+        // own, so the group starts inside the lattice: cells `x0 .. x0 + w`.
+        debug_assert!(2 * k >= self.o);
+        let x0 = 2 * k - self.o;
+        let w = ((2 * k1 - self.o).min(self.nx) - x0).min(2 * LANES);
+        let mut cells = [[0u32; 2 * LANES]; S];
+        let mut member = [[0u32; 2 * LANES]; S];
+        for s in 0..NR {
+            let r = rows[s] + x0..rows[s] + x0 + w;
+            cells[s][..w].copy_from_slice(&self.mass[r.clone()]);
+            for (m, &o) in member[s][..w].iter_mut().zip(&self.owner[r]) {
+                *m = (o == FREE) as u32;
+            }
+        }
+        let key0 = (self.base_index + rows[0] + x0) as u64;
+        if group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
+            self.moved = true;
+            for s in 0..NR {
+                self.mass[rows[s] + x0..rows[s] + x0 + w].copy_from_slice(&cells[s][..w]);
+            }
+        }
+    }
+
     /// Whether the two cells at `x, x+1` of every row are free.
     #[inline(always)]
     fn free(&self, rows: &[usize], x: usize) -> bool {
@@ -246,6 +298,15 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 self.mass[rows[j / 2] + x + (j & 1)] = mj;
             }
         }
+    }
+
+    /// [`full_block`] on the first `N` of `m`, members in local-index order.
+    #[inline(always)]
+    fn members<const N: usize>(&self, m: &mut [u32; MAX_MEMBERS], key: u64) -> bool {
+        let mut mm: [u32; N] = m[..N].try_into().expect("N members");
+        let moved = full_block::<N, RULE>(self.p, self.step, key, &mut mm);
+        m[..N].copy_from_slice(&mm);
+        moved
     }
 
     #[inline(always)]
@@ -277,7 +338,16 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         }
         let key = (self.base_index + rows[0] + xa) as u64;
         let (seed, step) = (self.p.seed, self.step);
-        if redistribute(self.p, &mut m, count, || block_hash(seed, step, key)) {
+        // The branch-free kernel takes any members in local-index order; the
+        // usual shapes of clipped blocks (2 and 4 cells) and walled 3D
+        // blocks with all 8 free go through it.
+        let moved = match count {
+            2 => self.members::<2>(&mut m, key),
+            4 => self.members::<4>(&mut m, key),
+            8 => self.members::<8>(&mut m, key),
+            _ => redistribute(self.p, &mut m, count, || block_hash(seed, step, key)),
+        };
+        if moved {
             self.moved = true;
             for c in 0..count {
                 self.mass[idx[c]] = m[c];

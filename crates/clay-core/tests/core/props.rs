@@ -230,3 +230,24 @@ proptest! {
         one_step_equals_the_reference(&lattice, &Params::new(Rule::Sorted, t).with_seed(seed), s)?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// The masked lane groups: rows long enough for several segments, a few
+    /// walls (a segment with one leaves the plain groups), short runs at
+    /// the line's end, clipped rows and 1-cell-wide blocks at both ends, both
+    /// offsets, every rule, thresholds up to just under the lanes' limit.
+    #[test]
+    fn masked_lane_groups_equal_the_reference(
+        nx in 17usize..=90, ny in 1usize..=4, nz in 0usize..=3,
+        t in prop_oneof![0u32..=300, (1u32 << 19)..(1u32 << 20)],
+        seed in any::<u64>(), s in 0u64..4, wall_every in prop_oneof![Just(0usize), 20usize..200],
+        rule in 0u32..4, alpha in 1u32..=65535,
+    ) {
+        let sides: Vec<usize> = if nz == 0 { vec![nx, ny] } else { vec![nx, ny, nz] };
+        let lattice = drawn_lattice(&sides, seed, wall_every, |z| (z % (2 * t as u64 + 2)) as u32);
+        let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed).with_alpha(AlphaQ16::new(alpha).unwrap());
+        one_step_equals_the_reference(&lattice, &p, s)?;
+    }
+}
