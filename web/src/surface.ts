@@ -268,8 +268,11 @@ export class SurfaceView {
     requestAnimationFrame(() => {
       this.queued = false;
       if (this.dirty) this.remesh();
+      const t0 = performance.now();
       this.renderer.render(this.scene, this.camera);
-      this.canvas.dataset.renders = String(++this.renders);
+      const d = this.canvas.dataset;
+      d.renderMs = (performance.now() - t0).toFixed(1);
+      d.renders = String(++this.renders);
     });
   }
 
