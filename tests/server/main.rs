@@ -7,6 +7,7 @@ mod contract;
 mod durable;
 mod hostile;
 mod power;
+mod replicas;
 mod streams;
 mod undo;
 
@@ -214,7 +215,7 @@ impl Clayd {
         use tokio::io::{AsyncBufReadExt, BufReader};
         let mut child = cmd
             .args(["--addr", "127.0.0.1:0"])
-            .args(if args.contains(&"--data-dir") { &[][..] } else { &["--ephemeral"][..] })
+            .args(if args.contains(&"--data-dir") || args.contains(&"--store") { &[][..] } else { &["--ephemeral"][..] })
             .args(args)
             .env("CLAYD_LOG", "info")
             .env("NO_COLOR", "1")

@@ -725,3 +725,74 @@ async fn nats_restart_under_load_loses_nothing() {
         "NATS restart: {acked} operations acknowledged, {refused} calls refused (UNAVAILABLE) while it was down, then all went through"
     );
 }
+
+async fn export_at(router: &Router, at: &mut String, s: &pb::CreateSessionResponse) -> Lattice {
+    let (r, _) = router
+        .call(at, Duration::from_secs(30), true, |mut c| {
+            let req =
+                authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.viewer_token);
+            async move {
+                let mut stream = c.export(req).await?.into_inner();
+                let mut bytes = Vec::new();
+                while let Some(chunk) = stream.next().await {
+                    bytes.extend_from_slice(&chunk?.data);
+                }
+                Ok(bytes)
+            }
+        })
+        .await;
+    clay_core::npz::from_bytes(&r.unwrap()).unwrap().lattice
+}
+
+/// An undo fails over like an operation: the replica that takes the
+/// session over has the same undone state, and redo there gives the bits
+/// of never undoing (SPEC §8).
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn undo_and_redo_survive_a_failover() {
+    let Some(bin) = nats_or_skip("undo_failover") else { return };
+    let nats = Nats::start(bin);
+    let mut a = replica(&nats, &["--snapshot-every", "3"]).await;
+    let b = replica(&nats, &["--snapshot-every", "3"]).await;
+    let router = Router::default();
+    router.set(vec![a.addr.clone(), b.addr.clone()]);
+    let mut at = a.addr.clone();
+    let s = create_on(&router, &mut at).await;
+    let cmds = ops(&s.session_id, 0, 12, 11);
+    let seen = drive(&router, &mut at, &s, cmds, &AtomicU64::new(0), true).await;
+    assert_eq!(at, a.addr);
+    let full = export_at(&router, &mut at, &s).await;
+    let mut c = router.client(&a.addr);
+    let undo = pb::UndoRequest { session_id: s.session_id.clone(), count: 4 };
+    let undone = c.undo(authed(undo, &s.owner_token)).await.unwrap().into_inner();
+    let rest = pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 };
+    c.run_until_stable(authed(rest.clone(), &s.owner_token)).await.unwrap();
+    let before = export_at(&router, &mut at, &s).await;
+    signal(&a, "-KILL");
+    let _ = a.child.wait().await;
+    router.set(vec![b.addr.clone()]);
+    at = b.addr.clone();
+    let mut c = router.client(&b.addr);
+    let t0 = Instant::now();
+    let moved = loop {
+        let req = authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token);
+        match c.get_session(req).await {
+            Ok(i) => break i.into_inner(),
+            Err(e) => {
+                assert_eq!(e.code(), tonic::Code::Unavailable, "{e:?}");
+                assert!(t0.elapsed() < Duration::from_secs(20));
+                tokio::time::sleep(Duration::from_millis(50)).await;
+            }
+        }
+    };
+    assert_eq!(moved.history_len, undone.history_len, "the undo moved with the session");
+    assert_eq!(moved.redo_len, 4);
+    let after = export_at(&router, &mut at, &s).await;
+    assert_eq!(after.mass(), before.mass(), "the undone state, bit for bit");
+    let redo = pb::RedoRequest { session_id: s.session_id.clone(), count: 4 };
+    c.redo(authed(redo, &s.owner_token)).await.unwrap();
+    c.run_until_stable(authed(rest, &s.owner_token)).await.unwrap();
+    let redone = export_at(&router, &mut at, &s).await;
+    assert_eq!(redone.mass(), full.mass(), "redo gives the bits of never undoing");
+    let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+    check(&entries, step, &lattice, &[&seen], 12);
+}

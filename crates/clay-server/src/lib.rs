@@ -7,6 +7,8 @@
 //! - [`session`]: one session's actor thread around a `clay_engine::Engine`:
 //!   bounded command queue in, latest-state channel out.
 //! - [`store`]: durable sessions (operation log, snapshots) behind one trait; redb.
+//! - [`jetstream`]: the replicated store on NATS JetStream (`--store nats://…`).
+//! - [`ownership`]: which replica steps a session: leases, renewal, fencing.
 //! - [`frames`]: keyframes and delta frames for viewers (and their decoding).
 //! - [`convert`]: protobuf ↔ core types, the only place that knows both.
 //! - [`admission`]: atomic admission of sessions and cells against the limits.
@@ -19,6 +21,8 @@ pub mod auth;
 pub mod convert;
 pub mod error;
 pub mod frames;
+pub mod jetstream;
+pub mod ownership;
 pub mod server;
 pub mod service;
 pub mod session;

@@ -81,6 +81,23 @@ struct Args {
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = ServerConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
     snapshot_every: u64,
+    /// Keep sessions in NATS JetStream (`nats://HOST:PORT`, several
+    /// comma-separated) instead of `--data-dir`, shared with other replicas:
+    /// any replica can take a session over when its holder dies or drains.
+    #[arg(long, env = "CLAYD_STORE")]
+    store: Option<String>,
+    /// The address other replicas send clients to (`x-clay-holder`) while
+    /// this one holds a session (default: `--addr` as bound).
+    #[arg(long, env = "CLAYD_ADVERTISE_ADDR")]
+    advertise_addr: Option<String>,
+    /// With `--store`: how long a replica's hold on a session lasts without
+    /// renewal, in milliseconds (a dead replica's sessions move after this).
+    #[arg(long, env = "CLAYD_LEASE_MS", default_value_t = 3000, value_parser = clap::value_parser!(u64).range(400..))]
+    lease_ms: u64,
+    /// With `--store`: replicas of the JetStream stream and buckets that
+    /// clayd creates (3 on a 3-node NATS cluster).
+    #[arg(long, env = "CLAYD_STORE_REPLICAS", default_value_t = 1)]
+    store_replicas: usize,
     /// Test hook: honour the `x-clay-fault` header on CreateSession.
     #[arg(long, env = "CLAYD_FAULT_INJECTION", hide = true)]
     fault_injection: bool,
@@ -142,8 +159,21 @@ async fn main() -> anyhow::Result<()> {
         stream_window: args.stream_window,
         connection_window: args.connection_window,
         fault_injection: args.fault_injection,
-        data_dir: (!args.ephemeral).then_some(args.data_dir),
+        data_dir: (!args.ephemeral && args.store.is_none()).then_some(args.data_dir),
         snapshot_every: args.snapshot_every,
+        jetstream: match args.store {
+            Some(url) if url.starts_with("nats://") || url.starts_with("tls://") => {
+                Some(clay_server::jetstream::JetStreamConfig {
+                    url,
+                    advertise: args.advertise_addr.unwrap_or_default(),
+                    lease_ttl: Duration::from_millis(args.lease_ms),
+                    replicas: args.store_replicas,
+                    ack_timeout: Duration::from_secs(2),
+                })
+            }
+            Some(other) => anyhow::bail!("`--store {other}`: expected nats://HOST:PORT"),
+            None => None,
+        },
     };
     Ok(serve(listener, config, shutdown_signal()).await?)
 }

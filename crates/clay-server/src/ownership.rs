@@ -155,32 +155,56 @@ impl Leases {
         Err(TakeError::Store(StoreError::Failed(format!("the lease of `{id}` kept changing"))))
     }
 
-    /// Renews every valid lease once; the renewal loop calls this every
-    /// quarter of the time to live.
-    pub async fn renew_all(&self) {
+    /// Renews every valid lease once, all at the same time; the renewal
+    /// loop calls this every quarter of the time to live.
+    pub async fn renew_all(self: &Arc<Self>) {
         let due: Vec<(String, u64)> =
             self.held.lock().iter().filter(|(_, h)| h.valid).map(|(id, h)| (id.clone(), h.revision)).collect();
+        let mut renewals = tokio::task::JoinSet::new();
         for (id, revision) in due {
-            let started = Instant::now();
-            let renewed = tokio::time::timeout(self.ttl / 4, self.kv.update(&id, self.value(), revision)).await;
-            let mut held = self.held.lock();
-            let Some(h) = held.get_mut(&id) else { continue };
-            if h.revision != revision {
-                continue; // taken again meanwhile
-            }
-            match renewed {
-                Ok(Ok(revision)) => {
-                    h.revision = revision;
-                    h.renewed = started;
+            let leases = self.clone();
+            renewals.spawn(async move { leases.renew(id, revision).await });
+        }
+        while renewals.join_next().await.is_some() {}
+    }
+
+    async fn renew(&self, id: String, revision: u64) {
+        let started = Instant::now();
+        let update = |revision| tokio::time::timeout(self.ttl / 2, self.kv.update(&id, self.value(), revision));
+        let renewed = match update(revision).await {
+            Ok(Ok(revision)) => Some(revision),
+            Ok(Err(e)) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => {
+                // A renewal that timed out may have landed after all: the
+                // lease is still ours if it still names this process.
+                let entry = self.kv.entry(&id).await.ok().flatten().filter(|e| e.operation == kv::Operation::Put);
+                match entry {
+                    Some(e) if serde_json::from_slice::<LeaseValue>(&e.value).ok().as_ref() == Some(&self.me) => {
+                        update(e.revision).await.ok().and_then(|r| r.ok())
+                    }
+                    _ => {
+                        tracing::warn!(session = %id, "lease lost to another replica");
+                        if let Some(h) = self.held.lock().get_mut(&id).filter(|h| h.revision == revision) {
+                            h.valid = false;
+                        }
+                        return;
+                    }
                 }
-                Ok(Err(e)) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => {
-                    tracing::warn!(session = %id, "lease lost to another replica");
-                    h.valid = false;
-                }
-                // NATS unreachable: the lease runs out on its own.
-                Ok(Err(e)) => tracing::debug!(session = %id, error = %e, "lease renewal failed"),
-                Err(_) => tracing::debug!(session = %id, "lease renewal timed out"),
             }
+            // NATS unreachable or slow: the lease runs out on its own.
+            Ok(Err(e)) => {
+                tracing::debug!(session = %id, error = %e, "lease renewal failed");
+                None
+            }
+            Err(_) => {
+                tracing::debug!(session = %id, "lease renewal timed out");
+                None
+            }
+        };
+        if let Some(new) = renewed
+            && let Some(h) = self.held.lock().get_mut(&id).filter(|h| h.revision == revision)
+        {
+            h.revision = new;
+            h.renewed = started;
         }
     }
 

@@ -2,6 +2,7 @@
 //! and reflection, gRPC-web, graceful drain.
 
 use std::future::Future;
+use std::sync::Arc;
 use std::time::Duration;
 
 use clay_proto::v1::clay_server::ClayServer;
@@ -10,6 +11,9 @@ use tokio::sync::watch;
 use tokio_stream::wrappers::TcpListenerStream;
 
 use crate::error::oversize_as_resource_exhausted;
+use crate::jetstream::JetStreamStore;
+use crate::ownership::Replicas;
+use crate::store::Store;
 use crate::service::{ClayService, Limits, ServiceOptions};
 
 #[derive(Clone, Debug)]
@@ -37,6 +41,10 @@ pub struct ServerConfig {
     pub data_dir: Option<std::path::PathBuf>,
     /// A snapshot every this many operations of a session.
     pub snapshot_every: u64,
+    /// Keep sessions in NATS JetStream instead (`--store nats://…`), shared
+    /// with other replicas; `data_dir` is then unused. An empty
+    /// `advertise` is the listener's address.
+    pub jetstream: Option<crate::jetstream::JetStreamConfig>,
 }
 
 impl Default for ServerConfig {
@@ -52,6 +60,7 @@ impl Default for ServerConfig {
             fault_injection: false,
             data_dir: None,
             snapshot_every: 1000,
+            jetstream: None,
         }
     }
 }
@@ -103,6 +112,26 @@ fn cors(origins: &[String]) -> Result<tower_http::cors::CorsLayer, ServeError> {
         .max_age(Duration::from_secs(600)))
 }
 
+type Stores = (Option<Arc<dyn Store>>, Option<Arc<Replicas>>);
+
+/// The store `config` names: JetStream (shared by replicas), the embedded
+/// one, or none.
+async fn open_store(config: &ServerConfig, local: std::net::SocketAddr) -> Result<Stores, ServeError> {
+    if let Some(js) = &config.jetstream {
+        let mut js = js.clone();
+        if js.advertise.is_empty() {
+            js.advertise = local.to_string();
+        }
+        let store = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(js)).await??);
+        tracing::info!(url = %store.url(), holder = %store.leases().holder(), "sessions kept in JetStream");
+        return Ok((Some(store.clone() as Arc<dyn Store>), Some(Arc::new(Replicas::new(store)))));
+    }
+    Ok(match &config.data_dir {
+        Some(dir) => (Some(Arc::new(crate::store::RedbStore::open(dir)?) as Arc<dyn Store>), None),
+        None => (None, None),
+    })
+}
+
 /// Serves on `listener` until `shutdown` resolves, then drains: health goes
 /// NOT_SERVING, new work is refused (UNAVAILABLE), streams are told to end,
 /// and after at most `drain_timeout` the server stops and the sessions with it.
@@ -122,17 +151,14 @@ pub async fn serve(
     let reflection_v1 = reflection().build_v1()?;
     let reflection_v1alpha = reflection().build_v1alpha()?;
     let (stop_streams, streams_stopped) = watch::channel(false);
+    let (store, replicas) = open_store(&config, listener.local_addr()?).await?;
     let options = ServiceOptions {
         limits: config.limits.clone(),
         max_message_bytes: config.max_message_bytes,
         admin_token: config.admin_token.clone(),
         fault_injection: config.fault_injection,
-        store: match &config.data_dir {
-            Some(dir) => {
-                Some(std::sync::Arc::new(crate::store::RedbStore::open(dir)?) as std::sync::Arc<dyn crate::store::Store>)
-            }
-            None => None,
-        },
+        store,
+        replicas: replicas.clone(),
         snapshot_every: config.snapshot_every,
     };
     let service = ClayService::new(options, streams_stopped);
@@ -183,7 +209,15 @@ pub async fn serve(
         r = server => r?,
         _ = forced_rx => tracing::warn!("drain timeout reached; closing remaining streams"),
     }
-    tokio::task::spawn_blocking(move || service.stop_all()).await?;
+    tokio::task::spawn_blocking(move || {
+        service.stop_all();
+        // Every session has stopped: hand them over at once rather than
+        // when their leases run out.
+        if let Some(r) = replicas {
+            r.store().release_all();
+        }
+    })
+    .await?;
     tracing::info!("clayd stopped");
     Ok(())
 }

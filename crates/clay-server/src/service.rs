@@ -82,6 +82,9 @@ pub struct ServiceOptions {
     pub snapshot_every: u64,
     /// Honour the `x-clay-fault` test header on CreateSession.
     pub fault_injection: bool,
+    /// Sessions shared with other replicas (`--store nats://…`): a call for
+    /// a session not held here takes it over or names its holder.
+    pub replicas: Option<Arc<crate::ownership::Replicas>>,
 }
 
 type Sessions = HashMap<String, Arc<Session>>;
@@ -299,6 +302,9 @@ impl ClayService {
         if id.is_empty() {
             return Err(ServiceError::invalid("session_id", "missing"));
         }
+        if let Some(replicas) = &self.options.replicas {
+            return replicas.session(self, id);
+        }
         self.sessions.read().get(id).cloned().ok_or_else(|| ServiceError::NotFound(id.to_string()))
     }
 
@@ -390,6 +396,23 @@ impl ClayService {
     /// The status a stream ends with when its session ends.
     fn ended_status(s: &Session) -> Status {
         s.check_alive().err().unwrap_or_else(|| ServiceError::Internal("the session stopped".into())).into()
+    }
+}
+
+/// What a takeover (`ownership`) needs of the registry.
+impl crate::ownership::Registry for ClayService {
+    fn running(&self, id: &str) -> Option<Arc<Session>> {
+        self.sessions.read().get(id).cloned()
+    }
+
+    fn forget(&self, id: &str) -> Option<Arc<Session>> {
+        self.sessions.write().remove(id)
+    }
+
+    fn adopt(&self, stored: crate::store::StoredSession) -> Result<Arc<Session>, ServiceError> {
+        let s = Arc::new(self.recover_one(stored)?);
+        self.sessions.write().insert(s.id.clone(), s.clone());
+        Ok(s)
     }
 }
 
