@@ -262,7 +262,7 @@ class Viewer {
     $("surface-box").hidden = !three;
     if (three) {
       this.setPlane(1, Math.floor(info.sides[1] / 2));
-      this.watchVolume();
+      this.openVolume();
     } else {
       this.plane = { u: 0, v: 1, normal: 2, index: 0 };
     }
@@ -315,6 +315,22 @@ class Viewer {
   setZoom(z: number): void {
     this.zoom = Math.min(16, Math.max(1, z));
     this.resize();
+  }
+
+  /**
+   * A hidden tab gives its streams back (a browser holds at most six
+   * HTTP/1.1 connections per server, and a 3D session's page uses two) and
+   * opens them again when it is shown.
+   */
+  visibility(hidden: boolean): void {
+    if (hidden) {
+      this.abort?.abort();
+      this.volumeAbort?.abort();
+      setStatus("paused while the tab is hidden");
+    } else {
+      this.watch();
+      this.watchVolume();
+    }
   }
 
   close(): void {
@@ -392,7 +408,7 @@ class Viewer {
    * The 3D view: a second Watch stream of the whole volume, every k-th cell
    * along each axis (at most 48 per axis), at most 10 frames a second.
    */
-  private watchVolume(): void {
+  private openVolume(): void {
     const sides = this.info!.sides;
     // A fresh canvas per session: a WebGL context and its listeners stay with their canvas.
     const canvas = Object.assign(document.createElement("canvas"), { id: "surface", width: 420, height: 420 });
@@ -408,6 +424,15 @@ class Viewer {
     const k = surfaceStep(sides);
     const dims = sides.map((n) => Math.ceil(n / k)) as [number, number, number];
     $("surface-grid").textContent = `${dims.join("×")}${k > 1 ? ` (every ${k}th)` : ""}`;
+    this.watchVolume = () => this.streamVolume(surface, dims, k);
+    this.watchVolume();
+  }
+
+  /** (Re)starts the 3D view's stream (set up by `openVolume` for 3D sessions). */
+  watchVolume: () => void = () => {};
+
+  private streamVolume(surface: SurfaceView, dims: [number, number, number], k: number): void {
+    this.volumeAbort?.abort();
     const abort = new AbortController();
     this.volumeAbort = abort;
     let grid: Grid | null = null;
@@ -726,6 +751,7 @@ function main(): void {
     { passive: false },
   );
   window.addEventListener("popstate", fromLocation);
+  document.addEventListener("visibilitychange", () => current?.visibility(document.hidden));
   fromLocation();
   void refreshList();
 }

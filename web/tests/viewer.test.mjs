@@ -442,6 +442,24 @@ test("a 3D session's surface view follows the frames, rotates with a drag and zo
   assert.notDeepEqual(img2, img1, "zooming changes the picture");
   assert.equal(await page.evaluate(() => window.scrollY), scroll, "the wheel zooms the view, not the page");
   await page.screenshot({ path: `${shots}viewer-cube-surface-rotated.png` });
+  // A hidden tab closes both streams; shown again, it reopens them (each starts with a keyframe).
+  const hide = (hidden) =>
+    page.evaluate((h) => {
+      Object.defineProperty(document, "hidden", { configurable: true, get: () => h });
+      document.dispatchEvent(new Event("visibilitychange"));
+    }, hidden);
+  await hide(true);
+  assert.match(await page.textContent("#status"), /paused/);
+  const frames = await page.$eval("#heatmap", (c) => Number(c.dataset.frames));
+  const volumes = await page.$eval("#surface", (c) => Number(c.dataset.frames));
+  await hide(false);
+  await page.waitForFunction(
+    ([f, v]) =>
+      Number(document.querySelector("#heatmap").dataset.frames) > f && Number(document.querySelector("#surface").dataset.frames) > v,
+    [frames, volumes],
+    { timeout: WAIT },
+  );
+  assert.equal(await page.textContent("#status"), "watching");
   assert.deepEqual(errors, []);
   await page.close();
 });
