@@ -423,7 +423,8 @@ class Viewer {
     this.surface = surface;
     const k = surfaceStep(sides);
     const dims = sides.map((n) => Math.ceil(n / k)) as [number, number, number];
-    $("surface-grid").textContent = `${dims.join("×")}${k > 1 ? ` (every ${k}th)` : ""}`;
+    const nth = k === 2 ? "2nd" : k === 3 ? "3rd" : `${k}th`;
+    $("surface-grid").textContent = `${dims.join("×")}${k > 1 ? ` (every ${nth} cell)` : ""}`;
     this.watchVolume = () => this.streamVolume(surface, dims, k);
     this.watchVolume();
   }
