@@ -45,6 +45,7 @@ use clay_core::Scene;
 use parking_lot::Mutex;
 use serde::{Deserialize, Serialize};
 use tokio::io::AsyncReadExt;
+use tokio::sync::{mpsc, oneshot};
 
 use crate::error::ServiceError;
 use crate::ownership::{LEASE_BUCKET, Leases, TakeError};
@@ -240,8 +241,25 @@ pub struct JetStreamStore {
     meta: kv::Store,
     snapshots: object_store::ObjectStore,
     leases: Arc<Leases>,
-    held: Mutex<HashMap<String, Held>>,
+    appender: Appender,
+    /// Per session, the queue of its appends: one task publishes them in
+    /// order, so that the actor can go on while one commits.
+    writers: Mutex<HashMap<String, mpsc::UnboundedSender<Write>>>,
     config: JetStreamConfig,
+}
+
+/// One append waiting for its session's writer.
+struct Write {
+    entries: Vec<LogEntry>,
+    reply: oneshot::Sender<Result<(), StoreError>>,
+}
+
+/// What an append needs; a clone goes to each session's writer task.
+#[derive(Clone)]
+struct Appender {
+    js: jetstream::Context,
+    leases: Arc<Leases>,
+    held: Arc<Mutex<HashMap<String, Held>>>,
 }
 
 impl Drop for JetStreamStore {
@@ -342,6 +360,7 @@ impl JetStreamStore {
                 leases.renew_all().await;
             }
         });
+        let appender = Appender { js: js.clone(), leases: leases.clone(), held: Arc::default() };
         Ok(JetStreamStore {
             runtime: Some(runtime),
             js,
@@ -349,7 +368,8 @@ impl JetStreamStore {
             meta,
             snapshots,
             leases,
-            held: Mutex::default(),
+            appender,
+            writers: Mutex::default(),
             config,
         })
     }
@@ -515,7 +535,7 @@ impl JetStreamStore {
         };
         let stored = StoredSession { record: meta.record.clone(), base, latest, log, undone_from: undone };
         tracing::info!(session = %id, base = base_seq, log = stored.log.len(), "session taken over");
-        self.held.lock().insert(id.to_string(), Held { meta, meta_revision, last: claimed, recent, undone });
+        self.appender.held.lock().insert(id.to_string(), Held { meta, meta_revision, last: claimed, recent, undone });
         Ok(stored)
     }
 
@@ -527,9 +547,26 @@ impl JetStreamStore {
                 leases.release(&id).await;
             }
         });
-        self.held.lock().clear();
+        self.appender.held.lock().clear();
     }
 
+    fn spawn_writer(&self, id: &str) -> mpsc::UnboundedSender<Write> {
+        let (tx, mut rx) = mpsc::unbounded_channel::<Write>();
+        let (appender, id) = (self.appender.clone(), id.to_string());
+        self.runtime.as_ref().expect("the runtime lives until drop").spawn(async move {
+            while let Some(w) = rx.recv().await {
+                let _ = w.reply.send(appender.append(&id, w.entries).await);
+            }
+        });
+        tx
+    }
+
+    fn not_held(id: &str) -> StoreError {
+        StoreError::Failed(format!("session `{id}` is no longer held by this replica"))
+    }
+}
+
+impl Appender {
     /// The outcome of a publish on `id`'s subject: its sequence, or the
     /// session dropped (fenced, or whether it landed is unknown, so that it
     /// is reloaded from the log before it is served again).
@@ -547,8 +584,51 @@ impl JetStreamStore {
         Err(e)
     }
 
-    fn not_held(id: &str) -> StoreError {
-        StoreError::Failed(format!("session `{id}` is no longer held by this replica"))
+    async fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
+        if entries.is_empty() {
+            return Ok(());
+        }
+        if !self.leases.holds(id) {
+            return Err(JetStreamStore::not_held(id));
+        }
+        let mut last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| JetStreamStore::not_held(id))?;
+        // Messages of at most MAX_MESSAGE bytes, in order.
+        let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
+        let mut part: Vec<LogEntry> = Vec::new();
+        let mut size = 0;
+        let flush = |part: &mut Vec<LogEntry>, chunks: &mut Vec<(u64, u64, Vec<u8>)>| {
+            if let (Some(a), Some(b)) = (part.first(), part.last()) {
+                let (a, b) = (a.seq, b.seq);
+                chunks.push((a, b, Record::Ops(std::mem::take(part)).encode()));
+            }
+        };
+        for e in entries {
+            let mut one = Vec::new();
+            encode_entry(&mut one, &e);
+            if size + one.len() > MAX_MESSAGE && !part.is_empty() {
+                flush(&mut part, &mut chunks);
+                size = 0;
+            }
+            size += one.len();
+            part.push(e);
+        }
+        flush(&mut part, &mut chunks);
+        for (first, lastop, payload) in chunks {
+            let published =
+                JetStreamStore::publish(&self.js, self.leases.instance(), id, last, payload.into(), 3).await;
+            let seq = self.published(id, published)?;
+            last = seq;
+            if let Some(h) = self.held.lock().get_mut(id) {
+                h.last = seq;
+                h.recent.retain(|r| r.1 < first);
+                h.recent.push((seq, first, lastop));
+                // What an undo left to redo is gone, with its snapshots.
+                let base = h.meta.snapshots[0].seq;
+                h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
+                h.undone = None;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -573,61 +653,47 @@ impl Store for JetStreamStore {
             snapshots.put(name.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
             meta_kv.create(&key, json).await.map_err(failed)
         })?;
-        self.held.lock().insert(id, Held { meta, meta_revision: revision, last: 0, recent: Vec::new(), undone: None });
+        self.appender
+            .held
+            .lock()
+            .insert(id, Held { meta, meta_revision: revision, last: 0, recent: Vec::new(), undone: None });
         Ok(())
     }
 
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
+        self.append_async(id, entries)
+            .blocking_recv()
+            .unwrap_or_else(|_| Err(StoreError::Failed("the store's writer stopped".into())))
+    }
+
+    /// Queued behind the session's earlier appends, published by its writer
+    /// task in order. A failed one drops the session here, so every append
+    /// queued after it is refused too (the log never has a hole).
+    fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> oneshot::Receiver<Result<(), StoreError>> {
+        let (reply, rx) = oneshot::channel();
         if entries.is_empty() {
-            return Ok(());
+            let _ = reply.send(Ok(()));
+            return rx;
         }
-        if !self.leases.holds(id) {
-            return Err(Self::not_held(id));
-        }
-        let mut last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
-        // Messages of at most MAX_MESSAGE bytes, in order.
-        let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
-        let mut part: Vec<LogEntry> = Vec::new();
-        let mut size = 0;
-        let flush = |part: &mut Vec<LogEntry>, chunks: &mut Vec<(u64, u64, Vec<u8>)>| {
-            if let (Some(a), Some(b)) = (part.first(), part.last()) {
-                let (a, b) = (a.seq, b.seq);
-                chunks.push((a, b, Record::Ops(std::mem::take(part)).encode()));
-            }
-        };
-        for e in entries {
-            let mut one = Vec::new();
-            encode_entry(&mut one, &e);
-            if size + one.len() > MAX_MESSAGE && !part.is_empty() {
-                flush(&mut part, &mut chunks);
-                size = 0;
-            }
-            size += one.len();
-            part.push(e);
-        }
-        flush(&mut part, &mut chunks);
-        for (first, lastop, payload) in chunks {
-            let (js, writer) = (self.js.clone(), self.leases.instance().to_string());
-            let key = id.to_string();
-            let published = self.block(async move { Self::publish(&js, &writer, &key, last, payload.into(), 3).await });
-            let seq = self.published(id, published)?;
-            last = seq;
-            if let Some(h) = self.held.lock().get_mut(id) {
-                h.last = seq;
-                h.recent.retain(|r| r.1 < first);
-                h.recent.push((seq, first, lastop));
-                // What an undo left to redo is gone, with its snapshots.
-                let base = h.meta.snapshots[0].seq;
-                h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
-                h.undone = None;
+        let mut w = Write { entries, reply };
+        let mut writers = self.writers.lock();
+        for _ in 0..2 {
+            let writer = writers.entry(id.to_string()).or_insert_with(|| self.spawn_writer(id));
+            match writer.send(w) {
+                Ok(()) => return rx,
+                Err(back) => {
+                    w = back.0;
+                    writers.remove(id);
+                }
             }
         }
-        Ok(())
+        let _ = w.reply.send(Err(StoreError::Failed("the store's writer stopped".into())));
+        rx
     }
 
     fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
         let (mut meta, revision, from) = {
-            let held = self.held.lock();
+            let held = self.appender.held.lock();
             let h = held.get(id).ok_or_else(|| Self::not_held(id))?;
             let from =
                 h.recent.iter().rev().find(|(_, a, b)| (*a..=*b).contains(&seq)).map(|r| r.0).ok_or_else(|| {
@@ -663,7 +729,7 @@ impl Store for JetStreamStore {
             }
             Ok::<_, StoreError>(revision)
         })?;
-        if let Some(h) = self.held.lock().get_mut(id) {
+        if let Some(h) = self.appender.held.lock().get_mut(id) {
             h.meta = meta;
             h.meta_revision = new_revision;
             h.recent.retain(|r| r.0 >= purge_before);
@@ -675,20 +741,21 @@ impl Store for JetStreamStore {
         if !self.leases.holds(id) {
             return Err(Self::not_held(id));
         }
-        let last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
+        let last = self.appender.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
         let (js, writer) = (self.js.clone(), self.leases.instance().to_string());
         let key = id.to_string();
         let payload: Bytes = Record::Undone(from).encode().into();
         let published = self.block(async move { Self::publish(&js, &writer, &key, last, payload, 3).await });
-        self.published(id, published)?;
-        if let Some(h) = self.held.lock().get_mut(id) {
+        self.appender.published(id, published)?;
+        if let Some(h) = self.appender.held.lock().get_mut(id) {
             h.undone = from;
         }
         Ok(())
     }
 
     fn delete(&self, id: &str) -> Result<(), StoreError> {
-        let held = self.held.lock().remove(id);
+        self.writers.lock().remove(id);
+        let held = self.appender.held.lock().remove(id);
         let (snapshots, meta_kv, stream, leases) =
             (self.snapshots.clone(), self.meta.clone(), self.stream.clone(), self.leases.clone());
         let key = id.to_string();
