@@ -152,6 +152,30 @@ pub struct LoadArgs {
     /// to time a restart's recovery.
     #[arg(long)]
     keep: bool,
+    /// `press2d`: the scenario, its plate pressed and released. `spot`: an
+    /// empty lattice with one small tool in a small heap of clay at its
+    /// centre, moved to and fro (a settled session with one active spot).
+    #[arg(long, default_value = "press2d")]
+    scene: String,
+    /// The server's pid: report the CPU it used during the run (from
+    /// /proc/PID/stat), in % of one core.
+    #[arg(long)]
+    server_pid: Option<u32>,
+    /// At most this many strokes a second per client (0: as fast as acks
+    /// come back), so that runs with and without viewers do the same work.
+    #[arg(long, default_value_t = 0.0)]
+    rate: f64,
+}
+
+/// CPU seconds a process has used so far (user + system).
+fn process_cpu_seconds(pid: u32) -> Result<f64> {
+    let stat =
+        std::fs::read_to_string(format!("/proc/{pid}/stat")).with_context(|| format!("reading /proc/{pid}/stat"))?;
+    // Fields after the command name, which may hold spaces: state is 3rd.
+    let rest = stat.rsplit_once(')').context("malformed /proc stat")?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11).context("utime")?.parse::<f64>()? + f.get(12).context("stime")?.parse::<f64>()?;
+    Ok(ticks / 100.0)
 }
 
 #[derive(Args)]
@@ -525,6 +549,7 @@ async fn stream_client(
     k: usize,
     in_flight: usize,
     deadline: Instant,
+    axis: usize,
 ) -> Result<Histogram<u64>> {
     use std::collections::VecDeque;
     let (tx, rx) = tokio::sync::mpsc::channel::<pb::ToolCommand>(in_flight);
@@ -537,7 +562,7 @@ async fn stream_client(
             while Instant::now() < deadline {
                 let Ok(Ok(permit)) = tokio::time::timeout_at(deadline.into(), permits.acquire()).await else { break };
                 permit.forget();
-                let cmd = press_cmd(&session, id + 1_000_000_000 * k as u64, 1, id.is_multiple_of(2), 0);
+                let cmd = press_cmd(&session, id + 1_000_000_000 * k as u64, axis, id.is_multiple_of(2), 0);
                 sent.lock().expect("not poisoned").push_back(Instant::now());
                 if tx.send(cmd).await.is_err() {
                     break;
@@ -569,15 +594,55 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
     for _ in 0..a.sessions {
         let mut c = c.clone();
         let params = Some(pb::Params { rule: pb::Rule::Bingham as i32, threshold: 100, alpha: 0.0, seed: 0 });
-        let init = pb::create_session_request::Initial::Scenario(pb::ScenarioInit {
-            name: "press2d".into(),
-            size: a.size,
-            m0: 0,
-        });
-        sessions.push(
-            c.create_session(pb::CreateSessionRequest { params, threads, initial: Some(init) }).await?.into_inner(),
-        );
+        let init = match a.scene.as_str() {
+            "press2d" => pb::create_session_request::Initial::Scenario(pb::ScenarioInit {
+                name: "press2d".into(),
+                size: a.size,
+                m0: 0,
+            }),
+            "spot" => pb::create_session_request::Initial::Empty(pb::EmptyInit { sides: vec![a.size, a.size] }),
+            other => bail!("--scene {other}: give press2d or spot"),
+        };
+        let s = c.create_session(pb::CreateSessionRequest { params, threads, initial: Some(init) }).await?.into_inner();
+        if a.scene == "spot" {
+            let mid = (a.size / 2) as i64;
+            let boxed = |x: i64, y: i64, w: u64| pb::Shape {
+                kind: Some(pb::shape::Kind::Box(pb::BoxShape {
+                    min: Some(pb::Point { x, y, z: 0 }),
+                    size: Some(pb::Point { x: w as i64, y: w as i64, z: 1 }),
+                })),
+            };
+            let cmds = vec![
+                pb::ToolCommand {
+                    session_id: s.session_id.clone(),
+                    command_id: 0,
+                    command: Some(pb::tool_command::Command::Place(pb::PlaceTool {
+                        tool: 0,
+                        shape: Some(boxed(mid - 2, mid - 2, 4)),
+                    })),
+                    settle_max_steps: 100_000,
+                },
+                pb::ToolCommand {
+                    session_id: s.session_id.clone(),
+                    command_id: 1,
+                    command: Some(pb::tool_command::Command::Deposit(pb::Deposit {
+                        shape: Some(boxed(mid + 2, mid - 12, 24)),
+                        amount: 90,
+                    })),
+                    settle_max_steps: 100_000,
+                },
+            ];
+            let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: cmds };
+            let acks = c.apply_strokes(authed(req, &s.owner_token)?).await?.into_inner().acks;
+            if let Some(r) = acks.iter().find(|a| a.refused) {
+                bail!("setting up the spot: {}", r.reason);
+            }
+        }
+        sessions.push(s);
     }
+    let axis = if a.scene == "spot" { 0 } else { 1 };
+    let cpu0 = a.server_pid.map(process_cpu_seconds).transpose()?;
+    let t0 = Instant::now();
     let deadline = Instant::now() + Duration::from_secs_f64(a.duration);
     let frames = Arc::new(AtomicU64::new(0));
     let skipped = Arc::new(AtomicU64::new(0));
@@ -604,17 +669,22 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
         }
         for k in 0..a.clients {
             let (mut c, s) = (c.clone(), s.clone());
+            let pace = (a.rate > 0.0).then(|| Duration::from_secs_f64(1.0 / a.rate));
             if a.in_flight > 0 {
-                tasks.push(tokio::spawn(stream_client(c, s, k, a.in_flight, deadline)));
+                tasks.push(tokio::spawn(stream_client(c, s, k, a.in_flight, deadline, axis)));
                 continue;
             }
             tasks.push(tokio::spawn(async move {
                 let mut hist = Histogram::<u64>::new_with_bounds(1, 60_000_000, 3)?;
                 let mut id = 0u64;
+                let start = Instant::now();
                 while Instant::now() < deadline {
+                    if let Some(pace) = pace {
+                        tokio::time::sleep_until((start + pace * id as u32).into()).await;
+                    }
                     // Down then up: the plate presses and releases, never blocked for long.
                     let down = id.is_multiple_of(2);
-                    let cmd = press_cmd(&s.session_id, id + 1_000_000 * k as u64, 1, down, 0);
+                    let cmd = press_cmd(&s.session_id, id + 1_000_000 * k as u64, axis, down, 0);
                     let t0 = Instant::now();
                     c.apply_strokes(authed(
                         pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmd] },
@@ -633,6 +703,14 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
         latency.add(t.await??)?;
     }
     let secs = a.duration;
+    if let (Some(pid), Some(cpu0)) = (a.server_pid, cpu0) {
+        let used = process_cpu_seconds(pid)? - cpu0;
+        println!(
+            "server cpu: {:.1}% of one core ({used:.2} s in {:.2} s)",
+            100.0 * used / t0.elapsed().as_secs_f64(),
+            t0.elapsed().as_secs_f64()
+        );
+    }
     println!(
         "threads={threads} sessions={} clients/session={} viewers/session={} size={}: strokes/s={:.0} ack p50={}µs p99={}µs max={}µs frames/s={:.0} skipped={} max frame lag={:.1}ms",
         a.sessions,

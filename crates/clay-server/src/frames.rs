@@ -5,14 +5,20 @@
 //! obstacles as one byte a cell: no per-cell message. A frame larger than
 //! the message limit leaves as several messages, split between tiles
 //! (`partial` on all but the last). Decoding is `clay_proto::grid`.
+//!
+//! Cost follows change: a publication says which bands of layers changed
+//! since which publication (`published::Frozen`), and an encoder refreshes
+//! only the grid rows in those bands, compares only them, and sends only
+//! the tiles that differ.
 
-use clay_core::Lattice;
+use clay_core::Dims;
 use clay_core::lattice::{FREE, WALL};
 pub use clay_proto::grid::{Grid, apply_frame};
 use clay_proto::v1 as pb;
 
 use crate::convert;
 use crate::error::ServiceError;
+use crate::published::Frozen;
 use crate::session::Published;
 
 /// Rows of the grid per tile (fewer where rows are so wide that a tile
@@ -44,7 +50,7 @@ impl View {
     /// A view of `lattice` whose frames go out in messages of at most
     /// `max_message_bytes`.
     pub fn new(
-        lattice: &Lattice,
+        lattice: &Frozen,
         slice: Option<&pb::SliceSpec>,
         downsample: u32,
         max_message_bytes: usize,
@@ -96,57 +102,85 @@ fn obstacle_code(owner: u8) -> u8 {
     }
 }
 
-/// Cuts the grid a view shows out of a lattice.
-pub fn grid(lattice: &Lattice, view: &View) -> Grid {
-    let d = lattice.dims();
-    let [nx, ny, nz] = d.sides();
-    let k = view.step;
-    let take = |n: usize| (0..n).step_by(k);
-    let mut cells = Vec::new();
-    let (width, height);
-    match view.cut {
-        Cut::Whole2d => {
-            width = nx.div_ceil(k);
-            height = ny.div_ceil(k);
-            for y in take(ny) {
-                cells.extend(take(nx).map(|x| d.index([x, y, 0])));
+impl View {
+    /// The grid's width and height for a lattice of `d`.
+    fn shape(&self, d: Dims) -> (usize, usize) {
+        let [nx, ny, nz] = d.sides();
+        let k = self.step;
+        match self.cut {
+            Cut::Whole2d => (nx.div_ceil(k), ny.div_ceil(k)),
+            Cut::Volume => (nx.div_ceil(k), ny.div_ceil(k) * nz.div_ceil(k)),
+            Cut::Plane { normal, .. } => {
+                let (u, v) = plane_axes(normal);
+                (d.sides()[u].div_ceil(k), d.sides()[v].div_ceil(k))
             }
         }
-        Cut::Volume => {
-            width = nx.div_ceil(k);
-            height = ny.div_ceil(k) * nz.div_ceil(k);
-            for z in take(nz) {
-                for y in take(ny) {
-                    cells.extend(take(nx).map(|x| d.index([x, y, z])));
-                }
-            }
-        }
-        Cut::Plane { normal, index } => {
-            let (u, v) = match normal {
-                0 => (1, 2),
-                1 => (0, 2),
-                _ => (0, 1),
-            };
-            let sides = d.sides();
-            width = sides[u].div_ceil(k);
-            height = sides[v].div_ceil(k);
-            for b in take(sides[v]) {
-                for a in take(sides[u]) {
-                    let mut c = [0; 3];
-                    c[normal] = index;
-                    c[u] = a;
-                    c[v] = b;
-                    cells.push(d.index(c));
+    }
+
+    /// The lattice layer (index along the vertical axis) of grid row `r`.
+    fn row_layer(&self, d: Dims, r: usize) -> usize {
+        let k = self.step;
+        match self.cut {
+            Cut::Whole2d => r * k,
+            Cut::Volume => (r / d.ny().div_ceil(k)) * k,
+            Cut::Plane { normal, index } => {
+                if normal == d.vertical_axis() {
+                    index
+                } else {
+                    r * k
                 }
             }
         }
     }
-    Grid {
-        width,
-        height,
-        mass: cells.iter().map(|&i| lattice.mass()[i]).collect(),
-        obstacle: cells.iter().map(|&i| obstacle_code(lattice.owner()[i])).collect(),
+
+    /// The linear indices of grid row `r`'s cells, left to right.
+    fn row_cells(&self, d: Dims, r: usize) -> impl Iterator<Item = usize> + '_ {
+        let k = self.step;
+        let [nx, ny, _] = d.sides();
+        let (u, fixed) = match self.cut {
+            Cut::Whole2d => (0, [0, r * k, 0]),
+            Cut::Volume => {
+                let rows_per_z = ny.div_ceil(k);
+                (0, [0, (r % rows_per_z) * k, (r / rows_per_z) * k])
+            }
+            Cut::Plane { normal, index } => {
+                let (u, v) = plane_axes(normal);
+                let mut c = [0; 3];
+                c[normal] = index;
+                c[v] = r * k;
+                (u, c)
+            }
+        };
+        let side = if u == 0 { nx } else { d.sides()[u] };
+        (0..side).step_by(k).map(move |a| {
+            let mut c = fixed;
+            c[u] = a;
+            d.index(c)
+        })
     }
+}
+
+fn plane_axes(normal: usize) -> (usize, usize) {
+    match normal {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    }
+}
+
+/// Cuts the grid a view shows out of a published state.
+pub fn grid(cells: &Frozen, view: &View) -> Grid {
+    let d = cells.dims();
+    let (width, height) = view.shape(d);
+    let mut g =
+        Grid { width, height, mass: Vec::with_capacity(width * height), obstacle: Vec::with_capacity(width * height) };
+    for r in 0..height {
+        for i in view.row_cells(d, r) {
+            g.mass.push(cells.mass_at(i));
+            g.obstacle.push(obstacle_code(cells.owner_at(i)));
+        }
+    }
+    g
 }
 
 fn tile(grid: &Grid, t: usize, tile_rows: usize) -> pb::Tile {
@@ -177,22 +211,49 @@ impl FrameEncoder {
     /// tiles that differ from the grid last sent. `None` when nothing
     /// changed (no frame is due).
     pub fn frame(&mut self, p: &Published) -> Option<Vec<pb::Frame>> {
-        let g = grid(&p.lattice, &self.view);
         let rows = self.view.tile_rows;
-        let tiles = g.height.div_ceil(rows);
         let keyframe = self.last.is_none();
-        let changed: Vec<usize> = match &self.last {
-            None => (0..tiles).collect(),
-            Some(prev) => (0..tiles)
-                .filter(|&t| {
-                    let cells = t * rows * g.width..((t + 1) * rows).min(g.height) * g.width;
-                    prev.mass[cells.clone()] != g.mass[cells.clone()]
-                        || prev.obstacle[cells.clone()] != g.obstacle[cells]
-                })
-                .collect(),
+        let (g, changed) = match (self.last.take(), self.last_seq) {
+            (Some(mut g), Some(seen)) => {
+                // Only the rows in bands changed since the frame last sent
+                // are read again, and only they are compared.
+                let d = p.lattice.dims();
+                let mut changed = Vec::new();
+                let mut row = vec![(0u32, 0u8); g.width];
+                for r in 0..g.height {
+                    if p.lattice.layer_changed_at(self.view.row_layer(d, r)) <= seen {
+                        continue;
+                    }
+                    for (slot, i) in row.iter_mut().zip(self.view.row_cells(d, r)) {
+                        *slot = (p.lattice.mass_at(i), obstacle_code(p.lattice.owner_at(i)));
+                    }
+                    let cells = r * g.width..(r + 1) * g.width;
+                    let differs = g.mass[cells.clone()]
+                        .iter()
+                        .zip(&g.obstacle[cells.clone()])
+                        .ne(row.iter().map(|(m, o)| (m, o)));
+                    if differs {
+                        for ((m, o), (nm, no)) in g.mass[cells.clone()].iter_mut().zip(&mut g.obstacle[cells]).zip(&row)
+                        {
+                            *m = *nm;
+                            *o = *no;
+                        }
+                        if changed.last() != Some(&(r / rows)) {
+                            changed.push(r / rows);
+                        }
+                    }
+                }
+                (g, changed)
+            }
+            _ => {
+                let g = grid(&p.lattice, &self.view);
+                let tiles = g.height.div_ceil(rows);
+                (g, (0..tiles).collect())
+            }
         };
         let skipped = self.last_seq.map_or(0, |s| p.seq.saturating_sub(s + 1));
         if !keyframe && changed.is_empty() && self.last_seq == Some(p.seq) {
+            self.last = Some(g);
             return None;
         }
         self.last_seq = Some(p.seq);

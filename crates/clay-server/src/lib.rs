@@ -23,6 +23,7 @@ pub mod error;
 pub mod frames;
 pub mod jetstream;
 pub mod ownership;
+pub mod published;
 pub mod server;
 pub mod service;
 pub mod session;

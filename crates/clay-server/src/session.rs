@@ -40,6 +40,7 @@ use tokio::sync::{mpsc, oneshot, watch};
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::error::ServiceError;
+use crate::published::Frozen;
 use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSnapshot};
 
 /// Where a session is in SPEC §8's cycle.
@@ -98,7 +99,9 @@ pub struct Published {
     pub step: u64,
     pub state: RunState,
     pub total_mass: u64,
-    pub lattice: Arc<Lattice>,
+    /// The cells, band by band shared with the publication before where
+    /// they did not change.
+    pub lattice: Frozen,
     pub tools: Vec<ToolPos>,
     pub published_us: u64,
 }
@@ -400,7 +403,7 @@ impl Session {
             step: engine.step_index(),
             state: run.state,
             total_mass,
-            lattice: Arc::new(engine.lattice().clone()),
+            lattice: Frozen::capture(engine.lattice(), 0),
             tools: status.tools.clone(),
             published_us: now_us(),
         });
@@ -447,6 +450,9 @@ impl Session {
                     landed,
                     redo,
                     committing: VecDeque::new(),
+                    published_step: None,
+                    rewound: true,
+                    changed_since_publish: true,
                 };
                 let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
                 let failure = match outcome {
@@ -508,7 +514,7 @@ impl Session {
             step: 0,
             state: RunState::Stable,
             total_mass: 0,
-            lattice: Arc::new(lattice),
+            lattice: Frozen::capture(&lattice, 0),
             tools: Vec::new(),
             published_us: now_us(),
         }));
@@ -833,6 +839,12 @@ struct Actor {
     redo: Vec<LogEntry>,
     /// Batches applied, their commits in flight, oldest first.
     committing: VecDeque<Committing>,
+    /// The step of the last publication (its bands' changes are counted
+    /// from there), and whether the session went back in time since.
+    published_step: Option<u64>,
+    rewound: bool,
+    /// An operation was applied since the last publication.
+    changed_since_publish: bool,
 }
 
 enum Wake {
@@ -1071,6 +1083,8 @@ impl Actor {
         }
         let step = undone[0].step;
         self.engine.roll_back(keep, step).map_err(|e| format!("cannot undo: {e}"))?;
+        self.rewound = true;
+        self.changed_since_publish = true;
         self.run = run_of(undone[0].landed, self.config.run_cap);
         undone.append(&mut self.redo);
         self.redo = undone;
@@ -1106,12 +1120,15 @@ impl Actor {
             // The session ran on after the undo: back to where it left it.
             let len = self.engine.history().len();
             self.engine.roll_back(len, start).map_err(|e| format!("cannot redo: {e}"))?;
+            self.rewound = true;
+            self.changed_since_publish = true;
         }
         let again: Vec<LogEntry> = self.redo.drain(..j).collect();
         for e in again {
             let gap = e.step.checked_sub(self.engine.step_index()).ok_or("an undone operation goes back in time")?;
             self.engine.run(gap).map_err(|e| format!("the engine failed: {e}"))?;
             self.engine.apply(e.op).map_err(|err| format!("redoing operation {}: {err}", e.seq))?;
+            self.changed_since_publish = true;
             self.landed.push_back((e.seq, e.landed));
             self.seq = e.seq;
         }
@@ -1316,6 +1333,8 @@ impl Actor {
         let later: Vec<Committing> = self.committing.drain(..).collect();
         let b = &c.before;
         self.engine.roll_back(b.history_len, b.step).map_err(|e| format!("cannot take back a batch: {e}"))?;
+        self.rewound = true;
+        self.changed_since_publish = true;
         self.run = b.run;
         self.seq = b.seq;
         self.total_mass = b.total_mass;
@@ -1339,6 +1358,7 @@ impl Actor {
         }
         match self.engine.apply(op) {
             Ok(outcome) => {
+                self.changed_since_publish = true;
                 match outcome {
                     OpOutcome::Deposited { added } => self.total_mass += added,
                     OpOutcome::Carved { removed } => self.total_mass -= removed,
@@ -1407,15 +1427,42 @@ impl Actor {
     }
 
     fn publish(&mut self) {
+        let version = self.shared.acked.load(Ordering::Acquire);
+        let step = self.engine.step_index();
+        let unchanged = {
+            let last = self.frames.borrow();
+            last.version == version && last.step == step && !self.changed_since_publish && last.seq > 0
+        };
+        if unchanged {
+            // Nothing to show that the last one does not (several viewers
+            // asking after the same ack): its subscribers are told again.
+            self.frames.send_modify(|_| {});
+            return;
+        }
         self.publications += 1;
         self.last_publish = Some(Instant::now());
+        // Copy on write: only the bands of layers that changed since the
+        // last publication are copied; a session that went back in time
+        // (undo, a taken-back batch) is captured whole.
+        let lattice = {
+            let last = self.frames.borrow();
+            match self.published_step {
+                Some(since) if since <= step && !self.rewound => {
+                    last.lattice.update(self.engine.lattice(), &self.engine.changed_since(since), self.publications)
+                }
+                _ => Frozen::capture(self.engine.lattice(), self.publications),
+            }
+        };
+        self.published_step = Some(step);
+        self.rewound = false;
+        self.changed_since_publish = false;
         let _ = self.frames.send(Arc::new(Published {
             seq: self.publications,
-            version: self.shared.acked.load(Ordering::Acquire),
-            step: self.engine.step_index(),
+            version,
+            step,
             state: self.run.state,
             total_mass: self.total_mass,
-            lattice: Arc::new(self.engine.lattice().clone()),
+            lattice,
             tools: tool_positions(self.engine.scene()),
             published_us: now_us(),
         }));
