@@ -252,8 +252,11 @@ impl Pool {
         let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
         let (report_tx, reports) = unbounded();
-        let mut workers = Vec::with_capacity(p);
-        for w in 0..p {
+        // A one-worker run happens on the calling thread: a pool of one
+        // starts no thread at all.
+        let spawned = if p > 1 { p } else { 0 };
+        let mut workers = Vec::with_capacity(spawned);
+        for w in 0..spawned {
             let (jobs, job_rx) = unbounded::<Job>();
             let ports = Ports {
                 from_below: up[w].1.clone(),
@@ -356,7 +359,7 @@ impl Pool {
         }
         let layers = lattice.dims().layers();
         if let Some(split) = &split
-            && (split.layers() != layers || split.workers() > self.workers.len())
+            && (split.layers() != layers || split.workers() > self.config.threads)
         {
             return Err(EngineError::param(
                 "split",

@@ -50,7 +50,7 @@ pub(crate) const WINDOW_NS: u64 = 10_000_000;
 /// workers, about 10–40 µs), short against a window.
 pub(crate) const TARGET_CHUNK_NS: u64 = 4_000_000;
 /// Steps of a chunk at a width whose speed is not known yet.
-pub(crate) const FIRST_CHUNK_STEPS: u64 = 16;
+pub(crate) const FIRST_CHUNK_STEPS: u64 = 4;
 const MAX_CHUNK_STEPS: u64 = 1 << 20;
 /// The share of a core the running workers need before more are tried.
 pub const GROW_SHARE: f64 = 0.85;
@@ -451,7 +451,7 @@ mod tests {
     fn chunks_aim_at_a_few_milliseconds() {
         let mut p = WidthPolicy::new(2);
         assert_eq!(p.chunk_steps(1000), FIRST_CHUNK_STEPS);
-        assert_eq!(p.chunk_steps(20), 20, "a short rest is not cut");
+        assert_eq!(p.chunk_steps(5), 5, "a short rest is not cut");
         p.record(Sample { workers: 2, cap: 2, steps: 100, wall_ns: 1_000_000, ..Sample::default() }, 0);
         assert_eq!(p.chunk_steps(1_000_000), 400);
         assert_eq!(p.chunk_steps(500), 500);
