@@ -215,7 +215,11 @@ impl Clayd {
         use tokio::io::{AsyncBufReadExt, BufReader};
         let mut child = cmd
             .args(["--addr", "127.0.0.1:0"])
-            .args(if args.contains(&"--data-dir") || args.contains(&"--store") { &[][..] } else { &["--ephemeral"][..] })
+            .args(if args.contains(&"--data-dir") || args.contains(&"--store") {
+                &[][..]
+            } else {
+                &["--ephemeral"][..]
+            })
             .args(args)
             .env("CLAYD_LOG", "info")
             .env("NO_COLOR", "1")

@@ -13,8 +13,8 @@ use tokio_stream::wrappers::TcpListenerStream;
 use crate::error::oversize_as_resource_exhausted;
 use crate::jetstream::JetStreamStore;
 use crate::ownership::Replicas;
-use crate::store::Store;
 use crate::service::{ClayService, Limits, ServiceOptions};
+use crate::store::Store;
 
 #[derive(Clone, Debug)]
 pub struct ServerConfig {
