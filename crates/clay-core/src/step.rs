@@ -19,6 +19,22 @@ const SEGMENT_BLOCKS: usize = 16;
 /// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
+/// The largest of `cells` (0 if empty): sixteen running maxima over whole
+/// chunks, which compile to two vector maxima per chunk and one reduction
+/// at the end, instead of a reduction per call of a generic fold.
+#[inline(always)]
+fn peak(cells: &[u32]) -> u32 {
+    let mut acc = [0u32; 16];
+    let mut chunks = cells.chunks_exact(16);
+    for chunk in &mut chunks {
+        for (a, &c) in acc.iter_mut().zip(chunk) {
+            *a = (*a).max(c);
+        }
+    }
+    let tail = chunks.remainder().iter().fold(0, |a, &b| a.max(b));
+    acc.iter().fold(tail, |a, &b| a.max(b))
+}
+
 /// Whether a layer index starts a block of the step with offset `o`
 /// (the lattice ends count as boundaries).
 #[inline]
@@ -145,6 +161,15 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         let nx = self.nx;
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
         let nblocks = (nx + self.o).div_ceil(2);
+        // A line with no donor (most of a settling lattice) costs one scan
+        // of its rows, long enough to run at the vector units' speed.
+        let mut line_peak = 0u32;
+        for r in rows.iter().take(NR) {
+            line_peak = line_peak.max(peak(&self.mass[*r..*r + nx]));
+        }
+        if line_peak <= t {
+            return;
+        }
         let mut k0 = 0;
         while k0 < nblocks {
             // On odd steps block 0 is a clipped one-cell-wide block: alone in
@@ -154,11 +179,11 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             let k1 = if k0 == 0 && self.o == 1 { 1 } else { (k0 + SEGMENT_BLOCKS).min(nblocks) };
             let xa = (2 * k0).saturating_sub(self.o);
             let xb = (2 * k1 - self.o).min(nx);
-            let mut peak = 0u32;
+            let mut seg_peak = 0u32;
             for r in rows.iter().take(NR) {
-                peak = peak.max(self.mass[r + xa..r + xb].iter().fold(0, |a, &b| a.max(b)));
+                seg_peak = seg_peak.max(peak(&self.mass[r + xa..r + xb]));
             }
-            if peak > t {
+            if seg_peak > t {
                 // One vectorised check of the segment's owners lets every
                 // interior block of a wall-free segment skip its own.
                 let mut walls = 0u8;
