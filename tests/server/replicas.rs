@@ -517,8 +517,12 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
     let second = drive(&router, &mut at, &s, cmds[8..14].to_vec(), &acks, true).await;
     assert_eq!(at, b.addr, "B took the session over");
     signal(&a, "-CONT");
-    // A knows its lease is past and does not serve its copy: it names B.
+    // A stops its stale copy on its own (its sweep, every half lease).
+    tokio::time::sleep(Duration::from_millis(1200)).await;
     let mut direct = router.client(&a.addr);
+    let listed = direct.list_sessions(authed(pb::ListSessionsRequest {}, &s.owner_token)).await.unwrap().into_inner();
+    assert!(listed.sessions.iter().all(|i| i.session_id != s.session_id), "A dropped its copy");
+    // A knows its lease is past and does not serve its copy: it names B.
     let e = direct
         .apply_strokes(authed(
             pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmds[14].clone()] },

@@ -219,6 +219,11 @@ impl Leases {
         }
     }
 
+    /// Forgets the lease of `id` without touching the bucket (it is lost).
+    pub fn forget(&self, id: &str) {
+        self.held.lock().remove(id);
+    }
+
     /// The sessions whose leases this replica holds or held.
     pub fn ids(&self) -> Vec<String> {
         self.held.lock().keys().cloned().collect()
@@ -298,6 +303,39 @@ impl Replicas {
             takeovers.remove(id);
         }
         taken
+    }
+}
+
+impl Replicas {
+    /// Stops the local copies of sessions whose leases this replica lost
+    /// (taken over elsewhere, or not renewable): they are not served
+    /// anyway, and their threads and admission go. The server calls this
+    /// every half lease; a later call for such a session reloads it or
+    /// names its holder.
+    pub fn sweep(&self, registry: &impl Registry) {
+        let leases = self.store.leases();
+        for id in leases.ids() {
+            if leases.holds(&id) {
+                continue;
+            }
+            let one = self.takeovers.lock().entry(id.clone()).or_default().clone();
+            {
+                let _one = one.lock();
+                if leases.holds(&id) {
+                    continue;
+                }
+                if let Some(s) = registry.forget(&id) {
+                    tracing::info!(session = %id, "lease lost: the local copy stops");
+                    s.end(Life::ShuttingDown);
+                    s.join();
+                }
+                leases.forget(&id);
+            }
+            let mut takeovers = self.takeovers.lock();
+            if Arc::strong_count(&one) == 2 {
+                takeovers.remove(&id);
+            }
+        }
     }
 }
 

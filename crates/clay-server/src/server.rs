@@ -169,6 +169,18 @@ pub async fn serve(
     if recovered > 0 {
         tracing::info!(recovered, "sessions back from the store");
     }
+    // Sessions whose leases were lost stop here, whether or not a call
+    // comes for them.
+    let sweeper = replicas.clone().map(|r| {
+        let (service, every) = (service.clone(), r.store().leases().ttl() / 2);
+        tokio::spawn(async move {
+            loop {
+                tokio::time::sleep(every).await;
+                let (r, service) = (r.clone(), service.clone());
+                let _ = tokio::task::spawn_blocking(move || r.sweep(&service)).await;
+            }
+        })
+    });
     let clay = ClayServer::new(service.clone())
         .max_decoding_message_size(config.max_message_bytes)
         .max_encoding_message_size(config.max_message_bytes);
@@ -208,6 +220,9 @@ pub async fn serve(
     tokio::select! {
         r = server => r?,
         _ = forced_rx => tracing::warn!("drain timeout reached; closing remaining streams"),
+    }
+    if let Some(s) = sweeper {
+        s.abort();
     }
     tokio::task::spawn_blocking(move || {
         service.stop_all();
