@@ -1,7 +1,16 @@
 //! `clay bench`: the thread-scaling table. Each workload runs on the token
 //! engine and on the barrier-per-step baseline for p = 1..N threads; medians
 //! of repeated runs, speedup and efficiency against p = 1.
+//!
+//! `--workload oversubscribed` (not part of `all`) measures the engine on
+//! cores it does not have to itself: `press2d` at p = 1 and p = 2 while
+//! CPU-bound background threads spin on every core, and several `press2d`
+//! sessions at once at p = 1 and p = 2; p = 2 both with a fixed width and
+//! with the pool's busy-cores policy.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, bail};
@@ -15,9 +24,16 @@ use serde::Serialize;
 
 #[derive(Args)]
 pub struct BenchArgs {
-    /// dense-2048, dense-256, spot, press2d, dense-3d, or all.
+    /// dense-2048, dense-256, spot, press2d, dense-3d, all (those five), or
+    /// oversubscribed.
     #[arg(long, default_value = "all")]
     workload: String,
+    /// oversubscribed: CPU-bound background threads (default: one per core).
+    #[arg(long)]
+    background: Option<usize>,
+    /// oversubscribed: sessions run at once (default 8).
+    #[arg(long, default_value_t = 8)]
+    sessions: usize,
     /// Thread counts, e.g. `1,2,4` (default: 1 up to the cores there are).
     #[arg(long, value_delimiter = ',')]
     threads: Vec<usize>,
@@ -134,7 +150,7 @@ fn median(mut v: Vec<Duration>) -> Duration {
 
 /// Times one workload at one thread count: (steps, cells, token time, barrier time).
 fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u64, u64, Duration, Duration)> {
-    let mut pool = Pool::new(PoolConfig { threads, jitter: false, fault: None })?;
+    let mut pool = Pool::new(PoolConfig::new(threads))?;
     if let Some(c) = case(w, quick) {
         let cells = c.lattice.dims().len() as u64;
         let mut token = Vec::new();
@@ -167,13 +183,19 @@ fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u
 }
 
 pub fn run(a: BenchArgs) -> Result<()> {
+    if a.workload == "oversubscribed" {
+        return oversubscribed(&a);
+    }
     let workloads: Vec<Workload> = if a.workload == "all" {
         Workload::ALL.to_vec()
     } else {
         match Workload::ALL.into_iter().find(|w| w.name() == a.workload) {
             Some(w) => vec![w],
             None => {
-                bail!("unknown workload `{}` (known: dense-2048, dense-256, spot, press2d, dense-3d, all)", a.workload)
+                bail!(
+                    "unknown workload `{}` (known: dense-2048, dense-256, spot, press2d, dense-3d, all, oversubscribed)",
+                    a.workload
+                )
             }
         }
     };
@@ -245,5 +267,254 @@ pub fn run(a: BenchArgs) -> Result<()> {
         }
         println!();
     }
+    Ok(())
+}
+
+/// CPU-bound threads that spin until dropped.
+struct Background {
+    stop: Arc<AtomicBool>,
+    threads: Vec<JoinHandle<()>>,
+}
+
+impl Background {
+    fn start(n: usize) -> Result<Background> {
+        let stop = Arc::new(AtomicBool::new(false));
+        let mut threads = Vec::with_capacity(n);
+        for i in 0..n {
+            let stop = stop.clone();
+            threads.push(std::thread::Builder::new().name(format!("clay-bench-load-{i}")).spawn(move || {
+                let mut x = i as u64;
+                while !stop.load(Ordering::Relaxed) {
+                    for _ in 0..1000 {
+                        x = std::hint::black_box(x.wrapping_mul(6364136223846793005).wrapping_add(1));
+                    }
+                }
+            })?);
+        }
+        Ok(Background { stop, threads })
+    }
+}
+
+impl Drop for Background {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        for t in self.threads.drain(..) {
+            let _ = t.join();
+        }
+    }
+}
+
+/// One configuration of the oversubscribed workload.
+#[derive(Clone, Copy, PartialEq, Eq)]
+struct Width {
+    threads: usize,
+    adapt: bool,
+}
+
+impl Width {
+    const ALL: [Width; 3] =
+        [Width { threads: 1, adapt: true }, Width { threads: 2, adapt: false }, Width { threads: 2, adapt: true }];
+    fn name(self) -> &'static str {
+        match (self.threads, self.adapt) {
+            (1, _) => "p=1",
+            (_, false) => "p=2 fixed width",
+            _ => "p=2 busy-cores policy",
+        }
+    }
+    fn pool(self) -> Result<Pool> {
+        Ok(Pool::new(PoolConfig { adapt: self.adapt, ..PoolConfig::new(self.threads) })?)
+    }
+}
+
+#[derive(Serialize)]
+struct OverRow {
+    figure: &'static str,
+    config: &'static str,
+    threads: usize,
+    adapt: bool,
+    /// Median wall time of one experiment (figure 1) or of all sessions' experiments (figure 2).
+    seconds: f64,
+    /// Steps per second, summed over sessions.
+    steps_per_s: f64,
+    /// Against p = 1: time ratio (figure 1) or throughput ratio (figure 2).
+    against_p1: f64,
+    /// Workers the pools ran on at the end (median over pools and repeats).
+    workers_after: usize,
+    /// Over all pools and repeats: times a pool shrank, tried more workers.
+    shrinks: u64,
+    trials: u64,
+}
+
+/// What the runs of one configuration measured.
+#[derive(Clone, Default)]
+struct Tally {
+    walls: Vec<Duration>,
+    widths: Vec<usize>,
+    steps: u64,
+    shrinks: u64,
+    trials: u64,
+}
+
+impl Tally {
+    fn add(&mut self, steps: u64, wall: Duration, pools: &[PoolEnd]) {
+        self.walls.push(wall);
+        self.steps = steps;
+        for &(w, (shrinks, trials, _)) in pools {
+            self.widths.push(w);
+            self.shrinks += shrinks;
+            self.trials += trials;
+        }
+    }
+}
+
+/// Per pool: workers at the end, and (shrinks, trials, kept).
+type PoolEnd = (usize, (u64, u64, u64));
+
+/// One `press2d` on a fresh pool: (steps, wall, how the pool ended).
+fn press2d_once(cfg: &ScenarioConfig, w: Width) -> Result<(u64, Duration, PoolEnd)> {
+    let mut pool = w.pool()?;
+    let r = run_scenario(cfg, &mut pool, |_, _| {})?;
+    Ok((r.total_steps, r.wall, (pool.effective_workers(), pool.width_changes())))
+}
+
+/// `sessions` threads, each one `press2d` on its own pool, started together:
+/// (steps of all, wall until the last ended, how each pool ended).
+fn sessions_once(cfg: &ScenarioConfig, w: Width, sessions: usize) -> Result<(u64, Duration, Vec<PoolEnd>)> {
+    let go = Arc::new(std::sync::Barrier::new(sessions + 1));
+    let handles: Vec<_> = (0..sessions)
+        .map(|_| {
+            let (cfg, go) = (*cfg, go.clone());
+            std::thread::spawn(move || -> Result<(u64, PoolEnd)> {
+                let mut pool = w.pool()?;
+                go.wait();
+                let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
+                Ok((r.total_steps, (pool.effective_workers(), pool.width_changes())))
+            })
+        })
+        .collect();
+    go.wait();
+    let t0 = Instant::now();
+    let (mut steps, mut widths) = (0, Vec::new());
+    for h in handles {
+        let (s, wa) = h.join().map_err(|_| anyhow::anyhow!("a session thread panicked"))??;
+        steps += s;
+        widths.push(wa);
+    }
+    Ok((steps, t0.elapsed(), widths))
+}
+
+fn median_usize(mut v: Vec<usize>) -> usize {
+    v.sort();
+    v[v.len() / 2]
+}
+
+fn oversubscribed(a: &BenchArgs) -> Result<()> {
+    if a.repeat == 0 {
+        bail!("invalid parameter `repeat`: must be at least 1");
+    }
+    if a.sessions == 0 {
+        bail!("invalid parameter `sessions`: must be at least 1");
+    }
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    let background = a.background.unwrap_or(cores);
+    let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
+    cfg.size = if a.quick { 128 } else { 256 };
+    let bar = ProgressBar::new((2 * a.repeat * Width::ALL.len()) as u64).with_style(
+        ProgressStyle::with_template("{msg:>32} [{bar:30}] {pos}/{len}, {elapsed}")
+            .expect("static template")
+            .progress_chars("=> "),
+    );
+    // Figure 1: one session among CPU-bound threads. The configurations
+    // take turns, so that a change in the rest of the machine's load falls
+    // on all of them.
+    let mut one = vec![Tally::default(); Width::ALL.len()];
+    {
+        let _load = Background::start(background)?;
+        for _ in 0..a.repeat {
+            for (k, &w) in Width::ALL.iter().enumerate() {
+                bar.set_message(format!("{background} busy threads, {}", w.name()));
+                let (steps, wall, end) = press2d_once(&cfg, w)?;
+                one[k].add(steps, wall, &[end]);
+                bar.inc(1);
+            }
+        }
+    }
+    // Figure 2: many sessions at once, nothing else.
+    let mut many = vec![Tally::default(); Width::ALL.len()];
+    for _ in 0..a.repeat {
+        for (k, &w) in Width::ALL.iter().enumerate() {
+            bar.set_message(format!("{} sessions, {}", a.sessions, w.name()));
+            let (steps, wall, ends) = sessions_once(&cfg, w, a.sessions)?;
+            many[k].add(steps, wall, &ends);
+            bar.inc(1);
+        }
+    }
+    bar.finish_and_clear();
+
+    let mut rows = Vec::new();
+    for (figure, tallies) in [("busy-threads", &one), ("sessions", &many)] {
+        let p1 = median(tallies[0].walls.clone()).as_secs_f64();
+        for (t, &w) in tallies.iter().zip(&Width::ALL) {
+            let secs = median(t.walls.clone()).as_secs_f64();
+            rows.push(OverRow {
+                figure,
+                config: w.name(),
+                threads: w.threads,
+                adapt: w.adapt,
+                seconds: secs,
+                steps_per_s: t.steps as f64 / secs,
+                // Figure 1 compares times (lower is better), figure 2 throughput.
+                against_p1: if figure == "sessions" { p1 / secs } else { secs / p1 },
+                workers_after: median_usize(t.widths.clone()),
+                shrinks: t.shrinks,
+                trials: t.trials,
+            });
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+        return Ok(());
+    }
+    let n = cfg.size;
+    println!(
+        "oversubscribed 1 — press2d N={n} bingham among {background} CPU-bound threads on {cores} cores, medians of {}",
+        a.repeat
+    );
+    println!(
+        "{:>24} {:>9} {:>11} {:>8} {:>13} {:>7} {:>6}",
+        "config", "wall s", "steps/s", "vs p=1", "workers after", "shrinks", "trials"
+    );
+    for r in rows.iter().filter(|r| r.figure == "busy-threads") {
+        println!(
+            "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
+            r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
+        );
+    }
+    let ratio = rows[2].against_p1;
+    println!(
+        "  goal: p=2 at most 1.15x the time of p=1 — {ratio:.2}x, {}",
+        if ratio <= 1.15 { "met" } else { "not met" }
+    );
+    println!();
+    println!(
+        "oversubscribed 2 — {} press2d N={n} bingham sessions at once on {cores} cores, nothing else, medians of {}",
+        a.sessions, a.repeat
+    );
+    println!(
+        "{:>24} {:>9} {:>11} {:>8} {:>13} {:>7} {:>6}",
+        "config", "wall s", "steps/s", "vs p=1", "workers after", "shrinks", "trials"
+    );
+    for r in rows.iter().filter(|r| r.figure == "sessions") {
+        println!(
+            "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
+            r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
+        );
+    }
+    let ratio = rows[5].against_p1;
+    println!(
+        "  goal: {s} x p=2 at least the throughput of {s} x p=1 — {ratio:.2}x, {}",
+        if ratio >= 1.0 { "met" } else { "not met" },
+        s = a.sessions
+    );
     Ok(())
 }
