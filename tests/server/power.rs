@@ -181,7 +181,13 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
                 }
             })
         };
-        std::thread::sleep(std::time::Duration::from_millis(rng.random_range(5..80)));
+        // The cut comes at a random moment after the first append returned
+        // (a busy host can take longer than the random delay to get there).
+        let started = std::time::Instant::now();
+        while *acked.lock() == 0 && started.elapsed() < std::time::Duration::from_secs(30) {
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(rng.random_range(0..60)));
         let harsh = trial % 2 == 1;
         let image = backend.cut(harsh.then_some(&mut rng));
         writer.join().unwrap();

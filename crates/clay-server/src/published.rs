@@ -149,7 +149,8 @@ mod tests {
         b.parts_mut().0[0] += 7;
         let g = f.update(&b, &[], 2);
         assert_eq!(g.mass_at(0), a.mass()[0]);
-        let g = f.update(&b, &[0..1], 2);
+        let first_layer = 0..1;
+        let g = f.update(&b, std::slice::from_ref(&first_layer), 2);
         assert_eq!(g.mass_at(0), b.mass()[0]);
     }
 }
