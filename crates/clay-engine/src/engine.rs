@@ -58,6 +58,11 @@ impl Engine {
     pub fn threads(&self) -> usize {
         self.pool.threads()
     }
+    /// Workers the next run uses: `threads()`, or fewer while the pool's
+    /// busy-cores policy has shrunk it (same bits either way).
+    pub fn effective_threads(&self) -> usize {
+        self.pool.effective_workers()
+    }
     /// Whether the last run to stability ended stable and nothing changed
     /// since: running on would change nothing.
     pub fn is_stable(&self) -> bool {
