@@ -430,3 +430,58 @@ fn max_cells_bounds_the_state_files_read() {
     assert!(step(&["--max-cells", "1000"], Some("100")).status.success());
     assert!(step(&[], None).status.success(), "the default limit is far above 561 cells");
 }
+
+/// `clay remote history|undo|redo|fork` against a real server (in this
+/// process, on 127.0.0.1:0, with a store in a temp dir): what each prints,
+/// and a refused undo as a one-line error.
+#[test]
+fn remote_history_undo_redo_and_fork_work_against_a_server() {
+    let dir = tempfile::tempdir().unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let listener = rt.block_on(tokio::net::TcpListener::bind("127.0.0.1:0")).unwrap();
+    let url = format!("http://{}", listener.local_addr().unwrap());
+    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+    let config = clay_server::ServerConfig { data_dir: Some(dir.path().to_path_buf()), ..Default::default() };
+    let server = rt.spawn(clay_server::serve(listener, config, async {
+        let _ = stopped.await;
+    }));
+    let o = clay(&["remote", "--addr", &url, "create", "--scenario", "press2d", "--size", "32"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let field = |name: &str| out.split_whitespace().find_map(|w| w.strip_prefix(name)).unwrap().to_string();
+    let (s, t, v) = (field("session="), field("owner="), field("viewer="));
+    let remote = |token: &str, args: &[&str]| {
+        let mut all = vec!["remote", "--addr", &url, "--session", &s, "--token", token];
+        all.extend_from_slice(args);
+        clay(&all)
+    };
+    let o = remote(&t, &["press", "--moves", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o).lines().filter(|l| l.contains("refused=false")).count(), 3, "{}", stdout(&o));
+    let o = remote(&v, &["history"]);
+    let lines: Vec<String> = stdout(&o).lines().map(String::from).collect();
+    assert_eq!(lines.len(), 3, "{lines:?}");
+    assert!(lines[0].starts_with("seq=1 step=0 ") && !lines[0].contains("undone"), "{lines:?}");
+    let o = remote(&t, &["undo", "--count", "2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("history=1 undo=1 redo=2"), "{}", stdout(&o));
+    let o = remote(&v, &["history"]);
+    let listed = stdout(&o);
+    let undone: Vec<&str> =
+        listed.lines().filter(|l| l.contains(" undone ")).filter_map(|l| l.split_whitespace().next()).collect();
+    assert_eq!(undone, vec!["seq=2", "seq=3"]);
+    let o = remote(&t, &["redo"]);
+    assert!(stdout(&o).contains("history=2 undo=2 redo=1"), "{}", stdout(&o));
+    let o = remote(&v, &["fork", "--before", "2"]);
+    assert!(o.status.success() && stdout(&o).starts_with("session="), "{}", stderr(&o));
+    // Refused: more than can be undone, and a viewer token.
+    for (token, needle) in [(&t, "count"), (&v, "viewer token")] {
+        let o = remote(token, &["undo", "--count", "9"]);
+        assert!(!o.status.success());
+        let err = stderr(&o);
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(needle), "{err}");
+    }
+    let _ = stop.send(());
+    rt.block_on(server).unwrap().unwrap();
+}
