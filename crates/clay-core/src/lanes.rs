@@ -8,6 +8,10 @@
 //! that places a remainder is scalar. [`group8_3d`] deals the rows and calls
 //! [`kernel`], generic in `C`; [`group8`] (2D) has its own copy of the
 //! arithmetic for every rule but sorted (measured faster, see there).
+//! [`group8_masked`] takes any 8 blocks (clipped, holding walls, or fewer):
+//! a 0/1 member mask per cell takes non-members out of the acceptor and
+//! donor counts, so that only a segment's last lone block and thresholds of
+//! `2^20` and more leave the lanes.
 //!
 //! Exactness. With `T < 2^20` (the caller checks) and a total mass below
 //! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators

@@ -35,6 +35,15 @@ fn peak(cells: &[u32]) -> u32 {
     acc.iter().fold(tail, |a, &b| a.max(b))
 }
 
+/// Whether a row holds a cell above `t`, by chunks of 256 cells (one
+/// reduction per chunk; a dense row stops at its first). Not inlined: kept
+/// out of the walk, whose code measured up to 15 % slower on dense lattices
+/// with the scan inlined.
+#[inline(never)]
+fn has_donor(row: &[u32], t: u32) -> bool {
+    row.chunks(256).any(|ch| peak(ch) > t)
+}
+
 /// Whether a layer index starts a block of the step with offset `o`
 /// (the lattice ends count as boundaries).
 #[inline]
@@ -162,12 +171,9 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
         let nblocks = (nx + self.o).div_ceil(2);
         // A line with no donor (most of a settling lattice) costs one scan
-        // of its rows, long enough to run at the vector units' speed.
-        let mut line_peak = 0u32;
-        for r in rows.iter().take(NR) {
-            line_peak = line_peak.max(peak(&self.mass[*r..*r + nx]));
-        }
-        if line_peak <= t {
+        // of its rows, in chunks long enough to run at the vector units'
+        // speed; a dense line stops at its first chunk with a donor.
+        if !rows.iter().take(NR).any(|&r| has_donor(&self.mass[r..r + nx], t)) {
             return;
         }
         let mut k0 = 0;
