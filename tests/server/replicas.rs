@@ -262,6 +262,9 @@ async fn create_on(router: &Router, at: &mut String) -> pb::CreateSessionRespons
 struct Seen {
     /// Operations sent (each at most once into the history).
     sent: usize,
+    /// Sends again after a failed call by a writer that is not alone (it
+    /// cannot tell whether the operation landed: each may land twice).
+    resent: usize,
     acked: Vec<(u64, pb::ToolCommand)>,
     gaps: Vec<Duration>,
     refusals: u64,
@@ -294,6 +297,9 @@ async fn drive(
                     landed = h;
                     break;
                 }
+            }
+            if failed_since.is_some() && !sole {
+                seen.resent += 1;
             }
             let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmd.clone()] };
             let t0 = Instant::now();
@@ -653,7 +659,9 @@ async fn rolling_restart_under_load_loses_nothing() {
         let mut at = router.live.lock()[0].clone();
         let (entries, step, lattice) = final_state(&router, &mut at, s).await;
         let seen: Vec<&Seen> = by_session[&s.session_id].iter().collect();
-        let sent = seen.iter().map(|s| s.sent).sum();
+        // Two writers a session resend after an unclear failure: what they
+        // resent may be there twice (never what was acknowledged missing).
+        let sent = seen.iter().map(|s| s.sent + s.resent).sum();
         acked += seen.iter().map(|s| s.acked.len()).sum::<usize>();
         check(&entries, step, &lattice, &seen, sent);
     }

@@ -517,15 +517,15 @@ impl Clay for ClayService {
     async fn undo(&self, request: Request<pb::UndoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
-        s.undo(request.get_ref().count).await?;
-        Ok(Response::new(self.info(&s, pb::Role::Owner)))
+        let status = s.undo(request.get_ref().count).await?;
+        Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
 
     async fn redo(&self, request: Request<pb::RedoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
-        s.redo(request.get_ref().count).await?;
-        Ok(Response::new(self.info(&s, pb::Role::Owner)))
+        let status = s.redo(request.get_ref().count).await?;
+        Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
 
     async fn get_session(&self, request: Request<pb::GetSessionRequest>) -> Rpc<pb::SessionInfo> {

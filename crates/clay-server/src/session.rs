@@ -193,8 +193,8 @@ pub struct Submitted(oneshot::Receiver<Result<Vec<OpResult>, ServiceError>>);
 /// What changes a session, in the order it arrives.
 enum OpsMsg {
     Batch { batch: Vec<OpRequest>, reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>> },
-    Undo { count: u64, reply: oneshot::Sender<Result<(), ServiceError>> },
-    Redo { count: u64, reply: oneshot::Sender<Result<(), ServiceError>> },
+    Undo { count: u64, reply: oneshot::Sender<Result<Status, ServiceError>> },
+    Redo { count: u64, reply: oneshot::Sender<Result<Status, ServiceError>> },
 }
 
 /// What the handlers and the actor share.
@@ -592,13 +592,15 @@ impl Session {
         }
     }
 
-    /// Takes back the last `count` operations (SPEC §8 undo).
-    pub async fn undo(&self, count: u64) -> Result<(), ServiceError> {
+    /// Takes back the last `count` operations (SPEC §8 undo); the status
+    /// right after it (a running session moves on at once).
+    pub async fn undo(&self, count: u64) -> Result<Status, ServiceError> {
         self.change(|reply| OpsMsg::Undo { count, reply }).await
     }
 
-    /// Applies again the first `count` undone operations.
-    pub async fn redo(&self, count: u64) -> Result<(), ServiceError> {
+    /// Applies again the first `count` undone operations; the status right
+    /// after it.
+    pub async fn redo(&self, count: u64) -> Result<Status, ServiceError> {
         self.change(|reply| OpsMsg::Redo { count, reply }).await
     }
 
@@ -1028,13 +1030,13 @@ impl Actor {
                 // The store sees the undo mark after every append before it.
                 self.finish_commits(true)?;
                 let r = self.undo(count)?;
-                let _ = reply.send(r);
+                let _ = reply.send(r.map(|()| self.shared.status.lock().clone()));
                 Ok(())
             }
             OpsMsg::Redo { count, reply } => {
                 self.finish_commits(true)?;
                 let r = self.redo_ops(count)?;
-                let _ = reply.send(r);
+                let _ = reply.send(r.map(|()| self.shared.status.lock().clone()));
                 Ok(())
             }
         }
