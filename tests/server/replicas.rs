@@ -659,9 +659,11 @@ async fn rolling_restart_under_load_loses_nothing() {
         let mut at = router.live.lock()[0].clone();
         let (entries, step, lattice) = final_state(&router, &mut at, s).await;
         let seen: Vec<&Seen> = by_session[&s.session_id].iter().collect();
-        // Two writers a session resend after an unclear failure: what they
-        // resent may be there twice (never what was acknowledged missing).
-        let sent = seen.iter().map(|s| s.sent + s.resent).sum();
+        // Two writers a session send again after an unclear failure (a
+        // timeout, UNAVAILABLE, a reset — the router's retries included):
+        // what they sent again may be there twice; what was acknowledged
+        // must all be there. Commands carry no idempotency key yet.
+        let sent = seen.iter().map(|s| s.sent + s.resent + s.refusals as usize).sum();
         acked += seen.iter().map(|s| s.acked.len()).sum::<usize>();
         check(&entries, step, &lattice, &seen, sent);
     }
