@@ -168,6 +168,11 @@ fn plane_axes(normal: usize) -> (usize, usize) {
     }
 }
 
+/// Grid row `r`'s masses and obstacle codes, left to right.
+fn row_values<'a>(cells: &'a Frozen, view: &'a View, r: usize) -> impl Iterator<Item = (u32, u8)> + 'a {
+    view.row_cells(cells.dims(), r).map(|i| (cells.mass_at(i), obstacle_code(cells.owner_at(i))))
+}
+
 /// Cuts the grid a view shows out of a published state.
 pub fn grid(cells: &Frozen, view: &View) -> Grid {
     let d = cells.dims();
@@ -175,9 +180,9 @@ pub fn grid(cells: &Frozen, view: &View) -> Grid {
     let mut g =
         Grid { width, height, mass: Vec::with_capacity(width * height), obstacle: Vec::with_capacity(width * height) };
     for r in 0..height {
-        for i in view.row_cells(d, r) {
-            g.mass.push(cells.mass_at(i));
-            g.obstacle.push(obstacle_code(cells.owner_at(i)));
+        for (m, o) in row_values(cells, view, r) {
+            g.mass.push(m);
+            g.obstacle.push(o);
         }
     }
     g
@@ -224,8 +229,8 @@ impl FrameEncoder {
                     if p.lattice.layer_changed_at(self.view.row_layer(d, r)) <= seen {
                         continue;
                     }
-                    for (slot, i) in row.iter_mut().zip(self.view.row_cells(d, r)) {
-                        *slot = (p.lattice.mass_at(i), obstacle_code(p.lattice.owner_at(i)));
+                    for (slot, v) in row.iter_mut().zip(row_values(&p.lattice, &self.view, r)) {
+                        *slot = v;
                     }
                     let cells = r * g.width..(r + 1) * g.width;
                     let differs = g.mass[cells.clone()]

@@ -299,29 +299,18 @@ fn restore(
     let checkpoint = base.as_ref().map(|_| scene.clone());
     let mut engine = Engine::new(scene, params, pool)?;
     engine.start_at(step)?;
-    let mut run = if seq == 0 {
-        first_steps(&mut engine, config.run_cap)?
-    } else {
-        Run { steps: 0, cap: config.run_cap, quiet: false, state: RunState::Running }
-    };
+    let mut run = if seq == 0 { first_steps(&mut engine, config.run_cap)? } else { Run::fresh(config.run_cap) };
     let (active, undone): (Vec<LogEntry>, Vec<LogEntry>) =
         log.into_iter().partition(|e| undone_from.is_none_or(|u| e.seq < u));
     let mut last = seq;
     for e in active.iter().filter(|e| e.seq > seq) {
-        let gap = e
-            .step
-            .checked_sub(engine.step_index())
-            .ok_or_else(|| internal(format!("entry {} is at step {}, before the state it follows", e.seq, e.step)))?;
-        engine.run(gap)?;
+        run_to(&mut engine, e).map_err(internal)?;
         engine.apply(e.op.clone()).map_err(internal)?;
-        run = Run { steps: 0, cap: config.run_cap, quiet: false, state: RunState::Running };
+        run = Run::fresh(config.run_cap);
         last = e.seq;
     }
     if let Some(first) = undone.first() {
-        let gap = first.step.checked_sub(engine.step_index()).ok_or_else(|| {
-            internal(format!("undone entry {} is at step {}, before the state it follows", first.seq, first.step))
-        })?;
-        engine.run(gap)?;
+        run_to(&mut engine, first).map_err(internal)?;
         run = run_of(first.landed, config.run_cap);
     }
     let (folded, base_scene, base_step) = match base {
@@ -340,6 +329,14 @@ fn restore(
     engine.set_history_limit(config.max_history);
     let landed = active.iter().filter(|e| e.seq > folded).map(|e| (e.seq, e.landed)).collect();
     Ok(Restored { engine, run, seq: last, landed, redo: undone })
+}
+
+/// Runs `engine` exactly to the step logged operation `e` landed at.
+fn run_to(engine: &mut Engine, e: &LogEntry) -> Result<(), String> {
+    let gap = e.step.checked_sub(engine.step_index()).ok_or_else(|| {
+        format!("operation {} is at step {}, before the state it follows (step {})", e.seq, e.step, engine.step_index())
+    })?;
+    engine.run(gap).map_err(|e| format!("the engine failed: {e}"))
 }
 
 /// The run a landed operation found, to go on with.
@@ -747,6 +744,13 @@ struct Run {
     state: RunState,
 }
 
+impl Run {
+    /// The run an applied operation begins.
+    fn fresh(cap: u64) -> Run {
+        Run { steps: 0, cap, quiet: false, state: RunState::Running }
+    }
+}
+
 /// SPEC §8 creation, before the session answers anything: the first two
 /// steps tell whether the initial state is at rest (neither parity moves),
 /// in which case the session rests at step 0 as if no step had run.
@@ -945,7 +949,7 @@ impl Actor {
             }
             Control::History { start_seq, limit, reply } => {
                 let entries = &self.engine.history().entries;
-                let first = self.seq + 1 - entries.len() as u64;
+                let first = self.first_retained();
                 let from = start_seq.max(first);
                 let active = entries.iter().enumerate().map(|(k, e)| (first + k as u64, e.step, &e.op, false));
                 let undone = self.redo.iter().map(|e| (e.seq, e.step, &e.op, true));
@@ -990,7 +994,7 @@ impl Actor {
             return Ok((self.engine.scene().clone(), self.engine.step_index()));
         }
         let history = self.engine.history();
-        let first = self.seq + 1 - history.len() as u64;
+        let first = self.first_retained();
         if self.redo.first().is_some_and(|e| before_seq >= e.seq) {
             return Err(ServiceError::FailedPrecondition(format!(
                 "`before_seq`: operation {before_seq} is undone; redo it, or fork before an operation in effect"
@@ -1045,6 +1049,14 @@ impl Actor {
     /// The first retained operation's seq.
     fn first_retained(&self) -> u64 {
         self.seq + 1 - self.engine.history().len() as u64
+    }
+
+    /// Forgets the runs of operations the history has folded.
+    fn prune_landed(&mut self) {
+        let first = self.first_retained();
+        while self.landed.front().is_some_and(|(s, _)| *s < first) {
+            self.landed.pop_front();
+        }
     }
 
     fn landed_of(&self, seq: u64) -> Result<Landed, String> {
@@ -1127,8 +1139,7 @@ impl Actor {
         }
         let again: Vec<LogEntry> = self.redo.drain(..j).collect();
         for e in again {
-            let gap = e.step.checked_sub(self.engine.step_index()).ok_or("an undone operation goes back in time")?;
-            self.engine.run(gap).map_err(|e| format!("the engine failed: {e}"))?;
+            run_to(&mut self.engine, &e)?;
             self.engine.apply(e.op).map_err(|err| format!("redoing operation {}: {err}", e.seq))?;
             self.changed_since_publish = true;
             self.landed.push_back((e.seq, e.landed));
@@ -1136,17 +1147,12 @@ impl Actor {
         }
         self.run = match self.redo.first() {
             Some(next) => {
-                let gap =
-                    next.step.checked_sub(self.engine.step_index()).ok_or("an undone operation goes back in time")?;
-                self.engine.run(gap).map_err(|e| format!("the engine failed: {e}"))?;
+                run_to(&mut self.engine, next)?;
                 run_of(next.landed, self.config.run_cap)
             }
-            None => Run { steps: 0, cap: self.config.run_cap, quiet: false, state: RunState::Running },
+            None => Run::fresh(self.config.run_cap),
         };
-        let first = self.first_retained();
-        while self.landed.front().is_some_and(|(s, _)| *s < first) {
-            self.landed.pop_front();
-        }
+        self.prune_landed();
         tracing::info!(count = j, step = self.engine.step_index(), "redone");
         self.changed_outside_batch();
         Ok(Ok(()))
@@ -1226,15 +1232,12 @@ impl Actor {
                             p.before.redo = Some(std::mem::take(&mut self.redo));
                         }
                         self.landed.push_back((self.seq, found));
-                        let first = self.first_retained();
-                        while self.landed.front().is_some_and(|(s, _)| *s < first) {
-                            self.landed.pop_front();
-                        }
+                        self.prune_landed();
                         if let Some(op) = logged {
                             p.log.push(LogEntry { seq: self.seq, step, op, landed: found });
                             if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
                                 // Right after the operation, before any step.
-                                p.snapshot = Some((self.seq, step, self.engine.scene().clone(), first));
+                                p.snapshot = Some((self.seq, step, self.engine.scene().clone(), self.first_retained()));
                             }
                         }
                     }
@@ -1366,7 +1369,7 @@ impl Actor {
                     OpOutcome::Carved { removed } => self.total_mass -= removed,
                     _ => {}
                 }
-                self.run = Run { steps: 0, cap: self.config.run_cap, quiet: false, state: RunState::Running };
+                self.run = Run::fresh(self.config.run_cap);
                 Ok(Ok(outcome))
             }
             Err(clay_engine::EngineError::Clay(e)) => Ok(Err(e.to_string())),

@@ -408,37 +408,29 @@ impl RedbStore {
                 .map(|(k, _)| k.value().1);
             let mut dropped = Vec::new();
             if let Some(floor) = floor {
-                for row in refs.range((id, 0)..(id, floor)).map_err(failed)? {
-                    let (k, v) = row.map_err(failed)?;
-                    dropped.push((k.value().1, parse_ref(v.value()).map(|r| r.1)));
-                }
-                for (seq, _) in &dropped {
-                    refs.remove((id, *seq)).map_err(failed)?;
-                }
+                dropped = drop_refs(&mut refs, id, 0..floor)?;
                 let mut log = tx.open_table(LOG).map_err(failed)?;
                 log.retain_in((id, 0)..=(id, floor), |_, _| false).map_err(failed)?;
             }
             dropped
         };
         tx.commit().map_err(failed)?;
-        for (_, name) in dropped {
-            if let Some(name) = name.filter(|n| *n != file) {
-                let _ = std::fs::remove_file(self.snapshots_dir().join(name));
-            }
+        for name in dropped.into_iter().filter(|n| *n != file) {
+            let _ = std::fs::remove_file(self.snapshots_dir().join(name));
         }
         Ok(())
     }
 }
 
-/// The snapshot references of session `id` from seq `from` on, removed in
+/// The snapshot references of session `id` with seqs in `seqs`, removed in
 /// `tx`; returns their files, to delete once `tx` committed.
-fn drop_refs_from(
+fn drop_refs(
     refs: &mut redb::Table<(&'static str, u64), &'static [u8]>,
     id: &str,
-    from: u64,
+    seqs: std::ops::Range<u64>,
 ) -> Result<Vec<String>, StoreError> {
     let mut gone = Vec::new();
-    for row in refs.range((id, from)..=(id, u64::MAX)).map_err(failed)? {
+    for row in refs.range((id, seqs.start)..(id, seqs.end)).map_err(failed)? {
         let (k, v) = row.map_err(failed)?;
         gone.push((k.value().1, parse_ref(v.value()).map(|r| r.1)));
     }
@@ -489,7 +481,7 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
                     // A redo branch left by an undo, now discarded.
                     if undone.remove(id).map_err(failed)?.is_some() {
                         log.retain_in((id, first.seq)..=(id, u64::MAX), |_, _| false).map_err(failed)?;
-                        stale.extend(drop_refs_from(&mut refs, id, first.seq)?);
+                        stale.extend(drop_refs(&mut refs, id, first.seq..u64::MAX)?);
                     }
                     for e in entries {
                         log.insert((id, e.seq), encode_op(e).as_slice()).map_err(failed)?;
@@ -609,7 +601,7 @@ impl Store for RedbStore {
             let mut undone = tx.open_table(UNDONE).map_err(failed)?;
             undone.remove(id).map_err(failed)?;
             let mut refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
-            drop_refs_from(&mut refs, id, 0)?
+            drop_refs(&mut refs, id, 0..u64::MAX)?
         };
         tx.commit().map_err(failed)?;
         for file in files {
