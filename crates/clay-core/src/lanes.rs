@@ -1,30 +1,30 @@
 //! Eight blocks at once, one per SIMD lane: the dense-lattice kernels.
 //!
-//! A group is 8 consecutive full, free blocks of one block line: 16 cells of
-//! each of its rows (2 rows in 2D, 4 in 3D). The cells are dealt into `C`
-//! arrays by local index (`c[l][j]` = cell `l` of block `j`, `C = 4` in 2D,
-//! 8 in 3D), and every step of the rule is a loop over the 8 lanes with no
-//! branch, which the compiler turns into 256-bit vector code. Only the hash
-//! that places a remainder is scalar. [`group8_3d`] deals the rows and calls
-//! [`kernel`], generic in `C`; [`group8`] (2D) has its own copy of the
-//! arithmetic for every rule but sorted (measured faster, see there).
-//! [`group8_masked`] takes any 8 blocks (clipped, holding walls, or fewer):
-//! a 0/1 member mask per cell takes non-members out of the acceptor and
-//! donor counts, so that only a segment's last lone block and thresholds of
-//! `2^20` and more leave the lanes.
+//! A group is 8 consecutive blocks of one block line: 16 cells of each of
+//! its rows (2 rows in 2D, 4 in 3D; row `r = dy + 2·dz`). Each row is dealt
+//! into its blocks' even and odd cells ([`Lanes::deal`]), which gives `C`
+//! vectors by local index (`c[l]` lane `j` = cell `l` of the `j`-th block
+//! in [`DEAL_ORDER`]; `C = 4` in 2D, 8 in 3D), and every step of the rule is
+//! one vector operation on them, written against [`Lanes`] (`crate::simd`):
+//! AVX2 instructions where the build has them, plain arrays elsewhere. Only
+//! the hash that places a remainder is scalar, for the lanes that have one.
+//! [`kernel`] holds the four rules once, generic in the cell count `C` and
+//! the vector type; [`group8`] runs it on full, free blocks read from and
+//! written to the lattice, [`group8_masked`] on any 8 blocks (clipped,
+//! holding walls, or fewer): a member mask per cell takes non-members out of
+//! the acceptor and donor counts, so that only a segment's last lone block
+//! and thresholds of `2^20` and more leave the lanes.
 //!
 //! Exactness. With `T < 2^20` (the caller checks) and a total mass below
 //! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators
 //! `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
 //! quotient is exact whenever `num + A < 2^53` (a non-integer quotient sits
 //! at least `1/A` below the next integer, more than the rounding error
-//! `(q+1)·2^-53`). The same holds for `x / n`. Quotients leave f64 through
-//! `floor_to_u32`, a bit trick with no conversion instruction: AVX2 has none
-//! from f64 to u32, and the plain cast runs lane by lane (this alone took
-//! pro-rata from 248 to 302 M cell-updates/s). Measured: an estimate
-//! through `1/A` with an integer correction is slower here, since AVX2 has
-//! no 64-bit lane multiply; so is an f32 variant for small masses (8 lanes
-//! per division), and so is Arata's `⌊m·a / 2^16⌋` in 32-bit halves.
+//! `(q+1)·2^-53`). The same holds for `x / n`. Measured before these
+//! kernels were explicit: an estimate through `1/A` with an integer
+//! correction was slower, since AVX2 has no 64-bit lane multiply; so was an
+//! f32 variant for small masses, and so were all eight hashes in vector
+//! lanes.
 //!
 //! The sorted rule without a sort: with `ab = T − m` for acceptors (0 for
 //! donors), the greedy fill gives acceptor `l` exactly
@@ -32,434 +32,382 @@
 //! acceptors visited before it (smaller mass, or equal mass and smaller local
 //! index): after visiting a set of acceptors with total absorbance `P`, what
 //! is left of the excess is `max(0, E − P)`. `P_l` is a sum over the other
-//! cells of `ab_k` masked by one comparison, the same in every lane. When
-//! `E > A` that formula fills every acceptor to `T`, and `⌊(E−A)/n⌋` plus the
-//! remainder go on top, as SPEC §2 says; when `E ≤ A`, `E − A` saturates to
-//! 0 and adds nothing. The property tests compare these kernels with the
-//! plain reference.
-
-// Lane loops index several parallel arrays by lane on purpose: that is the
-// shape the vectoriser turns into one instruction per line.
-#![allow(clippy::needless_range_loop)]
+//! cells of `ab_k` masked by one comparison, the same in every lane (one
+//! comparison per pair of cells serves both orders). When `E > A` that
+//! formula fills every acceptor to `T`, and `⌊(E−A)/n⌋` plus the remainder
+//! go on top, as SPEC §2 says; when `E ≤ A`, `E − A` saturates to 0 and adds
+//! nothing. The property tests compare these kernels with the plain
+//! reference, and the tests below compare both vector types with the
+//! per-block `block::redistribute`.
 
 use crate::full_block::{NTH, mod_small};
 use crate::rule::{Params, Rule, block_hash};
+pub(crate) use crate::simd::LANES;
+use crate::simd::{DEAL_ORDER, Lanes, Native};
 
-pub(crate) const LANES: usize = 8;
+/// Cells of one row of a group: two per block.
+const ROW: usize = 2 * LANES;
 
-/// `⌊x⌋` as an integer, for `0 ≤ x < 2^32`, with no conversion
-/// instruction: adding 2^52 to an integer-valued double puts the integer in
-/// the low mantissa bits (exactly, since it is below 2^52), and subtracting
-/// the bits of 2^52 leaves it. AVX2 has no f64 → u32 conversion, so the plain
-/// `as u32` is done lane by lane; this is one add and one integer subtract.
-#[inline(always)]
-fn floor_to_u32(x: f64) -> u32 {
-    const TWO_52: f64 = 4_503_599_627_370_496.0;
-    ((x.floor() + TWO_52).to_bits() - TWO_52.to_bits()) as u32
+/// The remainders a group left to place, one per lane at most: the chosen
+/// acceptor's local index and the amount. They are added after the group's
+/// cells are stored (scalar adds, only for lanes that have one).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Remainders {
+    lanes: u32,
+    cell: [u8; LANES],
+    amount: [u32; LANES],
 }
 
-/// Runs the rule on 8 2D blocks: `row0`, `row1` are 16 cells of the block
-/// line's lower and upper row; block `j`'s key is `key0 + 2j`. Returns
-/// whether any mass changed. Arata, Bingham and pro-rata are written out
-/// here rather than through [`kernel`]: the generic version measured 4–30 %
-/// slower on 2D (docs/BENCHMARKS.md); sorted goes through [`kernel`].
+impl Remainders {
+    /// Calls `add(slot, column, amount)` for each remainder: the cell is in
+    /// row slot `slot` of the group, column `column` of its 16.
+    #[inline(always)]
+    pub(crate) fn for_each(&self, mut add: impl FnMut(usize, usize, u32)) {
+        let mut bits = self.lanes;
+        while bits != 0 {
+            let j = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let l = self.cell[j] as usize;
+            add(l >> 1, 2 * DEAL_ORDER[j] + (l & 1), self.amount[j]);
+        }
+    }
+}
+
+/// Runs the rule on 8 full, free blocks in `mass`: the group's `R` rows
+/// (`R` = 2 in 2D, 4 in 3D, `C = 2R`) are the 16 cells from each of
+/// `starts`, in increasing local-index order; block `j`'s key is
+/// `key0 + 2j`. Returns whether any mass changed.
 #[inline(always)]
-pub(crate) fn group8<const RULE: u8>(
+pub(crate) fn group8<const R: usize, const C: usize, const RULE: u8>(
     p: &Params,
     step: u64,
     key0: u64,
-    row0: &mut [u32; 2 * LANES],
-    row1: &mut [u32; 2 * LANES],
+    mass: &mut [u32],
+    starts: &[usize; R],
 ) -> bool {
-    let t = p.threshold;
-    let mut c = [[0u32; LANES]; 4];
-    for j in 0..LANES {
-        c[0][j] = row0[2 * j];
-        c[1][j] = row0[2 * j + 1];
-        c[2][j] = row1[2 * j];
-        c[3][j] = row1[2 * j + 1];
-    }
-    if RULE == Rule::Sorted as u8 {
-        if !kernel::<4, RULE, false>(p, step, key0, &mut c, &[[0; LANES]; 4]) {
-            return false;
-        }
-        for j in 0..LANES {
-            row0[2 * j] = c[0][j];
-            row0[2 * j + 1] = c[1][j];
-            row1[2 * j] = c[2][j];
-            row1[2 * j + 1] = c[3][j];
-        }
-        return true;
-    }
-    let mut n = [0u32; LANES];
-    let mut mask = [0u32; LANES];
-    for (l, cl) in c.iter().enumerate() {
-        for j in 0..LANES {
-            let acc = (cl[j] <= t) as u32;
-            n[j] += acc;
-            mask[j] |= acc << l;
-        }
-    }
-    let mut active = [0u32; LANES];
-    for j in 0..LANES {
-        active[j] = (n[j] != 0 && n[j] != 4) as u32;
-    }
-    if active.iter().all(|&a| a == 0) {
-        return false;
-    }
-    // Per lane: what each cell keeps (`keep`), what it gains (`gain`), and the
-    // remainder for the chosen acceptor.
-    let mut keep = c;
-    let mut gain = [[0u32; LANES]; 4];
-    let mut rem = [0u32; LANES];
-    let mut moved = [0u32; LANES];
-    if RULE == Rule::Prorata as u8 {
-        let mut excess = [0u32; LANES];
-        let mut absorbance = [0u32; LANES];
-        for l in 0..4 {
-            for j in 0..LANES {
-                let ex = c[l][j].max(t) - t;
-                excess[j] += ex;
-                absorbance[j] += t - c[l][j].min(t);
-                keep[l][j] = c[l][j] - ex;
-            }
-        }
-        let mut equal = [0u32; LANES];
-        for j in 0..LANES {
-            equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
-        }
-        let mut placed = [0u32; LANES];
-        for l in 0..4 {
-            for j in 0..LANES {
-                let ab = t - c[l][j].min(t);
-                // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
-                let x = (excess[j] as f64 * ab as f64) / absorbance[j].max(1) as f64;
-                let q = floor_to_u32(x);
-                let g = if absorbance[j] > 0 { q } else { equal[j] * (c[l][j] <= t) as u32 };
-                gain[l][j] = g;
-                placed[j] += g;
-            }
-        }
-        for j in 0..LANES {
-            rem[j] = excess[j] - placed[j];
-            moved[j] = active[j];
-        }
-    } else {
-        let mut given = [0u32; LANES];
-        for l in 0..4 {
-            for j in 0..LANES {
-                let d = if RULE == Rule::Arata as u8 {
-                    (((c[l][j] as u64 * p.alpha.q16() as u64) >> 16) as u32) * (c[l][j] > t) as u32
-                } else {
-                    c[l][j].max(t) - t
-                };
-                given[j] += d;
-                keep[l][j] = c[l][j] - d;
-            }
-        }
-        let mut share = [0u32; LANES];
-        for j in 0..LANES {
-            share[j] = floor_to_u32(given[j] as f64 / n[j].max(1) as f64);
-            rem[j] = given[j] - share[j] * n[j];
-            moved[j] = active[j] & (given[j] > 0) as u32;
-        }
-        for l in 0..4 {
-            for j in 0..LANES {
-                gain[l][j] = share[j] * (c[l][j] <= t) as u32;
-            }
-        }
-    }
-    let mut any = 0u32;
-    for j in 0..LANES {
-        any |= moved[j];
-    }
-    if any == 0 {
-        return false;
-    }
-    let mut out = c;
-    for l in 0..4 {
-        for j in 0..LANES {
-            let new = keep[l][j] + gain[l][j];
-            out[l][j] = if moved[j] != 0 { new } else { c[l][j] };
-        }
-    }
-    // Only lanes with a remainder need the hash: walk their bits, so the
-    // one unpredictable branch is the loop's exit, once per group.
-    let mut need = 0u32;
-    for j in 0..LANES {
-        need |= ((moved[j] != 0 && rem[j] != 0) as u32) << j;
-    }
-    while need != 0 {
-        let j = need.trailing_zeros() as usize;
-        need &= need - 1;
-        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
-        out[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
-    }
-    for j in 0..LANES {
-        row0[2 * j] = out[0][j];
-        row0[2 * j + 1] = out[1][j];
-        row1[2 * j] = out[2][j];
-        row1[2 * j + 1] = out[3][j];
-    }
-    true
+    group8_on::<Native, R, C, RULE>(p, step, key0, mass, starts)
 }
 
-/// Runs the rule on 8 3D blocks: `rows[r]` holds 16 cells of the block
-/// line's row `r` (`r = dy + 2·dz`); block `j`'s key is `key0 + 2j`.
-/// Returns whether any mass changed.
 #[inline(always)]
-pub(crate) fn group8_3d<const RULE: u8>(p: &Params, step: u64, key0: u64, rows: &mut [[u32; 2 * LANES]; 4]) -> bool {
-    // Deal through u64 pairs: the low and high halves of each pair are a
-    // truncation and a shift, which vectorise, where the stride-2 copy was
-    // assembled element by element (4–8 % on dense 128³; the same in the 2D
-    // group measured no gain).
-    let mut c = [[0u32; LANES]; 8];
-    for (r, row) in rows.iter().enumerate() {
-        let mut pair = [0u64; LANES];
-        for j in 0..LANES {
-            pair[j] = row[2 * j] as u64 | (row[2 * j + 1] as u64) << 32;
-        }
-        for j in 0..LANES {
-            c[2 * r][j] = pair[j] as u32;
-            c[2 * r + 1][j] = (pair[j] >> 32) as u32;
-        }
+fn group8_on<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
+    p: &Params,
+    step: u64,
+    key0: u64,
+    mass: &mut [u32],
+    starts: &[usize; R],
+) -> bool {
+    debug_assert_eq!(C, 2 * R);
+    let mut c = [V::splat(0); C];
+    for (r, &s) in starts.iter().enumerate() {
+        (c[2 * r], c[2 * r + 1]) = V::deal(mass[s..s + ROW].try_into().expect("16 cells"));
     }
-    if !kernel::<8, RULE, false>(p, step, key0, &mut c, &[[0; LANES]; 8]) {
+    let Some(rems) = kernel::<V, C, RULE, false>(p, step, key0, &mut c, &[V::splat(u32::MAX); C]) else {
         return false;
+    };
+    for (r, &s) in starts.iter().enumerate() {
+        V::interleave(c[2 * r], c[2 * r + 1], (&mut mass[s..s + ROW]).try_into().expect("16 cells"));
     }
-    for (r, row) in rows.iter_mut().enumerate() {
-        for j in 0..LANES {
-            row[2 * j] = c[2 * r][j];
-            row[2 * j + 1] = c[2 * r + 1][j];
-        }
-    }
+    rems.for_each(|slot, col, amount| mass[starts[slot] + col] += amount);
     true
 }
 
 /// Runs the rule on up to 8 blocks of any shape: clipped by the lattice's
 /// ends, holding obstacles, or fewer than 8. `rows[s]` holds 16 cells of
 /// the block line's row slot `s` (`S` = 2 slots in 2D, 4 in 3D, `C = 2S`),
-/// `member[s][i]` is 1 where that cell is a member (in the lattice and
-/// free) and 0 elsewhere; a non-member holds mass 0, and the kernel leaves
-/// it 0. A clipped block keeps its present rows in their order (slots
+/// `member[s][i]` is `u32::MAX` where that cell is a member (in the lattice
+/// and free) and 0 elsewhere; a non-member holds mass 0, and the kernel
+/// leaves it 0. A clipped block keeps its present rows in their order (slots
 /// `0..`), so its members keep their order of local index, which is all the
 /// rules use of it. Block `j`'s key is `key0 + 2j` (the caller starts a
-/// group at a block's first column, never outside the lattice). Returns
-/// whether any mass changed.
+/// group at a block's first column, never outside the lattice). Rewrites
+/// `rows` and returns the remainders still to add (only to members) if any
+/// mass changed; `None` leaves `rows` as it was.
 #[inline(always)]
 pub(crate) fn group8_masked<const S: usize, const C: usize, const RULE: u8>(
     p: &Params,
     step: u64,
     key0: u64,
-    rows: &mut [[u32; 2 * LANES]; S],
-    member: &[[u32; 2 * LANES]; S],
-) -> bool {
-    debug_assert_eq!(C, 2 * S);
-    let mut c = [[0u32; LANES]; C];
-    let mut mc = [[0u32; LANES]; C];
-    for s in 0..S {
-        for j in 0..LANES {
-            c[2 * s][j] = rows[s][2 * j];
-            c[2 * s + 1][j] = rows[s][2 * j + 1];
-            mc[2 * s][j] = member[s][2 * j];
-            mc[2 * s + 1][j] = member[s][2 * j + 1];
-        }
-    }
-    if !kernel::<C, RULE, true>(p, step, key0, &mut c, &mc) {
-        return false;
-    }
-    for s in 0..S {
-        for j in 0..LANES {
-            rows[s][2 * j] = c[2 * s][j];
-            rows[s][2 * j + 1] = c[2 * s + 1][j];
-        }
-    }
-    true
+    rows: &mut [[u32; ROW]; S],
+    member: &[[u32; ROW]; S],
+) -> Option<Remainders> {
+    group8_masked_on::<Native, S, C, RULE>(p, step, key0, rows, member)
 }
 
-/// The rule on 8 blocks of `C` cells, dealt by local index: `c[l][j]` is
-/// cell `l` of block `j`, whose key is `key0 + 2j`. With `MASKED`, `member[l][j]` (0 or 1) says which cells are
-/// members (non-members hold 0); without, every cell is, and `member` is not
-/// read. Rewrites `c` and returns true if any mass changed (`c` is untouched
-/// otherwise).
 #[inline(always)]
-fn kernel<const C: usize, const RULE: u8, const MASKED: bool>(
+fn group8_masked_on<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
     p: &Params,
     step: u64,
     key0: u64,
-    c: &mut [[u32; LANES]; C],
-    member: &[[u32; LANES]; C],
-) -> bool {
-    let t = p.threshold;
-    let mut n = [0u32; LANES];
-    let mut donors = [0u32; LANES];
-    let mut mask = [0u32; LANES];
-    // `accf[l][j]`: 1 for an acceptor (a member with m ≤ T).
-    let mut accf = [[0u32; LANES]; C];
-    for (l, cl) in c.iter().enumerate() {
-        for j in 0..LANES {
-            let acc = if MASKED { (cl[j] <= t) as u32 & member[l][j] } else { (cl[j] <= t) as u32 };
-            accf[l][j] = acc;
-            n[j] += acc;
-            donors[j] += (cl[j] > t) as u32;
-            mask[j] |= acc << l;
-        }
+    rows: &mut [[u32; ROW]; S],
+    member: &[[u32; ROW]; S],
+) -> Option<Remainders> {
+    debug_assert_eq!(C, 2 * S);
+    let mut c = [V::splat(0); C];
+    let mut mc = [V::splat(0); C];
+    for s in 0..S {
+        (c[2 * s], c[2 * s + 1]) = V::deal(&rows[s]);
+        (mc[2 * s], mc[2 * s + 1]) = V::deal(&member[s]);
     }
-    let mut active = [0u32; LANES];
-    for j in 0..LANES {
-        active[j] = if MASKED { (n[j] != 0 && donors[j] != 0) as u32 } else { (n[j] != 0 && n[j] != C as u32) as u32 };
+    let rems = kernel::<V, C, RULE, true>(p, step, key0, &mut c, &mc)?;
+    for s in 0..S {
+        V::interleave(c[2 * s], c[2 * s + 1], &mut rows[s]);
     }
-    if active.iter().all(|&a| a == 0) {
-        return false;
+    Some(rems)
+}
+
+/// The rule on 8 blocks of `C` cells, dealt by local index: `c[l]` lane `j`
+/// is cell `l` of block `DEAL_ORDER[j]`, whose key is
+/// `key0 + 2·DEAL_ORDER[j]`. With `MASKED`, `member[l]` (all-ones or 0 per
+/// lane) says which cells are members (non-members hold 0); without, every
+/// cell is, and `member` is not read. Rewrites `c` and returns the
+/// remainders to place if any mass changed (`c` is untouched otherwise).
+#[inline(always)]
+fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
+    p: &Params,
+    step: u64,
+    key0: u64,
+    c: &mut [V; C],
+    member: &[V; C],
+) -> Option<Remainders> {
+    let zero = V::splat(0);
+    let t = V::splat(p.threshold);
+    // `le[l]`: m ≤ T (non-members too: they hold 0); `acc[l]`: an acceptor.
+    let le: [V; C] = std::array::from_fn(|l| c[l].le(t));
+    let acc: [V; C] = std::array::from_fn(|l| if MASKED { le[l] & member[l] } else { le[l] });
+    let (mut no_donor, mut some_acceptor, mut minus_n) = (le[0], acc[0], acc[0]);
+    for l in 1..C {
+        no_donor = no_donor & le[l];
+        some_acceptor = some_acceptor | acc[l];
+        minus_n = minus_n + acc[l];
     }
-    // Per lane: what each cell keeps (`keep`), what it gains (`gain`), and the
-    // remainder for the chosen acceptor.
-    let mut keep = *c;
-    let mut gain = [[0u32; LANES]; C];
-    let mut rem = [0u32; LANES];
-    let mut moved = [0u32; LANES];
-    if RULE == Rule::Prorata as u8 || RULE == Rule::Sorted as u8 {
-        let mut excess = [0u32; LANES];
-        let mut absorbance = [0u32; LANES];
-        let mut ab = [[0u32; LANES]; C];
+    // A lane moves only with a donor and an acceptor.
+    let active = no_donor.and_not(some_acceptor);
+    if active.bits() == 0 {
+        return None;
+    }
+    let n = zero - minus_n;
+    let n_wide = n.max(V::splat(1)).wide();
+    let mut out = [zero; C];
+    let rem;
+    let moved;
+    if RULE == Rule::Arata as u8 || RULE == Rule::Bingham as u8 {
+        let mut given = zero;
         for l in 0..C {
-            for j in 0..LANES {
-                let ex = c[l][j].max(t) - t;
-                ab[l][j] = (t - c[l][j].min(t)) * if MASKED { member[l][j] } else { 1 };
-                excess[j] += ex;
-                absorbance[j] += ab[l][j];
-                keep[l][j] = c[l][j] - ex;
-            }
+            let d =
+                if RULE == Rule::Arata as u8 { le[l].and_not(c[l].mul_q16(p.alpha.q16())) } else { c[l].max(t) - t };
+            given = given + d;
+            out[l] = c[l] - d;
+        }
+        let share = V::floor(V::wide_div(given.wide(), n_wide));
+        rem = given - share.mul_lo(n);
+        for l in 0..C {
+            out[l] = out[l] + (share & acc[l]);
+        }
+        // Arata's donors may give 0 (⌊m·a/2^16⌋ of a small mass).
+        moved = given.eq(zero).and_not(active);
+    } else {
+        // Donors give `m − T` and end at T; acceptors absorb up to `T − m`.
+        let mut excess = zero;
+        let mut absorbance = zero;
+        let mut ab = [zero; C];
+        for l in 0..C {
+            ab[l] = if MASKED { (t - c[l].min(t)) & member[l] } else { t - c[l].min(t) };
+            excess = excess + (c[l].max(t) - t);
+            absorbance = absorbance + ab[l];
+            out[l] = c[l].min(t);
         }
         if RULE == Rule::Prorata as u8 {
-            let mut equal = [0u32; LANES];
-            for j in 0..LANES {
-                equal[j] = floor_to_u32(excess[j] as f64 / n[j].max(1) as f64);
-            }
-            let mut placed = [0u32; LANES];
+            // Exact: E·ab < 2^52, so num + A < 2^53 (module notes). With
+            // A = 0 every ab is 0, so the pro-rata part adds nothing and the
+            // equal share takes over.
+            let excess_wide = excess.wide();
+            let absorbance_wide = absorbance.max(V::splat(1)).wide();
+            let equal = V::floor(V::wide_div(excess_wide, n_wide)) & absorbance.eq(zero);
+            let mut placed = zero;
             for l in 0..C {
-                for j in 0..LANES {
-                    // Exact: E·ab < 2^52, so num + A < 2^53 (see the module notes).
-                    let x = (excess[j] as f64 * ab[l][j] as f64) / absorbance[j].max(1) as f64;
-                    let q = floor_to_u32(x);
-                    let g = if absorbance[j] > 0 { q } else { equal[j] * accf[l][j] };
-                    gain[l][j] = g;
-                    placed[j] += g;
-                }
+                let num = V::wide_mul(excess_wide, ab[l].wide());
+                let g = V::floor(V::wide_div(num, absorbance_wide)) + (equal & acc[l]);
+                placed = placed + g;
+                out[l] = out[l] + g;
             }
-            for j in 0..LANES {
-                rem[j] = excess[j] - placed[j];
-            }
+            rem = excess - placed;
         } else {
             // Greedy fill without a sort (module notes). `ab < 2^20`, so it
-            // compares as i32; masses of equal `ab` are equal masses, except
-            // donors, whose `ab = 0` adds nothing and gains nothing.
-            for l in 0..C {
-                let mut before = [0u32; LANES];
-                for k in 0..C {
-                    if k == l {
-                        continue;
-                    }
-                    for j in 0..LANES {
-                        let (abk, abl) = (ab[k][j] as i32, ab[l][j] as i32);
-                        let first = if k < l { abk >= abl } else { abk > abl };
-                        before[j] += if first { ab[k][j] } else { 0 };
-                    }
-                }
-                for j in 0..LANES {
-                    gain[l][j] = ab[l][j].min(excess[j].max(before[j]) - before[j]);
+            // compares as i32; equal `ab` are equal masses, except donors,
+            // whose `ab = 0` adds nothing and gains nothing. For `k < l`,
+            // `k` comes first unless `ab_l > ab_k`.
+            let mut before = [zero; C];
+            for l in 1..C {
+                for k in 0..l {
+                    let l_first = ab[l].gt_small(ab[k]);
+                    before[l] = before[l] + l_first.and_not(ab[k]);
+                    before[k] = before[k] + (l_first & ab[l]);
                 }
             }
-            let mut share = [0u32; LANES];
-            for j in 0..LANES {
-                let over = excess[j].max(absorbance[j]) - absorbance[j];
-                share[j] = floor_to_u32(over as f64 / n[j].max(1) as f64);
-                rem[j] = over - share[j] * n[j];
-            }
+            let over = excess.max(absorbance) - absorbance;
+            let share = V::floor(V::wide_div(over.wide(), n_wide));
+            rem = over - share.mul_lo(n);
             for l in 0..C {
-                for j in 0..LANES {
-                    gain[l][j] += share[j] * accf[l][j];
-                }
+                let fill = ab[l].min(excess.max(before[l]) - before[l]);
+                out[l] = out[l] + fill + (share & acc[l]);
             }
         }
         moved = active;
-    } else {
-        let a = p.alpha.q16();
-        let mut given = [0u32; LANES];
-        for l in 0..C {
-            for j in 0..LANES {
-                let d = if RULE == Rule::Arata as u8 {
-                    (((c[l][j] as u64 * a as u64) >> 16) as u32) * (c[l][j] > t) as u32
-                } else {
-                    c[l][j].max(t) - t
-                };
-                given[j] += d;
-                keep[l][j] = c[l][j] - d;
-            }
-        }
-        let mut share = [0u32; LANES];
-        for j in 0..LANES {
-            share[j] = floor_to_u32(given[j] as f64 / n[j].max(1) as f64);
-            rem[j] = given[j] - share[j] * n[j];
-            moved[j] = active[j] & (given[j] > 0) as u32;
-        }
-        for l in 0..C {
-            for j in 0..LANES {
-                gain[l][j] = share[j] * accf[l][j];
-            }
-        }
     }
-    let mut any = 0u32;
-    for j in 0..LANES {
-        any |= moved[j];
-    }
-    if any == 0 {
-        return false;
+    if moved.bits() == 0 {
+        return None;
     }
     for l in 0..C {
-        for j in 0..LANES {
-            let new = keep[l][j] + gain[l][j];
-            c[l][j] = if moved[j] != 0 { new } else { c[l][j] };
+        c[l] = V::select(active, out[l], c[l]);
+    }
+    let mut rems = Remainders { lanes: rem.eq(zero).and_not(active).bits(), ..Remainders::default() };
+    if rems.lanes != 0 {
+        // Only lanes with a remainder need the hash: walk their bits.
+        let mut mask = zero;
+        for l in 0..C {
+            mask = mask | (acc[l] & V::splat(1 << l));
+        }
+        let (n, mask) = (n.to_array(), mask.to_array());
+        rems.amount = rem.to_array();
+        let mut bits = rems.lanes;
+        while bits != 0 {
+            let j = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let key = key0 + 2 * DEAL_ORDER[j] as u64;
+            let rank = mod_small(block_hash(p.seed, step, key), n[j]) as usize;
+            rems.cell[j] = NTH[mask[j] as usize][rank];
         }
     }
-    // Only lanes with a remainder need the hash: walk their bits, so the
-    // one unpredictable branch is the loop's exit, once per group.
-    let mut need = 0u32;
-    for j in 0..LANES {
-        need |= ((moved[j] != 0 && rem[j] != 0) as u32) << j;
-    }
-    while need != 0 {
-        let j = need.trailing_zeros() as usize;
-        need &= need - 1;
-        let rank = mod_small(block_hash(p.seed, step, key0 + 2 * j as u64), n[j]) as usize;
-        c[NTH[mask[j] as usize][rank] as usize][j] += rem[j];
-    }
-    true
+    Some(rems)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::floor_to_u32;
+    use super::*;
+    use crate::block::{MAX_MEMBERS, redistribute};
+    use crate::rule::{AlphaQ16, splitmix64};
+    use crate::simd::Portable;
+
+    /// Masses around `t` with a few far above it and some equal ones.
+    fn draw(z: &mut u64, t: u32) -> u32 {
+        *z = splitmix64(*z);
+        match *z % 16 {
+            0 => t,
+            1 => 0,
+            2 => ((*z >> 20) % (1 << 22)) as u32,
+            _ => ((*z >> 20) % (2 * t as u64 + 2)) as u32,
+        }
+    }
+
+    /// Every rule on random groups of `R` full rows of 16 cells, for one
+    /// vector type: each block must get `block::redistribute`'s bits, and
+    /// the return value must say whether any did change.
+    fn full_groups_equal_redistribute<V: Lanes, const R: usize, const C: usize>() {
+        let mut z = 11u64;
+        for case in 0..3000 {
+            let t = [0, 1, 3, 100, 1000, (1 << 20) - 1][case % 6];
+            let rule = Rule::ALL[case / 6 % 4];
+            z = splitmix64(z);
+            let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());
+            let (step, key0) = (z % 7, (z >> 8) % 1000);
+            let mut mass = vec![0u32; R * ROW];
+            mass.iter_mut().for_each(|m| *m = draw(&mut z, t));
+            let before = mass.clone();
+            let starts: [usize; R] = std::array::from_fn(|r| r * ROW);
+            let changed = match rule {
+                Rule::Arata => group8_on::<V, R, C, { Rule::Arata as u8 }>,
+                Rule::Bingham => group8_on::<V, R, C, { Rule::Bingham as u8 }>,
+                Rule::Sorted => group8_on::<V, R, C, { Rule::Sorted as u8 }>,
+                Rule::Prorata => group8_on::<V, R, C, { Rule::Prorata as u8 }>,
+            }(&p, step, key0, &mut mass, &starts);
+            let mut want = before.clone();
+            for b in 0..LANES {
+                let mut m = [0u32; MAX_MEMBERS];
+                for l in 0..C {
+                    m[l] = before[(l >> 1) * ROW + 2 * b + (l & 1)];
+                }
+                redistribute(&p, &mut m, C, || block_hash(p.seed, step, key0 + 2 * b as u64));
+                for l in 0..C {
+                    want[(l >> 1) * ROW + 2 * b + (l & 1)] = m[l];
+                }
+            }
+            assert_eq!(mass, want, "case {case}: {rule} T {t}");
+            assert_eq!(changed, mass != before, "case {case}: {rule} T {t}");
+        }
+    }
+
+    /// The masked group with random members (non-members hold 0), one
+    /// vector type, against `redistribute` on each block's members.
+    fn masked_groups_equal_redistribute<V: Lanes, const S: usize, const C: usize>() {
+        let mut z = 5u64;
+        for case in 0..3000 {
+            let t = [0, 2, 100, (1 << 20) - 1][case % 4];
+            let rule = Rule::ALL[case / 4 % 4];
+            z = splitmix64(z);
+            let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());
+            let (step, key0) = (z % 7, (z >> 8) % 1000);
+            let mut rows = [[0u32; ROW]; S];
+            let mut member = [[0u32; ROW]; S];
+            for s in 0..S {
+                for i in 0..ROW {
+                    z = splitmix64(z);
+                    if z % 5 != 0 {
+                        member[s][i] = u32::MAX;
+                        rows[s][i] = draw(&mut z, t);
+                    }
+                }
+            }
+            let before = rows;
+            let f = match rule {
+                Rule::Arata => group8_masked_on::<V, S, C, { Rule::Arata as u8 }>,
+                Rule::Bingham => group8_masked_on::<V, S, C, { Rule::Bingham as u8 }>,
+                Rule::Sorted => group8_masked_on::<V, S, C, { Rule::Sorted as u8 }>,
+                Rule::Prorata => group8_masked_on::<V, S, C, { Rule::Prorata as u8 }>,
+            };
+            if let Some(rems) = f(&p, step, key0, &mut rows, &member) {
+                rems.for_each(|s, col, amount| rows[s][col] += amount);
+            } else {
+                assert_eq!(rows, before, "case {case}: unchanged when it says so");
+            }
+            for b in 0..LANES {
+                let mut m = [0u32; MAX_MEMBERS];
+                let mut at = [(0, 0); MAX_MEMBERS];
+                let mut count = 0;
+                for l in 0..C {
+                    let (s, col) = (l >> 1, 2 * b + (l & 1));
+                    if member[s][col] != 0 {
+                        (m[count], at[count]) = (before[s][col], (s, col));
+                        count += 1;
+                    }
+                }
+                redistribute(&p, &mut m, count, || block_hash(p.seed, step, key0 + 2 * b as u64));
+                for k in 0..count {
+                    assert_eq!(rows[at[k].0][at[k].1], m[k], "case {case}: {rule} T {t} block {b}");
+                }
+            }
+            for s in 0..S {
+                for i in 0..ROW {
+                    if member[s][i] == 0 {
+                        assert_eq!(rows[s][i], 0, "case {case}: a non-member stays 0");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
-    fn floor_to_u32_is_exact_over_the_whole_range() {
-        for (x, want) in [
-            (0.0, 0),
-            (0.999_999, 0),
-            (1.0, 1),
-            (7.5, 7),
-            (65_535.999, 65_535),
-            (2_147_483_648.0, 2_147_483_648),
-            (4_294_967_294.75, 4_294_967_294),
-            (4_294_967_295.0, u32::MAX),
-        ] {
-            assert_eq!(floor_to_u32(x), want, "{x}");
-        }
-        let mut z = 3u64;
-        for _ in 0..100_000 {
-            z = crate::rule::splitmix64(z);
-            let (num, den) = (z >> 32, (z & 0xFFFF).max(1));
-            assert_eq!(floor_to_u32(num as f64 / den as f64) as u64, num / den);
-        }
+    fn portable_lanes_equal_redistribute() {
+        full_groups_equal_redistribute::<Portable, 2, 4>();
+        full_groups_equal_redistribute::<Portable, 4, 8>();
+        masked_groups_equal_redistribute::<Portable, 2, 4>();
+        masked_groups_equal_redistribute::<Portable, 4, 8>();
+    }
+
+    #[test]
+    fn native_lanes_equal_redistribute() {
+        full_groups_equal_redistribute::<Native, 2, 4>();
+        full_groups_equal_redistribute::<Native, 4, 8>();
+        masked_groups_equal_redistribute::<Native, 2, 4>();
+        masked_groups_equal_redistribute::<Native, 4, 8>();
     }
 }

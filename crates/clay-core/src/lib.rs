@@ -14,6 +14,7 @@
 //! - `block`: the per-block redistribution of any block (SPEC §2).
 //! - `full_block`: the branch-free kernel for blocks wholly inside and free.
 //! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
+//! - `simd`: the lanes' 8×u32 vector type (AVX2, or plain arrays); the crate's only `unsafe`.
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
 //! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
 //! - [`history`]: a session's replayable record (SPEC §4).
@@ -29,6 +30,7 @@ pub mod lattice;
 pub mod npz;
 pub mod rule;
 pub mod scenario;
+mod simd;
 pub mod step;
 pub mod tool;
 

@@ -8,7 +8,7 @@
 
 use crate::block::{MAX_MEMBERS, redistribute};
 use crate::full_block::full_block;
-use crate::lanes::{LANES, group8, group8_3d, group8_masked};
+use crate::lanes::{LANES, group8, group8_masked};
 use crate::lattice::{Dims, FREE, Lattice};
 use crate::rule::{Params, Rule, block_hash};
 
@@ -248,31 +248,18 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// Eight full, free 2D blocks from `x`, one per SIMD lane.
     #[inline(always)]
     fn group(&mut self, rows: &[usize; 4], x: usize) {
-        let span = 2 * LANES;
-        let mut row0: [u32; 2 * LANES] = self.mass[rows[0] + x..rows[0] + x + span].try_into().expect("16 cells");
-        let mut row1: [u32; 2 * LANES] = self.mass[rows[1] + x..rows[1] + x + span].try_into().expect("16 cells");
         let key0 = (self.base_index + rows[0] + x) as u64;
-        if group8::<RULE>(self.p, self.step, key0, &mut row0, &mut row1) {
+        if group8::<2, 4, RULE>(self.p, self.step, key0, self.mass, &[rows[0] + x, rows[1] + x]) {
             self.moved = true;
-            self.mass[rows[0] + x..rows[0] + x + span].copy_from_slice(&row0);
-            self.mass[rows[1] + x..rows[1] + x + span].copy_from_slice(&row1);
         }
     }
 
     /// Eight full, free 3D blocks from `x`, one per SIMD lane.
     #[inline(always)]
     fn group_3d(&mut self, rows: &[usize; 4], x: usize) {
-        let span = 2 * LANES;
-        let mut cells = [[0u32; 2 * LANES]; 4];
-        for (cr, &r) in cells.iter_mut().zip(rows) {
-            cr.copy_from_slice(&self.mass[r + x..r + x + span]);
-        }
         let key0 = (self.base_index + rows[0] + x) as u64;
-        if group8_3d::<RULE>(self.p, self.step, key0, &mut cells) {
+        if group8::<4, 8, RULE>(self.p, self.step, key0, self.mass, &rows.map(|r| r + x)) {
             self.moved = true;
-            for (cr, &r) in cells.iter().zip(rows) {
-                self.mass[r + x..r + x + span].copy_from_slice(cr);
-            }
         }
     }
 
@@ -297,15 +284,17 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             let r = rows[s] + x0..rows[s] + x0 + w;
             cells[s][..w].copy_from_slice(&self.mass[r.clone()]);
             for (m, &o) in member[s][..w].iter_mut().zip(&self.owner[r]) {
-                *m = (o == FREE) as u32;
+                *m = if o == FREE { u32::MAX } else { 0 };
             }
         }
         let key0 = (self.base_index + rows[0] + x0) as u64;
-        if group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
+        if let Some(rems) = group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
             self.moved = true;
             for s in 0..NR {
                 self.mass[rows[s] + x0..rows[s] + x0 + w].copy_from_slice(&cells[s][..w]);
             }
+            // Remainders go to members, which lie within the `w` columns.
+            rems.for_each(|s, col, amount| self.mass[rows[s] + x0 + col] += amount);
         }
     }
 

@@ -1,0 +1,594 @@
+//! Eight `u32` lanes: the vector type the lane kernels (`lanes`) are written
+//! against, and the one module of clay-core that holds `unsafe` code.
+//!
+//! [`Lanes`] is a small API: integer arithmetic and comparisons lane by
+//! lane, a multiply by a Q16 fraction, exact quotients through `f64`
+//! ([`Lanes::Wide`]), and the two shuffles that deal a 16-cell row into its
+//! blocks' even and odd cells and put them back. Two implementations:
+//!
+//! - [`Avx2`]: `std::arch::x86_64` intrinsics, one instruction (or a few)
+//!   per operation, whenever the build enables AVX2 (the workspace builds
+//!   with `target-cpu=x86-64-v3`, `.cargo/config.toml`). Writing the kernels
+//!   on it is what makes them vector code whatever LLVM's vectoriser decides
+//!   (it once vectorised a kernel across a block's cells instead of across
+//!   the eight blocks, `docs/BENCHMARKS.md`).
+//! - [`Portable`]: plain arrays, the fallback on any other target, and the
+//!   model the tests hold [`Avx2`] to, operation by operation and kernel by
+//!   kernel. Both give the same bits: the integer operations are exact and
+//!   wrap alike, and every `f64` operation used (convert from an integer
+//!   below 2^53, multiply, divide, floor) is correctly rounded in IEEE 754,
+//!   with no fused multiply-add.
+//!
+//! [`Native`] is the one the kernels run on.
+//!
+//! **Unsafe invariants.** All `unsafe` code is in [`Avx2`]'s methods.
+//!
+//! 1. The intrinsics need a CPU with AVX2 (Rust calls them unsafe because
+//!    it does not know that the build enables it everywhere, even under
+//!    `cfg(target_feature = "avx2")`). `Avx2` exists only in builds where
+//!    that feature is enabled for the whole crate, so the compiler already
+//!    emits AVX2 instructions anywhere it likes: running such a binary on a
+//!    CPU without AVX2 is wrong before any of this code runs, and the
+//!    intrinsics add no requirement of their own. Only AVX, AVX2 and SSE
+//!    intrinsics are used (no FMA, nothing of AVX-512).
+//!    `tests::the_cpu_has_what_the_build_assumes` checks it on the test
+//!    machine.
+//! 2. The unaligned 256-bit loads and stores each go through a reference to
+//!    an array of exactly 8 `u32` (32 bytes) at the address they touch
+//!    (`load(&[u32; 8])`, `store(&mut [u32; 8])`; rows of 16 are split into
+//!    two such references first). The reference makes the 32 bytes valid
+//!    and (for stores) exclusively borrowed, and `loadu`/`storeu` need no
+//!    alignment. `tests::avx2_matches_portable_on_every_operation` runs
+//!    each operation, loads and stores included, on random data against
+//!    [`Portable`] (a load or store of the wrong bytes gives wrong lanes).
+
+use std::ops::{Add, BitAnd, BitOr, Sub};
+
+/// Lanes per vector: one block per lane.
+pub(crate) const LANES: usize = 8;
+
+/// After [`Lanes::deal`], lane `j` holds block `DEAL_ORDER[j]` of the row
+/// (block `b` = cells `2b`, `2b + 1`): the order AVX2's in-lane shuffles
+/// produce, which saves a cross-lane permute each way. Only the remainder
+/// placement (the block's key and cells) needs to know it.
+pub(crate) const DEAL_ORDER: [usize; LANES] = [0, 1, 4, 5, 2, 3, 6, 7];
+
+/// 2^52: adding it to a non-negative integer-valued double below 2^52 puts
+/// the integer in the low mantissa bits, exactly.
+const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+/// Eight `u32` lanes. Arithmetic wraps modulo 2^32 (`+`, `-`); comparisons
+/// give all-ones (`u32::MAX`) for true and 0 for false, which [`Lanes::select`],
+/// `&` and [`Lanes::bits`] take.
+pub(crate) trait Lanes:
+    Copy + Add<Output = Self> + Sub<Output = Self> + BitAnd<Output = Self> + BitOr<Output = Self>
+{
+    /// Eight `f64` values, one per lane (for exact quotients).
+    type Wide: Copy;
+
+    fn splat(x: u32) -> Self;
+    // Used by the tests only: the kernels load through `deal`.
+    #[allow(dead_code)]
+    fn from_array(a: &[u32; LANES]) -> Self;
+    fn to_array(self) -> [u32; LANES];
+    /// The even and odd cells of a 16-cell row: lane `j` of the first is
+    /// cell `2·DEAL_ORDER[j]`, of the second cell `2·DEAL_ORDER[j] + 1`.
+    fn deal(row: &[u32; 2 * LANES]) -> (Self, Self);
+    /// The inverse of [`Lanes::deal`].
+    fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]);
+    fn min(self, o: Self) -> Self;
+    fn max(self, o: Self) -> Self;
+    /// `!self & o`.
+    fn and_not(self, o: Self) -> Self;
+    /// `self ≤ o`, unsigned.
+    fn le(self, o: Self) -> Self;
+    fn eq(self, o: Self) -> Self;
+    /// `self > o` as signed `i32`: exact for values below 2^31.
+    fn gt_small(self, o: Self) -> Self;
+    /// `a` where `mask`'s lane has its top bit set (a comparison's true),
+    /// `b` elsewhere.
+    fn select(mask: Self, a: Self, b: Self) -> Self;
+    /// `self · o mod 2^32`.
+    fn mul_lo(self, o: Self) -> Self;
+    /// `⌊self · a / 2^16⌋` for `a < 2^16` (exact: the product is below 2^48).
+    fn mul_q16(self, a: u32) -> Self;
+    /// Bit `j` is lane `j`'s top bit (a comparison's result).
+    fn bits(self) -> u32;
+    /// Each lane as an `f64` (exact).
+    fn wide(self) -> Self::Wide;
+    fn wide_mul(a: Self::Wide, b: Self::Wide) -> Self::Wide;
+    fn wide_div(a: Self::Wide, b: Self::Wide) -> Self::Wide;
+    /// `⌊x⌋` of each lane, for `0 ≤ x < 2^32`.
+    fn floor(x: Self::Wide) -> Self;
+}
+
+/// The implementation the kernels use: [`Avx2`] where the build enables
+/// AVX2, [`Portable`] elsewhere.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+pub(crate) type Native = Avx2;
+#[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+pub(crate) type Native = Portable;
+
+/// The plain-Rust lanes: arrays and loops. Built everywhere, so that the
+/// tests can hold [`Avx2`] to it where AVX2 is what runs.
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Portable([u32; LANES]);
+
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+impl Portable {
+    #[inline(always)]
+    fn map(self, o: Self, f: impl Fn(u32, u32) -> u32) -> Self {
+        Portable(std::array::from_fn(|j| f(self.0[j], o.0[j])))
+    }
+}
+
+impl Add for Portable {
+    type Output = Self;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        self.map(o, u32::wrapping_add)
+    }
+}
+
+impl Sub for Portable {
+    type Output = Self;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        self.map(o, u32::wrapping_sub)
+    }
+}
+
+impl BitAnd for Portable {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        self.map(o, |a, b| a & b)
+    }
+}
+
+impl BitOr for Portable {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        self.map(o, |a, b| a | b)
+    }
+}
+
+/// A comparison's lane: all-ones for true.
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+#[inline(always)]
+fn truth(b: bool) -> u32 {
+    0u32.wrapping_sub(b as u32)
+}
+
+impl Lanes for Portable {
+    type Wide = [f64; LANES];
+
+    #[inline(always)]
+    fn splat(x: u32) -> Self {
+        Portable([x; LANES])
+    }
+    #[inline(always)]
+    fn from_array(a: &[u32; LANES]) -> Self {
+        Portable(*a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [u32; LANES] {
+        self.0
+    }
+    #[inline(always)]
+    fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
+        (
+            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j]])),
+            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j] + 1])),
+        )
+    }
+    #[inline(always)]
+    fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
+        for j in 0..LANES {
+            row[2 * DEAL_ORDER[j]] = even.0[j];
+            row[2 * DEAL_ORDER[j] + 1] = odd.0[j];
+        }
+    }
+    #[inline(always)]
+    fn min(self, o: Self) -> Self {
+        self.map(o, u32::min)
+    }
+    #[inline(always)]
+    fn max(self, o: Self) -> Self {
+        self.map(o, u32::max)
+    }
+    #[inline(always)]
+    fn and_not(self, o: Self) -> Self {
+        self.map(o, |a, b| !a & b)
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> Self {
+        self.map(o, |a, b| truth(a <= b))
+    }
+    #[inline(always)]
+    fn eq(self, o: Self) -> Self {
+        self.map(o, |a, b| truth(a == b))
+    }
+    #[inline(always)]
+    fn gt_small(self, o: Self) -> Self {
+        self.map(o, |a, b| truth(a as i32 > b as i32))
+    }
+    #[inline(always)]
+    fn select(mask: Self, a: Self, b: Self) -> Self {
+        Portable(std::array::from_fn(|j| if mask.0[j] >> 31 != 0 { a.0[j] } else { b.0[j] }))
+    }
+    #[inline(always)]
+    fn mul_lo(self, o: Self) -> Self {
+        self.map(o, u32::wrapping_mul)
+    }
+    #[inline(always)]
+    fn mul_q16(self, a: u32) -> Self {
+        Portable(self.0.map(|x| ((x as u64 * a as u64) >> 16) as u32))
+    }
+    #[inline(always)]
+    fn bits(self) -> u32 {
+        (0..LANES).fold(0, |b, j| b | (self.0[j] >> 31) << j)
+    }
+    #[inline(always)]
+    fn wide(self) -> [f64; LANES] {
+        self.0.map(f64::from)
+    }
+    #[inline(always)]
+    fn wide_mul(a: [f64; LANES], b: [f64; LANES]) -> [f64; LANES] {
+        std::array::from_fn(|j| a[j] * b[j])
+    }
+    #[inline(always)]
+    fn wide_div(a: [f64; LANES], b: [f64; LANES]) -> [f64; LANES] {
+        std::array::from_fn(|j| a[j] / b[j])
+    }
+    #[inline(always)]
+    fn floor(x: [f64; LANES]) -> Self {
+        debug_assert!(x.iter().all(|v| (0.0..4_294_967_296.0).contains(v)));
+        Portable(x.map(|v| v.floor() as u32))
+    }
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+pub(crate) use avx2::Avx2;
+
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+mod avx2 {
+    use super::{LANES, Lanes, TWO_52};
+    use std::arch::x86_64::*;
+    use std::ops::{Add, BitAnd, BitOr, Sub};
+
+    /// Eight `u32` lanes in one 256-bit register.
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) struct Avx2(__m256i);
+
+    /// Eight `f64`: the even lanes (0, 2, 4, 6) and the odd lanes, each in
+    /// the 64-bit slot of its pair. Converting that way stays within the
+    /// 128-bit halves (no cross-lane shuffle either way).
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) struct Wide(__m256d, __m256d);
+
+    impl Avx2 {
+        /// Loads 8 lanes from `src`.
+        #[inline(always)]
+        fn load(src: &[u32; LANES]) -> Avx2 {
+            // SAFETY: invariant 2: `src` is a reference to 32 readable
+            // bytes, and `loadu` needs no alignment.
+            Avx2(unsafe { _mm256_loadu_si256(src.as_ptr().cast()) })
+        }
+
+        /// Stores the 8 lanes into `dst`.
+        #[inline(always)]
+        fn store(self, dst: &mut [u32; LANES]) {
+            // SAFETY: invariant 2: `dst` is an exclusive reference to 32
+            // writable bytes, and `storeu` needs no alignment.
+            unsafe { _mm256_storeu_si256(dst.as_mut_ptr().cast(), self.0) }
+        }
+
+        #[inline(always)]
+        fn ps(self) -> __m256 {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { _mm256_castsi256_ps(self.0) }
+        }
+    }
+
+    /// The two halves of a 16-cell row as 8-cell arrays.
+    #[inline(always)]
+    fn halves(row: &[u32; 2 * LANES]) -> (&[u32; LANES], &[u32; LANES]) {
+        let (lo, hi) = row.split_at(LANES);
+        (lo.try_into().expect("8 cells"), hi.try_into().expect("8 cells"))
+    }
+
+    impl Add for Avx2 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_add_epi32(self.0, o.0)) }
+        }
+    }
+
+    impl Sub for Avx2 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_sub_epi32(self.0, o.0)) }
+        }
+    }
+
+    impl BitAnd for Avx2 {
+        type Output = Self;
+        #[inline(always)]
+        fn bitand(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_and_si256(self.0, o.0)) }
+        }
+    }
+
+    impl BitOr for Avx2 {
+        type Output = Self;
+        #[inline(always)]
+        fn bitor(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_or_si256(self.0, o.0)) }
+        }
+    }
+
+    /// The double of each 64-bit slot's value `v < 2^32`: its bits with
+    /// 2^52's exponent are the double `2^52 + v`, exactly.
+    #[inline(always)]
+    fn u64_to_f64(v: __m256i) -> __m256d {
+        // SAFETY: AVX2 only (invariant 1).
+        let biased = unsafe { _mm256_or_si256(v, _mm256_set1_epi64x(TWO_52.to_bits() as i64)) };
+        // SAFETY: AVX2 only (invariant 1).
+        unsafe { _mm256_sub_pd(_mm256_castsi256_pd(biased), _mm256_set1_pd(TWO_52)) }
+    }
+
+    /// `⌊x⌋` of each slot (`0 ≤ x < 2^32`) in the slot's low 32 bits
+    /// (`2^52 + ⌊x⌋` is exact, and its low mantissa bits are `⌊x⌋`).
+    #[inline(always)]
+    fn floor_bits(x: __m256d) -> __m256i {
+        // SAFETY: AVX2 only (invariant 1).
+        let f = unsafe { _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x) };
+        // SAFETY: AVX2 only (invariant 1).
+        unsafe { _mm256_castpd_si256(_mm256_add_pd(f, _mm256_set1_pd(TWO_52))) }
+    }
+
+    impl Lanes for Avx2 {
+        type Wide = Wide;
+
+        #[inline(always)]
+        fn splat(x: u32) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_set1_epi32(x as i32)) }
+        }
+        #[inline(always)]
+        fn from_array(a: &[u32; LANES]) -> Self {
+            Avx2::load(a)
+        }
+        #[inline(always)]
+        fn to_array(self) -> [u32; LANES] {
+            let mut a = [0; LANES];
+            self.store(&mut a);
+            a
+        }
+        #[inline(always)]
+        fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
+            let (lo, hi) = halves(row);
+            let (lo, hi) = (Avx2::load(lo).ps(), Avx2::load(hi).ps());
+            // Per 128-bit half: cells 0, 2 of `lo` then 0, 2 of `hi` (0x88),
+            // or 1, 3 of each (0xDD): blocks 0, 1, 4, 5 | 2, 3, 6, 7.
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe {
+                (
+                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0x88>(lo, hi))),
+                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0xDD>(lo, hi))),
+                )
+            }
+        }
+        #[inline(always)]
+        fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
+            // SAFETY: AVX2 only (invariant 1).
+            let lo = unsafe { _mm256_castps_si256(_mm256_unpacklo_ps(even.ps(), odd.ps())) };
+            // SAFETY: AVX2 only (invariant 1).
+            let hi = unsafe { _mm256_castps_si256(_mm256_unpackhi_ps(even.ps(), odd.ps())) };
+            let (l, h) = row.split_at_mut(LANES);
+            Avx2(lo).store(l.try_into().expect("8 cells"));
+            Avx2(hi).store(h.try_into().expect("8 cells"));
+        }
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_min_epu32(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_max_epu32(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn and_not(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_andnot_si256(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn le(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_cmpeq_epi32(_mm256_min_epu32(self.0, o.0), self.0)) }
+        }
+        #[inline(always)]
+        fn eq(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_cmpeq_epi32(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn gt_small(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_cmpgt_epi32(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn select(mask: Self, a: Self, b: Self) -> Self {
+            // By each lane's top bit, as `Portable::select` and `bits` read it.
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_castps_si256(_mm256_blendv_ps(b.ps(), a.ps(), mask.ps()))) }
+        }
+        #[inline(always)]
+        fn mul_lo(self, o: Self) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_mullo_epi32(self.0, o.0)) }
+        }
+        #[inline(always)]
+        fn mul_q16(self, a: u32) -> Self {
+            // 64-bit products of the even lanes, and of the odd ones
+            // shifted down; `>> 16` of the even ones is in their low half,
+            // `<< 16` of the odd ones puts their `>> 16` in the high half.
+            // SAFETY: AVX2 only (invariant 1).
+            let a = unsafe { _mm256_set1_epi64x(a as i64) };
+            // SAFETY: AVX2 only (invariant 1).
+            let even = unsafe { _mm256_srli_epi64::<16>(_mm256_mul_epu32(self.0, a)) };
+            // SAFETY: AVX2 only (invariant 1).
+            let odd = unsafe { _mm256_slli_epi64::<16>(_mm256_mul_epu32(_mm256_srli_epi64::<32>(self.0), a)) };
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_blend_epi32::<0b1010_1010>(even, odd)) }
+        }
+        #[inline(always)]
+        fn bits(self) -> u32 {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { _mm256_movemask_ps(self.ps()) as u32 }
+        }
+        #[inline(always)]
+        fn wide(self) -> Wide {
+            // SAFETY: AVX2 only (invariant 1).
+            let even = unsafe { _mm256_and_si256(self.0, _mm256_set1_epi64x(u32::MAX as i64)) };
+            // SAFETY: AVX2 only (invariant 1).
+            let odd = unsafe { _mm256_srli_epi64::<32>(self.0) };
+            Wide(u64_to_f64(even), u64_to_f64(odd))
+        }
+        #[inline(always)]
+        fn wide_mul(a: Wide, b: Wide) -> Wide {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Wide(_mm256_mul_pd(a.0, b.0), _mm256_mul_pd(a.1, b.1)) }
+        }
+        #[inline(always)]
+        fn wide_div(a: Wide, b: Wide) -> Wide {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Wide(_mm256_div_pd(a.0, b.0), _mm256_div_pd(a.1, b.1)) }
+        }
+        #[inline(always)]
+        fn floor(x: Wide) -> Self {
+            let even = floor_bits(x.0);
+            // SAFETY: AVX2 only (invariant 1).
+            let odd = unsafe { _mm256_slli_epi64::<32>(floor_bits(x.1)) };
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_blend_epi32::<0b1010_1010>(even, odd)) }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rule::splitmix64;
+
+    /// Random lanes: mostly small values, some near 2^31 and 2^32 (where
+    /// signed and unsigned compares part), some equal across lanes.
+    fn lanes(z: &mut u64) -> [u32; LANES] {
+        std::array::from_fn(|_| {
+            *z = splitmix64(*z);
+            match *z % 5 {
+                0 => (*z >> 40) as u32 % 300,
+                1 => (*z >> 32) as u32,
+                2 => u32::MAX - (*z >> 40) as u32 % 4,
+                3 => (1 << 31) - 2 + (*z >> 40) as u32 % 4,
+                _ => (*z >> 44) as u32,
+            }
+        })
+    }
+
+    /// Results per round of [`run_all`].
+    const OPERATIONS: usize = 19;
+
+    /// Every operation of `V` on random data, as arrays: the results of
+    /// one implementation, to compare with another's.
+    fn run_all<V: Lanes>(seed: u64) -> Vec<[u32; LANES]> {
+        let mut z = seed;
+        let mut out = Vec::new();
+        for _ in 0..2000 {
+            let (a, b, m) = (lanes(&mut z), lanes(&mut z), lanes(&mut z));
+            let mut row = [0u32; 2 * LANES];
+            row[..LANES].copy_from_slice(&a);
+            row[LANES..].copy_from_slice(&b);
+            let (va, vb, vm) = (V::from_array(&a), V::from_array(&b), V::from_array(&m));
+            let (even, odd) = V::deal(&row);
+            let mut back = [0u32; 2 * LANES];
+            V::interleave(even, odd, &mut back);
+            assert_eq!(back, row, "interleave undoes deal");
+            let q16 = (z >> 48) as u32;
+            let small = |x: V| x.min(V::splat((1 << 31) - 1));
+            // Quotients of numbers below 2^32 by divisors 1..2^23, and of
+            // products below 2^52: the kernels' preconditions.
+            let den = V::from_array(&b.map(|x| (x & 0x7F_FFFF).max(1)));
+            // `a · short / max(den, short)` ≤ a < 2^32, as E·(T−m)/A ≤ E.
+            let short = V::from_array(&a.map(|x| x >> 12));
+            let wider = den.max(short);
+            let quotient = V::floor(V::wide_div(V::wide_mul(va.wide(), short.wide()), wider.wide())).to_array();
+            out.extend([
+                even.to_array(),
+                odd.to_array(),
+                (va + vb).to_array(),
+                (va - vb).to_array(),
+                (va & vb).to_array(),
+                (va | vb).to_array(),
+                va.min(vb).to_array(),
+                va.max(vb).to_array(),
+                va.and_not(vb).to_array(),
+                va.le(vb).to_array(),
+                va.eq(vb).to_array(),
+                va.eq(va).to_array(),
+                small(va).gt_small(small(vb)).to_array(),
+                V::select(vm, va, vb).to_array(),
+                va.mul_lo(vb).to_array(),
+                va.mul_q16(q16).to_array(),
+                [vm.bits(), va.le(vb).bits(), 0, 0, 0, 0, 0, 0],
+                V::floor(V::wide_div(va.wide(), den.wide())).to_array(),
+                quotient,
+            ]);
+        }
+        out
+    }
+
+    #[test]
+    fn portable_operations_mean_what_they_say() {
+        let a = Portable([0, 1, 2, 3, u32::MAX, 1 << 31, 7, 100]);
+        let b = Portable([1, 1, 1, 1, 1, 1, 1, 1]);
+        assert_eq!(a.le(b).0, [u32::MAX, u32::MAX, 0, 0, 0, 0, 0, 0]);
+        assert_eq!(a.le(b).bits(), 0b11);
+        assert_eq!((a + b).0[4], 0, "wraps");
+        assert_eq!(a.mul_q16(32768).0, [0, 0, 1, 1, u32::MAX / 2, 1 << 30, 3, 50]);
+        let row: [u32; 16] = std::array::from_fn(|i| i as u32);
+        let (even, odd) = Portable::deal(&row);
+        assert_eq!(even.0, [0, 2, 8, 10, 4, 6, 12, 14]);
+        assert_eq!(odd.0, [1, 3, 9, 11, 5, 7, 13, 15]);
+        let x = Portable([0, 1, 7, 8, 4_294_967_295, 1 << 31, 99, 1000]);
+        assert_eq!(Portable::floor(Portable::wide_div(x.wide(), Portable::splat(3).wide())).0, x.0.map(|v| v / 3));
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    #[test]
+    fn the_cpu_has_what_the_build_assumes() {
+        assert!(std::is_x86_feature_detected!("avx2"), "built for AVX2, running without it");
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    #[test]
+    fn avx2_matches_portable_on_every_operation() {
+        for seed in [1, 2, 0xDEAD_BEEF] {
+            let (avx2, portable) = (run_all::<Avx2>(seed), run_all::<Portable>(seed));
+            for (k, (a, p)) in avx2.iter().zip(&portable).enumerate() {
+                assert_eq!(a, p, "seed {seed}, result {k} (operation {} of the list)", k % OPERATIONS);
+            }
+        }
+    }
+}
