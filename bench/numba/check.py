@@ -3,7 +3,7 @@
     /tmp/numba-venv/bin/python bench/numba/check.py [--clay PATH] [--cases N] [--full]
 
 Random small lattices (odd and even sizes, 2D and 3D, walls or none, both
-parities, thresholds from 0 to ~2^31, alphas from 1/65536 to 0.99998, every
+parities, thresholds from 0 to ~2^31, few distinct masses (ties), alphas from 1/65536 to 0.99998, every
 rule) through `clay step` and `clay stabilize`, each compared with the peer's
 serial kernel and its 2-thread prange kernel; then the scenarios at small
 sizes (`clay scenario … --out`): final mass, obstacle and tool arrays and the
@@ -37,7 +37,7 @@ def find_clay(given):
 def make_case(rng, k):
     """One random case: a lattice and the parameters of a run."""
     dim = 2 if k % 2 == 0 else 3
-    kind = ["small", "small", "large", "huge", "zero", "at_t"][(k // 2) % 6]
+    kind = ["small", "few", "large", "huge", "zero", "at_t"][(k // 2) % 6]
     if dim == 2:
         shape = tuple(int(v) for v in rng.integers(1, 24, size=2))
     else:
@@ -46,7 +46,7 @@ def make_case(rng, k):
         shape = tuple(int(v) for v in rng.integers(1, 4, size=dim))
     cells = int(np.prod(shape))
     cap = (2**32 - 1) // cells
-    if kind in ("small", "at_t"):
+    if kind in ("small", "at_t", "few"):
         t = int(rng.integers(1, 200))
         hi = min(2 * t + 1, cap)
     elif kind == "large":
@@ -61,6 +61,9 @@ def make_case(rng, k):
     mass = rng.integers(0, hi + 1, size=shape, dtype=np.uint64).astype(np.uint32)
     if kind == "at_t":
         mass[rng.random(shape) < 0.4] = t
+    if kind == "few":  # a few distinct values: ties among acceptors (sorted's order)
+        vals = np.array([0, 1, t // 2, t - 1, t, t + 1, t + 3, 2 * t], np.uint32)
+        mass = vals[rng.integers(0, len(vals), size=shape)]
     walls = rng.random() < 0.5
     obst = (rng.random(shape) < rng.uniform(0.05, 0.3)).astype(np.uint8) if walls else np.zeros(shape, np.uint8)
     mass[obst != 0] = 0

@@ -33,6 +33,7 @@ import math
 import os
 import sys
 import time
+import types
 
 import numpy as np
 from numba import njit, prange
@@ -207,8 +208,23 @@ def _step2d(mass, obst, rule, t, a, seed, s):
         px = np.empty(8, np.int64)
         py = np.empty(8, np.int64)
         y0 = 2 * by - o
+        full_y = y0 >= 0 and y0 + 1 < ny
         for bx in range(nbx):
             x0 = 2 * bx - o
+            if full_y and x0 >= 0 and x0 + 1 < nx and (obst[y0, x0] | obst[y0, x0 + 1] | obst[y0 + 1, x0]
+                                                       | obst[y0 + 1, x0 + 1]) == 0:
+                # a whole block without walls: four members, a constant count
+                m[0] = mass[y0, x0]
+                m[1] = mass[y0, x0 + 1]
+                m[2] = mass[y0 + 1, x0]
+                m[3] = mass[y0 + 1, x0 + 1]
+                if redistribute(m, acc, 4, rule, t, a, seed, U(s), U(y0 * nx + x0)):
+                    mass[y0, x0] = m[0]
+                    mass[y0, x0 + 1] = m[1]
+                    mass[y0 + 1, x0] = m[2]
+                    mass[y0 + 1, x0 + 1] = m[3]
+                    moved += 1
+                continue
             cnt = 0
             for dy in range(2):
                 y = y0 + dy
@@ -248,8 +264,27 @@ def _step3d(mass, obst, rule, t, a, seed, s):
         z0 = 2 * bz - o
         for by in range(nby):
             y0 = 2 * by - o
+            full_zy = z0 >= 0 and z0 + 1 < nz and y0 >= 0 and y0 + 1 < ny
             for bx in range(nbx):
                 x0 = 2 * bx - o
+                if full_zy and x0 >= 0 and x0 + 1 < nx:
+                    w = 0
+                    for dz in range(2):
+                        for dy in range(2):
+                            w |= obst[z0 + dz, y0 + dy, x0] | obst[z0 + dz, y0 + dy, x0 + 1]
+                    if w == 0:
+                        # a whole block without walls: eight members
+                        for dz in range(2):
+                            for dy in range(2):
+                                for dx in range(2):
+                                    m[4 * dz + 2 * dy + dx] = mass[z0 + dz, y0 + dy, x0 + dx]
+                        if redistribute(m, acc, 8, rule, t, a, seed, U(s), U((z0 * ny + y0) * nx + x0)):
+                            for dz in range(2):
+                                for dy in range(2):
+                                    for dx in range(2):
+                                        mass[z0 + dz, y0 + dy, x0 + dx] = m[4 * dz + 2 * dy + dx]
+                            moved += 1
+                        continue
                 cnt = 0
                 for dz in range(2):
                     z = z0 + dz
@@ -277,10 +312,20 @@ def _step3d(mass, obst, rule, t, a, seed, s):
     return moved
 
 
-step2d_serial = njit(cache=True)(_step2d)
-step2d_par = njit(parallel=True, cache=True)(_step2d)
-step3d_serial = njit(cache=True)(_step3d)
-step3d_par = njit(parallel=True, cache=True)(_step3d)
+def _named(f, name):
+    """A copy of `f` under its own name: Numba's on-disk cache is keyed by
+    the function's name, so the serial and the parallel compilation of one
+    source must not share it."""
+    g = types.FunctionType(f.__code__, f.__globals__, name, f.__defaults__, f.__closure__)
+    g.__qualname__ = name
+    g.__doc__ = f.__doc__
+    return g
+
+
+step2d_serial = njit(cache=True)(_named(_step2d, "step2d_serial"))
+step2d_par = njit(parallel=True, cache=True)(_named(_step2d, "step2d_par"))
+step3d_serial = njit(cache=True)(_named(_step3d, "step3d_serial"))
+step3d_par = njit(parallel=True, cache=True)(_named(_step3d, "step3d_par"))
 
 # Run K steps / run to stability (SPEC §3) inside compiled code, one
 # function per kernel (written out: Numba caches no closures).
