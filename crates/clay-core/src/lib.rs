@@ -15,12 +15,14 @@
 //! - `full_block`: the branch-free kernel for blocks wholly inside and free.
 //! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
 //! - `simd`: the lanes' 8×u32 vector type (AVX2, or plain arrays); the crate's only `unsafe`.
+//! - [`activity`]: which block lines are known quiet, kept between steps.
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
 //! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
 //! - [`history`]: a session's replayable record (SPEC §4).
 //! - [`scenario`]: the paper's experiments and density statistics (SPEC §6).
 //! - [`npz`]: state files (SPEC §1).
 
+pub mod activity;
 mod block;
 pub mod error;
 mod full_block;

@@ -6,6 +6,9 @@
 //! with the same function: [`step_layers`] only ever touches the blocks that
 //! lie wholly inside the range it is given.
 
+use std::ops::Range;
+
+pub use crate::activity::Activity;
 use crate::block::{MAX_MEMBERS, redistribute};
 use crate::full_block::full_block;
 use crate::lanes::{LANES, group8, group8_masked};
@@ -74,6 +77,36 @@ pub fn step_layers(
     owner: &[u8],
     first_layer: usize,
 ) -> LayerOutcome {
+    step_layers_with(dims, p, step, mass, owner, first_layer, None)
+}
+
+/// [`step_layers`] that skips the block lines `activity` knows to be quiet
+/// and records which lines it found quiet or moved (see [`Activity`]). The
+/// same bits as [`step_layers`] as long as every write to the lattice from
+/// outside the automaton since `activity` was made is told to it
+/// (`Activity::touch_*`); `activity` must describe `dims`.
+pub fn step_layers_tracked(
+    dims: &Dims,
+    p: &Params,
+    step: u64,
+    mass: &mut [u32],
+    owner: &[u8],
+    first_layer: usize,
+    activity: &Activity,
+) -> LayerOutcome {
+    assert_eq!(activity.dims(), *dims, "activity of another lattice shape");
+    step_layers_with(dims, p, step, mass, owner, first_layer, Some(activity))
+}
+
+fn step_layers_with(
+    dims: &Dims,
+    p: &Params,
+    step: u64,
+    mass: &mut [u32],
+    owner: &[u8],
+    first_layer: usize,
+    activity: Option<&Activity>,
+) -> LayerOutcome {
     let ll = dims.layer_len();
     assert_eq!(mass.len() % ll, 0, "mass slice is not whole layers");
     assert_eq!(mass.len(), owner.len(), "mass and owner slices differ");
@@ -85,11 +118,12 @@ pub fn step_layers(
         "layers {first_layer}..{end} are not block-aligned for step {step}"
     );
     // One monomorphised walk per rule keeps the rule's match out of the loop.
+    let range = first_layer..end;
     match p.rule {
-        Rule::Arata => walk::<{ Rule::Arata as u8 }>(dims, p, step, mass, owner, first_layer, end),
-        Rule::Bingham => walk::<{ Rule::Bingham as u8 }>(dims, p, step, mass, owner, first_layer, end),
-        Rule::Sorted => walk::<{ Rule::Sorted as u8 }>(dims, p, step, mass, owner, first_layer, end),
-        Rule::Prorata => walk::<{ Rule::Prorata as u8 }>(dims, p, step, mass, owner, first_layer, end),
+        Rule::Arata => walk::<{ Rule::Arata as u8 }>(dims, p, step, mass, owner, range, activity),
+        Rule::Bingham => walk::<{ Rule::Bingham as u8 }>(dims, p, step, mass, owner, range, activity),
+        Rule::Sorted => walk::<{ Rule::Sorted as u8 }>(dims, p, step, mass, owner, range, activity),
+        Rule::Prorata => walk::<{ Rule::Prorata as u8 }>(dims, p, step, mass, owner, range, activity),
     }
 }
 
@@ -99,9 +133,10 @@ fn walk<const RULE: u8>(
     step: u64,
     mass: &mut [u32],
     owner: &[u8],
-    first_layer: usize,
-    end: usize,
+    layers: Range<usize>,
+    activity: Option<&Activity>,
 ) -> LayerOutcome {
+    let (first_layer, end) = (layers.start, layers.end);
     let ll = dims.layer_len();
     let o = (step & 1) as usize;
     let nx = dims.nx();
@@ -113,11 +148,13 @@ fn walk<const RULE: u8>(
         let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
         let local = (v - first_layer) * ll;
         if dims.rank() == 2 {
-            if v_next - v == 2 {
-                ctx.line::<2>([local, local + nx, 0, 0]);
-            } else {
-                ctx.line::<1>([local, 0, 0, 0]);
-            }
+            tracked(&mut ctx, activity, v..v_next, 0..1, |ctx| {
+                if v_next - v == 2 {
+                    ctx.line::<2>([local, local + nx, 0, 0]);
+                } else {
+                    ctx.line::<1>([local, 0, 0, 0]);
+                }
+            });
         } else {
             let ny = dims.ny();
             let mut y0: isize = if o == 1 { -1 } else { 0 };
@@ -134,17 +171,45 @@ fn walk<const RULE: u8>(
                     }
                 }
                 debug_assert_eq!(nr, rows_y * (v_next - v));
-                match nr {
+                tracked(&mut ctx, activity, v..v_next, ya..yb, |ctx| match nr {
                     1 => ctx.line::<1>(rows),
                     2 => ctx.line::<2>(rows),
                     _ => ctx.line::<4>(rows),
-                }
+                });
                 y0 += 2;
             }
         }
         v = v_next;
     }
     LayerOutcome { moved: ctx.moved }
+}
+
+/// Steps one block line (layers `zs`, rows `ys` in 3D) through `line`,
+/// unless `activity` knows it quiet; tells `activity` what it found.
+#[inline(always)]
+fn tracked<const RULE: u8>(
+    ctx: &mut Ctx<'_, RULE>,
+    activity: Option<&Activity>,
+    zs: Range<usize>,
+    ys: Range<usize>,
+    line: impl FnOnce(&mut Ctx<'_, RULE>),
+) {
+    let Some(a) = activity else {
+        line(ctx);
+        return;
+    };
+    let o = ctx.o;
+    if a.is_quiet(o, zs.start, ys.start) {
+        return;
+    }
+    let moved_before = std::mem::replace(&mut ctx.moved, false);
+    line(ctx);
+    if ctx.moved {
+        a.moved(o, zs, ys);
+    } else {
+        a.set_quiet(o, zs.start, ys.start);
+    }
+    ctx.moved |= moved_before;
 }
 
 struct Ctx<'a, const RULE: u8> {
@@ -383,10 +448,21 @@ pub fn step(lattice: &mut Lattice, p: &Params, step: u64) -> bool {
     step_layers(&dims, p, step, mass, owner, 0).moved
 }
 
+/// Runs step `step` on the whole lattice, skipping what `activity` knows
+/// quiet (see [`step_layers_tracked`]); returns whether any block moved.
+pub fn step_tracked(lattice: &mut Lattice, p: &Params, step: u64, activity: &Activity) -> bool {
+    let dims = lattice.dims();
+    let (mass, owner) = lattice.parts_mut();
+    step_layers_tracked(&dims, p, step, mass, owner, 0, activity).moved
+}
+
 /// Runs steps `start .. start + count`.
 pub fn run(lattice: &mut Lattice, p: &Params, start: u64, count: u64) {
+    // The lattice is this call's alone, so what the steps learn about quiet
+    // lines holds until it returns.
+    let activity = Activity::new(&lattice.dims());
     for s in start..start + count {
-        step(lattice, p, s);
+        step_tracked(lattice, p, s, &activity);
     }
 }
 
@@ -415,9 +491,10 @@ impl StabilityTracker {
 
 /// Runs from step `start` until stable or `max_steps` steps have run.
 pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
+    let activity = Activity::new(&lattice.dims());
     let mut tracker = StabilityTracker::default();
     for n in 0..max_steps {
-        if tracker.record(step(lattice, p, start + n)) {
+        if tracker.record(step_tracked(lattice, p, start + n, &activity)) {
             return Stabilization { steps: n + 1, stable: true };
         }
     }

@@ -6,7 +6,7 @@
 use std::sync::Barrier;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-use clay_core::step::step_layers;
+use clay_core::step::{Activity, step_layers_tracked};
 use clay_core::{Automaton, Lattice, Params, Stabilization};
 
 use crate::net::Split;
@@ -25,7 +25,10 @@ pub fn run_with_barriers(
     let dims = lattice.dims();
     let split = Split::balanced(dims.layers(), threads);
     let p = split.workers();
-    let shared = SharedLattice::new(lattice, None);
+    // Quiet lines are skipped as in the token engine, so that the two
+    // differ only in how the steps are ordered.
+    let activity = Activity::new(&dims);
+    let shared = SharedLattice::new(lattice, None, &activity);
     let barrier = Barrier::new(p);
     let moved = AtomicBool::new(false);
     let stop = AtomicBool::new(false);
@@ -43,7 +46,8 @@ pub fn run_with_barriers(
                         // Within one step the regions are disjoint; the
                         // barrier orders the steps.
                         let rows = shared.rows(region.clone());
-                        if step_layers(&dims, params, s, rows.mass, rows.owner, region.start).moved {
+                        let a = shared.activity();
+                        if step_layers_tracked(&dims, params, s, rows.mass, rows.owner, region.start, a).moved {
                             moved.store(true, Ordering::Relaxed);
                         }
                     }

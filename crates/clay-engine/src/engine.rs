@@ -5,6 +5,7 @@
 use std::ops::Range;
 
 use clay_core::history::History;
+use clay_core::step::Activity;
 use clay_core::{Lattice, OpOutcome, Operation, Params, Scene, Stabilization};
 
 use crate::changes::ChangeLog;
@@ -21,6 +22,11 @@ pub struct Engine {
     pool_config: PoolConfig,
     history: History,
     changes: ChangeLog,
+    /// Which block lines are known quiet, kept from run to run: every
+    /// write to the scene goes through this type, and each one tells it
+    /// (`apply`: the span the operation touched; a replayed or recovered
+    /// state: everything).
+    activity: Activity,
     /// Why the last run failed; the engine then refuses work until recovered.
     failed: Option<String>,
 }
@@ -28,7 +34,8 @@ pub struct Engine {
 impl Engine {
     pub fn new(scene: Scene, params: Params, config: PoolConfig) -> Result<Engine> {
         let pool = Pool::new(config.clone())?;
-        let layers = scene.lattice().dims().layers();
+        let scene_dims = scene.lattice().dims();
+        let layers = scene_dims.layers();
         Ok(Engine {
             history: History::new(scene.clone(), params),
             scene,
@@ -38,6 +45,7 @@ impl Engine {
             pool,
             pool_config: config,
             changes: ChangeLog::new(layers),
+            activity: Activity::new(&scene_dims),
             failed: None,
         })
     }
@@ -75,6 +83,18 @@ impl Engine {
     pub fn snapshot(&self) -> (u64, Lattice) {
         (self.step, self.scene.lattice().clone())
     }
+    /// Forgets which block lines are known quiet: the next run scans every
+    /// line once. Never needed for the bits (every write to the scene goes
+    /// through the engine, which keeps track); for measuring a run that
+    /// starts from knowing nothing.
+    pub fn forget_activity(&self) {
+        self.activity.touch_all();
+    }
+    /// Block lines not known quiet (of both parities): what the next step
+    /// will read.
+    pub fn active_lines(&self) -> usize {
+        self.activity.active_lines()
+    }
     /// Row bands changed by steps (or operations before steps) `since` or later.
     pub fn changed_since(&self, since: u64) -> Vec<Range<usize>> {
         self.changes.changed_since(since)
@@ -98,6 +118,7 @@ impl Engine {
         if let Some((lo, hi)) = self.scene.take_touched() {
             let ll = self.scene.lattice().dims().layer_len();
             self.changes.mark(lo / ll..hi / ll + 1, self.step);
+            self.activity.touch_span(lo, hi);
             self.stable = false;
         }
         self.history.record_applied(self.step, op, &self.scene);
@@ -126,6 +147,7 @@ impl Engine {
             until_stable: detect_stability,
             quiet_before,
             changes: Some(&self.changes),
+            activity: Some(&self.activity),
         };
         let result = self.pool.run_outcome(self.scene.lattice_mut(), req);
         match result {
@@ -228,6 +250,7 @@ impl Engine {
         self.step = step;
         self.stable = false;
         self.changes.mark(0..self.scene.lattice().dims().layers(), step);
+        self.activity.touch_all();
         Ok(())
     }
 
@@ -244,6 +267,7 @@ impl Engine {
         self.failed = None;
         self.stable = false;
         self.changes.mark(0..self.scene.lattice().dims().layers(), self.step);
+        self.activity.touch_all();
         Ok(())
     }
 

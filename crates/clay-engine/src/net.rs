@@ -77,6 +77,39 @@ impl Split {
         Split { bounds }
     }
 
+    /// A split of `layers` rows among up to `threads` workers whose layers
+    /// carry about equal sums of `weight(row)` (each at least two rows,
+    /// interior boundaries even; as many workers as [`Split::balanced`]).
+    /// Which split is chosen never changes what a step computes.
+    pub fn weighted(layers: usize, threads: usize, weight: impl Fn(usize) -> u64) -> Split {
+        let pairs = (layers / 2).max(1);
+        let p = threads.clamp(1, pairs);
+        if p == 1 {
+            return Split { bounds: vec![0, layers] };
+        }
+        // Prefix sums over row pairs (the last pair takes an odd top row).
+        let mut prefix = Vec::with_capacity(pairs + 1);
+        prefix.push(0u64);
+        for k in 0..pairs {
+            let rows = 2 * k..if k + 1 == pairs { layers } else { 2 * k + 2 };
+            let w: u64 = rows.map(&weight).sum();
+            prefix.push(prefix[k] + w);
+        }
+        let total = prefix[pairs];
+        let mut bounds = vec![0];
+        let mut prev = 0;
+        for i in 1..p {
+            let target = (total as u128 * i as u128 / p as u128) as u64;
+            // The first pair boundary whose prefix reaches the target, leaving
+            // at least one pair to each layer on either side.
+            let k = prefix.partition_point(|&c| c < target).clamp(prev + 1, pairs - (p - i));
+            bounds.push(2 * k);
+            prev = k;
+        }
+        bounds.push(layers);
+        Split { bounds }
+    }
+
     /// A split from its boundaries, validated.
     pub fn from_bounds(layers: usize, bounds: Vec<usize>) -> Result<Split, String> {
         if bounds.len() < 2 || bounds[0] != 0 || *bounds.last().unwrap() != layers {

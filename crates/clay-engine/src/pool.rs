@@ -23,7 +23,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use clay_core::step::step_layers;
+use clay_core::step::{Activity, step_layers_tracked};
 use clay_core::{Automaton, ClayError, Lattice, Params, Stabilization};
 use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
 
@@ -54,6 +54,10 @@ pub struct PoolConfig {
     pub fault: Option<(usize, u64)>,
     /// Test hook: a fixed chain of chunks instead of the policy.
     pub schedule: Option<Schedule>,
+    /// Split the lattice so that each worker gets a similar share of the
+    /// block lines not known quiet, again at every chunk boundary (only
+    /// where the pool picks the split; the same bits either way).
+    pub follow_activity: bool,
 }
 
 impl PoolConfig {
@@ -65,6 +69,7 @@ impl PoolConfig {
             jitter: false,
             fault: None,
             schedule: None,
+            follow_activity: true,
         }
     }
 }
@@ -96,6 +101,33 @@ impl WorkerGauge {
     }
 }
 
+/// Wall time of a chunk whose split follows the activity: short enough
+/// that the split keeps up with activity moving through the lattice (a
+/// press2d run to stability lasts 1–10 ms), long against a chunk's fixed
+/// cost (waking the workers, 10–40 µs).
+const FOLLOW_CHUNK_NS: u64 = 1_000_000;
+/// An active line costs about this many quiet ones (a flag read each).
+const FOLLOW_ACTIVE_WEIGHT: u64 = 32;
+
+/// Chunk lengths for a split that follows the activity: the steps that
+/// took [`FOLLOW_CHUNK_NS`] in the last chunk.
+#[derive(Clone, Copy, Debug, Default)]
+struct FollowChunks {
+    ns_per_step: Option<f64>,
+}
+
+impl FollowChunks {
+    fn record(&mut self, steps: u64, wall_ns: u64) {
+        if steps > 0 {
+            self.ns_per_step = Some(wall_ns as f64 / steps as f64);
+        }
+    }
+    fn chunk_steps(&self, remaining: u64) -> u64 {
+        let n = self.ns_per_step.map_or(16, |ns| ((FOLLOW_CHUNK_NS as f64 / ns.max(1.0)) as u64).clamp(2, 1 << 20));
+        if remaining <= n + n / 2 { remaining } else { n }
+    }
+}
+
 /// Token polls before a waiting worker parks, at most (about 20 µs) and at
 /// least.
 const SPIN_MAX: u32 = 4096;
@@ -117,6 +149,11 @@ pub struct RunRequest<'a> {
     /// stability (an earlier slice), so a quiet `start` already ends it.
     pub quiet_before: bool,
     pub changes: Option<&'a ChangeLog>,
+    /// What the caller knows of quiet block lines (`clay_core::activity`),
+    /// kept across runs: the caller tells it every write to the lattice
+    /// between runs. `None`: nothing is known, every line is scanned at
+    /// its first step of the run (the safe default).
+    pub activity: Option<&'a Activity>,
 }
 
 /// What a run did, with what the next slice of the same run to stability
@@ -146,6 +183,7 @@ impl<'a> RunRequest<'a> {
             until_stable: false,
             quiet_before: false,
             changes: None,
+            activity: None,
         }
     }
     /// From `start` until stable, at most `max_steps` steps.
@@ -155,6 +193,10 @@ impl<'a> RunRequest<'a> {
     /// Records the changed row bands in `changes`.
     pub fn tracking(self, changes: &'a ChangeLog) -> RunRequest<'a> {
         RunRequest { changes: Some(changes), ..self }
+    }
+    /// Skips the lines `activity` knows quiet, and keeps it up to date.
+    pub fn with_activity(self, activity: &'a Activity) -> RunRequest<'a> {
+        RunRequest { activity: Some(activity), ..self }
     }
 }
 
@@ -239,6 +281,12 @@ pub struct Pool {
     inline_ports: Ports,
     inline_rng: u64,
     caller_clock: Option<(std::thread::ThreadId, ThreadClock)>,
+    /// The activity of runs whose caller keeps none, reused from run to run.
+    scratch: Option<Activity>,
+    /// Active lines per layer, for the split that follows them.
+    weights: Vec<u32>,
+    /// How long the chunks of a split that follows the activity are.
+    follow: FollowChunks,
 }
 
 impl Pool {
@@ -296,6 +344,9 @@ impl Pool {
             },
             inline_rng: 0x9E37_79B9_7F4A_7C15,
             caller_clock: None,
+            scratch: None,
+            weights: Vec::new(),
+            follow: FollowChunks::default(),
         })
     }
 
@@ -357,7 +408,8 @@ impl Pool {
         if let Some(why) = &self.failed {
             return Err(EngineError::Poisoned(why.clone()));
         }
-        let layers = lattice.dims().layers();
+        let dims = lattice.dims();
+        let layers = dims.layers();
         if let Some(split) = &split
             && (split.layers() != layers || split.workers() > self.config.threads)
         {
@@ -366,15 +418,43 @@ impl Pool {
                 format!("{:?} does not fit this lattice and pool", split.bounds()),
             ));
         }
+        if let Some(a) = req.activity
+            && a.dims() != dims
+        {
+            return Err(EngineError::param("activity", "describes a lattice of another shape"));
+        }
         if req.end <= req.start {
             return Ok(RunOutcome { steps: 0, stable: false, last_quiet: req.quiet_before });
         }
         if req.end - req.start >= 1 << 31 {
             return Err(EngineError::param("steps", "a run is limited to 2^31 steps"));
         }
+        if req.activity.is_some() {
+            return self.run_chain(lattice, req, split);
+        }
+        // Nobody told the pool what changed since its last run: its own
+        // activity starts knowing nothing, and learns for this run only.
+        let own = match self.scratch.take() {
+            Some(a) if a.dims() == dims => {
+                a.touch_all();
+                a
+            }
+            _ => Activity::new(&dims),
+        };
+        let out = self.run_chain(lattice, RunRequest { activity: Some(&own), ..req }, split);
+        self.scratch = Some(own);
+        out
+    }
+
+    /// [`Pool::run_split_outcome`] once the run has an activity.
+    fn run_chain(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Option<Split>) -> Result<RunOutcome> {
+        let layers = lattice.dims().layers();
+        let activity = req.activity.expect("run_split_outcome gives every run an activity");
         let balanced = |w: usize| Split::balanced(layers, w);
         let cap = split.as_ref().map_or_else(|| balanced(self.config.threads).workers(), Split::workers);
-        if self.policy.is_none() && self.config.schedule.is_none() {
+        // Layers follow the active lines only where the pool picks the split.
+        let follow = self.config.follow_activity && split.is_none() && cap > 1;
+        if self.policy.is_none() && self.config.schedule.is_none() && !follow {
             let split = split.unwrap_or_else(|| balanced(self.config.threads));
             return self.run_chunk(lattice, req, &split).map(|(out, _)| out);
         }
@@ -382,18 +462,29 @@ impl Pool {
         let mut quiet_before = req.quiet_before;
         loop {
             let remaining = req.end - at;
-            let (width, steps) = match (&self.config.schedule, &self.policy) {
+            let (width, mut steps) = match (&self.config.schedule, &self.policy) {
                 (Some(s), _) => {
                     let w = s.widths.get(self.chunks as usize % s.widths.len().max(1)).copied().unwrap_or(cap);
                     (w, s.chunk_steps.clamp(1, remaining))
                 }
                 (None, Some(policy)) => (policy.width(), policy.chunk_steps(remaining)),
-                (None, None) => unreachable!("handled above"),
+                (None, None) => (cap, remaining),
             };
             self.chunks += 1;
             let width = width.clamp(1, cap);
             let chunk_split = match &split {
                 Some(given) => given.coarsen(width),
+                None if follow && width > 1 => {
+                    if activity.active_lines() == activity.lines() {
+                        // Nothing known yet: two steps (one of each parity)
+                        // find the quiet lines, then the split follows them.
+                        steps = steps.min(2);
+                    } else {
+                        steps = steps.min(self.follow.chunk_steps(remaining));
+                    }
+                    activity.active_per_layer(&mut self.weights);
+                    Split::weighted(layers, width, |l| FOLLOW_ACTIVE_WEIGHT * self.weights[l] as u64 + 1)
+                }
                 None => balanced(width),
             };
             let chunk = RunRequest { start: at, end: at + steps, quiet_before, ..req };
@@ -401,6 +492,7 @@ impl Pool {
             let (out, mut sample) = self.run_chunk(lattice, chunk, &chunk_split)?;
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
             sample.cap = cap;
+            self.follow.record(sample.steps, sample.wall_ns);
             if let Some(policy) = &mut self.policy
                 && let Some(change) = policy.record(sample, self.origin.elapsed().as_nanos() as u64)
             {
@@ -423,7 +515,8 @@ impl Pool {
 
     /// One run on `split` exactly, with the workers' accounts summed.
     fn run_chunk(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: &Split) -> Result<(RunOutcome, Sample)> {
-        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes } = req;
+        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes, activity } = req;
+        let activity = activity.expect("run_split_outcome gives every run an activity");
         let split = split.clone();
         let p = split.workers();
         // Workers are idle: drain stale tokens, then lay the initial marking.
@@ -439,7 +532,7 @@ impl Pool {
         }
         let dims = lattice.dims();
         let spec = RunSpec {
-            shared: SharedLattice::new(lattice, changes),
+            shared: SharedLattice::new(lattice, changes, activity),
             dims,
             params: *params,
             split,
@@ -746,13 +839,14 @@ fn run_worker(
             // Band by band only when someone wants to know which bands changed.
             for piece in ChangeLog::pieces(region.clone(), odd, spec.shared.changes().is_some()) {
                 let local = (piece.start - region.start) * ll..(piece.end - region.start) * ll;
-                let out = step_layers(
+                let out = step_layers_tracked(
                     &spec.dims,
                     &spec.params,
                     s,
                     &mut rows.mass[local.clone()],
                     &rows.owner[local],
                     piece.start,
+                    spec.shared.activity(),
                 );
                 if out.moved {
                     moved = true;

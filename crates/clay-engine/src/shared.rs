@@ -23,6 +23,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use clay_core::Lattice;
+use clay_core::step::Activity;
 
 use crate::changes::ChangeLog;
 
@@ -36,11 +37,12 @@ pub(crate) struct SharedLattice {
     layer_len: usize,
     claims: Vec<AtomicBool>,
     changes: *const ChangeLog,
+    activity: *const Activity,
 }
 
 // SAFETY: access goes through `rows`, whose claims keep concurrent slices
 // disjoint (invariant 2); the memory outlives every use (invariant 1); the
-// change log is only used through `&` and is `Sync`.
+// change log and the activity are only used through `&` and are `Sync`.
 unsafe impl Send for SharedLattice {}
 unsafe impl Sync for SharedLattice {}
 
@@ -60,7 +62,9 @@ impl Drop for Rows<'_> {
 }
 
 impl SharedLattice {
-    pub(crate) fn new(lattice: &mut Lattice, changes: Option<&ChangeLog>) -> SharedLattice {
+    /// `activity` must describe this lattice (checked by the walk) and,
+    /// like `changes`, be borrowed for the whole run.
+    pub(crate) fn new(lattice: &mut Lattice, changes: Option<&ChangeLog>, activity: &Activity) -> SharedLattice {
         let dims = lattice.dims();
         let (mass, owner) = lattice.parts_mut();
         SharedLattice {
@@ -69,7 +73,14 @@ impl SharedLattice {
             layer_len: dims.layer_len(),
             claims: (0..dims.layers()).map(|_| AtomicBool::new(false)).collect(),
             changes: changes.map_or(std::ptr::null(), |c| c as *const ChangeLog),
+            activity,
         }
+    }
+
+    /// The run's record of quiet block lines.
+    pub(crate) fn activity(&self) -> &Activity {
+        // SAFETY: points at an activity borrowed for the run (invariant 1).
+        unsafe { &*self.activity }
     }
 
     /// The run's change log, if it keeps one.
@@ -173,7 +184,8 @@ mod tests {
     #[should_panic(expected = "claimed by two workers")]
     fn overlapping_claims_are_caught() {
         let mut lattice = Lattice::new(Dims::new2(4, 6).unwrap());
-        let shared = SharedLattice::new(&mut lattice, None);
+        let activity = Activity::new(&lattice.dims());
+        let shared = SharedLattice::new(&mut lattice, None, &activity);
         let _a = shared.rows(0..3);
         let _b = shared.rows(2..4);
     }
@@ -181,7 +193,8 @@ mod tests {
     #[test]
     fn released_rows_can_be_claimed_again() {
         let mut lattice = Lattice::new(Dims::new2(4, 6).unwrap());
-        let shared = SharedLattice::new(&mut lattice, None);
+        let activity = Activity::new(&lattice.dims());
+        let shared = SharedLattice::new(&mut lattice, None, &activity);
         {
             let a = shared.rows(0..3);
             a.mass[0] = 7;

@@ -1,5 +1,6 @@
 //! The core's contract tests: SPEC.md, checked at the crate boundary.
 
+mod activity;
 mod blocks;
 mod files;
 mod geometry;

@@ -2,6 +2,7 @@
 //! thread count and split, a protocol that is safe in every interleaving,
 //! failures that surface as errors.
 
+mod activity;
 mod busy;
 mod equivalence;
 mod faults;

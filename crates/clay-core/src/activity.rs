@@ -1,0 +1,243 @@
+//! Which block lines are known to be quiet, kept between steps so that a
+//! settling lattice costs what still moves, not what it holds.
+//!
+//! A *block line* of a step of parity `o` is the line of blocks along `x`
+//! that `step::step_layers` walks as one unit: in 2D the blocks of rows
+//! `[v, v + 2)` (the clipped `[0, 1)` on odd steps, `[L − 1, L)` at an odd
+//! top), in 3D those of one pair of `z` layers and one pair of `y` rows.
+//! Its index among the lines of parity `o` is `(v + o) / 2` (in 3D
+//! `((z + o) / 2, (y + o) / 2)`), so a row belongs to exactly one line of
+//! each parity.
+//!
+//! # Why skipping a quiet line is exact
+//!
+//! Whether a block changes at a step depends on its members' masses alone,
+//! never on the step index: a block with no donor or no acceptor does not
+//! change, and one with both changes a donor (under `bingham`, `sorted` and
+//! `prorata` a donor ends at `T`; under `arata` the blocks whose donors all
+//! give 0 keep every mass, whatever the remainder's hash). So a line that
+//! moved nothing at one step of its parity moves nothing at any later step
+//! of that parity as long as none of its cells (masses or owners) changed,
+//! and it can be skipped without being read.
+//!
+//! A line's flag is set only by the step that found it quiet. It is
+//! cleared by whatever may change one of its cells: a step of the other
+//! parity whose line overlaps it and moved ([`Activity::moved`], called by
+//! the walk), or a write from outside the automaton ([`Activity::touch_rows`]
+//! and friends: tool operations, replays, restored states). A new
+//! `Activity` knows nothing: every line is active until stepped once.
+//!
+//! # Threads
+//!
+//! Flags are atomics, so workers of the threaded engine share one
+//! `Activity` through `&`. The relaxed orderings suffice: a flag of line
+//! `X` is only touched by `X`'s own steps and by the steps of the other
+//! parity that touch `X`'s rows, and those are already ordered by whatever
+//! orders the accesses to the rows themselves (the engine's token handoff:
+//! every block sees the state before its step).
+
+use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use crate::lattice::Dims;
+
+/// Per parity and block line: known quiet (see the module docs).
+#[derive(Debug)]
+pub struct Activity {
+    dims: Dims,
+    /// `quiet[o][line]`, lines in `(z-pair, y-pair)` order (`y-pair` only
+    /// in 2D).
+    quiet: [Box<[AtomicBool]>; 2],
+    /// Lines of parity `o` per pair of layers (the `y` pairs; 1 in 2D).
+    per_pair: [usize; 2],
+}
+
+/// Lines of parity `o` along an axis of `n` cells: the pairs `[2k − o, 2k − o + 2)`
+/// that meet `[0, n)`.
+fn pairs(n: usize, o: usize) -> usize {
+    (n + o).div_ceil(2)
+}
+
+impl Activity {
+    /// Nothing known yet: every line is stepped until it is found quiet.
+    pub fn new(dims: &Dims) -> Activity {
+        let per_pair = |o| if dims.rank() == 2 { 1 } else { pairs(dims.ny(), o) };
+        let lines = |o| pairs(dims.layers(), o) * per_pair(o);
+        let flags = |n| (0..n).map(|_| AtomicBool::new(false)).collect::<Box<[AtomicBool]>>();
+        Activity { dims: *dims, quiet: [flags(lines(0)), flags(lines(1))], per_pair: [per_pair(0), per_pair(1)] }
+    }
+
+    /// The lattice shape this activity describes.
+    pub fn dims(&self) -> Dims {
+        self.dims
+    }
+
+    /// The line of parity `o` holding layer `z` and (3D) row `y`.
+    #[inline]
+    fn line_of(&self, o: usize, z: usize, y: usize) -> usize {
+        let jy = if self.dims.rank() == 2 { 0 } else { (y + o) / 2 };
+        (z + o) / 2 * self.per_pair[o] + jy
+    }
+
+    /// Whether the line of parity `o` starting at layer `z` (and, in 3D,
+    /// row `y`) is known quiet.
+    #[inline]
+    pub(crate) fn is_quiet(&self, o: usize, z: usize, y: usize) -> bool {
+        self.quiet[o][self.line_of(o, z, y)].load(Ordering::Relaxed)
+    }
+
+    /// That line was stepped and moved nothing.
+    #[inline]
+    pub(crate) fn set_quiet(&self, o: usize, z: usize, y: usize) {
+        self.quiet[o][self.line_of(o, z, y)].store(true, Ordering::Relaxed);
+    }
+
+    /// A line of parity `o` over layers `zs` and (3D) rows `ys` moved: the
+    /// lines of the other parity that share its cells must be stepped again.
+    #[inline]
+    pub(crate) fn moved(&self, o: usize, zs: Range<usize>, ys: Range<usize>) {
+        let q = 1 - o;
+        let ys = if self.dims.rank() == 2 { 0..1 } else { ys };
+        for jz in (zs.start + q) / 2..=(zs.end - 1 + q) / 2 {
+            for jy in (ys.start + q) / 2..=(ys.end - 1 + q) / 2 {
+                self.quiet[q][jz * self.per_pair[q] + jy].store(false, Ordering::Relaxed);
+            }
+        }
+    }
+
+    /// Cells of rows `rows` changed from outside the automaton (a row is a
+    /// line of cells along `x`: linear index / `nx`, that is `y` in 2D and
+    /// `y + ny·z` in 3D); rows past the lattice are ignored.
+    pub fn touch_rows(&self, rows: Range<usize>) {
+        let ny = if self.dims.rank() == 2 { 1 } else { self.dims.ny() };
+        let end = rows.end.min(self.dims.len() / self.dims.nx());
+        for r in rows.start..end {
+            let (y, z) = if self.dims.rank() == 2 { (0, r) } else { (r % ny, r / ny) };
+            for o in 0..2 {
+                self.quiet[o][self.line_of(o, z, y)].store(false, Ordering::Relaxed);
+            }
+        }
+    }
+
+    /// Cells with linear indices `lo ..= hi` changed from outside (the span
+    /// `Scene::take_touched` gives).
+    pub fn touch_span(&self, lo: usize, hi: usize) {
+        let nx = self.dims.nx();
+        self.touch_rows(lo / nx..hi / nx + 1);
+    }
+
+    /// Layers `layers` changed from outside.
+    pub fn touch_layers(&self, layers: Range<usize>) {
+        let rows_per_layer = self.dims.layer_len() / self.dims.nx();
+        self.touch_rows(layers.start * rows_per_layer..layers.end * rows_per_layer);
+    }
+
+    /// Anything may have changed: back to knowing nothing.
+    pub fn touch_all(&self) {
+        for flags in &self.quiet {
+            for f in flags.iter() {
+                f.store(false, Ordering::Relaxed);
+            }
+        }
+    }
+
+    /// Per layer, how many lines that hold it are not known quiet (both
+    /// parities counted): where the next steps' work lies. Written into
+    /// `out` (resized to the layer count).
+    pub fn active_per_layer(&self, out: &mut Vec<u32>) {
+        let layers = self.dims.layers();
+        out.clear();
+        out.resize(layers, 0);
+        for (o, flags) in self.quiet.iter().enumerate() {
+            let per = self.per_pair[o];
+            for (j, pair) in flags.chunks(per).enumerate() {
+                let active = pair.iter().filter(|f| !f.load(Ordering::Relaxed)).count() as u32;
+                if active == 0 {
+                    continue;
+                }
+                // Pair j of parity o holds layers [2j − o, 2j − o + 2) ∩ [0, L).
+                let lo = (2 * j).saturating_sub(o);
+                let hi = (2 * j + 2 - o).min(layers);
+                for c in &mut out[lo..hi] {
+                    *c += active;
+                }
+            }
+        }
+    }
+
+    /// Lines of both parities.
+    pub fn lines(&self) -> usize {
+        self.quiet[0].len() + self.quiet[1].len()
+    }
+
+    /// Lines of both parities not known quiet.
+    pub fn active_lines(&self) -> usize {
+        self.quiet.iter().map(|f| f.iter().filter(|q| !q.load(Ordering::Relaxed)).count()).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_belong_to_one_line_of_each_parity() {
+        let dims = Dims::new2(5, 7).unwrap();
+        let a = Activity::new(&dims);
+        assert_eq!(a.quiet[0].len(), 4);
+        assert_eq!(a.quiet[1].len(), 4);
+        assert_eq!(a.line_of(1, 0, 0), 0);
+        assert_eq!(a.line_of(1, 1, 0), 1);
+        assert_eq!(a.line_of(1, 2, 0), 1);
+        assert_eq!(a.line_of(0, 6, 0), 3);
+        let d3 = Dims::new3(4, 5, 3).unwrap();
+        let b = Activity::new(&d3);
+        assert_eq!(b.per_pair, [3, 3]);
+        assert_eq!(b.quiet[0].len(), 2 * 3);
+        assert_eq!(b.quiet[1].len(), 2 * 3);
+    }
+
+    #[test]
+    fn touching_a_row_wakes_both_lines_that_hold_it() {
+        let dims = Dims::new2(4, 8).unwrap();
+        let a = Activity::new(&dims);
+        for o in 0..2 {
+            for v in 0..8 {
+                a.set_quiet(o, v, 0);
+            }
+        }
+        assert_eq!(a.active_lines(), 0);
+        a.touch_rows(3..4);
+        assert!(!a.is_quiet(0, 2, 0) && !a.is_quiet(1, 3, 0));
+        assert_eq!(a.active_lines(), 2);
+        let mut per = Vec::new();
+        a.active_per_layer(&mut per);
+        assert_eq!(per, vec![0, 0, 1, 2, 1, 0, 0, 0]);
+        // An even line over rows 4..6 moved: the odd lines over 3..5 and 5..7.
+        a.moved(0, 4..6, 0..1);
+        assert!(!a.is_quiet(1, 5, 0));
+        assert!(a.is_quiet(1, 7, 0));
+        a.touch_all();
+        assert_eq!(a.active_lines(), 4 + 5);
+    }
+
+    #[test]
+    fn spans_and_layers_map_to_rows_in_3d() {
+        let dims = Dims::new3(3, 4, 4).unwrap();
+        let a = Activity::new(&dims);
+        for o in 0..2 {
+            for z in 0..4 {
+                for y in 0..4 {
+                    a.set_quiet(o, z, y);
+                }
+            }
+        }
+        // Cell (x=2, y=3, z=1): row 3 + 4·1 = 7.
+        let i = dims.index([2, 3, 1]);
+        a.touch_span(i, i);
+        assert!(!a.is_quiet(0, 0, 2) && !a.is_quiet(1, 1, 3));
+        assert_eq!(a.active_lines(), 2);
+        a.touch_layers(3..4);
+        assert!(!a.is_quiet(0, 2, 0) && !a.is_quiet(1, 3, 1));
+    }
+}
