@@ -4,7 +4,7 @@
 //! its rows (2 rows in 2D, 4 in 3D; row `r = dy + 2·dz`). Each row is dealt
 //! into its blocks' even and odd cells ([`Lanes::deal`]), which gives `C`
 //! vectors by local index (`c[l]` lane `j` = cell `l` of the `j`-th block
-//! in [`DEAL_ORDER`]; `C = 4` in 2D, 8 in 3D), and every step of the rule is
+//! in `simd::DEAL_ORDER`; `C = 4` in 2D, 8 in 3D), and every step of the rule is
 //! one vector operation on them, written against [`Lanes`] (`crate::simd`):
 //! AVX2 instructions where the build has them, plain arrays elsewhere. Only
 //! the hash that places a remainder is scalar, for the lanes that have one.
@@ -40,38 +40,12 @@
 //! reference, and the tests below compare both vector types with the
 //! per-block `block::redistribute`.
 
-use crate::full_block::{NTH, mod_small};
-use crate::rule::{Params, Rule, block_hash};
+use crate::rule::{Params, Rule};
 pub(crate) use crate::simd::LANES;
-use crate::simd::{DEAL_ORDER, Lanes, Native};
+use crate::simd::{Lanes, Native};
 
 /// Cells of one row of a group: two per block.
 const ROW: usize = 2 * LANES;
-
-/// The remainders a group left to place, one per lane at most: the chosen
-/// acceptor's local index and the amount. They are added after the group's
-/// cells are stored (scalar adds, only for lanes that have one).
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Remainders {
-    lanes: u32,
-    cell: [u8; LANES],
-    amount: [u32; LANES],
-}
-
-impl Remainders {
-    /// Calls `add(slot, column, amount)` for each remainder: the cell is in
-    /// row slot `slot` of the group, column `column` of its 16.
-    #[inline(always)]
-    pub(crate) fn for_each(&self, mut add: impl FnMut(usize, usize, u32)) {
-        let mut bits = self.lanes;
-        while bits != 0 {
-            let j = bits.trailing_zeros() as usize;
-            bits &= bits - 1;
-            let l = self.cell[j] as usize;
-            add(l >> 1, 2 * DEAL_ORDER[j] + (l & 1), self.amount[j]);
-        }
-    }
-}
 
 /// Runs the rule on 8 full, free blocks in `mass`: the group's `R` rows
 /// (`R` = 2 in 2D, 4 in 3D, `C = 2R`) are the 16 cells from each of
@@ -101,13 +75,12 @@ fn group8_on<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
     for (r, &s) in starts.iter().enumerate() {
         (c[2 * r], c[2 * r + 1]) = V::deal(mass[s..s + ROW].try_into().expect("16 cells"));
     }
-    let Some(rems) = kernel::<V, C, RULE, false>(p, step, key0, &mut c, &[V::splat(u32::MAX); C]) else {
+    if !kernel::<V, C, RULE, false>(p, step, key0, &mut c, &[V::splat(u32::MAX); C]) {
         return false;
-    };
+    }
     for (r, &s) in starts.iter().enumerate() {
         V::interleave(c[2 * r], c[2 * r + 1], (&mut mass[s..s + ROW]).try_into().expect("16 cells"));
     }
-    rems.for_each(|slot, col, amount| mass[starts[slot] + col] += amount);
     true
 }
 
@@ -119,9 +92,8 @@ fn group8_on<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
 /// leaves it 0. A clipped block keeps its present rows in their order (slots
 /// `0..`), so its members keep their order of local index, which is all the
 /// rules use of it. Block `j`'s key is `key0 + 2j` (the caller starts a
-/// group at a block's first column, never outside the lattice). Rewrites
-/// `rows` and returns the remainders still to add (only to members) if any
-/// mass changed; `None` leaves `rows` as it was.
+/// group at a block's first column, never outside the lattice). Returns
+/// whether any mass changed (`rows` is untouched otherwise).
 #[inline(always)]
 pub(crate) fn group8_masked<const S: usize, const C: usize, const RULE: u8>(
     p: &Params,
@@ -129,7 +101,7 @@ pub(crate) fn group8_masked<const S: usize, const C: usize, const RULE: u8>(
     key0: u64,
     rows: &mut [[u32; ROW]; S],
     member: &[[u32; ROW]; S],
-) -> Option<Remainders> {
+) -> bool {
     group8_masked_on::<Native, S, C, RULE>(p, step, key0, rows, member)
 }
 
@@ -140,7 +112,7 @@ fn group8_masked_on<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
     key0: u64,
     rows: &mut [[u32; ROW]; S],
     member: &[[u32; ROW]; S],
-) -> Option<Remainders> {
+) -> bool {
     debug_assert_eq!(C, 2 * S);
     let mut c = [V::splat(0); C];
     let mut mc = [V::splat(0); C];
@@ -148,19 +120,21 @@ fn group8_masked_on<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
         (c[2 * s], c[2 * s + 1]) = V::deal(&rows[s]);
         (mc[2 * s], mc[2 * s + 1]) = V::deal(&member[s]);
     }
-    let rems = kernel::<V, C, RULE, true>(p, step, key0, &mut c, &mc)?;
+    if !kernel::<V, C, RULE, true>(p, step, key0, &mut c, &mc) {
+        return false;
+    }
     for s in 0..S {
         V::interleave(c[2 * s], c[2 * s + 1], &mut rows[s]);
     }
-    Some(rems)
+    true
 }
 
 /// The rule on 8 blocks of `C` cells, dealt by local index: `c[l]` lane `j`
 /// is cell `l` of block `DEAL_ORDER[j]`, whose key is
 /// `key0 + 2·DEAL_ORDER[j]`. With `MASKED`, `member[l]` (all-ones or 0 per
 /// lane) says which cells are members (non-members hold 0); without, every
-/// cell is, and `member` is not read. Rewrites `c` and returns the
-/// remainders to place if any mass changed (`c` is untouched otherwise).
+/// cell is, and `member` is not read. Rewrites `c` and returns whether any
+/// mass changed (`c` is untouched otherwise).
 #[inline(always)]
 fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
     p: &Params,
@@ -168,7 +142,7 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
     key0: u64,
     c: &mut [V; C],
     member: &[V; C],
-) -> Option<Remainders> {
+) -> bool {
     let zero = V::splat(0);
     let t = V::splat(p.threshold);
     // `le[l]`: m ≤ T (non-members too: they hold 0); `acc[l]`: an acceptor.
@@ -183,10 +157,12 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
     // A lane moves only with a donor and an acceptor.
     let active = no_donor.and_not(some_acceptor);
     if active.bits() == 0 {
-        return None;
+        return false;
     }
     let n = zero - minus_n;
-    let n_wide = n.max(V::splat(1)).wide();
+    // Inactive lanes may have n = 0; 1 keeps their (unused) quotients finite.
+    let n1 = n.max(V::splat(1));
+    let n_wide = n1.wide();
     let mut out = [zero; C];
     let rem;
     let moved;
@@ -217,16 +193,20 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
             out[l] = c[l].min(t);
         }
         if RULE == Rule::Prorata as u8 {
-            // Exact: E·ab < 2^52, so num + A < 2^53 (module notes). With
-            // A = 0 every ab is 0, so the pro-rata part adds nothing and the
-            // equal share takes over.
+            // Exact: E·ab < 2^52 and A < 2^23 (module notes). With A = 0
+            // every ab is 0, so the pro-rata part adds nothing and the equal
+            // share takes over; on a dense lattice that is rare, so its
+            // division is skipped when no active lane needs it.
             let excess_wide = excess.wide();
             let absorbance_wide = absorbance.max(V::splat(1)).wide();
-            let equal = V::floor(V::wide_div(excess_wide, n_wide)) & absorbance.eq(zero);
+            let recip = V::recip(absorbance_wide);
+            let none_absorb = absorbance.eq(zero) & active;
+            let equal =
+                if none_absorb.bits() != 0 { V::floor(V::wide_div(excess_wide, n_wide)) & none_absorb } else { zero };
             let mut placed = zero;
             for l in 0..C {
                 let num = V::wide_mul(excess_wide, ab[l].wide());
-                let g = V::floor(V::wide_div(num, absorbance_wide)) + (equal & acc[l]);
+                let g = V::floor_quotient(num, absorbance_wide, recip) + (equal & acc[l]);
                 placed = placed + g;
                 out[l] = out[l] + g;
             }
@@ -255,37 +235,32 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
         moved = active;
     }
     if moved.bits() == 0 {
-        return None;
+        return false;
+    }
+    // The remainder goes to the acceptor of rank `h mod n` in local-index
+    // order: the one with `rank` acceptors before it. Skipped when no lane
+    // has one (sorted: only where `E > A`).
+    let need = rem.eq(zero).and_not(active);
+    if need.bits() != 0 {
+        let rank = V::block_rank(p.seed, step, key0, n1, n_wide);
+        let rem = rem & need;
+        let mut before = zero;
+        for l in 0..C {
+            out[l] = out[l] + (rem & acc[l] & before.eq(rank));
+            before = before - acc[l];
+        }
     }
     for l in 0..C {
         c[l] = V::select(active, out[l], c[l]);
     }
-    let mut rems = Remainders { lanes: rem.eq(zero).and_not(active).bits(), ..Remainders::default() };
-    if rems.lanes != 0 {
-        // Only lanes with a remainder need the hash: walk their bits.
-        let mut mask = zero;
-        for l in 0..C {
-            mask = mask | (acc[l] & V::splat(1 << l));
-        }
-        let (n, mask) = (n.to_array(), mask.to_array());
-        rems.amount = rem.to_array();
-        let mut bits = rems.lanes;
-        while bits != 0 {
-            let j = bits.trailing_zeros() as usize;
-            bits &= bits - 1;
-            let key = key0 + 2 * DEAL_ORDER[j] as u64;
-            let rank = mod_small(block_hash(p.seed, step, key), n[j]) as usize;
-            rems.cell[j] = NTH[mask[j] as usize][rank];
-        }
-    }
-    Some(rems)
+    true
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::block::{MAX_MEMBERS, redistribute};
-    use crate::rule::{AlphaQ16, splitmix64};
+    use crate::rule::{AlphaQ16, block_hash, splitmix64};
     use crate::simd::Portable;
 
     /// Masses around `t` with a few far above it and some equal ones.
@@ -364,9 +339,7 @@ mod tests {
                 Rule::Sorted => group8_masked_on::<V, S, C, { Rule::Sorted as u8 }>,
                 Rule::Prorata => group8_masked_on::<V, S, C, { Rule::Prorata as u8 }>,
             };
-            if let Some(rems) = f(&p, step, key0, &mut rows, &member) {
-                rems.for_each(|s, col, amount| rows[s][col] += amount);
-            } else {
+            if !f(&p, step, key0, &mut rows, &member) {
                 assert_eq!(rows, before, "case {case}: unchanged when it says so");
             }
             for b in 0..LANES {

@@ -44,6 +44,8 @@
 
 use std::ops::{Add, BitAnd, BitOr, Sub};
 
+use crate::rule::block_hash;
+
 /// Lanes per vector: one block per lane.
 pub(crate) const LANES: usize = 8;
 
@@ -67,9 +69,11 @@ pub(crate) trait Lanes:
     type Wide: Copy;
 
     fn splat(x: u32) -> Self;
-    // Used by the tests only: the kernels load through `deal`.
+    // These two are for the tests: the kernels load and store through
+    // `deal` and `interleave`.
     #[allow(dead_code)]
     fn from_array(a: &[u32; LANES]) -> Self;
+    #[allow(dead_code)]
     fn to_array(self) -> [u32; LANES];
     /// The even and odd cells of a 16-cell row: lane `j` of the first is
     /// cell `2·DEAL_ORDER[j]`, of the second cell `2·DEAL_ORDER[j] + 1`.
@@ -100,6 +104,16 @@ pub(crate) trait Lanes:
     fn wide_div(a: Self::Wide, b: Self::Wide) -> Self::Wide;
     /// `⌊x⌋` of each lane, for `0 ≤ x < 2^32`.
     fn floor(x: Self::Wide) -> Self;
+    /// What [`Lanes::floor_quotient`] needs of `1 / d` (about `1 / d`).
+    fn recip(d: Self::Wide) -> Self::Wide;
+    /// `⌊num / den⌋` exactly, for integers `0 ≤ num < 2^52`, `1 ≤ den < 2^23`
+    /// and a quotient below 2^32, given `recip = Self::recip(den)`: no
+    /// division per call (see [`Avx2`]'s, which estimates and corrects).
+    fn floor_quotient(num: Self::Wide, den: Self::Wide, recip: Self::Wide) -> Self;
+    /// Per lane `j`: `block_hash(seed, step, key0 + 2·DEAL_ORDER[j]) mod n_j`
+    /// for `1 ≤ n_j ≤ 8` (`n` and `n_wide = n.wide()`): the rank of the
+    /// acceptor that gets a block's remainder (SPEC §2).
+    fn block_rank(seed: u64, step: u64, key0: u64, n: Self, n_wide: Self::Wide) -> Self;
 }
 
 /// The implementation the kernels use: [`Avx2`] where the build enables
@@ -248,6 +262,20 @@ impl Lanes for Portable {
         debug_assert!(x.iter().all(|v| (0.0..4_294_967_296.0).contains(v)));
         Portable(x.map(|v| v.floor() as u32))
     }
+    #[inline(always)]
+    fn recip(d: [f64; LANES]) -> [f64; LANES] {
+        d.map(|v| 1.0 / v)
+    }
+    #[inline(always)]
+    fn floor_quotient(num: [f64; LANES], den: [f64; LANES], _recip: [f64; LANES]) -> Self {
+        Portable(std::array::from_fn(|j| (num[j] as u64 / den[j] as u64) as u32))
+    }
+    #[inline(always)]
+    fn block_rank(seed: u64, step: u64, key0: u64, n: Self, _n_wide: [f64; LANES]) -> Self {
+        Portable(std::array::from_fn(|j| {
+            (block_hash(seed, step, key0 + 2 * DEAL_ORDER[j] as u64) % n.0[j] as u64) as u32
+        }))
+    }
 }
 
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
@@ -336,7 +364,39 @@ mod avx2 {
         }
     }
 
-    /// The double of each 64-bit slot's value `v < 2^32`: its bits with
+    /// `a · b mod 2^64` per 64-bit slot (AVX2 multiplies 32 × 32 bits):
+    /// `lo·lo + (hi_a·lo_b + lo_a·hi_b) · 2^32`.
+    #[inline(always)]
+    fn mul64(a: __m256i, b: __m256i) -> __m256i {
+        // SAFETY: AVX2 only (invariant 1).
+        unsafe {
+            let cross = _mm256_add_epi64(
+                _mm256_mul_epu32(_mm256_srli_epi64::<32>(a), b),
+                _mm256_mul_epu32(a, _mm256_srli_epi64::<32>(b)),
+            );
+            _mm256_add_epi64(_mm256_mul_epu32(a, b), _mm256_slli_epi64::<32>(cross))
+        }
+    }
+
+    /// SPEC §2's `splitmix64` on four 64-bit slots.
+    #[inline(always)]
+    fn splitmix64x4(z: __m256i) -> __m256i {
+        // SAFETY: AVX2 only (invariant 1).
+        unsafe {
+            let z = _mm256_add_epi64(z, _mm256_set1_epi64x(0x9E37_79B9_7F4A_7C15_u64 as i64));
+            let z = mul64(
+                _mm256_xor_si256(z, _mm256_srli_epi64::<30>(z)),
+                _mm256_set1_epi64x(0xBF58_476D_1CE4_E5B9_u64 as i64),
+            );
+            let z = mul64(
+                _mm256_xor_si256(z, _mm256_srli_epi64::<27>(z)),
+                _mm256_set1_epi64x(0x94D0_49BB_1331_11EB_u64 as i64),
+            );
+            _mm256_xor_si256(z, _mm256_srli_epi64::<31>(z))
+        }
+    }
+
+    /// The double of each 64-bit slot's value `v < 2^52`: its bits with
     /// 2^52's exponent are the double `2^52 + v`, exactly.
     #[inline(always)]
     fn u64_to_f64(v: __m256i) -> __m256d {
@@ -477,6 +537,73 @@ mod avx2 {
             unsafe { Wide(_mm256_div_pd(a.0, b.0), _mm256_div_pd(a.1, b.1)) }
         }
         #[inline(always)]
+        fn recip(d: Wide) -> Wide {
+            // Raised by 1 + 2^-50 for `floor_quotient`.
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe {
+                let up = _mm256_set1_pd(1.0 + 4.0 * f64::EPSILON);
+                Wide(_mm256_div_pd(up, d.0), _mm256_div_pd(up, d.1))
+            }
+        }
+        #[inline(always)]
+        fn floor_quotient(num: Wide, den: Wide, recip: Wide) -> Self {
+            let q = |num, den, recip| {
+                // `recip` is raised by a factor 1 + 2^-50, so `num · recip`
+                // lies above the quotient (that covers three roundings of
+                // 2^-53 each) and less than 2^-17 above it (the quotient is
+                // below 2^32), so its floor is the quotient's or one more.
+                // `q·den` is an integer below `num + den < 2^53`, so
+                // `num − q·den` is exact, and negative exactly when `q` is
+                // one too many.
+                // SAFETY: AVX2 only (invariant 1).
+                unsafe {
+                    let q = _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(_mm256_mul_pd(num, recip));
+                    let r = _mm256_sub_pd(num, _mm256_mul_pd(q, den));
+                    let over = _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(r, _mm256_setzero_pd()), _mm256_set1_pd(1.0));
+                    // An integer-valued double: its bits with 2^52 added
+                    // hold it (as in `floor_bits`, no rounding needed).
+                    _mm256_castpd_si256(_mm256_add_pd(_mm256_sub_pd(q, over), _mm256_set1_pd(TWO_52)))
+                }
+            };
+            let (even, odd) = (q(num.0, den.0, recip.0), q(num.1, den.1, recip.1));
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Avx2(_mm256_blend_epi32::<0b1010_1010>(even, _mm256_slli_epi64::<32>(odd))) }
+        }
+        #[inline(always)]
+        fn block_rank(seed: u64, step: u64, key0: u64, n: Self, n_wide: Wide) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe {
+                // Keys per 64-bit slot: even lanes 0, 2, 4, 6 hold blocks
+                // 0, 4, 2, 6 (DEAL_ORDER), odd lanes blocks 1, 5, 3, 7.
+                let base = _mm256_set1_epi64x(key0 as i64);
+                let even = _mm256_add_epi64(base, _mm256_set_epi64x(12, 4, 8, 0));
+                let odd = _mm256_add_epi64(base, _mm256_set_epi64x(14, 6, 10, 2));
+                let hash = |key| {
+                    let h = splitmix64x4(key);
+                    let h = splitmix64x4(_mm256_xor_si256(_mm256_set1_epi64x(step as i64), h));
+                    splitmix64x4(_mm256_xor_si256(_mm256_set1_epi64x(seed as i64), h))
+                };
+                // h = hi·2^32 + lo ≡ hi·(2^32 mod n) + lo (mod n), a number
+                // below 2^36: exact in f64, and so is its quotient by n ≤ 8
+                // after the floor (a non-integer one is 1/8 or more from
+                // the next integer, far above the rounding error).
+                let pow_mod = _mm256_permutevar8x32_epi32(
+                    _mm256_setr_epi32(0, 0, 1, 0, 1, 4, 4, 0),
+                    _mm256_sub_epi32(n.0, _mm256_set1_epi32(1)),
+                );
+                let low = _mm256_set1_epi64x(u32::MAX as i64);
+                let rank = |h: __m256i, k: __m256i, n: __m256d| {
+                    let x = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64::<32>(h), k), _mm256_and_si256(h, low));
+                    let x = u64_to_f64(x);
+                    let q = _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(_mm256_div_pd(x, n));
+                    floor_bits(_mm256_sub_pd(x, _mm256_mul_pd(q, n)))
+                };
+                let even = rank(hash(even), pow_mod, n_wide.0);
+                let odd = rank(hash(odd), _mm256_srli_epi64::<32>(pow_mod), n_wide.1);
+                Avx2(_mm256_blend_epi32::<0b1010_1010>(even, _mm256_slli_epi64::<32>(odd)))
+            }
+        }
+        #[inline(always)]
         fn floor(x: Wide) -> Self {
             let even = floor_bits(x.0);
             // SAFETY: AVX2 only (invariant 1).
@@ -508,7 +635,7 @@ mod tests {
     }
 
     /// Results per round of [`run_all`].
-    const OPERATIONS: usize = 19;
+    const OPERATIONS: usize = 23;
 
     /// Every operation of `V` on random data, as arrays: the results of
     /// one implementation, to compare with another's.
@@ -533,6 +660,8 @@ mod tests {
             // `a · short / max(den, short)` ≤ a < 2^32, as E·(T−m)/A ≤ E.
             let short = V::from_array(&a.map(|x| x >> 12));
             let wider = den.max(short);
+            let exact = V::from_array(&m.map(|x| x >> 3 & 0x1FFF_FFFF));
+            let n = V::from_array(&m.map(|x| 1 + x % 8));
             let quotient = V::floor(V::wide_div(V::wide_mul(va.wide(), short.wide()), wider.wide())).to_array();
             out.extend([
                 even.to_array(),
@@ -554,6 +683,18 @@ mod tests {
                 [vm.bits(), va.le(vb).bits(), 0, 0, 0, 0, 0, 0],
                 V::floor(V::wide_div(va.wide(), den.wide())).to_array(),
                 quotient,
+                V::floor_quotient(V::wide_mul(va.wide(), short.wide()), wider.wide(), V::recip(wider.wide()))
+                    .to_array(),
+                // Exact multiples and one below them, where an estimate
+                // through 1/den is most likely off by one.
+                V::floor_quotient(V::wide_mul(exact.wide(), den.wide()), den.wide(), V::recip(den.wide())).to_array(),
+                V::floor_quotient(
+                    V::wide_mul(exact.wide(), den.wide()),
+                    (den + V::splat(1)).wide(),
+                    V::recip((den + V::splat(1)).wide()),
+                )
+                .to_array(),
+                V::block_rank(z, z >> 7, z >> 3, n, n.wide()).to_array(),
             ]);
         }
         out

@@ -353,13 +353,11 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
         }
         let key0 = (self.base_index + rows[0] + x0) as u64;
-        if let Some(rems) = group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
+        if group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
             self.moved = true;
             for s in 0..NR {
                 self.mass[rows[s] + x0..rows[s] + x0 + w].copy_from_slice(&cells[s][..w]);
             }
-            // Remainders go to members, which lie within the `w` columns.
-            rems.for_each(|s, col, amount| self.mass[rows[s] + x0 + col] += amount);
         }
     }
 
