@@ -100,6 +100,10 @@ pub(crate) trait Lanes:
     fn bits(self) -> u32;
     /// Each lane as an `f64` (exact).
     fn wide(self) -> Self::Wide;
+    /// Eight `f64` as they are (for the tests: the kernels make theirs
+    /// from integers with [`Lanes::wide`]).
+    #[cfg(test)]
+    fn wide_from_array(a: &[f64; LANES]) -> Self::Wide;
     fn wide_mul(a: Self::Wide, b: Self::Wide) -> Self::Wide;
     fn wide_div(a: Self::Wide, b: Self::Wide) -> Self::Wide;
     /// `⌊x⌋` of each lane, for `0 ≤ x < 2^32`.
@@ -248,6 +252,10 @@ impl Lanes for Portable {
     #[inline(always)]
     fn wide(self) -> [f64; LANES] {
         self.0.map(f64::from)
+    }
+    #[cfg(test)]
+    fn wide_from_array(a: &[f64; LANES]) -> [f64; LANES] {
+        *a
     }
     #[inline(always)]
     fn wide_mul(a: [f64; LANES], b: [f64; LANES]) -> [f64; LANES] {
@@ -526,6 +534,11 @@ mod avx2 {
             let odd = unsafe { _mm256_srli_epi64::<32>(self.0) };
             Wide(u64_to_f64(even), u64_to_f64(odd))
         }
+        #[cfg(test)]
+        fn wide_from_array(a: &[f64; LANES]) -> Wide {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Wide(_mm256_setr_pd(a[0], a[2], a[4], a[6]), _mm256_setr_pd(a[1], a[3], a[5], a[7])) }
+        }
         #[inline(always)]
         fn wide_mul(a: Wide, b: Wide) -> Wide {
             // SAFETY: AVX2 only (invariant 1).
@@ -714,6 +727,46 @@ mod tests {
         assert_eq!(odd.0, [1, 3, 9, 11, 5, 7, 13, 15]);
         let x = Portable([0, 1, 7, 8, 4_294_967_295, 1 << 31, 99, 1000]);
         assert_eq!(Portable::floor(Portable::wide_div(x.wide(), Portable::splat(3).wide())).0, x.0.map(|v| v / 3));
+    }
+
+    /// `floor_quotient` where an estimate through `1/den` is most likely
+    /// off: exact multiples, one below them, one below the next, large
+    /// numerators and divisors, against integer division.
+    fn floor_quotient_is_exact<V: Lanes>() {
+        let mut z = 9u64;
+        for round in 0..20_000 {
+            let mut num = [0f64; LANES];
+            let mut den = [0f64; LANES];
+            let mut want = [0u32; LANES];
+            for j in 0..LANES {
+                z = splitmix64(z);
+                let d = match round % 3 {
+                    0 => 1 + (z >> 42),             // up to 2^22
+                    1 => 1 + (z >> 61),             // 1..8
+                    _ => (1 << 23) - 1 - (z >> 60), // the top of the range
+                };
+                let q = (splitmix64(z) >> 32).min(((1u64 << 52) - 1) / d - 1);
+                let n = match z % 3 {
+                    0 => q * d,
+                    1 => (q * d).saturating_sub(1),
+                    _ => q * d + d - 1,
+                };
+                (num[j], den[j], want[j]) = (n as f64, d as f64, (n / d) as u32);
+            }
+            let (num, den) = (V::wide_from_array(&num), V::wide_from_array(&den));
+            assert_eq!(V::floor_quotient(num, den, V::recip(den)).to_array(), want, "round {round}");
+        }
+    }
+
+    #[test]
+    fn portable_floor_quotient_is_exact() {
+        floor_quotient_is_exact::<Portable>();
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    #[test]
+    fn avx2_floor_quotient_is_exact() {
+        floor_quotient_is_exact::<Avx2>();
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]

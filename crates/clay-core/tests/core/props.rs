@@ -251,3 +251,30 @@ proptest! {
         one_step_equals_the_reference(&lattice, &p, s)?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// The explicit-lane kernels (`simd`, `lanes`) at their edges: the
+    /// threshold just under the lanes' limit and at it (where every block
+    /// leaves the lanes), heavy cells beside light ones (pro-rata quotients
+    /// of large numerators, remainders in most blocks), rows of several
+    /// segments, clipped ends, walls or none, both parities, every rule,
+    /// 2D and 3D.
+    #[test]
+    fn lane_kernels_equal_the_reference_at_the_threshold_limit(
+        nx in 16usize..=70, ny in 1usize..=4, nz in 0usize..=3,
+        t in prop_oneof![Just((1u32 << 20) - 1), Just(1u32 << 20), 0u32..=4],
+        heavy in 0u64..8, seed in any::<u64>(), s in 0u64..4,
+        wall_every in prop_oneof![Just(0usize), 20usize..120],
+        rule in 0u32..4, alpha in 1u32..=65535,
+    ) {
+        let sides: Vec<usize> = if nz == 0 { vec![nx, ny] } else { vec![nx, ny, nz] };
+        // At most 840 cells below 2^22: the total stays under 2^32.
+        let lattice = drawn_lattice(&sides, seed, wall_every, |z| {
+            if z % 8 < heavy { ((z >> 8) % (1 << 22)) as u32 } else { ((z >> 8) % (2 * t as u64 + 2)) as u32 }
+        });
+        let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed).with_alpha(AlphaQ16::new(alpha).unwrap());
+        one_step_equals_the_reference(&lattice, &p, s)?;
+    }
+}
