@@ -1,7 +1,9 @@
 //! Criterion benchmarks of the hot paths: one step on a dense 2048² lattice
-//! (every block active: the 2D lane kernels) per rule, a quiet 2048² lattice
-//! (no donor), a dense 128³ lattice per rule (the 3D lane kernels), and the
-//! press2d experiment end to end per rule.
+//! (every block active: the 2D lane kernels) per rule, the same with sparse
+//! walls (the masked 2D lane groups), a quiet 2048² lattice (no donor),
+//! dense 128³ and 256³ lattices per rule (the 3D lane kernels; odd steps
+//! add masked groups at every line's end), and the press2d experiment end
+//! to end per rule.
 //!
 //! `cargo bench -p clay-core --bench automaton`; throughput is in cells/s.
 //! With `CLAY_BENCH_CLOCK=cpu` the clock is the benchmarking thread's
@@ -84,6 +86,26 @@ fn dense(c: &mut Criterion) {
     g.finish();
 }
 
+/// Dense 2048² with a wall every 61 cells: most segments hold one, so
+/// their blocks go through the masked lane groups (`lanes::group8_masked`).
+fn dense_walls(c: &mut Criterion) {
+    let dims = Dims::new2(2048, 2048).unwrap();
+    let uniform = Lattice::uniform(dims, 200, 1);
+    let walls: Vec<u8> = (0..dims.len()).map(|i| (i % 61 == 30) as u8).collect();
+    let mass = uniform.mass().iter().zip(&walls).map(|(&m, &w)| if w == 1 { 0 } else { m }).collect();
+    let lattice = Lattice::from_parts(dims, mass, Some(walls)).unwrap();
+    let mut g = c.benchmark_group("dense-2048-walls");
+    g.throughput(Throughput::Elements(dims.len() as u64));
+    g.sample_size(20);
+    for rule in Rule::ALL {
+        let p = Params::new(rule, 100);
+        g.bench_function(rule.name(), |b| {
+            b.iter_batched_ref(|| lattice.clone(), |l| black_box(step::step(l, &p, 0)), BatchSize::LargeInput)
+        });
+    }
+    g.finish();
+}
+
 fn quiet(c: &mut Criterion) {
     let dims = Dims::new2(2048, 2048).unwrap();
     let mut lattice = Lattice::uniform(dims, 100, 2);
@@ -128,6 +150,6 @@ fn press2d(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = criterion::Criterion::default().with_measurement(Clock::from_env());
-    targets = dense, quiet, dense_3d, press2d
+    targets = dense, dense_walls, quiet, dense_3d, press2d
 }
 criterion_main!(benches);
