@@ -326,7 +326,7 @@ mod tests {
             for s in 0..S {
                 for i in 0..ROW {
                     z = splitmix64(z);
-                    if z % 5 != 0 {
+                    if !z.is_multiple_of(5) {
                         member[s][i] = u32::MAX;
                         rows[s][i] = draw(&mut z, t);
                     }
