@@ -346,7 +346,7 @@ async fn grpc_web_from_another_origin_needs_an_allowed_origin() {
 async fn clayd_drains_and_exits_on_sigterm() {
     use tonic_health::pb::HealthCheckRequest;
     use tonic_health::pb::health_client::HealthClient;
-    let crate::Clayd { mut child, addr } = crate::Clayd::spawn(&["--drain-seconds", "5"]).await;
+    let crate::Clayd { mut child, addr, .. } = crate::Clayd::spawn(&["--drain-seconds", "5"]).await;
     let channel = tonic::transport::Channel::from_shared(format!("http://{addr}")).unwrap().connect().await.unwrap();
     let status = HealthClient::new(channel)
         .check(HealthCheckRequest { service: String::new() })

@@ -16,7 +16,7 @@ fn kill9(clayd: &mut Clayd) {
     assert!(std::process::Command::new("kill").args(["-KILL", &pid]).status().unwrap().success());
 }
 
-async fn rest(
+pub(crate) async fn rest(
     c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
     id: &str,
     token: &str,
@@ -327,4 +327,120 @@ async fn an_unreadable_session_is_marked_failed_and_the_others_recover() {
         .await
         .unwrap();
     assert!(!snap.exists(), "delete removes its files");
+}
+
+pub(crate) fn sigterm(clayd: &Clayd) {
+    let pid = clayd.child.id().unwrap().to_string();
+    assert!(std::process::Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
+}
+
+/// Runs `id` until it is stable, however often the server's run cap stops it.
+pub(crate) async fn until_stable(
+    c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
+    id: &str,
+    token: &str,
+) -> u64 {
+    for _ in 0..100_000 {
+        let r = rest(c, id, token).await;
+        if r.stable {
+            return r.step;
+        }
+    }
+    panic!("`{id}` never became stable");
+}
+
+/// One session driven the same way on a server that stops (SIGTERM) and on
+/// one that does not: presses, each waited for, then `last`, which the
+/// server runs after acknowledging it. Returns the session on `drained`.
+pub(crate) async fn drive_twins(
+    drained: &Clayd,
+    twin: &Clayd,
+    size: u32,
+    last: impl Fn(&str) -> pb::ToolCommand,
+) -> (pb::CreateSessionResponse, pb::CreateSessionResponse) {
+    let mut out = Vec::new();
+    for clayd in [drained, twin] {
+        let mut c = clayd.client().await;
+        let s = create(&mut c, params(pb::Rule::Prorata, 100), 2, scenario("press2d", size)).await.unwrap();
+        let mut cmds: Vec<pb::ToolCommand> = (0..4).map(|k| press_down(&s.session_id, k, 100_000)).collect();
+        cmds.push(last(&s.session_id));
+        let acks = apply(&mut c, &s, cmds).await;
+        assert!(acks.iter().all(|a| !a.refused), "{acks:?}");
+        out.push(s);
+    }
+    let twin_session = out.pop().unwrap();
+    (out.pop().unwrap(), twin_session)
+}
+
+/// SPEC §8 across a drain: SIGTERM stores each session as it stands (the
+/// step, and the run it is in: running, or capped), so that the restarted
+/// server replays nothing and the session goes on bit for bit as its twin
+/// on a server that never stopped — the same resting step, the same state.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_drained_session_goes_on_where_it_stood() {
+    for cap in ["100000", "7"] {
+        let dir = tempfile::tempdir().unwrap();
+        let data = dir.path().to_str().unwrap();
+        let args = ["--data-dir", data, "--snapshot-every", "1000", "--max-run-steps", cap];
+        let mut clayd = Clayd::spawn(&args).await;
+        let twin = Clayd::spawn(&["--max-run-steps", cap]).await;
+        let (s, t) = if cap == "7" {
+            // A heap poured on: its run takes far more than 7 steps.
+            let heap = |id: &str| {
+                let pour = pb::Deposit { shape: box_shape([30, 30, 0], [4, 4, 1]), amount: 4000 };
+                command(id, 4, C::Deposit(pour), 0)
+            };
+            drive_twins(&clayd, &twin, 64, heap).await
+        } else {
+            drive_twins(&clayd, &twin, 256, |id| press_down(id, 4, 0)).await
+        };
+        let mut before = info(&mut clayd.client().await, &s).await;
+        if cap == "7" {
+            // Its last run is over within 7 steps: drained at rest, capped.
+            while before.state == pb::SessionState::Running as i32 {
+                before = info(&mut clayd.client().await, &s).await;
+            }
+            assert_eq!(before.state, pb::SessionState::Capped as i32, "{before:?}");
+        }
+        sigterm(&clayd);
+        assert!(clayd.exited().await.success(), "a drain exits 0");
+        let stored = clayd.logged("stored as it stands");
+        assert_eq!(stored.len(), 1, "one session stored as it stood: {stored:?}");
+        let stood_at: u64 =
+            stored[0].split("step=").nth(1).unwrap().split_whitespace().next().unwrap().parse().unwrap();
+        assert!(stood_at >= before.step, "{stored:?} vs {before:?}");
+
+        let restarted = Clayd::spawn(&args).await;
+        let restored = restarted.logged("session restored");
+        assert_eq!(restored.len(), 1, "{restored:?}");
+        assert!(
+            restored[0].contains("cut_in_run=true")
+                && restored[0].contains("replayed_ops=0")
+                && restored[0].contains("replayed_steps=0"),
+            "it went on from the drain's snapshot: {restored:?}"
+        );
+        let mut c = restarted.client().await;
+        let back = info(&mut c, &s).await;
+        assert!(back.step >= stood_at, "{back:?} stood at {stood_at}");
+        if cap == "7" {
+            // Capped runs: exactly where it stood, capped, with its run's steps.
+            assert_eq!((back.step, back.state, back.run_steps), (before.step, before.state, before.run_steps));
+            assert_eq!(stood_at, before.step);
+        }
+        assert_eq!(back.history_len, 5);
+        let mut tc = twin.client().await;
+        let (rest_at, twin_rest_at) = (
+            until_stable(&mut c, &s.session_id, &s.owner_token).await,
+            until_stable(&mut tc, &t.session_id, &t.owner_token).await,
+        );
+        assert_eq!(rest_at, twin_rest_at, "the same resting step as a session that never stopped (cap {cap})");
+        let (a, b) = (
+            export(&mut c, &s.session_id, &s.viewer_token).await,
+            export(&mut tc, &t.session_id, &t.viewer_token).await,
+        );
+        assert!(crate::same_state(&a, &b), "bit for bit (cap {cap})");
+        assert_eq!(a.total_mass(), b.total_mass());
+        restarted.kill().await;
+        twin.kill().await;
+    }
 }

@@ -195,6 +195,9 @@ pub async fn info(client: &mut ClayClient<Channel>, s: &pb::CreateSessionRespons
 pub struct Clayd {
     pub child: tokio::process::Child,
     pub addr: String,
+    /// Every line it logged so far.
+    pub log: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
+    reader: tokio::task::JoinHandle<()>,
 }
 
 impl Clayd {
@@ -228,20 +231,28 @@ impl Clayd {
             .spawn()
             .unwrap();
         let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+        let mut early = Vec::new();
         let addr = loop {
             let line = tokio::time::timeout(Duration::from_secs(20), lines.next_line())
                 .await
                 .unwrap()
                 .unwrap()
                 .expect("clayd logs its address");
+            early.push(line.clone());
             if let Some(rest) = line.split("addr=").nth(1) {
                 break rest.split_whitespace().next().unwrap().to_string();
             }
         };
         let addr: String = addr.chars().filter(|c| c.is_ascii_digit() || *c == '.' || *c == ':').collect();
         // Keep reading its log so that it never blocks on a full pipe.
-        tokio::spawn(async move { while let Ok(Some(_)) = lines.next_line().await {} });
-        Clayd { child, addr }
+        let log = std::sync::Arc::new(std::sync::Mutex::new(early));
+        let kept = log.clone();
+        let reader = tokio::spawn(async move {
+            while let Ok(Some(line)) = lines.next_line().await {
+                kept.lock().unwrap().push(line);
+            }
+        });
+        Clayd { child, addr, log, reader }
     }
 
     /// SIGKILL, and wait until the process is gone (and its store's lock).
@@ -251,6 +262,18 @@ impl Clayd {
 
     pub async fn client(&self) -> ClayClient<Channel> {
         ClayClient::connect(format!("http://{}", self.addr)).await.unwrap().max_decoding_message_size(64 << 20)
+    }
+
+    /// Waits for it to exit and for the last of its log to be read.
+    pub async fn exited(&mut self) -> std::process::ExitStatus {
+        let status = self.child.wait().await.unwrap();
+        let _ = tokio::time::timeout(Duration::from_secs(10), &mut self.reader).await;
+        status
+    }
+
+    /// The lines it logged so far that contain `needle`.
+    pub fn logged(&self, needle: &str) -> Vec<String> {
+        self.log.lock().unwrap().iter().filter(|l| l.contains(needle)).cloned().collect()
     }
 
     /// The process's peak resident memory, in KiB.

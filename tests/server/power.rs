@@ -175,7 +175,8 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
                         return;
                     }
                     *acked.lock() = seq;
-                    if seq % 10 == 0 && store.snapshot("s", seq, seq * 3, &scene, seq.saturating_sub(15)).is_err() {
+                    if seq % 10 == 0 && store.snapshot("s", seq, seq * 3, None, &scene, seq.saturating_sub(15)).is_err()
+                    {
                         return;
                     }
                 }

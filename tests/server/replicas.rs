@@ -810,3 +810,49 @@ async fn undo_and_redo_survive_a_failover() {
     let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
     check(&entries, step, &lattice, &[&seen], 12);
 }
+
+/// SIGTERM hands a session over as it stands: the draining replica stores
+/// it (step, and the run it is in), releases its lease and exits; the next
+/// call on another replica takes it over at once, replays nothing, and the
+/// session goes on bit for bit as its twin on a server that never stopped.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
+    use crate::durable::{drive_twins, sigterm, until_stable};
+    let Some(bin) = nats_or_skip("drain_hand_over") else { return };
+    let nats = Nats::start(bin);
+    let mut a = replica(&nats, &["--snapshot-every", "1000"]).await;
+    let b = replica(&nats, &["--snapshot-every", "1000"]).await;
+    let twin = Clayd::spawn(&[]).await;
+    let (s, t) = drive_twins(&a, &twin, 256, |id| crate::press_down(id, 4, 0)).await;
+    sigterm(&a);
+    assert!(a.exited().await.success(), "a drain exits 0");
+    let stored = a.logged("stored as it stands");
+    assert_eq!(stored.len(), 1, "{stored:?}");
+    let released = a.logged("lease");
+    let mut c = b.client().await;
+    let t0 = Instant::now();
+    let moved = c
+        .get_session(authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token))
+        .await
+        .expect("the lease was released: the first call takes the session over")
+        .into_inner();
+    let took = t0.elapsed();
+    assert_eq!(moved.history_len, 5);
+    let restored = b.logged("session restored");
+    assert_eq!(restored.len(), 1, "{restored:?}");
+    assert!(
+        restored[0].contains("cut_in_run=true")
+            && restored[0].contains("replayed_ops=0")
+            && restored[0].contains("replayed_steps=0"),
+        "it went on from the drain's snapshot: {restored:?} (drain log: {released:?})"
+    );
+    let mut tc = twin.client().await;
+    let rest_at = until_stable(&mut c, &s.session_id, &s.owner_token).await;
+    assert_eq!(rest_at, until_stable(&mut tc, &t.session_id, &t.owner_token).await, "the same resting step");
+    let (x, y) = (
+        crate::export(&mut c, &s.session_id, &s.viewer_token).await,
+        crate::export(&mut tc, &t.session_id, &t.viewer_token).await,
+    );
+    assert!(crate::same_state(&x, &y), "bit for bit");
+    eprintln!("drain hand-over: taken over by the first call in {took:?}; it had stood at {stored:?}");
+}

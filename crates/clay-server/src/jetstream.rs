@@ -15,7 +15,9 @@
 //!   (its record with the token hashes, the newest snapshot's reference).
 //!   Updated with compare-and-set on its revision.
 //! - object store `clay-snapshots`, object `<id>/<seq>-<stream seq>`: state
-//!   files (`clay_core::npz`), each the state right after operation `seq`.
+//!   files (`clay_core::npz`), each the state right after operation `seq`;
+//!   `<id>/<seq>-<stream seq>-<step>`: one cut later in the run operation
+//!   `seq` began, as the holder stopped (its reference says which run).
 //! - key-value bucket `clay-leases` (see `ownership`): who steps a session.
 //!
 //! Invariants:
@@ -27,6 +29,11 @@
 //!   reference is stored. So loading (the reference, its object, the
 //!   subject from the reference's stream sequence on) always finds what it
 //!   needs.
+//! - A snapshot cut later in a run is stored only while the subject still
+//!   ends where this replica last wrote or read it (no one else appended or
+//!   claimed since), and recovery uses one only if every operation logged
+//!   after it lands at its step or later, so a former holder's late
+//!   snapshot can never move a session past an operation.
 //! - A session's messages are appended only by the holder of its lease, at
 //!   the position the holder last wrote or read; anything else is refused
 //!   by JetStream (wrong last sequence) and the session is dropped here.
@@ -49,8 +56,9 @@ use tokio::sync::{mpsc, oneshot};
 
 use crate::error::ServiceError;
 use crate::ownership::{LEASE_BUCKET, Leases, TakeError};
-use crate::session::RunState;
-use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot};
+use crate::store::{
+    Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot, landed_flags, landed_from,
+};
 
 pub const STREAM: &str = "CLAY_OPS";
 pub const META_BUCKET: &str = "clay-sessions";
@@ -92,6 +100,10 @@ pub struct SnapshotRef {
     /// The log is read from this stream sequence on (the message holding
     /// operation `seq`; 0 for the initial state).
     pub from: u64,
+    /// Cut at `step` in this run, later than right after operation `seq`
+    /// (absent: right after it, before any step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub run: Option<Landed>,
 }
 
 /// What the `clay-sessions` bucket keeps per session.
@@ -143,12 +155,7 @@ fn encode_entry(out: &mut Vec<u8>, e: &LogEntry) {
     put_u64(out, e.seq);
     put_u64(out, e.step);
     put_u64(out, e.landed.run_steps);
-    let state = match e.landed.state {
-        RunState::Running => 0,
-        RunState::Stable => 1,
-        RunState::Capped => 2,
-    };
-    out.push(u8::from(e.landed.quiet) | (state << 1));
+    out.push(landed_flags(&e.landed));
     let op = crate::convert::operation_to_pb(&e.op).encode_to_vec();
     put_u64(out, op.len() as u64);
     out.extend_from_slice(&op);
@@ -159,14 +166,7 @@ fn decode_entry(r: &mut Reader) -> Result<LogEntry, String> {
     let seq = r.u64()?;
     let step = r.u64()?;
     let run_steps = r.u64()?;
-    let flags = r.u8()?;
-    let state = match flags >> 1 {
-        0 => RunState::Running,
-        1 => RunState::Stable,
-        2 => RunState::Capped,
-        n => return Err(format!("entry {seq}: run state {n} is not one")),
-    };
-    let landed = Landed { state, run_steps, quiet: flags & 1 == 1 };
+    let landed = landed_from(run_steps, r.u8()?).map_err(|e| format!("entry {seq}: {e}"))?;
     let len = r.u64()? as usize;
     let cmd = clay_proto::v1::ToolCommand::decode(r.take(len)?).map_err(|e| format!("entry {seq}: {e}"))?;
     let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("entry {seq}: {e}"))?;
@@ -526,7 +526,7 @@ impl JetStreamStore {
             let scene = clay_core::npz::from_bytes_limited(&bytes, cells.max(1))
                 .and_then(|f| f.into_scene())
                 .map_err(|e| ServiceError::Internal(format!("snapshot {}: {e}", r.object)))?;
-            Ok(StoredSnapshot { seq: r.seq, step: r.step, scene })
+            Ok(StoredSnapshot { seq: r.seq, step: r.step, run: r.run, scene })
         };
         let base = scene(&meta.snapshots[0])?;
         let latest = match meta.snapshots[1..].iter().rev().find(|r| undone.is_none_or(|u| r.seq < u)) {
@@ -640,7 +640,7 @@ impl Store for JetStreamStore {
         let meta = Meta {
             format: FORMAT,
             record: record.clone(),
-            snapshots: vec![SnapshotRef { seq: 0, step, object: object.clone(), from: 0 }],
+            snapshots: vec![SnapshotRef { seq: 0, step, object: object.clone(), from: 0, run: None }],
         };
         let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
         let (leases, snapshots, meta_kv) = (self.leases.clone(), self.snapshots.clone(), self.meta.clone());
@@ -691,30 +691,67 @@ impl Store for JetStreamStore {
         rx
     }
 
-    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
-        let (mut meta, revision, from) = {
+    fn snapshot(
+        &self,
+        id: &str,
+        seq: u64,
+        step: u64,
+        run: Option<Landed>,
+        scene: &Scene,
+        keep_from: u64,
+    ) -> Result<(), StoreError> {
+        if run.is_some() && !self.leases.holds(id) {
+            return Err(Self::not_held(id));
+        }
+        let (mut meta, revision, from, last) = {
             let held = self.appender.held.lock();
             let h = held.get(id).ok_or_else(|| Self::not_held(id))?;
-            let from =
-                h.recent.iter().rev().find(|(_, a, b)| (*a..=*b).contains(&seq)).map(|r| r.0).ok_or_else(|| {
-                    StoreError::Failed(format!("operation {seq} of `{id}` is not in this replica's log"))
-                })?;
-            (h.meta.clone(), h.meta_revision, from)
+            // The message holding operation `seq`: one this replica wrote or
+            // read, or the one a kept snapshot of it names (0: the start).
+            let from = h
+                .recent
+                .iter()
+                .rev()
+                .find(|(_, a, b)| (*a..=*b).contains(&seq))
+                .map(|r| r.0)
+                .or_else(|| h.meta.snapshots.iter().find(|r| r.seq == seq).map(|r| r.from))
+                .or((seq == 0).then_some(0))
+                .ok_or_else(|| StoreError::Failed(format!("operation {seq} of `{id}` is not in this replica's log")))?;
+            (h.meta.clone(), h.meta_revision, from, h.last)
         };
         let bytes = clay_core::npz::scene_to_bytes(scene).map_err(failed)?;
-        let object = format!("{id}/{seq}-{from}");
+        let object = match run {
+            None => format!("{id}/{seq}-{from}"),
+            Some(_) => format!("{id}/{seq}-{from}-{step}"),
+        };
+        let replaced: Vec<String> =
+            meta.snapshots.iter().filter(|r| r.seq == seq && r.object != object).map(|r| r.object.clone()).collect();
         meta.snapshots.retain(|r| r.seq != seq);
-        meta.snapshots.push(SnapshotRef { seq, step, object: object.clone(), from });
+        meta.snapshots.push(SnapshotRef { seq, step, object: object.clone(), from, run });
         meta.snapshots.sort_by_key(|r| r.seq);
         // The base: the newest snapshot that replays operation `keep_from`
         // on; older snapshots and the log before its message may go.
         let floor = meta.snapshots.iter().rposition(|r| r.seq <= keep_from.saturating_sub(1).min(seq)).unwrap_or(0);
-        let dropped: Vec<String> = meta.snapshots.drain(..floor).map(|r| r.object).collect();
+        let dropped: Vec<String> = meta.snapshots.drain(..floor).map(|r| r.object).chain(replaced).collect();
         let purge_before = meta.snapshots[0].from;
         let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
         let (snapshots, meta_kv, stream) = (self.snapshots.clone(), self.meta.clone(), self.stream.clone());
         let key = id.to_string();
         let new_revision = self.block(async move {
+            if run.is_some() {
+                // The fence for a state later than the log says: nobody
+                // appended or claimed since this replica last wrote or read.
+                let end = match stream.get_last_raw_message_by_subject(&subject(&key)).await {
+                    Ok(m) => m.sequence,
+                    Err(e) if e.kind() == stream::LastRawMessageErrorKind::NoMessageFound => 0,
+                    Err(e) => return Err(failed(e)),
+                };
+                if end != last {
+                    return Err(StoreError::Failed(format!(
+                        "session `{key}` moved on elsewhere (its log ends at {end}, not {last})"
+                    )));
+                }
+            }
             snapshots.put(object.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
             let revision = meta_kv.update(&key, json, revision).await.map_err(failed)?;
             if purge_before > 1

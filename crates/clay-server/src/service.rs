@@ -254,13 +254,21 @@ impl ClayService {
             .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
         let mut reservation = self.admission.reserve_session()?;
         reservation.add_cells(stored.base.scene.lattice().dims().len())?;
-        let (start, base) = match stored.latest {
+        let latest = stored.latest.filter(|l| {
+            let fits = l.fits(&stored.log);
+            if !fits {
+                tracing::warn!(session = %r.id, seq = l.seq, step = l.step, "a snapshot cut past a later operation is ignored");
+            }
+            fits
+        });
+        let (start, base) = match latest {
             Some(latest) => (latest, Some(stored.base)),
             None => (stored.base, None),
         };
         let origin = Origin::Recovered {
             seq: start.seq,
             step: start.step,
+            run: start.run,
             base,
             log: stored.log,
             undone_from: stored.undone_from,

@@ -44,7 +44,7 @@ use crate::published::Frozen;
 use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSnapshot};
 
 /// Where a session is in SPEC §8's cycle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum RunState {
     Running,
     /// At rest: two quiet steps.
@@ -263,9 +263,18 @@ pub enum Origin {
     /// record) before it answers anything.
     New { record: SessionRecord, step: u64 },
     /// Recovered: `scene` is the state right after operation `seq` at
-    /// `step`; `log` are the operations logged after `base` (or after the
-    /// scene when there is no older base), undone ones from `undone_from`.
-    Recovered { seq: u64, step: u64, base: Option<StoredSnapshot>, log: Vec<LogEntry>, undone_from: Option<u64> },
+    /// `step` (or, with `run`, at a later `step` of the run it began, in
+    /// that run); `log` are the operations logged after `base` (or after
+    /// the scene when there is no older base), undone ones from
+    /// `undone_from`.
+    Recovered {
+        seq: u64,
+        step: u64,
+        run: Option<Landed>,
+        base: Option<StoredSnapshot>,
+        log: Vec<LogEntry>,
+        undone_from: Option<u64>,
+    },
 }
 
 /// A recovered session's engine and where it stands.
@@ -275,6 +284,8 @@ struct Restored {
     seq: u64,
     landed: VecDeque<(u64, Landed)>,
     redo: Vec<LogEntry>,
+    /// The (seq, step) of a stored snapshot that is the state it stands in.
+    stored_at: Option<(u64, u64)>,
 }
 
 fn internal(e: impl std::fmt::Display) -> ServiceError {
@@ -283,23 +294,31 @@ fn internal(e: impl std::fmt::Display) -> ServiceError {
 
 /// SPEC §8 replay of a stored session: the operations after the scene's
 /// snapshot applied at their steps; then, with an undo in effect, the run
-/// to the first undone operation's step, in the run it found. The undo
-/// window goes back to `base` when there is an older one.
+/// to the first undone operation's step, in the run it found. A snapshot
+/// cut later in a run (`cut_in`) goes on in that run when no operation
+/// follows it. The undo window goes back to `base` when there is an older
+/// one.
 #[allow(clippy::too_many_arguments)]
 fn restore(
     scene: Scene,
     params: Params,
     pool: PoolConfig,
     config: &ActorConfig,
-    (seq, step): (u64, u64),
+    (seq, step, cut_in): (u64, u64, Option<Landed>),
     base: Option<StoredSnapshot>,
     log: Vec<LogEntry>,
     undone_from: Option<u64>,
 ) -> Result<Restored, ServiceError> {
-    let checkpoint = base.as_ref().map(|_| scene.clone());
+    // A later cut is not the state right after an operation: it cannot
+    // stand in the history as one.
+    let checkpoint = base.as_ref().filter(|_| cut_in.is_none()).map(|_| scene.clone());
     let mut engine = Engine::new(scene, params, pool)?;
     engine.start_at(step)?;
-    let mut run = if seq == 0 { first_steps(&mut engine, config.run_cap)? } else { Run::fresh(config.run_cap) };
+    let mut run = match cut_in {
+        Some(l) => run_of(l, config.run_cap),
+        None if seq == 0 => first_steps(&mut engine, config.run_cap)?,
+        None => Run::fresh(config.run_cap),
+    };
     let (active, undone): (Vec<LogEntry>, Vec<LogEntry>) =
         log.into_iter().partition(|e| undone_from.is_none_or(|u| e.seq < u));
     let mut last = seq;
@@ -309,6 +328,15 @@ fn restore(
         run = Run::fresh(config.run_cap);
         last = e.seq;
     }
+    let stored_at = (last == seq && engine.step_index() == step).then_some((seq, step));
+    tracing::info!(
+        from_seq = seq,
+        from_step = step,
+        cut_in_run = cut_in.is_some(),
+        replayed_ops = last - seq,
+        replayed_steps = engine.step_index() - step,
+        "session restored"
+    );
     if let Some(first) = undone.first() {
         run_to(&mut engine, first).map_err(internal)?;
         run = run_of(first.landed, config.run_cap);
@@ -328,7 +356,7 @@ fn restore(
     engine.extend_history(history).map_err(internal)?;
     engine.set_history_limit(config.max_history);
     let landed = active.iter().filter(|e| e.seq > folded).map(|e| (e.seq, e.landed)).collect();
-    Ok(Restored { engine, run, seq: last, landed, redo: undone })
+    Ok(Restored { engine, run, seq: last, landed, redo: undone, stored_at })
 }
 
 /// Runs `engine` exactly to the step logged operation `e` landed at.
@@ -356,6 +384,7 @@ impl Session {
         let run_cap = config.run_cap.max(2);
         let mut landed = VecDeque::new();
         let mut redo = Vec::new();
+        let stored_at;
         let (engine, run, seq) = match origin {
             Origin::New { record, step } => {
                 if let Some(store) = &config.store {
@@ -365,21 +394,23 @@ impl Session {
                 engine.set_history_limit(config.max_history);
                 engine.start_at(step)?;
                 let run = first_steps(&mut engine, run_cap)?;
+                stored_at = (config.store.is_some() && engine.step_index() == step).then_some((0, step));
                 (engine, run, 0)
             }
-            Origin::Recovered { seq, step, base, log, undone_from } => {
+            Origin::Recovered { seq, step, run, base, log, undone_from } => {
                 let r = restore(
                     scene,
                     params,
                     pool,
                     &ActorConfig { run_cap, ..config.clone() },
-                    (seq, step),
+                    (seq, step, run),
                     base,
                     log,
                     undone_from,
                 )?;
                 landed = r.landed;
                 redo = r.redo;
+                stored_at = r.stored_at;
                 (r.engine, r.run, r.seq)
             }
         };
@@ -450,6 +481,7 @@ impl Session {
                     published_step: None,
                     rewound: true,
                     changed_since_publish: true,
+                    stored_at,
                 };
                 let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
                 let failure = match outcome {
@@ -851,6 +883,9 @@ struct Actor {
     rewound: bool,
     /// An operation was applied since the last publication.
     changed_since_publish: bool,
+    /// The (seq, step) of the newest stored snapshot, while no operation,
+    /// undo or redo came after it: a drain need not store it again.
+    stored_at: Option<(u64, u64)>,
 }
 
 enum Wake {
@@ -868,7 +903,54 @@ impl Actor {
         // What was applied and is committing still gets its acks (or its
         // refusal) before the actor ends.
         let last = self.finish_commits(true);
-        out.and(last)
+        let out = out.and(last);
+        if out.is_ok() && *self.shared.life.borrow() == Life::ShuttingDown {
+            self.hand_over()?;
+        }
+        out
+    }
+
+    /// The server is stopping (a drain): the session is stored as it
+    /// stands, so that whoever recovers it — this server restarted, or
+    /// another replica — goes on from this step in this run rather than
+    /// replaying from the last snapshot. A batch still waiting for its
+    /// settle run was never stored: it is refused (UNAVAILABLE, to be sent
+    /// again wherever the session goes) and taken back first. With an undo
+    /// in effect the redo branch needs the states before it, so the
+    /// snapshots stay as they are.
+    fn hand_over(&mut self) -> Result<(), String> {
+        if let Some(p) = self.pending.take() {
+            let c = Committing {
+                reply: p.reply,
+                done: p.done,
+                before: p.before,
+                commit: None,
+                result: None,
+                snapshot: None,
+            };
+            self.take_back(c, StoreError::Failed("the server is stopping; send it again".into()))?;
+        }
+        let Some(store) = self.config.store.clone() else { return Ok(()) };
+        let (seq, step) = (self.seq, self.engine.step_index());
+        if !self.redo.is_empty() || self.stored_at == Some((seq, step)) {
+            return Ok(());
+        }
+        let run = Landed { state: self.run.state, run_steps: self.run.steps, quiet: self.run.quiet };
+        let t0 = Instant::now();
+        match store.snapshot(&self.id, seq, step, Some(run), self.engine.scene(), self.first_retained()) {
+            Ok(()) => {
+                self.stored_at = Some((seq, step));
+                tracing::info!(
+                    seq,
+                    step,
+                    seconds = t0.elapsed().as_secs_f64(),
+                    "stored as it stands, for whoever goes on"
+                );
+            }
+            // The log still holds everything: whoever goes on replays more.
+            Err(e) => tracing::warn!(error = %e, seq, step, "storing the session as it stands failed"),
+        }
+        Ok(())
     }
 
     fn serve(&mut self) -> Result<(), String> {
@@ -1161,6 +1243,7 @@ impl Actor {
     /// After an undo or redo: the mass from the lattice, waits and viewers
     /// told, the status before the reply.
     fn changed_outside_batch(&mut self) {
+        self.stored_at = None;
         self.total_mass = self.engine.lattice().total_mass() as u64;
         let at_rest = self.run.state.at_rest();
         let steps = self.run.steps;
@@ -1227,6 +1310,7 @@ impl Actor {
                     let outcome = self.apply(op)?;
                     if outcome.is_ok() {
                         self.seq += 1;
+                        self.stored_at = None;
                         if p.before.redo.is_none() {
                             // A new operation discards the redo branch.
                             p.before.redo = Some(std::mem::take(&mut self.redo));
@@ -1322,8 +1406,14 @@ impl Actor {
             && let Some((seq, step, scene, keep_from)) = c.snapshot
         {
             let t0 = Instant::now();
-            match store.snapshot(&self.id, seq, step, &scene, keep_from) {
-                Ok(()) => tracing::debug!(seq, seconds = t0.elapsed().as_secs_f64(), "snapshot stored"),
+            match store.snapshot(&self.id, seq, step, None, &scene, keep_from) {
+                Ok(()) => {
+                    // Still the state, if nothing was applied meanwhile.
+                    if self.seq == seq && self.engine.step_index() == step && self.committing.is_empty() {
+                        self.stored_at = Some((seq, step));
+                    }
+                    tracing::debug!(seq, seconds = t0.elapsed().as_secs_f64(), "snapshot stored")
+                }
                 // The log still holds everything: recovery replays more.
                 Err(e) => tracing::warn!(error = %e, seq, "snapshot failed"),
             }
@@ -1342,6 +1432,7 @@ impl Actor {
         self.changed_since_publish = true;
         self.run = b.run;
         self.seq = b.seq;
+        self.stored_at = None;
         self.total_mass = b.total_mass;
         self.landed.truncate(b.landed_len);
         if let Some(redo) = c.before.redo.take() {

@@ -10,8 +10,10 @@
 //!     run it found (steps 8 bytes LE, then a flags byte: bit 0 quiet,
 //!     bits 1–2 running/stable/capped) and the operation (a
 //!     `clay.v1.ToolCommand`, protobuf);
-//!   - `snapshot_refs`: (session id, seq) → the step (8 bytes LE) and the
-//!     file name of the snapshot cut right after operation `seq`;
+//!   - `snapshot_refs`: (session id, seq) → the step (8 bytes LE), for a
+//!     snapshot cut later than right after operation `seq` (a drain's) the
+//!     run it was cut in (`0xFF`, steps 8 bytes LE, the flags byte of `log`),
+//!     then the file name (UTF-8, so never starting with `0xFF`);
 //!   - `undone`: session id → the first undone seq (absent: none undone);
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
@@ -20,7 +22,9 @@
 //!   committed (redb fsyncs on commit). Appends from all sessions that wait
 //!   at the same moment share one transaction (group commit).
 //! - A snapshot is the state right after operation `seq` was applied,
-//!   before any step after it; its file is written to a temporary name,
+//!   before any step after it, or (a drain's, which says so with its run) the
+//!   state at a later step of the run operation `seq` began, with no
+//!   operation after `seq` applied; its file is written to a temporary name,
 //!   fsynced, renamed and the directory fsynced before its reference is
 //!   committed, and a file is removed only after the commit that dropped
 //!   its reference. So recovery always finds what the references name.
@@ -50,8 +54,9 @@ use thiserror::Error;
 
 /// The store's format version: a store written by a newer clayd is refused.
 /// Format 1 (one snapshot per session, no run in the log) is upgraded in
-/// place on open.
-pub const FORMAT: u64 = 2;
+/// place on open; format 2 (no run in snapshot references) is format 3
+/// without drain snapshots, read as it is.
+pub const FORMAT: u64 = 3;
 
 const META: TableDefinition<&str, u64> = TableDefinition::new("meta");
 const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
@@ -97,8 +102,9 @@ pub struct SessionRecord {
 }
 
 /// The run an operation found when it landed (SPEC §8: undoing it returns
-/// the session to this run, at rest or running).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// the session to this run, at rest or running); also the run a snapshot
+/// was cut in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Landed {
     pub state: RunState,
     /// Steps that run had taken.
@@ -117,11 +123,23 @@ pub struct LogEntry {
 }
 
 /// A stored state: right after operation `seq` (0: the initial state), at
-/// `step`.
+/// `step`; or, with `run`, at a later `step` of the run that operation
+/// began (the session snapshotted as it stopped), in that run.
 pub struct StoredSnapshot {
     pub seq: u64,
     pub step: u64,
+    pub run: Option<Landed>,
     pub scene: Scene,
+}
+
+impl StoredSnapshot {
+    /// Whether the session can go on from it given the operations logged
+    /// after it: one cut later in a run must precede, in steps, every
+    /// operation logged after its own (a former holder's late snapshot must
+    /// never put the session past an operation).
+    pub fn fits(&self, log: &[LogEntry]) -> bool {
+        self.run.is_none() || log.iter().filter(|e| e.seq > self.seq).all(|e| e.step >= self.step)
+    }
 }
 
 /// A session as recovery finds it.
@@ -171,10 +189,20 @@ pub trait Store: Send + Sync + 'static {
         let _ = tx.send(self.append(id, entries));
         rx
     }
-    /// Stores `scene`, the state right after operation `seq` at `step`.
-    /// What replays operations `keep_from..` must stay; older snapshots and
-    /// log entries may go.
-    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError>;
+    /// Stores `scene`, the state right after operation `seq` at `step`
+    /// (`run: None`), or at a later `step` of the run operation `seq` began,
+    /// in `run` (no later operation applied: the session stops). It
+    /// replaces a snapshot of the same `seq`. What replays operations
+    /// `keep_from..` must stay; older snapshots and log entries may go.
+    fn snapshot(
+        &self,
+        id: &str,
+        seq: u64,
+        step: u64,
+        run: Option<Landed>,
+        scene: &Scene,
+        keep_from: u64,
+    ) -> Result<(), StoreError>;
     /// Marks the operations from seq `from` on as undone (`None`: none).
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError>;
     fn delete(&self, id: &str) -> Result<(), StoreError>;
@@ -225,13 +253,24 @@ impl Drop for RedbStore {
     }
 }
 
-fn landed_flags(l: &Landed) -> u8 {
+pub(crate) fn landed_flags(l: &Landed) -> u8 {
     let state = match l.state {
         RunState::Running => 0,
         RunState::Stable => 1,
         RunState::Capped => 2,
     };
     u8::from(l.quiet) | (state << 1)
+}
+
+/// The run of `landed_flags` and a step count.
+pub(crate) fn landed_from(run_steps: u64, flags: u8) -> Result<Landed, String> {
+    let state = match flags >> 1 {
+        0 => RunState::Running,
+        1 => RunState::Stable,
+        2 => RunState::Capped,
+        n => return Err(format!("run state {n} is not one")),
+    };
+    Ok(Landed { state, run_steps, quiet: flags & 1 == 1 })
 }
 
 fn encode_op(e: &LogEntry) -> Vec<u8> {
@@ -253,14 +292,7 @@ fn decode_op(seq: u64, bytes: &[u8]) -> Result<LogEntry, String> {
         return Err(format!("log entry {seq} is truncated"));
     }
     let word = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"));
-    let flags = bytes[16];
-    let state = match flags >> 1 {
-        0 => RunState::Running,
-        1 => RunState::Stable,
-        2 => RunState::Capped,
-        n => return Err(format!("log entry {seq}: run state {n} is not one")),
-    };
-    let landed = Landed { state, run_steps: word(8), quiet: flags & 1 == 1 };
+    let landed = landed_from(word(8), bytes[16]).map_err(|e| format!("log entry {seq}: {e}"))?;
     let cmd = clay_proto::v1::ToolCommand::decode(&bytes[ENTRY_HEAD..]).map_err(|e| format!("log entry {seq}: {e}"))?;
     let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("log entry {seq}: {e}"))?;
     Ok(LogEntry { seq, step: word(0), op, landed })
@@ -270,15 +302,37 @@ fn sync_dir(dir: &Path) -> std::io::Result<()> {
     File::open(dir)?.sync_all()
 }
 
-fn snapshot_ref(step: u64, file: &str) -> Vec<u8> {
+/// Marks a reference that carries a run (no file name starts with it: it
+/// is not UTF-8).
+const RUN_MARK: u8 = 0xFF;
+
+fn snapshot_ref(step: u64, run: Option<Landed>, file: &str) -> Vec<u8> {
     let mut v = step.to_le_bytes().to_vec();
+    if let Some(run) = run {
+        v.push(RUN_MARK);
+        v.extend_from_slice(&run.run_steps.to_le_bytes());
+        v.push(landed_flags(&run));
+    }
     v.extend_from_slice(file.as_bytes());
     v
 }
 
-fn parse_ref(v: &[u8]) -> Option<(u64, String)> {
-    (v.len() > 8)
-        .then(|| (u64::from_le_bytes(v[..8].try_into().expect("8")), String::from_utf8_lossy(&v[8..]).into_owned()))
+/// A reference's step, run and file name.
+fn parse_ref(v: &[u8]) -> Result<(u64, Option<Landed>, String), String> {
+    let short = || "is truncated".to_string();
+    let step = u64::from_le_bytes(v.get(..8).ok_or_else(short)?.try_into().expect("8"));
+    let (run, file) = match v.get(8) {
+        Some(&RUN_MARK) => {
+            let steps = u64::from_le_bytes(v.get(9..17).ok_or_else(short)?.try_into().expect("8"));
+            let flags = *v.get(17).ok_or_else(short)?;
+            (Some(landed_from(steps, flags)?), &v[18..])
+        }
+        _ => (None, &v[8..]),
+    };
+    if file.is_empty() {
+        return Err(short());
+    }
+    Ok((step, run, String::from_utf8_lossy(file).into_owned()))
 }
 
 /// Format 1 → 2: the one snapshot reference per session moves to
@@ -348,6 +402,11 @@ impl RedbStore {
                     ));
                 }
                 Some(FORMAT) => {}
+                // References without a run read as they are.
+                Some(2) => {
+                    meta.insert("format", FORMAT).map_err(|e| unusable(&file, &e))?;
+                    tracing::info!(file = %file.display(), "store upgraded from format 2 to {FORMAT}");
+                }
                 Some(1) => {
                     upgrade_from_v1(&tx).map_err(|e| unusable(&file, &format!("upgrading from format 1: {e}")))?;
                     meta.insert("format", FORMAT).map_err(|e| unusable(&file, &e))?;
@@ -379,9 +438,16 @@ impl RedbStore {
         self.dir.join("snapshots")
     }
 
-    fn write_snapshot_file(&self, id: &str, seq: u64, scene: &Scene) -> Result<String, StoreError> {
+    /// Writes a snapshot's file: `<id>-<seq>.npz`, or `<id>-<seq>-<step>.npz`
+    /// for one cut later in a run, so that it never overwrites the file a
+    /// committed reference of the same seq names.
+    fn write_snapshot_file(&self, id: &str, seq: u64, later: Option<u64>, scene: &Scene) -> Result<String, StoreError> {
         let bytes = clay_core::npz::scene_to_bytes(scene).map_err(failed)?;
-        let path = self.snapshots_dir().join(format!("{id}-{seq}.npz"));
+        let name = match later {
+            None => format!("{id}-{seq}.npz"),
+            Some(step) => format!("{id}-{seq}-{step}.npz"),
+        };
+        let path = self.snapshots_dir().join(name);
         let tmp = path.with_extension("npz.tmp");
         let mut f = File::create(&tmp).map_err(failed)?;
         f.write_all(&bytes).map_err(failed)?;
@@ -391,12 +457,21 @@ impl RedbStore {
         Ok(path.file_name().expect("a file name").to_string_lossy().into_owned())
     }
 
-    fn set_snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
-        let file = self.write_snapshot_file(id, seq, scene)?;
+    fn set_snapshot(
+        &self,
+        id: &str,
+        (seq, step, run): (u64, u64, Option<Landed>),
+        scene: &Scene,
+        keep_from: u64,
+    ) -> Result<(), StoreError> {
+        let file = self.write_snapshot_file(id, seq, run.map(|_| step), scene)?;
         let tx = self.db.begin_write().map_err(failed)?;
         let dropped = {
             let mut refs = tx.open_table(SNAPSHOT_REFS).map_err(failed)?;
-            refs.insert((id, seq), snapshot_ref(step, &file).as_slice()).map_err(failed)?;
+            let replaced = refs
+                .insert((id, seq), snapshot_ref(step, run, &file).as_slice())
+                .map_err(failed)?
+                .and_then(|old| parse_ref(old.value()).ok().map(|r| r.2));
             // The base: the newest snapshot that replays operation
             // `keep_from` on. What is older is no longer needed.
             let floor = refs
@@ -406,9 +481,9 @@ impl RedbStore {
                 .transpose()
                 .map_err(failed)?
                 .map(|(k, _)| k.value().1);
-            let mut dropped = Vec::new();
+            let mut dropped: Vec<String> = replaced.into_iter().collect();
             if let Some(floor) = floor {
-                dropped = drop_refs(&mut refs, id, 0..floor)?;
+                dropped.extend(drop_refs(&mut refs, id, 0..floor)?);
                 let mut log = tx.open_table(LOG).map_err(failed)?;
                 log.retain_in((id, 0)..=(id, floor), |_, _| false).map_err(failed)?;
             }
@@ -432,7 +507,7 @@ fn drop_refs(
     let mut gone = Vec::new();
     for row in refs.range((id, seqs.start)..(id, seqs.end)).map_err(failed)? {
         let (k, v) = row.map_err(failed)?;
-        gone.push((k.value().1, parse_ref(v.value()).map(|r| r.1)));
+        gone.push((k.value().1, parse_ref(v.value()).ok().map(|r| r.2)));
     }
     for (seq, _) in &gone {
         refs.remove((id, *seq)).map_err(failed)?;
@@ -516,7 +591,7 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
 
 impl RedbStore {
     fn load_snapshot(&self, id: &str, seq: u64, v: &[u8], cells: usize) -> Result<StoredSnapshot, String> {
-        let (step, file) = parse_ref(v).ok_or_else(|| format!("snapshot reference {seq} is malformed"))?;
+        let (step, run, file) = parse_ref(v).map_err(|e| format!("snapshot reference {seq} {e}"))?;
         let path = self.snapshots_dir().join(&file);
         if !file.starts_with(id) || file.contains('/') {
             return Err(format!("snapshot reference {seq} names `{file}`, not one of this session's files"));
@@ -524,13 +599,13 @@ impl RedbStore {
         let scene = clay_core::npz::load_limited(&path, cells.max(1))
             .and_then(|f| f.into_scene())
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(StoredSnapshot { seq, step, scene })
+        Ok(StoredSnapshot { seq, step, run, scene })
     }
 }
 
 impl Store for RedbStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
-        self.set_snapshot(&record.id, 0, step, initial, 1)?;
+        self.set_snapshot(&record.id, (0, step, None), initial, 1)?;
         let tx = self.db.begin_write().map_err(failed)?;
         {
             let mut sessions = tx.open_table(SESSIONS).map_err(failed)?;
@@ -575,8 +650,16 @@ impl Store for RedbStore {
         rx
     }
 
-    fn snapshot(&self, id: &str, seq: u64, step: u64, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
-        self.set_snapshot(id, seq, step, scene, keep_from)
+    fn snapshot(
+        &self,
+        id: &str,
+        seq: u64,
+        step: u64,
+        run: Option<Landed>,
+        scene: &Scene,
+        keep_from: u64,
+    ) -> Result<(), StoreError> {
+        self.set_snapshot(id, (seq, step, run), scene, keep_from)
     }
 
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
@@ -659,5 +742,47 @@ impl Store for RedbStore {
             out.push(one.map_err(|why| Unreadable { id, record: Some(record), why }));
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snapshot_references_round_trip_and_format_2_ones_read_as_right_after_their_operation() {
+        let run = Landed { state: RunState::Capped, run_steps: 7, quiet: true };
+        for (r, file) in [(None, "abc-12.npz"), (Some(run), "abc-12-40.npz")] {
+            assert_eq!(parse_ref(&snapshot_ref(40, r, file)).unwrap(), (40, r, file.to_string()));
+        }
+        // Format 2 wrote the step and the file name only.
+        let mut v2 = 9u64.to_le_bytes().to_vec();
+        v2.extend_from_slice(b"abc-3.npz");
+        assert_eq!(parse_ref(&v2).unwrap(), (9, None, "abc-3.npz".to_string()));
+        // Truncated or empty references are refused, never read past.
+        let full = snapshot_ref(40, Some(run), "f");
+        for n in 0..full.len() {
+            assert!(parse_ref(&full[..n]).is_err(), "{n} bytes");
+        }
+        let mut bad = snapshot_ref(1, Some(run), "f");
+        bad[17] = 3 << 1;
+        assert!(parse_ref(&bad).unwrap_err().contains("run state"));
+    }
+
+    #[test]
+    fn a_snapshot_cut_later_in_a_run_fits_only_before_the_operations_after_it() {
+        let op = |seq, step| LogEntry {
+            seq,
+            step,
+            op: Operation::Move { tool: clay_core::ToolId(0), direction: clay_core::Direction::DOWN_2D },
+            landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
+        };
+        let scene = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(4, 4).unwrap()));
+        let run = Some(Landed { state: RunState::Stable, run_steps: 9, quiet: true });
+        let cut = StoredSnapshot { seq: 3, step: 30, run, scene };
+        assert!(cut.fits(&[op(1, 5), op(3, 21), op(4, 30), op(5, 44)]));
+        assert!(!cut.fits(&[op(4, 29)]), "an operation logged after it landed before its step");
+        let right_after = StoredSnapshot { run: None, ..cut };
+        assert!(right_after.fits(&[op(4, 29)]));
     }
 }
