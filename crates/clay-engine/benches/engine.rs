@@ -1,7 +1,10 @@
 //! The token engine against the barrier-per-step baseline, on a dense 256²
 //! lattice (where synchronisation dominates) and a dense 2048² one; the
 //! token handoff itself (steps that cost almost nothing), waking a parked
-//! pool, and what measuring chunks for the busy-cores policy costs.
+//! pool, and what measuring chunks for the busy-cores policy costs; quiet
+//! lines skipped between steps (a settled 2048² lattice with one active
+//! spot, stepped with and without an activity) and whole `press2d` runs
+//! with the balanced split and with layers that follow the active lines.
 //! `cargo bench -p clay-engine`; `clay bench` prints the full scaling table
 //! (`--workload oversubscribed`: busy cores).
 
@@ -9,6 +12,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use clay_core::rule::splitmix64;
+use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Params, Rule};
 use clay_engine::baseline::run_with_barriers;
 use clay_engine::{Pool, PoolConfig, RunRequest};
@@ -52,9 +56,55 @@ fn scaling(c: &mut Criterion) {
     }
 }
 
-/// Fixed width: these measure the handoff, not the policy.
+/// Fixed width and the balanced split in one chunk: these measure the
+/// handoff, not the policies.
 fn fixed(threads: usize) -> PoolConfig {
-    PoolConfig { adapt: false, ..PoolConfig::new(threads) }
+    PoolConfig { adapt: false, follow_activity: false, ..PoolConfig::new(threads) }
+}
+
+fn activity(c: &mut Criterion) {
+    // 2048² at or below T = 100 but for one 16×16 spot of 400: after the
+    // first two steps only the lines around the spot are active.
+    let side = 2048;
+    let dims = Dims::new2(side, side).unwrap();
+    let mut mass: Vec<u32> = (0..dims.len() as u64).map(|i| (splitmix64(i) % 101) as u32).collect();
+    for y in 1000..1016 {
+        for x in 1000..1016 {
+            mass[y * side + x] = 400;
+        }
+    }
+    let spot = Lattice::from_parts(dims, mass, None).unwrap();
+    let p = Params::new(Rule::Bingham, 100);
+    let steps = 64;
+    let mut g = c.benchmark_group("activity");
+    g.throughput(Throughput::Elements((side * side) as u64 * steps));
+    g.sample_size(10);
+    g.bench_function("spot-2048/stateless", |b| {
+        b.iter_batched_ref(
+            || spot.clone(),
+            |l| {
+                for s in 0..steps {
+                    black_box(clay_core::step::step(l, &p, s));
+                }
+            },
+            BatchSize::LargeInput,
+        )
+    });
+    g.bench_function("spot-2048/tracked", |b| {
+        b.iter_batched_ref(|| spot.clone(), |l| clay_core::step::run(l, &p, 0, steps), BatchSize::LargeInput)
+    });
+    g.finish();
+
+    let mut g = c.benchmark_group("press2d");
+    g.sample_size(10);
+    for (name, threads, follow) in [("bingham/p1", 1, false), ("bingham/p2", 2, false), ("bingham/p2-follow", 2, true)]
+    {
+        let cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
+        let mut pool =
+            Pool::new(PoolConfig { adapt: false, follow_activity: follow, ..PoolConfig::new(threads) }).unwrap();
+        g.bench_function(name, |b| b.iter(|| black_box(run_scenario(&cfg, &mut pool, |_, _| {}).unwrap().total_steps)));
+    }
+    g.finish();
 }
 
 fn handoff(c: &mut Criterion) {
@@ -120,5 +170,5 @@ fn handoff(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, scaling, handoff);
+criterion_group!(benches, scaling, handoff, activity);
 criterion_main!(benches);

@@ -10,7 +10,8 @@
 //!    lifetime erased in `Lent` is never outlived, just as in
 //!    `std::thread::scope`.
 //! 2. **Slices handed out at the same time cover disjoint rows.** Every
-//!    [`SharedLattice::rows`] call claims its rows in a per-row flag and
+//!    [`SharedLattice::rows`] call claims its rows in a per-row bit (64 rows
+//!    to an atomic word, set and tested with one `fetch_or` per word) and
 //!    panics if one is already claimed; the claim is released when the
 //!    [`Rows`] drops. The token protocol (`net`) is what keeps claims from
 //!    ever colliding; the flags make a protocol bug a panic instead of a data
@@ -20,7 +21,7 @@
 //!    through a `&mut` borrow).
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 use clay_core::Lattice;
 use clay_core::step::Activity;
@@ -35,7 +36,9 @@ pub(crate) struct SharedLattice {
     mass: *mut u32,
     owner: *const u8,
     layer_len: usize,
-    claims: Vec<AtomicBool>,
+    /// Bit `r % 64` of word `r / 64`: row `r` is claimed.
+    claims: Vec<AtomicU64>,
+    layers: usize,
     changes: *const ChangeLog,
     activity: *const Activity,
 }
@@ -50,14 +53,32 @@ unsafe impl Sync for SharedLattice {}
 pub(crate) struct Rows<'s> {
     pub mass: &'s mut [u32],
     pub owner: &'s [u8],
-    claims: &'s [AtomicBool],
+    claims: &'s [AtomicU64],
+    rows: Range<usize>,
 }
 
 impl Drop for Rows<'_> {
     fn drop(&mut self) {
-        for c in self.claims {
-            c.store(false, Ordering::Release);
-        }
+        release(self.claims, self.rows.clone());
+    }
+}
+
+/// The words of `claims` that rows `rows` touch, each with the mask of
+/// their bits.
+fn claim_words(rows: Range<usize>) -> impl Iterator<Item = (usize, u64)> {
+    let (start, end) = (rows.start, rows.end);
+    let words = if start < end { start / 64..(end - 1) / 64 + 1 } else { 0..0 };
+    words.map(move |w| {
+        let lo = start.max(w * 64) - w * 64;
+        let hi = end.min(w * 64 + 64) - w * 64;
+        let mask = if hi - lo == 64 { u64::MAX } else { ((1u64 << (hi - lo)) - 1) << lo };
+        (w, mask)
+    })
+}
+
+fn release(claims: &[AtomicU64], rows: Range<usize>) {
+    for (w, mask) in claim_words(rows) {
+        claims[w].fetch_and(!mask, Ordering::Release);
     }
 }
 
@@ -71,7 +92,8 @@ impl SharedLattice {
             mass: mass.as_mut_ptr(),
             owner: owner.as_ptr(),
             layer_len: dims.layer_len(),
-            claims: (0..dims.layers()).map(|_| AtomicBool::new(false)).collect(),
+            claims: (0..dims.layers().div_ceil(64)).map(|_| AtomicU64::new(0)).collect(),
+            layers: dims.layers(),
             changes: changes.map_or(std::ptr::null(), |c| c as *const ChangeLog),
             activity,
         }
@@ -92,19 +114,17 @@ impl SharedLattice {
     /// Claims rows `rows` and returns them. Panics if a row is out of range
     /// or already claimed by someone else.
     pub(crate) fn rows(&self, rows: Range<usize>) -> Rows<'_> {
-        assert!(
-            rows.start <= rows.end && rows.end <= self.claims.len(),
-            "rows {rows:?} outside 0..{}",
-            self.claims.len()
-        );
-        let claims = &self.claims[rows.clone()];
-        for (k, c) in claims.iter().enumerate() {
-            if c.swap(true, Ordering::AcqRel) {
-                // Undo our own claims before panicking, so Rows' Drop is not needed.
-                for undo in &claims[..k] {
-                    undo.store(false, Ordering::Release);
-                }
-                panic!("row {} claimed by two workers at once", rows.start + k);
+        assert!(rows.start <= rows.end && rows.end <= self.layers, "rows {rows:?} outside 0..{}", self.layers);
+        // One atomic read-modify-write per 64 rows: a bit already set is a
+        // row someone else holds.
+        for (w, mask) in claim_words(rows.clone()) {
+            let held = self.claims[w].fetch_or(mask, Ordering::AcqRel) & mask;
+            if held != 0 {
+                // Undo our own claims (only the bits this call set) before
+                // panicking, so Rows' Drop is not needed.
+                self.claims[w].fetch_and(!(mask & !held), Ordering::Release);
+                release(&self.claims, rows.start..(w * 64).max(rows.start));
+                panic!("row {} claimed by two workers at once", w * 64 + held.trailing_zeros() as usize);
             }
         }
         let start = rows.start * self.layer_len;
@@ -117,7 +137,7 @@ impl SharedLattice {
                 std::slice::from_raw_parts(self.owner.add(start), len),
             )
         };
-        Rows { mass, owner, claims }
+        Rows { mass, owner, claims: &self.claims, rows }
     }
 }
 
@@ -188,6 +208,23 @@ mod tests {
         let shared = SharedLattice::new(&mut lattice, None, &activity);
         let _a = shared.rows(0..3);
         let _b = shared.rows(2..4);
+    }
+
+    #[test]
+    fn claims_across_words_are_exclusive_and_released() {
+        let mut lattice = Lattice::new(Dims::new2(2, 200).unwrap());
+        let activity = Activity::new(&lattice.dims());
+        let shared = SharedLattice::new(&mut lattice, None, &activity);
+        let a = shared.rows(10..130);
+        let b = shared.rows(130..200);
+        let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| shared.rows(129..131)));
+        assert!(caught.is_err(), "an overlap across a word boundary is caught");
+        drop(a);
+        // The failed claim took nothing: 0..130 is free again, 130.. still held.
+        drop(shared.rows(0..130));
+        assert!(std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| shared.rows(199..200))).is_err());
+        drop(b);
+        assert_eq!(shared.rows(0..200).mass.len(), 400);
     }
 
     #[test]
