@@ -160,6 +160,12 @@ fn walk<const RULE: u8>(
             let mut y0: isize = if o == 1 { -1 } else { 0 };
             while y0 < ny as isize {
                 let ya = y0.max(0) as usize;
+                // A line known quiet costs one flag read, before its rows
+                // are even listed.
+                if activity.is_some_and(|a| a.is_quiet(o, v, ya)) {
+                    y0 += 2;
+                    continue;
+                }
                 let yb = ((y0 + 2) as usize).min(ny);
                 let rows_y = yb - ya;
                 let mut rows = [0usize; 4];
