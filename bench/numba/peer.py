@@ -214,10 +214,16 @@ def _step2d(mass, obst, rule, t, a, seed, s):
             if full_y and x0 >= 0 and x0 + 1 < nx and (obst[y0, x0] | obst[y0, x0 + 1] | obst[y0 + 1, x0]
                                                        | obst[y0 + 1, x0 + 1]) == 0:
                 # a whole block without walls: four members, a constant count
-                m[0] = mass[y0, x0]
-                m[1] = mass[y0, x0 + 1]
-                m[2] = mass[y0 + 1, x0]
-                m[3] = mass[y0 + 1, x0 + 1]
+                c0 = U(mass[y0, x0])
+                c1 = U(mass[y0, x0 + 1])
+                c2 = U(mass[y0 + 1, x0])
+                c3 = U(mass[y0 + 1, x0 + 1])
+                if c0 <= t and c1 <= t and c2 <= t and c3 <= t:
+                    continue  # no donor
+                m[0] = c0
+                m[1] = c1
+                m[2] = c2
+                m[3] = c3
                 if redistribute(m, acc, 4, rule, t, a, seed, U(s), U(y0 * nx + x0)):
                     mass[y0, x0] = m[0]
                     mass[y0, x0 + 1] = m[1]
@@ -274,10 +280,15 @@ def _step3d(mass, obst, rule, t, a, seed, s):
                             w |= obst[z0 + dz, y0 + dy, x0] | obst[z0 + dz, y0 + dy, x0 + 1]
                     if w == 0:
                         # a whole block without walls: eight members
+                        donor = False
                         for dz in range(2):
                             for dy in range(2):
                                 for dx in range(2):
-                                    m[4 * dz + 2 * dy + dx] = mass[z0 + dz, y0 + dy, x0 + dx]
+                                    v = U(mass[z0 + dz, y0 + dy, x0 + dx])
+                                    m[4 * dz + 2 * dy + dx] = v
+                                    donor |= v > t
+                        if not donor:
+                            continue
                         if redistribute(m, acc, 8, rule, t, a, seed, U(s), U((z0 * ny + y0) * nx + x0)):
                             for dz in range(2):
                                 for dy in range(2):
