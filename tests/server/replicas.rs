@@ -527,7 +527,9 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
     tokio::time::sleep(Duration::from_millis(1200)).await;
     let mut direct = router.client(&a.addr);
     let listed = direct.list_sessions(authed(pb::ListSessionsRequest {}, &s.owner_token)).await.unwrap().into_inner();
-    assert!(listed.sessions.iter().all(|i| i.session_id != s.session_id), "A dropped its copy");
+    // Listed from the store, as B's: A's own copy would say no holder.
+    let mine: Vec<_> = listed.sessions.iter().filter(|i| i.session_id == s.session_id).collect();
+    assert!(mine.len() == 1 && mine[0].holder == b.addr, "A dropped its copy: {mine:?}");
     // A knows its lease is past and does not serve its copy: it names B.
     let e = direct
         .apply_strokes(authed(
@@ -855,4 +857,77 @@ async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
     );
     assert!(crate::same_state(&x, &y), "bit for bit");
     eprintln!("drain hand-over: taken over by the first call in {took:?}; it had stood at {stored:?}");
+}
+
+/// ListSessions answers the same on every replica: the sessions the others
+/// step are listed from the store, with their holder, to whoever presents
+/// one of their tokens (or the admin token); a drained replica's sessions
+/// are listed as held by nobody, at the step they were stored at.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn sessions_are_listed_on_every_replica() {
+    let Some(bin) = nats_or_skip("list_everywhere") else { return };
+    let nats = Nats::start(bin);
+    let admin = ["--admin-token", "the-admin"];
+    let mut a = replica(&nats, &admin).await;
+    let b = replica(&nats, &admin).await;
+    let new = |at: &Clayd| {
+        let addr = at.addr.clone();
+        async move {
+            let mut c = Router::default().client(&addr);
+            let req = pb::CreateSessionRequest {
+                params: params(pb::Rule::Bingham, 100),
+                threads: 1,
+                initial: Some(empty(&[SIDE, SIDE])),
+            };
+            c.create_session(req).await.unwrap().into_inner()
+        }
+    };
+    let (on_a, on_b, unseen) = (new(&a).await, new(&b).await, new(&a).await);
+    let list = |addr: String, tokens: Vec<String>| async move {
+        let mut req = tonic::Request::new(pb::ListSessionsRequest {});
+        for t in tokens {
+            req.metadata_mut().append("authorization", format!("Bearer {t}").parse().unwrap());
+        }
+        let mut c = Router::default().client(&addr);
+        c.list_sessions(req).await.unwrap().into_inner().sessions
+    };
+    let tokens = vec![on_a.owner_token.clone(), on_b.viewer_token.clone()];
+    for (here, there, mine) in [(&a, &b, &on_a), (&b, &a, &on_b)] {
+        let listed = list(here.addr.clone(), tokens.clone()).await;
+        let ids: Vec<&str> = listed.iter().map(|i| i.session_id.as_str()).collect();
+        let mut want = vec![on_a.session_id.as_str(), on_b.session_id.as_str()];
+        want.sort();
+        assert_eq!(ids, want, "the same two sessions on {}", here.addr);
+        for i in &listed {
+            let role = if i.session_id == on_a.session_id { pb::Role::Owner } else { pb::Role::Viewer };
+            assert_eq!(i.caller_role, role as i32, "{i:?}");
+            assert_eq!(i.sides, vec![SIDE, SIDE]);
+            if i.session_id == mine.session_id {
+                assert_eq!(i.holder, "", "stepped here: {i:?}");
+            } else {
+                assert_eq!(i.holder, there.addr, "stepped there: {i:?}");
+            }
+        }
+    }
+    let all = list(b.addr.clone(), vec!["the-admin".into()]).await;
+    assert_eq!(all.len(), 3, "the admin sees every session: {all:?}");
+    assert!(all.iter().any(|i| i.session_id == unseen.session_id && i.caller_role == pb::Role::Admin as i32));
+    // A drains: its sessions are held by nobody until the next call, at
+    // the step and state A stored them at.
+    let mut c = Router::default().client(&a.addr);
+    let req = pb::ApplyStrokesRequest { session_id: on_a.session_id.clone(), commands: ops(&on_a.session_id, 0, 2, 5) };
+    let acks = c.apply_strokes(authed(req, &on_a.owner_token)).await.unwrap().into_inner().acks;
+    let rested = crate::durable::rest(&mut c, &on_a.session_id, &on_a.owner_token).await;
+    assert!(acks.iter().all(|k| !k.refused) && rested.stable);
+    crate::durable::sigterm(&a);
+    assert!(a.exited().await.success());
+    let listed = list(b.addr.clone(), vec![on_a.owner_token.clone()]).await;
+    assert_eq!(listed.len(), 1);
+    let i = &listed[0];
+    assert_eq!(
+        (i.holder.as_str(), i.state, i.step, i.history_len),
+        ("-", pb::SessionState::Stable as i32, rested.step, 2),
+        "{listed:?} (A stored it: {:?})",
+        a.logged("as it stands")
+    );
 }

@@ -201,6 +201,38 @@ pub fn session_info(s: &Session, status: &Status, life: &Life, role: pb::Role) -
         caller_role: role as i32,
         redo_len: status.redo_len,
         undo_len: status.undo_len,
+        holder: String::new(),
+    }
+}
+
+/// A session another replica steps (or none does), as the store has it:
+/// its record and newest snapshot (see `SessionInfo.holder`).
+pub fn stored_session_info(
+    listed: &crate::jetstream::Listed,
+    params: &Params,
+    run_cap: u64,
+    role: pb::Role,
+) -> pb::SessionInfo {
+    let newest = listed.newest.as_ref();
+    let state = match newest.and_then(|n| n.run) {
+        Some(run) => state_to_pb(run.state),
+        // Right after an operation: its run had just begun.
+        None if newest.is_some_and(|n| n.seq > 0) => pb::SessionState::Running,
+        None => pb::SessionState::Unspecified,
+    };
+    pb::SessionInfo {
+        session_id: listed.record.id.clone(),
+        sides: listed.record.sides.clone(),
+        params: Some(params_to_pb(params)),
+        threads: listed.record.threads as u32,
+        step: newest.map_or(0, |n| n.step),
+        stable: state == pb::SessionState::Stable,
+        history_len: newest.map_or(0, |n| n.seq),
+        state: state as i32,
+        run_cap,
+        caller_role: role as i32,
+        holder: listed.holder.clone().unwrap_or_else(|| "-".into()),
+        ..Default::default()
     }
 }
 

@@ -9,7 +9,12 @@
 //! Cost follows change: a publication says which bands of layers changed
 //! since which publication (`published::Frozen`), and an encoder refreshes
 //! only the grid rows in those bands, compares only them, and sends only
-//! the tiles that differ.
+//! the tiles that differ. Viewers of one view that saw the same frame get
+//! the next one encoded once ([`SharedFrames`]): the others apply its tiles
+//! to their grids instead of reading the lattice.
+
+use std::collections::HashMap;
+use std::sync::Arc;
 
 use clay_core::Dims;
 use clay_core::lattice::{FREE, WALL};
@@ -29,7 +34,7 @@ const CELL_BYTES: usize = 5;
 /// Room in a message for everything but the tiles' cells.
 const FRAME_SLACK: usize = 16 * 1024;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Cut {
     Whole2d,
     Plane { normal: usize, index: usize },
@@ -37,7 +42,7 @@ enum Cut {
 }
 
 /// What a viewer asked to see, validated against the lattice.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct View {
     cut: Cut,
     step: usize,
@@ -292,5 +297,189 @@ impl FrameEncoder {
         }
         self.last = Some(g);
         Some(parts)
+    }
+}
+
+/// Transitions kept, at most (a viewer can ask for many views one after
+/// another, and lagging viewers start from older frames: the least
+/// recently used goes).
+const SHARED_ENTRIES: usize = 32;
+/// Tile bytes of the transitions kept, at most (keyframes of large grids
+/// are encoded by each viewer rather than kept).
+const SHARED_BYTES: usize = 32 << 20;
+
+/// The frames recently encoded for the viewers of one session, by view and
+/// by the publications they lead from (`None`: a new viewer) and to, so
+/// that viewers of a view that saw the same frame get the next one encoded
+/// once.
+#[derive(Default)]
+pub struct SharedFrames {
+    inner: parking_lot::Mutex<SharedInner>,
+}
+
+type TransitionKey = (View, Option<u64>, u64);
+
+#[derive(Default)]
+struct SharedInner {
+    kept: HashMap<TransitionKey, Transition>,
+    bytes: usize,
+    clock: u64,
+    /// Frames taken from here rather than encoded.
+    hits: u64,
+}
+
+struct Transition {
+    parts: Arc<Vec<pb::Frame>>,
+    bytes: usize,
+    used: u64,
+}
+
+fn tile_bytes(parts: &[pb::Frame]) -> usize {
+    parts.iter().flat_map(|f| &f.tiles).map(|t| t.mass.len() + t.obstacle.len()).sum()
+}
+
+impl SharedFrames {
+    fn get(&self, key: &TransitionKey) -> Option<Arc<Vec<pb::Frame>>> {
+        let mut inner = self.inner.lock();
+        inner.clock += 1;
+        let now = inner.clock;
+        let t = inner.kept.get_mut(key)?;
+        t.used = now;
+        let parts = t.parts.clone();
+        inner.hits += 1;
+        Some(parts)
+    }
+
+    fn put(&self, key: TransitionKey, parts: &[pb::Frame]) {
+        let bytes = tile_bytes(parts);
+        if bytes > SHARED_BYTES / 4 {
+            return;
+        }
+        let mut inner = self.inner.lock();
+        while !inner.kept.is_empty() && (inner.kept.len() >= SHARED_ENTRIES || inner.bytes + bytes > SHARED_BYTES) {
+            let oldest = *inner.kept.iter().min_by_key(|(_, t)| t.used).map(|(k, _)| k).expect("not empty");
+            let gone = inner.kept.remove(&oldest).expect("present");
+            inner.bytes -= gone.bytes;
+        }
+        inner.clock += 1;
+        let used = inner.clock;
+        inner.bytes += bytes;
+        if let Some(old) = inner.kept.insert(key, Transition { parts: Arc::new(parts.to_vec()), bytes, used }) {
+            inner.bytes -= old.bytes;
+        }
+    }
+
+    /// Frames taken from here rather than encoded, so far.
+    pub fn hits(&self) -> u64 {
+        self.inner.lock().hits
+    }
+}
+
+impl FrameEncoder {
+    /// [`FrameEncoder::frame`], taking the frame from `shared` when another
+    /// viewer of the same view already encoded it from the publication this
+    /// one saw last (its tiles are then applied to this encoder's grid:
+    /// what encoding would have left there), else encoding it and leaving
+    /// it there for the others.
+    pub fn frame_shared(&mut self, p: &Published, shared: &SharedFrames) -> Option<Vec<pb::Frame>> {
+        let from = self.last_seq;
+        if from == Some(p.seq) {
+            return self.frame(p);
+        }
+        if let Some(parts) = shared.get(&(self.view, from, p.seq)) {
+            let applied = parts.iter().try_for_each(|f| apply_frame(&mut self.last, f));
+            if applied.is_ok() {
+                self.last_seq = Some(p.seq);
+                return Some(parts.as_ref().clone());
+            }
+            // Cannot happen for frames of this view; start over cleanly.
+            tracing::warn!("a shared frame did not fit this viewer's grid; sending a keyframe");
+            self.last = None;
+            self.last_seq = None;
+            return self.frame(p);
+        }
+        let parts = self.frame(p)?;
+        shared.put((self.view, from, p.seq), &parts);
+        Some(parts)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clay_core::{Dims, Lattice};
+
+    fn published(
+        lattice: &Lattice,
+        prev: Option<&Published>,
+        seq: u64,
+        changed: &[std::ops::Range<usize>],
+    ) -> Published {
+        let frozen = match prev {
+            Some(p) => p.lattice.update(lattice, changed, seq),
+            None => Frozen::capture(lattice, seq),
+        };
+        Published {
+            seq,
+            version: seq,
+            step: seq * 3,
+            state: crate::session::RunState::Running,
+            total_mass: lattice.total_mass() as u64,
+            lattice: frozen,
+            tools: Vec::new(),
+            published_us: 0,
+        }
+    }
+
+    /// Viewers sharing encodings send exactly what viewers encoding on
+    /// their own send, whether they keep up, lag (skip publications) or
+    /// join late, and end with the same grids.
+    #[test]
+    fn shared_frames_equal_frames_encoded_alone() {
+        let mut lattice = Lattice::new(Dims::new2(70, 45).unwrap());
+        let shared = SharedFrames::default();
+        let mut p = published(&lattice, None, 0, &[]);
+        let view = View::new(&p.lattice, None, 1, 6000).unwrap();
+        // (alone, shared) pairs: keeping up, lagging every other frame, joining at 5.
+        let mut pairs: Vec<(FrameEncoder, FrameEncoder)> =
+            (0..3).map(|_| (FrameEncoder::new(view), FrameEncoder::new(view))).collect();
+        let mut extra_shared = FrameEncoder::new(view);
+        let mut z = 7u64;
+        for seq in 1..40u64 {
+            let mut layers = Vec::new();
+            for _ in 0..3 {
+                z = clay_core::rule::splitmix64(z);
+                let (x, y) = ((z % 70) as usize, ((z >> 8) % 45) as usize);
+                lattice.set_mass([x, y, 0], 1 + (z >> 40) as u32 % 300).unwrap();
+                layers.push(y..y + 1);
+            }
+            p = published(&lattice, Some(&p), seq, &layers);
+            let mut first = None;
+            for (k, (alone, with)) in pairs.iter_mut().enumerate() {
+                let due = match k {
+                    0 => true,
+                    1 => seq % 2 == 0,
+                    _ => seq >= 5,
+                };
+                if due {
+                    let expected = alone.frame(&p);
+                    assert_eq!(with.frame_shared(&p, &shared), expected, "viewer {k} at {seq}");
+                    if k == 0 {
+                        first = expected;
+                    }
+                }
+            }
+            // A second viewer keeping up takes what the first encoded.
+            let hits = shared.hits();
+            assert_eq!(extra_shared.frame_shared(&p, &shared), first);
+            assert_eq!(shared.hits(), hits + 1, "taken, not encoded, at {seq}");
+            assert_eq!(extra_shared.last, pairs[0].0.last, "the same grid at {seq}");
+        }
+        // The late viewer, once caught up, took every frame too (from its
+        // 2nd on); the lagging one leads from frames no one else saw.
+        assert_eq!(shared.hits(), 39 + 34);
+        for (alone, with) in &pairs {
+            assert_eq!(alone.last, with.last);
+        }
     }
 }

@@ -116,6 +116,18 @@ pub struct Meta {
     pub snapshots: Vec<SnapshotRef>,
 }
 
+/// A stored session as a replica that does not step it lists it.
+pub struct Listed {
+    pub record: SessionRecord,
+    /// Its newest kept snapshot.
+    pub newest: Option<SnapshotRef>,
+    /// The replica holding its lease (`None`: nobody does).
+    pub holder: Option<String>,
+}
+
+/// At most this many sessions are listed from the store in one call.
+pub const MAX_LISTED: usize = 10_000;
+
 /// One message of a session's subject.
 #[derive(Debug)]
 pub enum Record {
@@ -537,6 +549,42 @@ impl JetStreamStore {
         tracing::info!(session = %id, base = base_seq, log = stored.log.len(), "session taken over");
         self.appender.held.lock().insert(id.to_string(), Held { meta, meta_revision, last: claimed, recent, undone });
         Ok(stored)
+    }
+
+    /// Every stored session but those in `skip` (the ones running here), in
+    /// id order, at most [`MAX_LISTED`]: its record, newest snapshot and
+    /// holder. Metadata that cannot be read is skipped (and logged).
+    pub fn list(&self, skip: std::collections::HashSet<String>) -> Result<Vec<Listed>, StoreError> {
+        use tokio_stream::StreamExt;
+        let (meta_kv, leases) = (self.meta.clone(), self.leases.clone());
+        self.block(async move {
+            let mut keys: Vec<String> = Vec::new();
+            let mut stream = meta_kv.keys().await.map_err(failed)?;
+            while let Some(k) = stream.next().await {
+                let k = k.map_err(failed)?;
+                if !skip.contains(&k) {
+                    keys.push(k);
+                }
+                if keys.len() >= MAX_LISTED {
+                    break;
+                }
+            }
+            keys.sort();
+            let mut out = Vec::with_capacity(keys.len());
+            for key in keys {
+                let Some(bytes) = meta_kv.get(&key).await.map_err(failed)? else { continue };
+                let meta: Meta = match serde_json::from_slice(&bytes) {
+                    Ok(m) => m,
+                    Err(e) => {
+                        tracing::warn!(session = %key, error = %e, "unreadable session metadata left out of the list");
+                        continue;
+                    }
+                };
+                let holder = leases.holder_of(&key).await?;
+                out.push(Listed { record: meta.record, newest: meta.snapshots.last().cloned(), holder });
+            }
+            Ok(out)
+        })
     }
 
     /// Releases every lease this replica holds (the sessions have stopped).

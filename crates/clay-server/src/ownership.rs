@@ -228,6 +228,16 @@ impl Leases {
     pub fn ids(&self) -> Vec<String> {
         self.held.lock().keys().cloned().collect()
     }
+
+    /// Who holds the lease of `id` now, as its value says (`None`: nobody,
+    /// or it expired).
+    pub async fn holder_of(&self, id: &str) -> Result<Option<String>, StoreError> {
+        let entry = self.kv.entry(id).await.map_err(failed)?;
+        Ok(entry
+            .filter(|e| e.operation == kv::Operation::Put)
+            .and_then(|e| serde_json::from_slice::<LeaseValue>(&e.value).ok())
+            .map(|v| v.holder))
+    }
 }
 
 /// The service's side of a takeover: its registry of running sessions.

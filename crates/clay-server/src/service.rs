@@ -329,11 +329,14 @@ impl ClayService {
     /// What the request's credential may do in `s` (the admin token counts
     /// only where no session token does).
     fn role<T>(&self, req: &Request<T>, s: &Session) -> pb::Role {
-        let presented = auth::presented(req.metadata()).unwrap_or_default();
-        match presented.iter().filter_map(|p| s.tokens.access(p)).max() {
+        self.role_of(&s.tokens, &auth::presented(req.metadata()).unwrap_or_default())
+    }
+
+    fn role_of(&self, tokens: &Tokens, presented: &[auth::TokenHash]) -> pb::Role {
+        match presented.iter().filter_map(|p| tokens.access(p)).max() {
             Some(Access::Own) => pb::Role::Owner,
             Some(Access::View) => pb::Role::Viewer,
-            None if self.is_admin(&presented) => pb::Role::Admin,
+            None if self.is_admin(presented) => pb::Role::Admin,
             None => pb::Role::Unspecified,
         }
     }
@@ -552,6 +555,28 @@ impl Clay for ClayService {
             .filter(|s| admin || presented.iter().any(|p| s.tokens.access(p).is_some()))
             .map(|s| self.info(s, self.role(&request, s)))
             .collect();
+        // On a replica, the sessions the others step are listed too, from
+        // the store, so that the list does not depend on where the proxy
+        // sent the call.
+        if let Some(replicas) = self.options.replicas.as_ref().filter(|_| !presented.is_empty()) {
+            let here = all.iter().map(|s| s.id.clone()).collect();
+            let store = replicas.store().clone();
+            let listed = tokio::task::spawn_blocking(move || store.list(here))
+                .await
+                .map_err(|e| ServiceError::Internal(e.to_string()))?
+                .map_err(ServiceError::from)?;
+            for l in &listed {
+                let Some(tokens) = Tokens::from_hashes_hex(&l.record.owner_hash, &l.record.viewer_hash) else {
+                    continue;
+                };
+                let role = self.role_of(&tokens, &presented);
+                if role == pb::Role::Unspecified {
+                    continue;
+                }
+                let Ok(params) = record_params(&l.record) else { continue };
+                sessions.push(convert::stored_session_info(l, &params, self.limits().max_run_steps, role));
+            }
+        }
         sessions.sort_by(|a, b| a.session_id.cmp(&b.session_id));
         Ok(Response::new(pb::ListSessionsResponse { sessions }))
     }
@@ -763,8 +788,10 @@ impl Clay for ClayService {
                 let state = states.borrow_and_update().clone();
                 let mut enc = encoder.take().expect("the encoder comes back from each frame");
                 // Cutting and diffing a large grid is CPU work: off the runtime.
+                // Viewers of the same view share it.
+                let session = s.clone();
                 let (enc, parts) = match tokio::task::spawn_blocking(move || {
-                    let parts = enc.frame(&state);
+                    let parts = enc.frame_shared(&state, &session.frames_shared);
                     (enc, parts)
                 })
                 .await

@@ -223,6 +223,8 @@ pub struct Session {
     /// Becomes true when the actor thread has ended and its workers with it.
     ended: watch::Receiver<bool>,
     thread: Mutex<Option<std::thread::JoinHandle<()>>>,
+    /// Frames encoded for one viewer, reused by the others of its view.
+    pub frames_shared: crate::frames::SharedFrames,
 }
 
 /// Batches of operations queued per session: each stream or unary call has
@@ -519,6 +521,7 @@ impl Session {
             shared,
             ended,
             thread: Mutex::new(Some(thread)),
+            frames_shared: Default::default(),
         })
     }
 
@@ -572,6 +575,7 @@ impl Session {
             shared,
             ended,
             thread: Mutex::new(None),
+            frames_shared: Default::default(),
         }
     }
 
