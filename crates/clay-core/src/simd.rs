@@ -55,10 +55,6 @@ pub(crate) const LANES: usize = 8;
 /// placement (the block's key and cells) needs to know it.
 pub(crate) const DEAL_ORDER: [usize; LANES] = [0, 1, 4, 5, 2, 3, 6, 7];
 
-/// 2^52: adding it to a non-negative integer-valued double below 2^52 puts
-/// the integer in the low mantissa bits, exactly.
-const TWO_52: f64 = 4_503_599_627_370_496.0;
-
 /// Eight `u32` lanes. Arithmetic wraps modulo 2^32 (`+`, `-`); comparisons
 /// give all-ones (`u32::MAX`) for true and 0 for false, which [`Lanes::select`],
 /// `&` and [`Lanes::bits`] take.
@@ -291,9 +287,13 @@ pub(crate) use avx2::Avx2;
 
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 mod avx2 {
-    use super::{LANES, Lanes, TWO_52};
+    use super::{LANES, Lanes};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Sub};
+
+    /// 2^52: adding it to a non-negative integer-valued double below 2^52
+    /// puts the integer in the low mantissa bits, exactly.
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
 
     /// Eight `u32` lanes in one 256-bit register.
     #[derive(Clone, Copy, Debug)]
