@@ -1,7 +1,8 @@
 """Side by side: the Rust `clay` CLI against the Numba peer (peer.py).
 
     NUMBA_NUM_THREADS=2 /tmp/numba-venv/bin/python bench/numba/compare.py [--clay PATH]
-        [--repeat 5] [--scenario-repeat 3] [--skip-kernels] [--skip-scenarios] [--json OUT]
+        [--repeat 5] [--scenario-repeat 3] [--numba-repeat 1] [--numba-timeout 150 90]
+        [--skip-kernels] [--skip-scenarios] [--quick] [--json OUT]
 
 (`compare.sh` makes the venv, builds `clay` and runs this.) Numba's JIT
 compilation is done before anything is timed (and cached on disk).
@@ -15,11 +16,12 @@ Both sides time only the stepping, the same two ways:
   - CPU: Numba's thread CPU time; for `clay step` the process's on-CPU time
     (/proc/PID/task/*/schedstat) at the same two points (strace holds it
     after each close(); its output is a FIFO, whose open blocks).
-(b) Whole experiments at two threads: `clay scenario X --rule R --threads 2`
-(its printed wall time: from the first move to the statistics) against the
-peer's prange kernels with NUMBA_NUM_THREADS=2 timed over the same span; the
-final states are compared bit for bit in the first round.
-Medians of the rounds; rounds alternate clay / Numba.
+(b) Whole experiments: `clay scenario X --rule R --threads 2` (its printed
+wall time: from the first move to the statistics) against `peer.py scenario
+X --rule R --threads P` for P = 1 (serial kernels) and P = 2 (prange kernels,
+NUMBA_NUM_THREADS=2), each in its own process, timed over the same span and
+capped (--numba-timeout); final states are compared bit for bit in the first
+round. Medians of the rounds (kernels: rounds alternate clay / Numba).
 """
 
 import argparse
