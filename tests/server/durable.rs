@@ -329,6 +329,14 @@ async fn an_unreadable_session_is_marked_failed_and_the_others_recover() {
     assert!(!snap.exists(), "delete removes its files");
 }
 
+/// `clayd` recovered one session, from a drain's snapshot, replaying nothing.
+pub(crate) fn went_on_from_a_drain(clayd: &Clayd) {
+    let restored = clayd.logged("session restored");
+    assert_eq!(restored.len(), 1, "{restored:?}");
+    let fields = ["cut_in_run=true", "replayed_ops=0", "replayed_steps=0"];
+    assert!(fields.iter().all(|f| restored[0].contains(f)), "it went on from the drain's snapshot: {restored:?}");
+}
+
 pub(crate) fn sigterm(clayd: &Clayd) {
     let pid = clayd.child.id().unwrap().to_string();
     assert!(std::process::Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
@@ -411,14 +419,7 @@ async fn a_drained_session_goes_on_where_it_stood() {
         assert!(stood_at >= before.step, "{stored:?} vs {before:?}");
 
         let restarted = Clayd::spawn(&args).await;
-        let restored = restarted.logged("session restored");
-        assert_eq!(restored.len(), 1, "{restored:?}");
-        assert!(
-            restored[0].contains("cut_in_run=true")
-                && restored[0].contains("replayed_ops=0")
-                && restored[0].contains("replayed_steps=0"),
-            "it went on from the drain's snapshot: {restored:?}"
-        );
+        went_on_from_a_drain(&restarted);
         let mut c = restarted.client().await;
         let back = info(&mut c, &s).await;
         assert!(back.step >= stood_at, "{back:?} stood at {stood_at}");

@@ -379,22 +379,7 @@ async fn final_state(
         }
         start_seq = page.next_seq;
     }
-    let (r, _) = router
-        .call(at, Duration::from_secs(30), true, |mut c| {
-            let req =
-                authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.viewer_token);
-            async move {
-                let mut stream = c.export(req).await?.into_inner();
-                let mut bytes = Vec::new();
-                while let Some(chunk) = stream.next().await {
-                    bytes.extend_from_slice(&chunk?.data);
-                }
-                Ok(bytes)
-            }
-        })
-        .await;
-    let lattice = clay_core::npz::from_bytes(&r.unwrap()).unwrap().lattice;
-    (entries, rest.step, lattice)
+    (entries, rest.step, export_at(router, at, s).await)
 }
 
 /// Every acknowledged operation is in the history (at its step), no
@@ -819,7 +804,7 @@ async fn undo_and_redo_survive_a_failover() {
 /// session goes on bit for bit as its twin on a server that never stopped.
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
-    use crate::durable::{drive_twins, sigterm, until_stable};
+    use crate::durable::{drive_twins, sigterm, until_stable, went_on_from_a_drain};
     let Some(bin) = nats_or_skip("drain_hand_over") else { return };
     let nats = Nats::start(bin);
     let mut a = replica(&nats, &["--snapshot-every", "1000"]).await;
@@ -830,7 +815,6 @@ async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
     assert!(a.exited().await.success(), "a drain exits 0");
     let stored = a.logged("stored as it stands");
     assert_eq!(stored.len(), 1, "{stored:?}");
-    let released = a.logged("lease");
     let mut c = b.client().await;
     let t0 = Instant::now();
     let moved = c
@@ -840,14 +824,7 @@ async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
         .into_inner();
     let took = t0.elapsed();
     assert_eq!(moved.history_len, 5);
-    let restored = b.logged("session restored");
-    assert_eq!(restored.len(), 1, "{restored:?}");
-    assert!(
-        restored[0].contains("cut_in_run=true")
-            && restored[0].contains("replayed_ops=0")
-            && restored[0].contains("replayed_steps=0"),
-        "it went on from the drain's snapshot: {restored:?} (drain log: {released:?})"
-    );
+    went_on_from_a_drain(&b);
     let mut tc = twin.client().await;
     let rest_at = until_stable(&mut c, &s.session_id, &s.owner_token).await;
     assert_eq!(rest_at, until_stable(&mut tc, &t.session_id, &t.owner_token).await, "the same resting step");
