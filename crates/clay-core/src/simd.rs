@@ -634,6 +634,7 @@ mod tests {
 
     /// Random lanes: mostly small values, some near 2^31 and 2^32 (where
     /// signed and unsigned compares part), some equal across lanes.
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     fn lanes(z: &mut u64) -> [u32; LANES] {
         std::array::from_fn(|_| {
             *z = splitmix64(*z);
@@ -648,10 +649,12 @@ mod tests {
     }
 
     /// Results per round of [`run_all`].
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     const OPERATIONS: usize = 23;
 
     /// Every operation of `V` on random data, as arrays: the results of
     /// one implementation, to compare with another's.
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     fn run_all<V: Lanes>(seed: u64) -> Vec<[u32; LANES]> {
         let mut z = seed;
         let mut out = Vec::new();
