@@ -908,3 +908,125 @@ async fn sessions_are_listed_on_every_replica() {
         a.logged("as it stands")
     );
 }
+
+/// Three `nats-server` nodes clustered with JetStream, as deploy/ runs
+/// them (the stream and buckets replicated 3 ways, `sync_interval:
+/// always`).
+struct NatsCluster {
+    nodes: Vec<(u16, std::process::Child)>,
+    _dir: tempfile::TempDir,
+}
+
+impl NatsCluster {
+    fn start(binary: &str) -> NatsCluster {
+        let dir = tempfile::tempdir().unwrap();
+        let ports: Vec<(u16, u16, u16)> = (0..3).map(|_| (free_port(), free_port(), free_port())).collect();
+        let routes: Vec<String> = ports.iter().map(|p| format!("nats://127.0.0.1:{}", p.1)).collect();
+        let mut nodes = Vec::new();
+        for (k, (client, cluster, monitor)) in ports.iter().enumerate() {
+            let conf = dir.path().join(format!("n{k}.conf"));
+            let store = dir.path().join(format!("js{k}"));
+            std::fs::write(
+                &conf,
+                format!(
+                    "server_name: n{k}\nlisten: 127.0.0.1:{client}\nhttp: 127.0.0.1:{monitor}\n\
+                     jetstream {{\n  store_dir: \"{}\"\n  sync_interval: always\n}}\n\
+                     cluster {{\n  name: clay\n  listen: 127.0.0.1:{cluster}\n  routes: [{}]\n}}\n",
+                    store.display(),
+                    routes.join(", ")
+                ),
+            )
+            .unwrap();
+            let child = std::process::Command::new(binary)
+                .args(["-c", conf.to_str().unwrap()])
+                .stdout(std::process::Stdio::null())
+                .stderr(std::process::Stdio::null())
+                .spawn()
+                .unwrap();
+            nodes.push((*client, child));
+        }
+        // Ready once every node's health check says JetStream is (a meta
+        // leader elected).
+        let t0 = Instant::now();
+        for (_, _, monitor) in &ports {
+            while !healthy(*monitor) {
+                assert!(t0.elapsed() < Duration::from_secs(40), "the NATS cluster did not come up");
+                std::thread::sleep(Duration::from_millis(100));
+            }
+        }
+        NatsCluster { nodes, _dir: dir }
+    }
+
+    fn url(&self) -> String {
+        self.nodes.iter().map(|(p, _)| format!("nats://127.0.0.1:{p}")).collect::<Vec<_>>().join(",")
+    }
+
+    fn kill(&mut self, k: usize) {
+        let _ = self.nodes[k].1.kill();
+        let _ = self.nodes[k].1.wait();
+    }
+}
+
+impl Drop for NatsCluster {
+    fn drop(&mut self) {
+        for (_, c) in &mut self.nodes {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+/// A NATS node's `/healthz` answers 200.
+fn healthy(monitor: u16) -> bool {
+    use std::io::{Read, Write};
+    let Ok(mut s) = std::net::TcpStream::connect(("127.0.0.1", monitor)) else { return false };
+    let _ = s.set_read_timeout(Some(Duration::from_secs(2)));
+    if s.write_all(b"GET /healthz HTTP/1.0\r\nHost: localhost\r\n\r\n").is_err() {
+        return false;
+    }
+    let mut reply = String::new();
+    let _ = s.read_to_string(&mut reply);
+    reply.starts_with("HTTP/1.1 200") || reply.starts_with("HTTP/1.0 200")
+}
+
+/// On a 3-node NATS cluster with everything replicated 3 ways (deploy/'s
+/// layout), losing one NATS node (SIGKILL) under load loses nothing that
+/// was acknowledged, and the sessions go on on the other two.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn a_three_node_nats_cluster_loses_a_node_and_nothing_acknowledged() {
+    let Some(bin) = nats_or_skip("nats_cluster") else { return };
+    let mut cluster = NatsCluster::start(&bin);
+    let url = cluster.url();
+    let args = ["--store", url.as_str(), "--lease-ms", LEASE_MS, "--store-replicas", "3"];
+    let replicas = [Clayd::spawn(&args).await, Clayd::spawn(&args).await];
+    let router = Router::default();
+    router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+    let acks = Arc::new(AtomicU64::new(0));
+    let mut clients = Vec::new();
+    for k in 0..2 {
+        let mut at = replicas[k].addr.clone();
+        let s = create_on(&router, &mut at).await;
+        let (router, acks) = (router.clone(), acks.clone());
+        let cmds = ops(&s.session_id, 0, 5000, 40 + k as u64);
+        clients.push(tokio::spawn(async move {
+            let seen = drive(&router, &mut at, &s, cmds, &acks, true).await;
+            (s, seen, at)
+        }));
+    }
+    tokio::time::sleep(Duration::from_millis(1000)).await;
+    cluster.kill(2);
+    let at_kill = acks.load(Ordering::Acquire);
+    tokio::time::sleep(Duration::from_millis(2500)).await;
+    router.stop.store(true, Ordering::Release);
+    let mut acked = 0;
+    for c in clients {
+        let (s, seen, mut at) = c.await.unwrap();
+        let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+        // Sole writers check before resending: nothing may be there twice.
+        check(&entries, step, &lattice, &[&seen], seen.sent);
+        acked += seen.acked.len();
+    }
+    let after_kill = acks.load(Ordering::Acquire) - at_kill;
+    assert!(after_kill > 0, "the sessions went on with one NATS node gone");
+    eprintln!("NATS cluster: {acked} operations acknowledged, {after_kill} of them after a node was killed; none lost");
+}

@@ -308,7 +308,8 @@ impl JetStreamStore {
                     .connection_timeout(Duration::from_secs(5))
                     .reconnect_delay_callback(|n| Duration::from_millis((100 * n as u64).min(1000)))
                     .max_reconnects(None)
-                    .connect(c.url.as_str())
+                    // A cluster is given as its nodes' URLs, comma-separated.
+                    .connect(c.url.split(',').map(str::trim).filter(|u| !u.is_empty()).collect::<Vec<_>>())
                     .await
                     .map_err(|e| format!("cannot connect: {e}"))?;
                 let js = jetstream::ContextBuilder::new().timeout(c.ack_timeout).build(client);
