@@ -441,6 +441,22 @@ async fn a_drained_session_goes_on_where_it_stood() {
         );
         assert!(crate::same_state(&a, &b), "bit for bit (cap {cap})");
         assert_eq!(a.total_mass(), b.total_mass());
+        // Undo reaches as far back as before the drain, to the same states.
+        assert_eq!(info(&mut c, &s).await.undo_len, before.undo_len);
+        for (client, session) in [(&mut c, &s), (&mut tc, &t)] {
+            let undo = pb::UndoRequest { session_id: session.session_id.clone(), count: 3 };
+            client.undo(authed(undo, &session.owner_token)).await.unwrap();
+        }
+        let (rest_at, twin_rest_at) = (
+            until_stable(&mut c, &s.session_id, &s.owner_token).await,
+            until_stable(&mut tc, &t.session_id, &t.owner_token).await,
+        );
+        assert_eq!(rest_at, twin_rest_at, "undone to the same resting step (cap {cap})");
+        let (a, b) = (
+            export(&mut c, &s.session_id, &s.viewer_token).await,
+            export(&mut tc, &t.session_id, &t.viewer_token).await,
+        );
+        assert!(crate::same_state(&a, &b), "undone bit for bit (cap {cap})");
         restarted.kill().await;
         twin.kill().await;
     }
