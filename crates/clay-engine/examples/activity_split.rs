@@ -48,7 +48,7 @@ fn main() {
         loop {
             activity.active_per_layer(&mut active);
             for (k, &p) in ps.iter().enumerate() {
-                if in_run % every == 0 {
+                if in_run.is_multiple_of(every) {
                     weighted[k] = Split::weighted(layers, p, |l| 32 * active[l] as u64 + 1);
                 }
                 let all: u64 = active.iter().map(|&a| a as u64).sum();
