@@ -185,6 +185,7 @@ async fn bad_input_gets_the_right_status_and_changes_nothing() {
         command_id: 7,
         command: Some(command),
         settle_max_steps: 0,
+        ..Default::default()
     };
     let on_clay = C::Place(pb::PlaceTool {
         tool: 1,
@@ -209,7 +210,13 @@ async fn bad_input_gets_the_right_status_and_changes_nothing() {
             }),
             amount: u32::MAX,
         })),
-        pb::ToolCommand { session_id: s.session_id.clone(), command_id: 8, command: None, settle_max_steps: 0 },
+        pb::ToolCommand {
+            session_id: s.session_id.clone(),
+            command_id: 8,
+            command: None,
+            settle_max_steps: 0,
+            ..Default::default()
+        },
     ];
     let acks = c
         .apply_strokes(authed(pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands }, &s.owner_token))

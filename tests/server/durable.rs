@@ -461,3 +461,48 @@ async fn a_drained_session_goes_on_where_it_stood() {
         twin.kill().await;
     }
 }
+
+/// Idempotency keys: a command sent again with the key of an applied
+/// operation is acknowledged as a duplicate (its step, nothing applied), in
+/// the same batch, in a later call, and after SIGKILL and a restart (the
+/// keys are logged); once that operation is undone, its key counts again.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_command_sent_again_with_its_key_is_applied_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().to_str().unwrap();
+    let mut clayd = Clayd::spawn(&["--data-dir", data]).await;
+    let mut c = clayd.client().await;
+    let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, empty(&[48, 48])).await.unwrap();
+    let keyed = |id: u64, key: &str, at: i64| {
+        let pour = pb::Deposit { shape: box_shape([at, at, 0], [3, 3, 1]), amount: 400 };
+        pb::ToolCommand { idempotency_key: key.into(), ..command(&s.session_id, id, C::Deposit(pour), 100_000) }
+    };
+    let first = apply(&mut c, &s, vec![keyed(1, "pour-a", 10)]).await;
+    assert!(!first[0].refused && !first[0].duplicate, "{first:?}");
+    let mass = info(&mut c, &s).await.total_mass;
+    let again = apply(&mut c, &s, vec![keyed(2, "pour-a", 10)]).await;
+    assert!(again[0].duplicate && !again[0].refused, "{again:?}");
+    assert_eq!(again[0].step, first[0].step, "the original's step");
+    let both = apply(&mut c, &s, vec![keyed(3, "pour-b", 20), keyed(4, "pour-b", 20)]).await;
+    assert!(!both[0].duplicate && both[1].duplicate && both[1].step == both[0].step, "{both:?}");
+    let i = info(&mut c, &s).await;
+    assert_eq!((i.history_len, i.total_mass), (2, mass + 9 * 400), "each applied once");
+    let long = apply(&mut c, &s, vec![keyed(5, &"k".repeat(129), 30)]).await;
+    assert!(long[0].refused && long[0].reason.contains("idempotency_key"), "{long:?}");
+
+    kill9(&mut clayd);
+    let _ = clayd.child.wait().await;
+    let clayd = Clayd::spawn(&["--data-dir", data]).await;
+    let mut c = clayd.client().await;
+    let after = apply(&mut c, &s, vec![keyed(6, "pour-a", 10), keyed(7, "pour-b", 20)]).await;
+    assert!(after.iter().all(|a| a.duplicate), "the keys were logged: {after:?}");
+    assert_eq!((after[0].step, after[1].step), (first[0].step, both[0].step));
+    assert_eq!(info(&mut c, &s).await.history_len, 2);
+    // Undone, a key counts again.
+    let undo = pb::UndoRequest { session_id: s.session_id.clone(), count: 1 };
+    c.undo(authed(undo, &s.owner_token)).await.unwrap();
+    let redone = apply(&mut c, &s, vec![keyed(8, "pour-b", 20)]).await;
+    assert!(!redone[0].duplicate && !redone[0].refused, "{redone:?}");
+    let i = info(&mut c, &s).await;
+    assert_eq!((i.history_len, i.total_mass), (2, mass + 9 * 400));
+}

@@ -96,6 +96,7 @@ pub fn press_down(session: &str, id: u64, settle: u64) -> pb::ToolCommand {
             positive: false,
         })),
         settle_max_steps: settle,
+        ..Default::default()
     }
 }
 
@@ -160,7 +161,13 @@ pub fn empty(sides: &[u32]) -> pb::create_session_request::Initial {
 
 /// A command of any kind.
 pub fn command(session: &str, id: u64, c: pb::tool_command::Command, settle: u64) -> pb::ToolCommand {
-    pb::ToolCommand { session_id: session.into(), command_id: id, command: Some(c), settle_max_steps: settle }
+    pb::ToolCommand {
+        session_id: session.into(),
+        command_id: id,
+        command: Some(c),
+        settle_max_steps: settle,
+        ..Default::default()
+    }
 }
 
 pub fn point(x: i64, y: i64, z: i64) -> Option<pb::Point> {

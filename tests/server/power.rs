@@ -152,6 +152,7 @@ fn entry(seq: u64) -> LogEntry {
         step: seq * 3,
         op: deposit(seq),
         landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
+        key: None,
     }
 }
 

@@ -236,7 +236,10 @@ fn ops(session: &str, tool: u8, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
                     positive: (z >> 5).is_multiple_of(2),
                 })
             };
-            command(session, k, cmd, 100_000)
+            // Keyed: a command sent again after an unclear failure (by a
+            // writer that cannot check the history first) lands once.
+            let key = format!("{session}-{tool}-{seed}-{k}");
+            pb::ToolCommand { idempotency_key: key, ..command(session, k, cmd, 100_000) }
         })
         .collect()
 }
@@ -576,6 +579,7 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
             step: seq * 2,
             op: clay_core::Operation::Carve { shape: clay_core::Shape::Box { min: [0, 0, 0], size: [1, 1, 1] } },
             landed: Landed { state: clay_server::session::RunState::Stable, run_steps: 2, quiet: true },
+            key: None,
         };
         a.append(&record.id, vec![entry(1)]).unwrap();
         // Behind A's back: its lease goes, as if it had expired.
@@ -635,7 +639,7 @@ async fn rolling_restart_under_load_loses_nothing() {
     tokio::time::sleep(Duration::from_millis(700)).await;
     router.stop.store(true, Ordering::Release);
     let mut by_session: HashMap<String, Vec<Seen>> = HashMap::new();
-    let mut acked = 0;
+    let (mut acked, mut resent) = (0, 0);
     let mut gaps = Vec::new();
     for c in clients {
         let (id, seen, _) = c.await.unwrap();
@@ -647,15 +651,16 @@ async fn rolling_restart_under_load_loses_nothing() {
         let (entries, step, lattice) = final_state(&router, &mut at, s).await;
         let seen: Vec<&Seen> = by_session[&s.session_id].iter().collect();
         // Two writers a session send again after an unclear failure (a
-        // timeout, UNAVAILABLE, a reset — the router's retries included):
-        // what they sent again may be there twice; what was acknowledged
-        // must all be there. Commands carry no idempotency key yet.
-        let sent = seen.iter().map(|s| s.sent + s.resent + s.refusals as usize).sum();
+        // timeout, UNAVAILABLE, a reset — the router's retries included)
+        // without checking first; the commands' idempotency keys make each
+        // land once: at most what was sent, every acknowledged one there.
+        let sent = seen.iter().map(|s| s.sent).sum();
         acked += seen.iter().map(|s| s.acked.len()).sum::<usize>();
+        resent += seen.iter().map(|s| s.resent).sum::<usize>();
         check(&entries, step, &lattice, &seen, sent);
     }
     eprintln!(
-        "rolling restart: 3 replicas, 8 sessions × 2 clients, {acked} operations acknowledged, {} calls refused then retried; added latency per failover p50 {:?} max {:?}",
+        "rolling restart: 3 replicas, 8 sessions × 2 clients, {acked} operations acknowledged, {} calls refused then retried, {resent} commands sent again (each landed once); added latency per failover p50 {:?} max {:?}",
         gaps.len(),
         percentile(&mut gaps.clone(), 0.5),
         percentile(&mut gaps, 1.0)
@@ -1003,8 +1008,8 @@ async fn a_three_node_nats_cluster_loses_a_node_and_nothing_acknowledged() {
     router.set(replicas.iter().map(|r| r.addr.clone()).collect());
     let acks = Arc::new(AtomicU64::new(0));
     let mut clients = Vec::new();
-    for k in 0..2 {
-        let mut at = replicas[k].addr.clone();
+    for (k, replica) in replicas.iter().enumerate() {
+        let mut at = replica.addr.clone();
         let s = create_on(&router, &mut at).await;
         let (router, acks) = (router.clone(), acks.clone());
         let cmds = ops(&s.session_id, 0, 5000, 40 + k as u64);

@@ -230,6 +230,7 @@ fn press_cmd(session: &str, id: u64, vertical: usize, down: bool, settle: u64) -
             positive: !down,
         })),
         settle_max_steps: settle,
+        ..Default::default()
     }
 }
 
@@ -359,6 +360,7 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                 command_id: 0,
                 command: Some(pb::tool_command::Command::Move(pb::MoveTool { tool, path })),
                 settle_max_steps: settle,
+                ..Default::default()
             };
             let acks = c
                 .apply_strokes(authed(pb::ApplyStrokesRequest { session_id: s, commands: vec![cmd] }, &t)?)
@@ -621,6 +623,7 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
                         shape: Some(boxed(mid - 2, mid - 2, 4)),
                     })),
                     settle_max_steps: 100_000,
+                    ..Default::default()
                 },
                 pb::ToolCommand {
                     session_id: s.session_id.clone(),
@@ -630,6 +633,7 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
                         amount: 90,
                     })),
                     settle_max_steps: 100_000,
+                    ..Default::default()
                 },
             ];
             let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: cmds };

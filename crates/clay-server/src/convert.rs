@@ -134,8 +134,29 @@ pub fn operation(c: &pb::ToolCommand, max_path: usize) -> R<Operation> {
 
 /// A command as the actor's request: a conversion error becomes a refusal
 /// acknowledged in order, like any other.
+/// Longest `idempotency_key`, in bytes.
+pub const MAX_IDEMPOTENCY_KEY: usize = 128;
+
 pub fn op_request(c: &pb::ToolCommand, max_path: usize) -> OpRequest {
-    OpRequest { op: operation(c, max_path).map_err(|e| e.to_string()), settle_max_steps: c.settle_max_steps }
+    let key = (!c.idempotency_key.is_empty()).then(|| c.idempotency_key.clone());
+    let op = if c.idempotency_key.len() > MAX_IDEMPOTENCY_KEY {
+        Err(format!("`idempotency_key` is {} bytes, more than {MAX_IDEMPOTENCY_KEY}", c.idempotency_key.len()))
+    } else {
+        operation(c, max_path).map_err(|e| e.to_string())
+    };
+    OpRequest { op, settle_max_steps: c.settle_max_steps, key }
+}
+
+/// A logged operation's command: the operation and its idempotency key.
+pub fn logged_to_pb(op: &Operation, key: Option<&str>) -> pb::ToolCommand {
+    let mut cmd = operation_to_pb(op);
+    cmd.idempotency_key = key.unwrap_or_default().to_string();
+    cmd
+}
+
+/// The idempotency key a logged command carries.
+pub fn logged_key(cmd: &pb::ToolCommand) -> Option<String> {
+    (!cmd.idempotency_key.is_empty()).then(|| cmd.idempotency_key.clone())
 }
 
 pub fn state_to_pb(s: RunState) -> pb::SessionState {
@@ -156,6 +177,10 @@ pub fn ack(command_id: u64, r: &OpResult) -> pb::Ack {
         state: state_to_pb(r.state) as i32,
         ..Default::default()
     };
+    if r.duplicate_of.is_some() {
+        ack.duplicate = true;
+        return ack;
+    }
     match &r.outcome {
         Err(why) => {
             ack.refused = true;

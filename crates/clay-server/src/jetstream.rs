@@ -168,7 +168,7 @@ fn encode_entry(out: &mut Vec<u8>, e: &LogEntry) {
     put_u64(out, e.step);
     put_u64(out, e.landed.run_steps);
     out.push(landed_flags(&e.landed));
-    let op = crate::convert::operation_to_pb(&e.op).encode_to_vec();
+    let op = crate::convert::logged_to_pb(&e.op, e.key.as_deref()).encode_to_vec();
     put_u64(out, op.len() as u64);
     out.extend_from_slice(&op);
 }
@@ -182,7 +182,7 @@ fn decode_entry(r: &mut Reader) -> Result<LogEntry, String> {
     let len = r.u64()? as usize;
     let cmd = clay_proto::v1::ToolCommand::decode(r.take(len)?).map_err(|e| format!("entry {seq}: {e}"))?;
     let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("entry {seq}: {e}"))?;
-    Ok(LogEntry { seq, step, op, landed })
+    Ok(LogEntry { seq, step, op, landed, key: crate::convert::logged_key(&cmd) })
 }
 
 impl Record {

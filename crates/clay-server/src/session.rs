@@ -25,7 +25,7 @@
 //! The actor knows nothing of protobuf: it takes core operations and gives
 //! back core results; `convert` builds the messages.
 
-use std::collections::VecDeque;
+use std::collections::{HashMap, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -113,6 +113,8 @@ pub struct OpRequest {
     /// When > 0, the acknowledgement waits until the session rests or this
     /// many steps have run after the operation.
     pub settle_max_steps: u64,
+    /// Its idempotency key, if any.
+    pub key: Option<String>,
 }
 
 /// What became of one command.
@@ -125,6 +127,49 @@ pub struct OpResult {
     pub settle_steps: u64,
     /// The session's state when the acknowledgement left.
     pub state: RunState,
+    /// Its idempotency key was that of this applied operation (seq): it
+    /// was not applied again, and `step` is that operation's.
+    pub duplicate_of: Option<u64>,
+}
+
+/// Idempotency keys remembered per session, at most (the newest).
+pub const MAX_KEYS: usize = 8192;
+
+/// The idempotency keys of a session's applied operations in effect: by
+/// key (its operation's seq and step) and by seq (to forget the oldest, and
+/// those undone or taken back).
+#[derive(Default)]
+struct Keys {
+    by_key: HashMap<String, (u64, u64)>,
+    by_seq: std::collections::BTreeMap<u64, String>,
+}
+
+impl Keys {
+    fn insert(&mut self, key: &str, seq: u64, step: u64) {
+        if let Some((old, _)) = self.by_key.insert(key.to_string(), (seq, step)) {
+            self.by_seq.remove(&old);
+        }
+        self.by_seq.insert(seq, key.to_string());
+        while self.by_seq.len() > MAX_KEYS {
+            let (_, k) = self.by_seq.pop_first().expect("not empty");
+            self.by_key.remove(&k);
+        }
+    }
+
+    fn get(&self, key: &str) -> Option<(u64, u64)> {
+        self.by_key.get(key).copied()
+    }
+
+    fn key_of(&self, seq: u64) -> Option<String> {
+        self.by_seq.get(&seq).cloned()
+    }
+
+    /// Forgets the keys of operations `from` on.
+    fn forget_from(&mut self, from: u64) {
+        for (_, k) in self.by_seq.split_off(&from) {
+            self.by_key.remove(&k);
+        }
+    }
 }
 
 /// What a wait for rest (`RunUntilStable`) reports.
@@ -286,6 +331,7 @@ struct Restored {
     seq: u64,
     landed: VecDeque<(u64, Landed)>,
     redo: Vec<LogEntry>,
+    keys: Keys,
     /// The (seq, step) of a stored snapshot that is the state it stands in.
     stored_at: Option<(u64, u64)>,
 }
@@ -358,7 +404,13 @@ fn restore(
     engine.extend_history(history).map_err(internal)?;
     engine.set_history_limit(config.max_history);
     let landed = active.iter().filter(|e| e.seq > folded).map(|e| (e.seq, e.landed)).collect();
-    Ok(Restored { engine, run, seq: last, landed, redo: undone, stored_at })
+    let mut keys = Keys::default();
+    for e in &active {
+        if let Some(k) = &e.key {
+            keys.insert(k, e.seq, e.step);
+        }
+    }
+    Ok(Restored { engine, run, seq: last, landed, redo: undone, keys, stored_at })
 }
 
 /// Runs `engine` exactly to the step logged operation `e` landed at.
@@ -386,6 +438,7 @@ impl Session {
         let run_cap = config.run_cap.max(2);
         let mut landed = VecDeque::new();
         let mut redo = Vec::new();
+        let mut keys = Keys::default();
         let stored_at;
         let (engine, run, seq) = match origin {
             Origin::New { record, step } => {
@@ -412,6 +465,7 @@ impl Session {
                 )?;
                 landed = r.landed;
                 redo = r.redo;
+                keys = r.keys;
                 stored_at = r.stored_at;
                 (r.engine, r.run, r.seq)
             }
@@ -484,6 +538,7 @@ impl Session {
                     rewound: true,
                     changed_since_publish: true,
                     stored_at,
+                    keys,
                 };
                 let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
                 let failure = match outcome {
@@ -879,6 +934,8 @@ struct Actor {
     landed: VecDeque<(u64, Landed)>,
     /// Undone operations, oldest first: what Redo applies again.
     redo: Vec<LogEntry>,
+    /// The idempotency keys of the operations in effect.
+    keys: Keys,
     /// Batches applied, their commits in flight, oldest first.
     committing: VecDeque<Committing>,
     /// The step of the last publication (its bands' changes are counted
@@ -1174,7 +1231,8 @@ impl Actor {
         let first = self.seq - k + 1;
         let mut undone = Vec::with_capacity(k as usize);
         for (e, seq) in self.engine.history().entries[keep..].iter().zip(first..) {
-            undone.push(LogEntry { seq, step: e.step, op: e.op.clone(), landed: self.landed_of(seq)? });
+            let (op, landed, key) = (e.op.clone(), self.landed_of(seq)?, self.keys.key_of(seq));
+            undone.push(LogEntry { seq, step: e.step, op, landed, key });
         }
         if let Some(store) = &self.config.store
             && let Err(e) = store.set_undone(&self.id, Some(first))
@@ -1189,6 +1247,7 @@ impl Actor {
         undone.append(&mut self.redo);
         self.redo = undone;
         self.landed.retain(|(s, _)| *s < first);
+        self.keys.forget_from(first);
         self.seq = first - 1;
         tracing::info!(count = k, step, "undone");
         self.changed_outside_batch();
@@ -1229,6 +1288,9 @@ impl Actor {
             self.engine.apply(e.op).map_err(|err| format!("redoing operation {}: {err}", e.seq))?;
             self.changed_since_publish = true;
             self.landed.push_back((e.seq, e.landed));
+            if let Some(k) = &e.key {
+                self.keys.insert(k, e.seq, e.step);
+            }
             self.seq = e.seq;
         }
         self.run = match self.redo.first() {
@@ -1306,6 +1368,19 @@ impl Actor {
         }
         while let Some(req) = p.rest.pop_front() {
             let step = self.engine.step_index();
+            if let Some((seq, at)) = req.key.as_deref().and_then(|k| self.keys.get(k)) {
+                // Applied before: acknowledged again, after the batch that
+                // holds it (acks leave in order, and a refused batch takes
+                // every later one with it), never applied twice.
+                p.done.push(OpResult {
+                    step: at,
+                    outcome: Err(format!("a duplicate of operation {seq}")),
+                    settle_steps: 0,
+                    state: self.run.state,
+                    duplicate_of: Some(seq),
+                });
+                continue;
+            }
             let outcome = match req.op {
                 Err(why) => Err(why),
                 Ok(op) => {
@@ -1321,8 +1396,11 @@ impl Actor {
                         }
                         self.landed.push_back((self.seq, found));
                         self.prune_landed();
+                        if let Some(k) = &req.key {
+                            self.keys.insert(k, self.seq, step);
+                        }
                         if let Some(op) = logged {
-                            p.log.push(LogEntry { seq: self.seq, step, op, landed: found });
+                            p.log.push(LogEntry { seq: self.seq, step, op, landed: found, key: req.key.clone() });
                             if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
                                 // Right after the operation, before any step.
                                 p.snapshot = Some((self.seq, step, self.engine.scene().clone(), self.first_retained()));
@@ -1339,6 +1417,7 @@ impl Actor {
                 outcome,
                 settle_steps: if waits { u64::MAX } else { 0 },
                 state: self.run.state,
+                duplicate_of: None,
             });
             if waits {
                 p.due_at = req.settle_max_steps;
@@ -1436,6 +1515,7 @@ impl Actor {
         self.changed_since_publish = true;
         self.run = b.run;
         self.seq = b.seq;
+        self.keys.forget_from(b.seq + 1);
         self.stored_at = None;
         self.total_mass = b.total_mass;
         self.landed.truncate(b.landed_len);

@@ -120,6 +120,8 @@ pub struct LogEntry {
     pub step: u64,
     pub op: Operation,
     pub landed: Landed,
+    /// The command's idempotency key, if it had one.
+    pub key: Option<String>,
 }
 
 /// A stored state: right after operation `seq` (0: the initial state), at
@@ -279,7 +281,7 @@ fn encode_op(e: &LogEntry) -> Vec<u8> {
     out.extend_from_slice(&e.step.to_le_bytes());
     out.extend_from_slice(&e.landed.run_steps.to_le_bytes());
     out.push(landed_flags(&e.landed));
-    crate::convert::operation_to_pb(&e.op).encode(&mut out).expect("a Vec grows");
+    crate::convert::logged_to_pb(&e.op, e.key.as_deref()).encode(&mut out).expect("a Vec grows");
     out
 }
 
@@ -295,7 +297,7 @@ fn decode_op(seq: u64, bytes: &[u8]) -> Result<LogEntry, String> {
     let landed = landed_from(word(8), bytes[16]).map_err(|e| format!("log entry {seq}: {e}"))?;
     let cmd = clay_proto::v1::ToolCommand::decode(&bytes[ENTRY_HEAD..]).map_err(|e| format!("log entry {seq}: {e}"))?;
     let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("log entry {seq}: {e}"))?;
-    Ok(LogEntry { seq, step: word(0), op, landed })
+    Ok(LogEntry { seq, step: word(0), op, landed, key: crate::convert::logged_key(&cmd) })
 }
 
 fn sync_dir(dir: &Path) -> std::io::Result<()> {
@@ -776,6 +778,7 @@ mod tests {
             step,
             op: Operation::Move { tool: clay_core::ToolId(0), direction: clay_core::Direction::DOWN_2D },
             landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
+            key: None,
         };
         let scene = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(4, 4).unwrap()));
         let run = Some(Landed { state: RunState::Stable, run_steps: 9, quiet: true });
