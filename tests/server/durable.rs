@@ -11,16 +11,14 @@ use tokio_stream::StreamExt;
 
 use crate::{Clayd, apply, authed, box_shape, command, create, empty, export, info, params, press_down, scenario};
 
+type Client = clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>;
+
 fn kill9(clayd: &mut Clayd) {
     let pid = clayd.child.id().unwrap().to_string();
     assert!(std::process::Command::new("kill").args(["-KILL", &pid]).status().unwrap().success());
 }
 
-pub(crate) async fn rest(
-    c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
-    id: &str,
-    token: &str,
-) -> pb::RunUntilStableResponse {
+pub(crate) async fn rest(c: &mut Client, id: &str, token: &str) -> pb::RunUntilStableResponse {
     let req = pb::RunUntilStableRequest { session_id: id.into(), max_steps: 0 };
     c.run_until_stable(authed(req, token)).await.unwrap().into_inner()
 }
@@ -199,7 +197,7 @@ async fn a_store_that_cannot_be_used_is_refused_naming_the_file() {
 /// The recovered history, in full, and a sequential replay of it run to
 /// rest: the state and resting step a restarted session must show.
 async fn replay_history(
-    c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
+    c: &mut Client,
     s: &pb::CreateSessionResponse,
     initial: Scene,
     p: &Params,
@@ -329,6 +327,20 @@ async fn an_unreadable_session_is_marked_failed_and_the_others_recover() {
     assert!(!snap.exists(), "delete removes its files");
 }
 
+/// Runs session `s` (on `c`) and its twin `t` (on `tc`) until stable: they
+/// rest at the same step in the same state, bit for bit.
+pub(crate) async fn rest_like_twin(
+    (c, s): (&mut Client, &pb::CreateSessionResponse),
+    (tc, t): (&mut Client, &pb::CreateSessionResponse),
+    what: &str,
+) {
+    let rest_at = until_stable(c, &s.session_id, &s.owner_token).await;
+    assert_eq!(rest_at, until_stable(tc, &t.session_id, &t.owner_token).await, "the same resting step: {what}");
+    let (a, b) = (export(c, &s.session_id, &s.viewer_token).await, export(tc, &t.session_id, &t.viewer_token).await);
+    assert!(crate::same_state(&a, &b), "bit for bit: {what}");
+    assert_eq!(a.total_mass(), b.total_mass());
+}
+
 /// `clayd` recovered one session, from a drain's snapshot, replaying nothing.
 pub(crate) fn went_on_from_a_drain(clayd: &Clayd) {
     let restored = clayd.logged("session restored");
@@ -343,11 +355,7 @@ pub(crate) fn sigterm(clayd: &Clayd) {
 }
 
 /// Runs `id` until it is stable, however often the server's run cap stops it.
-pub(crate) async fn until_stable(
-    c: &mut clay_proto::v1::clay_client::ClayClient<tonic::transport::Channel>,
-    id: &str,
-    token: &str,
-) -> u64 {
+pub(crate) async fn until_stable(c: &mut Client, id: &str, token: &str) -> u64 {
     for _ in 0..100_000 {
         let r = rest(c, id, token).await;
         if r.stable {
@@ -430,33 +438,14 @@ async fn a_drained_session_goes_on_where_it_stood() {
         }
         assert_eq!(back.history_len, 5);
         let mut tc = twin.client().await;
-        let (rest_at, twin_rest_at) = (
-            until_stable(&mut c, &s.session_id, &s.owner_token).await,
-            until_stable(&mut tc, &t.session_id, &t.owner_token).await,
-        );
-        assert_eq!(rest_at, twin_rest_at, "the same resting step as a session that never stopped (cap {cap})");
-        let (a, b) = (
-            export(&mut c, &s.session_id, &s.viewer_token).await,
-            export(&mut tc, &t.session_id, &t.viewer_token).await,
-        );
-        assert!(crate::same_state(&a, &b), "bit for bit (cap {cap})");
-        assert_eq!(a.total_mass(), b.total_mass());
+        rest_like_twin((&mut c, &s), (&mut tc, &t), &format!("as a session that never stopped (cap {cap})")).await;
         // Undo reaches as far back as before the drain, to the same states.
         assert_eq!(info(&mut c, &s).await.undo_len, before.undo_len);
         for (client, session) in [(&mut c, &s), (&mut tc, &t)] {
             let undo = pb::UndoRequest { session_id: session.session_id.clone(), count: 3 };
             client.undo(authed(undo, &session.owner_token)).await.unwrap();
         }
-        let (rest_at, twin_rest_at) = (
-            until_stable(&mut c, &s.session_id, &s.owner_token).await,
-            until_stable(&mut tc, &t.session_id, &t.owner_token).await,
-        );
-        assert_eq!(rest_at, twin_rest_at, "undone to the same resting step (cap {cap})");
-        let (a, b) = (
-            export(&mut c, &s.session_id, &s.viewer_token).await,
-            export(&mut tc, &t.session_id, &t.viewer_token).await,
-        );
-        assert!(crate::same_state(&a, &b), "undone bit for bit (cap {cap})");
+        rest_like_twin((&mut c, &s), (&mut tc, &t), &format!("undone (cap {cap})")).await;
         restarted.kill().await;
         twin.kill().await;
     }

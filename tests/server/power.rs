@@ -11,7 +11,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clay_core::{Dims, Lattice, Operation, Scene, Shape};
 use clay_server::session::RunState;
-use clay_server::store::{Landed, LogEntry, RedbStore, SessionRecord, Store};
+use clay_server::store::{Cut, Landed, LogEntry, RedbStore, SessionRecord, Store};
 use parking_lot::Mutex;
 use rand::{RngExt, SeedableRng};
 use redb::{BackendError, StorageBackend};
@@ -176,7 +176,8 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
                         return;
                     }
                     *acked.lock() = seq;
-                    if seq % 10 == 0 && store.snapshot("s", seq, seq * 3, None, &scene, seq.saturating_sub(15)).is_err()
+                    if seq % 10 == 0
+                        && store.snapshot("s", Cut::after(seq, seq * 3), &scene, seq.saturating_sub(15)).is_err()
                     {
                         return;
                     }
@@ -202,12 +203,12 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
         let loaded = store.load().unwrap();
         assert_eq!(loaded.len(), 1, "trial {trial}");
         let s = loaded.into_iter().next().unwrap().unwrap_or_else(|e| panic!("trial {trial}: {e:?}"));
-        let last = s.log.last().map_or(s.base.seq, |e| e.seq);
+        let last = s.log.last().map_or(s.base.cut.seq, |e| e.seq);
         assert!(
             last >= acked_before_cut,
             "trial {trial} (harsh: {harsh}): acknowledged {acked_before_cut}, recovered up to {last}"
         );
-        for (e, seq) in s.log.iter().zip(s.base.seq + 1..) {
+        for (e, seq) in s.log.iter().zip(s.base.cut.seq + 1..) {
             assert_eq!(e.seq, seq, "trial {trial}: a hole in the log");
             assert_eq!((e.step, &e.op), (seq * 3, &deposit(seq)), "trial {trial}: entry {seq}");
         }

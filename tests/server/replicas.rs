@@ -809,7 +809,7 @@ async fn undo_and_redo_survive_a_failover() {
 /// session goes on bit for bit as its twin on a server that never stopped.
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
-    use crate::durable::{drive_twins, sigterm, until_stable, went_on_from_a_drain};
+    use crate::durable::{drive_twins, rest_like_twin, sigterm, went_on_from_a_drain};
     let Some(bin) = nats_or_skip("drain_hand_over") else { return };
     let nats = Nats::start(bin);
     let mut a = replica(&nats, &["--snapshot-every", "1000"]).await;
@@ -831,13 +831,7 @@ async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
     assert_eq!(moved.history_len, 5);
     went_on_from_a_drain(&b);
     let mut tc = twin.client().await;
-    let rest_at = until_stable(&mut c, &s.session_id, &s.owner_token).await;
-    assert_eq!(rest_at, until_stable(&mut tc, &t.session_id, &t.owner_token).await, "the same resting step");
-    let (x, y) = (
-        crate::export(&mut c, &s.session_id, &s.viewer_token).await,
-        crate::export(&mut tc, &t.session_id, &t.viewer_token).await,
-    );
-    assert!(crate::same_state(&x, &y), "bit for bit");
+    rest_like_twin((&mut c, &s), (&mut tc, &t), "after the hand-over").await;
     eprintln!("drain hand-over: taken over by the first call in {took:?}; it had stood at {stored:?}");
 }
 

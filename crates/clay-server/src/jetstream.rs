@@ -57,7 +57,7 @@ use tokio::sync::{mpsc, oneshot};
 use crate::error::ServiceError;
 use crate::ownership::{LEASE_BUCKET, Leases, TakeError};
 use crate::store::{
-    Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot, landed_flags, landed_from,
+    Cut, Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot, landed_flags, landed_from,
 };
 
 pub const STREAM: &str = "CLAY_OPS";
@@ -539,7 +539,7 @@ impl JetStreamStore {
             let scene = clay_core::npz::from_bytes_limited(&bytes, cells.max(1))
                 .and_then(|f| f.into_scene())
                 .map_err(|e| ServiceError::Internal(format!("snapshot {}: {e}", r.object)))?;
-            Ok(StoredSnapshot { seq: r.seq, step: r.step, run: r.run, scene })
+            Ok(StoredSnapshot { cut: Cut { seq: r.seq, step: r.step, run: r.run }, scene })
         };
         let base = scene(&meta.snapshots[0])?;
         let latest = match meta.snapshots[1..].iter().rev().find(|r| undone.is_none_or(|u| r.seq < u)) {
@@ -740,15 +740,7 @@ impl Store for JetStreamStore {
         rx
     }
 
-    fn snapshot(
-        &self,
-        id: &str,
-        seq: u64,
-        step: u64,
-        run: Option<Landed>,
-        scene: &Scene,
-        keep_from: u64,
-    ) -> Result<(), StoreError> {
+    fn snapshot(&self, id: &str, Cut { seq, step, run }: Cut, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
         if run.is_some() && !self.leases.holds(id) {
             return Err(Self::not_held(id));
         }

@@ -31,7 +31,7 @@ use crate::convert;
 use crate::error::ServiceError;
 use crate::frames::{FrameEncoder, View};
 use crate::session::{ActorConfig, Fault, Life, OpRequest, Origin, Session, SessionSpec};
-use crate::store::{SessionRecord, Store};
+use crate::store::{Cut, SessionRecord, Store};
 
 /// Every limit the server enforces; all configurable (`clayd --help`).
 #[derive(Clone, Debug)]
@@ -255,9 +255,10 @@ impl ClayService {
         let mut reservation = self.admission.reserve_session()?;
         reservation.add_cells(stored.base.scene.lattice().dims().len())?;
         let latest = stored.latest.filter(|l| {
-            let fits = l.fits(&stored.log);
+            let fits = l.cut.fits(&stored.log);
             if !fits {
-                tracing::warn!(session = %r.id, seq = l.seq, step = l.step, "a snapshot cut past a later operation is ignored");
+                let Cut { seq, step, .. } = l.cut;
+                tracing::warn!(session = %r.id, seq, step, "a snapshot cut past a later operation is ignored");
             }
             fits
         });
@@ -265,14 +266,7 @@ impl ClayService {
             Some(latest) => (latest, Some(stored.base)),
             None => (stored.base, None),
         };
-        let origin = Origin::Recovered {
-            seq: start.seq,
-            step: start.step,
-            run: start.run,
-            base,
-            log: stored.log,
-            undone_from: stored.undone_from,
-        };
+        let origin = Origin::Recovered { cut: start.cut, base, log: stored.log, undone_from: stored.undone_from };
         Session::start(SessionSpec {
             id: r.id.clone(),
             tokens,

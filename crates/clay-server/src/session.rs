@@ -25,7 +25,7 @@
 //! The actor knows nothing of protobuf: it takes core operations and gives
 //! back core results; `convert` builds the messages.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
@@ -41,7 +41,7 @@ use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::error::ServiceError;
 use crate::published::Frozen;
-use crate::store::{Landed, LogEntry, SessionRecord, Store, StoreError, StoredSnapshot};
+use crate::store::{Cut, Landed, LogEntry, SessionRecord, Store, StoreError, StoredSnapshot};
 
 /// Where a session is in SPEC §8's cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -141,7 +141,7 @@ pub const MAX_KEYS: usize = 8192;
 #[derive(Default)]
 struct Keys {
     by_key: HashMap<String, (u64, u64)>,
-    by_seq: std::collections::BTreeMap<u64, String>,
+    by_seq: BTreeMap<u64, String>,
 }
 
 impl Keys {
@@ -309,19 +309,10 @@ pub enum Origin {
     /// Created now at `step` (0, or a fork's step); stored (with this
     /// record) before it answers anything.
     New { record: SessionRecord, step: u64 },
-    /// Recovered: `scene` is the state right after operation `seq` at
-    /// `step` (or, with `run`, at a later `step` of the run it began, in
-    /// that run); `log` are the operations logged after `base` (or after
-    /// the scene when there is no older base), undone ones from
-    /// `undone_from`.
-    Recovered {
-        seq: u64,
-        step: u64,
-        run: Option<Landed>,
-        base: Option<StoredSnapshot>,
-        log: Vec<LogEntry>,
-        undone_from: Option<u64>,
-    },
+    /// Recovered: `scene` is the state cut at `cut`; `log` are the
+    /// operations logged after `base` (or after the scene when there is no
+    /// older base), undone ones from `undone_from`.
+    Recovered { cut: Cut, base: Option<StoredSnapshot>, log: Vec<LogEntry>, undone_from: Option<u64> },
 }
 
 /// A recovered session's engine and where it stands.
@@ -343,16 +334,15 @@ fn internal(e: impl std::fmt::Display) -> ServiceError {
 /// SPEC §8 replay of a stored session: the operations after the scene's
 /// snapshot applied at their steps; then, with an undo in effect, the run
 /// to the first undone operation's step, in the run it found. A snapshot
-/// cut later in a run (`cut_in`) goes on in that run when no operation
-/// follows it. The undo window goes back to `base` when there is an older
-/// one.
+/// cut later in a run goes on in that run when no operation follows it.
+/// The undo window goes back to `base` when there is an older one.
 #[allow(clippy::too_many_arguments)]
 fn restore(
     scene: Scene,
     params: Params,
     pool: PoolConfig,
     config: &ActorConfig,
-    (seq, step, cut_in): (u64, u64, Option<Landed>),
+    Cut { seq, step, run: cut_in }: Cut,
     base: Option<StoredSnapshot>,
     log: Vec<LogEntry>,
     undone_from: Option<u64>,
@@ -390,7 +380,7 @@ fn restore(
         run = run_of(first.landed, config.run_cap);
     }
     let (folded, base_scene, base_step) = match base {
-        Some(b) => (b.seq, b.scene, b.step),
+        Some(b) => (b.cut.seq, b.scene, b.cut.step),
         None => (seq, engine.history().base().clone(), step),
     };
     let entries: Vec<clay_core::history::Entry> = active
@@ -452,13 +442,13 @@ impl Session {
                 stored_at = (config.store.is_some() && engine.step_index() == step).then_some((0, step));
                 (engine, run, 0)
             }
-            Origin::Recovered { seq, step, run, base, log, undone_from } => {
+            Origin::Recovered { cut, base, log, undone_from } => {
                 let r = restore(
                     scene,
                     params,
                     pool,
                     &ActorConfig { run_cap, ..config.clone() },
-                    (seq, step, run),
+                    cut,
                     base,
                     log,
                     undone_from,
@@ -840,6 +830,12 @@ impl Run {
     fn fresh(cap: u64) -> Run {
         Run { steps: 0, cap, quiet: false, state: RunState::Running }
     }
+
+    /// This run as stored (with an operation that found it, or a snapshot
+    /// cut in it); [`run_of`] turns it back.
+    fn landed(&self) -> Landed {
+        Landed { state: self.state, run_steps: self.steps, quiet: self.quiet }
+    }
 }
 
 /// SPEC §8 creation, before the session answers anything: the first two
@@ -870,9 +866,9 @@ struct PendingBatch {
     due_at: u64,
     /// The accepted operations, for the store.
     log: Vec<LogEntry>,
-    /// A snapshot cut right after one of them (seq, step, state, the
+    /// A snapshot cut right after one of them (where, the state, the
     /// oldest seq undo can reach), stored once they are.
-    snapshot: Option<(u64, u64, Scene, u64)>,
+    snapshot: Option<(Cut, Scene, u64)>,
     /// What to return to if the store refuses the batch.
     before: Before,
 }
@@ -886,7 +882,7 @@ struct Committing {
     /// commit's result already taken into `result`.
     commit: Option<oneshot::Receiver<Result<(), StoreError>>>,
     result: Option<Result<(), StoreError>>,
-    snapshot: Option<(u64, u64, Scene, u64)>,
+    snapshot: Option<(Cut, Scene, u64)>,
 }
 
 /// Batches applied before the first of them is committed, at most.
@@ -996,9 +992,9 @@ impl Actor {
         if !self.redo.is_empty() || self.stored_at == Some((seq, step)) {
             return Ok(());
         }
-        let run = Landed { state: self.run.state, run_steps: self.run.steps, quiet: self.run.quiet };
         let t0 = Instant::now();
-        match store.snapshot(&self.id, seq, step, Some(run), self.engine.scene(), self.first_retained()) {
+        let cut = Cut { seq, step, run: Some(self.run.landed()) };
+        match store.snapshot(&self.id, cut, self.engine.scene(), self.first_retained()) {
             Ok(()) => {
                 self.stored_at = Some((seq, step));
                 tracing::info!(
@@ -1385,7 +1381,7 @@ impl Actor {
                 Err(why) => Err(why),
                 Ok(op) => {
                     let logged = self.config.store.is_some().then(|| op.clone());
-                    let found = Landed { state: self.run.state, run_steps: self.run.steps, quiet: self.run.quiet };
+                    let found = self.run.landed();
                     let outcome = self.apply(op)?;
                     if outcome.is_ok() {
                         self.seq += 1;
@@ -1403,7 +1399,8 @@ impl Actor {
                             p.log.push(LogEntry { seq: self.seq, step, op, landed: found, key: req.key.clone() });
                             if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
                                 // Right after the operation, before any step.
-                                p.snapshot = Some((self.seq, step, self.engine.scene().clone(), self.first_retained()));
+                                let cut = Cut::after(self.seq, step);
+                                p.snapshot = Some((cut, self.engine.scene().clone(), self.first_retained()));
                             }
                         }
                     }
@@ -1486,10 +1483,10 @@ impl Actor {
         }
         let _ = c.reply.send(Ok(c.done));
         if let Some(store) = &self.config.store
-            && let Some((seq, step, scene, keep_from)) = c.snapshot
+            && let Some((cut, scene, keep_from)) = c.snapshot
         {
-            let t0 = Instant::now();
-            match store.snapshot(&self.id, seq, step, None, &scene, keep_from) {
+            let (seq, step, t0) = (cut.seq, cut.step, Instant::now());
+            match store.snapshot(&self.id, cut, &scene, keep_from) {
                 Ok(()) => {
                     // Still the state, if nothing was applied meanwhile.
                     if self.seq == seq && self.engine.step_index() == step && self.committing.is_empty() {

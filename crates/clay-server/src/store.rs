@@ -124,24 +124,35 @@ pub struct LogEntry {
     pub key: Option<String>,
 }
 
-/// A stored state: right after operation `seq` (0: the initial state), at
-/// `step`; or, with `run`, at a later `step` of the run that operation
-/// began (the session snapshotted as it stopped), in that run.
-pub struct StoredSnapshot {
+/// Where a snapshot was cut: right after operation `seq` (0: the initial
+/// state), at `step`; or, with `run`, at a later `step` of the run that
+/// operation began (the session stored as it stopped), in that run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cut {
     pub seq: u64,
     pub step: u64,
     pub run: Option<Landed>,
-    pub scene: Scene,
 }
 
-impl StoredSnapshot {
-    /// Whether the session can go on from it given the operations logged
-    /// after it: one cut later in a run must precede, in steps, every
+impl Cut {
+    /// Right after operation `seq`, at `step`, before any step of its run.
+    pub fn after(seq: u64, step: u64) -> Cut {
+        Cut { seq, step, run: None }
+    }
+
+    /// Whether the session can go on from here given the operations logged
+    /// after it: a cut later in a run must precede, in steps, every
     /// operation logged after its own (a former holder's late snapshot must
     /// never put the session past an operation).
     pub fn fits(&self, log: &[LogEntry]) -> bool {
         self.run.is_none() || log.iter().filter(|e| e.seq > self.seq).all(|e| e.step >= self.step)
     }
+}
+
+/// A stored state and where it was cut.
+pub struct StoredSnapshot {
+    pub cut: Cut,
+    pub scene: Scene,
 }
 
 /// A session as recovery finds it.
@@ -191,20 +202,11 @@ pub trait Store: Send + Sync + 'static {
         let _ = tx.send(self.append(id, entries));
         rx
     }
-    /// Stores `scene`, the state right after operation `seq` at `step`
-    /// (`run: None`), or at a later `step` of the run operation `seq` began,
-    /// in `run` (no later operation applied: the session stops). It
-    /// replaces a snapshot of the same `seq`. What replays operations
-    /// `keep_from..` must stay; older snapshots and log entries may go.
-    fn snapshot(
-        &self,
-        id: &str,
-        seq: u64,
-        step: u64,
-        run: Option<Landed>,
-        scene: &Scene,
-        keep_from: u64,
-    ) -> Result<(), StoreError>;
+    /// Stores `scene`, cut at `cut` (a cut later in a run only as the
+    /// session stops: no later operation applied). It replaces a snapshot of
+    /// the same seq. What replays operations `keep_from..` must stay; older
+    /// snapshots and log entries may go.
+    fn snapshot(&self, id: &str, cut: Cut, scene: &Scene, keep_from: u64) -> Result<(), StoreError>;
     /// Marks the operations from seq `from` on as undone (`None`: none).
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError>;
     fn delete(&self, id: &str) -> Result<(), StoreError>;
@@ -462,7 +464,7 @@ impl RedbStore {
     fn set_snapshot(
         &self,
         id: &str,
-        (seq, step, run): (u64, u64, Option<Landed>),
+        Cut { seq, step, run }: Cut,
         scene: &Scene,
         keep_from: u64,
     ) -> Result<(), StoreError> {
@@ -601,13 +603,13 @@ impl RedbStore {
         let scene = clay_core::npz::load_limited(&path, cells.max(1))
             .and_then(|f| f.into_scene())
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(StoredSnapshot { seq, step, run, scene })
+        Ok(StoredSnapshot { cut: Cut { seq, step, run }, scene })
     }
 }
 
 impl Store for RedbStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
-        self.set_snapshot(&record.id, (0, step, None), initial, 1)?;
+        self.set_snapshot(&record.id, Cut::after(0, step), initial, 1)?;
         let tx = self.db.begin_write().map_err(failed)?;
         {
             let mut sessions = tx.open_table(SESSIONS).map_err(failed)?;
@@ -652,16 +654,8 @@ impl Store for RedbStore {
         rx
     }
 
-    fn snapshot(
-        &self,
-        id: &str,
-        seq: u64,
-        step: u64,
-        run: Option<Landed>,
-        scene: &Scene,
-        keep_from: u64,
-    ) -> Result<(), StoreError> {
-        self.set_snapshot(id, (seq, step, run), scene, keep_from)
+    fn snapshot(&self, id: &str, cut: Cut, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
+        self.set_snapshot(id, cut, scene, keep_from)
     }
 
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
@@ -726,17 +720,17 @@ impl Store for RedbStore {
                 let latest = kept
                     .iter()
                     .rev()
-                    .find(|(seq, _)| *seq > base.seq && undone_from.is_none_or(|u| *seq < u))
+                    .find(|(seq, _)| *seq > base.cut.seq && undone_from.is_none_or(|u| *seq < u))
                     .map(|(seq, v)| self.load_snapshot(&id, *seq, v, cells))
                     .transpose()?;
                 let mut entries = Vec::new();
                 for row in
-                    log.range((id.as_str(), base.seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())?
+                    log.range((id.as_str(), base.cut.seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())?
                 {
                     let (k, v) = row.map_err(|e| e.to_string())?;
                     entries.push(decode_op(k.value().1, v.value())?);
                 }
-                if let Some(gap) = entries.iter().zip(base.seq + 1..).find(|(e, seq)| e.seq != *seq) {
+                if let Some(gap) = entries.iter().zip(base.cut.seq + 1..).find(|(e, seq)| e.seq != *seq) {
                     return Err(format!("the log misses operation {} (it goes on at {})", gap.1, gap.0.seq));
                 }
                 Ok(StoredSession { record, base, latest, log: entries, undone_from })
@@ -780,12 +774,10 @@ mod tests {
             landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
             key: None,
         };
-        let scene = Scene::new(clay_core::Lattice::new(clay_core::Dims::new2(4, 4).unwrap()));
         let run = Some(Landed { state: RunState::Stable, run_steps: 9, quiet: true });
-        let cut = StoredSnapshot { seq: 3, step: 30, run, scene };
+        let cut = Cut { seq: 3, step: 30, run };
         assert!(cut.fits(&[op(1, 5), op(3, 21), op(4, 30), op(5, 44)]));
         assert!(!cut.fits(&[op(4, 29)]), "an operation logged after it landed before its step");
-        let right_after = StoredSnapshot { run: None, ..cut };
-        assert!(right_after.fits(&[op(4, 29)]));
+        assert!(Cut::after(3, 30).fits(&[op(4, 29)]));
     }
 }
