@@ -11,6 +11,8 @@ use clay_engine::net::Split;
 use clay_engine::{Engine, Pool, PoolConfig, RunRequest, Schedule};
 use proptest::prelude::*;
 
+use crate::split_from;
+
 /// A mostly settled lattice: cells at or below `t`, one in `hot` above
 /// it, one in 16 a wall (if `walls`).
 fn settling_lattice(dims: Dims, t: u32, seed: u64, walls: bool, hot: u64) -> Lattice {
@@ -44,18 +46,6 @@ fn plain_run(lattice: &mut Lattice, p: &Params, start: u64, n: u64) {
     for s in start..start + n {
         step::step(lattice, p, s);
     }
-}
-
-/// A random valid split of `layers` rows into at most `max` layers.
-fn split_from(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
-    let mut bounds: Vec<usize> =
-        cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
-    bounds.sort();
-    bounds.dedup();
-    bounds.truncate(max - 1);
-    bounds.insert(0, 0);
-    bounds.push(layers);
-    Split::from_bounds(layers, bounds).unwrap()
 }
 
 proptest! {

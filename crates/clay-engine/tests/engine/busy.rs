@@ -8,14 +8,14 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use clay_core::rule::{AlphaQ16, Params, Rule};
+use clay_core::rule::{Params, Rule};
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, run_scenario};
 use clay_core::{Dims, Lattice, Scene, step};
 use clay_engine::net::Split;
 use clay_engine::{Engine, Pool, PoolConfig, RunRequest, Schedule};
 use proptest::prelude::*;
 
-use crate::random_lattice;
+use crate::{arb_params, random_lattice, split_from};
 
 /// Runs `f` on a thread and fails the test if it takes longer than `limit`.
 fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'static) -> T {
@@ -63,25 +63,6 @@ fn arb_dims() -> impl Strategy<Value = Dims> {
     ]
 }
 
-fn arb_params() -> impl Strategy<Value = Params> {
-    (0u32..4, 0u32..=150, 1u32..=65535, any::<u64>()).prop_map(|(r, t, a, seed)| {
-        Params::new(Rule::from_number(r).unwrap(), t).with_alpha(AlphaQ16::new(a).unwrap()).with_seed(seed)
-    })
-}
-
-/// An uneven split of `layers` rows into at most `max` layers: random even
-/// cuts, at least two rows apart.
-fn odd_split(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
-    let mut bounds: Vec<usize> =
-        cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
-    bounds.sort();
-    bounds.dedup();
-    bounds.truncate(max - 1);
-    bounds.insert(0, 0);
-    bounds.push(layers);
-    Split::from_bounds(layers, bounds).unwrap()
-}
-
 fn scheduled(threads: usize, chunk_steps: u64, widths: Vec<usize>) -> PoolConfig {
     PoolConfig { schedule: Some(Schedule { chunk_steps, widths }), ..PoolConfig::new(threads) }
 }
@@ -102,7 +83,7 @@ proptest! {
         let mut want = lattice.clone();
         step::run(&mut want, &p, start, steps);
         let mut pool = Pool::new(scheduled(threads, chunk, widths.clone())).unwrap();
-        let split = odd_split(dims.layers(), &cuts, threads);
+        let split = split_from(dims.layers(), &cuts, threads);
         let mut got = lattice.clone();
         let run = pool.run_split(&mut got, RunRequest::steps(&p, start, steps), split.clone()).unwrap();
         prop_assert_eq!(run.steps, steps);
@@ -125,7 +106,7 @@ proptest! {
         let mut want = lattice.clone();
         let want_run = step::stabilize(&mut want, &p, start, cap);
         let mut pool = Pool::new(scheduled(threads, chunk, widths)).unwrap();
-        let split = odd_split(dims.layers(), &cuts, threads);
+        let split = split_from(dims.layers(), &cuts, threads);
         let mut got = lattice.clone();
         let got_run = pool.run_split(&mut got, RunRequest::until_stable(&p, start, cap), split).unwrap();
         prop_assert_eq!(got_run, want_run);

@@ -2,38 +2,19 @@
 //! rule, both parities, runs of fixed length and runs to stability, and
 //! engines driven by random histories of steps and tool operations.
 
-use clay_core::rule::{AlphaQ16, Params, Rule};
+use clay_core::rule::{Params, Rule};
 use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
 use clay_core::{Dims, Scene, step};
-use clay_engine::net::Split;
 use clay_engine::{Engine, Pool, PoolConfig, RunRequest};
 use proptest::prelude::*;
 
-use crate::random_lattice;
+use crate::{arb_params, random_lattice, split_from};
 
 fn arb_dims() -> impl Strategy<Value = Dims> {
     prop_oneof![
         (1usize..=24, 1usize..=40).prop_map(|(x, y)| Dims::new2(x, y).unwrap()),
         (1usize..=7, 1usize..=7, 1usize..=20).prop_map(|(x, y, z)| Dims::new3(x, y, z).unwrap()),
     ]
-}
-
-fn arb_params() -> impl Strategy<Value = Params> {
-    (0u32..4, 0u32..=150, 1u32..=65535, any::<u64>()).prop_map(|(r, t, a, seed)| {
-        Params::new(Rule::from_number(r).unwrap(), t).with_alpha(AlphaQ16::new(a).unwrap()).with_seed(seed)
-    })
-}
-
-/// A random valid split of `layers` rows into at most `max` layers.
-fn split_from(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
-    let mut bounds: Vec<usize> =
-        cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
-    bounds.sort();
-    bounds.dedup();
-    bounds.truncate(max - 1);
-    bounds.insert(0, 0);
-    bounds.push(layers);
-    Split::from_bounds(layers, bounds).unwrap()
 }
 
 proptest! {

@@ -10,8 +10,10 @@ mod model;
 mod slices;
 mod soak;
 
-use clay_core::rule::splitmix64;
+use clay_core::rule::{AlphaQ16, Params, Rule, splitmix64};
 use clay_core::{Dims, Lattice};
+use clay_engine::net::Split;
+use proptest::prelude::*;
 
 /// A deterministic random lattice: masses around `t`, some walls.
 pub fn random_lattice(dims: Dims, t: u32, seed: u64, walls: bool) -> Lattice {
@@ -29,4 +31,24 @@ pub fn random_lattice(dims: Dims, t: u32, seed: u64, walls: bool) -> Lattice {
         })
         .collect();
     Lattice::from_parts(dims, mass, Some(wall)).unwrap()
+}
+
+/// Any rule, threshold, α and seed.
+pub fn arb_params() -> impl Strategy<Value = Params> {
+    (0u32..4, 0u32..=150, 1u32..=65535, any::<u64>()).prop_map(|(r, t, a, seed)| {
+        Params::new(Rule::from_number(r).unwrap(), t).with_alpha(AlphaQ16::new(a).unwrap()).with_seed(seed)
+    })
+}
+
+/// A random valid split of `layers` rows into at most `max` layers: random
+/// even cuts, at least two rows apart.
+pub fn split_from(layers: usize, cuts: &[prop::sample::Index], max: usize) -> Split {
+    let mut bounds: Vec<usize> =
+        cuts.iter().map(|c| 2 * c.index(layers / 2 + 1)).filter(|&b| b >= 2 && b + 2 <= layers).collect();
+    bounds.sort();
+    bounds.dedup();
+    bounds.truncate(max - 1);
+    bounds.insert(0, 0);
+    bounds.push(layers);
+    Split::from_bounds(layers, bounds).unwrap()
 }
