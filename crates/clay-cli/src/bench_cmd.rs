@@ -480,16 +480,7 @@ fn oversubscribed(a: &BenchArgs) -> Result<()> {
         "oversubscribed 1 — press2d N={n} bingham among {background} CPU-bound threads on {cores} cores, medians of {}",
         a.repeat
     );
-    println!(
-        "{:>24} {:>9} {:>11} {:>8} {:>13} {:>7} {:>6}",
-        "config", "wall s", "steps/s", "vs p=1", "workers after", "shrinks", "trials"
-    );
-    for r in rows.iter().filter(|r| r.figure == "busy-threads") {
-        println!(
-            "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
-            r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
-        );
-    }
+    print_figure(&rows, "busy-threads");
     let ratio = rows[2].against_p1;
     println!(
         "  goal: p=2 at most 1.15x the time of p=1 — {ratio:.2}x, {}",
@@ -500,16 +491,7 @@ fn oversubscribed(a: &BenchArgs) -> Result<()> {
         "oversubscribed 2 — {} press2d N={n} bingham sessions at once on {cores} cores, nothing else, medians of {}",
         a.sessions, a.repeat
     );
-    println!(
-        "{:>24} {:>9} {:>11} {:>8} {:>13} {:>7} {:>6}",
-        "config", "wall s", "steps/s", "vs p=1", "workers after", "shrinks", "trials"
-    );
-    for r in rows.iter().filter(|r| r.figure == "sessions") {
-        println!(
-            "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
-            r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
-        );
-    }
+    print_figure(&rows, "sessions");
     let ratio = rows[5].against_p1;
     println!(
         "  goal: {s} x p=2 at least the throughput of {s} x p=1 — {ratio:.2}x, {}",
@@ -517,4 +499,18 @@ fn oversubscribed(a: &BenchArgs) -> Result<()> {
         s = a.sessions
     );
     Ok(())
+}
+
+/// One figure's rows of the oversubscribed workload, as a table.
+fn print_figure(rows: &[OverRow], figure: &str) {
+    println!(
+        "{:>24} {:>9} {:>11} {:>8} {:>13} {:>7} {:>6}",
+        "config", "wall s", "steps/s", "vs p=1", "workers after", "shrinks", "trials"
+    );
+    for r in rows.iter().filter(|r| r.figure == figure) {
+        println!(
+            "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
+            r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
+        );
+    }
 }
