@@ -286,16 +286,21 @@ async fn drive(
     sole: bool,
 ) -> Seen {
     let mut seen = Seen::default();
-    let mut landed = if sole { history_len(router, at, s).await } else { 0 };
+    let t0 = Instant::now();
+    let (mut landed, waited) = if sole { history_len(router, at, s).await } else { (0, 0) };
+    seen.refusals += waited;
+    // Refused already while asking (the session was moving): the first
+    // command's gap begins there.
+    let mut refused_since = (waited > 0).then_some(t0);
     for cmd in cmds {
         if router.stop.load(Ordering::Acquire) {
             break;
         }
         seen.sent += 1;
-        let mut failed_since: Option<Instant> = None;
+        let mut failed_since: Option<Instant> = refused_since.take();
         loop {
             if failed_since.is_some() && sole {
-                let h = history_len(router, at, s).await;
+                let (h, _) = history_len(router, at, s).await;
                 if h > landed {
                     landed = h;
                     break;
@@ -340,14 +345,15 @@ async fn drive(
     seen
 }
 
-async fn history_len(router: &Router, at: &mut String, s: &pb::CreateSessionResponse) -> u64 {
-    let (r, _) = router
+/// The session's history length, and how many calls were refused before it came.
+async fn history_len(router: &Router, at: &mut String, s: &pb::CreateSessionResponse) -> (u64, u64) {
+    let (r, refusals) = router
         .call(at, Duration::from_secs(30), true, |mut c| {
             let req = authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token);
             async move { c.get_session(req).await.map(|r| r.into_inner()) }
         })
         .await;
-    r.unwrap().history_len
+    (r.unwrap().history_len, refusals)
 }
 
 /// The session's whole history, its resting step and its state.
@@ -460,21 +466,26 @@ async fn sigkill_failover_keeps_every_acknowledged_operation() {
                 let _ = std::process::Command::new("kill").args(["-KILL", &pid.to_string()]).status();
             })
         };
-        let seen = drive(&router, &mut at, &s, cmds, &acks, true).await;
+        // The kill lands at a random moment among the first operations
+        // (mid-call or between calls); the rest are sent only once it has,
+        // so that they always meet the failover, however fast the acks.
+        let split = (kill_after + 2) as usize;
+        let before = drive(&router, &mut at, &s, cmds[..split].to_vec(), &acks, true).await;
         killer.await.unwrap();
+        let after = drive(&router, &mut at, &s, cmds[split..].to_vec(), &acks, true).await;
         assert_ne!(at, replicas[victim].addr, "the session moved");
-        failovers.extend(seen.gaps.iter().copied());
+        failovers.extend(before.gaps.iter().chain(&after.gaps).copied());
         let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
-        check(&entries, step, &lattice, &[&seen], n as usize);
+        check(&entries, step, &lattice, &[&before, &after], n as usize);
         // Strokes go on where it moved.
         let more = ops(&s.session_id, 0, 3, 99 + trial);
         let extra = drive(&router, &mut at, &s, more[1..].to_vec(), &AtomicU64::new(0), true).await;
         assert!(extra.gaps.is_empty(), "no refusal once moved");
         eprintln!(
             "failover trial {trial}: killed after {kill_after} acks, {} acknowledged, {} in the history, refused for {:?}",
-            seen.acked.len(),
+            before.acked.len() + after.acked.len(),
             entries.len(),
-            seen.gaps
+            [&before.gaps[..], &after.gaps[..]].concat()
         );
         // A fresh replica in place of the killed one.
         let _ = replicas[victim].child.wait().await;
