@@ -27,9 +27,23 @@
 //! and friends: tool operations, replays, restored states). A new
 //! `Activity` knows nothing: every line is active until stepped once.
 //!
+//! # Donor maps
+//!
+//! A line that is not quiet may still hold only a few donors: a settling
+//! lattice's overload sits in a handful of blocks. Blocks without a donor
+//! never change (above), so a step only needs the blocks holding a cell
+//! above `T`. Per row the activity may keep a *donor map*, one bit per
+//! cell, set iff its mass is above `T`, for the `T` it was made with
+//! ([`Activity::donors_known`]): the step then goes from donor to donor
+//! instead of reading the line. The walk keeps a map exact as it moves
+//! clay (`step`'s sparse line); a map it cannot keep cheaply (a dense
+//! line) is dropped, and so is every map of a row written from outside
+//! (the `touch_*` calls). A dropped map is rebuilt by the next step that
+//! reads the row and finds its line sparse.
+//!
 //! # Threads
 //!
-//! Flags are atomics, so workers of the threaded engine share one
+//! Flags and maps are atomics, so workers of the threaded engine share one
 //! `Activity` through `&`. The relaxed orderings suffice: a flag of line
 //! `X` is only touched by `X`'s own steps and by the steps of the other
 //! parity that touch `X`'s rows, and those are already ordered by whatever
@@ -37,7 +51,7 @@
 //! every block sees the state before its step).
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use crate::lattice::Dims;
 
@@ -50,6 +64,13 @@ pub struct Activity {
     quiet: [Box<[AtomicBool]>; 2],
     /// Lines of parity `o` per pair of layers (the `y` pairs; 1 in 2D).
     per_pair: [usize; 2],
+    /// Per row, `T + 1` when `donors` holds the row's map for threshold
+    /// `T`; 0 when the row has none.
+    map_threshold: Box<[AtomicU64]>,
+    /// Per row, `words` words: bit `x % 64` of word `x / 64` is cell `x`.
+    donors: Box<[AtomicU64]>,
+    /// Words per row: `⌈nx / 64⌉`.
+    words: usize,
 }
 
 /// Lines of parity `o` along an axis of `n` cells: the pairs `[2k − o, 2k − o + 2)`
@@ -64,7 +85,17 @@ impl Activity {
         let per_pair = |o| if dims.rank() == 2 { 1 } else { pairs(dims.ny(), o) };
         let lines = |o| pairs(dims.layers(), o) * per_pair(o);
         let flags = |n| (0..n).map(|_| AtomicBool::new(false)).collect::<Box<[AtomicBool]>>();
-        Activity { dims: *dims, quiet: [flags(lines(0)), flags(lines(1))], per_pair: [per_pair(0), per_pair(1)] }
+        let words = dims.nx().div_ceil(64);
+        let rows = dims.len() / dims.nx();
+        let zeros = |n| (0..n).map(|_| AtomicU64::new(0)).collect::<Box<[AtomicU64]>>();
+        Activity {
+            dims: *dims,
+            quiet: [flags(lines(0)), flags(lines(1))],
+            per_pair: [per_pair(0), per_pair(1)],
+            map_threshold: zeros(rows),
+            donors: zeros(rows * words),
+            words,
+        }
     }
 
     /// The lattice shape this activity describes.
@@ -100,8 +131,61 @@ impl Activity {
         let ys = if self.dims.rank() == 2 { 0..1 } else { ys };
         for jz in (zs.start + q) / 2..=(zs.end - 1 + q) / 2 {
             for jy in (ys.start + q) / 2..=(ys.end - 1 + q) / 2 {
-                self.quiet[q][jz * self.per_pair[q] + jy].store(false, Ordering::Relaxed);
+                wake(&self.quiet[q][jz * self.per_pair[q] + jy]);
             }
+        }
+    }
+
+    /// Whether row `row` (linear index / `nx`) has a donor map for
+    /// threshold `t`.
+    #[inline]
+    pub(crate) fn donors_known(&self, row: usize, t: u32) -> bool {
+        self.map_threshold[row].load(Ordering::Relaxed) == t as u64 + 1
+    }
+
+    /// Word `w` of row `row`'s donor map (meaningful only while
+    /// [`Activity::donors_known`]).
+    #[inline]
+    pub(crate) fn donor_word(&self, row: usize, w: usize) -> u64 {
+        self.donors[row * self.words + w].load(Ordering::Relaxed)
+    }
+
+    /// Words per row of a donor map.
+    #[inline]
+    pub(crate) fn map_words(&self) -> usize {
+        self.words
+    }
+
+    /// Makes row `row`'s donor map from its cells for threshold `t`.
+    pub(crate) fn map_row(&self, row: usize, cells: &[u32], t: u32) {
+        debug_assert_eq!(cells.len(), self.dims.nx());
+        for (w, chunk) in cells.chunks(64).enumerate() {
+            self.donors[row * self.words + w].store(donor_bits(chunk, t), Ordering::Relaxed);
+        }
+        self.map_threshold[row].store(t as u64 + 1, Ordering::Relaxed);
+    }
+
+    /// Row `row`'s donor map, if any, is no longer to be trusted.
+    #[inline]
+    pub(crate) fn drop_map(&self, row: usize) {
+        self.map_threshold[row].store(0, Ordering::Relaxed);
+    }
+
+    /// Cells `x0 .. x0 + cells.len()` of row `row` (at most 64) now hold
+    /// `cells`: their bits of the row's donor map follow.
+    #[inline]
+    pub(crate) fn remap(&self, row: usize, x0: usize, cells: &[u32], t: u32) {
+        debug_assert!(cells.len() <= 64 && x0 + cells.len() <= self.dims.nx());
+        let len = cells.len() as u32;
+        let off = (x0 % 64) as u32;
+        let bits = (donor_bits(cells, t) as u128) << off;
+        let span = (u128::MAX >> (128 - len)) << off;
+        let first = row * self.words + x0 / 64;
+        let word = &self.donors[first];
+        word.store(word.load(Ordering::Relaxed) & !(span as u64) | bits as u64, Ordering::Relaxed);
+        if off + len > 64 {
+            let word = &self.donors[first + 1];
+            word.store(word.load(Ordering::Relaxed) & !((span >> 64) as u64) | (bits >> 64) as u64, Ordering::Relaxed);
         }
     }
 
@@ -116,6 +200,7 @@ impl Activity {
             for o in 0..2 {
                 self.quiet[o][self.line_of(o, z, y)].store(false, Ordering::Relaxed);
             }
+            self.drop_map(r);
         }
     }
 
@@ -138,6 +223,9 @@ impl Activity {
             for f in flags.iter() {
                 f.store(false, Ordering::Relaxed);
             }
+        }
+        for t in self.map_threshold.iter() {
+            t.store(0, Ordering::Relaxed);
         }
     }
 
@@ -174,6 +262,23 @@ impl Activity {
     pub fn active_lines(&self) -> usize {
         self.quiet.iter().map(|f| f.iter().filter(|q| !q.load(Ordering::Relaxed)).count()).sum()
     }
+}
+
+/// Clears a quiet flag, writing only if it is set: a line that moves
+/// every step clears flags that are already clear, and a store would take
+/// the flag's cache line from the neighbouring worker that reads it.
+#[inline(always)]
+fn wake(flag: &AtomicBool) {
+    if flag.load(Ordering::Relaxed) {
+        flag.store(false, Ordering::Relaxed);
+    }
+}
+
+/// Bit `i` set iff `cells[i] > t` (at most 64 cells).
+#[inline(always)]
+fn donor_bits(cells: &[u32], t: u32) -> u64 {
+    debug_assert!(cells.len() <= 64);
+    cells.iter().enumerate().fold(0, |bits, (i, &c)| bits | ((c > t) as u64) << i)
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@ use std::time::{Duration, Instant};
 use crate::error::{ClayError, Result};
 use crate::lattice::{Dims, Lattice};
 use crate::rule::{Params, Rule};
-use crate::step::Automaton;
+use crate::step::{Activity, Automaton};
 use crate::tool::{Direction, Scene, Shape, ToolId};
 
 /// A named experiment of SPEC §6.
@@ -214,6 +214,9 @@ pub fn run_scenario(
     mut progress: impl FnMut(u64, u64),
 ) -> Result<ScenarioReport> {
     let ScenarioSetup { mut scene, moves } = setup(cfg)?;
+    // Kept from run to run: a unit move wakes only the rows it wrote.
+    let activity = Activity::new(&scene.lattice().dims());
+    scene.take_touched();
     let start = Instant::now();
     let planned = moves.len() as u64;
     let mut step = 0u64;
@@ -225,7 +228,10 @@ pub fn run_scenario(
             refused = Some(e.to_string());
             break;
         }
-        let run = automaton.stabilize(scene.lattice_mut(), &cfg.params, step, cfg.max_steps)?;
+        if let Some((lo, hi)) = scene.take_touched() {
+            activity.touch_span(lo, hi);
+        }
+        let run = automaton.stabilize_tracked(scene.lattice_mut(), &cfg.params, step, cfg.max_steps, &activity)?;
         step += run.steps;
         capped_runs += (!run.stable) as u64;
         steps_per_move.push(run.steps);

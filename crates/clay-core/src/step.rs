@@ -22,6 +22,29 @@ const SEGMENT_BLOCKS: usize = 16;
 /// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
+/// A line read whole gets donor maps when at most one in `DENSE_SHARE` of
+/// its segments held a donor; a mapped line loses them when lane groups
+/// took more than half its cells: past that, reading it whole costs less
+/// than keeping the maps (the gap between the two keeps a line from
+/// switching at every step).
+const DENSE_SHARE: usize = 4;
+
+/// Of eight blocks from a donor on, how many must hold a donor for one
+/// lane group to run them rather than one block at a time.
+const GROUP_MIN_DONOR_BLOCKS: usize = 3;
+
+/// `n ≤ 32` bits of the donor map from cell `x`, as `word(w)` gives it.
+#[inline(always)]
+fn window(word: &impl Fn(usize) -> u64, x: usize, n: usize) -> u32 {
+    debug_assert!(n <= 32);
+    let (w, off) = (x / 64, x % 64);
+    let mut bits = word(w) >> off;
+    if off + n > 64 {
+        bits |= word(w + 1) << (64 - off);
+    }
+    (bits & ((1u64 << n) - 1)) as u32
+}
+
 /// The largest of `cells` (0 if empty): sixteen running maxima over whole
 /// chunks, which compile to two vector maxima per chunk and one reduction
 /// at the end, instead of a reduction per call of a generic fold.
@@ -142,7 +165,8 @@ fn walk<const RULE: u8>(
     let nx = dims.nx();
     let base_index = first_layer * ll;
     let full_rows = if dims.rank() == 2 { 2 } else { 4 };
-    let mut ctx = Ctx::<RULE> { p, step, mass, owner, nx, o, base_index, full_rows, moved: false };
+    let row0 = base_index / nx;
+    let mut ctx = Ctx::<RULE> { p, step, mass, owner, nx, o, base_index, row0, full_rows, moved: false, activity };
     let mut v = first_layer;
     while v < end {
         let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
@@ -227,26 +251,160 @@ struct Ctx<'a, const RULE: u8> {
     o: usize,
     /// Linear index of the first cell of `mass`: keys are global indices.
     base_index: usize,
+    /// Row (linear index / `nx`) of the first cell of `mass`.
+    row0: usize,
     /// Rows of a block that lies wholly inside the lattice.
     full_rows: usize,
     moved: bool,
+    /// Where the donor maps are kept, if the caller keeps any.
+    activity: Option<&'a Activity>,
 }
 
 impl<const RULE: u8> Ctx<'_, RULE> {
     /// One line of blocks along x whose cells lie in the `NR` rows starting at
     /// `rows[..NR]` (local offsets, increasing: that is increasing local index).
+    ///
+    /// With an activity, a line whose rows all have donor maps goes from
+    /// donor to donor ([`Ctx::sparse_line`]); any other is read whole
+    /// ([`Ctx::dense_line`]), after which its rows get maps if it proved
+    /// sparse, or lose them if it moved and did not.
     #[inline(always)]
     fn line<const NR: usize>(&mut self, rows: [usize; 4]) {
+        let Some(a) = self.activity else {
+            self.dense_line::<NR>(&rows);
+            return;
+        };
+        let t = self.p.threshold;
+        let nx = self.nx;
+        let row0 = self.row0;
+        let row_of = |r: usize| row0 + r / nx;
+        if rows[..NR].iter().all(|&r| a.donors_known(row_of(r), t)) {
+            let grouped = self.sparse_line::<NR>(a, &rows);
+            // A line that took mostly lane groups is cheaper read whole
+            // than kept mapped.
+            if 2 * grouped * 2 * LANES > nx {
+                for &r in &rows[..NR] {
+                    a.drop_map(row_of(r));
+                }
+            }
+            return;
+        }
+        let moved_before = std::mem::replace(&mut self.moved, false);
+        let (hot, segments) = self.dense_line::<NR>(&rows);
+        if hot * DENSE_SHARE <= segments {
+            for &r in &rows[..NR] {
+                if self.moved || !a.donors_known(row_of(r), t) {
+                    a.map_row(row_of(r), &self.mass[r..r + nx], t);
+                }
+            }
+        } else if self.moved {
+            for &r in &rows[..NR] {
+                a.drop_map(row_of(r));
+            }
+        }
+        self.moved |= moved_before;
+    }
+
+    /// The line's blocks that hold a donor, found through the rows' donor
+    /// maps, which it keeps exact: a run of eight blocks with at least
+    /// [`GROUP_MIN_DONOR_BLOCKS`] of them goes through a lane group, any
+    /// other such block alone. Returns how many lane groups it ran.
+    #[inline(always)]
+    fn sparse_line<const NR: usize>(&mut self, a: &Activity, rows: &[usize; 4]) -> usize {
+        let t = self.p.threshold;
+        let (nx, o) = (self.nx, self.o);
+        let mut map_rows = [0usize; 4];
+        for (m, &r) in map_rows.iter_mut().zip(&rows[..NR]) {
+            *m = self.row0 + r / nx;
+        }
+        let map_rows = &map_rows[..NR];
+        let words = a.map_words();
+        // The donor bits of the line's rows together, word `w`.
+        let word = |w: usize| map_rows.iter().fold(0u64, |d, &row| d | a.donor_word(row, w));
+        let lanes = t < LANE_THRESHOLD_LIMIT && NR == self.full_rows;
+        let mut grouped = 0;
+        // Cells below `x` are done; every loop turn moves it past a donor.
+        let mut x = 0usize;
+        let mut w = 0usize;
+        let mut bits = if words > 0 { word(0) } else { 0 };
+        loop {
+            // The next donor cell at or after x.
+            bits &= u64::MAX << (x % 64);
+            while bits == 0 {
+                w += 1;
+                if w >= words {
+                    return grouped;
+                }
+                bits = word(w);
+            }
+            let xd = 64 * w + bits.trailing_zeros() as usize;
+            // Its block k covers [2k − o, 2k − o + 2) ∩ [0, nx).
+            let k = (xd + o) / 2;
+            let start = (2 * k).wrapping_sub(o);
+            let mut done = false;
+            if lanes && 2 * k >= o && start + 2 * LANES <= nx {
+                let cells = window(&word, start, 2 * LANES);
+                let donor_blocks = ((cells | cells >> 1) & 0x5555).count_ones() as usize;
+                if donor_blocks >= GROUP_MIN_DONOR_BLOCKS
+                    && rows[..NR]
+                        .iter()
+                        .all(|&r| self.owner[r + start..r + start + 2 * LANES].iter().all(|&w| w == FREE))
+                {
+                    let moved = if NR == 2 { self.group(rows, start) } else { self.group_3d(rows, start) };
+                    if moved {
+                        for (&r, &row) in rows[..NR].iter().zip(map_rows) {
+                            a.remap(row, start, &self.mass[r + start..r + start + 2 * LANES], t);
+                        }
+                    }
+                    grouped += 1;
+                    x = start + 2 * LANES;
+                    done = true;
+                }
+            }
+            if !done {
+                let xa = (2 * k).saturating_sub(o);
+                let xb = (2 * k + 2 - o).min(nx);
+                let interior = 2 * k >= o && start + 2 <= nx;
+                let moved = if NR == self.full_rows && interior && self.free(&rows[..NR], start) {
+                    if NR == 2 { self.full::<4>(rows, start) } else { self.full::<8>(rows, start) }
+                } else {
+                    self.block::<NR>(rows, k)
+                };
+                if moved {
+                    for (&r, &row) in rows[..NR].iter().zip(map_rows) {
+                        a.remap(row, xa, &self.mass[r + xa..r + xb], t);
+                    }
+                }
+                x = xb;
+            }
+            if x >= nx {
+                return grouped;
+            }
+            if x / 64 != w {
+                w = x / 64;
+                bits = word(w);
+            }
+        }
+    }
+
+    /// The whole line, segment by segment. Returns how many of its
+    /// segments held a donor, and how many it has.
+    #[inline(always)]
+    fn dense_line<const NR: usize>(&mut self, rows: &[usize; 4]) -> (usize, usize) {
         let t = self.p.threshold;
         let nx = self.nx;
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
         let nblocks = (nx + self.o).div_ceil(2);
+        // On odd steps block 0 has a segment of its own (below).
+        let segments =
+            if self.o == 1 { 1 + (nblocks - 1).div_ceil(SEGMENT_BLOCKS) } else { nblocks.div_ceil(SEGMENT_BLOCKS) };
         // A line with no donor (most of a settling lattice) costs one scan
         // of its rows, in chunks long enough to run at the vector units'
         // speed; a dense line stops at its first chunk with a donor.
         if !rows.iter().take(NR).any(|&r| has_donor(&self.mass[r..r + nx], t)) {
-            return;
+            return (0, segments);
         }
+        let mut hot = 0;
         let mut k0 = 0;
         while k0 < nblocks {
             // On odd steps block 0 is a clipped one-cell-wide block: alone in
@@ -261,6 +419,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 seg_peak = seg_peak.max(peak(&self.mass[r + xa..r + xb]));
             }
             if seg_peak > t {
+                hot += 1;
                 // One vectorised check of the segment's owners lets every
                 // interior block of a wall-free segment skip its own.
                 let mut walls = 0u8;
@@ -276,20 +435,20 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                     while k < k1 {
                         if k + 1 == k1 {
                             // One block left: not worth a group of eight.
-                            self.block::<NR>(&rows, k);
+                            self.block::<NR>(rows, k);
                             break;
                         }
                         let x = (2 * k).wrapping_sub(self.o);
                         if fast && walls == 0 && 2 * k >= self.o && k + LANES <= k1 && x + 2 * LANES <= nx {
                             if NR == 2 {
-                                self.group(&rows, x);
+                                self.group(rows, x);
                             } else {
-                                self.group_3d(&rows, x);
+                                self.group_3d(rows, x);
                             }
                         } else if self.full_rows == 2 {
-                            self.group_masked::<NR, 2, 4>(&rows, k, k1);
+                            self.group_masked::<NR, 2, 4>(rows, k, k1);
                         } else {
-                            self.group_masked::<NR, 4, 8>(&rows, k, k1);
+                            self.group_masked::<NR, 4, 8>(rows, k, k1);
                         }
                         k += LANES;
                     }
@@ -302,36 +461,37 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                     let interior = 2 * k >= self.o && x + 2 <= nx;
                     if fast && interior && (walls == 0 || self.free(&rows[..NR], x)) {
                         if NR == 2 {
-                            self.full::<4>(&rows, x);
+                            self.full::<4>(rows, x);
                         } else {
-                            self.full::<8>(&rows, x);
+                            self.full::<8>(rows, x);
                         }
                     } else {
-                        self.block::<NR>(&rows, k);
+                        self.block::<NR>(rows, k);
                     }
                     k += 1;
                 }
             }
             k0 = k1;
         }
+        (hot, segments)
     }
 
     /// Eight full, free 2D blocks from `x`, one per SIMD lane.
     #[inline(always)]
-    fn group(&mut self, rows: &[usize; 4], x: usize) {
+    fn group(&mut self, rows: &[usize; 4], x: usize) -> bool {
         let key0 = (self.base_index + rows[0] + x) as u64;
-        if group8::<2, 4, RULE>(self.p, self.step, key0, self.mass, &[rows[0] + x, rows[1] + x]) {
-            self.moved = true;
-        }
+        let moved = group8::<2, 4, RULE>(self.p, self.step, key0, self.mass, &[rows[0] + x, rows[1] + x]);
+        self.moved |= moved;
+        moved
     }
 
     /// Eight full, free 3D blocks from `x`, one per SIMD lane.
     #[inline(always)]
-    fn group_3d(&mut self, rows: &[usize; 4], x: usize) {
+    fn group_3d(&mut self, rows: &[usize; 4], x: usize) -> bool {
         let key0 = (self.base_index + rows[0] + x) as u64;
-        if group8::<4, 8, RULE>(self.p, self.step, key0, self.mass, &rows.map(|r| r + x)) {
-            self.moved = true;
-        }
+        let moved = group8::<4, 8, RULE>(self.p, self.step, key0, self.mass, &rows.map(|r| r + x));
+        self.moved |= moved;
+        moved
     }
 
     /// Blocks `k .. min(k + 8, k1)` through the masked lane group: the `NR`
@@ -375,18 +535,20 @@ impl<const RULE: u8> Ctx<'_, RULE> {
 
     /// A full block of `N = 2·rows` free cells, by the branch-free kernel.
     #[inline(always)]
-    fn full<const N: usize>(&mut self, rows: &[usize; 4], x: usize) {
+    fn full<const N: usize>(&mut self, rows: &[usize; 4], x: usize) -> bool {
         let mut m = [0u32; N];
         for (j, mj) in m.iter_mut().enumerate() {
             *mj = self.mass[rows[j / 2] + x + (j & 1)];
         }
         let key = (self.base_index + rows[0] + x) as u64;
-        if full_block::<N, RULE>(self.p, self.step, key, &mut m) {
+        let moved = full_block::<N, RULE>(self.p, self.step, key, &mut m);
+        if moved {
             self.moved = true;
             for (j, &mj) in m.iter().enumerate() {
                 self.mass[rows[j / 2] + x + (j & 1)] = mj;
             }
         }
+        moved
     }
 
     /// [`full_block`] on the first `N` of `m`, members in local-index order.
@@ -399,7 +561,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     }
 
     #[inline(always)]
-    fn block<const NR: usize>(&mut self, rows: &[usize; 4], k: usize) {
+    fn block<const NR: usize>(&mut self, rows: &[usize; 4], k: usize) -> bool {
         let t = self.p.threshold;
         let xa = (2 * k).saturating_sub(self.o);
         let xb = (2 * k + 2 - self.o).min(self.nx);
@@ -410,7 +572,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
         }
         if !any_donor {
-            return;
+            return false;
         }
         let mut m = [0u32; MAX_MEMBERS];
         let mut idx = [0usize; MAX_MEMBERS];
@@ -442,6 +604,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 self.mass[idx[c]] = m[c];
             }
         }
+        moved
     }
 }
 
@@ -495,10 +658,14 @@ impl StabilityTracker {
 
 /// Runs from step `start` until stable or `max_steps` steps have run.
 pub fn stabilize(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64) -> Stabilization {
-    let activity = Activity::new(&lattice.dims());
+    stabilize_with(lattice, p, start, max_steps, &Activity::new(&lattice.dims()))
+}
+
+/// [`stabilize`] with what `activity` knows (see [`step_tracked`]).
+fn stabilize_with(lattice: &mut Lattice, p: &Params, start: u64, max_steps: u64, activity: &Activity) -> Stabilization {
     let mut tracker = StabilityTracker::default();
     for n in 0..max_steps {
-        if tracker.record(step_tracked(lattice, p, start + n, &activity)) {
+        if tracker.record(step_tracked(lattice, p, start + n, activity)) {
             return Stabilization { steps: n + 1, stable: true };
         }
     }
@@ -518,6 +685,24 @@ pub trait Automaton {
         start: u64,
         max_steps: u64,
     ) -> crate::Result<Stabilization>;
+
+    /// [`Automaton::stabilize`] that skips what `activity` knows quiet and
+    /// keeps it up to date (see [`step_layers_tracked`]): every write to
+    /// the lattice since `activity` was made must have been told to it.
+    /// An automaton that keeps no activity runs as `stabilize` does and
+    /// leaves `activity` knowing nothing.
+    fn stabilize_tracked(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+        activity: &Activity,
+    ) -> crate::Result<Stabilization> {
+        let run = self.stabilize(lattice, p, start, max_steps);
+        activity.touch_all();
+        run
+    }
 }
 
 /// The single-threaded automaton of this crate.
@@ -534,4 +719,19 @@ impl Automaton for Sequential {
     ) -> crate::Result<Stabilization> {
         Ok(stabilize(lattice, p, start, max_steps))
     }
+
+    fn stabilize_tracked(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+        activity: &Activity,
+    ) -> crate::Result<Stabilization> {
+        if activity.dims() != lattice.dims() {
+            return Err(crate::ClayError::param("activity", "describes a lattice of another shape"));
+        }
+        Ok(stabilize_with(lattice, p, start, max_steps, activity))
+    }
 }
+

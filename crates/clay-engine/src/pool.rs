@@ -689,6 +689,18 @@ impl Automaton for Pool {
         self.run(lattice, RunRequest::until_stable(p, start, max_steps))
             .map_err(|e| ClayError::Automaton(e.to_string()))
     }
+
+    fn stabilize_tracked(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+        activity: &Activity,
+    ) -> clay_core::Result<Stabilization> {
+        self.run(lattice, RunRequest::until_stable(p, start, max_steps).with_activity(activity))
+            .map_err(|e| ClayError::Automaton(e.to_string()))
+    }
 }
 
 fn panic_message(e: &(dyn Any + Send)) -> String {

@@ -18,14 +18,48 @@ fn arb_settling() -> impl Strategy<Value = (Lattice, u32)> {
         (1usize..=40, 1usize..=40).prop_map(|(x, y)| vec![x, y]),
         (1usize..=9, 1usize..=9, 1usize..=12).prop_map(|(x, y, z)| vec![x, y, z]),
     ];
-    (sides, 0u32..=120).prop_flat_map(|(sides, t)| {
+    arb_lattice(sides.boxed(), Just(Mix { cold: 12, hot: 1, heat: 4, walls: 0.08 }).boxed())
+}
+
+/// Rows longer than a donor map's 64-bit word, odd and even: lines that
+/// cross map words. Hot cells rare and very hot (a few spreading spots:
+/// the mapped walk, lane groups among them), or common (the whole-line
+/// walk, and lines switching between the two as they settle).
+fn arb_wide() -> impl Strategy<Value = (Lattice, u32)> {
+    let sides = prop_oneof![
+        (60usize..=200, 1usize..=10).prop_map(|(x, y)| vec![x, y]),
+        (60usize..=140, 1usize..=4, 1usize..=4).prop_map(|(x, y, z)| vec![x, y, z]),
+    ];
+    let mix = prop_oneof![
+        (Just(Mix { cold: 400, hot: 1, heat: 60, walls: 0.0 })),
+        (Just(Mix { cold: 400, hot: 1, heat: 60, walls: 0.01 })),
+        (Just(Mix { cold: 12, hot: 3, heat: 4, walls: 0.0 })),
+        (Just(Mix { cold: 12, hot: 12, heat: 4, walls: 0.08 })),
+    ];
+    arb_lattice(sides.boxed(), mix.boxed())
+}
+
+/// What a random lattice is made of: cells at or below `t` (weight
+/// `cold`), above it up to `heat · t + 8` (weight `hot`), empty (weight
+/// 1); walls with probability `walls`.
+#[derive(Clone, Copy, Debug)]
+struct Mix {
+    cold: u32,
+    hot: u32,
+    heat: u32,
+    walls: f64,
+}
+
+fn arb_lattice(sides: BoxedStrategy<Vec<usize>>, mix: BoxedStrategy<Mix>) -> impl Strategy<Value = (Lattice, u32)> {
+    (sides, 0u32..=120, mix).prop_flat_map(|(sides, t, mix)| {
         let n: usize = sides.iter().product();
         let cell = prop_oneof![
-            12 => 0..=t,
-            1 => t..=4 * t + 8,
+            mix.cold => 0..=t,
+            mix.hot => t..=mix.heat * t + 8,
             1 => Just(0u32),
         ];
-        (Just(sides), Just(t), prop::collection::vec(cell, n), prop::collection::vec(prop::bool::weighted(0.08), n))
+        let walls = mix.walls;
+        (Just(sides), Just(t), prop::collection::vec(cell, n), prop::collection::vec(prop::bool::weighted(walls), n))
             .prop_map(|(sides, t, mut mass, walls)| {
                 for (m, &w) in mass.iter_mut().zip(&walls) {
                     if w {
@@ -94,6 +128,31 @@ proptest! {
     #[test]
     fn tracked_steps_equal_stateless_steps(
         (lattice, t) in arb_settling(), seed in any::<u64>(), rule in 0u32..4,
+        start in 0u64..7, steps in 1usize..40, writes in arb_writes(),
+    ) {
+        let p = Params::new(clay_core::Rule::from_number(rule).unwrap(), t).with_seed(seed);
+        let activity = Activity::new(&lattice.dims());
+        let mut tracked = lattice.clone();
+        let mut plain = lattice;
+        for k in 0..steps {
+            for w in writes.iter().filter(|w| w.before_step == k) {
+                let (next, i) = apply(&plain, w);
+                plain = next;
+                tracked = apply(&tracked, w).0;
+                activity.touch_span(i, i);
+            }
+            let s = start + k as u64;
+            let a = step_tracked(&mut tracked, &p, s, &activity);
+            let b = step(&mut plain, &p, s);
+            prop_assert_eq!(a, b, "moved differs at step {}", s);
+            prop_assert_eq!(tracked.mass(), plain.mass(), "rule {} step {}", p.rule, s);
+        }
+    }
+
+    /// The same on rows wider than a map word, settling or dense.
+    #[test]
+    fn tracked_steps_on_wide_rows_equal_stateless_steps(
+        (lattice, t) in arb_wide(), seed in any::<u64>(), rule in 0u32..4,
         start in 0u64..7, steps in 1usize..40, writes in arb_writes(),
     ) {
         let p = Params::new(clay_core::Rule::from_number(rule).unwrap(), t).with_seed(seed);
