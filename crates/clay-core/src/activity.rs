@@ -48,10 +48,12 @@
 //! `X` is only touched by `X`'s own steps and by the steps of the other
 //! parity that touch `X`'s rows, and those are already ordered by whatever
 //! orders the accesses to the rows themselves (the engine's token handoff:
-//! every block sees the state before its step).
+//! every block sees the state before its step). The same holds for a row's
+//! map. Flags of neighbouring lines share a word, which two workers may
+//! change at once: those changes are atomic read-modify-writes.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::lattice::Dims;
 
@@ -61,7 +63,7 @@ pub struct Activity {
     dims: Dims,
     /// `quiet[o][line]`, lines in `(z-pair, y-pair)` order (`y-pair` only
     /// in 2D).
-    quiet: [Box<[AtomicBool]>; 2],
+    quiet: [LineFlags; 2],
     /// Lines of parity `o` per pair of layers (the `y` pairs; 1 in 2D).
     per_pair: [usize; 2],
     /// Per row, `T + 1` when `donors` holds the row's map for threshold
@@ -84,13 +86,12 @@ impl Activity {
     pub fn new(dims: &Dims) -> Activity {
         let per_pair = |o| if dims.rank() == 2 { 1 } else { pairs(dims.ny(), o) };
         let lines = |o| pairs(dims.layers(), o) * per_pair(o);
-        let flags = |n| (0..n).map(|_| AtomicBool::new(false)).collect::<Box<[AtomicBool]>>();
         let words = dims.nx().div_ceil(64);
         let rows = dims.len() / dims.nx();
         let zeros = |n| (0..n).map(|_| AtomicU64::new(0)).collect::<Box<[AtomicU64]>>();
         Activity {
             dims: *dims,
-            quiet: [flags(lines(0)), flags(lines(1))],
+            quiet: [LineFlags::new(lines(0)), LineFlags::new(lines(1))],
             per_pair: [per_pair(0), per_pair(1)],
             map_threshold: zeros(rows),
             donors: zeros(rows * words),
@@ -114,13 +115,13 @@ impl Activity {
     /// row `y`) is known quiet.
     #[inline]
     pub(crate) fn is_quiet(&self, o: usize, z: usize, y: usize) -> bool {
-        self.quiet[o][self.line_of(o, z, y)].load(Ordering::Relaxed)
+        self.quiet[o].get(self.line_of(o, z, y))
     }
 
     /// That line was stepped and moved nothing.
     #[inline]
     pub(crate) fn set_quiet(&self, o: usize, z: usize, y: usize) {
-        self.quiet[o][self.line_of(o, z, y)].store(true, Ordering::Relaxed);
+        self.quiet[o].set(self.line_of(o, z, y));
     }
 
     /// A line of parity `o` over layers `zs` and (3D) rows `ys` moved: the
@@ -131,7 +132,7 @@ impl Activity {
         let ys = if self.dims.rank() == 2 { 0..1 } else { ys };
         for jz in (zs.start + q) / 2..=(zs.end - 1 + q) / 2 {
             for jy in (ys.start + q) / 2..=(ys.end - 1 + q) / 2 {
-                wake(&self.quiet[q][jz * self.per_pair[q] + jy]);
+                self.quiet[q].clear(jz * self.per_pair[q] + jy);
             }
         }
     }
@@ -156,11 +157,11 @@ impl Activity {
         self.words
     }
 
-    /// Makes row `row`'s donor map from its cells for threshold `t`.
-    pub(crate) fn map_row(&self, row: usize, cells: &[u32], t: u32) {
-        debug_assert_eq!(cells.len(), self.dims.nx());
-        for (w, chunk) in cells.chunks(64).enumerate() {
-            self.donors[row * self.words + w].store(donor_bits(chunk, t), Ordering::Relaxed);
+    /// Row `row` gets a donor map for threshold `t` with no donor (the
+    /// caller then sets the bits of any cell above `t`: [`Activity::remap`]).
+    pub(crate) fn clear_map(&self, row: usize, t: u32) {
+        for w in &self.donors[row * self.words..(row + 1) * self.words] {
+            w.store(0, Ordering::Relaxed);
         }
         self.map_threshold[row].store(t as u64 + 1, Ordering::Relaxed);
     }
@@ -198,7 +199,7 @@ impl Activity {
         for r in rows.start..end {
             let (y, z) = if self.dims.rank() == 2 { (0, r) } else { (r % ny, r / ny) };
             for o in 0..2 {
-                self.quiet[o][self.line_of(o, z, y)].store(false, Ordering::Relaxed);
+                self.quiet[o].clear(self.line_of(o, z, y));
             }
             self.drop_map(r);
         }
@@ -220,9 +221,7 @@ impl Activity {
     /// Anything may have changed: back to knowing nothing.
     pub fn touch_all(&self) {
         for flags in &self.quiet {
-            for f in flags.iter() {
-                f.store(false, Ordering::Relaxed);
-            }
+            flags.clear_all();
         }
         for t in self.map_threshold.iter() {
             t.store(0, Ordering::Relaxed);
@@ -238,8 +237,8 @@ impl Activity {
         out.resize(layers, 0);
         for (o, flags) in self.quiet.iter().enumerate() {
             let per = self.per_pair[o];
-            for (j, pair) in flags.chunks(per).enumerate() {
-                let active = pair.iter().filter(|f| !f.load(Ordering::Relaxed)).count() as u32;
+            for j in 0..flags.len / per {
+                let active = flags.count_clear(j * per..(j + 1) * per) as u32;
                 if active == 0 {
                     continue;
                 }
@@ -255,22 +254,89 @@ impl Activity {
 
     /// Lines of both parities.
     pub fn lines(&self) -> usize {
-        self.quiet[0].len() + self.quiet[1].len()
+        self.quiet[0].len + self.quiet[1].len
     }
 
     /// Lines of both parities not known quiet.
     pub fn active_lines(&self) -> usize {
-        self.quiet.iter().map(|f| f.iter().filter(|q| !q.load(Ordering::Relaxed)).count()).sum()
+        self.quiet.iter().map(|f| f.count_clear(0..f.len)).sum()
+    }
+
+    /// The first line of parity `o` among `from .. end` (indices as the
+    /// walk numbers them: `(z-pair) · per-pair + (y-pair)`) not known
+    /// quiet: a run of quiet lines costs a word read per 64 of them.
+    #[inline]
+    pub(crate) fn next_active(&self, o: usize, from: usize, end: usize) -> Option<usize> {
+        self.quiet[o].next_clear(from, end)
+    }
+
+    /// Index of the first line of parity `o` over layer `z` (its `y`-pair 0).
+    #[inline]
+    pub(crate) fn first_line(&self, o: usize, z: usize) -> usize {
+        (z + o) / 2 * self.per_pair[o]
     }
 }
 
-/// Clears a quiet flag, writing only if it is set: a line that moves
-/// every step clears flags that are already clear, and a store would take
-/// the flag's cache line from the neighbouring worker that reads it.
-#[inline(always)]
-fn wake(flag: &AtomicBool) {
-    if flag.load(Ordering::Relaxed) {
-        flag.store(false, Ordering::Relaxed);
+/// One flag per line, 64 to a word. Workers set and clear flags of
+/// neighbouring lines in one word at once, so changes are atomic
+/// read-modify-writes; they happen only when a flag changes (a line that
+/// moves every step clears a flag that is already clear, and a write would
+/// take the word's cache line from the neighbour that reads it).
+#[derive(Debug)]
+struct LineFlags {
+    words: Box<[AtomicU64]>,
+    len: usize,
+}
+
+impl LineFlags {
+    fn new(len: usize) -> LineFlags {
+        LineFlags { words: (0..len.div_ceil(64)).map(|_| AtomicU64::new(0)).collect(), len }
+    }
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> bool {
+        debug_assert!(i < self.len);
+        self.words[i / 64].load(Ordering::Relaxed) >> (i % 64) & 1 == 1
+    }
+
+    #[inline(always)]
+    fn set(&self, i: usize) {
+        debug_assert!(i < self.len);
+        self.words[i / 64].fetch_or(1 << (i % 64), Ordering::Relaxed);
+    }
+
+    #[inline(always)]
+    fn clear(&self, i: usize) {
+        if self.get(i) {
+            self.words[i / 64].fetch_and(!(1 << (i % 64)), Ordering::Relaxed);
+        }
+    }
+
+    fn clear_all(&self) {
+        for w in self.words.iter() {
+            w.store(0, Ordering::Relaxed);
+        }
+    }
+
+    /// The first clear flag among `from .. end`.
+    #[inline(always)]
+    fn next_clear(&self, from: usize, end: usize) -> Option<usize> {
+        debug_assert!(end <= self.len);
+        let mut i = from;
+        while i < end {
+            let free = !self.words[i / 64].load(Ordering::Relaxed) >> (i % 64);
+            if free != 0 {
+                let j = i + free.trailing_zeros() as usize;
+                return (j < end).then_some(j);
+            }
+            i = (i / 64 + 1) * 64;
+        }
+        None
+    }
+
+    /// Clear flags among `range`.
+    fn count_clear(&self, range: Range<usize>) -> usize {
+        range.filter(|&i| !self.get(i)).count()
     }
 }
 
@@ -289,8 +355,8 @@ mod tests {
     fn rows_belong_to_one_line_of_each_parity() {
         let dims = Dims::new2(5, 7).unwrap();
         let a = Activity::new(&dims);
-        assert_eq!(a.quiet[0].len(), 4);
-        assert_eq!(a.quiet[1].len(), 4);
+        assert_eq!(a.quiet[0].len, 4);
+        assert_eq!(a.quiet[1].len, 4);
         assert_eq!(a.line_of(1, 0, 0), 0);
         assert_eq!(a.line_of(1, 1, 0), 1);
         assert_eq!(a.line_of(1, 2, 0), 1);
@@ -298,8 +364,8 @@ mod tests {
         let d3 = Dims::new3(4, 5, 3).unwrap();
         let b = Activity::new(&d3);
         assert_eq!(b.per_pair, [3, 3]);
-        assert_eq!(b.quiet[0].len(), 2 * 3);
-        assert_eq!(b.quiet[1].len(), 2 * 3);
+        assert_eq!(b.quiet[0].len, 2 * 3);
+        assert_eq!(b.quiet[1].len, 2 * 3);
     }
 
     #[test]

@@ -22,12 +22,29 @@ const SEGMENT_BLOCKS: usize = 16;
 /// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
-/// A line read whole gets donor maps when at most one in `DENSE_SHARE` of
-/// its segments held a donor; a mapped line loses them when lane groups
-/// took more than half its cells: past that, reading it whole costs less
-/// than keeping the maps (the gap between the two keeps a line from
-/// switching at every step).
-const DENSE_SHARE: usize = 4;
+/// A line read whole gets donor maps when at most half its segments, and
+/// at most `HOT_MAX`, held a donor (the maps are made from those segments
+/// alone); a mapped line loses them when lane groups took more than half
+/// its cells. Past that, reading it whole costs less than keeping maps.
+const HOT_MAX: usize = 8;
+
+/// The cell ranges of a line's segments that held a donor, the first
+/// [`HOT_MAX`] of them, and how many there were.
+#[derive(Default)]
+struct HotSegments {
+    ranges: [(usize, usize); HOT_MAX],
+    count: usize,
+}
+
+impl HotSegments {
+    #[inline(always)]
+    fn push(&mut self, xa: usize, xb: usize) {
+        if let Some(r) = self.ranges.get_mut(self.count) {
+            *r = (xa, xb);
+        }
+        self.count += 1;
+    }
+}
 
 /// Of eight blocks from a donor on, how many must hold a donor for one
 /// lane group to run them rather than one block at a time.
@@ -165,48 +182,65 @@ fn walk<const RULE: u8>(
     let nx = dims.nx();
     let base_index = first_layer * ll;
     let full_rows = if dims.rank() == 2 { 2 } else { 4 };
-    let row0 = base_index / nx;
-    let mut ctx = Ctx::<RULE> { p, step, mass, owner, nx, o, base_index, row0, full_rows, moved: false, activity };
+    let mut ctx = Ctx::<RULE> { p, step, mass, owner, nx, o, base_index, full_rows, moved: false, activity };
     let mut v = first_layer;
     while v < end {
+        if dims.rank() == 2
+            && let Some(a) = activity
+        {
+            // Runs of quiet lines are skipped a word of flags at a time.
+            // Line j starts at layer 2j − o (the clipped line 0 at 0).
+            let first = (v + o) / 2;
+            let lines = (end - 1 + o) / 2 + 1;
+            match a.next_active(o, first, lines) {
+                Some(j) => v = (2 * j).saturating_sub(o),
+                None => break,
+            }
+        }
         let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
         let local = (v - first_layer) * ll;
         if dims.rank() == 2 {
             tracked(&mut ctx, activity, v..v_next, 0..1, |ctx| {
                 if v_next - v == 2 {
-                    ctx.line::<2>([local, local + nx, 0, 0]);
+                    ctx.line::<2>([local, local + nx, 0, 0], [v, v + 1, 0, 0]);
                 } else {
-                    ctx.line::<1>([local, 0, 0, 0]);
+                    ctx.line::<1>([local, 0, 0, 0], [v, 0, 0, 0]);
                 }
             });
         } else {
             let ny = dims.ny();
-            let mut y0: isize = if o == 1 { -1 } else { 0 };
-            while y0 < ny as isize {
-                let ya = y0.max(0) as usize;
-                // A line known quiet costs one flag read, before its rows
-                // are even listed.
-                if activity.is_some_and(|a| a.is_quiet(o, v, ya)) {
-                    y0 += 2;
-                    continue;
+            let lines_y = (ny + o).div_ceil(2);
+            let base = activity.map_or(0, |a| a.first_line(o, v));
+            let mut jy = 0;
+            loop {
+                // A line known quiet costs a bit of a flag word, before
+                // its rows are even listed.
+                if let Some(a) = activity {
+                    match a.next_active(o, base + jy, base + lines_y) {
+                        Some(line) => jy = line - base,
+                        None => break,
+                    }
+                } else if jy >= lines_y {
+                    break;
                 }
-                let yb = ((y0 + 2) as usize).min(ny);
-                let rows_y = yb - ya;
+                let ya = (2 * jy).saturating_sub(o);
+                let yb = (2 * jy + 2 - o).min(ny);
                 let mut rows = [0usize; 4];
+                let mut map_rows = [0usize; 4];
                 let mut nr = 0;
-                for dz in 0..(v_next - v) {
+                for z in v..v_next {
                     for y in ya..yb {
-                        rows[nr] = local + dz * ll + y * nx;
+                        rows[nr] = local + (z - v) * ll + y * nx;
+                        map_rows[nr] = z * ny + y;
                         nr += 1;
                     }
                 }
-                debug_assert_eq!(nr, rows_y * (v_next - v));
                 tracked(&mut ctx, activity, v..v_next, ya..yb, |ctx| match nr {
-                    1 => ctx.line::<1>(rows),
-                    2 => ctx.line::<2>(rows),
-                    _ => ctx.line::<4>(rows),
+                    1 => ctx.line::<1>(rows, map_rows),
+                    2 => ctx.line::<2>(rows, map_rows),
+                    _ => ctx.line::<4>(rows, map_rows),
                 });
-                y0 += 2;
+                jy += 1;
             }
         }
         v = v_next;
@@ -251,8 +285,6 @@ struct Ctx<'a, const RULE: u8> {
     o: usize,
     /// Linear index of the first cell of `mass`: keys are global indices.
     base_index: usize,
-    /// Row (linear index / `nx`) of the first cell of `mass`.
-    row0: usize,
     /// Rows of a block that lies wholly inside the lattice.
     full_rows: usize,
     moved: bool,
@@ -262,44 +294,51 @@ struct Ctx<'a, const RULE: u8> {
 
 impl<const RULE: u8> Ctx<'_, RULE> {
     /// One line of blocks along x whose cells lie in the `NR` rows starting at
-    /// `rows[..NR]` (local offsets, increasing: that is increasing local index).
+    /// `rows[..NR]` (local offsets, increasing: that is increasing local index),
+    /// rows `map_rows[..NR]` of the lattice (linear index / `nx`).
     ///
     /// With an activity, a line whose rows all have donor maps goes from
     /// donor to donor ([`Ctx::sparse_line`]); any other is read whole
     /// ([`Ctx::dense_line`]), after which its rows get maps if it proved
     /// sparse, or lose them if it moved and did not.
     #[inline(always)]
-    fn line<const NR: usize>(&mut self, rows: [usize; 4]) {
+    fn line<const NR: usize>(&mut self, rows: [usize; 4], map_rows: [usize; 4]) {
         let Some(a) = self.activity else {
-            self.dense_line::<NR>(&rows);
+            self.dense_line::<NR>(&rows, &mut HotSegments::default());
             return;
         };
         let t = self.p.threshold;
         let nx = self.nx;
-        let row0 = self.row0;
-        let row_of = |r: usize| row0 + r / nx;
-        if rows[..NR].iter().all(|&r| a.donors_known(row_of(r), t)) {
-            let grouped = self.sparse_line::<NR>(a, &rows);
+        let map_rows = &map_rows[..NR];
+        if map_rows.iter().all(|&row| a.donors_known(row, t)) {
+            let grouped = self.sparse_line::<NR>(a, &rows, map_rows);
             // A line that took mostly lane groups is cheaper read whole
             // than kept mapped.
             if 2 * grouped * 2 * LANES > nx {
-                for &r in &rows[..NR] {
-                    a.drop_map(row_of(r));
+                for &row in map_rows {
+                    a.drop_map(row);
                 }
             }
             return;
         }
         let moved_before = std::mem::replace(&mut self.moved, false);
-        let (hot, segments) = self.dense_line::<NR>(&rows);
-        if hot * DENSE_SHARE <= segments {
-            for &r in &rows[..NR] {
-                if self.moved || !a.donors_known(row_of(r), t) {
-                    a.map_row(row_of(r), &self.mass[r..r + nx], t);
+        let mut hot = HotSegments::default();
+        self.dense_line::<NR>(&rows, &mut hot);
+        let known = map_rows.iter().all(|&row| a.donors_known(row, t));
+        if hot.count <= HOT_MAX {
+            // Cells outside the hot segments were at most T and did not
+            // change: their bits are 0.
+            if self.moved || !known {
+                for (&r, &row) in rows[..NR].iter().zip(map_rows) {
+                    a.clear_map(row, t);
+                    for &(xa, xb) in &hot.ranges[..hot.count] {
+                        a.remap(row, xa, &self.mass[r + xa..r + xb], t);
+                    }
                 }
             }
         } else if self.moved {
-            for &r in &rows[..NR] {
-                a.drop_map(row_of(r));
+            for &row in map_rows {
+                a.drop_map(row);
             }
         }
         self.moved |= moved_before;
@@ -310,14 +349,9 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// [`GROUP_MIN_DONOR_BLOCKS`] of them goes through a lane group, any
     /// other such block alone. Returns how many lane groups it ran.
     #[inline(always)]
-    fn sparse_line<const NR: usize>(&mut self, a: &Activity, rows: &[usize; 4]) -> usize {
+    fn sparse_line<const NR: usize>(&mut self, a: &Activity, rows: &[usize; 4], map_rows: &[usize]) -> usize {
         let t = self.p.threshold;
         let (nx, o) = (self.nx, self.o);
-        let mut map_rows = [0usize; 4];
-        for (m, &r) in map_rows.iter_mut().zip(&rows[..NR]) {
-            *m = self.row0 + r / nx;
-        }
-        let map_rows = &map_rows[..NR];
         let words = a.map_words();
         // The donor bits of the line's rows together, word `w`.
         let word = |w: usize| map_rows.iter().fold(0u64, |d, &row| d | a.donor_word(row, w));
@@ -387,24 +421,25 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         }
     }
 
-    /// The whole line, segment by segment. Returns how many of its
-    /// segments held a donor, and how many it has.
+    /// The whole line, segment by segment; the cells of its segments that
+    /// held a donor go to `hot`.
     #[inline(always)]
-    fn dense_line<const NR: usize>(&mut self, rows: &[usize; 4]) -> (usize, usize) {
+    fn dense_line<const NR: usize>(&mut self, rows: &[usize; 4], hot: &mut HotSegments) {
         let t = self.p.threshold;
         let nx = self.nx;
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
         let nblocks = (nx + self.o).div_ceil(2);
-        // On odd steps block 0 has a segment of its own (below).
-        let segments =
-            if self.o == 1 { 1 + (nblocks - 1).div_ceil(SEGMENT_BLOCKS) } else { nblocks.div_ceil(SEGMENT_BLOCKS) };
+        if self.o == 1 {
+            1 + (nblocks - 1).div_ceil(SEGMENT_BLOCKS)
+        } else {
+            nblocks.div_ceil(SEGMENT_BLOCKS)
+        };
         // A line with no donor (most of a settling lattice) costs one scan
         // of its rows, in chunks long enough to run at the vector units'
         // speed; a dense line stops at its first chunk with a donor.
         if !rows.iter().take(NR).any(|&r| has_donor(&self.mass[r..r + nx], t)) {
-            return (0, segments);
+            return;
         }
-        let mut hot = 0;
         let mut k0 = 0;
         while k0 < nblocks {
             // On odd steps block 0 is a clipped one-cell-wide block: alone in
@@ -419,7 +454,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 seg_peak = seg_peak.max(peak(&self.mass[r + xa..r + xb]));
             }
             if seg_peak > t {
-                hot += 1;
+                hot.push(xa, xb);
                 // One vectorised check of the segment's owners lets every
                 // interior block of a wall-free segment skip its own.
                 let mut walls = 0u8;
@@ -473,7 +508,6 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
             k0 = k1;
         }
-        (hot, segments)
     }
 
     /// Eight full, free 2D blocks from `x`, one per SIMD lane.
@@ -734,4 +768,3 @@ impl Automaton for Sequential {
         Ok(stabilize_with(lattice, p, start, max_steps, activity))
     }
 }
-
