@@ -57,6 +57,10 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::lattice::Dims;
 
+/// What stepping a line that is not known quiet costs beyond its blocks,
+/// in blocks ([`Activity::work_per_layer`]).
+pub const LINE_WORK: u32 = 2;
+
 /// Per parity and block line: known quiet (see the module docs).
 #[derive(Debug)]
 pub struct Activity {
@@ -252,6 +256,44 @@ impl Activity {
         }
     }
 
+    /// Per layer, an estimate of the next steps' work there in blocks
+    /// stepped, under threshold `t`: per line not known quiet that holds
+    /// it (both parities), [`LINE_WORK`] for the line itself plus, per row,
+    /// its donors where the row has a map, or a quarter of its cells (a
+    /// row read whole) where it has none. Written into `out` (resized to
+    /// the layer count). What a split that follows the work weighs.
+    pub fn work_per_layer(&self, t: u32, out: &mut Vec<u32>) {
+        let layers = self.dims.layers();
+        let nx = self.dims.nx();
+        let ny = if self.dims.rank() == 2 { 1 } else { self.dims.ny() };
+        out.clear();
+        out.resize(layers, 0);
+        let row_work = |row: usize| -> u32 {
+            if self.donors_known(row, t) {
+                let words = &self.donors[row * self.words..(row + 1) * self.words];
+                words.iter().map(|w| w.load(Ordering::Relaxed).count_ones()).sum()
+            } else {
+                (nx / 4) as u32
+            }
+        };
+        for (o, flags) in self.quiet.iter().enumerate() {
+            let per = self.per_pair[o];
+            let mut line = 0;
+            while let Some(j) = flags.next_clear(line, flags.len) {
+                line = j + 1;
+                let (jz, jy) = (j / per, j % per);
+                // Line (jz, jy) of parity o: layers [2jz − o, 2jz − o + 2) and
+                // (3D) rows y in [2jy − o, 2jy − o + 2), clipped.
+                let zs = (2 * jz).saturating_sub(o)..(2 * jz + 2 - o).min(layers);
+                let ys = if ny == 1 { 0..1 } else { (2 * jy).saturating_sub(o)..(2 * jy + 2 - o).min(ny) };
+                for z in zs {
+                    let work: u32 = ys.clone().map(|y| row_work(z * ny + y)).sum();
+                    out[z] += LINE_WORK + work;
+                }
+            }
+        }
+    }
+
     /// Lines of both parities.
     pub fn lines(&self) -> usize {
         self.quiet[0].len + self.quiet[1].len
@@ -284,37 +326,44 @@ impl Activity {
 /// take the word's cache line from the neighbour that reads it).
 #[derive(Debug)]
 struct LineFlags {
-    words: Box<[AtomicU64]>,
+    words: Box<[FlagWord]>,
     len: usize,
 }
 
+/// A word of flags on a cache line of its own: the lines of one word are
+/// neighbours, so mostly one worker's, and a word changed by one worker
+/// does not take its neighbours' words from the other.
+#[derive(Debug, Default)]
+#[repr(align(64))]
+struct FlagWord(AtomicU64);
+
 impl LineFlags {
     fn new(len: usize) -> LineFlags {
-        LineFlags { words: (0..len.div_ceil(64)).map(|_| AtomicU64::new(0)).collect(), len }
+        LineFlags { words: (0..len.div_ceil(64)).map(|_| FlagWord::default()).collect(), len }
     }
 
     #[inline(always)]
     fn get(&self, i: usize) -> bool {
         debug_assert!(i < self.len);
-        self.words[i / 64].load(Ordering::Relaxed) >> (i % 64) & 1 == 1
+        self.words[i / 64].0.load(Ordering::Relaxed) >> (i % 64) & 1 == 1
     }
 
     #[inline(always)]
     fn set(&self, i: usize) {
         debug_assert!(i < self.len);
-        self.words[i / 64].fetch_or(1 << (i % 64), Ordering::Relaxed);
+        self.words[i / 64].0.fetch_or(1 << (i % 64), Ordering::Relaxed);
     }
 
     #[inline(always)]
     fn clear(&self, i: usize) {
         if self.get(i) {
-            self.words[i / 64].fetch_and(!(1 << (i % 64)), Ordering::Relaxed);
+            self.words[i / 64].0.fetch_and(!(1 << (i % 64)), Ordering::Relaxed);
         }
     }
 
     fn clear_all(&self) {
         for w in self.words.iter() {
-            w.store(0, Ordering::Relaxed);
+            w.0.store(0, Ordering::Relaxed);
         }
     }
 
@@ -324,7 +373,7 @@ impl LineFlags {
         debug_assert!(end <= self.len);
         let mut i = from;
         while i < end {
-            let free = !self.words[i / 64].load(Ordering::Relaxed) >> (i % 64);
+            let free = !self.words[i / 64].0.load(Ordering::Relaxed) >> (i % 64);
             if free != 0 {
                 let j = i + free.trailing_zeros() as usize;
                 return (j < end).then_some(j);

@@ -55,8 +55,10 @@ pub struct PoolConfig {
     /// Test hook: a fixed chain of chunks instead of the policy.
     pub schedule: Option<Schedule>,
     /// Split the lattice so that each worker gets a similar share of the
-    /// block lines not known quiet, again at every chunk boundary (only
-    /// where the pool picks the split; the same bits either way).
+    /// work, again at every chunk boundary: the work each worker's layers
+    /// took in the chunks before, or, until a chunk has run on several
+    /// workers, what the activity estimates (`Activity::work_per_layer`).
+    /// Only where the pool picks the split; the same bits either way.
     pub follow_activity: bool,
 }
 
@@ -106,8 +108,6 @@ impl WorkerGauge {
 /// press2d run to stability lasts 1–10 ms), long against a chunk's fixed
 /// cost (waking the workers, 10–40 µs).
 const FOLLOW_CHUNK_NS: u64 = 1_000_000;
-/// An active line costs about this many quiet ones (a flag read each).
-const FOLLOW_ACTIVE_WEIGHT: u64 = 32;
 
 /// Chunk lengths for a split that follows the activity: the steps that
 /// took [`FOLLOW_CHUNK_NS`] in the last chunk.
@@ -283,8 +283,17 @@ pub struct Pool {
     caller_clock: Option<(std::thread::ThreadId, ThreadClock)>,
     /// The activity of runs whose caller keeps none, reused from run to run.
     scratch: Option<Activity>,
-    /// Active lines per layer, for the split that follows them.
+    /// Work per layer as the activity estimates it, for the split that
+    /// follows the work.
     weights: Vec<u32>,
+    /// Work per layer as the last chunks measured it (ns per step, spread
+    /// evenly over each worker's layers; 0: never measured): the activity
+    /// at a chunk's start shows where the work starts, not where it goes
+    /// (a run begins with only the rows an operation wrote active, and a
+    /// short run is one chunk), so splits follow what the workers met.
+    measured: Vec<f64>,
+    /// Per worker of the last chunk: time it waited for tokens.
+    worker_waits: Vec<u64>,
     /// How long the chunks of a split that follows the activity are.
     follow: FollowChunks,
 }
@@ -346,6 +355,8 @@ impl Pool {
             caller_clock: None,
             scratch: None,
             weights: Vec::new(),
+            measured: Vec::new(),
+            worker_waits: Vec::new(),
             follow: FollowChunks::default(),
         })
     }
@@ -482,8 +493,12 @@ impl Pool {
                     } else {
                         steps = steps.min(self.follow.chunk_steps(remaining));
                     }
-                    activity.active_per_layer(&mut self.weights);
-                    Split::weighted(layers, width, |l| FOLLOW_ACTIVE_WEIGHT * self.weights[l] as u64 + 1)
+                    if self.measured.len() == layers {
+                        Split::weighted(layers, width, |l| self.measured[l] as u64 + 1)
+                    } else {
+                        activity.work_per_layer(req.params.threshold, &mut self.weights);
+                        Split::weighted(layers, width, |l| self.weights[l] as u64 + 1)
+                    }
                 }
                 None => balanced(width),
             };
@@ -491,6 +506,9 @@ impl Pool {
             let t0 = Instant::now();
             let (out, mut sample) = self.run_chunk(lattice, chunk, &chunk_split)?;
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
+            if follow && chunk_split.workers() > 1 && out.steps > 0 {
+                self.measure_work(layers, &chunk_split, sample.wall_ns, out.steps);
+            }
             sample.cap = cap;
             self.follow.record(sample.steps, sample.wall_ns);
             if let Some(policy) = &mut self.policy
@@ -510,6 +528,24 @@ impl Pool {
                 return Ok(RunOutcome { steps: at - req.start, ..out });
             }
             quiet_before = out.last_quiet;
+        }
+    }
+
+    /// Folds the chunk just run on `split` into [`Pool::measured`]: each
+    /// worker's time not spent waiting for tokens, per step, spread over
+    /// its layers, averaged with what was known.
+    fn measure_work(&mut self, layers: usize, split: &Split, wall_ns: u64, steps: u64) {
+        if self.measured.len() != layers {
+            self.measured = vec![0.0; layers];
+        }
+        let bounds = split.bounds();
+        for (w, waited) in self.worker_waits.iter().enumerate().take(split.workers()) {
+            let work = wall_ns.saturating_sub(*waited) as f64 / steps as f64;
+            let region = bounds[w]..bounds[w + 1];
+            let per_layer = work / region.len() as f64;
+            for m in &mut self.measured[region] {
+                *m = if *m == 0.0 { per_layer } else { (*m + per_layer) / 2.0 };
+            }
         }
     }
 
@@ -548,8 +584,16 @@ impl Pool {
             measure: self.policy.is_some(),
         };
         let mut sample = Sample { workers: p, ..Sample::default() };
-        let failure =
-            if p == 1 { self.run_inline(&spec, &mut sample) } else { self.run_on_workers(&spec, &mut sample) };
+        let failure = if p == 1 {
+            self.run_inline(&spec, &mut sample)
+        } else {
+            let mut waits = std::mem::take(&mut self.worker_waits);
+            waits.clear();
+            waits.resize(p, 0);
+            let failure = self.run_on_workers(&spec, &mut sample, &mut waits);
+            self.worker_waits = waits;
+            failure
+        };
         if let Some(e) = failure {
             self.failed = Some(e.to_string());
             return Err(e);
@@ -590,7 +634,7 @@ impl Pool {
     }
 
     /// A run lent to `spec.split.workers()` worker threads.
-    fn run_on_workers(&self, spec: &RunSpec, sample: &mut Sample) -> Option<EngineError> {
+    fn run_on_workers(&self, spec: &RunSpec, sample: &mut Sample, waits: &mut [u64]) -> Option<EngineError> {
         let p = spec.split.workers();
         let workers = &self.workers;
         let reports = &self.reports;
@@ -603,7 +647,10 @@ impl Pool {
                 let mut failure: Option<EngineError> = None;
                 for _ in 0..delivered {
                     let report = reports.recv();
-                    if let Ok(Report { stats, .. }) = &report {
+                    if let Ok(Report { worker, stats, .. }) = &report {
+                        if let Some(w) = waits.get_mut(*worker) {
+                            *w = stats.spin_ns + stats.parked_ns;
+                        }
                         sample.on_cpu_ns += stats.on_cpu_ns;
                         sample.queued_ns += stats.queued_ns;
                         sample.spin_ns += stats.spin_ns;

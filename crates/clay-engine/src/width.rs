@@ -26,6 +26,13 @@
 //! a core and no waiting — for `q = 2`, less than one worker would do. Two
 //! workers on free cores are far above that line (or, on a run whose work
 //! sits in one layer, at it: then one worker loses nothing).
+//! Only while `share < GROW_SHARE`, that is while the workers wait for a
+//! core: on free cores the chunks are too short for the scheduler's
+//! account (it advances at ticks and switches, so a chunk that neither
+//! parks nor is preempted can read as 0 on a CPU; seen as a first window
+//! of `busy_cores = 0.0` at `share = 1.0` that shrank a cube run whose two
+//! workers were 1.25x faster than one), and the split that follows the
+//! measured work keeps two workers from losing to one there.
 //!
 //! **Grow back** only by trying: when fewer workers than configured run,
 //! their share (a moving average over at least [`STEADY_WINDOWS`] windows at
@@ -254,7 +261,7 @@ impl WidthPolicy {
                 backoff: Duration::from_nanos(self.backoff_ns),
             });
         }
-        if q > 1 && window.busy_cores < window.share * q as f64 / 2.0 {
+        if q > 1 && window.share < GROW_SHARE && window.busy_cores < window.share * q as f64 / 2.0 {
             let to = (q / 2).max(1);
             if self.kept_ns.take().is_some_and(|k| now_ns < k + PROBATION_NS) {
                 self.backoff_ns = (self.backoff_ns * 2).min(BACKOFF_MAX_NS);

@@ -18,25 +18,35 @@ fn arb_settling() -> impl Strategy<Value = (Lattice, u32)> {
         (1usize..=40, 1usize..=40).prop_map(|(x, y)| vec![x, y]),
         (1usize..=9, 1usize..=9, 1usize..=12).prop_map(|(x, y, z)| vec![x, y, z]),
     ];
-    arb_lattice(sides.boxed(), Just(Mix { cold: 12, hot: 1, heat: 4, walls: 0.08 }).boxed())
+    arb_lattice(sides.boxed(), (0u32..=120).boxed(), Just(Mix { cold: 12, hot: 1, heat: 4, walls: 0.08 }).boxed())
 }
 
 /// Rows longer than a donor map's 64-bit word, odd and even: lines that
 /// cross map words. Hot cells rare and very hot (a few spreading spots:
 /// the mapped walk, lane groups among them), or common (the whole-line
-/// walk, and lines switching between the two as they settle).
+/// walk, and lines switching between the two as they settle). Thresholds
+/// small, or from 2^20 on (where the walk leaves the lanes), with rare hot
+/// cells there so that the total stays below 2^32.
 fn arb_wide() -> impl Strategy<Value = (Lattice, u32)> {
-    let sides = prop_oneof![
-        (60usize..=200, 1usize..=10).prop_map(|(x, y)| vec![x, y]),
-        (60usize..=140, 1usize..=4, 1usize..=4).prop_map(|(x, y, z)| vec![x, y, z]),
-    ];
+    let sides = || {
+        prop_oneof![
+            (60usize..=200, 1usize..=10).prop_map(|(x, y)| vec![x, y]),
+            (60usize..=140, 1usize..=4, 1usize..=4).prop_map(|(x, y, z)| vec![x, y, z]),
+        ]
+        .boxed()
+    };
+    let sparse = |walls| Mix { cold: 400, hot: 1, heat: 60, walls };
     let mix = prop_oneof![
-        (Just(Mix { cold: 400, hot: 1, heat: 60, walls: 0.0 })),
-        (Just(Mix { cold: 400, hot: 1, heat: 60, walls: 0.01 })),
-        (Just(Mix { cold: 12, hot: 3, heat: 4, walls: 0.0 })),
-        (Just(Mix { cold: 12, hot: 12, heat: 4, walls: 0.08 })),
+        Just(sparse(0.0)),
+        Just(sparse(0.01)),
+        Just(Mix { cold: 12, hot: 3, heat: 4, walls: 0.0 }),
+        Just(Mix { cold: 12, hot: 12, heat: 4, walls: 0.08 }),
     ];
-    arb_lattice(sides.boxed(), mix.boxed())
+    let large = prop_oneof![Just(sparse(0.0)), Just(sparse(0.01))];
+    prop_oneof![
+        4 => arb_lattice(sides(), (0u32..=120).boxed(), mix.boxed()),
+        1 => arb_lattice(sides(), ((1u32 << 20)..(1 << 20) + 200).boxed(), large.boxed()),
+    ]
 }
 
 /// What a random lattice is made of: cells at or below `t` (weight
@@ -50,26 +60,37 @@ struct Mix {
     walls: f64,
 }
 
-fn arb_lattice(sides: BoxedStrategy<Vec<usize>>, mix: BoxedStrategy<Mix>) -> impl Strategy<Value = (Lattice, u32)> {
-    (sides, 0u32..=120, mix).prop_flat_map(|(sides, t, mix)| {
-        let n: usize = sides.iter().product();
-        let cell = prop_oneof![
-            mix.cold => 0..=t,
-            mix.hot => t..=mix.heat * t + 8,
-            1 => Just(0u32),
-        ];
-        let walls = mix.walls;
-        (Just(sides), Just(t), prop::collection::vec(cell, n), prop::collection::vec(prop::bool::weighted(walls), n))
-            .prop_map(|(sides, t, mut mass, walls)| {
-                for (m, &w) in mass.iter_mut().zip(&walls) {
-                    if w {
-                        *m = 0;
+fn arb_lattice(
+    sides: BoxedStrategy<Vec<usize>>,
+    threshold: BoxedStrategy<u32>,
+    mix: BoxedStrategy<Mix>,
+) -> BoxedStrategy<(Lattice, u32)> {
+    (sides, threshold, mix)
+        .prop_flat_map(|(sides, t, mix)| {
+            let n: usize = sides.iter().product();
+            let cell = prop_oneof![
+                mix.cold => 0..=t,
+                mix.hot => t..=mix.heat * t + 8,
+                1 => Just(0u32),
+            ];
+            let walls = mix.walls;
+            (
+                Just(sides),
+                Just(t),
+                prop::collection::vec(cell, n),
+                prop::collection::vec(prop::bool::weighted(walls), n),
+            )
+                .prop_map(|(sides, t, mut mass, walls)| {
+                    for (m, &w) in mass.iter_mut().zip(&walls) {
+                        if w {
+                            *m = 0;
+                        }
                     }
-                }
-                let walls = walls.into_iter().map(u8::from).collect();
-                (Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, Some(walls)).unwrap(), t)
-            })
-    })
+                    let walls = walls.into_iter().map(u8::from).collect();
+                    (Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, Some(walls)).unwrap(), t)
+                })
+        })
+        .boxed()
 }
 
 /// A write from outside the automaton between steps: at cell `cell % len`,
