@@ -109,6 +109,23 @@ impl WorkerGauge {
 /// cost (waking the workers, 10–40 µs).
 const FOLLOW_CHUNK_NS: u64 = 1_000_000;
 
+/// Wall time per step below which a split run is not worth its handoffs:
+/// each step of a split run passes a token across cores and touches rows
+/// the neighbour wrote, which cost about as much as such a step's work.
+/// Measured on the 2-core host (free cores, p = 2 against p = 1): press2d
+/// bingham at 0.86 µs a step on two workers took 2.2x one worker's time,
+/// arata at 2 µs about the same; cube-big-plate bingham at 9 µs was 1.25x
+/// faster on two. A pool back on one worker splits again once a chunk
+/// takes twice this a step.
+const MIN_SPLIT_STEP_NS: u64 = 3_000;
+
+/// Whether the next chunk stays on one worker for its short steps, after a
+/// chunk on `workers` workers that took `per_step_ns` a step (hysteresis:
+/// split below [`MIN_SPLIT_STEP_NS`], back from one worker above twice it).
+fn short_steps_after(short: bool, workers: usize, per_step_ns: u64) -> bool {
+    if workers > 1 { per_step_ns < MIN_SPLIT_STEP_NS } else { short && per_step_ns < 2 * MIN_SPLIT_STEP_NS }
+}
+
 /// Chunk lengths for a split that follows the activity: the steps that
 /// took [`FOLLOW_CHUNK_NS`] in the last chunk.
 #[derive(Clone, Copy, Debug, Default)]
@@ -294,6 +311,10 @@ pub struct Pool {
     measured: Vec<f64>,
     /// Per worker of the last chunk: time it waited for tokens.
     worker_waits: Vec<u64>,
+    /// The last chunk on several workers took less than
+    /// [`MIN_SPLIT_STEP_NS`] a step (and those on one worker since, less
+    /// than twice that): the policy's chunks run on one worker.
+    short_steps: bool,
     /// How long the chunks of a split that follows the activity are.
     follow: FollowChunks,
 }
@@ -357,6 +378,7 @@ impl Pool {
             weights: Vec::new(),
             measured: Vec::new(),
             worker_waits: Vec::new(),
+            short_steps: false,
             follow: FollowChunks::default(),
         })
     }
@@ -370,7 +392,11 @@ impl Pool {
     /// policy has shrunk the pool (a lattice with few layers may allow
     /// fewer still).
     pub fn effective_workers(&self) -> usize {
-        self.policy.as_ref().map_or(self.config.threads, WidthPolicy::width)
+        match &self.policy {
+            Some(_) if self.short_steps => 1,
+            Some(policy) => policy.width(),
+            None => self.config.threads,
+        }
     }
 
     /// Whether the pool adapts its width (see [`PoolConfig::adapt`]).
@@ -478,6 +504,12 @@ impl Pool {
                     let w = s.widths.get(self.chunks as usize % s.widths.len().max(1)).copied().unwrap_or(cap);
                     (w, s.chunk_steps.clamp(1, remaining))
                 }
+                (None, Some(policy)) if self.short_steps => {
+                    // Short chunks, so that the pool splits again soon
+                    // once the steps grow (chunks on one worker cost no
+                    // wake-ups).
+                    (1, policy.chunk_steps(remaining).min(self.follow.chunk_steps(remaining)))
+                }
                 (None, Some(policy)) => (policy.width(), policy.chunk_steps(remaining)),
                 (None, None) => (cap, remaining),
             };
@@ -509,9 +541,23 @@ impl Pool {
             if follow && chunk_split.workers() > 1 && out.steps > 0 {
                 self.measure_work(layers, &chunk_split, sample.wall_ns, out.steps);
             }
+            // A chunk kept on one worker for its short steps says nothing
+            // of how the policy's width fares: the policy does not see it.
+            let seen_by_policy = self.config.schedule.is_some()
+                || self.policy.as_ref().is_some_and(|p| chunk_split.workers() == p.width().clamp(1, cap));
+            if self.policy.is_some() && self.config.schedule.is_none() && out.steps > 0 {
+                let per_step = sample.wall_ns / out.steps;
+                let short = short_steps_after(self.short_steps, chunk_split.workers(), per_step);
+                if short != self.short_steps {
+                    self.short_steps = short;
+                    tracing::debug!(short, per_step_ns = per_step, "pool: steps too short to split");
+                    self.config.gauge.set(self.effective_workers());
+                }
+            }
             sample.cap = cap;
             self.follow.record(sample.steps, sample.wall_ns);
             if let Some(policy) = &mut self.policy
+                && seen_by_policy
                 && let Some(change) = policy.record(sample, self.origin.elapsed().as_nanos() as u64)
             {
                 log_change(&change);
@@ -936,5 +982,25 @@ fn jitter(rng: &mut u64) {
         0 => std::thread::sleep(Duration::from_micros(*rng >> 60)),
         1..=3 => std::thread::yield_now(),
         _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn short_steps_go_to_one_worker_and_come_back_once_twice_as_long() {
+        let m = MIN_SPLIT_STEP_NS;
+        // On two workers: short below the line, not at or above it.
+        assert!(short_steps_after(false, 2, m - 1));
+        assert!(!short_steps_after(false, 2, m));
+        assert!(!short_steps_after(true, 2, m));
+        // On one worker because of short steps: stays until twice the line.
+        assert!(short_steps_after(true, 1, 2 * m - 1));
+        assert!(!short_steps_after(true, 1, 2 * m));
+        // On one worker for another reason (the busy-cores policy, a lattice
+        // too small to split): never marked short.
+        assert!(!short_steps_after(false, 1, 10));
     }
 }
