@@ -7,7 +7,7 @@
 //! are mixed at random, so the per-cell `if donor` of the plain code
 //! mispredicts several times a block. Here every per-cell decision is a
 //! select (`saturating_sub`, `min`, a 0/1 mask), the quotient by the acceptor
-//! count is done in floating point (exact, see [`div_small`]), the
+//! count is a multiply by a reciprocal (exact, see [`div_small`]), the
 //! pro-rata quotient in floating point with an exact integer correction, and
 //! the sorted rule's greedy fill by comparisons instead of a sort.
 
@@ -32,14 +32,26 @@ pub(crate) static NTH: [[u8; 8]; 256] = {
     table
 };
 
-/// `⌊x / n⌋` for `x < 2^32`, `1 ≤ n ≤ 8`. IEEE division is correctly
-/// rounded: when `x/n` is an integer it is exact, and otherwise its
-/// fractional part is at least `1/n ≥ 1/8`, far more than the rounding error
-/// (below `2^-20` for quotients under `2^32`), so the floor never changes.
+/// `⌈2^64 / n⌉` for `n = 2..=8` (entries 0 and 1 unused).
+const RECIPROCAL64: [u64; 9] = {
+    let mut r = [0u64; 9];
+    let mut n = 2;
+    while n <= 8 {
+        r[n] = (u64::MAX / n as u64) + 1;
+        n += 1;
+    }
+    r
+};
+
+/// `⌊x / n⌋` for `x < 2^32`, `1 ≤ n ≤ 8`, by a multiply instead of a
+/// division: `x·⌈2^64/n⌉ / 2^64` exceeds `x/n` by less than
+/// `x / 2^64 < 2^-32`, while a non-integer `x/n` sits at least `1/n ≥ 1/8`
+/// below the next integer, so the floor is exact.
 #[inline(always)]
 fn div_small(x: u64, n: u32) -> u64 {
     debug_assert!(x < 1 << 32 && (1..=8).contains(&n));
-    (x as i64 as f64 / n as f64) as i64 as u64
+    let q = ((x as u128 * RECIPROCAL64[n as usize] as u128) >> 64) as u64;
+    if n == 1 { x } else { q }
 }
 
 /// `⌊a·b / den⌋` for `a, b < 2^32`, `den ≥ 1`, where the quotient is below
@@ -205,6 +217,14 @@ mod tests {
     fn div_small_is_exact_at_the_edges() {
         for n in 1..=8u32 {
             for x in [0u64, 1, 7, 8, 9, 255, (1 << 32) - 1, (1 << 32) - 8, 4_294_967_288, 3_000_000_001] {
+                assert_eq!(div_small(x, n), x / n as u64, "{x}/{n}");
+            }
+        }
+        let mut z = 3u64;
+        for _ in 0..200_000 {
+            z = crate::rule::splitmix64(z);
+            let x = z >> 32;
+            for n in 1..=8u32 {
                 assert_eq!(div_small(x, n), x / n as u64, "{x}/{n}");
             }
         }

@@ -248,8 +248,9 @@ fn walk<const RULE: u8>(
     LayerOutcome { moved: ctx.moved }
 }
 
-/// Steps one block line (layers `zs`, rows `ys` in 3D) through `line`,
-/// unless `activity` knows it quiet; tells `activity` what it found.
+/// Steps one block line (layers `zs`, rows `ys` in 3D) through `line` and
+/// tells `activity` what it found. The walk calls it only for lines the
+/// activity does not know quiet (`Activity::next_active`).
 #[inline(always)]
 fn tracked<const RULE: u8>(
     ctx: &mut Ctx<'_, RULE>,
@@ -263,9 +264,7 @@ fn tracked<const RULE: u8>(
         return;
     };
     let o = ctx.o;
-    if a.is_quiet(o, zs.start, ys.start) {
-        return;
-    }
+    debug_assert!(!a.is_quiet(o, zs.start, ys.start), "a quiet line reached the walk");
     let moved_before = std::mem::replace(&mut ctx.moved, false);
     line(ctx);
     if ctx.moved {
@@ -377,12 +376,18 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             let start = (2 * k).wrapping_sub(o);
             let mut done = false;
             if lanes && 2 * k >= o && start + 2 * LANES <= nx {
-                let cells = window(&word, start, 2 * LANES);
+                // Mostly within the word at hand (already read; its cells
+                // below `start` are no donors or done).
+                let cells = if start / 64 == w && start % 64 + 2 * LANES <= 64 {
+                    (bits >> (start % 64)) as u32 & 0xFFFF
+                } else {
+                    window(&word, start, 2 * LANES)
+                };
                 let donor_blocks = ((cells | cells >> 1) & 0x5555).count_ones() as usize;
                 if donor_blocks >= GROUP_MIN_DONOR_BLOCKS
                     && rows[..NR]
                         .iter()
-                        .all(|&r| self.owner[r + start..r + start + 2 * LANES].iter().all(|&w| w == FREE))
+                        .all(|&r| self.owner[r + start..r + start + 2 * LANES].iter().fold(0, |a, &w| a | w) == FREE)
                 {
                     let moved = if NR == 2 { self.group(rows, start) } else { self.group_3d(rows, start) };
                     if moved {
