@@ -119,6 +119,36 @@ const FOLLOW_CHUNK_NS: u64 = 1_000_000;
 /// takes twice this a step.
 const MIN_SPLIT_STEP_NS: u64 = 3_000;
 
+/// How much faster a new split's slowest worker must be (by the measured
+/// work) than the last split's before the pool moves its boundaries.
+const RESPLIT_GAIN: f64 = 0.10;
+
+/// The split of the next chunk that follows the work, `measured` per
+/// layer: the one whose layers carry equal shares of it, unless the
+/// `last` one's slowest worker would be at most [`RESPLIT_GAIN`] slower
+/// than that split's. Measurements are noisy (a dense step's halves
+/// measure a few percent apart from chunk to chunk), and boundaries that
+/// move with each of them gain nothing and move rows between caches.
+fn resplit(measured: &[f64], last: Option<&Split>, width: usize) -> Split {
+    let layers = measured.len();
+    let wanted = Split::weighted(layers, width, |l| measured[l] as u64 + 1);
+    match last {
+        Some(last)
+            if last.layers() == layers
+                && last.workers() == wanted.workers()
+                && slowest(measured, last) <= slowest(measured, &wanted) * (1.0 + RESPLIT_GAIN) =>
+        {
+            last.clone()
+        }
+        _ => wanted,
+    }
+}
+
+/// The most measured work per step any worker of `split` carries.
+fn slowest(measured: &[f64], split: &Split) -> f64 {
+    split.bounds().windows(2).map(|b| measured[b[0]..b[1]].iter().sum::<f64>()).fold(0.0, f64::max)
+}
+
 /// Whether the next chunk stays on one worker for its short steps, after a
 /// chunk on `workers` workers that took `per_step_ns` a step (hysteresis:
 /// split below [`MIN_SPLIT_STEP_NS`], back from one worker above twice it).
@@ -309,6 +339,8 @@ pub struct Pool {
     /// (a run begins with only the rows an operation wrote active, and a
     /// short run is one chunk), so splits follow what the workers met.
     measured: Vec<f64>,
+    /// The split the last chunk that followed the work ran on.
+    followed: Option<Split>,
     /// Per worker of the last chunk: time it waited for tokens.
     worker_waits: Vec<u64>,
     /// The last chunk on several workers took less than
@@ -377,6 +409,7 @@ impl Pool {
             scratch: None,
             weights: Vec::new(),
             measured: Vec::new(),
+            followed: None,
             worker_waits: Vec::new(),
             short_steps: false,
             follow: FollowChunks::default(),
@@ -526,7 +559,7 @@ impl Pool {
                         steps = steps.min(self.follow.chunk_steps(remaining));
                     }
                     if self.measured.len() == layers {
-                        Split::weighted(layers, width, |l| self.measured[l] as u64 + 1)
+                        resplit(&self.measured, self.followed.as_ref(), width)
                     } else {
                         activity.work_per_layer(req.params.threshold, &mut self.weights);
                         Split::weighted(layers, width, |l| self.weights[l] as u64 + 1)
@@ -540,6 +573,7 @@ impl Pool {
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
             if follow && chunk_split.workers() > 1 && out.steps > 0 {
                 self.measure_work(layers, &chunk_split, sample.wall_ns, out.steps);
+                self.followed = Some(chunk_split.clone());
             }
             // A chunk kept on one worker for its short steps says nothing
             // of how the policy's width fares: the policy does not see it.
@@ -1002,5 +1036,27 @@ mod tests {
         // On one worker for another reason (the busy-cores policy, a lattice
         // too small to split): never marked short.
         assert!(!short_steps_after(false, 1, 10));
+    }
+
+    #[test]
+    fn splits_move_only_for_a_real_gain() {
+        // 64 layers, even work: the balanced cut is where equal shares are.
+        let even = vec![100.0; 64];
+        let balanced = Split::balanced(64, 2);
+        assert_eq!(resplit(&even, None, 2), balanced);
+        // Worker 0's half measured 20 % heavier: equal shares would cut at
+        // 30, for a slowest worker 6 % faster; not worth a move.
+        let mut noisy = even.clone();
+        noisy[..32].iter_mut().for_each(|m| *m = 120.0);
+        assert_eq!(resplit(&noisy, Some(&balanced), 2), balanced);
+        // Without a last split to keep, the cut goes where shares are equal.
+        assert_eq!(resplit(&noisy, None, 2).bounds(), &[0, 30, 64]);
+        // Three times heavier: the cut moves towards the heavy half.
+        let mut heavy = even.clone();
+        heavy[..32].iter_mut().for_each(|m| *m = 300.0);
+        let moved = resplit(&heavy, Some(&balanced), 2);
+        assert!(moved.bounds()[1] < 32, "{moved:?}");
+        // A last split of another width is no guide.
+        assert_eq!(resplit(&noisy, Some(&Split::balanced(64, 4)), 2), resplit(&noisy, None, 2));
     }
 }
