@@ -149,11 +149,60 @@ fn slowest(measured: &[f64], split: &Split) -> f64 {
     split.bounds().windows(2).map(|b| measured[b[0]..b[1]].iter().sum::<f64>()).fold(0.0, f64::max)
 }
 
-/// Whether the next chunk stays on one worker for its short steps, after a
-/// chunk on `workers` workers that took `per_step_ns` a step (hysteresis:
-/// split below [`MIN_SPLIT_STEP_NS`], back from one worker above twice it).
-fn short_steps_after(short: bool, workers: usize, per_step_ns: u64) -> bool {
-    if workers > 1 { per_step_ns < MIN_SPLIT_STEP_NS } else { short && per_step_ns < 2 * MIN_SPLIT_STEP_NS }
+/// Whether the policy's chunks run on one worker because split steps do
+/// not pay, and how long one worker's steps must grow before the pool
+/// splits again.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ShortSteps {
+    short: bool,
+    /// The pool split again after short steps, and no chunk has said yet
+    /// whether that paid.
+    returned: bool,
+    /// One worker's steps at least this long (ns) split again: twice
+    /// [`MIN_SPLIT_STEP_NS`] (hysteresis), doubled after each return to a
+    /// split that did not pay, up to [`SPLIT_AGAIN_MAX_NS`]; back to twice
+    /// the line after a split that paid.
+    split_again_ns: u64,
+}
+
+/// The most one worker's steps must take before the pool splits again.
+const SPLIT_AGAIN_MAX_NS: u64 = 64 * MIN_SPLIT_STEP_NS;
+
+impl ShortSteps {
+    const NEW: ShortSteps = ShortSteps { short: false, returned: false, split_again_ns: 2 * MIN_SPLIT_STEP_NS };
+
+    /// The state after a chunk on `workers` workers that took `per_step_ns`
+    /// a step and in which the workers were not waiting for tokens `busy`
+    /// walls' worth of time. A split goes to one worker below
+    /// [`MIN_SPLIT_STEP_NS`] a step, and also whenever its workers together
+    /// did less than one wall of work, however long its steps took: its
+    /// handoffs cost more than the second worker gave, and its steps,
+    /// inflated by them, would keep it split. (press2d arata at p = 2, in
+    /// one run of two, went back to two workers at a move's first heavy
+    /// steps, 6–9 µs each on one worker, then ran split chunks at 35–110 µs
+    /// a step, busy 0.1–0.4, until the busy-cores policy shrank it: 0.07 s
+    /// against 0.04; its split chunks that paid ran at busy 1.45–1.7,
+    /// cube-big-plate's at 1.1–1.7.) Such a return costs a chunk, so each
+    /// one that did not pay doubles the length that splits again.
+    fn after(self, workers: usize, per_step_ns: u64, busy: f64) -> ShortSteps {
+        if workers > 1 {
+            let pays = per_step_ns >= MIN_SPLIT_STEP_NS && busy >= 1.0;
+            let split_again_ns = if pays {
+                Self::NEW.split_again_ns
+            } else if self.returned {
+                (self.split_again_ns * 2).min(SPLIT_AGAIN_MAX_NS)
+            } else {
+                self.split_again_ns
+            };
+            ShortSteps { short: !pays, returned: false, split_again_ns }
+        } else if self.short && per_step_ns >= self.split_again_ns {
+            ShortSteps { short: false, returned: true, ..self }
+        } else {
+            // On one worker for its short steps, or for another reason
+            // (the busy-cores policy, a lattice too small to split).
+            self
+        }
+    }
 }
 
 /// Chunk lengths for a split that follows the activity: the steps that
@@ -179,6 +228,9 @@ impl FollowChunks {
 /// least.
 const SPIN_MAX: u32 = 4096;
 const SPIN_MIN: u32 = 64;
+/// Polls before a waiting worker starts yielding its CPU between polls
+/// (a handoff between workers on CPUs of their own comes within them).
+const SPIN_ALONE: u32 = 256;
 /// A park longer than this means the token's sender was not running: the
 /// next wait polls half as long.
 const LONG_PARK: Duration = Duration::from_micros(200);
@@ -343,10 +395,11 @@ pub struct Pool {
     followed: Option<Split>,
     /// Per worker of the last chunk: time it waited for tokens.
     worker_waits: Vec<u64>,
-    /// The last chunk on several workers took less than
-    /// [`MIN_SPLIT_STEP_NS`] a step (and those on one worker since, less
-    /// than twice that): the policy's chunks run on one worker.
-    short_steps: bool,
+    /// Whether split steps did not pay (the last chunk on several workers
+    /// took less than [`MIN_SPLIT_STEP_NS`] a step or kept its workers
+    /// waiting, and those on one worker since were short): then the
+    /// policy's chunks run on one worker.
+    short_steps: ShortSteps,
     /// How long the chunks of a split that follows the activity are.
     follow: FollowChunks,
 }
@@ -411,7 +464,7 @@ impl Pool {
             measured: Vec::new(),
             followed: None,
             worker_waits: Vec::new(),
-            short_steps: false,
+            short_steps: ShortSteps::NEW,
             follow: FollowChunks::default(),
         })
     }
@@ -426,7 +479,7 @@ impl Pool {
     /// fewer still).
     pub fn effective_workers(&self) -> usize {
         match &self.policy {
-            Some(_) if self.short_steps => 1,
+            Some(_) if self.short_steps.short => 1,
             Some(policy) => policy.width(),
             None => self.config.threads,
         }
@@ -537,7 +590,7 @@ impl Pool {
                     let w = s.widths.get(self.chunks as usize % s.widths.len().max(1)).copied().unwrap_or(cap);
                     (w, s.chunk_steps.clamp(1, remaining))
                 }
-                (None, Some(policy)) if self.short_steps => {
+                (None, Some(policy)) if self.short_steps.short => {
                     // Short chunks, so that the pool splits again soon
                     // once the steps grow (chunks on one worker cost no
                     // wake-ups).
@@ -581,10 +634,24 @@ impl Pool {
                 || self.policy.as_ref().is_some_and(|p| chunk_split.workers() == p.width().clamp(1, cap));
             if self.policy.is_some() && self.config.schedule.is_none() && out.steps > 0 {
                 let per_step = sample.wall_ns / out.steps;
-                let short = short_steps_after(self.short_steps, chunk_split.workers(), per_step);
-                if short != self.short_steps {
-                    self.short_steps = short;
-                    tracing::debug!(short, per_step_ns = per_step, "pool: steps too short to split");
+                let workers = chunk_split.workers();
+                let waited: u64 = self.worker_waits.iter().take(workers).sum();
+                let busy = if workers > 1 && sample.wall_ns > 0 {
+                    (workers as f64 * sample.wall_ns as f64 - waited as f64) / sample.wall_ns as f64
+                } else {
+                    1.0
+                };
+                let next = self.short_steps.after(workers, per_step, busy);
+                let changed = next.short != self.short_steps.short;
+                self.short_steps = next;
+                if changed {
+                    tracing::debug!(
+                        short = next.short,
+                        per_step_ns = per_step,
+                        busy,
+                        split_again_ns = next.split_again_ns,
+                        "pool: split steps do not pay"
+                    );
                     self.config.gauge.set(self.effective_workers());
                 }
             }
@@ -895,9 +962,18 @@ fn take_token(
             waits.spin_rounds = (waits.spin_rounds * 2).min(SPIN_MAX);
             return Ok(true);
         }
-        if i % 64 == 63 && s >= ledger.stop_at() {
-            waits.spin_ns += t0.elapsed().as_nanos() as u64;
-            return Ok(false);
+        if i % 64 == 63 {
+            if s >= ledger.stop_at() {
+                waits.spin_ns += t0.elapsed().as_nanos() as u64;
+                return Ok(false);
+            }
+            // The sender may be queued behind this thread on its CPU (the
+            // scheduler put both workers there: seen after a run on one
+            // worker, every step then waited out a whole poll, 110 µs a
+            // step against 2.5): past a handoff's usual time, let it run.
+            if i >= SPIN_ALONE {
+                std::thread::yield_now();
+            }
         }
         std::hint::spin_loop();
     }
@@ -1026,16 +1102,44 @@ mod tests {
     #[test]
     fn short_steps_go_to_one_worker_and_come_back_once_twice_as_long() {
         let m = MIN_SPLIT_STEP_NS;
+        let new = ShortSteps::NEW;
         // On two workers: short below the line, not at or above it.
-        assert!(short_steps_after(false, 2, m - 1));
-        assert!(!short_steps_after(false, 2, m));
-        assert!(!short_steps_after(true, 2, m));
-        // On one worker because of short steps: stays until twice the line.
-        assert!(short_steps_after(true, 1, 2 * m - 1));
-        assert!(!short_steps_after(true, 1, 2 * m));
-        // On one worker for another reason (the busy-cores policy, a lattice
-        // too small to split): never marked short.
-        assert!(!short_steps_after(false, 1, 10));
+        assert!(new.after(2, m - 1, 1.5).short);
+        assert!(!new.after(2, m, 1.5).short);
+        // Workers that did less than one wall of work between them: to one
+        // worker, however long the steps took.
+        assert!(new.after(2, 100 * m, 0.99).short);
+        assert!(!new.after(2, 100 * m, 1.0).short);
+        // On one worker because of short steps: stays until twice the line,
+        // then splits again.
+        let short = new.after(2, m - 1, 1.5);
+        assert!(short.after(1, 2 * m - 1, 1.0).short);
+        let back = short.after(1, 2 * m, 1.0);
+        assert!(!back.short && back.returned);
+        // On one worker for another reason: never marked short.
+        assert_eq!(new.after(1, 10, 1.0), new);
+    }
+
+    #[test]
+    fn returns_to_a_split_that_does_not_pay_back_off() {
+        let m = MIN_SPLIT_STEP_NS;
+        let mut state = ShortSteps::NEW.after(2, m - 1, 1.5);
+        let mut lengths = Vec::new();
+        for _ in 0..8 {
+            // One worker's steps reach the length that splits again; the
+            // split keeps its workers waiting.
+            state = state.after(1, state.split_again_ns, 1.0);
+            assert!(!state.short);
+            state = state.after(2, 50 * m, 0.3);
+            assert!(state.short);
+            lengths.push(state.split_again_ns / m);
+        }
+        assert_eq!(lengths, [4, 8, 16, 32, 64, 64, 64, 64]);
+        // Steps shorter than that stay on one worker.
+        assert!(state.after(1, 63 * m, 1.0).short);
+        // A split that pays starts over.
+        let paid = state.after(1, 64 * m, 1.0).after(2, 10 * m, 1.4);
+        assert_eq!(paid, ShortSteps::NEW);
     }
 
     #[test]
