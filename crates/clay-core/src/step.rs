@@ -22,10 +22,15 @@ const SEGMENT_BLOCKS: usize = 16;
 /// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
-/// A line read whole gets donor maps when at most half its segments, and
-/// at most `HOT_MAX`, held a donor (the maps are made from those segments
-/// alone); a mapped line loses them when lane groups took more than half
-/// its cells. Past that, reading it whole costs less than keeping maps.
+/// A line read whole gets donor maps when at most `HOT_MAX` of its
+/// segments held a donor (the maps are made from those segments alone); a
+/// mapped line loses them when lane groups took more than half its cells.
+/// Past that, reading it whole costs less than keeping maps. A line of at
+/// most 8 segments (rows up to 256 cells) always qualifies: cube-big-plate
+/// (96³) gains by it, a dense 256³ lattice loses about 8 % (maps made and
+/// dropped at every visit). A donor-density bound tried against it (at
+/// most one donor in 16 cells) made cube-big-plate 12–25 % slower and did
+/// not win dense 256³ back; one in 4 could not be told apart from noise.
 const HOT_MAX: usize = 8;
 
 /// The cell ranges of a line's segments that held a donor, the first
