@@ -28,9 +28,10 @@ const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 /// Past that, reading it whole costs less than keeping maps. A line of at
 /// most 8 segments (rows up to 256 cells) always qualifies: cube-big-plate
 /// (96³) gains by it, a dense 256³ lattice loses about 8 % (maps made and
-/// dropped at every visit). A donor-density bound tried against it (at
-/// most one donor in 16 cells) made cube-big-plate 12–25 % slower and did
-/// not win dense 256³ back; one in 4 could not be told apart from noise.
+/// dropped, it seems). Tried against it: at most half the segments hot
+/// won dense 256³ back and made cube-big-plate 12–25 % slower; a
+/// donor-density bound (one donor in 16 cells) and a rest of 8 visits
+/// without maps for rows whose maps were dropped did not win it back.
 const HOT_MAX: usize = 8;
 
 /// The cell ranges of a line's segments that held a donor, the first
