@@ -27,11 +27,11 @@ const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 /// mapped line loses them when lane groups took more than half its cells.
 /// Past that, reading it whole costs less than keeping maps. A line of at
 /// most 8 segments (rows up to 256 cells) always qualifies: cube-big-plate
-/// (96³) gains by it, a dense 256³ lattice loses about 8 % (maps made and
-/// dropped, it seems). Tried against it: at most half the segments hot
-/// won dense 256³ back and made cube-big-plate 12–25 % slower; a
-/// donor-density bound (one donor in 16 cells) and a rest of 8 visits
-/// without maps for rows whose maps were dropped did not win it back.
+/// (96³) gains by it. (Dense 256³ runs 8–10 % slower than before the maps;
+/// bounds that keep dense lines from making maps — at most half the
+/// segments hot, at most one donor in 4 or 16 cells counted before making
+/// them — did not clearly win it back, so the maps are not known to be the
+/// cause: docs/BENCHMARKS.md, "Issue 10, donor maps".)
 const HOT_MAX: usize = 8;
 
 /// The cell ranges of a line's segments that held a donor, the first
