@@ -26,12 +26,16 @@ const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 /// segments held a donor (the maps are made from those segments alone); a
 /// mapped line loses them when lane groups took more than half its cells.
 /// Past that, reading it whole costs less than keeping maps. A line of at
-/// most 8 segments (rows up to 256 cells) always qualifies: cube-big-plate
-/// (96³) gains by it. (Dense 256³ runs 8–10 % slower than before the maps;
-/// bounds that keep dense lines from making maps — at most half the
-/// segments hot, at most one donor in 4 or 16 cells counted before making
-/// them — did not clearly win it back, so the maps are not known to be the
-/// cause: docs/BENCHMARKS.md, "Issue 10, donor maps".)
+/// most 8 segments (rows up to 256 cells) always qualifies, which costs a
+/// dense 256³ lattice its maps made and dropped: instructions (cachegrind,
+/// `clay bench --workload dense-3d --threads 1 --repeat 1`) 2.40 G before
+/// the maps, 2.84 G now, 0.32 G of it making maps. Bounds tried, by the
+/// same count: at most half the segments hot, 2.39 G, but cube-big-plate
+/// bingham 2.03 G against 1.78 (its lines are 3 segments, sparse within
+/// them); one donor in 4 cells of the line counted before making maps,
+/// 3.01 G (the count costs what the maps did); the same on the first full
+/// segment only, 2.73 G, cube unchanged, press2d arata +1.5 %. None kept:
+/// the dense 256³ loss stands (docs/BENCHMARKS.md, "Issue 10, donor maps").
 const HOT_MAX: usize = 8;
 
 /// The cell ranges of a line's segments that held a donor, the first
