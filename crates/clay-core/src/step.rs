@@ -330,19 +330,18 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
             return;
         }
-        let moved_before = std::mem::replace(&mut self.moved, false);
+        // `tracked` cleared `moved` for this line.
+        debug_assert!(!self.moved);
         let mut hot = HotSegments::default();
         self.dense_line::<NR>(&rows, &mut hot);
-        let known = map_rows.iter().all(|&row| a.donors_known(row, t));
         if hot.count <= HOT_MAX {
-            // Cells outside the hot segments were at most T and did not
-            // change: their bits are 0.
-            if self.moved || !known {
-                for (&r, &row) in rows[..NR].iter().zip(map_rows) {
-                    a.clear_map(row, t);
-                    for &(xa, xb) in &hot.ranges[..hot.count] {
-                        a.remap(row, xa, &self.mass[r + xa..r + xb], t);
-                    }
+            // Not every row had a map (else the sparse walk ran). Cells
+            // outside the hot segments were at most T and did not change:
+            // their bits are 0.
+            for (&r, &row) in rows[..NR].iter().zip(map_rows) {
+                a.clear_map(row, t);
+                for &(xa, xb) in &hot.ranges[..hot.count] {
+                    a.remap(row, xa, &self.mass[r + xa..r + xb], t);
                 }
             }
         } else if self.moved {
@@ -350,7 +349,6 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                 a.drop_map(row);
             }
         }
-        self.moved |= moved_before;
     }
 
     /// The line's blocks that hold a donor, found through the rows' donor
@@ -444,11 +442,6 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         let nx = self.nx;
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
         let nblocks = (nx + self.o).div_ceil(2);
-        if self.o == 1 {
-            1 + (nblocks - 1).div_ceil(SEGMENT_BLOCKS)
-        } else {
-            nblocks.div_ceil(SEGMENT_BLOCKS)
-        };
         // A line with no donor (most of a settling lattice) costs one scan
         // of its rows, in chunks long enough to run at the vector units'
         // speed; a dense line stops at its first chunk with a donor.
