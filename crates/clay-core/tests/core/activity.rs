@@ -141,6 +141,34 @@ fn layer_ranges(dims: &Dims, o: usize, cuts: &[prop::sample::Index]) -> Vec<usiz
     bounds
 }
 
+/// Whole-lattice tracked steps from `start`, `steps` of them with `writes`
+/// between them, against the stateless steps, step by step.
+fn tracked_against_stateless(
+    lattice: Lattice,
+    p: Params,
+    start: u64,
+    steps: usize,
+    writes: &[Write],
+) -> Result<(), TestCaseError> {
+    let activity = Activity::new(&lattice.dims());
+    let mut tracked = lattice.clone();
+    let mut plain = lattice;
+    for k in 0..steps {
+        for w in writes.iter().filter(|w| w.before_step == k) {
+            let (next, i) = apply(&plain, w);
+            plain = next;
+            tracked = apply(&tracked, w).0;
+            activity.touch_span(i, i);
+        }
+        let s = start + k as u64;
+        let a = step_tracked(&mut tracked, &p, s, &activity);
+        let b = step(&mut plain, &p, s);
+        prop_assert_eq!(a, b, "moved differs at step {}", s);
+        prop_assert_eq!(tracked.mass(), plain.mass(), "rule {} step {}", p.rule, s);
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
@@ -152,22 +180,7 @@ proptest! {
         start in 0u64..7, steps in 1usize..40, writes in arb_writes(),
     ) {
         let p = Params::new(clay_core::Rule::from_number(rule).unwrap(), t).with_seed(seed);
-        let activity = Activity::new(&lattice.dims());
-        let mut tracked = lattice.clone();
-        let mut plain = lattice;
-        for k in 0..steps {
-            for w in writes.iter().filter(|w| w.before_step == k) {
-                let (next, i) = apply(&plain, w);
-                plain = next;
-                tracked = apply(&tracked, w).0;
-                activity.touch_span(i, i);
-            }
-            let s = start + k as u64;
-            let a = step_tracked(&mut tracked, &p, s, &activity);
-            let b = step(&mut plain, &p, s);
-            prop_assert_eq!(a, b, "moved differs at step {}", s);
-            prop_assert_eq!(tracked.mass(), plain.mass(), "rule {} step {}", p.rule, s);
-        }
+        tracked_against_stateless(lattice, p, start, steps, &writes)?;
     }
 
     /// The same on rows wider than a map word, settling or dense.
@@ -177,22 +190,7 @@ proptest! {
         start in 0u64..7, steps in 1usize..40, writes in arb_writes(),
     ) {
         let p = Params::new(clay_core::Rule::from_number(rule).unwrap(), t).with_seed(seed);
-        let activity = Activity::new(&lattice.dims());
-        let mut tracked = lattice.clone();
-        let mut plain = lattice;
-        for k in 0..steps {
-            for w in writes.iter().filter(|w| w.before_step == k) {
-                let (next, i) = apply(&plain, w);
-                plain = next;
-                tracked = apply(&tracked, w).0;
-                activity.touch_span(i, i);
-            }
-            let s = start + k as u64;
-            let a = step_tracked(&mut tracked, &p, s, &activity);
-            let b = step(&mut plain, &p, s);
-            prop_assert_eq!(a, b, "moved differs at step {}", s);
-            prop_assert_eq!(tracked.mass(), plain.mass(), "rule {} step {}", p.rule, s);
-        }
+        tracked_against_stateless(lattice, p, start, steps, &writes)?;
     }
 
     /// Tracked steps on random block-aligned layer ranges, a different cut
