@@ -39,7 +39,17 @@
 //! clay (`step`'s sparse line); a map it cannot keep cheaply (a dense
 //! line) is dropped, and so is every map of a row written from outside
 //! (the `touch_*` calls). A dropped map is rebuilt by the next step that
-//! reads the row and finds its line sparse.
+//! reads the row and finds its line sparse, unless the row is waiting.
+//!
+//! A row *waits* some visits of its lines before it may get a map: a map
+//! made and dropped at the next visit costs more than reading the row
+//! whole both times. The visits counted are those that read the row whole
+//! and find its line sparse enough for maps. A row waits `FIRST_WAIT` of
+//! them when the activity knows nothing (a fresh or restored lattice is
+//! dense where it holds clay), and after each map dropped because its
+//! line proved dense it waits twice as long as after the previous one, up
+//! to `MAX_WAIT`. Waiting costs time only: a waiting row is read whole, as
+//! a row without a map always is.
 //!
 //! # Threads
 //!
@@ -49,11 +59,11 @@
 //! parity that touch `X`'s rows, and those are already ordered by whatever
 //! orders the accesses to the rows themselves (the engine's token handoff:
 //! every block sees the state before its step). The same holds for a row's
-//! map. Flags of neighbouring lines share a word, which two workers may
+//! map and its wait. Flags of neighbouring lines share a word, which two workers may
 //! change at once: those changes are atomic read-modify-writes.
 
 use std::ops::Range;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU32, AtomicU64, Ordering};
 
 use crate::lattice::Dims;
 
@@ -77,7 +87,17 @@ pub struct Activity {
     donors: Box<[AtomicU64]>,
     /// Words per row: `⌈nx / 64⌉`.
     words: usize,
+    /// Per row, the map back-off (module docs, "Donor maps"): the visits
+    /// it still waits before it may get a map (low 16 bits) and how many of
+    /// its maps were dropped because their line proved dense (high 16).
+    backoff: Box<[AtomicU32]>,
 }
+
+/// Visits a row waits before its first map, and after its first map
+/// dropped for density; each later such drop doubles it.
+const FIRST_WAIT: u32 = 2;
+/// The longest wait, in visits.
+const MAX_WAIT: u32 = 64;
 
 /// Lines of parity `o` along an axis of `n` cells: the pairs `[2k − o, 2k − o + 2)`
 /// that meet `[0, n)`.
@@ -100,6 +120,7 @@ impl Activity {
             map_threshold: zeros(rows),
             donors: zeros(rows * words),
             words,
+            backoff: (0..rows).map(|_| AtomicU32::new(FIRST_WAIT)).collect(),
         }
     }
 
@@ -176,6 +197,34 @@ impl Activity {
         self.map_threshold[row].store(0, Ordering::Relaxed);
     }
 
+    /// Row `row`'s map is dropped because its line proved dense: the row
+    /// waits twice as long as after its previous such drop before it may
+    /// get another.
+    #[inline]
+    pub(crate) fn drop_map_dense(&self, row: usize) {
+        self.drop_map(row);
+        let backoff = &self.backoff[row];
+        let drops = (backoff.load(Ordering::Relaxed) >> 16).saturating_add(1).min(16);
+        let wait = (FIRST_WAIT << (drops - 1)).min(MAX_WAIT);
+        backoff.store(drops << 16 | wait, Ordering::Relaxed);
+    }
+
+    /// Whether rows `rows`, just read whole and found sparse, may get maps;
+    /// a visit at which they may not counts towards each row's wait.
+    #[inline]
+    pub(crate) fn may_map(&self, rows: &[usize]) -> bool {
+        let mut may = true;
+        for &row in rows {
+            let backoff = &self.backoff[row];
+            let packed = backoff.load(Ordering::Relaxed);
+            if packed & 0xFFFF > 0 {
+                backoff.store(packed - 1, Ordering::Relaxed);
+                may = false;
+            }
+        }
+        may
+    }
+
     /// Cells `x0 .. x0 + cells.len()` of row `row` (at most 64) now hold
     /// `cells`: their bits of the row's donor map follow.
     #[inline]
@@ -229,6 +278,9 @@ impl Activity {
         }
         for t in self.map_threshold.iter() {
             t.store(0, Ordering::Relaxed);
+        }
+        for backoff in self.backoff.iter() {
+            backoff.store(FIRST_WAIT, Ordering::Relaxed);
         }
     }
 
@@ -439,6 +491,32 @@ mod tests {
         assert!(a.is_quiet(1, 7, 0));
         a.touch_all();
         assert_eq!(a.active_lines(), 4 + 5);
+    }
+
+    #[test]
+    fn a_row_whose_maps_prove_dense_waits_longer_each_time() {
+        let dims = Dims::new2(8, 4).unwrap();
+        let a = Activity::new(&dims);
+        // Visits that may not map, until the map is made.
+        let waited = |rows: &[usize]| (0..1000).take_while(|_| !a.may_map(rows)).count();
+        assert_eq!(waited(&[1]), FIRST_WAIT as usize, "a fresh row waits");
+        assert!(a.may_map(&[1]), "then it may map at every visit");
+        let mut waits = Vec::new();
+        for _ in 0..8 {
+            a.drop_map_dense(1);
+            waits.push(waited(&[1]));
+        }
+        assert_eq!(waits, [2, 4, 8, 16, 32, 64, 64, 64]);
+        // A line of two rows maps only once neither waits, and each of its
+        // visits counts towards both.
+        a.drop_map_dense(2);
+        a.drop_map_dense(3);
+        a.drop_map_dense(3);
+        assert_eq!(waited(&[2, 3]), 4);
+        assert!(a.may_map(&[2]) && a.may_map(&[3]));
+        a.drop_map_dense(1);
+        a.touch_all();
+        assert_eq!(waited(&[1]), FIRST_WAIT as usize, "knowing nothing again");
     }
 
     #[test]

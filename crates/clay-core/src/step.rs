@@ -23,19 +23,19 @@ const SEGMENT_BLOCKS: usize = 16;
 const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
 /// A line read whole gets donor maps when at most `HOT_MAX` of its
-/// segments held a donor (the maps are made from those segments alone); a
-/// mapped line loses them when lane groups took more than half its cells.
-/// Past that, reading it whole costs less than keeping maps. A line of at
-/// most 8 segments (rows up to 256 cells) always qualifies, which costs a
-/// dense 256³ lattice its maps made and dropped: instructions (cachegrind,
-/// `clay bench --workload dense-3d --threads 1 --repeat 1`) 2.40 G before
-/// the maps, 2.84 G now, 0.32 G of it making maps. Bounds tried, by the
-/// same count: at most half the segments hot, 2.39 G, but cube-big-plate
-/// bingham 2.03 G against 1.78 (its lines are 3 segments, sparse within
-/// them); one donor in 4 cells of the line counted before making maps,
-/// 3.01 G (the count costs what the maps did); the same on the first full
-/// segment only, 2.73 G, cube unchanged, press2d arata +1.5 %. None kept:
-/// the dense 256³ loss stands (docs/BENCHMARKS.md, "Issue 10, donor maps").
+/// segments held a donor (the maps are made from those segments alone) and
+/// its rows are not waiting (`Activity::may_map`); a mapped line loses
+/// them when lane groups took more than half its cells. Past that, reading
+/// it whole costs less than keeping maps. A line of at most 8 segments
+/// (rows up to 256 cells) always qualifies, so a dense 256³ lattice would
+/// make maps at one visit and drop them at the next but for the rows'
+/// waits: instructions (cachegrind, `clay bench --workload dense-3d
+/// --threads 1 --repeat 1`) 2.40 G before the maps, 2.84 G without the
+/// waits, 2.42 G with them. Bounds on the line itself cost other lattices
+/// more (docs/BENCHMARKS.md, "Issue 10, donor maps"): at most half the
+/// segments hot, 2.39 G, but cube-big-plate bingham +14 % (its lines are
+/// 3 segments, sparse within them); a donor count before making maps
+/// costs what the maps do.
 const HOT_MAX: usize = 8;
 
 /// The cell ranges of a line's segments that held a donor, the first
@@ -325,7 +325,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             // than kept mapped.
             if 2 * grouped * 2 * LANES > nx {
                 for &row in map_rows {
-                    a.drop_map(row);
+                    a.drop_map_dense(row);
                 }
             }
             return;
@@ -334,7 +334,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         debug_assert!(!self.moved);
         let mut hot = HotSegments::default();
         self.dense_line::<NR>(&rows, &mut hot);
-        if hot.count <= HOT_MAX {
+        if hot.count <= HOT_MAX && a.may_map(map_rows) {
             // Not every row had a map (else the sparse walk ran). Cells
             // outside the hot segments were at most T and did not change:
             // their bits are 0.
