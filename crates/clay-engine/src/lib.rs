@@ -16,7 +16,8 @@
 //!   measured chunks; waiting workers poll briefly, then park).
 //! - [`width`]: the busy-cores policy — fewer workers while they do not get
 //!   their cores, more again when trying them pays.
-//! - `thread_clock`: a thread's on-CPU and run-queue time (schedstat).
+//! - `thread_clock`: a thread's on-CPU and run-queue time (schedstat), and the
+//!   machine's runnable threads (`/proc/loadavg`).
 //! - [`engine`]: a session's engine — scene, step counter, operations at
 //!   exact step boundaries, history, snapshots.
 //! - [`baseline`]: the same work with a barrier per step, for benchmarks.

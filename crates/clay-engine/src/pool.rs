@@ -402,6 +402,9 @@ pub struct Pool {
     short_steps: ShortSteps,
     /// How long the chunks of a split that follows the activity are.
     follow: FollowChunks,
+    /// Runnable threads other than the caller when the pool was made
+    /// ([`other_runnable_threads`]), for the width of its first run.
+    others_at_creation: Option<usize>,
 }
 
 impl Pool {
@@ -415,6 +418,9 @@ impl Pool {
         let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
         let (report_tx, reports) = unbounded();
+        // Read before the workers start: a thread just spawned is runnable
+        // until it first waits, and would count as another's.
+        let others_at_creation = if config.adapt && p > 1 { other_runnable_threads() } else { None };
         // A one-worker run happens on the calling thread: a pool of one
         // starts no thread at all.
         let spawned = if p > 1 { p } else { 0 };
@@ -440,6 +446,7 @@ impl Pool {
         config.gauge.set(p);
         Ok(Pool {
             policy: adaptive.then(|| WidthPolicy::new(p)),
+            others_at_creation,
             config,
             workers,
             reports,
@@ -581,6 +588,7 @@ impl Pool {
             let split = split.unwrap_or_else(|| balanced(self.config.threads));
             return self.run_chunk(lattice, req, &split).map(|(out, _)| out);
         }
+        self.start_on_free_cores();
         let mut at = req.start;
         let mut quiet_before = req.quiet_before;
         loop {
@@ -666,7 +674,7 @@ impl Pool {
                     Change::Shrink { .. } => self.changes.0 += 1,
                     Change::Try { .. } => self.changes.1 += 1,
                     Change::Keep { .. } => self.changes.2 += 1,
-                    Change::Revert { .. } => {}
+                    Change::Revert { .. } | Change::Start { .. } => {}
                 }
                 self.config.gauge.set(policy.width());
             }
@@ -675,6 +683,30 @@ impl Pool {
                 return Ok(RunOutcome { steps: at - req.start, ..out });
             }
             quiet_before = out.last_quiet;
+        }
+    }
+
+    /// Before the policy's first chunk: fits its width to the cores that
+    /// other runnable threads leave free ([`WidthPolicy::start`]), by the
+    /// lesser of two counts, one when the pool was made and one now. Each
+    /// count is of one instant, and a thread that runs for a millisecond
+    /// (a process starting beside ours: the rest of a shell pipeline) is
+    /// seen in one count of two taken milliseconds apart; threads that
+    /// hold the cores are seen in both.
+    fn start_on_free_cores(&mut self) {
+        let Some(policy) = &mut self.policy else { return };
+        if policy.started() {
+            return;
+        }
+        let (Some(then), Some(now)) = (self.others_at_creation, other_runnable_threads()) else { return };
+        let Ok(cores) = std::thread::available_parallelism() else { return };
+        // One other thread is forgiven: on an idle machine an instant's
+        // count reads one about as often as none.
+        let free = (cores.get() + 1).saturating_sub(then.min(now)).min(cores.get());
+        if let Some(change) = policy.start(free, self.origin.elapsed().as_nanos() as u64) {
+            log_change(&change);
+            self.changes.0 += 1;
+            self.config.gauge.set(policy.width());
         }
     }
 
@@ -826,8 +858,23 @@ impl Pool {
     }
 }
 
+/// Runnable threads of the machine other than the caller, the least of a
+/// few readings taken at once (a thread that runs for microseconds, such
+/// as a kernel worker, is seen in one of several). `None` where the
+/// machine does not say.
+fn other_runnable_threads() -> Option<usize> {
+    let mut running = usize::MAX;
+    for _ in 0..3 {
+        running = running.min(crate::thread_clock::runnable_threads()?);
+    }
+    Some(running.saturating_sub(1))
+}
+
 fn log_change(change: &Change) {
     match *change {
+        Change::Start { from, to, free } => {
+            tracing::info!(from, to, free, "pool starts shrunk: other threads hold the cores")
+        }
         Change::Shrink { from, to, window: w } => tracing::info!(
             from,
             to,

@@ -5,6 +5,9 @@
 //! microsecond), so a worker can afford it twice per chunk of a run.
 //! Where the file does not exist the clock is absent and the pool keeps its
 //! configured width.
+//!
+//! Also here: how many threads of the whole machine are runnable now
+//! (`/proc/loadavg`), for the width a pool starts on.
 
 use std::fs::File;
 #[cfg(unix)]
@@ -55,6 +58,19 @@ impl ThreadClock {
     }
 }
 
+/// Threads of the whole machine runnable now (on a CPU or waiting for
+/// one), the caller included: the fourth field of `/proc/loadavg`,
+/// `"<running>/<threads>"` (Linux). `None` where there is no such file.
+pub(crate) fn runnable_threads() -> Option<usize> {
+    parse_loadavg(&std::fs::read("/proc/loadavg").ok()?)
+}
+
+/// `"0.62 1.16 1.45 3/456 12345\n"` → 3.
+fn parse_loadavg(text: &[u8]) -> Option<usize> {
+    let field = std::str::from_utf8(text).ok()?.split_ascii_whitespace().nth(3)?;
+    field.split_once('/')?.0.parse().ok()
+}
+
 /// `"<on cpu ns> <queued ns> <timeslices>\n"`.
 fn parse(text: &[u8]) -> Option<Sched> {
     let text = std::str::from_utf8(text).ok()?;
@@ -71,6 +87,15 @@ mod tests {
         assert_eq!(parse(b"123 45 6\n"), Some(Sched { on_cpu_ns: 123, queued_ns: 45 }));
         assert_eq!(parse(b"123"), None);
         assert_eq!(parse(b"x 1 2"), None);
+    }
+
+    #[test]
+    fn parses_the_runnable_threads_of_loadavg() {
+        assert_eq!(parse_loadavg(b"0.62 1.16 1.45 3/456 12345\n"), Some(3));
+        assert_eq!(parse_loadavg(b"0.62 1.16 1.45 3"), None);
+        assert_eq!(parse_loadavg(b"0.62 1.16"), None);
+        #[cfg(target_os = "linux")]
+        assert!(runnable_threads().is_some_and(|n| n >= 1), "this thread runs");
     }
 
     #[test]

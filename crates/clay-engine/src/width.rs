@@ -34,6 +34,18 @@
 //! workers were 1.25x faster than one), and the split that follows the
 //! measured work keeps two workers from losing to one there.
 //!
+//! A window whose workers got less than [`QUICK_SHARE`] of the core time
+//! they wanted decides once it holds [`QUICK_WINDOW_NS`] of wall time: the
+//! full 10 ms at two workers behind CPU-bound threads cost a press2d run
+//! about as much as all its work.
+//!
+//! **Start shrunk**: before its first chunk the pool is told how many cores
+//! other runnable threads leave free ([`WidthPolicy::start`]) and starts on
+//! no more workers than that, as if it had shrunk. Its first chunk would
+//! otherwise run split on taken cores before anything is measured (a
+//! 2-step chunk of press2d at p = 2 took 5 ms behind two CPU-bound
+//! threads).
+//!
 //! **Grow back** only by trying: when fewer workers than configured run,
 //! their share (a moving average over at least [`STEADY_WINDOWS`] windows at
 //! this width) is at least [`GROW_SHARE`] — they get their cores: there may
@@ -53,6 +65,15 @@ use std::time::Duration;
 
 /// Wall time over which a decision is made.
 pub(crate) const WINDOW_NS: u64 = 10_000_000;
+/// Wall time after which a window whose workers got less than
+/// [`QUICK_SHARE`] of the CPU time they wanted decides at once: such
+/// workers are far past the shrink line (on two busy cores they were
+/// measured at shares of 0.003–0.01, each waiting behind other threads'
+/// whole time slices), and every millisecond of the full window costs the
+/// run about a millisecond of its work.
+pub(crate) const QUICK_WINDOW_NS: u64 = 1_000_000;
+/// See [`QUICK_WINDOW_NS`].
+pub const QUICK_SHARE: f64 = 0.25;
 /// Wall time a chunk aims at: long against a chunk's fixed cost (waking the
 /// workers, about 10–40 µs), short against a window.
 pub(crate) const TARGET_CHUNK_NS: u64 = 4_000_000;
@@ -140,6 +161,8 @@ pub(crate) enum Change {
     Keep { from: usize, to: usize, window: WindowStats },
     /// The trial did not pay: back to `to`, next trial after `backoff`.
     Revert { from: usize, to: usize, window: WindowStats, backoff: Duration },
+    /// The pool's first run found only `free` cores free: it starts on `to`.
+    Start { from: usize, to: usize, free: usize },
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -186,6 +209,9 @@ pub(crate) struct WidthPolicy {
     /// Wall time per step at the current width, from the last chunk.
     ns_per_step: Option<f64>,
     last: Option<WindowStats>,
+    /// Whether the width was already fitted to the free cores
+    /// ([`WidthPolicy::start`]) or measured.
+    started: bool,
 }
 
 impl WidthPolicy {
@@ -202,7 +228,33 @@ impl WidthPolicy {
             changed_ns: 0,
             ns_per_step: None,
             last: None,
+            started: false,
         }
+    }
+
+    /// Before the first chunk: `free` cores are free (the machine's cores
+    /// less the runnable threads other than the caller). With
+    /// fewer than the configured width, the pool starts on the largest
+    /// power of two of workers they hold (at least one), as if it had
+    /// shrunk, and grows by the usual trials once its workers get their
+    /// cores. A split on cores that are taken costs its first window
+    /// before any measurement can shrink it: milliseconds of waiting for
+    /// time slices (a 2-step chunk of press2d at p = 2 took 5 ms behind two
+    /// CPU-bound threads), against microseconds of work.
+    pub(crate) fn start(&mut self, free: usize, now_ns: u64) -> Option<Change> {
+        if std::mem::replace(&mut self.started, true) || free >= self.width {
+            return None;
+        }
+        let from = self.width;
+        let to = 1 << free.clamp(1, from).ilog2();
+        self.set_width(to, now_ns);
+        self.next_trial_ns = now_ns + self.backoff_ns;
+        Some(Change::Start { from, to, free })
+    }
+
+    /// Whether [`WidthPolicy::start`] has nothing left to decide.
+    pub(crate) fn started(&self) -> bool {
+        self.started
     }
 
     /// Workers the next chunk runs on (before the lattice's cap).
@@ -228,6 +280,7 @@ impl WidthPolicy {
     /// Takes one chunk's measurement at `now_ns` (a monotonic clock); says
     /// if the width changes.
     pub(crate) fn record(&mut self, sample: Sample, now_ns: u64) -> Option<Change> {
+        self.started = true;
         if sample.workers != self.window.workers {
             self.window = Sample { workers: sample.workers, ..Sample::default() };
         }
@@ -235,7 +288,7 @@ impl WidthPolicy {
         if sample.steps > 0 {
             self.ns_per_step = Some(sample.wall_ns as f64 / sample.steps as f64);
         }
-        if self.window.wall_ns < WINDOW_NS {
+        if self.window.wall_ns < WINDOW_NS && !self.starved_early() {
             return None;
         }
         let window = self.window.stats();
@@ -287,6 +340,17 @@ impl WidthPolicy {
             return Some(Change::Try { from: q, to, window });
         }
         None
+    }
+
+    /// Whether the window so far, not yet [`WINDOW_NS`] long, already
+    /// shows workers that do not get their cores ([`QUICK_WINDOW_NS`]);
+    /// a trial's window always runs whole.
+    fn starved_early(&self) -> bool {
+        if self.trial.is_some() || self.window.workers < 2 || self.window.wall_ns < QUICK_WINDOW_NS {
+            return false;
+        }
+        let w = self.window.stats();
+        w.share < QUICK_SHARE && w.busy_cores < w.share * w.workers as f64 / 2.0
     }
 
     fn set_width(&mut self, width: usize, now_ns: u64) {
@@ -452,6 +516,65 @@ mod tests {
         assert_eq!(p.record(Sample { workers: 1, ..small }, 0), None);
         assert_eq!(p.window.workers, 1);
         assert_eq!(p.window.steps, small.steps);
+    }
+
+    #[test]
+    fn a_pool_starts_on_the_cores_that_are_free() {
+        let mut p = WidthPolicy::new(8);
+        assert!(matches!(p.start(3, 0), Some(Change::Start { from: 8, to: 2, free: 3 })));
+        assert_eq!(p.width(), 2);
+        assert_eq!(p.start(0, 0), None, "decided once");
+        // Then it grows as a shrunk pool does: a trial once its workers get
+        // their cores, after the back-off and three windows.
+        for t in [10, 20, 30] {
+            assert_eq!(p.record(chunk(2, 1.9, 0.0, 0.1), t * MS), None);
+        }
+        assert!(matches!(p.record(chunk(2, 1.9, 0.0, 0.1), 60 * MS), Some(Change::Try { from: 2, to: 4, .. })));
+        // No core free: one worker. Enough free, or already measured: as
+        // configured.
+        let mut p = WidthPolicy::new(2);
+        assert!(matches!(p.start(0, 0), Some(Change::Start { from: 2, to: 1, free: 0 })));
+        let mut p = WidthPolicy::new(2);
+        assert_eq!(p.start(2, 0), None);
+        assert_eq!(p.width(), 2);
+        let mut p = WidthPolicy::new(2);
+        p.record(chunk(2, 1.8, 0.02, 0.1), 0);
+        assert!(p.started());
+        assert_eq!(p.start(0, 0), None);
+        assert_eq!(p.width(), 2);
+    }
+
+    #[test]
+    fn starved_workers_shrink_before_the_window_is_full() {
+        // A millisecond's chunk at a share of 0.01, its time on a CPU spent
+        // polling for tokens (as measured on two busy cores), decides at
+        // once.
+        let quick = |on_cpu: f64, queued: f64| {
+            let c = chunk_of(2, on_cpu, queued, on_cpu);
+            let tenth = |ns: u64| ns * QUICK_WINDOW_NS / WINDOW_NS;
+            Sample {
+                wall_ns: QUICK_WINDOW_NS,
+                on_cpu_ns: tenth(c.on_cpu_ns),
+                queued_ns: tenth(c.queued_ns),
+                spin_ns: tenth(c.spin_ns),
+                ..c
+            }
+        };
+        let mut p = WidthPolicy::new(2);
+        let c = p.record(quick(0.02, 1.98), 0);
+        assert!(matches!(c, Some(Change::Shrink { from: 2, to: 1, .. })), "{c:?}");
+        // Workers at half the share they wanted wait for the whole window,
+        // as do those not measured for a millisecond yet.
+        let mut p = WidthPolicy::new(2);
+        assert_eq!(p.record(quick(0.5, 0.5), 0), None);
+        let mut p = WidthPolicy::new(2);
+        let short = Sample { wall_ns: QUICK_WINDOW_NS / 2, ..quick(0.02, 1.98) };
+        assert_eq!(p.record(short, 0), None);
+        assert!(matches!(p.record(short, 0), Some(Change::Shrink { .. })));
+        // Free cores read as a share of 1 (even with no time on a CPU
+        // counted yet): never a quick shrink.
+        let mut p = WidthPolicy::new(2);
+        assert_eq!(p.record(quick(0.0, 0.0), 0), None);
     }
 
     #[test]

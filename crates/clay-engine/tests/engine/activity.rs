@@ -11,7 +11,7 @@ use clay_engine::net::Split;
 use clay_engine::{Engine, Pool, PoolConfig, RunRequest, Schedule};
 use proptest::prelude::*;
 
-use crate::split_from;
+use crate::{fixed, split_from};
 
 /// A mostly settled lattice: cells at or below `t`, one in `hot` above
 /// it, one in 16 a wall (if `walls`).
@@ -67,7 +67,7 @@ proptest! {
         let lattice = settling_lattice(dims, t, seed, walls, hot);
         let config = PoolConfig {
             schedule: schedule.map(|(chunk_steps, widths)| Schedule { chunk_steps, widths }),
-            ..PoolConfig::new(threads)
+            ..fixed(threads)
         };
         let mut pool = Pool::new(config).unwrap();
         let activity = Activity::new(&dims);
@@ -110,7 +110,7 @@ proptest! {
     ) {
         let p = Params::new(Rule::from_number(rule).unwrap(), t).with_seed(seed);
         let lattice = settling_lattice(dims, t, seed, true, hot);
-        let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
+        let mut pool = Pool::new(fixed(threads)).unwrap();
         let activity = Activity::new(&dims);
         let (mut got, mut want) = (lattice.clone(), lattice);
         let mut s = start;
@@ -166,7 +166,7 @@ fn an_engine_pressing_3d_clay_keeps_the_stateless_bits() {
         scene.deposit(&Shape::Box { min: [3, 2, 0], size: [7, 6, 6] }, 50).unwrap();
         scene.place(ToolId(0), Shape::Box { min: [1, 1, 6], size: [11, 9, 2] }).unwrap();
         let p = Params::new(Rule::Bingham, 100);
-        let mut engine = Engine::new(scene.clone(), p, PoolConfig::new(threads)).unwrap();
+        let mut engine = Engine::new(scene.clone(), p, fixed(threads)).unwrap();
         let mut seq = scene;
         let mut s = 0;
         for k in 0..8 {
@@ -202,7 +202,7 @@ fn an_engine_pressing_3d_clay_keeps_the_stateless_bits() {
 /// A pool refuses an activity made for another lattice shape.
 #[test]
 fn an_activity_of_another_shape_is_refused() {
-    let mut pool = Pool::new(PoolConfig::new(2)).unwrap();
+    let mut pool = Pool::new(fixed(2)).unwrap();
     let mut lattice = Lattice::new(Dims::new2(8, 8).unwrap());
     let activity = Activity::new(&Dims::new2(8, 10).unwrap());
     let p = Params::new(Rule::Bingham, 10);

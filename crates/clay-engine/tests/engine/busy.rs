@@ -192,13 +192,16 @@ fn an_oversubscribed_pool_keeps_the_bits_and_finishes() {
         let took = t0.elapsed();
         let want = run_scenario(&cfg, &mut clay_core::Sequential, |_, _| {}).unwrap();
         eprintln!("press2d N=64 on p=2 among {} spinning threads: {took:?}, {:?}", 2 * cores, pool.last_window());
-        (got, want, pool.effective_workers(), pool.adapts().then(|| pool.last_window()))
+        let shrinks = pool.width_changes().0;
+        (got, want, pool.effective_workers(), pool.adapts().then(|| (pool.last_window(), shrinks)))
     });
     assert_eq!(got.final_scene, want.final_scene);
     assert_eq!(got.steps_per_move, want.steps_per_move);
     assert!((1..=2).contains(&width));
-    if let Some(window) = measured {
-        assert!(window.is_some(), "an adapting pool measured at least one window");
+    if let Some((window, shrinks)) = measured {
+        // It saw the spinning threads before its first chunk (and started
+        // on one worker), or it measured them.
+        assert!(shrinks >= 1 || window.is_some(), "an adapting pool noticed the load");
     }
 }
 

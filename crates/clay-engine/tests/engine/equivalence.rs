@@ -5,10 +5,10 @@
 use clay_core::rule::{Params, Rule};
 use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
 use clay_core::{Dims, Scene, step};
-use clay_engine::{Engine, Pool, PoolConfig, RunRequest};
+use clay_engine::{Engine, Pool, RunRequest};
 use proptest::prelude::*;
 
-use crate::{arb_params, random_lattice, split_from};
+use crate::{arb_params, fixed, random_lattice, split_from};
 
 fn arb_dims() -> impl Strategy<Value = Dims> {
     prop_oneof![
@@ -29,7 +29,7 @@ proptest! {
         let lattice = random_lattice(dims, p.threshold, seed, walls);
         let mut want = lattice.clone();
         step::run(&mut want, &p, start, steps);
-        let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
+        let mut pool = Pool::new(fixed(threads)).unwrap();
         let split = split_from(dims.layers(), &cuts, threads);
         let mut got = lattice.clone();
         let run = pool.run_split(&mut got, RunRequest::steps(&p, start, steps), split.clone()).unwrap();
@@ -50,7 +50,7 @@ proptest! {
         let lattice = random_lattice(dims, p.threshold, seed, true);
         let mut want = lattice.clone();
         let want_run = step::stabilize(&mut want, &p, start, cap);
-        let mut pool = Pool::new(PoolConfig::new(threads)).unwrap();
+        let mut pool = Pool::new(fixed(threads)).unwrap();
         let mut got = lattice.clone();
         let got_run = pool.run(&mut got, RunRequest::until_stable(&p, start, cap)).unwrap();
         prop_assert_eq!(got_run, want_run);
@@ -94,7 +94,7 @@ proptest! {
     ) {
         let dims = Dims::new2(nx as usize, ny as usize).unwrap();
         let scene = Scene::new(random_lattice(dims, p.threshold, seed, false));
-        let mut engine = Engine::new(scene.clone(), p, PoolConfig::new(threads)).unwrap();
+        let mut engine = Engine::new(scene.clone(), p, fixed(threads)).unwrap();
         let mut seq = scene;
         let mut s = 0u64;
         for (op, steps, to_stability) in script {
@@ -131,7 +131,7 @@ fn a_stable_engine_runs_nothing_until_something_changes() {
     let mut lattice = clay_core::Lattice::new(dims);
     lattice.set_mass([8, 8, 0], 1000).unwrap();
     let p = Params::new(Rule::Bingham, 10);
-    let mut engine = Engine::new(Scene::new(lattice), p, PoolConfig::new(2)).unwrap();
+    let mut engine = Engine::new(Scene::new(lattice), p, fixed(2)).unwrap();
     let first = engine.run_until_stable(100_000).unwrap();
     assert!(first.stable && first.steps > 2);
     let at = engine.step_index();

@@ -12,8 +12,17 @@ mod soak;
 
 use clay_core::rule::{AlphaQ16, Params, Rule, splitmix64};
 use clay_core::{Dims, Lattice};
+use clay_engine::PoolConfig;
 use clay_engine::net::Split;
 use proptest::prelude::*;
+
+/// A pool of `threads` workers that runs every step on the split it is
+/// given, so that a test of the bits covers that split: without the
+/// busy-cores policy, which starts a pool shrunk on a machine busy with
+/// other tests and runs short steps on one worker.
+pub fn fixed(threads: usize) -> PoolConfig {
+    PoolConfig { adapt: false, ..PoolConfig::new(threads) }
+}
 
 /// A deterministic random lattice: masses around `t`, some walls.
 pub fn random_lattice(dims: Dims, t: u32, seed: u64, walls: bool) -> Lattice {

@@ -8,7 +8,7 @@ use clay_core::{Dims, Scene, step};
 use clay_engine::{Engine, PoolConfig};
 use proptest::prelude::*;
 
-use crate::random_lattice;
+use crate::{fixed, random_lattice};
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
@@ -25,7 +25,7 @@ proptest! {
         let mut want = lattice.clone();
         let whole = step::stabilize(&mut want, &p, 0, cap);
 
-        let mut engine = Engine::new(Scene::new(lattice), p, PoolConfig::new(threads)).unwrap();
+        let mut engine = Engine::new(Scene::new(lattice), p, fixed(threads)).unwrap();
         let (mut ran, mut quiet, mut stable) = (0u64, false, false);
         let mut k = 0;
         while ran < cap && !stable {
@@ -49,7 +49,7 @@ fn a_lattice_at_rest_rewinds_to_step_zero() {
     let p = Params::new(Rule::Bingham, 100);
     let mut lattice = clay_core::Lattice::new(dims);
     lattice.set_mass([3, 3, 0], 100).unwrap();
-    let mut engine = Engine::new(Scene::new(lattice.clone()), p, PoolConfig::new(2)).unwrap();
+    let mut engine = Engine::new(Scene::new(lattice.clone()), p, fixed(2)).unwrap();
     let first = engine.run_slice(1, false).unwrap();
     assert!(!first.stable && first.last_quiet);
     let second = engine.run_slice(1, true).unwrap();

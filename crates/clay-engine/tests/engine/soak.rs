@@ -20,6 +20,8 @@ use clay_core::tool::{Axis, Direction, OpOutcome, Operation, Shape, ToolId};
 use clay_core::{Dims, Lattice, Scene, Stabilization, step};
 use clay_engine::{Engine, EngineError, PoolConfig};
 
+use crate::fixed;
+
 /// A small deterministic generator (splitmix64 over a counter).
 struct Rng(u64);
 
@@ -273,7 +275,7 @@ fn on_engine(
     limit: Option<usize>,
     want: &Trace,
 ) -> Result<(), String> {
-    let mut engine = Engine::new(scene.clone(), *p, PoolConfig::new(threads)).map_err(|e| e.to_string())?;
+    let mut engine = Engine::new(scene.clone(), *p, fixed(threads)).map_err(|e| e.to_string())?;
     if let Some(limit) = limit {
         engine.set_history_limit(limit);
     }
