@@ -40,8 +40,9 @@
 //! about as much as all its work.
 //!
 //! **Start shrunk**: before its first chunk the pool is told how many cores
-//! other runnable threads leave free ([`WidthPolicy::start`]) and starts on
-//! no more workers than that, as if it had shrunk. Its first chunk would
+//! other runnable threads leave free ([`WidthPolicy::start`]); with at most
+//! half its workers' worth free, it starts on no more workers than that, as
+//! if it had shrunk. Its first chunk would
 //! otherwise run split on taken cores before anything is measured (a
 //! 2-step chunk of press2d at p = 2 took 5 ms behind two CPU-bound
 //! threads).
@@ -233,16 +234,19 @@ impl WidthPolicy {
     }
 
     /// Before the first chunk: `free` cores are free (the machine's cores
-    /// less the runnable threads other than the caller). With
-    /// fewer than the configured width, the pool starts on the largest
-    /// power of two of workers they hold (at least one), as if it had
-    /// shrunk, and grows by the usual trials once its workers get their
-    /// cores. A split on cores that are taken costs its first window
-    /// before any measurement can shrink it: milliseconds of waiting for
-    /// time slices (a 2-step chunk of press2d at p = 2 took 5 ms behind two
-    /// CPU-bound threads), against microseconds of work.
+    /// less the runnable threads other than the caller). With at most half
+    /// the configured width free (the line a measured window shrinks at),
+    /// the pool starts on the largest power of two of workers they hold (at
+    /// least one), as if it had shrunk, and grows by the usual trials once
+    /// its workers get their cores. A split on cores that are taken costs
+    /// its first window before any measurement can shrink it: milliseconds
+    /// of waiting for time slices (a 2-step chunk of press2d at p = 2 took
+    /// 5 ms behind two CPU-bound threads), against microseconds of work.
+    /// With more than half free, it starts as configured: a 16-worker pool
+    /// that a couple of other threads would halve would give up more than
+    /// those threads take.
     pub(crate) fn start(&mut self, free: usize, now_ns: u64) -> Option<Change> {
-        if std::mem::replace(&mut self.started, true) || free >= self.width {
+        if std::mem::replace(&mut self.started, true) || free > self.width / 2 {
             return None;
         }
         let from = self.width;
@@ -537,6 +541,12 @@ mod tests {
         let mut p = WidthPolicy::new(2);
         assert_eq!(p.start(2, 0), None);
         assert_eq!(p.width(), 2);
+        // More than half free: as configured; half: halved.
+        let mut p = WidthPolicy::new(16);
+        assert_eq!(p.start(9, 0), None);
+        assert_eq!(p.width(), 16);
+        let mut p = WidthPolicy::new(16);
+        assert!(matches!(p.start(8, 0), Some(Change::Start { from: 16, to: 8, free: 8 })));
         let mut p = WidthPolicy::new(2);
         p.record(chunk(2, 1.8, 0.02, 0.1), 0);
         assert!(p.started());
