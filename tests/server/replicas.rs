@@ -1026,7 +1026,16 @@ async fn a_three_node_nats_cluster_loses_a_node_and_nothing_acknowledged() {
     tokio::time::sleep(Duration::from_millis(1000)).await;
     cluster.kill(2);
     let at_kill = acks.load(Ordering::Acquire);
-    tokio::time::sleep(Duration::from_millis(2500)).await;
+    // The sessions must go on: wait (bounded) for acknowledgements past
+    // the kill, then let them run a while longer. Run alone, the 2.5 s
+    // after the kill saw ~600 of them; under the whole suite's load a
+    // fixed 2.5 s once saw none (the two nodes left had not yet taken
+    // over the streams).
+    let deadline = tokio::time::Instant::now() + Duration::from_secs(20);
+    while acks.load(Ordering::Acquire) == at_kill && tokio::time::Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    tokio::time::sleep(Duration::from_millis(1000)).await;
     router.stop.store(true, Ordering::Release);
     let mut acked = 0;
     for c in clients {
