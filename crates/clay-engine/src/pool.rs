@@ -418,9 +418,10 @@ impl Pool {
         let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
         let (report_tx, reports) = unbounded();
+        let adaptive = config.adapt && config.fault.is_none() && p > 1 && ThreadClock::open().read().is_some();
         // Read before the workers start: a thread just spawned is runnable
         // until it first waits, and would count as another's.
-        let others_at_creation = if config.adapt && p > 1 { other_runnable_threads() } else { None };
+        let others_at_creation = if adaptive { other_runnable_threads() } else { None };
         // A one-worker run happens on the calling thread: a pool of one
         // starts no thread at all.
         let spawned = if p > 1 { p } else { 0 };
@@ -442,7 +443,6 @@ impl Pool {
                 .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
             workers.push(Worker { jobs, thread: Some(thread) });
         }
-        let adaptive = config.adapt && config.fault.is_none() && p > 1 && ThreadClock::open().read().is_some();
         config.gauge.set(p);
         Ok(Pool {
             policy: adaptive.then(|| WidthPolicy::new(p)),

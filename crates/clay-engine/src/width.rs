@@ -194,6 +194,13 @@ impl Steady {
     }
 }
 
+/// The shrink line (module docs): the window's workers got less than
+/// `share_below` of the core time they wanted, and did less useful work
+/// than half of them would with that share and no waiting.
+fn starved(w: &WindowStats, share_below: f64) -> bool {
+    w.share < share_below && w.busy_cores < w.share * w.workers as f64 / 2.0
+}
+
 #[derive(Debug)]
 pub(crate) struct WidthPolicy {
     configured: usize,
@@ -318,7 +325,7 @@ impl WidthPolicy {
                 backoff: Duration::from_nanos(self.backoff_ns),
             });
         }
-        if q > 1 && window.share < GROW_SHARE && window.busy_cores < window.share * q as f64 / 2.0 {
+        if q > 1 && starved(&window, GROW_SHARE) {
             let to = (q / 2).max(1);
             if self.kept_ns.take().is_some_and(|k| now_ns < k + PROBATION_NS) {
                 self.backoff_ns = (self.backoff_ns * 2).min(BACKOFF_MAX_NS);
@@ -353,8 +360,7 @@ impl WidthPolicy {
         if self.trial.is_some() || self.window.workers < 2 || self.window.wall_ns < QUICK_WINDOW_NS {
             return false;
         }
-        let w = self.window.stats();
-        w.share < QUICK_SHARE && w.busy_cores < w.share * w.workers as f64 / 2.0
+        starved(&self.window.stats(), QUICK_SHARE)
     }
 
     fn set_width(&mut self, width: usize, now_ns: u64) {
