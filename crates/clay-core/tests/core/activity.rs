@@ -132,6 +132,17 @@ fn apply(lattice: &Lattice, w: &Write) -> (Lattice, usize) {
     (Lattice::from_parts(dims, mass, Some(walls)).unwrap(), i)
 }
 
+/// The writes due before step `k`, on both lattices; the tracked one's
+/// activity is told of each.
+fn apply_writes_before(k: usize, writes: &[Write], plain: &mut Lattice, tracked: &mut Lattice, activity: &Activity) {
+    for w in writes.iter().filter(|w| w.before_step == k) {
+        let (next, i) = apply(plain, w);
+        *plain = next;
+        *tracked = apply(tracked, w).0;
+        activity.touch_span(i, i);
+    }
+}
+
 fn layer_ranges(dims: &Dims, o: usize, cuts: &[prop::sample::Index]) -> Vec<usize> {
     let mut bounds: Vec<usize> =
         cuts.iter().map(|c| c.index(dims.layers() + 1)).filter(|&v| is_block_boundary(dims, o, v)).collect();
@@ -154,12 +165,7 @@ fn tracked_against_stateless(
     let mut tracked = lattice.clone();
     let mut plain = lattice;
     for k in 0..steps {
-        for w in writes.iter().filter(|w| w.before_step == k) {
-            let (next, i) = apply(&plain, w);
-            plain = next;
-            tracked = apply(&tracked, w).0;
-            activity.touch_span(i, i);
-        }
+        apply_writes_before(k, writes, &mut plain, &mut tracked, &activity);
         let s = start + k as u64;
         let a = step_tracked(&mut tracked, &p, s, &activity);
         let b = step(&mut plain, &p, s);
@@ -209,12 +215,7 @@ proptest! {
         let mut slow = lattice;
         let ll = dims.layer_len();
         for (k, cut) in cuts.iter().enumerate().take(steps) {
-            for w in writes.iter().filter(|w| w.before_step == k) {
-                let (next, i) = apply(&slow, w);
-                slow = next;
-                tracked = apply(&tracked, w).0;
-                activity.touch_span(i, i);
-            }
+            apply_writes_before(k, &writes, &mut slow, &mut tracked, &activity);
             let s = start + k as u64;
             let bounds = layer_ranges(&dims, (s & 1) as usize, cut);
             let (mass, owner) = tracked.parts_mut();
