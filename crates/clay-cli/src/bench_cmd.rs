@@ -22,6 +22,8 @@ use clay_engine::{Pool, PoolConfig, RunRequest};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
+use crate::picture::{Series, line_plot};
+
 #[derive(Args)]
 pub struct BenchArgs {
     /// dense-2048, dense-256, spot, press2d, dense-3d, all (those five), or
@@ -46,6 +48,16 @@ pub struct BenchArgs {
     /// One JSON document instead of the table.
     #[arg(long)]
     json: bool,
+    /// Pools of exactly the thread count asked for: the busy-cores policy
+    /// off, so that the table measures the split itself (a thread-scaling
+    /// table on a machine of its own). By default the pools behave as in
+    /// production, which may run fewer workers than asked.
+    #[arg(long)]
+    fixed_width: bool,
+    /// Also draw the token engine's speedup against p, one line per
+    /// workload, beside ideal scaling, into this PNG file.
+    #[arg(long, value_name = "FILE")]
+    plot: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -89,6 +101,11 @@ impl Workload {
 struct Row {
     workload: &'static str,
     threads: usize,
+    /// The pool ran exactly `threads` workers (`--fixed-width`).
+    fixed_width: bool,
+    /// The workers the busy-cores policy had the pool on at the end (with
+    /// `fixed_width`, `threads`).
+    workers_at_end: usize,
     steps: u64,
     cells: u64,
     seconds: f64,
@@ -148,9 +165,19 @@ fn median(mut v: Vec<Duration>) -> Duration {
     v[v.len() / 2]
 }
 
-/// Times one workload at one thread count: (steps, cells, token time, barrier time).
-fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u64, u64, Duration, Duration)> {
-    let mut pool = Pool::new(PoolConfig::new(threads))?;
+/// One workload at one thread count, timed.
+struct Measured {
+    steps: u64,
+    cells: u64,
+    token: Duration,
+    barrier: Duration,
+    /// The token pool's workers at the end.
+    workers_at_end: usize,
+}
+
+/// Times one workload at one thread count.
+fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: usize) -> Result<Measured> {
+    let mut pool = Pool::new(PoolConfig { adapt: !fixed_width, ..PoolConfig::new(threads) })?;
     if let Some(c) = case(w, quick) {
         let cells = c.lattice.dims().len() as u64;
         let mut token = Vec::new();
@@ -165,7 +192,8 @@ fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u
             run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
             barrier.push(t0.elapsed());
         }
-        Ok((c.steps, cells, median(token), median(barrier)))
+        let workers_at_end = pool.effective_workers();
+        Ok(Measured { steps: c.steps, cells, token: median(token), barrier: median(barrier), workers_at_end })
     } else {
         let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
         cfg.size = if quick { 96 } else { 256 };
@@ -178,7 +206,8 @@ fn measure(w: Workload, quick: bool, threads: usize, repeat: usize) -> Result<(u
             let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
             barrier.push(b.wall);
         }
-        Ok((steps, cells, median(token), median(barrier)))
+        let workers_at_end = pool.effective_workers();
+        Ok(Measured { steps, cells, token: median(token), barrier: median(barrier), workers_at_end })
     }
 }
 
@@ -220,7 +249,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let mut base: Option<f64> = None;
         for &p in &threads {
             bar.set_message(format!("{} p={p}", w.name()));
-            let (steps, cells, token, barrier) = measure(w, a.quick, p, a.repeat)?;
+            let Measured { steps, cells, token, barrier, workers_at_end } =
+                measure(w, a.quick, p, a.fixed_width, a.repeat)?;
             let secs = token.as_secs_f64().max(1e-9);
             let bsecs = barrier.as_secs_f64().max(1e-9);
             let sps = steps as f64 / secs;
@@ -228,6 +258,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
             rows.push(Row {
                 workload: w.name(),
                 threads: p,
+                fixed_width: a.fixed_width,
+                workers_at_end,
                 steps,
                 cells,
                 seconds: secs,
@@ -243,12 +275,16 @@ pub fn run(a: BenchArgs) -> Result<()> {
         }
     }
     bar.finish_and_clear();
+    if let Some(path) = &a.plot {
+        plot_speedups(&workloads, &rows, a.fixed_width, path)?;
+    }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
         return Ok(());
     }
+    let pools = if a.fixed_width { "fixed-width pools" } else { "pools with the busy-cores policy" };
     for &w in &workloads {
-        println!("{} — {}", w.name(), w.describe(a.quick));
+        println!("{} — {}, {pools}", w.name(), w.describe(a.quick));
         println!(
             "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9}",
             "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar"
@@ -268,6 +304,35 @@ pub fn run(a: BenchArgs) -> Result<()> {
         println!();
     }
     Ok(())
+}
+
+/// The token engine's speedup against p per workload, and ideal scaling.
+fn plot_speedups(workloads: &[Workload], rows: &[Row], fixed_width: bool, path: &std::path::Path) -> Result<()> {
+    let mut series: Vec<Series> = workloads
+        .iter()
+        .map(|w| Series {
+            label: w.name().into(),
+            points: rows.iter().filter(|r| r.workload == w.name()).map(|r| (r.threads as f64, r.speedup)).collect(),
+            reference: false,
+        })
+        .collect();
+    // Speedups are against each workload's first thread count.
+    let p_first = rows.first().map_or(1, |r| r.threads) as f64;
+    let p_max = rows.iter().map(|r| r.threads).max().unwrap_or(1) as f64;
+    series.push(Series {
+        label: "ideal".into(),
+        points: vec![(p_first, 1.0), (p_max, p_max / p_first)],
+        reference: true,
+    });
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let pools = if fixed_width { "fixed width" } else { "busy-cores policy" };
+    line_plot(
+        &format!("clay bench: speedup against p = {p_first} ({cores} cores, {pools})"),
+        "worker threads p",
+        "speedup",
+        &series,
+        path,
+    )
 }
 
 /// CPU-bound threads that spin until dropped.

@@ -30,10 +30,27 @@ pub fn render_state(lattice: &Lattice, tools: Option<&[u8]>, threshold: u32, tit
     std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
 }
 
-/// One line of a plot.
+/// One line of a plot: its points in increasing `x`.
 pub struct Series {
     pub label: String,
-    pub values: Vec<u64>,
+    pub points: Vec<(f64, f64)>,
+    /// Drawn thin and grey (a reference such as ideal scaling) instead of
+    /// in the next colour.
+    pub reference: bool,
+}
+
+impl Series {
+    /// Values plotted against their index, from 1.
+    pub fn indexed(label: impl Into<String>, values: &[u64]) -> Series {
+        let points = values.iter().enumerate().map(|(i, &v)| (i as f64 + 1.0, v as f64)).collect();
+        Series { label: label.into(), points, reference: false }
+    }
+}
+
+/// A tick's label: as many decimals as the tick step needs.
+fn tick_label(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 { 0 } else { (-step.log10().floor()) as usize };
+    format!("{v:.decimals$}")
 }
 
 const SERIES_COLOURS: [Rgb888; 6] = [
@@ -52,8 +69,8 @@ fn tick_step(max: f64, target: f64) -> f64 {
     [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * mag).find(|&s| s >= raw).unwrap_or(10.0 * mag)
 }
 
-/// A line plot of series against their index (1-based), in the manner of the
-/// paper's figure 6.
+/// A line plot of series (from `x` = 0 and `y` = 0 up), in the manner of
+/// the paper's figure 6.
 pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], path: &Path) -> Result<()> {
     let (w, h) = (900u32, 520u32);
     let (left, right, top, bottom) = (80i32, 150i32, 40i32, 60i32);
@@ -61,8 +78,9 @@ pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], p
     let text = MonoTextStyle::new(&FONT_8X13, INK);
     let small = MonoTextStyle::new(&FONT_6X10, INK);
     let (pw, ph) = (w as i32 - left - right, h as i32 - top - bottom);
-    let x_max = series.iter().map(|s| s.values.len()).max().unwrap_or(1).max(1) as f64;
-    let y_max_raw = series.iter().flat_map(|s| s.values.iter().copied()).max().unwrap_or(1).max(1) as f64;
+    let finite = |v: f64| if v.is_finite() { v } else { 0.0 };
+    let x_max = series.iter().flat_map(|s| s.points.iter().map(|p| finite(p.0))).fold(1.0, f64::max);
+    let y_max_raw = series.iter().flat_map(|s| s.points.iter().map(|p| finite(p.1))).fold(1.0, f64::max);
     let y_step = tick_step(y_max_raw, 6.0);
     let y_max = (y_max_raw / y_step).ceil() * y_step;
     let x_step = tick_step(x_max, 8.0).max(1.0);
@@ -73,7 +91,7 @@ pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], p
     let mut y = 0.0;
     while y <= y_max + 1e-9 {
         let _ = Line::new(Point::new(left, py(y)), Point::new(left + pw, py(y))).into_styled(grid).draw(&mut canvas);
-        let _ = Text::with_alignment(&format!("{y}"), Point::new(left - 6, py(y) + 3), small, Alignment::Right)
+        let _ = Text::with_alignment(&tick_label(y, y_step), Point::new(left - 6, py(y) + 3), small, Alignment::Right)
             .draw(&mut canvas);
         y += y_step;
     }
@@ -81,17 +99,22 @@ pub fn line_plot(title: &str, x_label: &str, y_label: &str, series: &[Series], p
     while x <= x_max + 1e-9 {
         let _ =
             Line::new(Point::new(px(x), top + ph), Point::new(px(x), top + ph + 4)).into_styled(axis).draw(&mut canvas);
-        let _ = Text::with_alignment(&format!("{x}"), Point::new(px(x), top + ph + 16), small, Alignment::Center)
-            .draw(&mut canvas);
+        let _ =
+            Text::with_alignment(&tick_label(x, x_step), Point::new(px(x), top + ph + 16), small, Alignment::Center)
+                .draw(&mut canvas);
         x += x_step;
     }
     let _ = Line::new(Point::new(left, top), Point::new(left, top + ph)).into_styled(axis).draw(&mut canvas);
     let _ = Line::new(Point::new(left, top + ph), Point::new(left + pw, top + ph)).into_styled(axis).draw(&mut canvas);
+    let mut colours = SERIES_COLOURS.iter().cycle();
     for (k, s) in series.iter().enumerate() {
-        let colour = SERIES_COLOURS[k % SERIES_COLOURS.len()];
-        let style = PrimitiveStyle::with_stroke(colour, 2);
-        let points: Vec<Point> =
-            s.values.iter().enumerate().map(|(i, &v)| Point::new(px(i as f64 + 1.0), py(v as f64))).collect();
+        let (colour, width) = if s.reference {
+            (Rgb888::new(150, 150, 150), 1)
+        } else {
+            (*colours.next().expect("cycle of a non-empty array"), 2)
+        };
+        let style = PrimitiveStyle::with_stroke(colour, width);
+        let points: Vec<Point> = s.points.iter().map(|&(x, y)| Point::new(px(finite(x)), py(finite(y)))).collect();
         for pair in points.windows(2) {
             let _ = Line::new(pair[0], pair[1]).into_styled(style).draw(&mut canvas);
         }

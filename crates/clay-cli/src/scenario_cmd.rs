@@ -89,10 +89,8 @@ pub fn run(a: ScenarioArgs) -> Result<()> {
     }
     print_table(kind, &reports);
     if let Some(dir) = &a.out {
-        let series: Vec<Series> = reports
-            .iter()
-            .map(|r| Series { label: r.config.params.rule.name().into(), values: r.steps_per_move.clone() })
-            .collect();
+        let series: Vec<Series> =
+            reports.iter().map(|r| Series::indexed(r.config.params.rule.name(), &r.steps_per_move)).collect();
         let path = dir.join(format!("{}-steps.png", kind.name()));
         picture::line_plot(
             &format!("{}: steps to stability after each unit move", kind.name()),

@@ -223,6 +223,33 @@ fn bench_prints_a_scaling_table_and_json() {
     let o = clay(&["bench", "--quick", "--workload", "spot", "--threads", "1", "--repeat", "1"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("speedup"));
+    assert!(stdout(&o).contains("pools with the busy-cores policy"), "{}", stdout(&o));
+    // Fixed width: every row says so and ran the workers asked for; the
+    // plot is a PNG.
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("scaling.png");
+    let o = clay(&[
+        "bench",
+        "--quick",
+        "--workload",
+        "press2d",
+        "--threads",
+        "1,2",
+        "--repeat",
+        "1",
+        "--fixed-width",
+        "--json",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(rows.len(), 2);
+    for r in &rows {
+        assert_eq!(r["fixed_width"], true);
+        assert_eq!(r["workers_at_end"], r["threads"]);
+    }
+    assert_png(&plot);
     let o = clay(&["bench", "--workload", "nope"]);
     assert!(!o.status.success() && stderr(&o).contains("unknown workload"));
     let o = clay(&["bench", "--threads", "0"]);
