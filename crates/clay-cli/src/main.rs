@@ -6,6 +6,7 @@ mod bench_cmd;
 mod export_cmd;
 mod picture;
 mod remote;
+mod replicas;
 mod scenario_cmd;
 
 use std::path::PathBuf;

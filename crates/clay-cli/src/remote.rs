@@ -19,12 +19,20 @@ use tokio_stream::StreamExt;
 use tonic::transport::Channel;
 
 use crate::picture;
+use crate::replicas::{Repeat, Replicas, key_prefix};
 
 #[derive(Args)]
 pub struct RemoteArgs {
-    /// Server address.
+    /// Server address; several replicas of one store, comma-separated.
     #[arg(long, env = "CLAY_ADDR", default_value = "http://127.0.0.1:50051")]
     addr: String,
+    /// Seconds to keep sending a call again after the server went away (a
+    /// restart, a failover, a drain) or answered that another replica holds
+    /// the session; 0: report the first failure. Reads and keyed commands
+    /// are sent again, others only where the answer proves they were not
+    /// applied.
+    #[arg(long, default_value_t = 30.0)]
+    retry_for: f64,
     /// Session id (all commands but `create`).
     #[arg(long, env = "CLAY_SESSION")]
     session: Option<String>,
@@ -90,6 +98,11 @@ enum RemoteCommand {
         /// Run to stability after each move (cap); 0 lets the session run on.
         #[arg(long, default_value_t = 100_000)]
         settle: u64,
+        /// Idempotency key prefix (move k is `KEY-k`): the same command run
+        /// again with the same key applies nothing twice. Default: unique to
+        /// this run.
+        #[arg(long)]
+        key: Option<String>,
     },
     /// Move a tool along the points of a file (`x y [z]` per line).
     Stroke {
@@ -99,6 +112,9 @@ enum RemoteCommand {
         tool: u32,
         #[arg(long, default_value_t = 100_000)]
         settle: u64,
+        /// Idempotency key of the stroke (as for `press`).
+        #[arg(long)]
+        key: Option<String>,
     },
     /// Watch the session and write each frame as a PNG.
     Watch {
@@ -248,7 +264,12 @@ pub fn run_remote(a: RemoteArgs) -> Result<()> {
 }
 
 async fn remote(a: RemoteArgs) -> Result<()> {
-    let mut c = connect(&a.addr).await?;
+    anyhow::ensure!(
+        a.retry_for.is_finite() && (0.0..=86_400.0).contains(&a.retry_for),
+        "invalid parameter `retry-for`: {} is not a number of seconds in 0..=86400",
+        a.retry_for
+    );
+    let mut r = Replicas::connect(&a.addr, Duration::from_secs_f64(a.retry_for)).await?;
     let need = |v: &Option<String>, what: &str| {
         v.clone().with_context(|| format!("--{what} is required (or CLAY_{})", what.to_uppercase()))
     };
@@ -261,8 +282,12 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                 _ => bail!("give --scenario NAME or --file S.npz"),
             };
             let params = Some(pb::Params { rule: rule_pb(&rule)?, threshold, alpha: 0.0, seed: 0 });
-            let r = c
-                .create_session(pb::CreateSessionRequest { params, threads, initial: Some(initial) })
+            let req = pb::CreateSessionRequest { params, threads, initial: Some(initial) };
+            let r = r
+                .call("create", Repeat::OnlyIfRefused, |mut c| {
+                    let req = req.clone();
+                    async move { c.create_session(req).await }
+                })
                 .await?
                 .into_inner();
             println!("session={} owner={} viewer={}", r.session_id, r.owner_token, r.viewer_token);
@@ -271,9 +296,17 @@ async fn remote(a: RemoteArgs) -> Result<()> {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
             let (mut next, mut left) = (from.max(1), limit);
             while next != 0 && left > 0 {
-                let req =
-                    pb::ListHistoryRequest { session_id: s.clone(), start_seq: next, limit: left.min(1000) as u32 };
-                let page = c.list_history(authed(req, &t)?).await?.into_inner();
+                let req = authed(
+                    pb::ListHistoryRequest { session_id: s.clone(), start_seq: next, limit: left.min(1000) as u32 },
+                    &t,
+                )?;
+                let page = r
+                    .call("history", Repeat::Safe, |mut c| {
+                        let req = clone_request(&req);
+                        async move { c.list_history(req).await }
+                    })
+                    .await?
+                    .into_inner();
                 for e in &page.entries {
                     let undone = if e.undone { " undone" } else { "" };
                     let cmd = e.command.as_ref().and_then(|c| c.command.as_ref());
@@ -285,11 +318,23 @@ async fn remote(a: RemoteArgs) -> Result<()> {
         }
         RemoteCommand::Undo { count } | RemoteCommand::Redo { count } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let i = if matches!(a.command, RemoteCommand::Undo { .. }) {
-                c.undo(authed(pb::UndoRequest { session_id: s, count }, &t)?).await?.into_inner()
+            let undo = matches!(a.command, RemoteCommand::Undo { .. });
+            let i = if undo {
+                let req = authed(pb::UndoRequest { session_id: s, count }, &t)?;
+                r.call("undo", Repeat::OnlyIfRefused, |mut c| {
+                    let req = clone_request(&req);
+                    async move { c.undo(req).await }
+                })
+                .await?
             } else {
-                c.redo(authed(pb::RedoRequest { session_id: s, count }, &t)?).await?.into_inner()
-            };
+                let req = authed(pb::RedoRequest { session_id: s, count }, &t)?;
+                r.call("redo", Repeat::OnlyIfRefused, |mut c| {
+                    let req = clone_request(&req);
+                    async move { c.redo(req).await }
+                })
+                .await?
+            }
+            .into_inner();
             println!(
                 "step={} state={:?} total_mass={} history={} undo={} redo={}",
                 i.step,
@@ -302,14 +347,20 @@ async fn remote(a: RemoteArgs) -> Result<()> {
         }
         RemoteCommand::Fork { before, threads } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let req = pb::ForkSessionRequest { session_id: s, before_seq: before, threads };
-            let r = c.fork_session(authed(req, &t)?).await?.into_inner();
+            let req = authed(pb::ForkSessionRequest { session_id: s, before_seq: before, threads }, &t)?;
+            let r = r
+                .call("fork", Repeat::OnlyIfRefused, |mut c| {
+                    let req = clone_request(&req);
+                    async move { c.fork_session(req).await }
+                })
+                .await?
+                .into_inner();
             let step = r.info.as_ref().map_or(0, |i| i.step);
             println!("session={} owner={} viewer={} step={step}", r.session_id, r.owner_token, r.viewer_token);
         }
         RemoteCommand::Info => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let i = c.get_session(authed(pb::GetSessionRequest { session_id: s }, &t)?).await?.into_inner();
+            let i = get_info(&mut r, &s, &t).await?;
             println!(
                 "session={} sides={:?} threads={} step={} stable={} total_mass={} tools={} viewers={} history={}",
                 i.session_id,
@@ -323,21 +374,17 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                 i.history_len
             );
         }
-        RemoteCommand::Press { moves, settle } => {
+        RemoteCommand::Press { moves, settle, key } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let info = c.get_session(authed(pb::GetSessionRequest { session_id: s.clone() }, &t)?).await?.into_inner();
-            let vertical = info.sides.len() - 1;
-            let cmds: Vec<_> = (0..moves).map(|k| press_cmd(&s, k, vertical, true, settle)).collect();
-            let mut acks = c.stroke(authed(tokio_stream::iter(cmds), &t)?).await?.into_inner();
-            while let Some(ack) = acks.next().await {
-                let a = ack?;
-                println!(
-                    "command={} step={} refused={} moves={} settle_steps={} stable={} {}",
-                    a.command_id, a.step, a.refused, a.unit_moves, a.settle_steps, a.stable, a.reason
-                );
-            }
+            let vertical = get_info(&mut r, &s, &t).await?.sides.len().saturating_sub(1);
+            let prefix = key_prefix(key.as_deref());
+            let command = |k| pb::ToolCommand {
+                idempotency_key: format!("{prefix}-{k}"),
+                ..press_cmd(&s, k, vertical, true, settle)
+            };
+            send_commands(&mut r, &s, &t, moves, settle, true, command).await?;
         }
-        RemoteCommand::Stroke { points, tool, settle } => {
+        RemoteCommand::Stroke { points, tool, settle, key } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
             let text = std::fs::read_to_string(&points).with_context(|| format!("reading {}", points.display()))?;
             let mut path = Vec::new();
@@ -360,34 +407,47 @@ async fn remote(a: RemoteArgs) -> Result<()> {
                 command_id: 0,
                 command: Some(pb::tool_command::Command::Move(pb::MoveTool { tool, path })),
                 settle_max_steps: settle,
-                ..Default::default()
+                idempotency_key: key_prefix(key.as_deref()),
             };
-            let acks = c
-                .apply_strokes(authed(pb::ApplyStrokesRequest { session_id: s, commands: vec![cmd] }, &t)?)
-                .await?
-                .into_inner()
-                .acks;
-            for a in acks {
-                println!(
-                    "step={} refused={} moves={} settle_steps={} stable={} {}",
-                    a.step, a.refused, a.unit_moves, a.settle_steps, a.stable, a.reason
-                );
-            }
+            send_commands(&mut r, &s, &t, 1, settle, false, |_| cmd.clone()).await?;
         }
         RemoteCommand::Watch { out, frames, fps } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
             std::fs::create_dir_all(&out)?;
-            let written = watch_to_pngs(&mut c, &s, &t, &out, frames, fps, 100).await?;
+            let mut written = 0;
+            let mut attempts = r.attempts();
+            while written < frames {
+                let before = written;
+                let mut c = r.client()?;
+                match watch_to_pngs(&mut c, &s, &t, &out, frames, fps, 100, &mut written).await? {
+                    None => break,
+                    Some(status) => {
+                        if written > before {
+                            attempts.progressed(&r);
+                        }
+                        r.retry_after("watch", status, &mut attempts, Repeat::Safe).await?;
+                    }
+                }
+            }
             println!("wrote {written} frames to {}", out.display());
         }
         RemoteCommand::Export { out } => {
             let (s, t) = (need(&a.session, "session")?, need(&a.token, "token")?);
-            let mut stream =
-                c.export(authed(pb::ExportRequest { session_id: s, ..Default::default() }, &t)?).await?.into_inner();
-            let mut bytes = Vec::new();
-            while let Some(chunk) = stream.next().await {
-                bytes.extend_from_slice(&chunk?.data);
-            }
+            let req = authed(pb::ExportRequest { session_id: s, ..Default::default() }, &t)?;
+            // The whole export again after a cut: chunks are not resumable.
+            let bytes = r
+                .call("export", Repeat::Safe, |mut c| {
+                    let req = clone_request(&req);
+                    async move {
+                        let mut stream = c.export(req).await?.into_inner();
+                        let mut bytes = Vec::new();
+                        while let Some(chunk) = stream.next().await {
+                            bytes.extend_from_slice(&chunk?.data);
+                        }
+                        Ok(bytes)
+                    }
+                })
+                .await?;
             let state = clay_core::npz::from_bytes(&bytes)?;
             std::fs::write(&out, &bytes).with_context(|| format!("writing {}", out.display()))?;
             println!("wrote {} ({} total mass)", out.display(), state.lattice.total_mass());
@@ -396,7 +456,106 @@ async fn remote(a: RemoteArgs) -> Result<()> {
     Ok(())
 }
 
-/// Watches until `max_frames` frames (or the stream ends), writing PNGs.
+/// A copy of `req` to send again: its message and metadata (the token).
+fn clone_request<T: Clone>(req: &tonic::Request<T>) -> tonic::Request<T> {
+    let mut copy = tonic::Request::new(req.get_ref().clone());
+    *copy.metadata_mut() = req.metadata().clone();
+    copy
+}
+
+async fn get_info(r: &mut Replicas, session: &str, token: &str) -> Result<pb::SessionInfo> {
+    let req = authed(pb::GetSessionRequest { session_id: session.into() }, token)?;
+    Ok(r.call("info", Repeat::Safe, |mut c| {
+        let req = clone_request(&req);
+        async move { c.get_session(req).await }
+    })
+    .await?
+    .into_inner())
+}
+
+/// Sends commands `0..count` (`command(k)`, each with its idempotency key
+/// and `settle_max_steps` = `settle`) on a `Stroke` stream and prints each
+/// ack as it comes (with its command id if `ids`). After a cut, the
+/// commands not yet acknowledged go again on a new stream: those that had
+/// landed come back as duplicates, with their steps. With `settle`, the
+/// first command of each stream waits for the session to rest (each later
+/// one lands after its predecessor's settle run): a session restarted or
+/// moved runs again after its last stored operation, and a command must
+/// land where it would have, at the resting step (SPEC §8), so that a cut
+/// press ends on the bits of one that nothing cut.
+async fn send_commands(
+    r: &mut Replicas,
+    session: &str,
+    token: &str,
+    count: u64,
+    settle: u64,
+    ids: bool,
+    command: impl Fn(u64) -> pb::ToolCommand,
+) -> Result<()> {
+    let mut next = 0;
+    let mut attempts = r.attempts();
+    while next < count {
+        if settle > 0 {
+            wait_for_rest(r, session, token).await?;
+        }
+        let cmds: Vec<_> = (next..count).map(&command).collect();
+        let mut c = r.client()?;
+        let request = authed(tokio_stream::iter(cmds), token)?;
+        let sent_from = next;
+        let outcome: Result<(), tonic::Status> = async {
+            let mut acks = c.stroke(request).await?.into_inner();
+            while let Some(ack) = acks.next().await {
+                let a = ack?;
+                let id = if ids { format!("command={} ", a.command_id) } else { String::new() };
+                println!(
+                    "{id}step={} refused={} moves={} settle_steps={} stable={}{} {}",
+                    a.step,
+                    a.refused,
+                    a.unit_moves,
+                    a.settle_steps,
+                    a.stable,
+                    if a.duplicate { " duplicate=true" } else { "" },
+                    a.reason
+                );
+                next = a.command_id + 1;
+            }
+            Ok(())
+        }
+        .await;
+        match outcome {
+            Ok(()) if next >= count => {}
+            Ok(()) => bail!("{session}: the server ended the stroke stream after {next} of {count} acks"),
+            Err(status) => {
+                if next > sent_from {
+                    attempts.progressed(r);
+                }
+                r.retry_after("sending commands", status, &mut attempts, Repeat::Safe).await?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Polls the session until it is at rest (stable or capped), without
+/// asking it to run further (`RunUntilStable` would go on past a cap).
+async fn wait_for_rest(r: &mut Replicas, session: &str, token: &str) -> Result<()> {
+    let deadline = Instant::now() + Duration::from_secs(600);
+    loop {
+        let state = pb::SessionState::try_from(get_info(r, session, token).await?.state).unwrap_or_default();
+        match state {
+            pb::SessionState::Running => {}
+            pb::SessionState::Failed => bail!("{session}: the session failed"),
+            _ => return Ok(()),
+        }
+        anyhow::ensure!(Instant::now() < deadline, "{session}: still running after 10 minutes");
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+}
+
+/// Writes the frames of one `Watch` stream as PNGs, numbered from
+/// `*written`, until `max_frames` are written or the stream ends: `None`;
+/// `Some` with the status that cut it.
+#[allow(clippy::too_many_arguments)]
 async fn watch_to_pngs(
     c: &mut ClayClient<Channel>,
     session: &str,
@@ -405,14 +564,21 @@ async fn watch_to_pngs(
     max_frames: u64,
     fps: f64,
     threshold: u32,
-) -> Result<u64> {
+    written: &mut u64,
+) -> Result<Option<tonic::Status>> {
     let req = pb::WatchRequest { session_id: session.into(), max_fps: fps, slice: None, downsample: 0 };
-    let mut frames = c.watch(authed(req, token)?).await?.into_inner();
+    let mut frames = match c.watch(authed(req, token)?).await {
+        Ok(r) => r.into_inner(),
+        Err(status) => return Ok(Some(status)),
+    };
+    // A new stream starts with a keyframe.
     let mut grid: Option<Grid> = None;
-    let mut n = 0;
-    while n < max_frames {
+    while *written < max_frames {
         let Some(frame) = frames.next().await else { break };
-        let frame = frame?;
+        let frame = match frame {
+            Ok(f) => f,
+            Err(status) => return Ok(Some(status)),
+        };
         apply_frame(&mut grid, &frame)?;
         if frame.partial {
             // More messages of this frame follow.
@@ -423,11 +589,11 @@ async fn watch_to_pngs(
             g,
             threshold,
             &format!("step {}{}", frame.step, if frame.stable { " (stable)" } else { "" }),
-            &out.join(format!("frame-{n:04}.png")),
+            &out.join(format!("frame-{:04}.png", *written)),
         )?;
-        n += 1;
+        *written += 1;
     }
-    Ok(n)
+    Ok(None)
 }
 
 pub fn run_demo(a: DemoArgs) -> Result<()> {
