@@ -495,3 +495,35 @@ async fn a_command_sent_again_with_its_key_is_applied_once() {
     let i = info(&mut c, &s).await;
     assert_eq!((i.history_len, i.total_mass), (2, mass + 9 * 400));
 }
+
+/// A duplicate sent with a settle is acknowledged once the session rests,
+/// as its first acknowledgement was: a client that resends after a lost
+/// ack and goes on must send its next command to a resting session, where
+/// it would have landed (SPEC §8), not into the run in progress.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_duplicate_with_a_settle_is_acknowledged_at_rest() {
+    let clayd = Clayd::spawn(&[]).await;
+    let mut c = clayd.client().await;
+    let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, empty(&[48, 48])).await.unwrap();
+    let pour = |id: u64, key: &str, at: i64, settle: u64| {
+        let pour = pb::Deposit { shape: box_shape([at, at, 0], [3, 3, 1]), amount: 400 };
+        pb::ToolCommand { idempotency_key: key.into(), ..command(&s.session_id, id, C::Deposit(pour), settle) }
+    };
+    let first = apply(&mut c, &s, vec![pour(1, "a", 10, 100_000)]).await;
+    assert!(first[0].stable && !first[0].duplicate, "{first:?}");
+    // In one batch: a pour that starts a run and is acknowledged at once,
+    // the first pour again, and a new one.
+    let acks = apply(&mut c, &s, vec![pour(2, "", 30, 0), pour(3, "a", 10, 100_000), pour(4, "c", 20, 100_000)]).await;
+    assert!(acks.iter().all(|a| !a.refused), "{acks:?}");
+    assert!(acks[1].duplicate && acks[1].step == first[0].step, "{acks:?}");
+    assert!(acks[1].stable, "the duplicate's ack waited for the run after the pour at 30: {acks:?}");
+    assert!(acks[2].step > acks[0].step, "the new pour landed at the resting step, not mid-run: {acks:?}");
+    // That step is where the pour at 30 came to rest.
+    let t = create(&mut c, params(pb::Rule::Bingham, 100), 1, empty(&[48, 48])).await.unwrap();
+    let again = |id: u64, at: i64, settle: u64| {
+        let pour = pb::Deposit { shape: box_shape([at, at, 0], [3, 3, 1]), amount: 400 };
+        command(&t.session_id, id, C::Deposit(pour), settle)
+    };
+    let clean = apply(&mut c, &t, vec![again(1, 10, 100_000), again(2, 30, 100_000), again(3, 20, 100_000)]).await;
+    assert_eq!(acks[2].step, clean[2].step, "{acks:?} against {clean:?}");
+}

@@ -864,6 +864,9 @@ struct PendingBatch {
     reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
     /// The run steps at which the waiting command's ack is due.
     due_at: u64,
+    /// The run steps when it started to wait (0 for an applied command,
+    /// whose run starts with it; later for a duplicate).
+    waited_from: u64,
     /// The accepted operations, for the store.
     log: Vec<LogEntry>,
     /// A snapshot cut right after one of them (where, the state, the
@@ -1344,6 +1347,7 @@ impl Actor {
             rest: batch.into(),
             reply,
             due_at: 0,
+            waited_from: 0,
             log: Vec::new(),
             snapshot: None,
             before,
@@ -1355,11 +1359,11 @@ impl Actor {
     /// settle run; replies once all are done.
     fn continue_batch(&mut self, mut p: PendingBatch) -> Result<(), String> {
         if let Some(last) = p.done.last_mut()
-            && last.outcome.is_ok()
             && last.settle_steps == u64::MAX
         {
-            // The command that waited: its settle run is over.
-            last.settle_steps = self.run.steps;
+            // The command that waited: its settle run is over (a
+            // duplicate's: the steps it waited).
+            last.settle_steps = self.run.steps.saturating_sub(p.waited_from);
             last.state = self.run.state;
         }
         while let Some(req) = p.rest.pop_front() {
@@ -1367,14 +1371,27 @@ impl Actor {
             if let Some((seq, at)) = req.key.as_deref().and_then(|k| self.keys.get(k)) {
                 // Applied before: acknowledged again, after the batch that
                 // holds it (acks leave in order, and a refused batch takes
-                // every later one with it), never applied twice.
+                // every later one with it), never applied twice. With a
+                // settle, its ack waits for the session to rest, as the
+                // first one did: a client that resends after a lost ack
+                // and goes on sends its next command to a resting session,
+                // where it would have landed (SPEC §8), not into the run
+                // after the operation.
+                let waits = req.settle_max_steps > 0 && !self.run.state.at_rest();
                 p.done.push(OpResult {
                     step: at,
                     outcome: Err(format!("a duplicate of operation {seq}")),
-                    settle_steps: 0,
+                    settle_steps: if waits { u64::MAX } else { 0 },
                     state: self.run.state,
                     duplicate_of: Some(seq),
                 });
+                if waits {
+                    p.due_at = self.run.steps.saturating_add(req.settle_max_steps);
+                    p.waited_from = self.run.steps;
+                    self.pending = Some(p);
+                    self.update_status();
+                    return Ok(());
+                }
                 continue;
             }
             let outcome = match req.op {
@@ -1418,6 +1435,7 @@ impl Actor {
             });
             if waits {
                 p.due_at = req.settle_max_steps;
+                p.waited_from = 0;
                 self.pending = Some(p);
                 self.update_status();
                 return Ok(());
