@@ -96,6 +96,18 @@ fn remote(url: &str, session: &str, token: &str, rest: &[&str]) -> std::process:
     clay(&args)
 }
 
+/// Exports sessions `a` and `b` (id, token) through `clay remote export`
+/// into `dir` and checks that they hold the same bits (SPEC §5).
+fn assert_same_state(url: &str, dir: &Path, a: (&str, &str), b: (&str, &str)) {
+    let (fa, fb) = (dir.join(format!("{}.npz", a.0)), dir.join(format!("{}.npz", b.0)));
+    ok_stdout(remote(url, a.0, a.1, &["export", "--out", fa.to_str().unwrap()]));
+    ok_stdout(remote(url, b.0, b.1, &["export", "--out", fb.to_str().unwrap()]));
+    let (sa, sb) = (clay_core::npz::load(&fa).unwrap(), clay_core::npz::load(&fb).unwrap());
+    assert_eq!(sa.lattice.total_mass(), sb.lattice.total_mass(), "mass conserved");
+    assert!(sa.lattice.mass() == sb.lattice.mass(), "the same bits");
+    assert_eq!(sa.lattice.obstacle_flags(), sb.lattice.obstacle_flags());
+}
+
 #[test]
 fn a_press_cut_by_a_crash_goes_on_after_the_restart_and_lands_each_move_once() {
     let dir = tempfile::tempdir().unwrap();
@@ -152,13 +164,7 @@ fn a_press_cut_by_a_crash_goes_on_after_the_restart_and_lands_each_move_once() {
     // The same bits as a press that nothing cut.
     let (clean, clean_token) = create(&url, "1024");
     ok_stdout(remote(&url, &clean, &clean_token, &["press", "--moves", &moves.to_string()]));
-    let (cut_file, clean_file) = (dir.path().join("cut.npz"), dir.path().join("clean.npz"));
-    ok_stdout(remote(&url, &session, &token, &["export", "--out", cut_file.to_str().unwrap()]));
-    ok_stdout(remote(&url, &clean, &clean_token, &["export", "--out", clean_file.to_str().unwrap()]));
-    let (cut, want) = (clay_core::npz::load(&cut_file).unwrap(), clay_core::npz::load(&clean_file).unwrap());
-    assert_eq!(cut.lattice.total_mass(), want.lattice.total_mass(), "mass conserved");
-    assert!(cut.lattice.mass() == want.lattice.mass(), "the cut press ends on the same bits");
-    assert_eq!(cut.lattice.obstacle_flags(), want.lattice.obstacle_flags());
+    assert_same_state(&url, dir.path(), (&session, &token), (&clean, &clean_token));
     server.crash();
 }
 
@@ -179,11 +185,7 @@ fn a_keyed_press_run_again_after_a_restart_lands_only_what_is_missing() {
     assert_eq!(again.matches("duplicate=true").count(), 5, "{again}");
     let (clean, clean_token) = create(&url, "1024");
     ok_stdout(remote(&url, &clean, &clean_token, &["press", "--moves", "20"]));
-    let (a, b) = (dir.path().join("a.npz"), dir.path().join("b.npz"));
-    ok_stdout(remote(&url, &session, &token, &["export", "--out", a.to_str().unwrap()]));
-    ok_stdout(remote(&url, &clean, &clean_token, &["export", "--out", b.to_str().unwrap()]));
-    let (a, b) = (clay_core::npz::load(&a).unwrap(), clay_core::npz::load(&b).unwrap());
-    assert!(a.lattice.mass() == b.lattice.mass(), "the resumed press ends on the same bits");
+    assert_same_state(&url, dir.path(), (&session, &token), (&clean, &clean_token));
     drop(server);
 }
 
