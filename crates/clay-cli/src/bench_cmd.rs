@@ -178,7 +178,7 @@ struct Measured {
 /// Times one workload at one thread count.
 fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: usize) -> Result<Measured> {
     let mut pool = Pool::new(PoolConfig { adapt: !fixed_width, ..PoolConfig::new(threads) })?;
-    if let Some(c) = case(w, quick) {
+    let (steps, cells, token, barrier) = if let Some(c) = case(w, quick) {
         let cells = c.lattice.dims().len() as u64;
         let mut token = Vec::new();
         let mut barrier = Vec::new();
@@ -192,8 +192,7 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
             run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
             barrier.push(t0.elapsed());
         }
-        let workers_at_end = pool.effective_workers();
-        Ok(Measured { steps: c.steps, cells, token: median(token), barrier: median(barrier), workers_at_end })
+        (c.steps, cells, token, barrier)
     } else {
         let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
         cfg.size = if quick { 96 } else { 256 };
@@ -206,9 +205,15 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
             let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
             barrier.push(b.wall);
         }
-        let workers_at_end = pool.effective_workers();
-        Ok(Measured { steps, cells, token: median(token), barrier: median(barrier), workers_at_end })
-    }
+        (steps, cells, token, barrier)
+    };
+    Ok(Measured {
+        steps,
+        cells,
+        token: median(token),
+        barrier: median(barrier),
+        workers_at_end: pool.effective_workers(),
+    })
 }
 
 pub fn run(a: BenchArgs) -> Result<()> {

@@ -208,6 +208,9 @@ pub struct DemoArgs {
     threads: u32,
 }
 
+/// The largest message the client reads (a whole 3D frame or export chunk).
+pub const MAX_MESSAGE_BYTES: usize = 256 << 20;
+
 fn runtime() -> Result<tokio::runtime::Runtime> {
     Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
 }
@@ -223,7 +226,7 @@ async fn connect(addr: &str) -> Result<ClayClient<Channel>> {
     Ok(ClayClient::connect(addr.to_string())
         .await
         .with_context(|| format!("connecting to {addr}"))?
-        .max_decoding_message_size(256 << 20))
+        .max_decoding_message_size(MAX_MESSAGE_BYTES))
 }
 
 fn rule_pb(rule: &str) -> Result<i32> {

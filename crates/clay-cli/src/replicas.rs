@@ -98,7 +98,7 @@ impl Replicas {
                 ch
             }
         };
-        Ok(ClayClient::new(ch).max_decoding_message_size(256 << 20))
+        Ok(ClayClient::new(ch).max_decoding_message_size(crate::remote::MAX_MESSAGE_BYTES))
     }
 
     /// A new round of retries for one call.
@@ -169,8 +169,8 @@ pub struct Attempts {
 impl Attempts {
     /// The call made progress (a stream delivered an answer): its retries
     /// start over.
-    pub fn progressed(&mut self, retry_for: &Replicas) {
-        *self = retry_for.attempts();
+    pub fn progressed(&mut self, replicas: &Replicas) {
+        *self = replicas.attempts();
     }
 }
 

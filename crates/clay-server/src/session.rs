@@ -1355,6 +1355,17 @@ impl Actor {
         self.continue_batch(p)
     }
 
+    /// Parks the batch until the session rests or its last command's
+    /// settle (`settle` run steps from step `from` of the current run)
+    /// runs out; `serve` then goes on with it.
+    fn wait_for_settle(&mut self, mut p: PendingBatch, from: u64, settle: u64) -> Result<(), String> {
+        p.due_at = from.saturating_add(settle);
+        p.waited_from = from;
+        self.pending = Some(p);
+        self.update_status();
+        Ok(())
+    }
+
     /// Applies the batch's commands in order until one has to wait for its
     /// settle run; replies once all are done.
     fn continue_batch(&mut self, mut p: PendingBatch) -> Result<(), String> {
@@ -1386,11 +1397,8 @@ impl Actor {
                     duplicate_of: Some(seq),
                 });
                 if waits {
-                    p.due_at = self.run.steps.saturating_add(req.settle_max_steps);
-                    p.waited_from = self.run.steps;
-                    self.pending = Some(p);
-                    self.update_status();
-                    return Ok(());
+                    let from = self.run.steps;
+                    return self.wait_for_settle(p, from, req.settle_max_steps);
                 }
                 continue;
             }
@@ -1434,11 +1442,8 @@ impl Actor {
                 duplicate_of: None,
             });
             if waits {
-                p.due_at = req.settle_max_steps;
-                p.waited_from = 0;
-                self.pending = Some(p);
-                self.update_status();
-                return Ok(());
+                // Its run starts with it.
+                return self.wait_for_settle(p, 0, req.settle_max_steps);
             }
         }
         // Committed in the background: the next batch may be applied while
