@@ -189,12 +189,7 @@ impl Router {
             let r = tokio::time::timeout(Duration::from_millis(1500), call(self.client(start))).await;
             let status = match r {
                 Ok(Ok(v)) => return (Ok(v), refusals),
-                Ok(Err(s))
-                    if !matches!(
-                        s.code(),
-                        tonic::Code::Unavailable | tonic::Code::Unknown | tonic::Code::Cancelled
-                    ) =>
-                {
+                Ok(Err(s)) if !clay_proto::server_went_away(&s) => {
                     return (Err(s), refusals);
                 }
                 Ok(Err(s)) => Some(s),

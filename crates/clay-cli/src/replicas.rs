@@ -42,12 +42,6 @@ pub struct Replicas {
     retry_for: Duration,
 }
 
-/// The status codes of a server that went away or is not there yet
-/// (tonic reports a cut connection as `Unknown` or `Cancelled`).
-fn went_away(code: tonic::Code) -> bool {
-    matches!(code, tonic::Code::Unavailable | tonic::Code::Unknown | tonic::Code::Cancelled)
-}
-
 /// The replica a refusal names as the session's holder.
 fn holder(status: &tonic::Status) -> Option<String> {
     let h = status.metadata().get("x-clay-holder")?.to_str().ok()?.trim();
@@ -118,7 +112,7 @@ impl Replicas {
     ) -> Result<()> {
         let named = holder(&status);
         let may = match repeat {
-            Repeat::Safe => went_away(status.code()),
+            Repeat::Safe => clay_proto::server_went_away(&status),
             Repeat::OnlyIfRefused => status.code() == tonic::Code::Unavailable && named.is_some(),
         };
         if !may || Instant::now() >= attempts.deadline {
@@ -234,6 +228,19 @@ mod tests {
         // Past the deadline nothing is.
         let mut done = Attempts { deadline: Instant::now(), backoff: FIRST_BACKOFF };
         let e = r.retry_after("press", tonic::Status::unavailable("down"), &mut done, Repeat::Safe).await;
+        assert!(e.is_err());
+    }
+
+    #[tokio::test]
+    async fn a_goaway_from_a_draining_server_is_retried_and_a_servers_internal_is_not() {
+        let mut r = replicas(&["http://a:1"]);
+        let mut att = r.attempts();
+        // What tonic made of a GOAWAY in one run of the rolling-restart test.
+        let transport = Endpoint::from_static("http://127.0.0.1:1").connect().await.unwrap_err();
+        let mut goaway = tonic::Status::internal("h2 protocol error: http2 error");
+        goaway.set_source(std::sync::Arc::new(transport));
+        r.retry_after("press", goaway, &mut att, Repeat::Safe).await.unwrap();
+        let e = r.retry_after("press", tonic::Status::internal("the session failed"), &mut att, Repeat::Safe).await;
         assert!(e.is_err());
     }
 
