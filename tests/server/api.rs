@@ -1,6 +1,7 @@
 //! Unary RPCs: lifecycle, authentication, bad input, health, reflection.
 
 use clay_proto::v1 as pb;
+use clay_server::config::TransportConfig;
 use clay_server::{Limits, ServerConfig};
 use tonic::Code;
 
@@ -331,7 +332,8 @@ async fn grpc_web_list(addr: std::net::SocketAddr, token: &str, origin: Option<&
 #[tokio::test]
 async fn grpc_web_from_another_origin_needs_an_allowed_origin() {
     let allowed = "http://viewer.example";
-    let config = ServerConfig { cors_origins: vec![allowed.into()], ..ServerConfig::default() };
+    let transport = TransportConfig { cors_origins: vec![allowed.into()], ..TransportConfig::default() };
+    let config = ServerConfig { transport, ..ServerConfig::default() };
     let server = TestServer::start(config).await;
     let mut c = server.client().await;
     let s = create_press(&mut c, 16, 1).await;

@@ -8,6 +8,7 @@ use std::time::Duration;
 
 use clay_proto::v1 as pb;
 use clay_proto::v1::tool_command::Command as C;
+use clay_server::config::{SessionConfig, TransportConfig};
 use clay_server::{Limits, ServerConfig};
 use tokio_stream::StreamExt;
 use tonic::Code;
@@ -218,8 +219,8 @@ async fn deleting_a_session_ends_its_streams_and_frees_its_budget() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn reads_and_other_sessions_proceed_during_a_long_run() {
-    let limits = Limits { max_run_steps: 5_000_000, ..Limits::default() };
-    let server = TestServer::start(ServerConfig { limits, ..ServerConfig::default() }).await;
+    let session = SessionConfig { max_run_steps: 5_000_000, ..SessionConfig::default() };
+    let server = TestServer::start(ServerConfig { session, ..ServerConfig::default() }).await;
     let mut c = server.client().await;
     // The sorted rule on one tall column of clay runs for a long time.
     let long = create(&mut c, params(pb::Rule::Sorted, 1), 1, empty(&[512, 512])).await.unwrap();
@@ -253,7 +254,8 @@ async fn reads_and_other_sessions_proceed_during_a_long_run() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn frames_and_exports_fit_the_message_limit() {
     let max = 1 << 20;
-    let server = TestServer::start(ServerConfig { max_message_bytes: max, ..ServerConfig::default() }).await;
+    let transport = TransportConfig { max_message_bytes: max, ..TransportConfig::default() };
+    let server = TestServer::start(ServerConfig { transport, ..ServerConfig::default() }).await;
     let mut c = server.client().await.max_decoding_message_size(max);
     let s = create(&mut c, params(pb::Rule::Bingham, 100), 2, scenario("press2d", 1024)).await.unwrap();
     let req = pb::WatchRequest { session_id: s.session_id.clone(), max_fps: 10.0, ..Default::default() };

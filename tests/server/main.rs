@@ -5,6 +5,7 @@
 mod api;
 mod contract;
 mod durable;
+mod flags;
 mod hostile;
 mod power;
 mod replicas;

@@ -10,8 +10,8 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use clay_core::{Dims, Lattice, Operation, Scene, Shape};
-use clay_server::session::RunState;
-use clay_server::store::{Cut, Landed, LogEntry, RedbStore, SessionRecord, Store};
+use clay_server::data::{Cut, Landed, LogEntry, RunState, SessionRecord};
+use clay_server::store::{RedbStore, Store};
 use parking_lot::Mutex;
 use rand::{RngExt, SeedableRng};
 use redb::{BackendError, StorageBackend};

@@ -550,8 +550,9 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
 /// refused by JetStream; A then counts the session as not held.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_stale_holders_append_is_refused_by_the_fence() {
+    use clay_server::data::{Landed, LogEntry, SessionRecord};
     use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
-    use clay_server::store::{Landed, LogEntry, SessionRecord, Store};
+    use clay_server::store::Store;
     let Some(bin) = nats_or_skip("fence") else { return };
     let nats = Nats::start(bin);
     let config = |who: &str| JetStreamConfig {

@@ -5,6 +5,7 @@ use std::time::Duration;
 
 use clay_proto::v1 as pb;
 use clay_server::ServerConfig;
+use clay_server::config::TransportConfig;
 use clay_server::frames::{Grid, apply_frame};
 use tokio_stream::StreamExt;
 
@@ -225,8 +226,11 @@ async fn concurrent_sessions_stay_independent() {
 async fn shutdown_drains_and_ends_streams() {
     // A drain timeout far past the shutdown guard of `TestServer::shutdown`:
     // the server can only stop in time if the streams end by themselves.
-    let server =
-        TestServer::start(ServerConfig { drain_timeout: Duration::from_secs(120), ..ServerConfig::default() }).await;
+    let server = TestServer::start(ServerConfig {
+        transport: TransportConfig { drain_timeout: Duration::from_secs(120), ..TransportConfig::default() },
+        ..ServerConfig::default()
+    })
+    .await;
     let mut c = server.client().await;
     let s = create_press(&mut c, 32, 1).await;
     let mut frames = c.watch(authed(watch_req(&s.session_id, 30.0), &s.viewer_token)).await.unwrap().into_inner();

@@ -468,7 +468,8 @@ fn remote_history_undo_redo_and_fork_work_against_a_server() {
     let listener = rt.block_on(tokio::net::TcpListener::bind("127.0.0.1:0")).unwrap();
     let url = format!("http://{}", listener.local_addr().unwrap());
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let config = clay_server::ServerConfig { data_dir: Some(dir.path().to_path_buf()), ..Default::default() };
+    let storage = clay_server::config::Storage::Dir(dir.path().to_path_buf());
+    let config = clay_server::ServerConfig { storage, ..Default::default() };
     let server = rt.spawn(clay_server::serve(listener, config, async {
         let _ = stopped.await;
     }));

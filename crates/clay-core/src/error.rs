@@ -14,8 +14,11 @@ pub enum ClayError {
     MassOverflow { total: u64 },
     #[error("obstacle cell at {coords:?} holds mass {mass}; obstacle cells must be empty")]
     ObstacleWithMass { coords: [usize; 3], mass: u32 },
+    /// A state file's array is wrong; `over_limit`: it is well formed but
+    /// larger than the reader's cell limit (a resource limit, not a bad
+    /// file).
     #[error("state file: array `{array}`: {reason}")]
-    StateArray { array: &'static str, reason: String },
+    StateArray { array: &'static str, reason: String, over_limit: bool },
     #[error("state file: {0}")]
     StateFile(String),
     #[error("tool refused: {0}")]

@@ -159,6 +159,7 @@ impl Lattice {
     pub fn from_parts(dims: Dims, mass: Vec<u32>, obstacle: Option<Vec<u8>>) -> Result<Lattice> {
         if mass.len() != dims.len() {
             return Err(ClayError::StateArray {
+                over_limit: false,
                 array: "mass",
                 reason: format!("{} values for a {dims} lattice of {} cells", mass.len(), dims.len()),
             });
@@ -168,6 +169,7 @@ impl Lattice {
             Some(o) => {
                 if o.len() != dims.len() {
                     return Err(ClayError::StateArray {
+                        over_limit: false,
                         array: "obstacle",
                         reason: format!("{} values for a {dims} lattice of {} cells", o.len(), dims.len()),
                     });

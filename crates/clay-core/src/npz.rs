@@ -101,6 +101,7 @@ impl StateFile {
         let StateFile { mut lattice, tools, tool_shapes } = self;
         let Some(records) = tool_shapes else { return Ok(Scene::new(lattice)) };
         let tools = tools.ok_or_else(|| ClayError::StateArray {
+            over_limit: false,
             array: "tool_shapes",
             reason: "given without a `tool` array".to_string(),
         })?;
@@ -114,6 +115,7 @@ impl StateFile {
         for r in &records {
             let shape = translated(&r.shape, r.position);
             scene.apply(&Operation::Place { tool: r.id, shape }).map_err(|e| ClayError::StateArray {
+                over_limit: false,
                 array: "tool_shapes",
                 reason: format!("tool {} cannot be restored at {:?}: {e}", r.id.0, r.position),
             })?;
@@ -122,6 +124,7 @@ impl StateFile {
         if let Some(i) = (0..tools.len()).find(|&i| owner_tool_value(owner[i]) != tools[i]) {
             let describe = |v: u8| if v == 0 { "no tool".to_string() } else { format!("tool {}", v - 1) };
             return Err(ClayError::StateArray {
+                over_limit: false,
                 array: "tool_shapes",
                 reason: format!(
                     "the restored tools put {} at cell {:?}, where the `tool` array has {}",
@@ -151,7 +154,7 @@ fn translated(shape: &Shape, to: [i64; 3]) -> Shape {
 }
 
 fn bad(array: &'static str) -> impl Fn(String) -> ClayError {
-    move |reason| ClayError::StateArray { array, reason }
+    move |reason| ClayError::StateArray { over_limit: false, array, reason }
 }
 
 fn archive_error(e: zip::result::ZipError) -> ClayError {
@@ -167,6 +170,7 @@ pub fn read_state_limited<R: Read + Seek>(reader: R, max_cells: usize) -> Result
         let Some(mut entry) = open(&mut zip, "mass")? else {
             let names: Vec<&str> = zip.file_names().take(16).collect();
             return Err(ClayError::StateArray {
+                over_limit: false,
                 array: "mass",
                 reason: format!("missing (the archive holds {names:?})"),
             });
@@ -181,13 +185,18 @@ pub fn read_state_limited<R: Read + Seek>(reader: R, max_cells: usize) -> Result
         None => None,
     };
     if tool_shapes.is_some() && tools.is_none() {
-        return Err(ClayError::StateArray { array: "tool_shapes", reason: "given without a `tool` array".to_string() });
+        return Err(ClayError::StateArray {
+            over_limit: false,
+            array: "tool_shapes",
+            reason: "given without a `tool` array".to_string(),
+        });
     }
     let lattice = Lattice::from_parts(dims, mass, obstacle)?;
     if let Some(tools) = &tools
         && let Some(i) = (0..tools.len()).find(|&i| tools[i] != 0 && !lattice.is_obstacle(i))
     {
         return Err(ClayError::StateArray {
+            over_limit: false,
             array: "tool",
             reason: format!("cell {:?} is a tool cell but not an obstacle", dims.coords(i)),
         });
@@ -213,40 +222,49 @@ fn open<'a, R: Read + Seek>(
     let Some(i) = zip.index_for_name(&format!("{array}.npy")).or_else(|| zip.index_for_name(array)) else {
         return Ok(None);
     };
-    zip.by_index(i).map(Some).map_err(|e| ClayError::StateArray { array, reason: format!("cannot be read: {e}") })
+    zip.by_index(i).map(Some).map_err(|e| ClayError::StateArray {
+        over_limit: false,
+        array,
+        reason: format!("cannot be read: {e}"),
+    })
 }
 
 /// A header's shape as a lattice's, checked before anything is allocated:
 /// rank 2 or 3, every side at least 1, at most `max_cells` cells.
-fn lattice_shape(h: &npy::Header, max_cells: usize) -> std::result::Result<Dims, String> {
+fn lattice_shape(h: &npy::Header, max_cells: usize) -> Result<Dims> {
     if !(2..=3).contains(&h.shape.len()) {
-        return Err(format!("must have 2 or 3 dimensions, not shape {}", h.shape_text()));
+        return Err(bad("mass")(format!("must have 2 or 3 dimensions, not shape {}", h.shape_text())));
     }
     let cells = h.shape.iter().try_fold(1u64, |a, &d| a.checked_mul(d));
     let limit = max_cells.min(MAX_CELLS) as u64;
     match cells {
         Some(c) if c <= limit => {}
         _ => {
-            return Err(format!(
-                "shape {} is {} cells, more than the limit of {limit}",
-                h.shape_text(),
-                cells.map_or_else(|| "more than 2^64".to_string(), |c| c.to_string())
-            ));
+            return Err(ClayError::StateArray {
+                array: "mass",
+                over_limit: true,
+                reason: format!(
+                    "shape {} is {} cells, more than the limit of {limit}",
+                    h.shape_text(),
+                    cells.map_or_else(|| "more than 2^64".to_string(), |c| c.to_string())
+                ),
+            });
         }
     }
     let shape: Vec<usize> = h.shape.iter().map(|&d| d as usize).collect();
-    Dims::from_numpy_shape(&shape).map_err(|e| format!("shape {}: {e}", h.shape_text()))
+    Dims::from_numpy_shape(&shape).map_err(|e| bad("mass")(format!("shape {}: {e}", h.shape_text())))
 }
 
 fn read_mass(entry: &mut impl Read, max_cells: usize) -> Result<(Dims, Vec<u32>)> {
     let h = npy::read_header(entry).map_err(bad("mass"))?;
     if h.kind != Some(Kind::U32) {
         return Err(ClayError::StateArray {
+            over_limit: false,
             array: "mass",
             reason: format!("must be a uint32 array of 2 or 3 dimensions, not dtype '{}'", h.descr),
         });
     }
-    let dims = lattice_shape(&h, max_cells).map_err(bad("mass"))?;
+    let dims = lattice_shape(&h, max_cells)?;
     let little = h.little_endian;
     let decode = move |b: &[u8]| {
         let b: [u8; 4] = b.try_into().expect("chunks of 4");
@@ -271,6 +289,7 @@ fn read_flags<R: Read + Seek>(
         Some(k @ (Kind::U8 | Kind::Bool)) => k,
         _ => {
             return Err(ClayError::StateArray {
+                over_limit: false,
                 array,
                 reason: format!("must be a uint8 or bool array, not dtype '{}'", h.descr),
             });
@@ -279,6 +298,7 @@ fn read_flags<R: Read + Seek>(
     if h.shape.len() != shape.len() || h.shape.iter().zip(shape).any(|(&a, &b)| a != b as u64) {
         let mass_shape: Vec<u64> = shape.iter().map(|&d| d as u64).collect();
         return Err(ClayError::StateArray {
+            over_limit: false,
             array,
             reason: format!("shape {} does not match mass shape {}", h.shape_text(), npy::shape_text(&mass_shape)),
         });
@@ -288,7 +308,11 @@ fn read_flags<R: Read + Seek>(
     if kind == Kind::Bool
         && let Some(v) = values.iter().find(|&&v| v > 1)
     {
-        return Err(ClayError::StateArray { array, reason: format!("a bool array holds the byte {v}") });
+        return Err(ClayError::StateArray {
+            over_limit: false,
+            array,
+            reason: format!("a bool array holds the byte {v}"),
+        });
     }
     if h.fortran_order {
         values = npy::fortran_to_c(values, shape);
@@ -301,6 +325,7 @@ fn read_tool_shapes(entry: &mut impl Read) -> Result<Vec<ToolRecord>> {
     let h = npy::read_header(entry).map_err(bad(array))?;
     if h.kind != Some(Kind::I64) {
         return Err(ClayError::StateArray {
+            over_limit: false,
             array,
             reason: format!("must be an int64 array, not dtype '{}'", h.descr),
         });
@@ -309,6 +334,7 @@ fn read_tool_shapes(entry: &mut impl Read) -> Result<Vec<ToolRecord>> {
         [rows, cols] if cols == TOOL_ROW as u64 && rows <= MAX_TOOLS as u64 => rows as usize,
         _ => {
             return Err(ClayError::StateArray {
+                over_limit: false,
                 array,
                 reason: format!(
                     "must have shape (tools, {TOOL_ROW}) with at most {MAX_TOOLS} tools, not {}",
@@ -331,10 +357,14 @@ fn read_tool_shapes(entry: &mut impl Read) -> Result<Vec<ToolRecord>> {
         .chunks_exact(TOOL_ROW)
         .enumerate()
         .map(|(k, row)| {
-            let r = tool_record(row.try_into().expect("rows of TOOL_ROW"))
-                .map_err(|reason| ClayError::StateArray { array, reason: format!("row {k}: {reason}") })?;
+            let r = tool_record(row.try_into().expect("rows of TOOL_ROW")).map_err(|reason| ClayError::StateArray {
+                over_limit: false,
+                array,
+                reason: format!("row {k}: {reason}"),
+            })?;
             if std::mem::replace(&mut seen[r.id.0 as usize], true) {
                 return Err(ClayError::StateArray {
+                    over_limit: false,
                     array,
                     reason: format!("row {k}: tool {} is listed twice", r.id.0),
                 });

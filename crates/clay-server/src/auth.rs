@@ -1,11 +1,9 @@
 //! Session tokens: random, kept only as SHA-256 hashes (the plain tokens
 //! leave once, in the CreateSession response), compared in constant time.
+//! How a request presents them is the service's (`grpc::credentials`).
 
 use rand::RngExt;
 use sha2::{Digest, Sha256};
-use tonic::metadata::MetadataMap;
-
-use crate::error::ServiceError;
 
 /// What a request may do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -47,25 +45,6 @@ pub fn constant_time_eq(a: &[u8], b: &[u8]) -> bool {
     a.iter().zip(b).fold(0u8, |acc, (x, y)| acc | (x ^ y)) == 0
 }
 
-/// The bearer tokens a request presents (every `authorization` entry), as
-/// hashes. Entries that are not `Bearer <token>` are an error, so a typo
-/// is not silently an anonymous request.
-pub fn presented(metadata: &MetadataMap) -> Result<Vec<TokenHash>, ServiceError> {
-    let mut out = Vec::new();
-    for value in metadata.get_all("authorization") {
-        let value = value.to_str().map_err(|_| ServiceError::Unauthenticated("`authorization` is not ASCII".into()))?;
-        let token = value
-            .strip_prefix("Bearer ")
-            .ok_or_else(|| ServiceError::Unauthenticated("`authorization` must be `Bearer <token>`".into()))?
-            .trim();
-        out.push(hash(token));
-    }
-    if out.is_empty() {
-        return Err(ServiceError::Unauthenticated("missing `authorization: Bearer <token>` metadata".into()));
-    }
-    Ok(out)
-}
-
 impl Tokens {
     pub fn generate() -> (Tokens, PlainTokens) {
         let plain = PlainTokens { owner: new_token(), viewer: new_token() };
@@ -105,20 +84,5 @@ impl Tokens {
         } else {
             None
         }
-    }
-
-    /// Checks the request's `authorization: Bearer <token>` against `need`.
-    pub fn check(&self, metadata: &MetadataMap, need: Access) -> Result<Access, ServiceError> {
-        let have = presented(metadata)?
-            .iter()
-            .filter_map(|h| self.access(h))
-            .max()
-            .ok_or_else(|| ServiceError::Unauthenticated("the token is not valid for this session".into()))?;
-        if have < need {
-            return Err(ServiceError::PermissionDenied(
-                "the viewer token may watch, read and export, not change the session".into(),
-            ));
-        }
-        Ok(have)
     }
 }

@@ -1,5 +1,7 @@
-//! The service's errors, mapped to gRPC status codes in one place (the table
-//! is also in ARCHITECTURE.md):
+//! The service's errors: what a call can fail with, whatever layer it
+//! failed in. One enum, each variant meaning one gRPC status code; the
+//! mapping to codes is `grpc::status`, in one place (the table is also in
+//! ARCHITECTURE.md):
 //!
 //! | kind                                  | code                |
 //! |---------------------------------------|---------------------|
@@ -18,9 +20,15 @@
 //!
 //! Refused tool operations are not errors: they are acknowledged as refused,
 //! with the reason, and change nothing.
+//!
+//! Errors of the layers below (the store, the engine, the core) convert
+//! here by their variants, never by their text, and keep their cause as
+//! the source.
 
 use thiserror::Error;
-use tonic::{Code, Status};
+
+use crate::store::StoreError;
+use crate::store::jetstream::leases::TakeError;
 
 #[derive(Debug, Error)]
 pub enum ServiceError {
@@ -47,9 +55,25 @@ pub enum ServiceError {
     Held { holder: String },
     /// The store could not make a command durable (it was not applied).
     #[error("not stored, not applied: {0}")]
-    StoreUnavailable(String),
+    NotStored(#[source] StoreError),
+    /// The store is full: the command was not applied.
+    #[error("not stored, not applied: {0}")]
+    StoreFull(#[source] StoreError),
+    /// What the store holds of a session cannot be read.
+    #[error("{0}")]
+    StoreCorrupt(#[source] StoreError),
+    /// The session's lease kept changing under a takeover: retry.
+    #[error("{0}; retry")]
+    Contended(#[source] TakeError),
     #[error("session `{id}` failed: {why}")]
     SessionFailed { id: String, why: String },
+    /// A lower layer failed in a way the caller cannot fix (a stored
+    /// session that does not replay); its error is the source.
+    #[error("{0}")]
+    Cause(#[source] Box<dyn std::error::Error + Send + Sync>),
+    /// The engine failed (not for bad input).
+    #[error("{0}")]
+    Engine(#[source] clay_engine::EngineError),
     #[error("{0}")]
     Internal(String),
 }
@@ -58,42 +82,25 @@ impl ServiceError {
     pub fn invalid(field: &str, why: impl std::fmt::Display) -> ServiceError {
         ServiceError::InvalidArgument(format!("`{field}`: {why}"))
     }
-
-    pub fn code(&self) -> Code {
-        match self {
-            ServiceError::InvalidArgument(_) => Code::InvalidArgument,
-            ServiceError::NotFound(_) | ServiceError::Deleted(_) => Code::NotFound,
-            ServiceError::Unauthenticated(_) => Code::Unauthenticated,
-            ServiceError::PermissionDenied(_) => Code::PermissionDenied,
-            ServiceError::ResourceExhausted(_) => Code::ResourceExhausted,
-            ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
-            ServiceError::Unavailable | ServiceError::StoreUnavailable(_) | ServiceError::Held { .. } => {
-                Code::Unavailable
-            }
-            ServiceError::SessionFailed { .. } | ServiceError::Internal(_) => Code::Internal,
-        }
-    }
 }
 
-impl From<ServiceError> for Status {
-    fn from(e: ServiceError) -> Status {
-        let mut status = Status::new(e.code(), e.to_string());
-        if let ServiceError::Held { holder } = &e
-            && let Ok(v) = holder.parse()
-        {
-            status.metadata_mut().insert("x-clay-holder", v);
-        }
-        status
-    }
-}
-
-impl From<crate::store::StoreError> for ServiceError {
-    fn from(e: crate::store::StoreError) -> ServiceError {
+impl From<StoreError> for ServiceError {
+    fn from(e: StoreError) -> ServiceError {
         match e {
-            crate::store::StoreError::Full(why) => {
-                ServiceError::ResourceExhausted(format!("not stored, not applied: {why}"))
-            }
-            other => ServiceError::StoreUnavailable(other.to_string()),
+            e @ StoreError::Full(_) => ServiceError::StoreFull(e),
+            e @ StoreError::Corrupt(_) => ServiceError::StoreCorrupt(e),
+            e => ServiceError::NotStored(e),
+        }
+    }
+}
+
+impl From<TakeError> for ServiceError {
+    fn from(e: TakeError) -> ServiceError {
+        match e {
+            TakeError::NotFound(id) => ServiceError::NotFound(id),
+            TakeError::Held(holder) => ServiceError::Held { holder },
+            e @ TakeError::Contended(_) => ServiceError::Contended(e),
+            TakeError::Store(e) => e.into(),
         }
     }
 }
@@ -110,23 +117,7 @@ impl From<clay_engine::EngineError> for ServiceError {
             clay_engine::EngineError::Param { .. } | clay_engine::EngineError::Clay(_) => {
                 ServiceError::InvalidArgument(e.to_string())
             }
-            other => ServiceError::Internal(other.to_string()),
+            other => ServiceError::Engine(other),
         }
     }
-}
-
-/// tonic refuses a message over the size limit with OUT_OF_RANGE before the
-/// handler sees it; by our table that is RESOURCE_EXHAUSTED (as in gRPC's
-/// own implementations). Rewrites such a trailers-only response.
-pub fn oversize_as_resource_exhausted<B>(mut response: http::Response<B>) -> http::Response<B> {
-    let headers = response.headers_mut();
-    let oversize = headers.get("grpc-status").is_some_and(|v| v == "11")
-        && headers.get("grpc-message").is_some_and(|m| {
-            // grpc-message is percent-encoded on the wire.
-            m.to_str().is_ok_and(|m| m.replace("%20", " ").contains("message length too large"))
-        });
-    if oversize {
-        headers.insert("grpc-status", http::HeaderValue::from_static("8"));
-    }
-    response
 }

@@ -1,34 +1,45 @@
-//! `clayd`, the gRPC clay-session server, and the pieces its clients share.
+//! `clayd`, the gRPC clay-session server.
 //!
 //! # Layout
-//! - [`server`]: assembling the tonic server (clay, health, reflection,
-//!   gRPC-web) and draining it.
-//! - [`service`]: the `clay.v1.Clay` RPCs, the session registry, limits.
-//! - [`session`]: one session's actor thread around a `clay_engine::Engine`:
-//!   bounded command queue in, latest-state channel out.
-//! - [`store`]: durable sessions (operation log, snapshots) behind one trait; redb.
-//! - [`jetstream`]: the replicated store on NATS JetStream (`--store nats://…`).
-//! - [`ownership`]: which replica steps a session: leases, renewal, fencing.
-//! - [`frames`]: keyframes and delta frames for viewers (and their decoding).
-//! - [`convert`]: protobuf ↔ core types, the only place that knows both.
-//! - [`admission`]: atomic admission of sessions and cells against the limits.
-//! - [`auth`]: owner and viewer tokens, kept as hashes, compared in constant time.
-//! - [`error`]: service errors mapped to gRPC codes in one place.
-//! - [`web`]: the browser viewer's page (embedded), served on the gRPC port.
+//! In layers, each importing only those below it (ARCHITECTURE.md draws
+//! the graph):
+//!
+//! 1. The session's data and its encoding, and the configuration:
+//!    - [`data`]: run states, landed operations, log entries, cuts, what
+//!      the stores hand back;
+//!    - [`codec`]: the operation log's one encoding (versioned, with the
+//!      reader of the protobuf-era version);
+//!    - [`config`]: the configuration tree and every default.
+//! 2. [`store`]: where sessions are kept, behind one trait: the embedded
+//!    redb store and the replicated JetStream store (with its leases).
+//! 3. [`error`]: the service's errors, one per gRPC code.
+//! 4. [`auth`] (session tokens, as hashes) and [`admission`] (sessions and
+//!    cells against the limits).
+//! 5. [`session`]: one session's actor around a `clay_engine::Engine`.
+//! 6. [`replicas`] (which replica serves a session) and [`registry`] (the
+//!    sessions this server holds).
+//! 7. The edge: [`grpc`] (handlers, `convert`, `frames`), [`web`] (the
+//!    browser viewer), [`server`] (assembling and draining), [`flags`]
+//!    (`clayd`'s command line).
+//!
+//! Nothing below [`grpc`] names protobuf or tonic.
 
 pub mod admission;
 pub mod auth;
-pub mod convert;
+pub mod codec;
+pub mod config;
+pub mod data;
 pub mod error;
-pub mod frames;
-pub mod jetstream;
-pub mod ownership;
-pub mod published;
+pub mod flags;
+pub mod grpc;
+pub mod registry;
+pub mod replicas;
 pub mod server;
-pub mod service;
 pub mod session;
 pub mod store;
 pub mod web;
 
-pub use server::{ServeError, ServerConfig, serve};
-pub use service::{Limits, ServiceOptions};
+pub use config::{Limits, ServerConfig};
+pub use grpc::{convert, frames};
+pub use server::{ServeError, serve};
+pub use store::jetstream;

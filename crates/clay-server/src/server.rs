@@ -10,60 +10,13 @@ use tokio::net::TcpListener;
 use tokio::sync::watch;
 use tokio_stream::wrappers::TcpListenerStream;
 
-use crate::error::oversize_as_resource_exhausted;
-use crate::jetstream::JetStreamStore;
-use crate::ownership::Replicas;
-use crate::service::{ClayService, Limits, ServiceOptions};
-use crate::store::Store;
-
-#[derive(Clone, Debug)]
-pub struct ServerConfig {
-    pub limits: Limits,
-    /// Largest message in either direction (state uploads; frames and
-    /// export chunks are cut to fit).
-    pub max_message_bytes: usize,
-    /// How long streams get to end after a shutdown signal.
-    pub drain_timeout: Duration,
-    /// A token that may list every session (`ListSessions`).
-    pub admin_token: Option<String>,
-    /// Origins whose pages may call the service with gRPC-web (CORS);
-    /// empty: same-origin only. `*` allows any.
-    pub cors_origins: Vec<String>,
-    /// HTTP/2 flow-control windows, per stream and per connection. A
-    /// stream window small against the connection's keeps a stroke stream
-    /// whose session lags from queuing more small DATA frames than h2's
-    /// flood budget (half the connection window) allows.
-    pub stream_window: u32,
-    pub connection_window: u32,
-    /// Honour the `x-clay-fault` test header (never in production).
-    pub fault_injection: bool,
-    /// Where sessions are kept; `None` keeps them in memory only.
-    pub data_dir: Option<std::path::PathBuf>,
-    /// A snapshot every this many operations of a session.
-    pub snapshot_every: u64,
-    /// Keep sessions in NATS JetStream instead (`--store nats://…`), shared
-    /// with other replicas; `data_dir` is then unused. An empty
-    /// `advertise` is the listener's address.
-    pub jetstream: Option<crate::jetstream::JetStreamConfig>,
-}
-
-impl Default for ServerConfig {
-    fn default() -> ServerConfig {
-        ServerConfig {
-            limits: Limits::default(),
-            max_message_bytes: 64 << 20,
-            drain_timeout: Duration::from_secs(10),
-            admin_token: None,
-            cors_origins: Vec::new(),
-            stream_window: 256 << 10,
-            connection_window: 8 << 20,
-            fault_injection: false,
-            data_dir: None,
-            snapshot_every: 1000,
-            jetstream: None,
-        }
-    }
-}
+use crate::config::{ServerConfig, Storage};
+use crate::grpc::service::ClayService;
+use crate::grpc::status::oversize_as_resource_exhausted;
+use crate::registry::Registry;
+use crate::replicas::Replicas;
+use crate::store::jetstream::JetStreamStore;
+use crate::store::{RedbStore, Store};
 
 /// Why the server could not start or stopped abnormally.
 #[derive(Debug, thiserror::Error)]
@@ -116,19 +69,19 @@ type Stores = (Option<Arc<dyn Store>>, Option<Arc<Replicas>>);
 
 /// The store `config` names: JetStream (shared by replicas), the embedded
 /// one, or none.
-async fn open_store(config: &ServerConfig, local: std::net::SocketAddr) -> Result<Stores, ServeError> {
-    if let Some(js) = &config.jetstream {
-        let mut js = js.clone();
-        if js.advertise.is_empty() {
-            js.advertise = local.to_string();
+async fn open_store(storage: &Storage, local: std::net::SocketAddr) -> Result<Stores, ServeError> {
+    Ok(match storage {
+        Storage::Memory => (None, None),
+        Storage::Dir(dir) => (Some(Arc::new(RedbStore::open(dir)?) as Arc<dyn Store>), None),
+        Storage::JetStream(js) => {
+            let mut js = js.clone();
+            if js.advertise.is_empty() {
+                js.advertise = local.to_string();
+            }
+            let store = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(js)).await??);
+            tracing::info!(url = %store.url(), holder = %store.leases().holder(), "sessions kept in JetStream");
+            (Some(store.clone() as Arc<dyn Store>), Some(Arc::new(Replicas::new(store))))
         }
-        let store = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(js)).await??);
-        tracing::info!(url = %store.url(), holder = %store.leases().holder(), "sessions kept in JetStream");
-        return Ok((Some(store.clone() as Arc<dyn Store>), Some(Arc::new(Replicas::new(store)))));
-    }
-    Ok(match &config.data_dir {
-        Some(dir) => (Some(Arc::new(crate::store::RedbStore::open(dir)?) as Arc<dyn Store>), None),
-        None => (None, None),
     })
 }
 
@@ -151,20 +104,13 @@ pub async fn serve(
     let reflection_v1 = reflection().build_v1()?;
     let reflection_v1alpha = reflection().build_v1alpha()?;
     let (stop_streams, streams_stopped) = watch::channel(false);
-    let (store, replicas) = open_store(&config, listener.local_addr()?).await?;
-    let options = ServiceOptions {
-        limits: config.limits.clone(),
-        max_message_bytes: config.max_message_bytes,
-        admin_token: config.admin_token.clone(),
-        fault_injection: config.fault_injection,
-        store,
-        replicas: replicas.clone(),
-        snapshot_every: config.snapshot_every,
-    };
-    let service = ClayService::new(options, streams_stopped);
+    let (store, replicas) = open_store(&config.storage, listener.local_addr()?).await?;
+    let config = Arc::new(config);
+    let registry = Arc::new(Registry::new(config.clone(), store, replicas.clone()));
+    let service = ClayService::new(registry.clone(), streams_stopped);
     let recovered = {
-        let s = service.clone();
-        tokio::task::spawn_blocking(move || s.recover()).await??
+        let r = registry.clone();
+        tokio::task::spawn_blocking(move || r.recover()).await??
     };
     if recovered > 0 {
         tracing::info!(recovered, "sessions back from the store");
@@ -172,22 +118,23 @@ pub async fn serve(
     // Sessions whose leases were lost stop here, whether or not a call
     // comes for them.
     let sweeper = replicas.clone().map(|r| {
-        let (service, every) = (service.clone(), r.store().leases().ttl() / 2);
+        let (registry, every) = (registry.clone(), r.store().leases().ttl() / 2);
         tokio::spawn(async move {
             loop {
                 tokio::time::sleep(every).await;
-                let (r, service) = (r.clone(), service.clone());
-                let _ = tokio::task::spawn_blocking(move || r.sweep(&service)).await;
+                let (r, registry) = (r.clone(), registry.clone());
+                let _ = tokio::task::spawn_blocking(move || r.sweep(&*registry)).await;
             }
         })
     });
-    let clay = ClayServer::new(service.clone())
-        .max_decoding_message_size(config.max_message_bytes)
-        .max_encoding_message_size(config.max_message_bytes);
+    let transport = &config.transport;
+    let clay = ClayServer::new(service)
+        .max_decoding_message_size(transport.max_message_bytes)
+        .max_encoding_message_size(transport.max_message_bytes);
     let addr = listener.local_addr()?;
     tracing::info!(%addr, "clayd serving");
-    let drain = service.clone();
-    let timeout = config.drain_timeout;
+    let drain = registry.clone();
+    let timeout = transport.drain_timeout;
     let (forced_tx, forced_rx) = tokio::sync::oneshot::channel::<()>();
     let graceful = async move {
         shutdown.await;
@@ -204,11 +151,11 @@ pub async fn serve(
     let server = tonic::transport::Server::builder()
         // A span per RPC; each session's actor has its own span too.
         .trace_fn(|req: &tonic::codegen::http::Request<()>| tracing::info_span!("rpc", path = %req.uri().path()))
-        .initial_stream_window_size(config.stream_window)
-        .initial_connection_window_size(config.connection_window)
+        .initial_stream_window_size(transport.stream_window)
+        .initial_connection_window_size(transport.connection_window)
         .accept_http1(true)
         .layer(tower::util::MapResponseLayer::new(oversize_as_resource_exhausted))
-        .layer(cors(&config.cors_origins)?)
+        .layer(cors(&transport.cors_origins)?)
         // The browser viewer's page (GETs), before gRPC-web turns HTTP/1.1 GETs away.
         .layer(crate::web::PageLayer)
         .layer(tonic_web::GrpcWebLayer::new())
@@ -225,7 +172,7 @@ pub async fn serve(
         s.abort();
     }
     tokio::task::spawn_blocking(move || {
-        service.stop_all();
+        registry.stop_all();
         // Every session has stopped: hand them over at once rather than
         // when their leases run out.
         if let Some(r) = replicas {

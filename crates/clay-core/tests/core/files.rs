@@ -119,6 +119,7 @@ fn untrusted_uploads_are_checked_before_they_are_decompressed() {
     assert!(bytes.len() < 100_000, "{} bytes", bytes.len());
     let e = npz::from_bytes_limited(&bytes, 10_000).unwrap_err();
     assert!(matches!(e, ClayError::StateArray { array: "mass", .. }) && e.to_string().contains("cells"), "{e}");
+    assert!(matches!(e, ClayError::StateArray { over_limit: true, .. }), "told apart from a bad file: {e}");
     assert_eq!(npz::from_bytes_limited(&bytes, 1_000_000).unwrap().lattice, l);
     assert!(npz::from_bytes_limited(b"junk", 10).is_err());
 }

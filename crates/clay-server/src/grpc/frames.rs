@@ -21,10 +21,9 @@ use clay_core::lattice::{FREE, WALL};
 pub use clay_proto::grid::{Grid, apply_frame};
 use clay_proto::v1 as pb;
 
-use crate::convert;
+use super::convert;
 use crate::error::ServiceError;
-use crate::published::Frozen;
-use crate::session::Published;
+use crate::session::{Frozen, Published};
 
 /// Rows of the grid per tile (fewer where rows are so wide that a tile
 /// would not fit a message).

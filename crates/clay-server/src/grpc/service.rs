@@ -1,5 +1,6 @@
-//! The `clay.v1.Clay` service: the session registry, limits, authentication
-//! and the RPCs. Conversions live in `convert`, the simulation in `session`.
+//! The `clay.v1.Clay` service: each RPC authenticated, converted
+//! (`convert`), answered by the session the registry finds, and converted
+//! back. Sessions themselves are `crate::registry`'s and `crate::session`'s.
 //!
 //! Every request costs what it really does: sizes are checked before
 //! anything is allocated (uploads by `clay_core::npz`'s limited reader),
@@ -8,94 +9,33 @@
 //! exports are encoded off the async runtime and split to fit the message
 //! limit.
 
-use std::collections::HashMap;
 use std::pin::Pin;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, setup};
 use clay_core::{Dims, Lattice, Scene, npz};
 use clay_proto::v1 as pb;
 use clay_proto::v1::clay_server::Clay;
-use parking_lot::RwLock;
-use rand::RngExt;
 use tokio::sync::{mpsc, watch};
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_stream::{Stream, StreamExt};
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::admission::Admission;
+use super::convert;
+use super::credentials;
+use super::frames::{FrameEncoder, SharedFrames, View};
 use crate::auth::{self, Access, Tokens};
-use crate::convert;
+use crate::config::Limits;
 use crate::error::ServiceError;
-use crate::frames::{FrameEncoder, View};
-use crate::session::{ActorConfig, Fault, Life, OpRequest, Origin, Session, SessionSpec};
-use crate::store::{Cut, SessionRecord, Store};
+use crate::registry::Registry;
+use crate::session::{Fault, Life, OpRequest, Session};
 
-/// Every limit the server enforces; all configurable (`clayd --help`).
-#[derive(Clone, Debug)]
-pub struct Limits {
-    pub max_sessions: usize,
-    pub max_cells_per_session: usize,
-    pub max_cells_total: usize,
-    pub max_threads_per_session: usize,
-    pub max_viewers_per_session: u64,
-    pub max_commands_per_batch: usize,
-    pub max_path_points: usize,
-    /// Steps one run of a session may take before it rests, capped.
-    pub max_run_steps: u64,
-    /// Operations a session keeps in its in-memory history.
-    pub max_history: usize,
-    /// Commands a stroke stream reads ahead of the session.
-    pub stroke_read_ahead: usize,
-}
-
-impl Default for Limits {
-    fn default() -> Limits {
-        Limits {
-            max_sessions: 64,
-            max_cells_per_session: 1 << 25,
-            max_cells_total: 1 << 27,
-            max_threads_per_session: 16,
-            max_viewers_per_session: 32,
-            max_commands_per_batch: 4096,
-            max_path_points: 4096,
-            max_run_steps: 100_000,
-            max_history: 1 << 16,
-            stroke_read_ahead: 1024,
-        }
-    }
-}
-
-/// What the service needs beyond its limits.
-#[derive(Clone, Debug)]
-pub struct ServiceOptions {
-    pub limits: Limits,
-    /// Largest message either way: frames and export chunks are cut to fit.
-    pub max_message_bytes: usize,
-    /// A token that may list every session.
-    pub admin_token: Option<String>,
-    /// Where sessions are kept (`None`: ephemeral).
-    pub store: Option<Arc<dyn Store>>,
-    /// A snapshot every this many operations of a session.
-    pub snapshot_every: u64,
-    /// Honour the `x-clay-fault` test header on CreateSession.
-    pub fault_injection: bool,
-    /// Sessions shared with other replicas (`--store nats://…`): a call for
-    /// a session not held here takes it over or names its holder.
-    pub replicas: Option<Arc<crate::ownership::Replicas>>,
-}
-
-type Sessions = HashMap<String, Arc<Session>>;
-
+/// The service: the registry, and what the handlers need beside it.
 #[derive(Clone)]
 pub struct ClayService {
-    sessions: Arc<RwLock<Sessions>>,
-    admission: Admission,
-    options: Arc<ServiceOptions>,
+    registry: Arc<Registry>,
     admin: Option<auth::TokenHash>,
-    draining: Arc<AtomicBool>,
     /// Flips to true when the server drains: streams end.
     shutdown: watch::Receiver<bool>,
 }
@@ -107,213 +47,45 @@ type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'stati
 const STROKE_BATCH: usize = 256;
 
 impl ClayService {
-    pub fn new(options: ServiceOptions, shutdown: watch::Receiver<bool>) -> ClayService {
-        let admission = Admission::new(options.limits.max_sessions, options.limits.max_cells_total);
-        ClayService {
-            sessions: Arc::default(),
-            admission,
-            admin: options.admin_token.as_deref().map(auth::hash),
-            options: Arc::new(options),
-            draining: Arc::default(),
-            shutdown,
-        }
+    pub fn new(registry: Arc<Registry>, shutdown: watch::Receiver<bool>) -> ClayService {
+        let admin = registry.config().admin_token.as_deref().map(auth::hash);
+        ClayService { registry, admin, shutdown }
     }
 
     fn limits(&self) -> &Limits {
-        &self.options.limits
+        &self.registry.config().limits
     }
 
-    fn check_threads(&self, asked: u32) -> Result<usize, ServiceError> {
-        let threads = asked.max(1) as usize;
-        if threads > self.limits().max_threads_per_session {
-            return Err(ServiceError::ResourceExhausted(format!(
-                "`threads`: {threads} is more than the limit of {} per session",
-                self.limits().max_threads_per_session
-            )));
-        }
-        Ok(threads)
+    fn max_run_steps(&self) -> u64 {
+        self.registry.config().session.max_run_steps
     }
 
-    /// Starts a new session from `scene` at `step` (stored first when there
-    /// is a store); blocking.
-    fn start_session(
-        &self,
-        scene: Scene,
-        step: u64,
-        params: clay_core::Params,
-        threads: usize,
-        fault: Option<Fault>,
-        mut reservation: crate::admission::Reservation,
-    ) -> Result<(Arc<Session>, auth::PlainTokens), ServiceError> {
-        reservation.add_cells(scene.lattice().dims().len())?;
-        let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
-        let (tokens, plain) = Tokens::generate();
-        let (owner_hash, viewer_hash) = tokens.hashes_hex();
-        let dims = scene.lattice().dims();
-        let record = SessionRecord {
-            id: id.clone(),
-            rule: params.rule as u32,
-            threshold: params.threshold,
-            alpha_q16: params.alpha.q16(),
-            seed: params.seed,
-            threads,
-            sides: dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect(),
-            created_unix_ms: std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_millis() as u64)
-                .unwrap_or(0),
-            owner_hash,
-            viewer_hash,
-        };
-        let config = self.actor_config(fault);
-        let origin = Origin::New { record, step };
-        let session = Session::start(SessionSpec { id, tokens, scene, params, threads, config, reservation, origin })?;
-        Ok((Arc::new(session), plain))
-    }
-
-    /// Puts a started session in the registry; its creation response.
-    fn register(&self, (session, plain): (Arc<Session>, auth::PlainTokens)) -> pb::CreateSessionResponse {
-        let id = session.id.clone();
-        self.sessions.write().insert(id.clone(), session.clone());
-        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
-        tracing::info!(session = %id, cells = session.cells, threads = session.threads, rule = %session.params.rule, "session created");
-        pb::CreateSessionResponse {
-            session_id: id,
-            owner_token: plain.owner,
-            viewer_token: plain.viewer,
-            info: Some(self.info(&session, pb::Role::Owner)),
-        }
-    }
-
-    fn actor_config(&self, fault: Option<Fault>) -> ActorConfig {
-        let limits = self.limits();
-        ActorConfig {
-            run_cap: limits.max_run_steps,
-            max_history: limits.max_history,
-            fault,
-            store: self.options.store.clone(),
-            snapshot_every: self.options.snapshot_every,
-        }
-    }
-
-    /// Brings back every stored session (its newest snapshot before any
-    /// undone operation plus the log after it, SPEC §8 replay; the undo
-    /// window from its base). One that cannot be rebuilt is kept as a
-    /// failed session — its owner sees why and can delete it — without
-    /// stopping the others. Returns how many came back alive.
-    pub fn recover(&self) -> Result<usize, ServiceError> {
-        let Some(store) = self.options.store.clone() else { return Ok(0) };
-        let t0 = std::time::Instant::now();
-        let mut n = 0;
-        for stored in store.load()? {
-            let (id, session) = match stored {
-                Ok(stored) => {
-                    let id = stored.record.id.clone();
-                    let record = stored.record.clone();
-                    match self.recover_one(stored) {
-                        Ok(s) => {
-                            n += 1;
-                            (id, s)
-                        }
-                        Err(e) => {
-                            tracing::error!(session = %id, error = %e, "cannot recover the session; it is marked failed");
-                            (id.clone(), self.failed_session(id, Some(record), format!("cannot be recovered: {e}")))
-                        }
-                    }
-                }
-                Err(bad) => {
-                    tracing::error!(session = %bad.id, error = %bad.why, "cannot read the stored session; it is marked failed");
-                    let why = format!("its stored data cannot be read: {}", bad.why);
-                    (bad.id.clone(), self.failed_session(bad.id, bad.record, why))
-                }
-            };
-            self.sessions.write().insert(id, Arc::new(session));
-        }
-        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
-        tracing::info!(sessions = n, seconds = t0.elapsed().as_secs_f64(), "sessions recovered");
-        Ok(n)
-    }
-
-    fn failed_session(&self, id: String, record: Option<SessionRecord>, why: String) -> Session {
-        let tokens = record
-            .as_ref()
-            .and_then(|r| Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash))
-            .unwrap_or_else(|| Tokens::generate().0);
-        let params = record
-            .as_ref()
-            .and_then(|r| record_params(r).ok())
-            .unwrap_or_else(|| clay_core::Params::new(clay_core::Rule::Bingham, 1));
-        let sides = record.map(|r| r.sides).unwrap_or_default();
-        Session::failed(id, tokens, params, sides, why)
-    }
-
-    fn recover_one(&self, stored: crate::store::StoredSession) -> Result<Session, ServiceError> {
-        let r = &stored.record;
-        let params = record_params(r)?;
-        let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
-            .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
-        let mut reservation = self.admission.reserve_session()?;
-        reservation.add_cells(stored.base.scene.lattice().dims().len())?;
-        let latest = stored.latest.filter(|l| {
-            let fits = l.cut.fits(&stored.log);
-            if !fits {
-                let Cut { seq, step, .. } = l.cut;
-                tracing::warn!(session = %r.id, seq, step, "a snapshot cut past a later operation is ignored");
-            }
-            fits
-        });
-        let (start, base) = match latest {
-            Some(latest) => (latest, Some(stored.base)),
-            None => (stored.base, None),
-        };
-        let origin = Origin::Recovered { cut: start.cut, base, log: stored.log, undone_from: stored.undone_from };
-        Session::start(SessionSpec {
-            id: r.id.clone(),
-            tokens,
-            scene: start.scene,
-            params,
-            threads: r.threads,
-            config: self.actor_config(None),
-            reservation,
-            origin,
-        })
-    }
-
-    /// Refuses new work from now on (health goes NOT_SERVING elsewhere).
-    pub fn drain(&self) {
-        self.draining.store(true, Ordering::Release);
-    }
-
-    /// Ends every session and joins its actor (after the server stopped
-    /// serving); blocking.
-    pub fn stop_all(&self) {
-        let all: Vec<Arc<Session>> = self.sessions.write().drain().map(|(_, s)| s).collect();
-        for s in &all {
-            s.end(Life::ShuttingDown);
-        }
-        for s in all {
-            s.join();
-        }
+    fn max_message_bytes(&self) -> usize {
+        self.registry.config().transport.max_message_bytes
     }
 
     fn check_open(&self) -> Result<(), ServiceError> {
-        if self.draining.load(Ordering::Acquire) { Err(ServiceError::Unavailable) } else { Ok(()) }
+        self.registry.check_open()
     }
 
     fn session(&self, id: &str) -> Result<Arc<Session>, ServiceError> {
-        if id.is_empty() {
-            return Err(ServiceError::invalid("session_id", "missing"));
-        }
-        if let Some(replicas) = &self.options.replicas {
-            return replicas.session(self, id);
-        }
-        self.sessions.read().get(id).cloned().ok_or_else(|| ServiceError::NotFound(id.to_string()))
+        self.registry.get(id)
     }
 
     fn authorized<T>(&self, req: &Request<T>, id: &str, need: Access) -> Result<Arc<Session>, ServiceError> {
         let s = self.session(id)?;
-        s.tokens.check(req.metadata(), need)?;
+        credentials::check(&s.tokens, req.metadata(), need)?;
         Ok(s)
+    }
+
+    /// A created session's response: its tokens, once.
+    fn created(&self, (session, plain): (Arc<Session>, auth::PlainTokens)) -> pb::CreateSessionResponse {
+        pb::CreateSessionResponse {
+            session_id: session.id.clone(),
+            owner_token: plain.owner,
+            viewer_token: plain.viewer,
+            info: Some(self.info(&session, pb::Role::Owner)),
+        }
     }
 
     fn info(&self, s: &Session, role: pb::Role) -> pb::SessionInfo {
@@ -323,7 +95,7 @@ impl ClayService {
     /// What the request's credential may do in `s` (the admin token counts
     /// only where no session token does).
     fn role<T>(&self, req: &Request<T>, s: &Session) -> pb::Role {
-        self.role_of(&s.tokens, &auth::presented(req.metadata()).unwrap_or_default())
+        self.role_of(&s.tokens, &credentials::presented(req.metadata()).unwrap_or_default())
     }
 
     fn role_of(&self, tokens: &Tokens, presented: &[auth::TokenHash]) -> pb::Role {
@@ -373,18 +145,12 @@ impl ClayService {
     }
 
     fn check_cells(&self, cells: usize) -> Result<(), ServiceError> {
-        let max = self.limits().max_cells_per_session;
-        if cells > max {
-            return Err(ServiceError::ResourceExhausted(format!(
-                "{cells} cells is more than the limit of {max} per session"
-            )));
-        }
-        Ok(())
+        self.registry.check_cells(cells)
     }
 
     fn fault<T>(&self, req: &Request<T>) -> Result<Option<Fault>, ServiceError> {
         let Some(v) = req.metadata().get("x-clay-fault") else { return Ok(None) };
-        if !self.options.fault_injection {
+        if !self.registry.config().fault_injection {
             return Err(ServiceError::invalid("x-clay-fault", "fault injection is not enabled on this server"));
         }
         let v = v.to_str().unwrap_or_default();
@@ -404,34 +170,6 @@ impl ClayService {
     }
 }
 
-/// What a takeover (`ownership`) needs of the registry.
-impl crate::ownership::Registry for ClayService {
-    fn running(&self, id: &str) -> Option<Arc<Session>> {
-        self.sessions.read().get(id).cloned()
-    }
-
-    fn forget(&self, id: &str) -> Option<Arc<Session>> {
-        self.sessions.write().remove(id)
-    }
-
-    fn adopt(&self, stored: crate::store::StoredSession) -> Result<Arc<Session>, ServiceError> {
-        let s = Arc::new(self.recover_one(stored)?);
-        self.sessions.write().insert(s.id.clone(), s.clone());
-        Ok(s)
-    }
-}
-
-/// Reads a stroke stream ahead of the session into a bounded buffer, so
-/// HTTP/2 DATA frames never pile up unread in the transport (h2 closes a
-/// connection whose unread small frames pass its budget) while the buffer
-/// bounds what a fast client can queue.
-fn record_params(r: &SessionRecord) -> Result<clay_core::Params, ServiceError> {
-    let rule = clay_core::Rule::from_number(r.rule)
-        .ok_or_else(|| ServiceError::Internal(format!("stored rule {} is not a rule", r.rule)))?;
-    let alpha = clay_core::AlphaQ16::new(r.alpha_q16).map_err(|e| ServiceError::Internal(e.to_string()))?;
-    Ok(clay_core::Params::new(rule, r.threshold).with_alpha(alpha).with_seed(r.seed))
-}
-
 /// A stream's batch on its way: submitted to the session (its results to
 /// come, in order), or the status that ends the stream after the batches
 /// before it are acknowledged.
@@ -443,6 +181,10 @@ enum InFlight {
 /// Batches of one stream applied while earlier ones commit, at most.
 const STROKE_IN_FLIGHT: usize = 4;
 
+/// Reads a stroke stream ahead of the session into a bounded buffer, so
+/// HTTP/2 DATA frames never pile up unread in the transport (h2 closes a
+/// connection whose unread small frames pass its budget) while the buffer
+/// bounds what a fast client can queue.
 async fn read_ahead(mut inbound: Streaming<pb::ToolCommand>, tx: mpsc::Sender<Result<pb::ToolCommand, Status>>) {
     while let Some(msg) = inbound.next().await {
         let end = msg.is_err();
@@ -466,17 +208,17 @@ impl Clay for ClayService {
         let fault = self.fault(&request)?;
         let req = request.into_inner();
         let params = convert::params(req.params.as_ref())?;
-        let threads = self.check_threads(req.threads)?;
+        let threads = self.registry.check_threads(req.threads)?;
         // A slot first, so that parallel creates past the limit cost nothing.
-        let reservation = self.admission.reserve_session()?;
+        let reservation = self.registry.reserve()?;
         let service = self.clone();
         let created = tokio::task::spawn_blocking(move || {
             let scene = service.initial_scene(&req, &params)?;
-            service.start_session(scene, 0, params, threads, fault, reservation)
+            service.registry.create(scene, 0, params, threads, fault, reservation)
         })
         .await
         .map_err(|e| ServiceError::Internal(e.to_string()))??;
-        Ok(Response::new(self.register(created)))
+        Ok(Response::new(self.created(created)))
     }
 
     async fn list_history(&self, request: Request<pb::ListHistoryRequest>) -> Rpc<pb::ListHistoryResponse> {
@@ -506,17 +248,18 @@ impl Clay for ClayService {
         self.check_open()?;
         let source = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
         let req = request.into_inner();
-        let threads = if req.threads == 0 { source.threads } else { self.check_threads(req.threads)? };
-        let reservation = self.admission.reserve_session()?;
+        let threads = if req.threads == 0 { source.threads } else { self.registry.check_threads(req.threads)? };
+        let reservation = self.registry.reserve()?;
         let (scene, step) = source.fork_state(req.before_seq).await?;
         let params = source.params;
         let service = self.clone();
-        let created =
-            tokio::task::spawn_blocking(move || service.start_session(scene, step, params, threads, None, reservation))
-                .await
-                .map_err(|e| ServiceError::Internal(e.to_string()))??;
+        let created = tokio::task::spawn_blocking(move || {
+            service.registry.create(scene, step, params, threads, None, reservation)
+        })
+        .await
+        .map_err(|e| ServiceError::Internal(e.to_string()))??;
         tracing::info!(source = %source.id, before_seq = req.before_seq, step, "session forked");
-        Ok(Response::new(self.register(created)))
+        Ok(Response::new(self.created(created)))
     }
 
     async fn undo(&self, request: Request<pb::UndoRequest>) -> Rpc<pb::SessionInfo> {
@@ -541,9 +284,9 @@ impl Clay for ClayService {
     }
 
     async fn list_sessions(&self, request: Request<pb::ListSessionsRequest>) -> Rpc<pb::ListSessionsResponse> {
-        let presented = auth::presented(request.metadata())?;
+        let presented = credentials::presented(request.metadata())?;
         let admin = self.is_admin(&presented);
-        let all: Vec<Arc<Session>> = self.sessions.read().values().cloned().collect();
+        let all = self.registry.all();
         let mut sessions: Vec<pb::SessionInfo> = all
             .iter()
             .filter(|s| admin || presented.iter().any(|p| s.tokens.access(p).is_some()))
@@ -552,7 +295,7 @@ impl Clay for ClayService {
         // On a replica, the sessions the others step are listed too, from
         // the store, so that the list does not depend on where the proxy
         // sent the call.
-        if let Some(replicas) = self.options.replicas.as_ref().filter(|_| !presented.is_empty()) {
+        if let Some(replicas) = self.registry.replicas().filter(|_| !presented.is_empty()) {
             let here = all.iter().map(|s| s.id.clone()).collect();
             let store = replicas.store().clone();
             let listed = tokio::task::spawn_blocking(move || store.list(here))
@@ -567,8 +310,8 @@ impl Clay for ClayService {
                 if role == pb::Role::Unspecified {
                     continue;
                 }
-                let Ok(params) = record_params(&l.record) else { continue };
-                sessions.push(convert::stored_session_info(l, &params, self.limits().max_run_steps, role));
+                let Ok(params) = l.record.params() else { continue };
+                sessions.push(convert::stored_session_info(l, &params, self.max_run_steps(), role));
             }
         }
         sessions.sort_by(|a, b| a.session_id.cmp(&b.session_id));
@@ -578,21 +321,17 @@ impl Clay for ClayService {
     async fn delete_session(&self, request: Request<pb::DeleteSessionRequest>) -> Rpc<pb::DeleteSessionResponse> {
         let id = request.get_ref().session_id.clone();
         self.authorized(&request, &id, Access::Own)?;
-        let removed = self.sessions.write().remove(&id);
-        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
+        let removed = self.registry.remove(&id);
         if let Some(s) = removed {
             s.end(Life::Deleted);
             // Reply once its threads have ended and its budget is free.
             s.ended().await;
             let s2 = s.clone();
             let _ = tokio::task::spawn_blocking(move || s2.join()).await;
-            if let Some(store) = self.options.store.clone() {
-                let gone = id.clone();
-                tokio::task::spawn_blocking(move || store.delete(&gone))
-                    .await
-                    .map_err(|e| ServiceError::Internal(e.to_string()))?
-                    .map_err(ServiceError::from)?;
-            }
+            let (registry, gone) = (self.registry.clone(), id.clone());
+            tokio::task::spawn_blocking(move || registry.delete_stored(&gone))
+                .await
+                .map_err(|e| ServiceError::Internal(e.to_string()))??;
         }
         tracing::info!(session = %id, "session deleted");
         Ok(Response::new(pb::DeleteSessionResponse {}))
@@ -662,7 +401,7 @@ impl Clay for ClayService {
                     (Some(s), _) => s.clone(),
                     (None, Some(c)) => match service
                         .session(&c.session_id)
-                        .and_then(|s| s.tokens.check(&metadata, Access::Own).map(|_| s))
+                        .and_then(|s| credentials::check(&s.tokens, &metadata, Access::Own).map(|_| s))
                     {
                         Ok(s) => {
                             session = Some(s.clone());
@@ -748,12 +487,8 @@ impl Clay for ClayService {
         if !(fps.is_finite() && fps > 0.0 && fps <= 1000.0) {
             return Err(ServiceError::invalid("max_fps", format!("{fps} is outside (0, 1000]")).into());
         }
-        let view = View::new(
-            &s.subscribe().borrow().lattice,
-            req.slice.as_ref(),
-            req.downsample,
-            self.options.max_message_bytes,
-        )?;
+        let view =
+            View::new(&s.subscribe().borrow().lattice, req.slice.as_ref(), req.downsample, self.max_message_bytes())?;
         let guard = s.add_viewer(self.limits().max_viewers_per_session)?;
         let mut states = s.subscribe();
         let mut life = s.life();
@@ -785,7 +520,7 @@ impl Clay for ClayService {
                 // Viewers of the same view share it.
                 let session = s.clone();
                 let (enc, parts) = match tokio::task::spawn_blocking(move || {
-                    let parts = enc.frame_shared(&state, &session.frames_shared);
+                    let parts = enc.frame_shared(&state, &session.attachment::<SharedFrames>());
                     (enc, parts)
                 })
                 .await
@@ -828,13 +563,13 @@ impl Clay for ClayService {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
         let max = match request.get_ref().max_steps {
-            0 => self.limits().max_run_steps,
+            0 => self.max_run_steps(),
             m => m,
         };
         let r = s.wait_rest(max).await?;
         Ok(Response::new(pb::RunUntilStableResponse {
             steps: r.steps,
-            stable: r.state == crate::session::RunState::Stable,
+            stable: r.state == crate::data::RunState::Stable,
             step: r.step,
             stats: Some(convert::stats(&r.stats)),
         }))
@@ -853,7 +588,7 @@ impl Clay for ClayService {
             .await
             .map_err(|e| ServiceError::Internal(e.to_string()))??;
         let total = bytes.len() as u64;
-        let chunk = self.options.max_message_bytes.saturating_sub(1024).max(1024);
+        let chunk = self.max_message_bytes().saturating_sub(1024).max(1024);
         let (tx, rx) = mpsc::channel(2);
         tokio::spawn(async move {
             for (i, c) in bytes.chunks(chunk).enumerate() {

@@ -1,5 +1,6 @@
 //! Who steps a session when several replicas share one JetStream store: a
-//! lease per session in a key-value bucket, renewed while it is held.
+//! lease per session in a key-value bucket, renewed while it is held. (The
+//! service's side of a takeover is `crate::replicas`.)
 //!
 //! - **The lease.** Key `<session id>` of the bucket `clay-leases`, whose
 //!   entries age out after the lease's time to live (the bucket's `max_age`,
@@ -28,10 +29,7 @@ use async_nats::jetstream::kv;
 use parking_lot::Mutex;
 use serde::{Deserialize, Serialize};
 
-use crate::error::ServiceError;
-use crate::jetstream::JetStreamStore;
-use crate::session::{Life, Session};
-use crate::store::{StoreError, StoredSession};
+use crate::store::StoreError;
 
 /// The bucket of leases.
 pub const LEASE_BUCKET: &str = "clay-leases";
@@ -63,26 +61,22 @@ pub struct Leases {
     held: Mutex<HashMap<String, Held>>,
 }
 
-/// Why a lease could not be taken.
-#[derive(Debug)]
+/// Why a session could not be taken: its lease, or (at a takeover) what
+/// the store holds of it.
+#[derive(Debug, thiserror::Error)]
 pub enum TakeError {
+    /// No such session is stored.
+    #[error("no session `{0}`")]
+    NotFound(String),
     /// Another replica holds it (its address).
+    #[error("the session is held by the replica at {0}")]
     Held(String),
-    /// NATS did not answer.
-    Store(StoreError),
-}
-
-impl From<TakeError> for ServiceError {
-    fn from(e: TakeError) -> ServiceError {
-        match e {
-            TakeError::Held(holder) => ServiceError::Held { holder },
-            TakeError::Store(e) => e.into(),
-        }
-    }
-}
-
-fn failed(e: impl std::fmt::Display) -> StoreError {
-    StoreError::Failed(format!("NATS: {e}"))
+    /// The lease changed under every try.
+    #[error("the lease of `{0}` kept changing")]
+    Contended(String),
+    /// NATS did not answer, or what it holds cannot be read.
+    #[error(transparent)]
+    Store(#[from] StoreError),
 }
 
 impl Leases {
@@ -132,9 +126,9 @@ impl Leases {
                     return Ok(());
                 }
                 Err(e) if e.kind() == kv::CreateErrorKind::AlreadyExists => {}
-                Err(e) => return Err(TakeError::Store(failed(e))),
+                Err(e) => return Err(TakeError::Store(StoreError::nats(e))),
             }
-            let entry = self.kv.entry(id).await.map_err(|e| TakeError::Store(failed(e)))?;
+            let entry = self.kv.entry(id).await.map_err(StoreError::nats)?;
             let Some(entry) = entry.filter(|e| e.operation == kv::Operation::Put) else {
                 continue; // expired or released in between: create again
             };
@@ -146,13 +140,13 @@ impl Leases {
                         return Ok(());
                     }
                     Err(e) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => continue,
-                    Err(e) => return Err(TakeError::Store(failed(e))),
+                    Err(e) => return Err(TakeError::Store(StoreError::nats(e))),
                 },
                 Some(v) => return Err(TakeError::Held(v.holder)),
                 None => return Err(TakeError::Held("unknown".into())),
             }
         }
-        Err(TakeError::Store(StoreError::Failed(format!("the lease of `{id}` kept changing"))))
+        Err(TakeError::Contended(id.to_string()))
     }
 
     /// Renews every valid lease once, all at the same time; the renewal
@@ -232,125 +226,10 @@ impl Leases {
     /// Who holds the lease of `id` now, as its value says (`None`: nobody,
     /// or it expired).
     pub async fn holder_of(&self, id: &str) -> Result<Option<String>, StoreError> {
-        let entry = self.kv.entry(id).await.map_err(failed)?;
+        let entry = self.kv.entry(id).await.map_err(StoreError::nats)?;
         Ok(entry
             .filter(|e| e.operation == kv::Operation::Put)
             .and_then(|e| serde_json::from_slice::<LeaseValue>(&e.value).ok())
             .map(|v| v.holder))
-    }
-}
-
-/// The service's side of a takeover: its registry of running sessions.
-pub trait Registry {
-    /// The session running here, if any.
-    fn running(&self, id: &str) -> Option<Arc<Session>>;
-    /// Takes a session out of the registry.
-    fn forget(&self, id: &str) -> Option<Arc<Session>>;
-    /// Starts a session from what the store holds (SPEC §8 replay) and
-    /// registers it.
-    fn adopt(&self, stored: StoredSession) -> Result<Arc<Session>, ServiceError>;
-}
-
-/// Sessions shared between replicas: a call for a session is served from
-/// the local copy while this replica holds its lease; otherwise the session
-/// is taken over, or the call is told who holds it.
-pub struct Replicas {
-    store: Arc<JetStreamStore>,
-    /// One takeover at a time per session.
-    takeovers: Mutex<HashMap<String, Arc<Mutex<()>>>>,
-}
-
-/// Runs blocking work from a handler: off the runtime's cooperative part
-/// when there is a multi-threaded runtime (there always is in `clayd`).
-fn in_place<T>(f: impl FnOnce() -> T) -> T {
-    match tokio::runtime::Handle::try_current() {
-        Ok(h) if h.runtime_flavor() == tokio::runtime::RuntimeFlavor::MultiThread => tokio::task::block_in_place(f),
-        _ => f(),
-    }
-}
-
-impl Replicas {
-    pub fn new(store: Arc<JetStreamStore>) -> Replicas {
-        Replicas { store, takeovers: Mutex::default() }
-    }
-
-    pub fn store(&self) -> &Arc<JetStreamStore> {
-        &self.store
-    }
-
-    /// The session `id` as this replica may serve it: its own copy while
-    /// it holds the lease, or the session taken over now. A copy whose
-    /// lease was lost is stopped first (it is reloaded from the log if the
-    /// lease is still free). UNAVAILABLE with the holder if another
-    /// replica holds it.
-    pub fn session(&self, registry: &impl Registry, id: &str) -> Result<Arc<Session>, ServiceError> {
-        if let Some(s) = registry.running(id)
-            && self.store.leases().holds(id)
-        {
-            return Ok(s);
-        }
-        let one = self.takeovers.lock().entry(id.to_string()).or_default().clone();
-        let taken = in_place(|| {
-            let _one = one.lock();
-            if let Some(s) = registry.running(id) {
-                if self.store.leases().holds(id) {
-                    return Ok(s);
-                }
-                registry.forget(id);
-                tracing::info!(session = %id, "lease lost: the local copy stops");
-                s.end(Life::ShuttingDown);
-                s.join();
-            }
-            let t0 = Instant::now();
-            let stored = self.store.take_over(id)?;
-            let s = registry.adopt(stored)?;
-            metrics::histogram!("clay_takeover_seconds").record(t0.elapsed().as_secs_f64());
-            tracing::info!(session = %id, seconds = t0.elapsed().as_secs_f64(), "session running here");
-            Ok(s)
-        });
-        let mut takeovers = self.takeovers.lock();
-        if Arc::strong_count(&one) == 2 {
-            takeovers.remove(id);
-        }
-        taken
-    }
-}
-
-impl Replicas {
-    /// Stops the local copies of sessions whose leases this replica lost
-    /// (taken over elsewhere, or not renewable): they are not served
-    /// anyway, and their threads and admission go. The server calls this
-    /// every half lease; a later call for such a session reloads it or
-    /// names its holder.
-    pub fn sweep(&self, registry: &impl Registry) {
-        let leases = self.store.leases();
-        for id in leases.ids() {
-            if leases.holds(&id) {
-                continue;
-            }
-            let one = self.takeovers.lock().entry(id.clone()).or_default().clone();
-            {
-                let _one = one.lock();
-                if leases.holds(&id) {
-                    continue;
-                }
-                if let Some(s) = registry.forget(&id) {
-                    tracing::info!(session = %id, "lease lost: the local copy stops");
-                    s.end(Life::ShuttingDown);
-                    s.join();
-                }
-                leases.forget(&id);
-            }
-            let mut takeovers = self.takeovers.lock();
-            if Arc::strong_count(&one) == 2 {
-                takeovers.remove(&id);
-            }
-        }
-    }
-}
-
-impl std::fmt::Debug for Replicas {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Replicas").field("holder", &self.store.leases().holder()).finish()
     }
 }

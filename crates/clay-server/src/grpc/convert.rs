@@ -1,11 +1,13 @@
-//! The only place that converts between protobuf messages and core types.
-//! Every conversion validates, and errors name the field that is wrong.
+//! The only place that converts between protobuf messages and the core's
+//! and the session's types. Every conversion validates, and errors name the
+//! field that is wrong.
 
 use clay_core::scenario::DensityStats;
 use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
 use clay_core::{AlphaQ16, Params, Rule};
 use clay_proto::v1 as pb;
 
+use crate::data::Listed;
 use crate::error::ServiceError;
 use crate::session::{Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
 
@@ -132,11 +134,11 @@ pub fn operation(c: &pb::ToolCommand, max_path: usize) -> R<Operation> {
     })
 }
 
+/// Longest `idempotency_key`, in bytes: what the log keeps.
+pub const MAX_IDEMPOTENCY_KEY: usize = crate::codec::MAX_KEY_BYTES;
+
 /// A command as the actor's request: a conversion error becomes a refusal
 /// acknowledged in order, like any other.
-/// Longest `idempotency_key`, in bytes.
-pub const MAX_IDEMPOTENCY_KEY: usize = 128;
-
 pub fn op_request(c: &pb::ToolCommand, max_path: usize) -> OpRequest {
     let key = (!c.idempotency_key.is_empty()).then(|| c.idempotency_key.clone());
     let op = if c.idempotency_key.len() > MAX_IDEMPOTENCY_KEY {
@@ -145,18 +147,6 @@ pub fn op_request(c: &pb::ToolCommand, max_path: usize) -> OpRequest {
         operation(c, max_path).map_err(|e| e.to_string())
     };
     OpRequest { op, settle_max_steps: c.settle_max_steps, key }
-}
-
-/// A logged operation's command: the operation and its idempotency key.
-pub fn logged_to_pb(op: &Operation, key: Option<&str>) -> pb::ToolCommand {
-    let mut cmd = operation_to_pb(op);
-    cmd.idempotency_key = key.unwrap_or_default().to_string();
-    cmd
-}
-
-/// The idempotency key a logged command carries.
-pub fn logged_key(cmd: &pb::ToolCommand) -> Option<String> {
-    (!cmd.idempotency_key.is_empty()).then(|| cmd.idempotency_key.clone())
 }
 
 pub fn state_to_pb(s: RunState) -> pb::SessionState {
@@ -232,12 +222,7 @@ pub fn session_info(s: &Session, status: &Status, life: &Life, role: pb::Role) -
 
 /// A session another replica steps (or none does), as the store has it:
 /// its record and newest snapshot (see `SessionInfo.holder`).
-pub fn stored_session_info(
-    listed: &crate::jetstream::Listed,
-    params: &Params,
-    run_cap: u64,
-    role: pb::Role,
-) -> pb::SessionInfo {
+pub fn stored_session_info(listed: &Listed, params: &Params, run_cap: u64, role: pb::Role) -> pb::SessionInfo {
     let newest = listed.newest.as_ref();
     let state = match newest.and_then(|n| n.run) {
         Some(run) => state_to_pb(run.state),
@@ -291,11 +276,11 @@ pub fn export(scene: &clay_core::Scene, format: pb::ExportFormat, level: u32, th
 /// An upload's error: over the cell limit is RESOURCE_EXHAUSTED, anything
 /// else about the file is INVALID_ARGUMENT.
 pub fn upload_error(e: clay_core::ClayError) -> ServiceError {
-    let text = e.to_string();
-    if text.contains("limit") {
-        ServiceError::ResourceExhausted(format!("`npz`: {text}"))
-    } else {
-        ServiceError::invalid("npz", text)
+    match e {
+        clay_core::ClayError::StateArray { over_limit: true, .. } => {
+            ServiceError::ResourceExhausted(format!("`npz`: {e}"))
+        }
+        e => ServiceError::invalid("npz", e),
     }
 }
 
@@ -327,8 +312,8 @@ pub fn shape_to_pb(s: &Shape) -> pb::Shape {
     pb::Shape { kind: Some(kind) }
 }
 
-/// A core operation as a command (for the operation log and histories);
-/// `operation` turns it back into the same operation.
+/// A core operation as a command (for histories); `operation` turns it
+/// back into the same operation.
 pub fn operation_to_pb(op: &Operation) -> pb::ToolCommand {
     use pb::tool_command::Command as C;
     let command = match op {

@@ -10,7 +10,9 @@
 //!   the subject's last sequence it expects (the fence: a replica that lost
 //!   the session cannot append). A message is an [`Record`]: operations,
 //!   an undo mark, or the claim a replica writes when it takes a session
-//!   over (which moves the subject on, fencing the former holder).
+//!   over (which moves the subject on, fencing the former holder); the
+//!   operations are in `codec`'s encoding (record format 2; format 1
+//!   messages of the protobuf era are read as they are).
 //! - key-value bucket `clay-sessions`, key `<id>`: the session's [`Meta`]
 //!   (its record with the token hashes, the newest snapshot's reference).
 //!   Updated with compare-and-set on its revision.
@@ -18,7 +20,7 @@
 //!   files (`clay_core::npz`), each the state right after operation `seq`;
 //!   `<id>/<seq>-<stream seq>-<step>`: one cut later in the run operation
 //!   `seq` began, as the holder stopped (its reference says which run).
-//! - key-value bucket `clay-leases` (see `ownership`): who steps a session.
+//! - key-value bucket `clay-leases` ([`leases`]): who steps a session.
 //!
 //! Invariants:
 //! - An append returns only once JetStream acknowledged every message of
@@ -41,6 +43,9 @@
 //! Every method blocks its caller (the session's actor thread) and runs
 //! its I/O on the store's own tokio runtime.
 
+pub mod leases;
+pub mod record;
+
 use std::collections::HashMap;
 use std::future::Future;
 use std::sync::Arc;
@@ -54,38 +59,21 @@ use serde::{Deserialize, Serialize};
 use tokio::io::AsyncReadExt;
 use tokio::sync::{mpsc, oneshot};
 
-use crate::error::ServiceError;
-use crate::ownership::{LEASE_BUCKET, Leases, TakeError};
-use crate::store::{
-    Cut, Landed, LogEntry, SessionRecord, Store, StoreError, StoredSession, StoredSnapshot, landed_flags, landed_from,
-};
+use self::leases::{LEASE_BUCKET, Leases, TakeError};
+use self::record::Record;
+use super::{Appended, Store, StoreError};
+use crate::codec;
+pub use crate::config::JetStreamConfig;
+use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot};
 
 pub const STREAM: &str = "CLAY_OPS";
 pub const META_BUCKET: &str = "clay-sessions";
 pub const SNAPSHOT_BUCKET: &str = "clay-snapshots";
 /// Largest log message (NATS's default `max_payload` is 1 MiB).
 pub const MAX_MESSAGE: usize = 512 << 10;
-/// The format of log messages and metadata.
-const FORMAT: u8 = 1;
-
-/// How to reach and lay out the store.
-#[derive(Clone, Debug)]
-pub struct JetStreamConfig {
-    /// `nats://HOST:PORT` (several separated by commas).
-    pub url: String,
-    /// Where this replica serves: what the holder metadata names.
-    pub advertise: String,
-    /// A lease lives this long without renewal.
-    pub lease_ttl: Duration,
-    /// Replicas of the stream and buckets (1 for a single NATS server).
-    pub replicas: usize,
-    /// How long one publish waits for JetStream's acknowledgement.
-    pub ack_timeout: Duration,
-}
-
-fn failed(e: impl std::fmt::Display) -> StoreError {
-    StoreError::Failed(format!("NATS: {e}"))
-}
+/// The format of the metadata (`Meta`, JSON); log messages have their own
+/// ([`record::FORMAT`]).
+const META_FORMAT: u8 = 1;
 
 fn subject(id: &str) -> String {
     format!("clay.ops.{id}")
@@ -116,119 +104,8 @@ pub struct Meta {
     pub snapshots: Vec<SnapshotRef>,
 }
 
-/// A stored session as a replica that does not step it lists it.
-pub struct Listed {
-    pub record: SessionRecord,
-    /// Its newest kept snapshot.
-    pub newest: Option<SnapshotRef>,
-    /// The replica holding its lease (`None`: nobody does).
-    pub holder: Option<String>,
-}
-
 /// At most this many sessions are listed from the store in one call.
 pub const MAX_LISTED: usize = 10_000;
-
-/// One message of a session's subject.
-#[derive(Debug)]
-pub enum Record {
-    /// Operations with consecutive seqs.
-    Ops(Vec<LogEntry>),
-    /// Entries from this seq on are undone (`None`: none).
-    Undone(Option<u64>),
-    /// A replica took the session over (its instance), moving the subject on.
-    Claim(String),
-}
-
-fn put_u64(out: &mut Vec<u8>, v: u64) {
-    out.extend_from_slice(&v.to_le_bytes());
-}
-
-struct Reader<'a>(&'a [u8]);
-
-impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
-        if self.0.len() < n {
-            return Err("truncated".into());
-        }
-        let (a, b) = self.0.split_at(n);
-        self.0 = b;
-        Ok(a)
-    }
-    fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
-    }
-    fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.take(1)?[0])
-    }
-}
-
-fn encode_entry(out: &mut Vec<u8>, e: &LogEntry) {
-    use prost::Message;
-    put_u64(out, e.seq);
-    put_u64(out, e.step);
-    put_u64(out, e.landed.run_steps);
-    out.push(landed_flags(&e.landed));
-    let op = crate::convert::logged_to_pb(&e.op, e.key.as_deref()).encode_to_vec();
-    put_u64(out, op.len() as u64);
-    out.extend_from_slice(&op);
-}
-
-fn decode_entry(r: &mut Reader) -> Result<LogEntry, String> {
-    use prost::Message;
-    let seq = r.u64()?;
-    let step = r.u64()?;
-    let run_steps = r.u64()?;
-    let landed = landed_from(run_steps, r.u8()?).map_err(|e| format!("entry {seq}: {e}"))?;
-    let len = r.u64()? as usize;
-    let cmd = clay_proto::v1::ToolCommand::decode(r.take(len)?).map_err(|e| format!("entry {seq}: {e}"))?;
-    let op = crate::convert::operation(&cmd, usize::MAX).map_err(|e| format!("entry {seq}: {e}"))?;
-    Ok(LogEntry { seq, step, op, landed, key: crate::convert::logged_key(&cmd) })
-}
-
-impl Record {
-    pub fn encode(&self) -> Vec<u8> {
-        let mut out = vec![FORMAT];
-        match self {
-            Record::Ops(entries) => {
-                out.push(1);
-                put_u64(&mut out, entries.len() as u64);
-                for e in entries {
-                    encode_entry(&mut out, e);
-                }
-            }
-            Record::Undone(from) => {
-                out.push(2);
-                put_u64(&mut out, from.map_or(0, |f| f));
-            }
-            Record::Claim(instance) => {
-                out.push(3);
-                out.extend_from_slice(instance.as_bytes());
-            }
-        }
-        out
-    }
-
-    pub fn decode(bytes: &[u8]) -> Result<Record, String> {
-        let mut r = Reader(bytes);
-        let format = r.u8()?;
-        if format > FORMAT {
-            return Err(format!("log format {format} is newer than this clayd's ({FORMAT})"));
-        }
-        match r.u8()? {
-            1 => {
-                let n = r.u64()?;
-                let mut entries = Vec::new();
-                for _ in 0..n {
-                    entries.push(decode_entry(&mut r)?);
-                }
-                Ok(Record::Ops(entries))
-            }
-            2 => Ok(Record::Undone(Some(r.u64()?).filter(|&f| f > 0))),
-            3 => Ok(Record::Claim(String::from_utf8_lossy(r.0).into_owned())),
-            k => Err(format!("unknown log record kind {k}")),
-        }
-    }
-}
 
 /// What this replica knows of a session it holds.
 struct Held {
@@ -298,8 +175,8 @@ impl JetStreamStore {
             .thread_name("clayd-nats")
             .enable_all()
             .build()
-            .map_err(|e| StoreError::Unusable(format!("the store's runtime: {e}")))?;
-        let unusable = |e: &dyn std::fmt::Display| StoreError::Unusable(format!("{}: {e}", config.url));
+            .map_err(|e| StoreError::unusable("the store's runtime", e))?;
+        let unusable = |e: &dyn std::fmt::Display| StoreError::unusable(&config.url, e);
         let c = config.clone();
         let (js, stream, meta, snapshots, leases) = runtime
             .block_on(async move {
@@ -416,7 +293,7 @@ impl JetStreamStore {
         payload: Bytes,
         attempts: usize,
     ) -> Result<Result<u64, ()>, StoreError> {
-        let mut why = String::new();
+        let mut last_error = None;
         for _ in 0..attempts.max(1) {
             let msg = jetstream::message::PublishMessage::build()
                 .payload(payload.clone())
@@ -429,26 +306,26 @@ impl JetStreamStore {
             match sent {
                 Ok(ack) => return Ok(Ok(ack.sequence)),
                 Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => return Ok(Err(())),
-                Err(e) => why = e.to_string(),
+                Err(e) => last_error = Some(e),
             }
         }
-        Err(failed(why))
+        Err(StoreError::nats(last_error.expect("at least one attempt")))
     }
 
     /// Takes `id` over: its lease, then its metadata, newest snapshot and
     /// the log after it, then a claim on its subject so that a former
     /// holder can no longer append. The session as the actor recovers it.
-    pub fn take_over(&self, id: &str) -> Result<StoredSession, ServiceError> {
+    pub fn take_over(&self, id: &str) -> Result<StoredSession, TakeError> {
         let (leases, meta) = (self.leases.clone(), self.meta.clone());
         let key = id.to_string();
         self.block(async move {
             // An unknown id costs one read, not a lease.
             match meta.entry(&key).await {
                 Ok(Some(e)) if e.operation == kv::Operation::Put => {}
-                Ok(_) => return Err(ServiceError::NotFound(key)),
-                Err(e) => return Err(failed(e).into()),
+                Ok(_) => return Err(TakeError::NotFound(key)),
+                Err(e) => return Err(StoreError::nats(e).into()),
             }
-            leases.take(&key).await.map_err(ServiceError::from)
+            leases.take(&key).await
         })?;
         match self.load_held(id) {
             Ok(s) => Ok(s),
@@ -460,19 +337,19 @@ impl JetStreamStore {
         }
     }
 
-    fn load_held(&self, id: &str) -> Result<StoredSession, ServiceError> {
+    fn load_held(&self, id: &str) -> Result<StoredSession, TakeError> {
         let (meta_kv, stream, js, snapshots) =
             (self.meta.clone(), self.stream.clone(), self.js.clone(), self.snapshots.clone());
         let instance = self.leases.instance().to_string();
         let key = id.to_string();
         let loaded = self.block(async move {
-            let entry = meta_kv.entry(&key).await.map_err(failed)?;
+            let entry = meta_kv.entry(&key).await.map_err(StoreError::nats)?;
             let Some(entry) = entry.filter(|e| e.operation == kv::Operation::Put) else {
-                return Ok(Err(ServiceError::NotFound(key)));
+                return Ok(Err(TakeError::NotFound(key)));
             };
-            let meta: Meta =
-                serde_json::from_slice(&entry.value).map_err(|e| failed(format!("`{key}`'s metadata: {e}")))?;
-            let base = meta.snapshots.first().ok_or_else(|| failed(format!("`{key}` has no snapshot")))?;
+            let meta: Meta = serde_json::from_slice(&entry.value)
+                .map_err(|e| StoreError::Corrupt(format!("`{key}`'s metadata: {e}")))?;
+            let base = meta.snapshots.first().ok_or_else(|| StoreError::Corrupt(format!("`{key}` has no snapshot")))?;
             // The subject from the base snapshot's message on, read at the
             // stream's leader.
             let mut records = Vec::new();
@@ -484,27 +361,29 @@ impl JetStreamStore {
                     Ok(m) => {
                         last = m.sequence;
                         from = m.sequence + 1;
-                        records.push((m.sequence, Record::decode(&m.payload).map_err(failed)?));
+                        let record = Record::decode(&m.payload)
+                            .map_err(|e| StoreError::Corrupt(format!("`{key}`'s log message {}: {e}", m.sequence)))?;
+                        records.push((m.sequence, record));
                     }
                     Err(e) if e.kind() == stream::RawMessageErrorKind::NoMessageFound => break,
-                    Err(e) => return Err(failed(e)),
+                    Err(e) => return Err(StoreError::nats(e)),
                 }
             }
             let mut objects = HashMap::new();
             for r in &meta.snapshots {
-                let mut object = snapshots.get(&r.object).await.map_err(failed)?;
+                let mut object = snapshots.get(&r.object).await.map_err(StoreError::nats)?;
                 let mut bytes = Vec::new();
-                object.read_to_end(&mut bytes).await.map_err(failed)?;
+                object.read_to_end(&mut bytes).await?;
                 objects.insert(r.object.clone(), bytes);
             }
             // The claim moves the subject on: a former holder is fenced.
             let claim: Bytes = Record::Claim(instance.clone()).encode().into();
             let Ok(claimed) = Self::publish(&js, &instance, &key, last, claim, 3).await? else {
-                return Ok(Err(ServiceError::Held { holder: "another replica (it wrote meanwhile)".into() }));
+                return Ok(Err(TakeError::Held("another replica (it wrote meanwhile)".into())));
             };
             Ok(Ok((meta, entry.revision, objects, records, claimed)))
         });
-        let (mut meta, meta_revision, mut objects, records, claimed) = loaded.map_err(ServiceError::from)??;
+        let (mut meta, meta_revision, mut objects, records, claimed) = loaded??;
         let base_seq = meta.snapshots[0].seq;
         // Replay the records: an append at seq s replaces what was logged
         // from s on and clears the undo mark; a snapshot of an operation so
@@ -528,17 +407,18 @@ impl JetStreamStore {
             }
         }
         if let Some(gap) = log.iter().zip(base_seq + 1..).find(|(e, seq)| e.seq != *seq) {
-            return Err(ServiceError::Internal(format!(
+            return Err(StoreError::Corrupt(format!(
                 "the log of `{id}` misses operation {} (it goes on at {})",
                 gap.1, gap.0.seq
-            )));
+            ))
+            .into());
         }
         let cells = meta.record.sides.iter().map(|&s| s as usize).product::<usize>();
-        let mut scene = |r: &SnapshotRef| -> Result<StoredSnapshot, ServiceError> {
+        let mut scene = |r: &SnapshotRef| -> Result<StoredSnapshot, StoreError> {
             let bytes = objects.remove(&r.object).unwrap_or_default();
             let scene = clay_core::npz::from_bytes_limited(&bytes, cells.max(1))
                 .and_then(|f| f.into_scene())
-                .map_err(|e| ServiceError::Internal(format!("snapshot {}: {e}", r.object)))?;
+                .map_err(|e| StoreError::Corrupt(format!("snapshot {}: {e}", r.object)))?;
             Ok(StoredSnapshot { cut: Cut { seq: r.seq, step: r.step, run: r.run }, scene })
         };
         let base = scene(&meta.snapshots[0])?;
@@ -560,9 +440,9 @@ impl JetStreamStore {
         let (meta_kv, leases) = (self.meta.clone(), self.leases.clone());
         self.block(async move {
             let mut keys: Vec<String> = Vec::new();
-            let mut stream = meta_kv.keys().await.map_err(failed)?;
+            let mut stream = meta_kv.keys().await.map_err(StoreError::nats)?;
             while let Some(k) = stream.next().await {
-                let k = k.map_err(failed)?;
+                let k = k.map_err(StoreError::nats)?;
                 if !skip.contains(&k) {
                     keys.push(k);
                 }
@@ -573,7 +453,7 @@ impl JetStreamStore {
             keys.sort();
             let mut out = Vec::with_capacity(keys.len());
             for key in keys {
-                let Some(bytes) = meta_kv.get(&key).await.map_err(failed)? else { continue };
+                let Some(bytes) = meta_kv.get(&key).await.map_err(StoreError::nats)? else { continue };
                 let meta: Meta = match serde_json::from_slice(&bytes) {
                     Ok(m) => m,
                     Err(e) => {
@@ -582,7 +462,8 @@ impl JetStreamStore {
                     }
                 };
                 let holder = leases.holder_of(&key).await?;
-                out.push(Listed { record: meta.record, newest: meta.snapshots.last().cloned(), holder });
+                let newest = meta.snapshots.last().map(|r| Cut { seq: r.seq, step: r.step, run: r.run });
+                out.push(Listed { record: meta.record, newest, holder });
             }
             Ok(out)
         })
@@ -611,7 +492,7 @@ impl JetStreamStore {
     }
 
     fn not_held(id: &str) -> StoreError {
-        StoreError::Failed(format!("session `{id}` is no longer held by this replica"))
+        StoreError::NotHeld(id.to_string())
     }
 }
 
@@ -624,7 +505,7 @@ impl Appender {
             Ok(Ok(seq)) => return Ok(seq),
             Ok(Err(())) => {
                 tracing::warn!(session = %id, "append fenced: another replica took the session over");
-                StoreError::Failed(format!("session `{id}` was taken over by another replica; this one dropped it"))
+                StoreError::TakenOver(id.to_string())
             }
             Err(e) => e,
         };
@@ -652,8 +533,7 @@ impl Appender {
             }
         };
         for e in entries {
-            let mut one = Vec::new();
-            encode_entry(&mut one, &e);
+            let one = codec::entry_bytes(&e);
             if size + one.len() > MAX_MESSAGE && !part.is_empty() {
                 flush(&mut part, &mut chunks);
                 size = 0;
@@ -684,23 +564,23 @@ impl Appender {
 impl Store for JetStreamStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
         let id = record.id.clone();
-        let bytes = clay_core::npz::scene_to_bytes(initial).map_err(failed)?;
+        let bytes = clay_core::npz::scene_to_bytes(initial)?;
         let object = format!("{id}/0-0");
         let meta = Meta {
-            format: FORMAT,
+            format: META_FORMAT,
             record: record.clone(),
             snapshots: vec![SnapshotRef { seq: 0, step, object: object.clone(), from: 0, run: None }],
         };
-        let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
+        let json: Bytes = serde_json::to_vec(&meta).expect("metadata encodes").into();
         let (leases, snapshots, meta_kv) = (self.leases.clone(), self.snapshots.clone(), self.meta.clone());
         let (key, name) = (id.clone(), object);
         let revision = self.block(async move {
             leases.take(&key).await.map_err(|e| match e {
-                TakeError::Held(h) => StoreError::Failed(format!("session id `{key}` is taken (by {h})")),
                 TakeError::Store(e) => e,
+                other => StoreError::IdTaken { id: key.clone(), holder: other.to_string() },
             })?;
-            snapshots.put(name.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
-            meta_kv.create(&key, json).await.map_err(failed)
+            snapshots.put(name.as_str(), &mut bytes.as_slice()).await.map_err(StoreError::nats)?;
+            meta_kv.create(&key, json).await.map_err(StoreError::nats)
         })?;
         self.appender
             .held
@@ -710,15 +590,13 @@ impl Store for JetStreamStore {
     }
 
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
-        self.append_async(id, entries)
-            .blocking_recv()
-            .unwrap_or_else(|_| Err(StoreError::Failed("the store's writer stopped".into())))
+        self.append_async(id, entries).blocking_recv().unwrap_or(Err(StoreError::Closing))
     }
 
     /// Queued behind the session's earlier appends, published by its writer
     /// task in order. A failed one drops the session here, so every append
     /// queued after it is refused too (the log never has a hole).
-    fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> oneshot::Receiver<Result<(), StoreError>> {
+    fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> Appended {
         let (reply, rx) = oneshot::channel();
         if entries.is_empty() {
             let _ = reply.send(Ok(()));
@@ -736,7 +614,7 @@ impl Store for JetStreamStore {
                 }
             }
         }
-        let _ = w.reply.send(Err(StoreError::Failed("the store's writer stopped".into())));
+        let _ = w.reply.send(Err(StoreError::Closing));
         rx
     }
 
@@ -757,10 +635,10 @@ impl Store for JetStreamStore {
                 .map(|r| r.0)
                 .or_else(|| h.meta.snapshots.iter().find(|r| r.seq == seq).map(|r| r.from))
                 .or((seq == 0).then_some(0))
-                .ok_or_else(|| StoreError::Failed(format!("operation {seq} of `{id}` is not in this replica's log")))?;
+                .ok_or_else(|| StoreError::NotInLog { id: id.to_string(), seq })?;
             (h.meta.clone(), h.meta_revision, from, h.last)
         };
-        let bytes = clay_core::npz::scene_to_bytes(scene).map_err(failed)?;
+        let bytes = clay_core::npz::scene_to_bytes(scene)?;
         let object = match run {
             None => format!("{id}/{seq}-{from}"),
             Some(_) => format!("{id}/{seq}-{from}-{step}"),
@@ -775,7 +653,7 @@ impl Store for JetStreamStore {
         let floor = meta.snapshots.iter().rposition(|r| r.seq <= keep_from.saturating_sub(1).min(seq)).unwrap_or(0);
         let dropped: Vec<String> = meta.snapshots.drain(..floor).map(|r| r.object).chain(replaced).collect();
         let purge_before = meta.snapshots[0].from;
-        let json: Bytes = serde_json::to_vec(&meta).map_err(failed)?.into();
+        let json: Bytes = serde_json::to_vec(&meta).expect("metadata encodes").into();
         let (snapshots, meta_kv, stream) = (self.snapshots.clone(), self.meta.clone(), self.stream.clone());
         let key = id.to_string();
         let new_revision = self.block(async move {
@@ -785,16 +663,14 @@ impl Store for JetStreamStore {
                 let end = match stream.get_last_raw_message_by_subject(&subject(&key)).await {
                     Ok(m) => m.sequence,
                     Err(e) if e.kind() == stream::LastRawMessageErrorKind::NoMessageFound => 0,
-                    Err(e) => return Err(failed(e)),
+                    Err(e) => return Err(StoreError::nats(e)),
                 };
                 if end != last {
-                    return Err(StoreError::Failed(format!(
-                        "session `{key}` moved on elsewhere (its log ends at {end}, not {last})"
-                    )));
+                    return Err(StoreError::MovedOn { id: key, end, expected: last });
                 }
             }
-            snapshots.put(object.as_str(), &mut bytes.as_slice()).await.map_err(failed)?;
-            let revision = meta_kv.update(&key, json, revision).await.map_err(failed)?;
+            snapshots.put(object.as_str(), &mut bytes.as_slice()).await.map_err(StoreError::nats)?;
+            let revision = meta_kv.update(&key, json, revision).await.map_err(StoreError::nats)?;
             if purge_before > 1
                 && let Err(e) = stream.purge().filter(subject(&key)).sequence(purge_before).await
             {
@@ -838,11 +714,11 @@ impl Store for JetStreamStore {
             (self.snapshots.clone(), self.meta.clone(), self.stream.clone(), self.leases.clone());
         let key = id.to_string();
         self.block(async move {
-            stream.purge().filter(subject(&key)).await.map_err(failed)?;
+            stream.purge().filter(subject(&key)).await.map_err(StoreError::nats)?;
             for r in held.map(|h| h.meta.snapshots).unwrap_or_default() {
                 let _ = snapshots.delete(&r.object).await;
             }
-            meta_kv.purge(&key).await.map_err(failed)?;
+            meta_kv.purge(&key).await.map_err(StoreError::nats)?;
             leases.release(&key).await;
             Ok(())
         })
@@ -850,7 +726,7 @@ impl Store for JetStreamStore {
 
     /// Sessions are not loaded at start: each is taken over by the first
     /// replica that gets a call for it ([`JetStreamStore::take_over`]).
-    fn load(&self) -> Result<Vec<crate::store::Loaded>, StoreError> {
+    fn load(&self) -> Result<Vec<Loaded>, StoreError> {
         Ok(Vec::new())
     }
 }

@@ -1,0 +1,149 @@
+//! The server's configuration: one tree, validated once (by
+//! `crate::flags` for `clayd`, or built in code by a test), passed down by
+//! reference — each part to the layer that uses it, nothing copied.
+//!
+//! Every default is written once, here, in the `Default` impls; the flags'
+//! defaults are read from them. The automaton's own defaults (SPEC's 100 000
+//! steps) come from `clay_core`.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// Everything `serve` needs to know.
+#[derive(Clone, Debug, Default)]
+pub struct ServerConfig {
+    /// What one client may ask for: admission and request sizes.
+    pub limits: Limits,
+    /// How each session runs.
+    pub session: SessionConfig,
+    /// The gRPC connection: message sizes, windows, CORS, drain.
+    pub transport: TransportConfig,
+    /// Where sessions are kept.
+    pub storage: Storage,
+    /// A token that may list every session (`ListSessions`).
+    pub admin_token: Option<String>,
+    /// Honour the `x-clay-fault` test header (never in production).
+    pub fault_injection: bool,
+}
+
+/// Every limit the server enforces on what clients ask; all configurable
+/// (`clayd --help`).
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// Sessions held at once.
+    pub max_sessions: usize,
+    pub max_cells_per_session: usize,
+    pub max_cells_total: usize,
+    pub max_threads_per_session: usize,
+    pub max_viewers_per_session: u64,
+    pub max_commands_per_batch: usize,
+    pub max_path_points: usize,
+    /// Commands a stroke stream reads ahead of the session.
+    pub stroke_read_ahead: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Limits {
+        Limits {
+            max_sessions: 64,
+            max_cells_per_session: 1 << 25,
+            max_cells_total: 1 << 27,
+            max_threads_per_session: 16,
+            max_viewers_per_session: 32,
+            max_commands_per_batch: 4096,
+            max_path_points: 4096,
+            stroke_read_ahead: 1024,
+        }
+    }
+}
+
+/// How a session runs (SPEC §8) and is kept.
+#[derive(Clone, Debug)]
+pub struct SessionConfig {
+    /// Steps one run may take (after creation or an operation) before the
+    /// session rests as capped; at least 2.
+    pub max_run_steps: u64,
+    /// Operations kept in the in-memory history; older ones fold into the
+    /// base state.
+    pub max_history: usize,
+    /// A snapshot every this many operations (bounds recovery's replay).
+    pub snapshot_every: u64,
+}
+
+impl Default for SessionConfig {
+    fn default() -> SessionConfig {
+        SessionConfig { max_run_steps: 100_000, max_history: 1 << 16, snapshot_every: 1000 }
+    }
+}
+
+/// The gRPC (and gRPC-web) connection.
+#[derive(Clone, Debug)]
+pub struct TransportConfig {
+    /// Largest message in either direction (state uploads; frames and
+    /// export chunks are cut to fit).
+    pub max_message_bytes: usize,
+    /// How long streams get to end after a shutdown signal.
+    pub drain_timeout: Duration,
+    /// Origins whose pages may call the service with gRPC-web (CORS);
+    /// empty: same-origin only. `*` allows any.
+    pub cors_origins: Vec<String>,
+    /// HTTP/2 flow-control windows, per stream and per connection. A
+    /// stream window small against the connection's keeps a stroke stream
+    /// whose session lags from queuing more small DATA frames than h2's
+    /// flood budget (half the connection window) allows.
+    pub stream_window: u32,
+    pub connection_window: u32,
+}
+
+impl Default for TransportConfig {
+    fn default() -> TransportConfig {
+        TransportConfig {
+            max_message_bytes: 64 << 20,
+            drain_timeout: Duration::from_secs(10),
+            cors_origins: Vec::new(),
+            stream_window: 256 << 10,
+            connection_window: 8 << 20,
+        }
+    }
+}
+
+/// Where sessions are kept.
+#[derive(Clone, Debug, Default)]
+pub enum Storage {
+    /// In memory only: a restart loses them.
+    #[default]
+    Memory,
+    /// The embedded store in this directory.
+    Dir(PathBuf),
+    /// NATS JetStream, shared with other replicas.
+    JetStream(JetStreamConfig),
+}
+
+/// How to reach and lay out the JetStream store.
+#[derive(Clone, Debug)]
+pub struct JetStreamConfig {
+    /// `nats://HOST:PORT` (several separated by commas).
+    pub url: String,
+    /// Where this replica serves: what the holder metadata names (empty:
+    /// the listener's address).
+    pub advertise: String,
+    /// A lease lives this long without renewal.
+    pub lease_ttl: Duration,
+    /// Replicas of the stream and buckets (1 for a single NATS server).
+    pub replicas: usize,
+    /// How long one publish waits for JetStream's acknowledgement.
+    pub ack_timeout: Duration,
+}
+
+impl JetStreamConfig {
+    /// The store at `url`, with every other setting at its default.
+    pub fn new(url: impl Into<String>) -> JetStreamConfig {
+        JetStreamConfig {
+            url: url.into(),
+            advertise: String::new(),
+            lease_ttl: Duration::from_secs(3),
+            replicas: 1,
+            ack_timeout: Duration::from_secs(2),
+        }
+    }
+}

@@ -1,0 +1,75 @@
+//! Service errors as gRPC statuses, in one place (the table is in
+//! `crate::error`), and the one status tonic makes itself that our table
+//! names differently.
+
+use tonic::{Code, Status};
+
+use crate::error::ServiceError;
+
+/// The code each kind of error answers with.
+pub fn code(e: &ServiceError) -> Code {
+    match e {
+        ServiceError::InvalidArgument(_) => Code::InvalidArgument,
+        ServiceError::NotFound(_) | ServiceError::Deleted(_) => Code::NotFound,
+        ServiceError::Unauthenticated(_) => Code::Unauthenticated,
+        ServiceError::PermissionDenied(_) => Code::PermissionDenied,
+        ServiceError::ResourceExhausted(_) | ServiceError::StoreFull(_) => Code::ResourceExhausted,
+        ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
+        ServiceError::Unavailable
+        | ServiceError::NotStored(_)
+        | ServiceError::Held { .. }
+        | ServiceError::Contended(_) => Code::Unavailable,
+        ServiceError::SessionFailed { .. }
+        | ServiceError::StoreCorrupt(_)
+        | ServiceError::Engine(_)
+        | ServiceError::Cause(_)
+        | ServiceError::Internal(_) => Code::Internal,
+    }
+}
+
+impl From<ServiceError> for Status {
+    fn from(e: ServiceError) -> Status {
+        let mut status = Status::new(code(&e), e.to_string());
+        if let ServiceError::Held { holder } = &e
+            && let Ok(v) = holder.parse()
+        {
+            status.metadata_mut().insert("x-clay-holder", v);
+        }
+        status
+    }
+}
+
+/// tonic refuses a message over the size limit with OUT_OF_RANGE before the
+/// handler sees it; by our table that is RESOURCE_EXHAUSTED (as in gRPC's
+/// own implementations). Rewrites such a trailers-only response.
+pub fn oversize_as_resource_exhausted<B>(mut response: http::Response<B>) -> http::Response<B> {
+    let headers = response.headers_mut();
+    let oversize = headers.get("grpc-status").is_some_and(|v| v == "11")
+        && headers.get("grpc-message").is_some_and(|m| {
+            // grpc-message is percent-encoded on the wire.
+            m.to_str().is_ok_and(|m| m.replace("%20", " ").contains("message length too large"))
+        });
+    if oversize {
+        headers.insert("grpc-status", http::HeaderValue::from_static("8"));
+    }
+    response
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::store::StoreError;
+
+    #[test]
+    fn store_errors_answer_by_their_kind() {
+        let full = StoreError::io(std::io::Error::from(std::io::ErrorKind::StorageFull));
+        assert_eq!(Status::from(ServiceError::from(full)).code(), Code::ResourceExhausted);
+        let failed = StoreError::io(std::io::Error::from(std::io::ErrorKind::PermissionDenied));
+        let status = Status::from(ServiceError::from(failed));
+        assert_eq!(status.code(), Code::Unavailable);
+        assert!(status.message().starts_with("not stored, not applied: "), "{}", status.message());
+        assert_eq!(Status::from(ServiceError::from(StoreError::Corrupt("a gap".into()))).code(), Code::Internal);
+        let held = Status::from(ServiceError::Held { holder: "127.0.0.1:7".into() });
+        assert_eq!(held.metadata().get("x-clay-holder").unwrap(), "127.0.0.1:7");
+    }
+}

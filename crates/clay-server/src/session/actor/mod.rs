@@ -1,0 +1,457 @@
+//! The actor: the one thread that owns a session's engine. It runs the
+//! current run in slices of about [`RUN_SLICE`], and between slices takes
+//! what its queues bring (control first, then changes, unless a batch waits
+//! for its settle run or too many commits are in flight); at rest it blocks
+//! on its queues and its oldest commit, using no CPU. A fatal error ends it
+//! and marks the session failed.
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+use clay_core::scenario::density_stats;
+use clay_engine::Engine;
+use tokio::sync::{mpsc, oneshot, watch};
+
+use super::fatal::Fatal;
+use super::handle::{Control, OpsMsg, Shared};
+use super::keys::Keys;
+use super::recovery::Restored;
+use super::run::Run;
+use clay_core::Scene;
+
+use super::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, RunState, tool_positions};
+use crate::config::SessionConfig;
+use crate::data::{Cut, Landed, LogEntry};
+use crate::error::ServiceError;
+use crate::store::{Appended, Store, StoreError};
+
+mod batch;
+mod publish;
+mod undo;
+
+/// Target length of one slice of a run.
+const RUN_SLICE: Duration = Duration::from_millis(2);
+/// Viewers never see more than this many publications a second.
+pub(super) const MAX_PUBLISH_HZ: f64 = 120.0;
+
+/// A batch whose next command waits for the run after the one before it.
+pub(super) struct PendingBatch {
+    pub(super) done: Vec<OpResult>,
+    pub(super) rest: VecDeque<OpRequest>,
+    pub(super) reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
+    /// The run steps at which the waiting command's ack is due.
+    pub(super) due_at: u64,
+    /// The run steps when it started to wait (0 for an applied command,
+    /// whose run starts with it; later for a duplicate).
+    pub(super) waited_from: u64,
+    /// The accepted operations, for the store.
+    pub(super) log: Vec<LogEntry>,
+    /// A snapshot cut right after one of them (where, the state, the
+    /// oldest seq undo can reach), stored once they are.
+    pub(super) snapshot: Option<(Cut, Scene, u64)>,
+    /// What to return to if the store refuses the batch.
+    pub(super) before: Before,
+}
+
+/// A batch applied and waiting for its commit (acks leave in order).
+pub(super) struct Committing {
+    pub(super) reply: oneshot::Sender<Result<Vec<OpResult>, ServiceError>>,
+    pub(super) done: Vec<OpResult>,
+    pub(super) before: Before,
+    /// `None`: nothing to store (ephemeral, or nothing accepted), or the
+    /// commit's result already taken into `result`.
+    pub(super) commit: Option<Appended>,
+    pub(super) result: Option<Result<(), StoreError>>,
+    pub(super) snapshot: Option<(Cut, Scene, u64)>,
+}
+
+/// Batches applied before the first of them is committed, at most.
+pub(super) const MAX_COMMITTING: usize = 4;
+
+/// The session as a batch found it.
+pub(super) struct Before {
+    pub(super) history_len: usize,
+    pub(super) step: u64,
+    pub(super) run: Run,
+    pub(super) seq: u64,
+    pub(super) total_mass: u64,
+    pub(super) landed_len: usize,
+    /// The redo branch the batch's first operation discarded.
+    pub(super) redo: Option<Vec<LogEntry>>,
+}
+
+/// The actor's ends of the session's queues and channels.
+pub(super) struct Channels {
+    pub(super) ops: mpsc::Receiver<OpsMsg>,
+    pub(super) control: mpsc::Receiver<Control>,
+    pub(super) frames: watch::Sender<Arc<Published>>,
+    /// Blocks on both queues at rest (no I/O, no timers, no threads).
+    pub(super) runtime: tokio::runtime::Runtime,
+}
+
+/// How the actor runs its session.
+pub(super) struct Settings {
+    pub(super) run_cap: u64,
+    pub(super) config: SessionConfig,
+    pub(super) store: Option<Arc<dyn Store>>,
+    pub(super) fault: Option<Fault>,
+}
+
+pub(super) struct Actor {
+    pub(super) id: String,
+    /// Operations accepted so far (the store's sequence numbers).
+    pub(super) seq: u64,
+    pub(super) engine: Engine,
+    pub(super) ops: mpsc::Receiver<OpsMsg>,
+    pub(super) control: mpsc::Receiver<Control>,
+    pub(super) frames: watch::Sender<Arc<Published>>,
+    pub(super) shared: Arc<Shared>,
+    /// Blocks on both queues at rest (no I/O, no timers, no threads).
+    pub(super) runtime: tokio::runtime::Runtime,
+    /// Steps a run may take before it rests, capped (at least 2).
+    pub(super) run_cap: u64,
+    pub(super) config: SessionConfig,
+    pub(super) store: Option<Arc<dyn Store>>,
+    pub(super) fault: Option<Fault>,
+    pub(super) publications: u64,
+    pub(super) last_publish: Option<Instant>,
+    /// Steps per slice, adapted so that a slice lasts about `RUN_SLICE`.
+    pub(super) steps_per_slice: u64,
+    pub(super) total_mass: u64,
+    pub(super) run: Run,
+    pub(super) pending: Option<PendingBatch>,
+    pub(super) waiters: Vec<Waiter>,
+    /// The run each retained operation found, by seq, oldest first.
+    pub(super) landed: VecDeque<(u64, Landed)>,
+    /// Undone operations, oldest first: what Redo applies again.
+    pub(super) redo: Vec<LogEntry>,
+    /// The idempotency keys of the operations in effect.
+    pub(super) keys: Keys,
+    /// Batches applied, their commits in flight, oldest first.
+    pub(super) committing: VecDeque<Committing>,
+    /// The step of the last publication (its bands' changes are counted
+    /// from there), and whether the session went back in time since.
+    pub(super) published_step: Option<u64>,
+    pub(super) rewound: bool,
+    /// An operation was applied since the last publication.
+    pub(super) changed_since_publish: bool,
+    /// The (seq, step) of the newest stored snapshot, while no operation,
+    /// undo or redo came after it: a drain need not store it again.
+    pub(super) stored_at: Option<(u64, u64)>,
+}
+
+enum Wake {
+    Ops(OpsMsg),
+    Control(Control),
+    Committed(Result<(), StoreError>),
+    Closed,
+}
+
+pub(super) struct Waiter {
+    pub(super) reply: oneshot::Sender<RestReport>,
+    pub(super) from: u64,
+    pub(super) due_at: u64,
+}
+
+impl Actor {
+    pub(super) fn new(id: String, r: Restored, channels: Channels, shared: Arc<Shared>, settings: Settings) -> Actor {
+        let Channels { ops, control, frames, runtime } = channels;
+        let Settings { run_cap, config, store, fault } = settings;
+        Actor {
+            id,
+            seq: r.seq,
+            total_mass: r.engine.lattice().total_mass() as u64,
+            engine: r.engine,
+            ops,
+            control,
+            frames,
+            shared,
+            runtime,
+            run_cap,
+            config,
+            store,
+            fault,
+            publications: 0,
+            last_publish: None,
+            steps_per_slice: 1,
+            run: r.run,
+            pending: None,
+            waiters: Vec::new(),
+            landed: r.landed,
+            redo: r.redo,
+            committing: VecDeque::new(),
+            published_step: None,
+            rewound: true,
+            changed_since_publish: true,
+            stored_at: r.stored_at,
+            keys: r.keys,
+        }
+    }
+
+    /// The actor's loop; `Err` marks the session failed.
+    pub(super) fn run(mut self) -> Result<(), Fatal> {
+        self.update_status();
+        let out = self.serve();
+        // What was applied and is committing still gets its acks (or its
+        // refusal) before the actor ends.
+        let last = self.finish_commits(true);
+        let out = out.and(last);
+        if out.is_ok() && *self.shared.life.borrow() == Life::ShuttingDown {
+            self.hand_over()?;
+        }
+        out
+    }
+
+    /// The server is stopping (a drain): the session is stored as it
+    /// stands, so that whoever recovers it — this server restarted, or
+    /// another replica — goes on from this step in this run rather than
+    /// replaying from the last snapshot. A batch still waiting for its
+    /// settle run was never stored: it is refused (UNAVAILABLE, to be sent
+    /// again wherever the session goes) and taken back first. With an undo
+    /// in effect the redo branch needs the states before it, so the
+    /// snapshots stay as they are.
+    pub(super) fn hand_over(&mut self) -> Result<(), Fatal> {
+        if let Some(p) = self.pending.take() {
+            let c = Committing {
+                reply: p.reply,
+                done: p.done,
+                before: p.before,
+                commit: None,
+                result: None,
+                snapshot: None,
+            };
+            self.take_back(c, StoreError::Stopping)?;
+        }
+        let Some(store) = self.store.clone() else { return Ok(()) };
+        let (seq, step) = (self.seq, self.engine.step_index());
+        if !self.redo.is_empty() || self.stored_at == Some((seq, step)) {
+            return Ok(());
+        }
+        let t0 = Instant::now();
+        let cut = Cut { seq, step, run: Some(self.run.landed()) };
+        match store.snapshot(&self.id, cut, self.engine.scene(), self.first_retained()) {
+            Ok(()) => {
+                self.stored_at = Some((seq, step));
+                tracing::info!(
+                    seq,
+                    step,
+                    seconds = t0.elapsed().as_secs_f64(),
+                    "stored as it stands, for whoever goes on"
+                );
+            }
+            // The log still holds everything: whoever goes on replays more.
+            Err(e) => tracing::warn!(error = %e, seq, step, "storing the session as it stands failed"),
+        }
+        Ok(())
+    }
+
+    pub(super) fn serve(&mut self) -> Result<(), Fatal> {
+        loop {
+            if self.shared.stop.load(Ordering::Acquire) {
+                return Ok(());
+            }
+            self.finish_commits(false)?;
+            if self.pending.as_ref().is_some_and(|p| self.run.state.at_rest() || self.run.steps >= p.due_at) {
+                let p = self.pending.take().expect("checked");
+                self.continue_batch(p)?;
+                continue;
+            }
+            while let Ok(c) = self.control.try_recv() {
+                if !self.on_control(c)? {
+                    return Ok(());
+                }
+            }
+            let can_take = self.pending.is_none() && self.committing.len() < MAX_COMMITTING;
+            if can_take {
+                match self.ops.try_recv() {
+                    Ok(msg) => {
+                        self.on_ops(msg)?;
+                        continue;
+                    }
+                    Err(mpsc::error::TryRecvError::Disconnected) => return Ok(()),
+                    Err(mpsc::error::TryRecvError::Empty) => {}
+                }
+            }
+            if self.run.state == RunState::Running {
+                self.slice()?;
+                continue;
+            }
+            // At rest with nothing to do: block until a command comes or
+            // the oldest commit is done.
+            let (ops, control, runtime) = (&mut self.ops, &mut self.control, &self.runtime);
+            let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
+            let wake = runtime.block_on(async {
+                let committed = async {
+                    match commit {
+                        Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::Closing)),
+                        None => std::future::pending().await,
+                    }
+                };
+                tokio::select! {
+                    c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
+                    m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
+                    r = committed => Wake::Committed(r),
+                }
+            });
+            match wake {
+                Wake::Ops(msg) => self.on_ops(msg)?,
+                Wake::Control(c) => {
+                    if !self.on_control(c)? {
+                        return Ok(());
+                    }
+                }
+                Wake::Committed(r) => {
+                    if let Some(front) = self.committing.front_mut() {
+                        front.commit = None;
+                        front.result = Some(r);
+                    }
+                }
+                Wake::Closed => return Ok(()),
+            }
+        }
+    }
+
+    /// Handles a control message; false means stop.
+    pub(super) fn on_control(&mut self, c: Control) -> Result<bool, Fatal> {
+        match c {
+            Control::Stop => return Ok(false),
+            Control::Publish => self.publish(),
+            Control::Export { reply } => {
+                let _ = reply.send((self.engine.step_index(), self.engine.scene().clone()));
+            }
+            Control::History { start_seq, limit, reply } => {
+                let entries = &self.engine.history().entries;
+                let first = self.first_retained();
+                let from = start_seq.max(first);
+                let active = entries.iter().enumerate().map(|(k, e)| (first + k as u64, e.step, &e.op, false));
+                let undone = self.redo.iter().map(|e| (e.seq, e.step, &e.op, true));
+                let page = active
+                    .chain(undone)
+                    .skip_while(|(seq, ..)| *seq < from)
+                    .take(limit)
+                    .map(|(seq, step, op, undone)| HistoryItem { seq, step, op: op.clone(), undone })
+                    .collect();
+                let _ = reply.send((first, page));
+            }
+            Control::ForkState { before_seq, reply } => {
+                let _ = reply.send(self.state_before(before_seq));
+            }
+            Control::WaitRest { max_steps, reply } => {
+                if self.run.state == RunState::Capped {
+                    // Asked to go on: a new run, capped by the request.
+                    self.run =
+                        Run { steps: 0, cap: max_steps.clamp(1, self.run_cap), quiet: false, state: RunState::Running };
+                    self.update_status();
+                }
+                let waiter = Waiter { reply, from: self.run.steps, due_at: self.run.steps.saturating_add(max_steps) };
+                if self.run.state.at_rest() {
+                    self.resolve(waiter);
+                } else {
+                    self.waiters.push(waiter);
+                }
+            }
+        }
+        Ok(true)
+    }
+
+    pub(super) fn resolve(&self, w: Waiter) {
+        let stats = density_stats(self.engine.lattice(), self.engine.params().threshold);
+        let _ = w.reply.send(RestReport {
+            steps: self.run.steps.saturating_sub(w.from),
+            state: self.run.state,
+            step: self.engine.step_index(),
+            stats,
+        });
+    }
+
+    pub(super) fn on_ops(&mut self, msg: OpsMsg) -> Result<(), Fatal> {
+        match msg {
+            OpsMsg::Batch { batch, reply } => self.start_batch(batch, reply),
+            OpsMsg::Undo { count, reply } => {
+                // The store sees the undo mark after every append before it.
+                self.finish_commits(true)?;
+                let r = self.undo(count)?;
+                let _ = reply.send(r.map(|()| self.shared.status.lock().clone()));
+                Ok(())
+            }
+            OpsMsg::Redo { count, reply } => {
+                self.finish_commits(true)?;
+                let r = self.redo_ops(count)?;
+                let _ = reply.send(r.map(|()| self.shared.status.lock().clone()));
+                Ok(())
+            }
+        }
+    }
+
+    /// The first retained operation's seq.
+    pub(super) fn first_retained(&self) -> u64 {
+        self.seq + 1 - self.engine.history().len() as u64
+    }
+
+    /// Forgets the runs of operations the history has folded.
+    pub(super) fn prune_landed(&mut self) {
+        let first = self.first_retained();
+        while self.landed.front().is_some_and(|(s, _)| *s < first) {
+            self.landed.pop_front();
+        }
+    }
+
+    pub(super) fn landed_of(&self, seq: u64) -> Result<Landed, Fatal> {
+        self.landed.iter().find(|(s, _)| *s == seq).map(|(_, l)| *l).ok_or(Fatal::NoRun(seq))
+    }
+
+    /// One slice of the current run.
+    pub(super) fn slice(&mut self) -> Result<(), Fatal> {
+        let mut n = self.steps_per_slice.min(self.run.cap - self.run.steps);
+        if let Some(p) = &self.pending {
+            n = n.min(p.due_at.saturating_sub(self.run.steps).max(1));
+        }
+        for w in &self.waiters {
+            n = n.min(w.due_at.saturating_sub(self.run.steps).max(1));
+        }
+        let t0 = Instant::now();
+        let out = self.engine.run_slice(n, self.run.quiet).map_err(Fatal::Engine)?;
+        metrics::counter!("clay_steps_total").increment(out.steps);
+        let per_step = t0.elapsed().as_secs_f64() / out.steps.max(1) as f64;
+        self.steps_per_slice = ((RUN_SLICE.as_secs_f64() / per_step.max(1e-9)) as u64).clamp(1, 1 << 16);
+        self.run.steps += out.steps;
+        self.run.quiet = out.last_quiet;
+        if out.stable {
+            self.run.state = RunState::Stable;
+        } else if self.run.steps >= self.run.cap {
+            self.run.state = RunState::Capped;
+        }
+        self.update_status();
+        let due: Vec<Waiter> = {
+            let (due, wait): (Vec<Waiter>, Vec<Waiter>) = std::mem::take(&mut self.waiters)
+                .into_iter()
+                .partition(|w| self.run.state.at_rest() || self.run.steps >= w.due_at);
+            self.waiters = wait;
+            due
+        };
+        for w in due {
+            self.resolve(w);
+        }
+        if self.shared.viewers.load(Ordering::Acquire) > 0 {
+            let due = self.last_publish.is_none_or(|t| t.elapsed().as_secs_f64() >= 1.0 / MAX_PUBLISH_HZ);
+            if due || self.run.state.at_rest() {
+                self.publish();
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn update_status(&self) {
+        let mut s = self.shared.status.lock();
+        s.step = self.engine.step_index();
+        s.state = self.run.state;
+        s.run_steps = self.run.steps;
+        s.total_mass = self.total_mass;
+        s.tools = tool_positions(self.engine.scene());
+        s.history_len = self.seq;
+        s.undo_len = self.engine.history().len() as u64;
+        s.redo_len = self.redo.len() as u64;
+    }
+}

@@ -1,0 +1,214 @@
+//! Making a session: its engine (new, or rebuilt from the store), its
+//! queues and channels, and its actor on a thread of its own; and the
+//! stand-in for a stored session that cannot be rebuilt.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+
+use clay_core::{Lattice, Params, Scene};
+use clay_engine::PoolConfig;
+use parking_lot::Mutex;
+use tokio::sync::{mpsc, watch};
+
+use super::actor::{Actor, Channels, Settings};
+use super::fatal::Fatal;
+use super::handle::{Session, Shared};
+use super::recovery::{self, Restored, Stored};
+use super::{Fault, Frozen, Life, Published, RunState, Status, now_us, tool_positions};
+use crate::admission::Reservation;
+use crate::auth::Tokens;
+use crate::config::SessionConfig;
+use crate::data::SessionRecord;
+use crate::error::ServiceError;
+use crate::store::Store;
+
+/// Batches of operations queued per session: each stream or unary call has
+/// at most one in flight, so this bounds waiting callers, not memory.
+const OPS_QUEUE: usize = 16;
+const CONTROL_QUEUE: usize = 64;
+
+/// Everything a new session needs.
+pub struct SessionSpec {
+    pub id: String,
+    pub tokens: Tokens,
+    pub scene: Scene,
+    pub params: Params,
+    pub threads: usize,
+    pub config: SessionConfig,
+    /// Where operations are made durable before they are acknowledged
+    /// (`None`: ephemeral).
+    pub store: Option<Arc<dyn Store>>,
+    /// A test hook (the server's fault injection).
+    pub fault: Option<Fault>,
+    /// The session's share of the server's limits, given back when its
+    /// threads have ended.
+    pub reservation: Reservation,
+    /// A new session (stored at start) or one recovered from the store.
+    pub origin: Origin,
+}
+
+/// Where a session comes from.
+pub enum Origin {
+    /// Created now at `step` (0, or a fork's step); stored (with this
+    /// record) before it answers anything.
+    New { record: SessionRecord, step: u64 },
+    /// Recovered from what the store holds ([`Stored`]; the spec's scene is
+    /// the state cut at its `cut`).
+    Recovered(Stored),
+}
+
+impl Session {
+    /// Starts the session: stored first if it is new, rebuilt if it is
+    /// recovered, then its actor runs on a thread of its own.
+    pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
+        let SessionSpec { id, tokens, scene, params, threads, config, store, fault, reservation, origin } = spec;
+        let dims = scene.lattice().dims();
+        let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
+        let mut pool = PoolConfig::new(threads);
+        if let Some(Fault::WorkerPanic(step)) = fault {
+            pool.fault = Some((0, step));
+        }
+        let run_cap = config.max_run_steps.max(2);
+        let restored = match origin {
+            Origin::New { record, step } => {
+                if let Some(store) = &store {
+                    store.create(&record, &scene, step)?;
+                }
+                recovery::fresh(scene, params, pool, &config, run_cap, step, store.is_some())?
+            }
+            Origin::Recovered(stored) => recovery::restore(scene, params, pool, &config, run_cap, stored)
+                .map_err(|e| ServiceError::Cause(Box::new(e)))?,
+        };
+        let shared = Arc::new(Shared::new(status_of(&restored), Life::Alive, false));
+        let (frames_tx, frames) = watch::channel(Arc::new(first_publication(&restored)));
+        let (ops, ops_rx) = mpsc::channel(OPS_QUEUE);
+        let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
+        let (ended_tx, ended) = watch::channel(false);
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .build()
+            .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
+        let channels = Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime };
+        let settings = Settings { run_cap, config, store, fault };
+        let actor = Actor::new(id.clone(), restored, channels, shared.clone(), settings);
+        let span = tracing::info_span!("session", id = %id);
+        let actor_shared = shared.clone();
+        let thread = std::thread::Builder::new()
+            .name(format!("session-{}", &id[..8.min(id.len())]))
+            .spawn(move || {
+                let _enter = span.enter();
+                let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
+                let failure = match outcome {
+                    Ok(Ok(())) => None,
+                    Ok(Err(fatal)) => Some(fatal),
+                    Err(panic) => Some(Fatal::Panicked(panic_message(&*panic))),
+                };
+                if let Some(fatal) = failure {
+                    tracing::error!(error = %fatal, "session failed");
+                    actor_shared.fail(fatal.to_string());
+                }
+                // The engine (and its workers) are gone by now: give the
+                // limits back, then say so.
+                drop(reservation);
+                let _ = ended_tx.send(true);
+            })
+            .map_err(|e| ServiceError::Internal(format!("cannot start session thread: {e}")))?;
+        Ok(Session {
+            id,
+            tokens,
+            params,
+            threads,
+            sides,
+            cells: dims.len(),
+            run_cap,
+            ops,
+            control,
+            frames,
+            shared,
+            ended,
+            thread: Mutex::new(Some(thread)),
+            attachment: Default::default(),
+        })
+    }
+
+    /// A stored session that could not be rebuilt: it answers every call
+    /// with its failure (INTERNAL, naming why) until it is deleted. No
+    /// engine, no threads, no cells reserved.
+    pub fn failed(id: String, tokens: Tokens, params: Params, sides: Vec<u32>, why: String) -> Session {
+        let lattice = Lattice::new(clay_core::Dims::new2(2, 2).expect("2 × 2 is a lattice"));
+        let status = Status {
+            step: 0,
+            state: RunState::Stable,
+            run_steps: 0,
+            total_mass: 0,
+            tools: Vec::new(),
+            history_len: 0,
+            undo_len: 0,
+            redo_len: 0,
+        };
+        let (_, frames) = watch::channel(Arc::new(Published {
+            seq: 0,
+            version: 0,
+            step: 0,
+            state: RunState::Stable,
+            total_mass: 0,
+            lattice: Frozen::capture(&lattice, 0),
+            tools: Vec::new(),
+            published_us: now_us(),
+        }));
+        let (ops, _) = mpsc::channel(1);
+        let (control, _) = mpsc::channel(1);
+        let (_, ended) = watch::channel(true);
+        let shared = Arc::new(Shared::new(status, Life::Failed(why), true));
+        Session {
+            id,
+            tokens,
+            params,
+            threads: 1,
+            cells: 0,
+            sides,
+            run_cap: 0,
+            ops,
+            control,
+            frames,
+            shared,
+            ended,
+            thread: Mutex::new(None),
+            attachment: Default::default(),
+        }
+    }
+}
+
+/// What `GetSession` reports before the actor's first update.
+fn status_of(r: &Restored) -> Status {
+    Status {
+        step: r.engine.step_index(),
+        state: r.run.state,
+        run_steps: r.run.steps,
+        total_mass: r.engine.lattice().total_mass() as u64,
+        tools: tool_positions(r.engine.scene()),
+        history_len: r.seq,
+        undo_len: r.engine.history().len() as u64,
+        redo_len: r.redo.len() as u64,
+    }
+}
+
+/// The publication a session starts with.
+fn first_publication(r: &Restored) -> Published {
+    Published {
+        seq: 0,
+        version: 0,
+        step: r.engine.step_index(),
+        state: r.run.state,
+        total_mass: r.engine.lattice().total_mass() as u64,
+        lattice: Frozen::capture(r.engine.lattice(), 0),
+        tools: tool_positions(r.engine.scene()),
+        published_us: now_us(),
+    }
+}
+
+fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
+}

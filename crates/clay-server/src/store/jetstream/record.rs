@@ -1,0 +1,137 @@
+//! The messages of a session's JetStream subject: operations (in `codec`'s
+//! encoding), an undo mark, or a replica's claim.
+//!
+//! A message is `format u8 | kind u8 | body`:
+//! - kind 1, operations: `count u64`, then the entries. Format 2 (this
+//!   clayd): `codec` entries, each with its version byte. Format 1 (the
+//!   protobuf era, still read: messages are never rewritten):
+//!   `codec::legacy::jetstream_entry`s.
+//! - kind 2, undo mark: `from u64` (0: none undone).
+//! - kind 3, claim: the claiming instance's id, UTF-8, to the end.
+
+use crate::codec::{self, CodecError, Reader};
+use crate::data::LogEntry;
+
+/// The record format this clayd writes.
+pub const FORMAT: u8 = 2;
+
+/// One message of a session's subject.
+#[derive(Debug, PartialEq, Eq)]
+pub enum Record {
+    /// Operations with consecutive seqs.
+    Ops(Vec<LogEntry>),
+    /// Entries from this seq on are undone (`None`: none).
+    Undone(Option<u64>),
+    /// A replica took the session over (its instance), moving the subject on.
+    Claim(String),
+}
+
+/// Bytes of an operations record before its entries.
+pub const OPS_HEAD: usize = 10;
+
+impl Record {
+    pub fn encode(&self) -> Vec<u8> {
+        let mut out = vec![FORMAT];
+        match self {
+            Record::Ops(entries) => {
+                out.push(1);
+                out.extend_from_slice(&(entries.len() as u64).to_le_bytes());
+                for e in entries {
+                    codec::encode_entry(&mut out, e);
+                }
+            }
+            Record::Undone(from) => {
+                out.push(2);
+                out.extend_from_slice(&from.unwrap_or(0).to_le_bytes());
+            }
+            Record::Claim(instance) => {
+                out.push(3);
+                out.extend_from_slice(instance.as_bytes());
+            }
+        }
+        out
+    }
+
+    pub fn decode(bytes: &[u8]) -> Result<Record, CodecError> {
+        let mut r = Reader::new(bytes);
+        let format = r.u8("log record")?;
+        if format > FORMAT {
+            return Err(CodecError::Malformed {
+                what: "log record",
+                why: format!("format {format} is newer than this clayd's ({FORMAT}); use a newer clayd"),
+            });
+        }
+        match r.u8("log record")? {
+            1 => {
+                let n = r.u64("log record")?;
+                // Every entry takes more than one byte: a count past the
+                // bytes left is a lie, refused before anything is allocated.
+                if n > r.rest().len() as u64 {
+                    return Err(CodecError::Malformed { what: "log record", why: format!("{n} entries do not fit") });
+                }
+                let mut entries = Vec::with_capacity(n as usize);
+                for _ in 0..n {
+                    entries.push(match format {
+                        1 => codec::legacy::jetstream_entry(&mut r)?,
+                        _ => codec::decode_entry(&mut r)?,
+                    });
+                }
+                r.finish()?;
+                Ok(Record::Ops(entries))
+            }
+            2 => {
+                let from = r.u64("undo mark")?;
+                r.finish()?;
+                Ok(Record::Undone(Some(from).filter(|&f| f > 0)))
+            }
+            3 => Ok(Record::Claim(String::from_utf8_lossy(r.rest()).into_owned())),
+            k => Err(CodecError::Invalid { what: "log record kind", value: k as u64 }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codec::tests::golden_entries;
+
+    /// Written by the protobuf-era clayd (record format 1).
+    #[test]
+    fn format_1_records_read_as_they_were_written() {
+        let ops = Record::decode(include_bytes!("golden/format1-ops.bin")).unwrap();
+        assert_eq!(ops, Record::Ops(golden_entries()));
+        assert_eq!(Record::decode(include_bytes!("golden/format1-undone-4.bin")).unwrap(), Record::Undone(Some(4)));
+        assert_eq!(Record::decode(include_bytes!("golden/format1-undone-none.bin")).unwrap(), Record::Undone(None));
+        assert_eq!(
+            Record::decode(include_bytes!("golden/format1-claim.bin")).unwrap(),
+            Record::Claim("b7c1e0d2a9f34c58".into())
+        );
+    }
+
+    #[test]
+    fn format_2_records_are_the_golden_bytes_and_read_back() {
+        for (record, golden) in [
+            (Record::Ops(golden_entries()), &include_bytes!("golden/format2-ops.bin")[..]),
+            (Record::Undone(Some(4)), &include_bytes!("golden/format2-undone-4.bin")[..]),
+            (Record::Undone(None), &include_bytes!("golden/format2-undone-none.bin")[..]),
+            (Record::Claim("b7c1e0d2a9f34c58".into()), &include_bytes!("golden/format2-claim.bin")[..]),
+        ] {
+            assert_eq!(record.encode(), golden, "{record:?}");
+            assert_eq!(Record::decode(golden).unwrap(), record);
+        }
+    }
+
+    #[test]
+    fn cut_or_lying_records_are_refused() {
+        let ops = Record::Ops(golden_entries()).encode();
+        for n in 0..ops.len() {
+            assert!(Record::decode(&ops[..n]).is_err(), "cut at {n}");
+        }
+        let mut lying = ops.clone();
+        lying[2..OPS_HEAD].copy_from_slice(&u64::MAX.to_le_bytes());
+        assert!(Record::decode(&lying).is_err());
+        let mut newer = ops;
+        newer[0] = FORMAT + 1;
+        assert!(Record::decode(&newer).unwrap_err().to_string().contains("newer"));
+    }
+}
