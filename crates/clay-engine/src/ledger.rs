@@ -15,6 +15,11 @@ const RING: usize = 1024;
 
 /// The most workers a run may use, so that the ring's bound holds.
 pub const MAX_WORKERS: usize = 256;
+const _: () = assert!(2 * (MAX_WORKERS - 1) < RING, "the ring must outlast the workers' spread");
+
+/// A run has fewer steps than this: a slot keeps the step relative to the
+/// run's start in its upper 32 bits.
+pub(crate) const MAX_RUN_STEPS: u64 = 1 << 31;
 
 /// Per step: `(relative step << 32) | (reports << 1) | moved`.
 pub(crate) struct StepLedger {
@@ -34,6 +39,11 @@ pub(crate) struct StepLedger {
 
 fn pack(rel: u64, reports: u64, moved: bool) -> u64 {
     rel << 32 | reports << 1 | moved as u64
+}
+
+/// [`pack`]'s fields back: (relative step, reports, moved).
+fn unpack(slot: u64) -> (u64, u64, bool) {
+    (slot >> 32, (slot >> 1) & 0x7FFF_FFFF, slot & 1 == 1)
 }
 
 impl StepLedger {
@@ -76,11 +86,11 @@ impl StepLedger {
     /// Records that one worker finished step `s`, moving or not.
     pub(crate) fn report(&self, s: u64, moved: bool) {
         let rel = s - self.start;
-        debug_assert!(rel < 1 << 31, "runs are limited to 2^31 steps");
+        debug_assert!(rel < MAX_RUN_STEPS, "runs are limited to 2^31 steps");
         let slot = &self.slots[rel as usize % RING];
         let mut cur = slot.load(Ordering::Acquire);
         let done = loop {
-            let (srel, reports, was_moved) = (cur >> 32, (cur >> 1) & 0x7FFF_FFFF, cur & 1 == 1);
+            let (srel, reports, was_moved) = unpack(cur);
             let new = if cur != u64::MAX && srel == rel {
                 pack(rel, reports + 1, was_moved | moved)
             } else {
@@ -92,7 +102,8 @@ impl StepLedger {
             }
         };
         let before_quiet = if rel == 0 { self.quiet_before } else { self.quiet(rel - 1) };
-        if (done >> 1) & 0x7FFF_FFFF == self.workers && done & 1 == 0 && before_quiet {
+        let (_, reports, any_moved) = unpack(done);
+        if reports == self.workers && !any_moved && before_quiet {
             self.stable_at.fetch_min(s, Ordering::AcqRel);
             self.stop_at.fetch_min(s + 1, Ordering::AcqRel);
             self.wake_all();
@@ -120,7 +131,8 @@ impl StepLedger {
     /// Whether every worker reported relative step `rel` and none moved.
     fn quiet(&self, rel: u64) -> bool {
         let v = self.slots[rel as usize % RING].load(Ordering::Acquire);
-        v != u64::MAX && v >> 32 == rel && (v >> 1) & 0x7FFF_FFFF == self.workers && v & 1 == 0
+        let (vrel, reports, moved) = unpack(v);
+        v != u64::MAX && vrel == rel && reports == self.workers && !moved
     }
 }
 

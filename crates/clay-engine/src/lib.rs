@@ -12,10 +12,15 @@
 //! - `shared`: the one `unsafe` module — lending the lattice to the workers.
 //! - `ledger`: barrier-free stability detection.
 //! - [`changes`]: which row bands changed since a step (for delta frames).
-//! - [`pool`]: the worker threads and the run loop (a run as a chain of
-//!   measured chunks; waiting workers poll briefly, then park).
-//! - [`width`]: the busy-cores policy — fewer workers while they do not get
-//!   their cores, more again when trying them pays.
+//! - [`pool`]: the run loop — a run as a chain of chunks, each lent to its
+//!   workers; `pool::worker`: a worker's steps and token waits (waiting
+//!   workers poll briefly, then park).
+//! - `policy`: what the run loop asks between chunks — each chunk's width,
+//!   steps and split. Pure decisions, one policy to a module:
+//!   [`width`] (the busy-cores policy: fewer workers while they do not get
+//!   their cores, more again when trying them pays), `short_steps` (one
+//!   worker while steps are too short to split), `follow` (splits that
+//!   follow the measured work).
 //! - `thread_clock`: a thread's on-CPU and run-queue time (schedstat), and the
 //!   machine's runnable threads (`/proc/loadavg`).
 //! - [`engine`]: a session's engine — scene, step counter, operations at
@@ -28,13 +33,14 @@ pub mod engine;
 mod error;
 mod ledger;
 pub mod net;
+mod policy;
 pub mod pool;
 mod shared;
 mod thread_clock;
-pub mod width;
 
 pub use engine::Engine;
 pub use error::{EngineError, Result};
 pub use ledger::MAX_WORKERS;
+pub use policy::width;
 pub use pool::{Pool, PoolConfig, RunOutcome, RunRequest, Schedule, WorkerGauge};
 pub use width::WindowStats;

@@ -1,6 +1,6 @@
 //! The Petri net that schedules the workers: which rows a worker owns at each
 //! step, which token it waits for before a step and which it passes on after.
-//! Pure functions, shared by the real workers (`pool`) and the exhaustive
+//! Pure functions, shared by the real workers (`pool::worker`) and the exhaustive
 //! model check of the protocol (`tests`), so that what is checked is what runs.
 //!
 //! # The net

@@ -30,7 +30,7 @@ use crate::changes::ChangeLog;
 
 /// A lattice's memory (and the run's change log), shared by the workers of
 /// one run. It carries no lifetime so that it can cross the job channel; it
-/// is made in `Pool::run_split` from a `&mut Lattice` held for the whole
+/// is made in `Pool::run_chunk` from a `&mut Lattice` held for the whole
 /// call and only reached through [`lend`] within that call (invariant 1).
 pub(crate) struct SharedLattice {
     mass: *mut u32,

@@ -65,6 +65,18 @@ pub(crate) fn runnable_threads() -> Option<usize> {
     parse_loadavg(&std::fs::read("/proc/loadavg").ok()?)
 }
 
+/// Runnable threads of the machine other than the caller, the least of a
+/// few readings taken at once (a thread that runs for microseconds, such
+/// as a kernel worker, is seen in one of several). `None` where the
+/// machine does not say.
+pub(crate) fn other_runnable_threads() -> Option<usize> {
+    let mut running = usize::MAX;
+    for _ in 0..3 {
+        running = running.min(runnable_threads()?);
+    }
+    Some(running.saturating_sub(1))
+}
+
 /// `"0.62 1.16 1.45 3/456 12345\n"` → 3.
 fn parse_loadavg(text: &[u8]) -> Option<usize> {
     let field = std::str::from_utf8(text).ok()?.split_ascii_whitespace().nth(3)?;

@@ -1,4 +1,5 @@
-//! How many of its workers a pool runs on: the busy-cores policy.
+//! How many of its workers a pool runs on: the busy-cores policy (shrink
+//! while the workers do not get their cores, grow again by trials).
 //!
 //! The token net keeps neighbours within two steps of each other, so a run
 //! goes only as fast as its workers are on a CPU *together*. When other
@@ -64,6 +65,8 @@
 
 use std::time::Duration;
 
+use super::chunk_steps;
+
 /// Wall time over which a decision is made.
 pub(crate) const WINDOW_NS: u64 = 10_000_000;
 /// Wall time after which a window whose workers got less than
@@ -80,7 +83,6 @@ pub const QUICK_SHARE: f64 = 0.25;
 pub(crate) const TARGET_CHUNK_NS: u64 = 4_000_000;
 /// Steps of a chunk at a width whose speed is not known yet.
 pub(crate) const FIRST_CHUNK_STEPS: u64 = 4;
-const MAX_CHUNK_STEPS: u64 = 1 << 20;
 /// The share of a core the running workers need before more are tried.
 pub const GROW_SHARE: f64 = 0.85;
 /// How much more useful work a trial with more workers must do to be kept.
@@ -164,6 +166,55 @@ pub(crate) enum Change {
     Revert { from: usize, to: usize, window: WindowStats, backoff: Duration },
     /// The pool's first run found only `free` cores free: it starts on `to`.
     Start { from: usize, to: usize, free: usize },
+}
+
+impl Change {
+    /// Logs the change: shrinks and kept trials at `info`, the rest at `debug`.
+    pub(crate) fn log(&self) {
+        match *self {
+            Change::Start { from, to, free } => {
+                tracing::info!(from, to, free, "pool starts shrunk: other threads hold the cores")
+            }
+            Change::Shrink { from, to, window: w } => tracing::info!(
+                from,
+                to,
+                busy_cores = w.busy_cores,
+                share = w.share,
+                waiting = w.waiting,
+                "pool shrinks: its workers do not get their cores"
+            ),
+            Change::Try { from, to, window: w } => {
+                tracing::debug!(from, to, busy_cores = w.busy_cores, share = w.share, "pool tries more workers")
+            }
+            Change::Keep { from, to, window: w } => tracing::info!(
+                from,
+                to,
+                busy_cores = w.busy_cores,
+                share = w.share,
+                "pool grows: the workers get their cores again"
+            ),
+            Change::Revert { from, to, window: w, backoff } => tracing::debug!(
+                from,
+                to,
+                busy_cores = w.busy_cores,
+                share = w.share,
+                backoff_ms = backoff.as_millis() as u64,
+                "pool stays shrunk: more workers did not pay"
+            ),
+        }
+    }
+}
+
+/// The cores free for a pool's first run ([`WidthPolicy::start`]) on a
+/// machine of `cores`, from two counts of the runnable threads other than
+/// the caller: `then` when the pool was made, `now` at its first run. The
+/// lesser of the two: each count is of one instant, and a thread that runs
+/// for a millisecond (a process starting beside ours: the rest of a shell
+/// pipeline) is seen in one count of two taken milliseconds apart; threads
+/// that hold the cores are seen in both. One other thread is forgiven: on
+/// an idle machine an instant's count reads one about as often as none.
+pub(crate) fn free_cores(cores: usize, then: usize, now: usize) -> usize {
+    (cores + 1).saturating_sub(then.min(now)).min(cores)
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -281,11 +332,7 @@ impl WidthPolicy {
     /// many as take about [`TARGET_CHUNK_NS`] at the last chunk's speed, and
     /// the whole rest if that is less than half a chunk more.
     pub(crate) fn chunk_steps(&self, remaining: u64) -> u64 {
-        let n = match self.ns_per_step {
-            Some(ns) => ((TARGET_CHUNK_NS as f64 / ns.max(1.0)) as u64).clamp(FIRST_CHUNK_STEPS, MAX_CHUNK_STEPS),
-            None => FIRST_CHUNK_STEPS,
-        };
-        if remaining <= n + n / 2 { remaining } else { n }
+        chunk_steps(TARGET_CHUNK_NS, self.ns_per_step, FIRST_CHUNK_STEPS, FIRST_CHUNK_STEPS, remaining)
     }
 
     /// Takes one chunk's measurement at `now_ns` (a monotonic clock); says
@@ -601,6 +648,15 @@ mod tests {
         p.record(Sample { workers: 2, cap: 2, steps: 100, wall_ns: 1_000_000, ..Sample::default() }, 0);
         assert_eq!(p.chunk_steps(1_000_000), 400);
         assert_eq!(p.chunk_steps(500), 500);
+    }
+
+    #[test]
+    fn free_cores_take_the_lesser_count_and_forgive_one_thread() {
+        assert_eq!(free_cores(2, 0, 0), 2);
+        assert_eq!(free_cores(2, 1, 0), 2, "one other thread is forgiven");
+        assert_eq!(free_cores(2, 2, 5), 1);
+        assert_eq!(free_cores(2, 5, 3), 0);
+        assert_eq!(free_cores(16, 9, 1), 16, "a thread seen in one count only");
     }
 
     #[test]

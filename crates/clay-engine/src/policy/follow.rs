@@ -1,0 +1,194 @@
+//! Splits that follow the work (`PoolConfig::follow_activity`): where the
+//! pool picks the split, each chunk's layers are cut so that every worker
+//! carries a similar share of the work, and the chunks are short enough
+//! (about [`FOLLOW_CHUNK_NS`]) for the cut to keep up with activity moving
+//! through the lattice.
+//!
+//! The share is measured ([`MeasuredWork`]: each worker's time not spent
+//! waiting for tokens, spread over its layers) once a chunk has run on
+//! several workers; before that, the activity's estimate
+//! (`Activity::work_per_layer`). The activity at a chunk's start shows
+//! where the work starts, not where it goes (a run begins with only the
+//! rows an operation wrote active, and a short run is one chunk), so
+//! splits follow what the workers met. Boundaries move only for a real
+//! gain ([`RESPLIT_GAIN`]). Which split runs never changes the bits.
+
+use clay_core::step::Activity;
+
+use super::chunk_steps;
+use crate::net::Split;
+
+/// Wall time of a chunk whose split follows the activity: short enough
+/// that the split keeps up with activity moving through the lattice (a
+/// press2d run to stability lasts 1–10 ms), long against a chunk's fixed
+/// cost (waking the workers, 10–40 µs).
+pub(crate) const FOLLOW_CHUNK_NS: u64 = 1_000_000;
+
+/// Steps of a first chunk that follows the activity, before any speed is
+/// known; at least [`MIN_FOLLOW_CHUNK_STEPS`] after.
+const FIRST_FOLLOW_CHUNK_STEPS: u64 = 16;
+const MIN_FOLLOW_CHUNK_STEPS: u64 = 2;
+
+/// How much faster a new split's slowest worker must be (by the measured
+/// work) than the last split's before the pool moves its boundaries.
+pub(crate) const RESPLIT_GAIN: f64 = 0.10;
+
+/// The split of the next chunk that follows the work, `measured` per
+/// layer: the one whose layers carry equal shares of it, unless the
+/// `last` one's slowest worker would be at most [`RESPLIT_GAIN`] slower
+/// than that split's. Measurements are noisy (a dense step's halves
+/// measure a few percent apart from chunk to chunk), and boundaries that
+/// move with each of them gain nothing and move rows between caches.
+pub(crate) fn resplit(measured: &[f64], last: Option<&Split>, width: usize) -> Split {
+    let layers = measured.len();
+    let wanted = Split::weighted(layers, width, |l| measured[l] as u64 + 1);
+    match last {
+        Some(last)
+            if last.layers() == layers
+                && last.workers() == wanted.workers()
+                && slowest(measured, last) <= slowest(measured, &wanted) * (1.0 + RESPLIT_GAIN) =>
+        {
+            last.clone()
+        }
+        _ => wanted,
+    }
+}
+
+/// The most measured work per step any worker of `split` carries.
+fn slowest(measured: &[f64], split: &Split) -> f64 {
+    split.bounds().windows(2).map(|b| measured[b[0]..b[1]].iter().sum::<f64>()).fold(0.0, f64::max)
+}
+
+/// Work per layer as the chunks so far found it, and the split the last
+/// chunk that followed the work ran on.
+#[derive(Debug, Default)]
+pub(crate) struct MeasuredWork {
+    /// Work per layer as the last chunks measured it (ns per step, spread
+    /// evenly over each worker's layers; 0: never measured).
+    per_layer: Vec<f64>,
+    /// The split the last chunk that followed the work ran on.
+    followed: Option<Split>,
+    /// Work per layer as the activity estimates it (reused buffer).
+    estimated: Vec<u32>,
+}
+
+impl MeasuredWork {
+    /// The split of `layers` rows on `width` workers for the next chunk:
+    /// [`resplit`] by the measured work once there is some for this
+    /// lattice, else weighted by the activity's estimate.
+    pub(crate) fn split(&mut self, layers: usize, width: usize, activity: &Activity, threshold: u32) -> Split {
+        if self.per_layer.len() == layers {
+            resplit(&self.per_layer, self.followed.as_ref(), width)
+        } else {
+            activity.work_per_layer(threshold, &mut self.estimated);
+            Split::weighted(layers, width, |l| self.estimated[l] as u64 + 1)
+        }
+    }
+
+    /// Folds a chunk of `steps` steps and `wall_ns` just run on `split`
+    /// into the measurement: each worker's time not spent waiting for
+    /// tokens (`waited_ns[w]`), per step, spread over its layers, averaged
+    /// with what was known. `split` becomes the split to keep.
+    pub(crate) fn record(&mut self, layers: usize, split: &Split, wall_ns: u64, steps: u64, waited_ns: &[u64]) {
+        if self.per_layer.len() != layers {
+            self.per_layer = vec![0.0; layers];
+        }
+        let bounds = split.bounds();
+        for (w, waited) in waited_ns.iter().enumerate().take(split.workers()) {
+            let work = wall_ns.saturating_sub(*waited) as f64 / steps as f64;
+            let region = bounds[w]..bounds[w + 1];
+            let per_layer = work / region.len() as f64;
+            for m in &mut self.per_layer[region] {
+                *m = if *m == 0.0 { per_layer } else { (*m + per_layer) / 2.0 };
+            }
+        }
+        self.followed = Some(split.clone());
+    }
+}
+
+/// Chunk lengths for a split that follows the activity: the steps that
+/// took [`FOLLOW_CHUNK_NS`] in the last chunk.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct FollowChunks {
+    ns_per_step: Option<f64>,
+}
+
+impl FollowChunks {
+    pub(crate) fn record(&mut self, steps: u64, wall_ns: u64) {
+        if steps > 0 {
+            self.ns_per_step = Some(wall_ns as f64 / steps as f64);
+        }
+    }
+
+    pub(crate) fn chunk_steps(&self, remaining: u64) -> u64 {
+        chunk_steps(FOLLOW_CHUNK_NS, self.ns_per_step, MIN_FOLLOW_CHUNK_STEPS, FIRST_FOLLOW_CHUNK_STEPS, remaining)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splits_move_only_for_a_real_gain() {
+        // 64 layers, even work: the balanced cut is where equal shares are.
+        let even = vec![100.0; 64];
+        let balanced = Split::balanced(64, 2);
+        assert_eq!(resplit(&even, None, 2), balanced);
+        // Worker 0's half measured 20 % heavier: equal shares would cut at
+        // 30, for a slowest worker 6 % faster; not worth a move.
+        let mut noisy = even.clone();
+        noisy[..32].iter_mut().for_each(|m| *m = 120.0);
+        assert_eq!(resplit(&noisy, Some(&balanced), 2), balanced);
+        // Without a last split to keep, the cut goes where shares are equal.
+        assert_eq!(resplit(&noisy, None, 2).bounds(), &[0, 30, 64]);
+        // Three times heavier: the cut moves towards the heavy half.
+        let mut heavy = even.clone();
+        heavy[..32].iter_mut().for_each(|m| *m = 300.0);
+        let moved = resplit(&heavy, Some(&balanced), 2);
+        assert!(moved.bounds()[1] < 32, "{moved:?}");
+        // A last split of another width is no guide.
+        assert_eq!(resplit(&noisy, Some(&Split::balanced(64, 4)), 2), resplit(&noisy, None, 2));
+    }
+
+    #[test]
+    fn measured_work_is_spread_over_each_workers_layers_and_averaged() {
+        let mut work = MeasuredWork::default();
+        let split = Split::from_bounds(8, vec![0, 2, 8]).unwrap();
+        // 10 steps in 100 µs; worker 0 waited 40 µs, worker 1 none.
+        work.record(8, &split, 100_000, 10, &[40_000, 0]);
+        assert_eq!(
+            work.per_layer,
+            [
+                3_000.0,
+                3_000.0,
+                10_000.0 / 6.0,
+                10_000.0 / 6.0,
+                10_000.0 / 6.0,
+                10_000.0 / 6.0,
+                10_000.0 / 6.0,
+                10_000.0 / 6.0
+            ]
+        );
+        assert_eq!(work.followed.as_ref(), Some(&split));
+        // The next chunk's measurement is averaged in.
+        work.record(8, &split, 100_000, 10, &[100_000, 100_000]);
+        assert_eq!(work.per_layer[0], 1_500.0);
+        // Another lattice starts over.
+        work.record(4, &Split::balanced(4, 2), 10, 1, &[0, 0]);
+        assert_eq!(work.per_layer, [5.0; 4]);
+    }
+
+    #[test]
+    fn follow_chunks_aim_at_a_millisecond() {
+        let mut c = FollowChunks::default();
+        assert_eq!(c.chunk_steps(1000), FIRST_FOLLOW_CHUNK_STEPS);
+        assert_eq!(c.chunk_steps(20), 20, "a short rest is not cut");
+        c.record(100, 1_000_000);
+        assert_eq!(c.chunk_steps(1_000_000), 100);
+        c.record(1, 10_000_000);
+        assert_eq!(c.chunk_steps(1_000_000), MIN_FOLLOW_CHUNK_STEPS);
+        c.record(0, 0);
+        assert_eq!(c.chunk_steps(1_000_000), MIN_FOLLOW_CHUNK_STEPS, "a chunk of no steps says nothing");
+    }
+}

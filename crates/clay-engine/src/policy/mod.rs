@@ -1,0 +1,354 @@
+//! The pool's scheduling decisions, apart from the threads that carry them
+//! out: for each chunk of a run, how many workers it runs on, how many
+//! steps it has and which split; and what each measured chunk teaches.
+//!
+//! With more than one worker a run is a chain of *chunks* (a chunk boundary
+//! is an ordinary run boundary, so the chain has the bits of one run; the
+//! same argument as the engine's time slices). The run loop (`pool`) asks
+//! [`ChunkPlanner::next_chunk`] for each chunk, runs it, and hands its
+//! measurement to [`ChunkPlanner::record`]. Nothing here starts a thread
+//! or reads a clock: times come in as numbers, so every decision can be
+//! tested by feeding it numbers. No decision changes the bits (any split,
+//! any width: SPEC §5.3); they change only how fast a run goes.
+//!
+//! The policies, one to a module:
+//! - [`width`]: the busy-cores policy — fewer workers while they do not get
+//!   their cores, more again when trying them pays.
+//! - `short_steps`: one worker while the steps are too short for a split
+//!   to pay for its handoffs.
+//! - `follow`: splits that follow the measured work, and the short chunks
+//!   that let them keep up.
+//! - [`Schedule`], a test hook: a fixed chain of chunks instead of them.
+
+mod follow;
+mod short_steps;
+pub mod width;
+
+use clay_core::step::Activity;
+
+use crate::net::Split;
+use follow::{FollowChunks, MeasuredWork};
+use short_steps::{ShortSteps, busy_walls};
+use width::{Sample, WidthPolicy, WindowStats};
+
+/// A test hook: runs are cut into chunks of `chunk_steps` steps, the `k`-th
+/// chunk of the pool's life on `widths[k % widths.len()]` workers (clamped to
+/// what the split allows; the split coarsened to that many layers).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Schedule {
+    pub chunk_steps: u64,
+    pub widths: Vec<usize>,
+}
+
+/// The most steps of one chunk a policy asks for.
+const MAX_CHUNK_STEPS: u64 = 1 << 20;
+
+/// Steps of a chunk that aims at `target_ns` of wall time at `ns_per_step`
+/// (the last chunk's speed; unknown: `first` steps), at least `min` and at
+/// most [`MAX_CHUNK_STEPS`]; the whole rest of the run if that is less than
+/// half a chunk more than the `remaining` steps.
+fn chunk_steps(target_ns: u64, ns_per_step: Option<f64>, min: u64, first: u64, remaining: u64) -> u64 {
+    let n = ns_per_step.map_or(first, |ns| ((target_ns as f64 / ns.max(1.0)) as u64).clamp(min, MAX_CHUNK_STEPS));
+    if remaining <= n + n / 2 { remaining } else { n }
+}
+
+/// What stays fixed over one run's chunks.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RunShape<'a> {
+    layers: usize,
+    /// The most workers a chunk may use: the given split's, or the
+    /// balanced split's of the pool's threads.
+    cap: usize,
+    /// The caller's split (coarsened for chunks on fewer workers); `None`:
+    /// the planner picks.
+    given: Option<&'a Split>,
+    /// Whether the chunks' splits follow the work: only where the planner
+    /// picks the split.
+    follow: bool,
+}
+
+/// One chunk to run.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub(crate) struct Chunk {
+    pub(crate) steps: u64,
+    pub(crate) split: Split,
+}
+
+/// The pool's scheduling state: the policies, and what they learnt of the
+/// chunks so far.
+#[derive(Debug)]
+pub(crate) struct ChunkPlanner {
+    threads: usize,
+    schedule: Option<Schedule>,
+    follow_activity: bool,
+    /// The busy-cores policy; `None`: every run on every worker it allows.
+    width: Option<WidthPolicy>,
+    /// Whether split steps did not pay (the last chunk on several workers
+    /// took less than `MIN_SPLIT_STEP_NS` a step or kept its workers
+    /// waiting, and those on one worker since were short): then the
+    /// policy's chunks run on one worker.
+    short_steps: ShortSteps,
+    /// How long the chunks of a split that follows the activity are.
+    follow_chunks: FollowChunks,
+    /// The work per layer that the splits follow.
+    work: MeasuredWork,
+    /// Chunks planned so far (for the test schedule).
+    chunks: u64,
+    /// Width changes so far: (shrinks, trials, trials kept).
+    changes: (u64, u64, u64),
+}
+
+impl ChunkPlanner {
+    /// The planner of a pool of `threads` workers; `adaptive`: with the
+    /// busy-cores policy (the pool can read its workers' scheduler accounts).
+    pub(crate) fn new(threads: usize, schedule: Option<Schedule>, follow_activity: bool, adaptive: bool) -> Self {
+        ChunkPlanner {
+            threads,
+            schedule,
+            follow_activity,
+            width: adaptive.then(|| WidthPolicy::new(threads)),
+            short_steps: ShortSteps::NEW,
+            follow_chunks: FollowChunks::default(),
+            work: MeasuredWork::default(),
+            chunks: 0,
+            changes: (0, 0, 0),
+        }
+    }
+
+    /// Whether the busy-cores policy runs (and wants the workers' accounts).
+    pub(crate) fn adapts(&self) -> bool {
+        self.width.is_some()
+    }
+
+    /// Workers the next run uses: all, or fewer while the busy-cores policy
+    /// has shrunk the pool or the steps are short (a lattice with few
+    /// layers may allow fewer still).
+    pub(crate) fn effective_workers(&self) -> usize {
+        match &self.width {
+            Some(_) if self.short_steps.short => 1,
+            Some(policy) => policy.width(),
+            None => self.threads,
+        }
+    }
+
+    /// How often the width changed so far: (shrinks, trials of more
+    /// workers, trials kept).
+    pub(crate) fn width_changes(&self) -> (u64, u64, u64) {
+        self.changes
+    }
+
+    /// The busy-cores policy's last measured window, if any.
+    pub(crate) fn last_window(&self) -> Option<WindowStats> {
+        self.width.as_ref().and_then(WidthPolicy::last_window)
+    }
+
+    /// The shape of a run on a lattice of `layers` layers, on `given` or
+    /// on a split the planner picks.
+    pub(crate) fn shape<'a>(&self, layers: usize, given: Option<&'a Split>) -> RunShape<'a> {
+        let cap = given.map_or_else(|| Split::balanced(layers, self.threads).workers(), Split::workers);
+        RunShape { layers, cap, given, follow: self.follow_activity && given.is_none() && cap > 1 }
+    }
+
+    /// The split of a run that is one chunk — no policy to ask between
+    /// chunks, none to follow the work — or `None`: the run is a chain.
+    pub(crate) fn single_chunk(&self, shape: &RunShape<'_>) -> Option<Split> {
+        (self.width.is_none() && self.schedule.is_none() && !shape.follow)
+            .then(|| shape.given.cloned().unwrap_or_else(|| Split::balanced(shape.layers, self.threads)))
+    }
+
+    /// Whether the busy-cores policy still waits to be told the free cores
+    /// ([`ChunkPlanner::start_on_free_cores`]).
+    pub(crate) fn wants_free_cores(&self) -> bool {
+        self.width.as_ref().is_some_and(|p| !p.started())
+    }
+
+    /// Before the policy's first chunk: fits its width to the `free` cores
+    /// (`width::free_cores`; [`WidthPolicy::start`]). Returns the width to
+    /// publish if it changed.
+    pub(crate) fn start_on_free_cores(&mut self, free: usize, now_ns: u64) -> Option<usize> {
+        let policy = self.width.as_mut()?;
+        let change = policy.start(free, now_ns)?;
+        change.log();
+        self.changes.0 += 1;
+        Some(policy.width())
+    }
+
+    /// The next chunk of a run of shape `shape` with `remaining` steps left
+    /// (at least one), `activity` and `threshold` being the run's.
+    pub(crate) fn next_chunk(
+        &mut self,
+        shape: &RunShape<'_>,
+        remaining: u64,
+        activity: &Activity,
+        threshold: u32,
+    ) -> Chunk {
+        let (width, mut steps) = match (&self.schedule, &self.width) {
+            (Some(s), _) => {
+                let w = s.widths.get(self.chunks as usize % s.widths.len().max(1)).copied().unwrap_or(shape.cap);
+                (w, s.chunk_steps.clamp(1, remaining))
+            }
+            (None, Some(policy)) if self.short_steps.short => {
+                // Short chunks, so that the pool splits again soon
+                // once the steps grow (chunks on one worker cost no
+                // wake-ups).
+                (1, policy.chunk_steps(remaining).min(self.follow_chunks.chunk_steps(remaining)))
+            }
+            (None, Some(policy)) => (policy.width(), policy.chunk_steps(remaining)),
+            (None, None) => (shape.cap, remaining),
+        };
+        self.chunks += 1;
+        let width = width.clamp(1, shape.cap);
+        let split = match shape.given {
+            Some(given) => given.coarsen(width),
+            None if shape.follow && width > 1 => {
+                if activity.active_lines() == activity.lines() {
+                    // Nothing known yet: two steps (one of each parity)
+                    // find the quiet lines, then the split follows them.
+                    steps = steps.min(2);
+                } else {
+                    steps = steps.min(self.follow_chunks.chunk_steps(remaining));
+                }
+                self.work.split(shape.layers, width, activity, threshold)
+            }
+            None => Split::balanced(shape.layers, width),
+        };
+        Chunk { steps, split }
+    }
+
+    /// Takes the measurement of a chunk just run on `split`: `sample`
+    /// (`cap` is filled in here), `waited_ns` per worker (time spent
+    /// waiting for tokens; only the first `split.workers()` are this
+    /// chunk's), `now_ns` on the policy's clock. Returns the width to
+    /// publish if it changed.
+    pub(crate) fn record(
+        &mut self,
+        shape: &RunShape<'_>,
+        split: &Split,
+        mut sample: Sample,
+        waited_ns: &[u64],
+        now_ns: u64,
+    ) -> Option<usize> {
+        let mut publish = None;
+        if shape.follow && split.workers() > 1 && sample.steps > 0 {
+            self.work.record(shape.layers, split, sample.wall_ns, sample.steps, waited_ns);
+        }
+        // A chunk kept on one worker for its short steps says nothing
+        // of how the policy's width fares: the policy does not see it.
+        let seen_by_policy = self.schedule.is_some()
+            || self.width.as_ref().is_some_and(|p| split.workers() == p.width().clamp(1, shape.cap));
+        if self.width.is_some() && self.schedule.is_none() && sample.steps > 0 {
+            let per_step = sample.wall_ns / sample.steps;
+            let workers = split.workers();
+            let busy = busy_walls(workers, sample.wall_ns, waited_ns);
+            let next = self.short_steps.after(workers, per_step, busy);
+            let changed = next.short != self.short_steps.short;
+            self.short_steps = next;
+            if changed {
+                tracing::debug!(
+                    short = next.short,
+                    per_step_ns = per_step,
+                    busy,
+                    split_again_ns = next.split_again_ns,
+                    "pool: split steps do not pay"
+                );
+                publish = Some(self.effective_workers());
+            }
+        }
+        sample.cap = shape.cap;
+        self.follow_chunks.record(sample.steps, sample.wall_ns);
+        if let Some(policy) = &mut self.width
+            && seen_by_policy
+            && let Some(change) = policy.record(sample, now_ns)
+        {
+            change.log();
+            match change {
+                width::Change::Shrink { .. } => self.changes.0 += 1,
+                width::Change::Try { .. } => self.changes.1 += 1,
+                width::Change::Keep { .. } => self.changes.2 += 1,
+                width::Change::Revert { .. } | width::Change::Start { .. } => {}
+            }
+            publish = Some(policy.width());
+        }
+        publish
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clay_core::Dims;
+
+    fn sample(workers: usize, steps: u64, wall_ns: u64) -> Sample {
+        Sample { workers, steps, wall_ns, ..Sample::default() }
+    }
+
+    #[test]
+    fn chunk_steps_aim_at_the_target_and_do_not_leave_a_short_rest() {
+        assert_eq!(chunk_steps(1_000, None, 2, 16, 1000), 16);
+        assert_eq!(chunk_steps(1_000, None, 2, 16, 24), 24, "half a chunk more is not cut off");
+        assert_eq!(chunk_steps(1_000, None, 2, 16, 25), 16);
+        assert_eq!(chunk_steps(1_000, Some(10.0), 2, 16, 1000), 100);
+        assert_eq!(chunk_steps(1_000, Some(1e6), 2, 16, 1000), 2, "at least min");
+        assert_eq!(chunk_steps(u64::MAX, Some(0.0), 2, 16, u64::MAX), MAX_CHUNK_STEPS);
+    }
+
+    #[test]
+    fn a_fixed_pool_on_the_balanced_split_runs_one_chunk() {
+        let fixed = ChunkPlanner::new(4, None, false, false);
+        let shape = fixed.shape(64, None);
+        assert_eq!(shape.cap, 4);
+        assert_eq!(fixed.single_chunk(&shape), Some(Split::balanced(64, 4)));
+        let given = Split::balanced(64, 2);
+        assert_eq!(fixed.single_chunk(&fixed.shape(64, Some(&given))), Some(given));
+        // Following the work, a schedule or the busy-cores policy: a chain.
+        let follows = ChunkPlanner::new(4, None, true, false);
+        assert_eq!(follows.single_chunk(&follows.shape(64, None)), None);
+        // ... unless the lattice allows one worker only, or the split is given.
+        assert!(follows.single_chunk(&follows.shape(3, None)).is_some());
+        assert!(follows.single_chunk(&follows.shape(64, Some(&Split::balanced(64, 4)))).is_some());
+        let scheduled = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1] }), false, false);
+        assert_eq!(scheduled.single_chunk(&scheduled.shape(64, None)), None);
+        assert_eq!(ChunkPlanner::new(4, None, false, true).single_chunk(&shape), None);
+    }
+
+    #[test]
+    fn a_schedule_cycles_through_its_widths_clamped_to_the_split() {
+        let mut planner = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1, 8, 2] }), false, false);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        let shape = planner.shape(64, None);
+        let widths: Vec<_> = (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100).split.workers()).collect();
+        assert_eq!(widths, [1, 4, 2, 1]);
+        // A given split is coarsened, and the last chunk takes what is left.
+        let given = Split::balanced(64, 4);
+        let shape = planner.shape(64, Some(&given));
+        assert_eq!(planner.next_chunk(&shape, 2, &activity, 100), Chunk { steps: 2, split: given.coarsen(8) });
+    }
+
+    #[test]
+    fn a_split_that_follows_the_work_first_finds_the_quiet_lines_then_the_measured_work() {
+        let mut planner = ChunkPlanner::new(2, None, true, false);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        let shape = planner.shape(64, None);
+        // Nothing known of the activity: two steps, on the estimate's split.
+        let first = planner.next_chunk(&shape, 1000, &activity, 100);
+        assert_eq!(first.steps, 2);
+        assert_eq!(first.split.workers(), 2);
+        // Worker 0 waited most of the chunk: the next split gives it more layers.
+        assert_eq!(planner.record(&shape, &first.split, sample(2, 2, 100_000), &[90_000, 0], 0), None);
+        let next = planner.next_chunk(&shape, 998, &activity, 100);
+        assert!(next.split.bounds()[1] > first.split.bounds()[1], "{first:?} then {next:?}");
+    }
+
+    #[test]
+    fn short_split_steps_send_the_policys_chunks_to_one_worker() {
+        let mut planner = ChunkPlanner::new(2, None, false, true);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        let shape = planner.shape(64, None);
+        let chunk = planner.next_chunk(&shape, 1000, &activity, 100);
+        assert_eq!(chunk.split.workers(), 2);
+        // 1 µs a step on two workers: short. The pool publishes one worker.
+        assert_eq!(planner.record(&shape, &chunk.split, sample(2, 4, 4_000), &[0, 0], 0), Some(1));
+        assert_eq!(planner.effective_workers(), 1);
+        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100).split.workers(), 1);
+    }
+}

@@ -1,0 +1,565 @@
+//! The worker pool: p persistent threads that run the token net of `net` on
+//! a lattice lent to them for one run, and the run loop that drives them.
+//!
+//! A run is one chunk, or, with more than one worker, a chain of chunks of
+//! a few milliseconds: the run loop asks the planner (`policy`) for each
+//! chunk's width, steps and split, lays the net's initial marking, lends
+//! the lattice to the chunk's workers (`shared::lend`), collects their
+//! reports and hands the chunk's measurement back to the planner. A chunk
+//! boundary is an ordinary run boundary, so the chain has the bits of one
+//! run. What a worker does within a chunk is in `worker`.
+//!
+//! A one-worker chunk runs on the calling thread (no handoff, no wake-up);
+//! a pool of one starts no thread at all.
+
+mod worker;
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::thread::JoinHandle;
+use std::time::Instant;
+
+use clay_core::step::Activity;
+use clay_core::{Automaton, ClayError, Lattice, Params, Stabilization};
+use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
+
+use crate::changes::ChangeLog;
+use crate::error::{EngineError, Result};
+use crate::ledger::{MAX_RUN_STEPS, MAX_WORKERS, StepLedger};
+use crate::net::{Split, initial_token_with_upper};
+use crate::policy::ChunkPlanner;
+pub use crate::policy::Schedule;
+use crate::policy::width::{Sample, WindowStats, free_cores};
+use crate::shared::{SharedLattice, lend};
+use crate::thread_clock::{ThreadClock, other_runnable_threads};
+use worker::{Hooks, JITTER_SEED, Job, Ports, Report, RunSpec, Token, WorkerStats};
+
+/// How a pool behaves; the defaults suit production.
+#[derive(Clone, Debug)]
+pub struct PoolConfig {
+    /// Worker threads: the most workers a run uses.
+    pub threads: usize,
+    /// Run on fewer workers while they do not get their cores
+    /// (`policy::width`); on by default. Needs the scheduler's per-thread account
+    /// (Linux); without it, and with `fault` set, the width stays fixed.
+    pub adapt: bool,
+    /// Where the pool publishes how many workers it runs on. Pools made
+    /// from clones of one config share it: a session that keeps a clone
+    /// reads the width of whatever pool its engine runs now.
+    pub gauge: WorkerGauge,
+    /// Test hook: yield or sleep at random between transitions.
+    pub jitter: bool,
+    /// Test hook: worker `.0` panics when it reaches step `.1`.
+    pub fault: Option<(usize, u64)>,
+    /// Test hook: a fixed chain of chunks instead of the policy.
+    pub schedule: Option<Schedule>,
+    /// Split the lattice so that each worker gets a similar share of the
+    /// work, again at every chunk boundary: the work each worker's layers
+    /// took in the chunks before, or, until a chunk has run on several
+    /// workers, what the activity estimates (`Activity::work_per_layer`).
+    /// Only where the pool picks the split; the same bits either way.
+    pub follow_activity: bool,
+}
+
+impl PoolConfig {
+    pub fn new(threads: usize) -> PoolConfig {
+        PoolConfig {
+            threads,
+            adapt: true,
+            gauge: WorkerGauge::new(threads),
+            jitter: false,
+            fault: None,
+            schedule: None,
+            follow_activity: true,
+        }
+    }
+}
+
+/// How many workers a pool runs on now (see [`PoolConfig::gauge`]).
+#[derive(Clone, Debug)]
+pub struct WorkerGauge(Arc<AtomicUsize>);
+
+impl WorkerGauge {
+    pub fn new(workers: usize) -> WorkerGauge {
+        WorkerGauge(Arc::new(AtomicUsize::new(workers)))
+    }
+    /// Workers the pool's next run uses (a lattice with few layers may
+    /// allow fewer).
+    pub fn effective(&self) -> usize {
+        self.0.load(Ordering::Relaxed)
+    }
+    fn set(&self, workers: usize) {
+        self.0.store(workers, Ordering::Relaxed);
+    }
+}
+
+/// What one run does: steps `start .. end`, or fewer when `until_stable`
+/// and the lattice turns stable (SPEC §3) first; `changes`, if given, learns
+/// which row bands each step changed.
+#[derive(Clone, Copy, Debug)]
+pub struct RunRequest<'a> {
+    pub params: &'a Params,
+    pub start: u64,
+    pub end: u64,
+    pub until_stable: bool,
+    /// With `until_stable`: step `start − 1` ran quiet in the same run to
+    /// stability (an earlier slice), so a quiet `start` already ends it.
+    pub quiet_before: bool,
+    pub changes: Option<&'a ChangeLog>,
+    /// What the caller knows of quiet block lines (`clay_core::activity`),
+    /// kept across runs: the caller tells it every write to the lattice
+    /// between runs. `None`: nothing is known, every line is scanned at
+    /// its first step of the run (the safe default).
+    pub activity: Option<&'a Activity>,
+}
+
+/// What a run did, with what the next slice of the same run to stability
+/// needs to know.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RunOutcome {
+    pub steps: u64,
+    pub stable: bool,
+    /// Whether the last step run moved no block (meaningful with
+    /// `until_stable`; always true when `stable`).
+    pub last_quiet: bool,
+}
+
+impl RunOutcome {
+    pub fn stabilization(self) -> Stabilization {
+        Stabilization { steps: self.steps, stable: self.stable }
+    }
+}
+
+impl<'a> RunRequest<'a> {
+    /// Exactly `count` steps from `start`.
+    pub fn steps(params: &'a Params, start: u64, count: u64) -> RunRequest<'a> {
+        RunRequest {
+            params,
+            start,
+            end: start.saturating_add(count),
+            until_stable: false,
+            quiet_before: false,
+            changes: None,
+            activity: None,
+        }
+    }
+    /// From `start` until stable, at most `max_steps` steps.
+    pub fn until_stable(params: &'a Params, start: u64, max_steps: u64) -> RunRequest<'a> {
+        RunRequest { until_stable: true, ..RunRequest::steps(params, start, max_steps) }
+    }
+    /// Records the changed row bands in `changes`.
+    pub fn tracking(self, changes: &'a ChangeLog) -> RunRequest<'a> {
+        RunRequest { changes: Some(changes), ..self }
+    }
+    /// Skips the lines `activity` knows quiet, and keeps it up to date.
+    pub fn with_activity(self, activity: &'a Activity) -> RunRequest<'a> {
+        RunRequest { activity: Some(activity), ..self }
+    }
+}
+
+struct Worker {
+    jobs: Sender<Job>,
+    thread: Option<JoinHandle<()>>,
+}
+
+pub struct Pool {
+    config: PoolConfig,
+    workers: Vec<Worker>,
+    reports: Receiver<Report>,
+    /// Per boundary `w` (between workers `w − 1` and `w`, `1..p`): the up
+    /// channel (to worker `w`) and the down channel (to worker `w − 1`).
+    up: Vec<(Sender<Token>, Receiver<Token>)>,
+    down: Vec<(Sender<Token>, Receiver<Token>)>,
+    stops: Vec<(Sender<()>, Receiver<()>)>,
+    failed: Option<String>,
+    /// What each chunk runs on: the policies and what they learnt.
+    planner: ChunkPlanner,
+    /// The policies' clock.
+    origin: Instant,
+    /// One-worker runs happen on the calling thread (no handoff, no
+    /// wake-ups): its ports (never used: one worker shares no boundary),
+    /// jitter state and scheduler account.
+    inline_ports: Ports,
+    inline_rng: u64,
+    caller_clock: Option<(std::thread::ThreadId, ThreadClock)>,
+    /// The activity of runs whose caller keeps none, reused from run to run.
+    scratch: Option<Activity>,
+    /// Per worker of the last chunk on several workers: time it waited
+    /// for tokens.
+    worker_waits: Vec<u64>,
+    /// Runnable threads other than the caller when the pool was made
+    /// ([`other_runnable_threads`]), for the width of its first run.
+    others_at_creation: Option<usize>,
+}
+
+impl Pool {
+    pub fn new(config: PoolConfig) -> Result<Pool> {
+        let p = config.threads;
+        if p == 0 || p > MAX_WORKERS {
+            return Err(EngineError::param("threads", format!("{p} is outside 1..={MAX_WORKERS}")));
+        }
+        // Boundary channels; index 0 and p are unused ends.
+        let up: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
+        let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
+        let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
+        let (report_tx, reports) = unbounded();
+        let adaptive = config.adapt && config.fault.is_none() && p > 1 && ThreadClock::open().read().is_some();
+        // Read before the workers start: a thread just spawned is runnable
+        // until it first waits, and would count as another's.
+        let others_at_creation = if adaptive { other_runnable_threads() } else { None };
+        // A one-worker run happens on the calling thread: a pool of one
+        // starts no thread at all.
+        let spawned = if p > 1 { p } else { 0 };
+        let mut workers = Vec::with_capacity(spawned);
+        for w in 0..spawned {
+            let (jobs, job_rx) = unbounded::<Job>();
+            let ports = Ports {
+                from_below: up[w].1.clone(),
+                from_above: down[w + 1].1.clone(),
+                to_below: down[w].0.clone(),
+                to_above: up[w + 1].0.clone(),
+                stop: stops[w].1.clone(),
+            };
+            let report_tx = report_tx.clone();
+            let hooks = worker_hooks(&config);
+            let thread = std::thread::Builder::new()
+                .name(format!("clay-worker-{w}"))
+                .spawn(move || worker::worker_loop(w, ports, job_rx, report_tx, hooks))
+                .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
+            workers.push(Worker { jobs, thread: Some(thread) });
+        }
+        config.gauge.set(p);
+        Ok(Pool {
+            planner: ChunkPlanner::new(p, config.schedule.clone(), config.follow_activity, adaptive),
+            others_at_creation,
+            config,
+            workers,
+            reports,
+            up,
+            down,
+            stops,
+            failed: None,
+            origin: Instant::now(),
+            inline_ports: Ports {
+                from_below: bounded(1).1,
+                from_above: bounded(1).1,
+                to_below: bounded(1).0,
+                to_above: bounded(1).0,
+                stop: bounded(1).1,
+            },
+            inline_rng: JITTER_SEED,
+            caller_clock: None,
+            scratch: None,
+            worker_waits: Vec::new(),
+        })
+    }
+
+    /// The configured worker threads.
+    pub fn threads(&self) -> usize {
+        self.config.threads
+    }
+
+    /// Workers the next run uses: `threads()`, or fewer while the busy-cores
+    /// policy has shrunk the pool (a lattice with few layers may allow
+    /// fewer still).
+    pub fn effective_workers(&self) -> usize {
+        self.planner.effective_workers()
+    }
+
+    /// Whether the pool adapts its width (see [`PoolConfig::adapt`]).
+    pub fn adapts(&self) -> bool {
+        self.planner.adapts()
+    }
+
+    /// How often the width changed so far: (shrinks, trials of more
+    /// workers, trials kept).
+    pub fn width_changes(&self) -> (u64, u64, u64) {
+        self.planner.width_changes()
+    }
+
+    /// The busy-cores policy's last measured window, if any.
+    pub fn last_window(&self) -> Option<WindowStats> {
+        self.planner.last_window()
+    }
+
+    /// Runs `req` on `lattice` with the balanced split.
+    pub fn run(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<Stabilization> {
+        self.run_outcome(lattice, req).map(RunOutcome::stabilization)
+    }
+
+    /// [`Pool::run`], also telling whether the last step was quiet.
+    pub fn run_outcome(&mut self, lattice: &mut Lattice, req: RunRequest<'_>) -> Result<RunOutcome> {
+        self.run_split_outcome(lattice, req, None)
+    }
+
+    /// [`Pool::run`] with a given split (at most `threads` layers). A
+    /// shrunk pool runs it coarsened ([`Split::coarsen`]).
+    pub fn run_split(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Split) -> Result<Stabilization> {
+        self.run_split_outcome(lattice, req, Some(split)).map(RunOutcome::stabilization)
+    }
+
+    /// Checks `req` and gives it an activity, then runs it
+    /// ([`Pool::run_chain`]).
+    fn run_split_outcome(
+        &mut self,
+        lattice: &mut Lattice,
+        req: RunRequest<'_>,
+        split: Option<Split>,
+    ) -> Result<RunOutcome> {
+        if let Some(why) = &self.failed {
+            return Err(EngineError::Poisoned(why.clone()));
+        }
+        let dims = lattice.dims();
+        let layers = dims.layers();
+        if let Some(split) = &split
+            && (split.layers() != layers || split.workers() > self.config.threads)
+        {
+            return Err(EngineError::param(
+                "split",
+                format!("{:?} does not fit this lattice and pool", split.bounds()),
+            ));
+        }
+        if let Some(a) = req.activity
+            && a.dims() != dims
+        {
+            return Err(EngineError::param("activity", "describes a lattice of another shape"));
+        }
+        if req.end <= req.start {
+            return Ok(RunOutcome { steps: 0, stable: false, last_quiet: req.quiet_before });
+        }
+        if req.end - req.start >= MAX_RUN_STEPS {
+            return Err(EngineError::param("steps", "a run is limited to 2^31 steps"));
+        }
+        if req.activity.is_some() {
+            return self.run_chain(lattice, req, split);
+        }
+        // Nobody told the pool what changed since its last run: its own
+        // activity starts knowing nothing, and learns for this run only.
+        let own = match self.scratch.take() {
+            Some(a) if a.dims() == dims => {
+                a.touch_all();
+                a
+            }
+            _ => Activity::new(&dims),
+        };
+        let out = self.run_chain(lattice, RunRequest { activity: Some(&own), ..req }, split);
+        self.scratch = Some(own);
+        out
+    }
+
+    /// Runs `req` as a chain of chunks (one chunk when no policy is asked):
+    /// each chunk is a run of its own, the next one starting where it
+    /// ended, carrying whether its last step was quiet — so the chain ends
+    /// at the step and with the bits of one run (the same argument as the
+    /// engine's time slices).
+    fn run_chain(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Option<Split>) -> Result<RunOutcome> {
+        let activity = req.activity.expect("run_split_outcome gives every run an activity");
+        let shape = self.planner.shape(lattice.dims().layers(), split.as_ref());
+        if let Some(split) = self.planner.single_chunk(&shape) {
+            return self.run_chunk(lattice, req, &split).map(|(out, _)| out);
+        }
+        self.start_on_free_cores();
+        let mut at = req.start;
+        let mut quiet_before = req.quiet_before;
+        loop {
+            let chunk = self.planner.next_chunk(&shape, req.end - at, activity, req.params.threshold);
+            let run = RunRequest { start: at, end: at + chunk.steps, quiet_before, ..req };
+            let t0 = Instant::now();
+            let (out, mut sample) = self.run_chunk(lattice, run, &chunk.split)?;
+            sample.wall_ns = t0.elapsed().as_nanos() as u64;
+            let now_ns = self.origin.elapsed().as_nanos() as u64;
+            if let Some(width) = self.planner.record(&shape, &chunk.split, sample, &self.worker_waits, now_ns) {
+                self.config.gauge.set(width);
+            }
+            at += out.steps;
+            if out.stable || at >= req.end {
+                return Ok(RunOutcome { steps: at - req.start, ..out });
+            }
+            quiet_before = out.last_quiet;
+        }
+    }
+
+    /// Before the policy's first chunk: tells it the cores that other
+    /// runnable threads leave free, by the lesser of two counts, one when
+    /// the pool was made and one now ([`free_cores`]).
+    fn start_on_free_cores(&mut self) {
+        if !self.planner.wants_free_cores() {
+            return;
+        }
+        let (Some(then), Some(now)) = (self.others_at_creation, other_runnable_threads()) else { return };
+        let Ok(cores) = std::thread::available_parallelism() else { return };
+        let free = free_cores(cores.get(), then, now);
+        if let Some(width) = self.planner.start_on_free_cores(free, self.origin.elapsed().as_nanos() as u64) {
+            self.config.gauge.set(width);
+        }
+    }
+
+    /// One run on `split` exactly, with the workers' accounts summed.
+    fn run_chunk(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: &Split) -> Result<(RunOutcome, Sample)> {
+        let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes, activity } = req;
+        let activity = activity.expect("run_split_outcome gives every run an activity");
+        let split = split.clone();
+        let p = split.workers();
+        // Workers are idle: drain stale tokens, then lay the initial marking.
+        for (_, rx) in self.up.iter().chain(&self.down) {
+            while rx.try_recv().is_ok() {}
+        }
+        for (_, rx) in &self.stops {
+            while rx.try_recv().is_ok() {}
+        }
+        for b in 1..p {
+            let place = if initial_token_with_upper(start) { &self.up[b].0 } else { &self.down[b].0 };
+            place.send(Token(start.wrapping_sub(1))).expect("pool holds both ends");
+        }
+        let dims = lattice.dims();
+        let spec = RunSpec {
+            shared: SharedLattice::new(lattice, changes, activity),
+            dims,
+            params: *params,
+            split,
+            start,
+            ledger: StepLedger::continuing(
+                start,
+                end,
+                p,
+                self.stops[..p].iter().map(|(tx, _)| tx.clone()).collect(),
+                detect_stability && quiet_before,
+            ),
+            detect_stability,
+            measure: self.planner.adapts(),
+        };
+        let mut sample = Sample { workers: p, ..Sample::default() };
+        let failure = if p == 1 {
+            self.run_inline(&spec, &mut sample)
+        } else {
+            let mut waits = std::mem::take(&mut self.worker_waits);
+            waits.clear();
+            waits.resize(p, 0);
+            let failure = self.run_on_workers(&spec, &mut sample, &mut waits);
+            self.worker_waits = waits;
+            failure
+        };
+        if let Some(e) = failure {
+            self.failed = Some(e.to_string());
+            return Err(e);
+        }
+        let out = match spec.ledger.stable_at() {
+            Some(s) if detect_stability => RunOutcome { steps: s + 1 - start, stable: true, last_quiet: true },
+            _ => RunOutcome {
+                steps: end - start,
+                stable: false,
+                last_quiet: detect_stability && spec.ledger.step_was_quiet(end - 1),
+            },
+        };
+        sample.steps = out.steps;
+        Ok((out, sample))
+    }
+
+    /// A one-worker run on the calling thread.
+    fn run_inline(&mut self, spec: &RunSpec, sample: &mut Sample) -> Option<EngineError> {
+        let me = std::thread::current().id();
+        if self.caller_clock.as_ref().is_none_or(|(id, _)| *id != me) {
+            self.caller_clock = Some((me, ThreadClock::open()));
+        }
+        let clock = &self.caller_clock.as_ref().expect("just set").1;
+        let (outcome, stats) =
+            worker::run_on_caller(spec, &self.inline_ports, worker_hooks(&self.config), &mut self.inline_rng, clock);
+        add_stats(sample, &stats);
+        outcome.err().map(|(step, message)| EngineError::WorkerPanicked { worker: 0, step, message })
+    }
+
+    /// A run lent to `spec.split.workers()` worker threads.
+    fn run_on_workers(&self, spec: &RunSpec, sample: &mut Sample, waits: &mut [u64]) -> Option<EngineError> {
+        let p = spec.split.workers();
+        let workers = &self.workers;
+        let reports = &self.reports;
+        lend(
+            spec,
+            p,
+            |w, job| workers[w].jobs.send(job).map_err(|e| e.into_inner()),
+            |delivered| {
+                // Wait for every worker that got the job, whatever happens.
+                let mut failure: Option<EngineError> = None;
+                for _ in 0..delivered {
+                    let report = reports.recv();
+                    if let Ok(Report { worker, stats, .. }) = &report {
+                        if let Some(w) = waits.get_mut(*worker) {
+                            *w = stats.spin_ns + stats.parked_ns;
+                        }
+                        add_stats(sample, stats);
+                    }
+                    match report {
+                        Ok(Report { outcome: Ok(()), .. }) => {}
+                        Ok(Report { worker, outcome: Err((step, message)), .. }) => {
+                            // Keep the root cause, not the neighbours it stopped.
+                            if failure.is_none() || message.contains("injected") || !message.contains("stopped") {
+                                failure = Some(EngineError::WorkerPanicked { worker, step, message });
+                            }
+                        }
+                        Err(_) => {
+                            failure = Some(EngineError::Poisoned("the workers' report channel closed".into()));
+                            break;
+                        }
+                    }
+                }
+                if delivered < p && failure.is_none() {
+                    failure = Some(EngineError::Poisoned("a worker thread is gone".into()));
+                }
+                failure
+            },
+        )
+    }
+}
+
+/// The test hooks of `config` that the workers obey.
+fn worker_hooks(config: &PoolConfig) -> Hooks {
+    Hooks { jitter: config.jitter, fault: config.fault }
+}
+
+/// Adds one worker's times to a chunk's sample.
+fn add_stats(sample: &mut Sample, stats: &WorkerStats) {
+    sample.on_cpu_ns += stats.on_cpu_ns;
+    sample.queued_ns += stats.queued_ns;
+    sample.spin_ns += stats.spin_ns;
+    sample.parked_ns += stats.parked_ns;
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        for w in &mut self.workers {
+            // Closing the job channel ends the worker loop.
+            let (dead, _) = unbounded();
+            w.jobs = dead;
+        }
+        for w in &mut self.workers {
+            if let Some(t) = w.thread.take() {
+                let _ = t.join();
+            }
+        }
+    }
+}
+
+impl Automaton for Pool {
+    fn stabilize(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+    ) -> clay_core::Result<Stabilization> {
+        self.run(lattice, RunRequest::until_stable(p, start, max_steps))
+            .map_err(|e| ClayError::Automaton(e.to_string()))
+    }
+
+    fn stabilize_tracked(
+        &mut self,
+        lattice: &mut Lattice,
+        p: &Params,
+        start: u64,
+        max_steps: u64,
+        activity: &Activity,
+    ) -> clay_core::Result<Stabilization> {
+        self.run(lattice, RunRequest::until_stable(p, start, max_steps).with_activity(activity))
+            .map_err(|e| ClayError::Automaton(e.to_string()))
+    }
+}
