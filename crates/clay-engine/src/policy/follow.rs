@@ -15,7 +15,7 @@
 
 use clay_core::step::Activity;
 
-use super::chunk_steps;
+use super::chunk_len::chunk_steps;
 use crate::net::Split;
 
 /// Wall time of a chunk whose split follows the activity: short enough

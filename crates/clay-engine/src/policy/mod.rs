@@ -19,7 +19,10 @@
 //! - `follow`: splits that follow the measured work, and the short chunks
 //!   that let them keep up.
 //! - [`Schedule`], a test hook: a fixed chain of chunks instead of them.
+//!
+//! `chunk_len` holds the one rule by which the policies size chunks.
 
+mod chunk_len;
 mod follow;
 mod short_steps;
 pub mod width;
@@ -38,18 +41,6 @@ use width::{Sample, WidthPolicy, WindowStats};
 pub struct Schedule {
     pub chunk_steps: u64,
     pub widths: Vec<usize>,
-}
-
-/// The most steps of one chunk a policy asks for.
-const MAX_CHUNK_STEPS: u64 = 1 << 20;
-
-/// Steps of a chunk that aims at `target_ns` of wall time at `ns_per_step`
-/// (the last chunk's speed; unknown: `first` steps), at least `min` and at
-/// most [`MAX_CHUNK_STEPS`]; the whole rest of the run if that is less than
-/// half a chunk more than the `remaining` steps.
-fn chunk_steps(target_ns: u64, ns_per_step: Option<f64>, min: u64, first: u64, remaining: u64) -> u64 {
-    let n = ns_per_step.map_or(first, |ns| ((target_ns as f64 / ns.max(1.0)) as u64).clamp(min, MAX_CHUNK_STEPS));
-    if remaining <= n + n / 2 { remaining } else { n }
 }
 
 /// What stays fixed over one run's chunks.
@@ -241,9 +232,9 @@ impl ChunkPlanner {
             let workers = split.workers();
             let busy = busy_walls(workers, sample.wall_ns, waited_ns);
             let next = self.short_steps.after(workers, per_step, busy);
-            let changed = next.short != self.short_steps.short;
+            let short_changed = next.short != self.short_steps.short;
             self.short_steps = next;
-            if changed {
+            if short_changed {
                 tracing::debug!(
                     short = next.short,
                     per_step_ns = per_step,
@@ -280,16 +271,6 @@ mod tests {
 
     fn sample(workers: usize, steps: u64, wall_ns: u64) -> Sample {
         Sample { workers, steps, wall_ns, ..Sample::default() }
-    }
-
-    #[test]
-    fn chunk_steps_aim_at_the_target_and_do_not_leave_a_short_rest() {
-        assert_eq!(chunk_steps(1_000, None, 2, 16, 1000), 16);
-        assert_eq!(chunk_steps(1_000, None, 2, 16, 24), 24, "half a chunk more is not cut off");
-        assert_eq!(chunk_steps(1_000, None, 2, 16, 25), 16);
-        assert_eq!(chunk_steps(1_000, Some(10.0), 2, 16, 1000), 100);
-        assert_eq!(chunk_steps(1_000, Some(1e6), 2, 16, 1000), 2, "at least min");
-        assert_eq!(chunk_steps(u64::MAX, Some(0.0), 2, 16, u64::MAX), MAX_CHUNK_STEPS);
     }
 
     #[test]

@@ -65,7 +65,7 @@
 
 use std::time::Duration;
 
-use super::chunk_steps;
+use super::chunk_len::chunk_steps;
 
 /// Wall time over which a decision is made.
 pub(crate) const WINDOW_NS: u64 = 10_000_000;
