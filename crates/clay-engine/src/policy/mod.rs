@@ -154,14 +154,13 @@ impl ChunkPlanner {
     }
 
     /// Before the policy's first chunk: fits its width to the `free` cores
-    /// (`width::free_cores`; [`WidthPolicy::start`]). Returns the width to
-    /// publish if it changed.
+    /// (`width::free_cores`; [`WidthPolicy::start`]). Returns the
+    /// [`ChunkPlanner::effective_workers`] to publish if the width changed.
     pub(crate) fn start_on_free_cores(&mut self, free: usize, now_ns: u64) -> Option<usize> {
-        let policy = self.width.as_mut()?;
-        let change = policy.start(free, now_ns)?;
+        let change = self.width.as_mut()?.start(free, now_ns)?;
         change.log();
         self.changes.0 += 1;
-        Some(policy.width())
+        Some(self.effective_workers())
     }
 
     /// The next chunk of a run of shape `shape` with `remaining` steps left
@@ -209,8 +208,8 @@ impl ChunkPlanner {
     /// Takes the measurement of a chunk just run on `split`: `sample`
     /// (`cap` is filled in here), `waited_ns` per worker (time spent
     /// waiting for tokens; only the first `split.workers()` are this
-    /// chunk's), `now_ns` on the policy's clock. Returns the width to
-    /// publish if it changed.
+    /// chunk's), `now_ns` on the policy's clock. Returns the
+    /// [`ChunkPlanner::effective_workers`] to publish if they changed.
     pub(crate) fn record(
         &mut self,
         shape: &RunShape<'_>,
@@ -219,7 +218,7 @@ impl ChunkPlanner {
         waited_ns: &[u64],
         now_ns: u64,
     ) -> Option<usize> {
-        let mut publish = None;
+        let mut changed = false;
         if shape.follow && split.workers() > 1 && sample.steps > 0 {
             self.work.record(shape.layers, split, sample.wall_ns, sample.steps, waited_ns);
         }
@@ -242,7 +241,7 @@ impl ChunkPlanner {
                     split_again_ns = next.split_again_ns,
                     "pool: split steps do not pay"
                 );
-                publish = Some(self.effective_workers());
+                changed = true;
             }
         }
         sample.cap = shape.cap;
@@ -258,9 +257,9 @@ impl ChunkPlanner {
                 width::Change::Keep { .. } => self.changes.2 += 1,
                 width::Change::Revert { .. } | width::Change::Start { .. } => {}
             }
-            publish = Some(policy.width());
+            changed = true;
         }
-        publish
+        changed.then(|| self.effective_workers())
     }
 }
 
@@ -330,6 +329,26 @@ mod tests {
         // 1 µs a step on two workers: short. The pool publishes one worker.
         assert_eq!(planner.record(&shape, &chunk.split, sample(2, 4, 4_000), &[0, 0], 0), Some(1));
         assert_eq!(planner.effective_workers(), 1);
+        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100).split.workers(), 1);
+    }
+
+    #[test]
+    fn the_published_width_is_what_the_next_chunk_runs_on() {
+        const MS: u64 = 1_000_000;
+        let mut planner = ChunkPlanner::new(2, None, false, true);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        let shape = planner.shape(64, None);
+        let split = Split::balanced(64, 2);
+        // Short steps on two workers that do not get their cores: short, and shrunk.
+        let starved = Sample { on_cpu_ns: 5 * MS, queued_ns: 5 * MS, spin_ns: MS, ..sample(2, 10_000, 10 * MS) };
+        assert_eq!(planner.record(&shape, &split, starved, &[0, 0], 0), Some(1));
+        // One worker gets its core: the busy-cores policy tries two, but
+        // the steps are still short, so the next chunk runs on one.
+        let one = Split::balanced(64, 1);
+        let free = Sample { on_cpu_ns: 9 * MS, queued_ns: MS / 2, ..sample(1, 10_000, 10 * MS) };
+        let published = (1..100).find_map(|t| planner.record(&shape, &one, free, &[], t * 10 * MS));
+        assert_eq!(planner.width_changes(), (1, 1, 0), "a shrink, then a trial");
+        assert_eq!(published, Some(1));
         assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100).split.workers(), 1);
     }
 }
