@@ -180,7 +180,7 @@ async fn a_store_that_cannot_be_used_is_refused_naming_the_file() {
     assert!(text.contains("clayd.redb"), "{text}");
     // Newer format.
     let dir = tempfile::tempdir().unwrap();
-    drop(clay_server::store::RedbStore::open(dir.path()).unwrap());
+    drop(clay_server::store::redb::RedbStore::open(dir.path()).unwrap());
     {
         let db = redb::Database::open(dir.path().join("clayd.redb")).unwrap();
         let tx = db.begin_write().unwrap();

@@ -11,7 +11,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clay_core::{Dims, Lattice, Operation, Scene, Shape};
 use clay_server::data::{Cut, Landed, LogEntry, RunState, SessionRecord};
-use clay_server::store::{RedbStore, Store};
+use clay_server::store::Store;
+use clay_server::store::redb::RedbStore;
 use parking_lot::Mutex;
 use rand::{RngExt, SeedableRng};
 use redb::{BackendError, StorageBackend};

@@ -1,4 +1,5 @@
-//! The clay automaton of `SPEC.md`, exact to the last integer.
+//! The clay automaton of `docs/SPEC.md`, exact to the last integer. (SPEC §N,
+//! here and in every crate of the workspace, is that file's section N.)
 //!
 //! Clay lives on a 2D or 3D lattice of `u32` masses; tools push it around;
 //! a cellular automaton on the Margolus neighbourhood spreads the overload by

@@ -8,6 +8,7 @@ mod props;
 mod reference;
 mod retention;
 mod scenarios;
+mod spec_copy;
 mod tools;
 
 use clay_core::{Dims, Lattice};

@@ -11,7 +11,7 @@ use clay_core::{Params, Scene};
 use parking_lot::Mutex;
 use tokio::sync::{mpsc, oneshot, watch};
 
-use super::{HistoryPage, Life, OpRequest, OpResult, Published, RestReport, Status};
+use super::values::{HistoryPage, Life, OpRequest, OpResult, Published, RestReport, Status};
 use crate::auth::Tokens;
 use crate::error::ServiceError;
 

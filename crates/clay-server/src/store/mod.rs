@@ -21,7 +21,6 @@ use std::sync::Arc;
 use clay_core::Scene;
 use thiserror::Error;
 
-pub use self::redb::RedbStore;
 use crate::data::{Cut, Loaded, LogEntry, SessionRecord};
 
 /// Why a store call failed. Cloned to every batch an append carried.

@@ -15,7 +15,7 @@ use crate::data::{Cut, LogEntry};
 use crate::error::ServiceError;
 use crate::session::fatal::Fatal;
 use crate::session::run::Run;
-use crate::session::{Fault, OpRequest, OpResult};
+use crate::session::values::{Fault, OpRequest, OpResult};
 use crate::store::StoreError;
 
 impl Actor {

@@ -21,7 +21,8 @@ use super::recovery::Restored;
 use super::run::Run;
 use clay_core::Scene;
 
-use super::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, RunState, tool_positions};
+use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
+use crate::data::RunState;
 use crate::config::SessionConfig;
 use crate::data::{Cut, Landed, LogEntry};
 use crate::error::ServiceError;

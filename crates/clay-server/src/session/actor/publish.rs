@@ -7,7 +7,8 @@ use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use super::Actor;
-use crate::session::{Frozen, Published, now_us, tool_positions};
+use crate::session::frozen::Frozen;
+use crate::session::values::{Published, now_us, tool_positions};
 
 impl Actor {
     pub(super) fn publish(&mut self) {
