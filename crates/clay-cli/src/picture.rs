@@ -1,11 +1,13 @@
 //! Pictures on disk: state pictures (drawn by `clay_export::picture`, the
-//! same code the server's `png` export uses) and line plots, drawn on its RGB
-//! canvas with embedded-graphics' built-in bitmap fonts.
+//! same code the server's `png` export uses), frames a viewer received, and
+//! line plots, drawn on its RGB canvas with embedded-graphics' built-in
+//! bitmap fonts.
 
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use clay_core::Lattice;
+use clay_client::frames::Grid;
+use clay_core::{Dims, Lattice};
 use clay_export::picture::{Canvas, INK};
 use clay_export::{State, default_level};
 use embedded_graphics::mono_font::MonoTextStyle;
@@ -28,6 +30,15 @@ pub fn render_state(lattice: &Lattice, tools: Option<&[u8]>, threshold: u32, tit
     let state = State::new(lattice, tools)?;
     let bytes = clay_export::picture::state_png(state, threshold, default_level(threshold), title)?;
     std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
+}
+
+/// Draws a frame's grid as [`render_state`] does (walls grey, tools red).
+pub fn write_grid(grid: &Grid, threshold: u32, title: &str, path: &Path) -> Result<()> {
+    let dims = Dims::new2(grid.width, grid.height)?;
+    let lattice =
+        Lattice::from_parts(dims, grid.mass.clone(), Some(grid.obstacle.iter().map(|&o| (o != 0) as u8).collect()))?;
+    let tools: Vec<u8> = grid.obstacle.iter().map(|&o| (o == 2) as u8).collect();
+    render_state(&lattice, Some(&tools), threshold, title, path)
 }
 
 /// One line of a plot: its points in increasing `x`.

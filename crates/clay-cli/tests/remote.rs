@@ -245,3 +245,122 @@ fn a_watch_cut_by_a_crash_subscribes_again_after_the_restart() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("wrote 2 frames"));
     assert!(frames.join("frame-0001.png").exists());
 }
+
+/// Runs `clay` to its end, for at most `limit`: its output, or a failure
+/// (the process killed) if it ran longer.
+fn clay_within(args: &[&str], limit: Duration) -> std::process::Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_clay"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run clay");
+    let t0 = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if t0.elapsed() > limit {
+            let _ = child.kill();
+            let out = child.wait_with_output().unwrap();
+            panic!("clay {args:?} still running after {limit:?}: {}", String::from_utf8_lossy(&out.stderr));
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+/// A watch of a session at rest gets one frame and then nothing (no
+/// change, no frame): it says so on stderr and waits for the next change;
+/// `--until-rest` ends it at the resting frame instead, also after the
+/// session ran on (a press that does not settle).
+#[test]
+fn a_watch_at_rest_says_it_waits_and_until_rest_ends_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start("127.0.0.1:0", &dir.path().join("data"));
+    let url = server.url();
+    let (session, token) = create(&url, "64");
+    let rests = |what: &str| {
+        let t0 = Instant::now();
+        loop {
+            let info = ok_stdout(remote(&url, &session, &token, &["info"]));
+            if info.contains("stable=true") {
+                break;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(60), "{what}: never at rest: {info}");
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    };
+    rests("created");
+
+    // Without --until-rest: the first frame, the message, and a wait.
+    let waiting = dir.path().join("waiting");
+    let mut watch = Command::new(env!("CARGO_BIN_EXE_clay"))
+        .args(["remote", "--addr", &url, "--session", &session, "--token", &token])
+        .args(["watch", "--out", waiting.to_str().unwrap(), "--frames", "3", "--fps", "50"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stderr = watch.stderr.take().unwrap();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines() {
+            let _ = tx.send(line.unwrap());
+        }
+    });
+    let t0 = Instant::now();
+    let said = loop {
+        let left = Duration::from_secs(60).saturating_sub(t0.elapsed());
+        let line = rx.recv_timeout(left).expect("the watch says that the session rests");
+        if line.contains("resting") {
+            break line;
+        }
+    };
+    assert!(said.contains("no new frame until something changes") && said.contains("--until-rest"), "{said}");
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(watch.try_wait().unwrap().is_none(), "it waits for a change");
+    assert!(waiting.join("frame-0000.png").exists() && !waiting.join("frame-0001.png").exists());
+    let _ = watch.kill();
+    let _ = watch.wait();
+
+    // With --until-rest: the resting frame ends it.
+    let at_rest = dir.path().join("at-rest");
+    let args = ["remote", "--addr", &url, "--session", &session, "--token", &token, "watch"];
+    let out = clay_within(
+        &[&args[..], &["--out", at_rest.to_str().unwrap(), "--frames", "30", "--until-rest"]].concat(),
+        Duration::from_secs(60),
+    );
+    let stdout = ok_stdout(out);
+    assert!(stdout.contains("wrote 1 frames"), "{stdout}");
+    assert!(at_rest.join("frame-0000.png").exists() && !at_rest.join("frame-0001.png").exists());
+
+    // A session that runs on (moves that do not wait to settle): the watch
+    // ends once it rests, with the frames it saw on the way.
+    let (big, big_token) = create(&url, "512");
+    ok_stdout(remote(&url, &big, &big_token, &["press", "--moves", "12", "--settle", "0"]));
+    let running = dir.path().join("running");
+    let out = clay_within(
+        &[
+            "remote",
+            "--addr",
+            &url,
+            "--session",
+            &big,
+            "--token",
+            &big_token,
+            "watch",
+            "--out",
+            running.to_str().unwrap(),
+            "--frames",
+            "100000",
+            "--fps",
+            "50",
+            "--until-rest",
+        ],
+        Duration::from_secs(120),
+    );
+    let stdout = ok_stdout(out);
+    let written: u64 = stdout.split_whitespace().nth(1).unwrap().parse().unwrap();
+    assert!(written >= 1 && running.join(format!("frame-{:04}.png", written - 1)).exists(), "{stdout}");
+    let info = ok_stdout(remote(&url, &big, &big_token, &["info"]));
+    assert!(info.contains("stable=true"), "ended at rest: {info}");
+    drop(server);
+}

@@ -42,7 +42,7 @@ mod tests {
     use super::*;
 
     fn chunk(offset: u64, data: &[u8], total: u64) -> Result<pb::ExportChunk, tonic::Status> {
-        Ok(pb::ExportChunk { offset, data: data.to_vec(), total, ..Default::default() })
+        Ok(pb::ExportChunk { offset, data: data.to_vec(), total })
     }
 
     #[tokio::test]

@@ -98,7 +98,12 @@ mod tests {
             width: 2,
             height: 2,
             state: state as i32,
-            tiles: vec![pb::Tile { row_start: row, rows: 1, mass: [mass, mass].map(u32::to_le_bytes).concat(), obstacle: vec![0, 2] }],
+            tiles: vec![pb::Tile {
+                row_start: row,
+                rows: 1,
+                mass: [mass, mass].map(u32::to_le_bytes).concat(),
+                obstacle: vec![0, 2],
+            }],
             ..Default::default()
         }
     }

@@ -38,10 +38,8 @@ fn client_of(ch: Channel) -> Client {
 
 /// A client of one server, connected now (an error if it does not answer).
 pub async fn connect(addr: &str) -> Result<Client, ClientError> {
-    let ch = endpoint(addr)?
-        .connect()
-        .await
-        .map_err(|source| ClientError::Connect { addrs: addr.to_owned(), source })?;
+    let ch =
+        endpoint(addr)?.connect().await.map_err(|source| ClientError::Connect { addrs: addr.to_owned(), source })?;
     Ok(client_of(ch))
 }
 

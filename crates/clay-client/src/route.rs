@@ -341,8 +341,7 @@ mod tests {
         let mut r = route(&["http://a:1"]);
         let mut att = r.attempts();
         // What tonic made of a GOAWAY in one run of the rolling-restart test.
-        let transport =
-            tonic::transport::Endpoint::from_static("http://127.0.0.1:1").connect().await.unwrap_err();
+        let transport = tonic::transport::Endpoint::from_static("http://127.0.0.1:1").connect().await.unwrap_err();
         let mut goaway = tonic::Status::internal("h2 protocol error: http2 error");
         goaway.set_source(Arc::new(transport));
         r.retry_after("press", goaway, &mut att, Repeat::Safe).await.unwrap();

@@ -25,7 +25,7 @@ use serde::Serialize;
 use crate::picture::{Series, line_plot};
 
 #[derive(Args)]
-pub struct BenchArgs {
+pub(crate) struct BenchArgs {
     /// dense-2048, dense-256, spot, press2d, dense-3d, all (those five), or
     /// oversubscribed.
     #[arg(long, default_value = "all")]
@@ -216,7 +216,7 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
     })
 }
 
-pub fn run(a: BenchArgs) -> Result<()> {
+pub(crate) fn run(a: BenchArgs) -> Result<()> {
     if a.workload == "oversubscribed" {
         return oversubscribed(&a);
     }

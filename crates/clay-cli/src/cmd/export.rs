@@ -8,7 +8,7 @@ use clap::Args;
 use clay_export::{ExportOptions, Format, State, encode_mesh, export, mesh};
 
 #[derive(Args)]
-pub struct ExportArgs {
+pub(crate) struct ExportArgs {
     /// State file to export (.npz).
     input: PathBuf,
     /// npz, png, vti, stl, obj or ply.
@@ -24,10 +24,10 @@ pub struct ExportArgs {
     #[arg(long, default_value_t = 100)]
     threshold: u32,
     #[command(flatten)]
-    limit: crate::LimitArgs,
+    limit: crate::args::LimitArgs,
 }
 
-pub fn run(a: ExportArgs) -> Result<()> {
+pub(crate) fn run(a: ExportArgs) -> Result<()> {
     let file = a.limit.load(&a.input)?;
     // A file that records its tools' shapes comes back as a scene, so that
     // an npz export keeps them; otherwise its `tool` array marks the tools.

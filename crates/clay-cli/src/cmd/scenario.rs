@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::picture::{self, Series};
 
 #[derive(Args)]
-pub struct ScenarioArgs {
+pub(crate) struct ScenarioArgs {
     /// press2d, cube-small-plate, cube-big-plate or cube-two-plates.
     name: String,
     /// A rule, or `all` for the four of them.
@@ -42,10 +42,10 @@ pub struct ScenarioArgs {
     out: Option<PathBuf>,
 }
 
-pub fn run(a: ScenarioArgs) -> Result<()> {
+pub(crate) fn run(a: ScenarioArgs) -> Result<()> {
     let kind: ScenarioKind = a.name.parse()?;
-    let rules = crate::parse_rules(&a.rule)?;
-    let mut pool = crate::pool(a.threads)?;
+    let rules = crate::args::parse_rules(&a.rule)?;
+    let mut pool = crate::args::pool(a.threads)?;
     let alpha = AlphaQ16::from_real(a.alpha)?;
     if a.max_steps == 0 {
         bail!("invalid parameter `max-steps`: must be at least 1");
