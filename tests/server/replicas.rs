@@ -13,16 +13,15 @@
 
 use std::collections::HashMap;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
+use clay_client::{Repeat, Replicas, Route, RoutePolicy};
 use clay_core::history::History;
 use clay_core::{Dims, Lattice, Params, Rule, Scene};
 use clay_proto::v1 as pb;
 use clay_proto::v1::clay_client::ClayClient;
 use clay_proto::v1::tool_command::Command as C;
-use parking_lot::Mutex;
-use tokio_stream::StreamExt;
 use tonic::transport::Channel;
 
 use crate::{Clayd, authed, box_shape, command, empty, params};
@@ -131,81 +130,48 @@ async fn replica(nats: &Nats, extra: &[&str]) -> Clayd {
     Clayd::spawn(&args).await
 }
 
-/// Where the test's clients send a session's calls: a stand-in for the
-/// proxy. A replica's UNAVAILABLE with `x-clay-holder` sends the client
-/// there; a replica that does not answer sends it to the next one.
-#[derive(Clone, Default)]
-struct Router {
-    live: Arc<Mutex<Vec<String>>>,
-    channels: Arc<Mutex<HashMap<String, Channel>>>,
-    /// Set: the clients send no further operations.
-    stop: Arc<std::sync::atomic::AtomicBool>,
+/// How the test's clients route a session's calls (clay-client's router,
+/// as a stand-in for the proxy): a replica's UNAVAILABLE with
+/// `x-clay-holder` naming a live replica sends the client there; a replica
+/// that went away, or does not answer within 1.5 s, sends it to the next
+/// one; tries 50 ms apart. Holders not in the live set are not followed.
+fn policy() -> RoutePolicy {
+    RoutePolicy {
+        first_backoff: Duration::from_millis(50),
+        max_backoff: Duration::from_millis(50),
+        attempt_timeout: Some(Duration::from_millis(1500)),
+        learn_holders: false,
+        ..RoutePolicy::new(Duration::from_secs(30))
+    }
 }
 
-impl Router {
-    fn set(&self, addrs: Vec<String>) {
-        *self.live.lock() = addrs;
-    }
+/// The live replicas' addresses, as the router knows them.
+fn live(replicas: &[Clayd]) -> Vec<String> {
+    replicas.iter().map(|r| r.addr.clone()).collect()
+}
 
-    fn client(&self, addr: &str) -> ClayClient<Channel> {
-        let ch = self
-            .channels
-            .lock()
-            .entry(addr.to_string())
-            .or_insert_with(|| Channel::from_shared(format!("http://{addr}")).unwrap().connect_lazy())
-            .clone();
-        ClayClient::new(ch).max_decoding_message_size(64 << 20)
-    }
+/// A client of the replica at `addr`, connected on first use.
+fn lazy(addr: &str) -> ClayClient<Channel> {
+    Replicas::new([addr]).unwrap().client(addr).unwrap()
+}
 
-    /// The replica to try after `status` from `addr`.
-    fn next(&self, addr: &str, status: Option<&tonic::Status>) -> String {
-        let live = self.live.lock().clone();
-        if let Some(holder) = status.and_then(|s| s.metadata().get("x-clay-holder")).and_then(|h| h.to_str().ok())
-            && live.iter().any(|a| a == holder)
-        {
-            return holder.to_string();
-        }
-        let at = live.iter().position(|a| a == addr).map_or(0, |i| i + 1);
-        live[at % live.len()].clone()
-    }
+/// A client's route through `router`, starting at `at`.
+fn route(router: &Replicas, at: &str) -> Route {
+    router.route(at, policy())
+}
 
-    /// Runs `call` against the session's replica until it succeeds or
-    /// fails with something other than UNAVAILABLE (or a timeout); retries
-    /// elsewhere as the errors say. Counts the UNAVAILABLE answers.
-    async fn call<T, F, Fut>(
-        &self,
-        start: &mut String,
-        deadline: Duration,
-        retry: bool,
-        mut call: F,
-    ) -> (Result<T, tonic::Status>, u64)
-    where
-        F: FnMut(ClayClient<Channel>) -> Fut,
-        Fut: std::future::Future<Output = Result<T, tonic::Status>>,
-    {
-        let t0 = Instant::now();
-        let mut refusals = 0;
-        loop {
-            let r = tokio::time::timeout(Duration::from_millis(1500), call(self.client(start))).await;
-            let status = match r {
-                Ok(Ok(v)) => return (Ok(v), refusals),
-                Ok(Err(s)) if !clay_proto::server_went_away(&s) => {
-                    return (Err(s), refusals);
-                }
-                Ok(Err(s)) => Some(s),
-                Err(_) => None,
-            };
-            refusals += 1;
-            *start = self.next(start, status.as_ref());
-            if !retry || t0.elapsed() > deadline {
-                return (
-                    Err(status.unwrap_or_else(|| tonic::Status::deadline_exceeded("no replica answered"))),
-                    refusals,
-                );
-            }
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
-    }
+/// Runs `call` through `at` until it succeeds or fails with something
+/// other than the server gone (or a timeout), retrying elsewhere as the
+/// errors say for `deadline` (not at all unless `retry`); counts the tries
+/// that found no replica answering.
+async fn routed<T, F, Fut>(at: &mut Route, deadline: Duration, retry: bool, call: F) -> (Result<T, tonic::Status>, u64)
+where
+    F: FnMut(ClayClient<Channel>) -> Fut,
+    Fut: std::future::Future<Output = Result<T, tonic::Status>>,
+{
+    let mut tries = at.attempts_for(if retry { deadline } else { Duration::ZERO });
+    let r = at.call_with(&mut tries, "call", Repeat::Safe, call).await;
+    (r.map_err(|e| e.into_status().expect("a call failed")), tries.unanswered())
 }
 
 /// A client's operations on a `SIDE`² lattice: its tool placed, then
@@ -239,18 +205,17 @@ fn ops(session: &str, tool: u8, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
         .collect()
 }
 
-async fn create_on(router: &Router, at: &mut String) -> pb::CreateSessionResponse {
-    let (r, _) = router
-        .call(at, Duration::from_secs(20), true, |mut c| async move {
-            c.create_session(pb::CreateSessionRequest {
-                params: params(pb::Rule::Bingham, 100),
-                threads: 1,
-                initial: Some(empty(&[SIDE, SIDE])),
-            })
-            .await
-            .map(|r| r.into_inner())
+async fn create_on(at: &mut Route) -> pb::CreateSessionResponse {
+    let (r, _) = routed(at, Duration::from_secs(20), true, |mut c| async move {
+        c.create_session(pb::CreateSessionRequest {
+            params: params(pb::Rule::Bingham, 100),
+            threads: 1,
+            initial: Some(empty(&[SIDE, SIDE])),
         })
-        .await;
+        .await
+        .map(|r| r.into_inner())
+    })
+    .await;
     r.unwrap()
 }
 
@@ -273,29 +238,29 @@ struct Seen {
 /// operation landed anyway and sends it again only if it did not, so that
 /// nothing lands twice; several writers just send it again.
 async fn drive(
-    router: &Router,
-    at: &mut String,
+    at: &mut Route,
     s: &pb::CreateSessionResponse,
     cmds: Vec<pb::ToolCommand>,
     acks: &AtomicU64,
     sole: bool,
+    stop: &AtomicBool,
 ) -> Seen {
     let mut seen = Seen::default();
     let t0 = Instant::now();
-    let (mut landed, waited) = if sole { history_len(router, at, s).await } else { (0, 0) };
+    let (mut landed, waited) = if sole { history_len(at, s).await } else { (0, 0) };
     seen.refusals += waited;
     // Refused already while asking (the session was moving): the first
     // command's gap begins there.
     let mut refused_since = (waited > 0).then_some(t0);
     for cmd in cmds {
-        if router.stop.load(Ordering::Acquire) {
+        if stop.load(Ordering::Acquire) {
             break;
         }
         seen.sent += 1;
         let mut failed_since: Option<Instant> = refused_since.take();
         loop {
             if failed_since.is_some() && sole {
-                let (h, _) = history_len(router, at, s).await;
+                let (h, _) = history_len(at, s).await;
                 if h > landed {
                     landed = h;
                     break;
@@ -306,12 +271,11 @@ async fn drive(
             }
             let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmd.clone()] };
             let t0 = Instant::now();
-            let (r, refusals) = router
-                .call(at, Duration::from_secs(30), !sole, |mut c| {
-                    let req = authed(req.clone(), &s.owner_token);
-                    async move { c.apply_strokes(req).await.map(|r| r.into_inner()) }
-                })
-                .await;
+            let (r, refusals) = routed(at, Duration::from_secs(30), !sole, |mut c| {
+                let req = authed(req.clone(), &s.owner_token);
+                async move { c.apply_strokes(req).await.map(|r| r.into_inner()) }
+            })
+            .await;
             seen.refusals += refusals;
             if refusals > 0 {
                 failed_since.get_or_insert(t0);
@@ -341,40 +305,32 @@ async fn drive(
 }
 
 /// The session's history length, and how many calls were refused before it came.
-async fn history_len(router: &Router, at: &mut String, s: &pb::CreateSessionResponse) -> (u64, u64) {
-    let (r, refusals) = router
-        .call(at, Duration::from_secs(30), true, |mut c| {
-            let req = authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token);
-            async move { c.get_session(req).await.map(|r| r.into_inner()) }
-        })
-        .await;
+async fn history_len(at: &mut Route, s: &pb::CreateSessionResponse) -> (u64, u64) {
+    let (r, refusals) = routed(at, Duration::from_secs(30), true, |mut c| {
+        let req = authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token);
+        async move { c.get_session(req).await.map(|r| r.into_inner()) }
+    })
+    .await;
     (r.unwrap().history_len, refusals)
 }
 
 /// The session's whole history, its resting step and its state.
-async fn final_state(
-    router: &Router,
-    at: &mut String,
-    s: &pb::CreateSessionResponse,
-) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
-    let (r, _) = router
-        .call(at, Duration::from_secs(30), true, |mut c| {
-            let req =
-                authed(pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 }, &s.owner_token);
-            async move { c.run_until_stable(req).await.map(|r| r.into_inner()) }
-        })
-        .await;
+async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
+    let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
+        let req = authed(pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 }, &s.owner_token);
+        async move { c.run_until_stable(req).await.map(|r| r.into_inner()) }
+    })
+    .await;
     let rest = r.unwrap();
     let mut entries = Vec::new();
     let mut start_seq = 1;
     loop {
-        let (r, _) = router
-            .call(at, Duration::from_secs(30), true, |mut c| {
-                let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000 };
-                let req = authed(req, &s.viewer_token);
-                async move { c.list_history(req).await.map(|r| r.into_inner()) }
-            })
-            .await;
+        let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
+            let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000 };
+            let req = authed(req, &s.viewer_token);
+            async move { c.list_history(req).await.map(|r| r.into_inner()) }
+        })
+        .await;
         let page = r.unwrap();
         assert_eq!(page.first_seq, 1, "the whole history is kept");
         entries.extend(page.entries);
@@ -383,7 +339,7 @@ async fn final_state(
         }
         start_seq = page.next_seq;
     }
-    (entries, rest.step, export_at(router, at, s).await)
+    (entries, rest.step, export_at(at, s).await)
 }
 
 /// Every acknowledged operation is in the history (at its step), no
@@ -438,14 +394,14 @@ async fn sigkill_failover_keeps_every_acknowledged_operation() {
     let nats = Nats::start(bin);
     let mut replicas =
         [replica(&nats, &[]).await, replica(&nats, &[]).await, replica(&nats, &["--snapshot-every", "4"]).await];
-    let router = Router::default();
+    let router = Replicas::new(live(&replicas)).unwrap();
     let mut failovers = Vec::new();
     for trial in 0..trials {
-        router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+        router.set(live(&replicas));
         let victim = (trial % 3) as usize;
-        let mut at = replicas[victim].addr.clone();
-        let s = create_on(&router, &mut at).await;
-        assert_eq!(at, replicas[victim].addr, "created on the replica asked");
+        let mut at = route(&router, &replicas[victim].addr);
+        let s = create_on(&mut at).await;
+        assert_eq!(at.current(), replicas[victim].addr, "created on the replica asked");
         let n = 24;
         let kill_after = 3 + clay_core::rule::splitmix64(trial + 7) % 15;
         let cmds = ops(&s.session_id, 0, n, trial * 1000 + 1);
@@ -465,16 +421,16 @@ async fn sigkill_failover_keeps_every_acknowledged_operation() {
         // (mid-call or between calls); the rest are sent only once it has,
         // so that they always meet the failover, however fast the acks.
         let split = (kill_after + 2) as usize;
-        let before = drive(&router, &mut at, &s, cmds[..split].to_vec(), &acks, true).await;
+        let before = drive(&mut at, &s, cmds[..split].to_vec(), &acks, true, &AtomicBool::new(false)).await;
         killer.await.unwrap();
-        let after = drive(&router, &mut at, &s, cmds[split..].to_vec(), &acks, true).await;
-        assert_ne!(at, replicas[victim].addr, "the session moved");
+        let after = drive(&mut at, &s, cmds[split..].to_vec(), &acks, true, &AtomicBool::new(false)).await;
+        assert_ne!(at.current(), replicas[victim].addr, "the session moved");
         failovers.extend(before.gaps.iter().chain(&after.gaps).copied());
-        let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+        let (entries, step, lattice) = final_state(&mut at, &s).await;
         check(&entries, step, &lattice, &[&before, &after], n as usize);
         // Strokes go on where it moved.
         let more = ops(&s.session_id, 0, 3, 99 + trial);
-        let extra = drive(&router, &mut at, &s, more[1..].to_vec(), &AtomicU64::new(0), true).await;
+        let extra = drive(&mut at, &s, more[1..].to_vec(), &AtomicU64::new(0), true, &AtomicBool::new(false)).await;
         assert!(extra.gaps.is_empty(), "no refusal once moved");
         eprintln!(
             "failover trial {trial}: killed after {kill_after} acks, {} acknowledged, {} in the history, refused for {:?}",
@@ -503,23 +459,22 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
     let nats = Nats::start(bin);
     let a = replica(&nats, &[]).await;
     let b = replica(&nats, &[]).await;
-    let router = Router::default();
-    router.set(vec![a.addr.clone(), b.addr.clone()]);
-    let mut at = a.addr.clone();
-    let s = create_on(&router, &mut at).await;
+    let router = Replicas::new(vec![a.addr.clone(), b.addr.clone()]).unwrap();
+    let mut at = route(&router, &a.addr);
+    let s = create_on(&mut at).await;
     let cmds = ops(&s.session_id, 0, 20, 5);
     let acks = Arc::new(AtomicU64::new(0));
-    let first = drive(&router, &mut at, &s, cmds[..8].to_vec(), &acks, true).await;
-    assert_eq!(at, a.addr);
+    let first = drive(&mut at, &s, cmds[..8].to_vec(), &acks, true, &AtomicBool::new(false)).await;
+    assert_eq!(at.current(), a.addr);
     signal(&a, "-STOP");
     // A call to A hangs; the client goes to B, which answers UNAVAILABLE
     // naming A until A's lease runs out, then takes the session over.
-    let second = drive(&router, &mut at, &s, cmds[8..14].to_vec(), &acks, true).await;
-    assert_eq!(at, b.addr, "B took the session over");
+    let second = drive(&mut at, &s, cmds[8..14].to_vec(), &acks, true, &AtomicBool::new(false)).await;
+    assert_eq!(at.current(), b.addr, "B took the session over");
     signal(&a, "-CONT");
     // A stops its stale copy on its own (its sweep, every half lease).
     tokio::time::sleep(Duration::from_millis(1200)).await;
-    let mut direct = router.client(&a.addr);
+    let mut direct = router.client(&a.addr).unwrap();
     let listed = direct.list_sessions(authed(pb::ListSessionsRequest {}, &s.owner_token)).await.unwrap().into_inner();
     // Listed from the store, as B's: A's own copy would say no holder.
     let mine: Vec<_> = listed.sessions.iter().filter(|i| i.session_id == s.session_id).collect();
@@ -539,8 +494,8 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
         .await
         .unwrap_err();
     assert_eq!(e.code(), tonic::Code::Unavailable, "no stale reads from A: {e:?}");
-    let third = drive(&router, &mut at, &s, cmds[14..].to_vec(), &acks, true).await;
-    let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+    let third = drive(&mut at, &s, cmds[14..].to_vec(), &acks, true, &AtomicBool::new(false)).await;
+    let (entries, step, lattice) = final_state(&mut at, &s).await;
     check(&entries, step, &lattice, &[&first, &second, &third], cmds.len());
 }
 
@@ -614,23 +569,23 @@ async fn rolling_restart_under_load_loses_nothing() {
     let Some(bin) = nats_or_skip("rolling_restart") else { return };
     let nats = Nats::start(bin);
     let mut replicas = [replica(&nats, &[]).await, replica(&nats, &[]).await, replica(&nats, &[]).await];
-    let router = Router::default();
-    router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+    let router = Replicas::new(live(&replicas)).unwrap();
+    let stop = Arc::new(AtomicBool::new(false));
     let mut sessions = Vec::new();
     for k in 0..8 {
-        let mut at = replicas[k % 3].addr.clone();
-        sessions.push((create_on(&router, &mut at).await, at));
+        let mut at = route(&router, &replicas[k % 3].addr);
+        sessions.push((create_on(&mut at).await, at));
     }
     // Clients stroke until the last replica has been restarted.
     let per_client = 5000;
     let mut clients = Vec::new();
     for (s, at) in &sessions {
         for tool in 0..2u8 {
-            let (router, s, mut at) = (router.clone(), s.clone(), at.clone());
+            let (stop, s, mut at) = (stop.clone(), s.clone(), at.clone());
             let cmds = ops(&s.session_id, tool, per_client, tool as u64 * 77 + s.session_id.len() as u64);
             clients.push(tokio::spawn(async move {
                 let t0 = Instant::now();
-                let seen = drive(&router, &mut at, &s, cmds, &AtomicU64::new(0), false).await;
+                let seen = drive(&mut at, &s, cmds, &AtomicU64::new(0), false, &stop).await;
                 (s.session_id.clone(), seen, t0.elapsed())
             }));
         }
@@ -640,10 +595,10 @@ async fn rolling_restart_under_load_loses_nothing() {
         signal(&replicas[k], "-TERM");
         let _ = tokio::time::timeout(Duration::from_secs(30), replicas[k].child.wait()).await.expect("drained");
         replicas[k] = replica(&nats, &[]).await;
-        router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+        router.set(live(&replicas));
     }
     tokio::time::sleep(Duration::from_millis(700)).await;
-    router.stop.store(true, Ordering::Release);
+    stop.store(true, Ordering::Release);
     let mut by_session: HashMap<String, Vec<Seen>> = HashMap::new();
     let (mut acked, mut resent) = (0, 0);
     let mut gaps = Vec::new();
@@ -653,8 +608,8 @@ async fn rolling_restart_under_load_loses_nothing() {
         by_session.entry(id).or_default().push(seen);
     }
     for (s, _) in &sessions {
-        let mut at = router.live.lock()[0].clone();
-        let (entries, step, lattice) = final_state(&router, &mut at, s).await;
+        let mut at = route(&router, &router.addrs()[0]);
+        let (entries, step, lattice) = final_state(&mut at, s).await;
         let seen: Vec<&Seen> = by_session[&s.session_id].iter().collect();
         // Two writers a session send again after an unclear failure (a
         // timeout, UNAVAILABLE, a reset — the router's retries included)
@@ -680,21 +635,21 @@ async fn nats_restart_under_load_loses_nothing() {
     let Some(bin) = nats_or_skip("nats_restart") else { return };
     let mut nats = Nats::start(bin);
     let replicas = [replica(&nats, &[]).await, replica(&nats, &[]).await];
-    let router = Router::default();
-    router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+    let router = Replicas::new(live(&replicas)).unwrap();
+    let stop = Arc::new(AtomicBool::new(false));
     let mut sessions = Vec::new();
     for k in 0..4 {
-        let mut at = replicas[k % 2].addr.clone();
-        sessions.push((create_on(&router, &mut at).await, at));
+        let mut at = route(&router, &replicas[k % 2].addr);
+        sessions.push((create_on(&mut at).await, at));
     }
     // Clients stroke until NATS has been back a while.
     let per_client = 5000;
     let mut clients = Vec::new();
     for (s, at) in &sessions {
-        let (router, s, mut at) = (router.clone(), s.clone(), at.clone());
+        let (stop, s, mut at) = (stop.clone(), s.clone(), at.clone());
         let cmds = ops(&s.session_id, 0, per_client, s.session_id.len() as u64 + 3);
         clients.push(tokio::spawn(async move {
-            let seen = drive(&router, &mut at, &s, cmds, &AtomicU64::new(0), true).await;
+            let seen = drive(&mut at, &s, cmds, &AtomicU64::new(0), true, &stop).await;
             (s, seen)
         }));
     }
@@ -703,7 +658,7 @@ async fn nats_restart_under_load_loses_nothing() {
     // While it is down, a command is refused with UNAVAILABLE.
     tokio::time::sleep(Duration::from_millis(300)).await;
     let (s0, _) = &sessions[0];
-    let mut probe = router.client(&replicas[0].addr);
+    let mut probe = router.client(&replicas[0].addr).unwrap();
     let cmd = ops(&s0.session_id, 0, 2, 1)[1].clone();
     let e = tokio::time::timeout(
         Duration::from_secs(10),
@@ -719,14 +674,14 @@ async fn nats_restart_under_load_loses_nothing() {
     tokio::time::sleep(Duration::from_millis(1500)).await;
     nats.restart();
     tokio::time::sleep(Duration::from_millis(2500)).await;
-    router.stop.store(true, Ordering::Release);
+    stop.store(true, Ordering::Release);
     let mut refused = 0;
     let mut acked = 0;
     for c in clients {
         let (s, seen) = c.await.unwrap();
         refused += seen.refusals;
-        let mut at = replicas[0].addr.clone();
-        let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+        let mut at = route(&router, &replicas[0].addr);
+        let (entries, step, lattice) = final_state(&mut at, &s).await;
         // The probe may have landed too (it was refused, so not acknowledged).
         check(&entries, step, &lattice, &[&seen], seen.sent + usize::from(s.session_id == s0.session_id));
         acked += seen.acked.len();
@@ -738,22 +693,13 @@ async fn nats_restart_under_load_loses_nothing() {
     );
 }
 
-async fn export_at(router: &Router, at: &mut String, s: &pb::CreateSessionResponse) -> Lattice {
-    let (r, _) = router
-        .call(at, Duration::from_secs(30), true, |mut c| {
-            let req =
-                authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.viewer_token);
-            async move {
-                let mut stream = c.export(req).await?.into_inner();
-                let mut bytes = Vec::new();
-                while let Some(chunk) = stream.next().await {
-                    bytes.extend_from_slice(&chunk?.data);
-                }
-                Ok(bytes)
-            }
-        })
-        .await;
-    clay_core::npz::from_bytes(&r.unwrap()).unwrap().lattice
+async fn export_at(at: &mut Route, s: &pb::CreateSessionResponse) -> Lattice {
+    let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
+        let req = authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.viewer_token);
+        async move { clay_client::export::read_chunks(c.export(req).await?.into_inner()).await }
+    })
+    .await;
+    clay_client::export::state_file(&r.unwrap()).unwrap().lattice
 }
 
 /// An undo fails over like an operation: the replica that takes the
@@ -765,25 +711,24 @@ async fn undo_and_redo_survive_a_failover() {
     let nats = Nats::start(bin);
     let mut a = replica(&nats, &["--snapshot-every", "3"]).await;
     let b = replica(&nats, &["--snapshot-every", "3"]).await;
-    let router = Router::default();
-    router.set(vec![a.addr.clone(), b.addr.clone()]);
-    let mut at = a.addr.clone();
-    let s = create_on(&router, &mut at).await;
+    let router = Replicas::new(vec![a.addr.clone(), b.addr.clone()]).unwrap();
+    let mut at = route(&router, &a.addr);
+    let s = create_on(&mut at).await;
     let cmds = ops(&s.session_id, 0, 12, 11);
-    let seen = drive(&router, &mut at, &s, cmds, &AtomicU64::new(0), true).await;
-    assert_eq!(at, a.addr);
-    let full = export_at(&router, &mut at, &s).await;
-    let mut c = router.client(&a.addr);
+    let seen = drive(&mut at, &s, cmds, &AtomicU64::new(0), true, &AtomicBool::new(false)).await;
+    assert_eq!(at.current(), a.addr);
+    let full = export_at(&mut at, &s).await;
+    let mut c = router.client(&a.addr).unwrap();
     let undo = pb::UndoRequest { session_id: s.session_id.clone(), count: 4 };
     let undone = c.undo(authed(undo, &s.owner_token)).await.unwrap().into_inner();
     let rest = pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 };
     c.run_until_stable(authed(rest.clone(), &s.owner_token)).await.unwrap();
-    let before = export_at(&router, &mut at, &s).await;
+    let before = export_at(&mut at, &s).await;
     signal(&a, "-KILL");
     let _ = a.child.wait().await;
     router.set(vec![b.addr.clone()]);
-    at = b.addr.clone();
-    let mut c = router.client(&b.addr);
+    at.go_to(&b.addr);
+    let mut c = router.client(&b.addr).unwrap();
     let t0 = Instant::now();
     let moved = loop {
         let req = authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token);
@@ -798,14 +743,14 @@ async fn undo_and_redo_survive_a_failover() {
     };
     assert_eq!(moved.history_len, undone.history_len, "the undo moved with the session");
     assert_eq!(moved.redo_len, 4);
-    let after = export_at(&router, &mut at, &s).await;
+    let after = export_at(&mut at, &s).await;
     assert_eq!(after.mass(), before.mass(), "the undone state, bit for bit");
     let redo = pb::RedoRequest { session_id: s.session_id.clone(), count: 4 };
     c.redo(authed(redo, &s.owner_token)).await.unwrap();
     c.run_until_stable(authed(rest, &s.owner_token)).await.unwrap();
-    let redone = export_at(&router, &mut at, &s).await;
+    let redone = export_at(&mut at, &s).await;
     assert_eq!(redone.mass(), full.mass(), "redo gives the bits of never undoing");
-    let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+    let (entries, step, lattice) = final_state(&mut at, &s).await;
     check(&entries, step, &lattice, &[&seen], 12);
 }
 
@@ -855,7 +800,7 @@ async fn sessions_are_listed_on_every_replica() {
     let new = |at: &Clayd| {
         let addr = at.addr.clone();
         async move {
-            let mut c = Router::default().client(&addr);
+            let mut c = lazy(&addr);
             let req = pb::CreateSessionRequest {
                 params: params(pb::Rule::Bingham, 100),
                 threads: 1,
@@ -870,7 +815,7 @@ async fn sessions_are_listed_on_every_replica() {
         for t in tokens {
             req.metadata_mut().append("authorization", format!("Bearer {t}").parse().unwrap());
         }
-        let mut c = Router::default().client(&addr);
+        let mut c = lazy(&addr);
         c.list_sessions(req).await.unwrap().into_inner().sessions
     };
     let tokens = vec![on_a.owner_token.clone(), on_b.viewer_token.clone()];
@@ -896,7 +841,7 @@ async fn sessions_are_listed_on_every_replica() {
     assert!(all.iter().any(|i| i.session_id == unseen.session_id && i.caller_role == pb::Role::Admin as i32));
     // A drains: its sessions are held by nobody until the next call, at
     // the step and state A stored them at.
-    let mut c = Router::default().client(&a.addr);
+    let mut c = lazy(&a.addr);
     let req = pb::ApplyStrokesRequest { session_id: on_a.session_id.clone(), commands: ops(&on_a.session_id, 0, 2, 5) };
     let acks = c.apply_strokes(authed(req, &on_a.owner_token)).await.unwrap().into_inner().acks;
     let rested = crate::durable::rest(&mut c, &on_a.session_id, &on_a.owner_token).await;
@@ -1004,17 +949,17 @@ async fn a_three_node_nats_cluster_loses_a_node_and_nothing_acknowledged() {
     let url = cluster.url();
     let args = ["--store", url.as_str(), "--lease-ms", LEASE_MS, "--store-replicas", "3"];
     let replicas = [Clayd::spawn(&args).await, Clayd::spawn(&args).await];
-    let router = Router::default();
-    router.set(replicas.iter().map(|r| r.addr.clone()).collect());
+    let router = Replicas::new(live(&replicas)).unwrap();
+    let stop = Arc::new(AtomicBool::new(false));
     let acks = Arc::new(AtomicU64::new(0));
     let mut clients = Vec::new();
     for (k, replica) in replicas.iter().enumerate() {
-        let mut at = replica.addr.clone();
-        let s = create_on(&router, &mut at).await;
-        let (router, acks) = (router.clone(), acks.clone());
+        let mut at = route(&router, &replica.addr);
+        let s = create_on(&mut at).await;
+        let (stop, acks) = (stop.clone(), acks.clone());
         let cmds = ops(&s.session_id, 0, 5000, 40 + k as u64);
         clients.push(tokio::spawn(async move {
-            let seen = drive(&router, &mut at, &s, cmds, &acks, true).await;
+            let seen = drive(&mut at, &s, cmds, &acks, true, &stop).await;
             (s, seen, at)
         }));
     }
@@ -1031,11 +976,11 @@ async fn a_three_node_nats_cluster_loses_a_node_and_nothing_acknowledged() {
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
     tokio::time::sleep(Duration::from_millis(1000)).await;
-    router.stop.store(true, Ordering::Release);
+    stop.store(true, Ordering::Release);
     let mut acked = 0;
     for c in clients {
         let (s, seen, mut at) = c.await.unwrap();
-        let (entries, step, lattice) = final_state(&router, &mut at, &s).await;
+        let (entries, step, lattice) = final_state(&mut at, &s).await;
         // Sole writers check before resending: nothing may be there twice.
         check(&entries, step, &lattice, &[&seen], seen.sent);
         acked += seen.acked.len();
