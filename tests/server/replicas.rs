@@ -157,7 +157,7 @@ fn lazy(addr: &str) -> ClayClient<Channel> {
 
 /// A client's route through `router`, starting at `at`.
 fn route(router: &Replicas, at: &str) -> Route {
-    router.route(at, policy())
+    Route::new(router.clone(), at, policy())
 }
 
 /// Runs `call` through `at` until it succeeds or fails with something

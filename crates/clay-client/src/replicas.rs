@@ -1,7 +1,7 @@
 //! The replicas a client may call: their addresses (as given, and holders
 //! learnt since) and one lazily connected channel per address, shared by
 //! every caller that clones the handle. Where one caller goes next is its
-//! [`Route`](crate::Route)'s business.
+//! [`Route`](crate::Route)'s business (this module knows nothing of routes).
 //!
 //! Addresses are kept as given (`http://127.0.0.1:50051` or `127.0.0.1:50051`);
 //! two are the same replica when their URLs ([`url`]) are equal.
@@ -12,7 +12,6 @@ use std::time::Duration;
 
 use tonic::transport::{Channel, Endpoint};
 
-use crate::route::{Route, RoutePolicy};
 use crate::{Client, ClientError};
 
 /// The largest message the client reads (a whole 3D frame or export chunk).
@@ -101,28 +100,23 @@ impl Replicas {
         Ok(client_of(ch))
     }
 
-    /// A route starting at the first address that answers a connection
-    /// now. Not retried: an address that never answered is most likely a
-    /// wrong one, and says so at once.
-    pub async fn connect_first(&self, policy: RoutePolicy) -> Result<Route, ClientError> {
+    /// The first address that answers a connection now (its channel kept
+    /// for the calls that follow). Not retried: an address that never
+    /// answered is most likely a wrong one, and says so at once.
+    pub async fn first_answering(&self) -> Result<String, ClientError> {
         let addrs = self.addrs();
         let mut last = None;
         for addr in &addrs {
             match endpoint(addr)?.connect().await {
                 Ok(ch) => {
                     lock(&self.inner.channels).insert(addr.clone(), ch);
-                    return Ok(self.route(addr.clone(), policy));
+                    return Ok(addr.clone());
                 }
                 Err(e) => last = Some(e),
             }
         }
         let source = last.expect("at least one address was tried");
         Err(ClientError::Connect { addrs: addrs.join(", "), source })
-    }
-
-    /// A route starting at `at` (which need not be among the addresses).
-    pub fn route(&self, at: impl Into<String>, policy: RoutePolicy) -> Route {
-        Route::new(self.clone(), at.into(), policy)
     }
 
     /// The address to try after a failure at `from`: the holder an answer

@@ -122,8 +122,17 @@ fn holder(status: &tonic::Status) -> Option<&str> {
 }
 
 impl Route {
-    pub(crate) fn new(replicas: Replicas, at: String, policy: RoutePolicy) -> Route {
-        Route { replicas, at, policy, on_retry: None }
+    /// A route among `replicas` starting at `at` (which need not be one of
+    /// their addresses).
+    pub fn new(replicas: Replicas, at: impl Into<String>, policy: RoutePolicy) -> Route {
+        Route { replicas, at: at.into(), policy, on_retry: None }
+    }
+
+    /// A route starting at the first of `replicas` that answers a
+    /// connection now ([`Replicas::first_answering`]).
+    pub async fn connect_first(replicas: Replicas, policy: RoutePolicy) -> Result<Route, ClientError> {
+        let at = replicas.first_answering().await?;
+        Ok(Route::new(replicas, at, policy))
     }
 
     /// Calls `f` before each call is sent again (e.g. to tell a user).
@@ -276,7 +285,7 @@ mod tests {
     }
 
     fn route(addrs: &[&str]) -> Route {
-        Replicas::new(addrs.iter().copied()).unwrap().route(addrs[0], RoutePolicy::new(Duration::from_secs(5)))
+        Route::new(Replicas::new(addrs.iter().copied()).unwrap(), addrs[0], RoutePolicy::new(Duration::from_secs(5)))
     }
 
     #[tokio::test]
@@ -300,7 +309,7 @@ mod tests {
     async fn only_known_holders_are_followed_unless_learnt() {
         let replicas = Replicas::new(["127.0.0.1:1", "127.0.0.1:2", "127.0.0.1:3"]).unwrap();
         let policy = RoutePolicy { learn_holders: false, ..RoutePolicy::new(Duration::from_secs(5)) };
-        let mut r = replicas.route("127.0.0.1:1", policy);
+        let mut r = Route::new(replicas.clone(), "127.0.0.1:1", policy);
         let mut att = r.attempts();
         // Known (the same replica, with or without a scheme): followed.
         r.retry_after("x", status_with_holder(tonic::Code::Unavailable, "127.0.0.1:3"), &mut att, Repeat::Safe)
@@ -359,7 +368,7 @@ mod tests {
             attempt_timeout: Some(Duration::from_millis(200)),
             ..RoutePolicy::new(Duration::from_millis(500))
         };
-        let mut r = replicas.route(addr, policy);
+        let mut r = Route::new(replicas, addr, policy);
         let mut att = r.attempts();
         let req = crate::command::authed(crate::pb::GetSessionRequest { session_id: "s".into() }, "t").unwrap();
         let e = r

@@ -154,7 +154,7 @@ async fn remote(a: RemoteArgs) -> Result<()> {
         a.retry_for
     );
     let policy = RoutePolicy::new(Duration::from_secs_f64(a.retry_for));
-    let mut r = Replicas::parse(&a.addr)?.connect_first(policy).await?.on_retry(tell);
+    let mut r = Route::connect_first(Replicas::parse(&a.addr)?, policy).await?.on_retry(tell);
     let need = |v: &Option<String>, what: &str| {
         v.clone().with_context(|| format!("--{what} is required (or CLAY_{})", what.to_uppercase()))
     };
