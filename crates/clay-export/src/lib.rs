@@ -56,10 +56,16 @@
 //! - [`mesh`][mod@mesh] does the occupancy, topology repair, surface nets, [`Mesh`] and its checks.
 //! - `meshfile` has the STL, OBJ and PLY writers.
 //! - [`vti`] has the VTK image data writer and its reader.
-//! - [`picture`] has the RGB canvas, density colours, state pictures.
+//! - `canvas` has the RGB canvas pictures are drawn on and its PNG encoding
+//!   (re-exported as [`picture::Canvas`]).
+//! - [`picture`] has the density colours and state pictures; it draws with
+//!   `shade`.
 //! - `shade` is a small software rasterizer: a mesh, Lambert-shaded, seen from
-//!   above at an angle.
+//!   above at an angle, drawn on a canvas.
+//!
+//! The modules' imports run one way: `picture` → `shade` → `canvas`, `mesh`.
 
+mod canvas;
 pub mod error;
 pub mod mesh;
 mod meshfile;

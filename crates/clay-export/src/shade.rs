@@ -12,8 +12,8 @@ use embedded_graphics::prelude::*;
 
 use clay_core::Dims;
 
+use crate::canvas::Canvas;
 use crate::mesh::{Mesh, add, cross, dot, sub, unit};
-use crate::picture::Canvas;
 
 /// Where on the canvas to draw.
 #[derive(Clone, Copy, Debug)]
