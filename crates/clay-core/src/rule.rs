@@ -89,11 +89,18 @@ impl AlphaQ16 {
 }
 
 impl Default for AlphaQ16 {
-    /// alpha = 0.5.
+    /// alpha = 0.5 ([`crate::defaults::ALPHA`]).
     fn default() -> Self {
         AlphaQ16(32768)
     }
 }
+
+/// Thresholds below this are *small*: the lane kernels run only on them,
+/// and the scalar pro-rata quotient takes one exact `f64` division per
+/// acceptor. Their exactness arguments (`arith`, `lanes`) need it: with
+/// `T < 2^20`, a block's absorbance is below `8·T < 2^23` and a pro-rata
+/// numerator `E·(T−m)` below `2^32·2^20 = 2^52`, exact in `f64`.
+pub const SMALL_THRESHOLD: u32 = 1 << 20;
 
 /// Everything a step needs besides the lattice: validated once, then passed
 /// by value into the hot loop.
@@ -106,8 +113,9 @@ pub struct Params {
 }
 
 impl Params {
+    /// Alpha and seed at their defaults ([`crate::defaults`]).
     pub fn new(rule: Rule, threshold: u32) -> Params {
-        Params { rule, threshold, alpha: AlphaQ16::default(), seed: 0 }
+        Params { rule, threshold, alpha: AlphaQ16::default(), seed: crate::defaults::SEED }
     }
     pub fn with_alpha(self, alpha: AlphaQ16) -> Params {
         Params { alpha, ..self }

@@ -3,6 +3,7 @@
 use std::str::FromStr;
 use std::time::{Duration, Instant};
 
+use crate::defaults;
 use crate::error::{ClayError, Result};
 use crate::lattice::{Dims, Lattice};
 use crate::rule::{Params, Rule};
@@ -65,7 +66,8 @@ pub struct ScenarioConfig {
 impl ScenarioConfig {
     /// SPEC §6's defaults: T = 100, m0 = 50, alpha 0.5, seed 0, cap 100 000.
     pub fn new(kind: ScenarioKind, rule: Rule) -> ScenarioConfig {
-        ScenarioConfig { kind, size: kind.default_size(), params: Params::new(rule, 100), m0: 50, max_steps: 100_000 }
+        let params = Params::new(rule, defaults::THRESHOLD);
+        ScenarioConfig { kind, size: kind.default_size(), params, m0: defaults::M0, max_steps: defaults::MAX_STEPS }
     }
 }
 

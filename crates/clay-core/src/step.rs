@@ -13,14 +13,11 @@ use crate::block::{MAX_MEMBERS, redistribute};
 use crate::full_block::full_block;
 use crate::lanes::{LANES, group8, group8_masked};
 use crate::lattice::{Dims, FREE, Lattice};
-use crate::rule::{Params, Rule, block_hash};
+use crate::rule::{Params, Rule, SMALL_THRESHOLD, block_hash};
 
 /// Blocks examined per quiet check: one vectorised max over the segment's
 /// cells proves all of them quiet at once.
 const SEGMENT_BLOCKS: usize = 16;
-
-/// The lane kernels' exactness argument needs `T < 2^20` (see `lanes`).
-const LANE_THRESHOLD_LIMIT: u32 = 1 << 20;
 
 /// A line read whole gets donor maps when at most `HOT_MAX` of its
 /// segments held a donor (the maps are made from those segments alone) and
@@ -362,7 +359,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         let words = a.map_words();
         // The donor bits of the line's rows together, word `w`.
         let word = |w: usize| map_rows.iter().fold(0u64, |d, &row| d | a.donor_word(row, w));
-        let lanes = t < LANE_THRESHOLD_LIMIT && NR == self.full_rows;
+        let lanes = t < SMALL_THRESHOLD && NR == self.full_rows;
         let mut grouped = 0;
         // Cells below `x` are done; every loop turn moves it past a donor.
         let mut x = 0usize;
@@ -470,7 +467,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                     walls |= self.owner[r + xa..r + xb].iter().fold(0, |a, &b| a | b);
                 }
                 let fast = NR == self.full_rows;
-                if t < LANE_THRESHOLD_LIMIT {
+                if t < SMALL_THRESHOLD {
                     // Every block goes through a lane group: eight full free
                     // blocks through the plain one, anything else (line ends,
                     // clipped rows, walls, a short run) through the masked one.
