@@ -8,33 +8,40 @@
 //! one vector operation on them, written against [`Lanes`] (`crate::simd`):
 //! AVX2 instructions where the build has them, plain arrays elsewhere. Only
 //! the hash that places a remainder is scalar, for the lanes that have one.
-//! The rules' arithmetic is [`arith::apply`], shared with the scalar
-//! kernels: the lanes are one of its [`Word`]s (the impl below), and
-//! [`kernel`] runs it, generic in the cell count `C` and the vector type;
-//! [`group8`] runs that on full, free blocks read from and written to the
-//! lattice, [`group8_masked`] on any 8 blocks (clipped, holding walls, or
-//! fewer): a member mask per cell takes non-members out of the acceptor and
-//! donor counts, so that only a segment's last lone block and thresholds of
-//! [`crate::rule::SMALL_THRESHOLD`] (`2^20`) and more leave the lanes.
+//! [`kernel`] holds the four rules once, generic in the cell count `C` and
+//! the vector type; [`group8`] runs it on full, free blocks read from and
+//! written to the lattice, [`group8_masked`] on any 8 blocks (clipped,
+//! holding walls, or fewer): a member mask per cell takes non-members out of
+//! the acceptor and donor counts, so that only a segment's last lone block
+//! and thresholds of [`crate::rule::SMALL_THRESHOLD`] (`2^20`) and more
+//! leave the lanes.
 //!
-//! Exactness. With `T < 2^20` (the caller checks) and a total mass below
-//! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators
-//! `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
+//! Exactness. With `T < SMALL_THRESHOLD = 2^20` (the caller checks) and a
+//! total mass below `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata
+//! numerators `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
 //! quotient is exact whenever `num + A < 2^53` (a non-integer quotient sits
 //! at least `1/A` below the next integer, more than the rounding error
-//! `(q+1)·2^-53`). The same holds for `x / n`. Absorbances `T − m < 2^20`
-//! compare exactly as `i32` (the sorted rule's order, `arith`'s module
-//! notes). Measured before these kernels were explicit: an estimate through
-//! `1/A` with an integer correction was slower, since AVX2 has no 64-bit
-//! lane multiply; so was an f32 variant for small masses, and so were all
-//! eight hashes in vector lanes.
+//! `(q+1)·2^-53`). The same holds for `x / n`. Measured before these
+//! kernels were explicit: an estimate through `1/A` with an integer
+//! correction was slower, since AVX2 has no 64-bit lane multiply; so was an
+//! f32 variant for small masses, and so were all eight hashes in vector
+//! lanes.
 //!
-//! The property tests compare these kernels with the plain reference, and
-//! the tests below compare both vector types with the per-block
-//! `block::redistribute`.
+//! The sorted rule without a sort: with `ab = T − m` for acceptors (0 for
+//! donors), the greedy fill gives acceptor `l` exactly
+//! `min(ab_l, max(0, E − P_l))`, where `P_l` is the absorbance of the
+//! acceptors visited before it (smaller mass, or equal mass and smaller local
+//! index): after visiting a set of acceptors with total absorbance `P`, what
+//! is left of the excess is `max(0, E − P)`. `P_l` is a sum over the other
+//! cells of `ab_k` masked by one comparison, the same in every lane (one
+//! comparison per pair of cells serves both orders). When `E > A` that
+//! formula fills every acceptor to `T`, and `⌊(E−A)/n⌋` plus the remainder
+//! go on top, as SPEC §2 says; when `E ≤ A`, `E − A` saturates to 0 and adds
+//! nothing. The property tests compare these kernels with the plain
+//! reference, and the tests below compare both vector types with the
+//! per-block `block::redistribute`.
 
-use crate::arith::{self, Word};
-use crate::rule::Params;
+use crate::rule::{Params, Rule};
 pub(crate) use crate::simd::LANES;
 use crate::simd::{Lanes, Native};
 
@@ -128,9 +135,7 @@ fn group8_masked_on<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
 /// `key0 + 2·DEAL_ORDER[j]`. With `MASKED`, `member[l]` (all-ones or 0 per
 /// lane) says which cells are members (non-members hold 0); without, every
 /// cell is, and `member` is not read. Rewrites `c` and returns whether any
-/// mass changed (`c` is untouched otherwise). The arithmetic is
-/// [`arith::classify`] and [`arith::apply`]; only the remainder's hash and
-/// the write-back are the lanes' own.
+/// mass changed (`c` is untouched otherwise).
 #[inline(always)]
 fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
     p: &Params,
@@ -139,100 +144,125 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
     c: &mut [V; C],
     member: &[V; C],
 ) -> bool {
-    let Some(k) = arith::classify::<V, C, MASKED>(p, c, member) else {
+    let zero = V::splat(0);
+    let t = V::splat(p.threshold);
+    // `le[l]`: m ≤ T (non-members too: they hold 0); `acc[l]`: an acceptor.
+    let le: [V; C] = std::array::from_fn(|l| c[l].le(t));
+    let acc: [V; C] = std::array::from_fn(|l| if MASKED { le[l] & member[l] } else { le[l] });
+    let (mut no_donor, mut some_acceptor, mut minus_n) = (le[0], acc[0], acc[0]);
+    for l in 1..C {
+        no_donor = no_donor & le[l];
+        some_acceptor = some_acceptor | acc[l];
+        minus_n = minus_n + acc[l];
+    }
+    // A lane moves only with a donor and an acceptor.
+    let active = no_donor.and_not(some_acceptor);
+    if active.bits() == 0 {
         return false;
-    };
-    let Some((mut out, rem)) = arith::apply::<V, C, RULE, MASKED>(p, c, member, &k) else {
+    }
+    let n = zero - minus_n;
+    // Inactive lanes may have n = 0; 1 keeps their (unused) quotients finite.
+    let n1 = n.max(V::splat(1));
+    let n_wide = n1.wide();
+    let mut out = [zero; C];
+    let rem;
+    let moved;
+    if RULE == Rule::Arata as u8 || RULE == Rule::Bingham as u8 {
+        let mut given = zero;
+        for l in 0..C {
+            let d =
+                if RULE == Rule::Arata as u8 { le[l].and_not(c[l].mul_q16(p.alpha.q16())) } else { c[l].max(t) - t };
+            given = given + d;
+            out[l] = c[l] - d;
+        }
+        let share = V::floor(V::wide_div(given.wide(), n_wide));
+        rem = given - share.mul_lo(n);
+        for l in 0..C {
+            out[l] = out[l] + (share & acc[l]);
+        }
+        // Arata's donors may give 0 (⌊m·a/2^16⌋ of a small mass).
+        moved = given.eq(zero).and_not(active);
+    } else {
+        // Donors give `m − T` and end at T; acceptors absorb up to `T − m`.
+        let mut excess = zero;
+        let mut absorbance = zero;
+        let mut ab = [zero; C];
+        for l in 0..C {
+            ab[l] = if MASKED { (t - c[l].min(t)) & member[l] } else { t - c[l].min(t) };
+            excess = excess + (c[l].max(t) - t);
+            absorbance = absorbance + ab[l];
+            out[l] = c[l].min(t);
+        }
+        if RULE == Rule::Prorata as u8 {
+            // Exact: E·ab < 2^52 and A < 2^23 (module notes). With A = 0
+            // every ab is 0, so the pro-rata part adds nothing and the equal
+            // share takes over; on a dense lattice that is rare, so its
+            // division is skipped when no active lane needs it.
+            let excess_wide = excess.wide();
+            let absorbance_wide = absorbance.max(V::splat(1)).wide();
+            let recip = V::recip(absorbance_wide);
+            let none_absorb = absorbance.eq(zero) & active;
+            let equal =
+                if none_absorb.bits() != 0 { V::floor(V::wide_div(excess_wide, n_wide)) & none_absorb } else { zero };
+            let mut placed = zero;
+            for l in 0..C {
+                let num = V::wide_mul(excess_wide, ab[l].wide());
+                let g = V::floor_quotient(num, absorbance_wide, recip) + (equal & acc[l]);
+                placed = placed + g;
+                out[l] = out[l] + g;
+            }
+            rem = excess - placed;
+        } else {
+            // Greedy fill without a sort (module notes). `ab < 2^20`
+            // (`SMALL_THRESHOLD`), so it compares as i32; equal `ab` are
+            // equal masses, except donors, whose `ab = 0` adds nothing and
+            // gains nothing. For `k < l`,
+            // `k` comes first unless `ab_l > ab_k`.
+            let mut before = [zero; C];
+            for l in 1..C {
+                for k in 0..l {
+                    let l_first = ab[l].gt_small(ab[k]);
+                    before[l] = before[l] + l_first.and_not(ab[k]);
+                    before[k] = before[k] + (l_first & ab[l]);
+                }
+            }
+            let over = excess.max(absorbance) - absorbance;
+            let share = V::floor(V::wide_div(over.wide(), n_wide));
+            rem = over - share.mul_lo(n);
+            for l in 0..C {
+                let fill = ab[l].min(excess.max(before[l]) - before[l]);
+                out[l] = out[l] + fill + (share & acc[l]);
+            }
+        }
+        moved = active;
+    }
+    if moved.bits() == 0 {
         return false;
-    };
-    // Skipped when no lane has a remainder (sorted: only where `E > A`).
-    let need = Lanes::eq(rem, V::splat(0)).and_not(k.active);
-    if Lanes::bits(need) != 0 {
-        let (n, n_wide) = k.count;
-        let rank = V::block_rank(p.seed, step, key0, n, n_wide);
-        arith::place_remainder(&mut out, &k.acc, rem & need, rank);
+    }
+    // The remainder goes to the acceptor of rank `h mod n` in local-index
+    // order: the one with `rank` acceptors before it. Skipped when no lane
+    // has one (sorted: only where `E > A`).
+    let need = rem.eq(zero).and_not(active);
+    if need.bits() != 0 {
+        let rank = V::block_rank(p.seed, step, key0, n1, n_wide);
+        let rem = rem & need;
+        let mut before = zero;
+        for l in 0..C {
+            out[l] = out[l] + (rem & acc[l] & before.eq(rank));
+            before = before - acc[l];
+        }
     }
     for l in 0..C {
-        c[l] = V::select(k.active, out[l], c[l]);
+        c[l] = V::select(active, out[l], c[l]);
     }
     true
-}
-
-/// The lanes as the rules' words. The quotients are exact for `T <`
-/// [`crate::rule::SMALL_THRESHOLD`] (module notes), which the caller checks.
-impl<V: Lanes> Word for V {
-    /// `n` and `n` as `f64`.
-    type Count = (V, V::Wide);
-    /// `E`, `A` as `f64`, and what `floor_quotient` needs of `1 / A`.
-    type Prorata = (V::Wide, V::Wide, V::Wide);
-
-    #[inline(always)]
-    fn splat(x: u32) -> Self {
-        Lanes::splat(x)
-    }
-    #[inline(always)]
-    fn min(self, o: Self) -> Self {
-        Lanes::min(self, o)
-    }
-    #[inline(always)]
-    fn max(self, o: Self) -> Self {
-        Lanes::max(self, o)
-    }
-    #[inline(always)]
-    fn and_not(self, o: Self) -> Self {
-        Lanes::and_not(self, o)
-    }
-    #[inline(always)]
-    fn le(self, o: Self) -> Self {
-        Lanes::le(self, o)
-    }
-    #[inline(always)]
-    fn eq(self, o: Self) -> Self {
-        Lanes::eq(self, o)
-    }
-    #[inline(always)]
-    fn gt_small(self, o: Self) -> Self {
-        // Absorbances: `ab ≤ T < 2^20`, so comparing as i32 is exact.
-        Lanes::gt_small(self, o)
-    }
-    #[inline(always)]
-    fn mul_q16(self, a: u32) -> Self {
-        Lanes::mul_q16(self, a)
-    }
-    #[inline(always)]
-    fn bits(self) -> u32 {
-        Lanes::bits(self)
-    }
-    #[inline(always)]
-    fn count(n: Self) -> (V, V::Wide) {
-        (n, n.wide())
-    }
-    #[inline(always)]
-    fn div_count(x: Self, n: &(V, V::Wide)) -> Self {
-        // `x < 2^32` and `n ≤ 8`: exact (module notes).
-        V::floor(V::wide_div(x.wide(), n.1))
-    }
-    #[inline(always)]
-    fn mul_count(q: Self, n: &(V, V::Wide)) -> Self {
-        q.mul_lo(n.0)
-    }
-    #[inline(always)]
-    fn prorata(excess: Self, absorbance: Self, _t: u32) -> Self::Prorata {
-        let absorbance = absorbance.wide();
-        (excess.wide(), absorbance, V::recip(absorbance))
-    }
-    #[inline(always)]
-    fn prorata_gain(ab: Self, q: &Self::Prorata) -> Self {
-        // Exact: E·ab < 2^52 and A < 2^23 (module notes).
-        V::floor_quotient(V::wide_mul(q.0, ab.wide()), q.1, q.2)
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::block::{MAX_MEMBERS, redistribute};
-    use crate::rule::{AlphaQ16, Rule, block_hash, splitmix64};
+    use crate::rule::{AlphaQ16, SMALL_THRESHOLD, block_hash, splitmix64};
     use crate::simd::Portable;
 
     /// Masses around `t` with a few far above it and some equal ones.
@@ -252,7 +282,7 @@ mod tests {
     fn full_groups_equal_redistribute<V: Lanes, const R: usize, const C: usize>() {
         let mut z = 11u64;
         for case in 0..3000 {
-            let t = [0, 1, 3, 100, 1000, (1 << 20) - 1][case % 6];
+            let t = [0, 1, 3, 100, 1000, SMALL_THRESHOLD - 1][case % 6];
             let rule = Rule::ALL[case / 6 % 4];
             z = splitmix64(z);
             let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());
@@ -288,7 +318,7 @@ mod tests {
     fn masked_groups_equal_redistribute<V: Lanes, const S: usize, const C: usize>() {
         let mut z = 5u64;
         for case in 0..3000 {
-            let t = [0, 2, 100, (1 << 20) - 1][case % 4];
+            let t = [0, 2, 100, SMALL_THRESHOLD - 1][case % 4];
             let rule = Rule::ALL[case / 4 % 4];
             z = splitmix64(z);
             let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());

@@ -13,10 +13,8 @@
 //! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`, the
 //!   small-threshold bound ([`rule::SMALL_THRESHOLD`]).
 //! - [`defaults`]: SPEC §6 and §7's defaults (T, m0, the step cap, alpha, seed).
-//! - `arith`: the four rules' arithmetic, once, generic over a block's word
-//!   (one block in a `u64`, or eight in SIMD lanes), which every kernel runs.
-//! - `block`: the kernel for any block (SPEC §2), its members by count.
-//! - `full_block`: the kernel for blocks wholly inside and free.
+//! - `block`: the per-block redistribution of any block (SPEC §2).
+//! - `full_block`: the branch-free kernel for blocks wholly inside and free.
 //! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
 //! - `simd`: the lanes' 8×u32 vector type (AVX2, or plain arrays); the crate's only `unsafe`.
 //! - [`activity`]: which block lines are known quiet, kept between steps.
@@ -27,7 +25,6 @@
 //! - [`npz`]: state files (SPEC §1).
 
 pub mod activity;
-mod arith;
 mod block;
 pub mod defaults;
 pub mod error;
