@@ -11,7 +11,7 @@
 //! pro-rata quotient in floating point with an exact integer correction, and
 //! the sorted rule's greedy fill by comparisons instead of a sort.
 
-use crate::rule::{Params, Rule, block_hash};
+use crate::rule::{Params, Rule, SMALL_THRESHOLD, block_hash};
 
 /// `NTH[mask][rank]`: the position of the `rank`-th set bit of `mask`.
 pub(crate) static NTH: [[u8; 8]; 256] = {
@@ -68,10 +68,6 @@ fn mul_div_exact(a: u64, b: u64, den: u64, ratio: f64) -> u64 {
     q += (q * den + den <= num) as u128;
     q as u64
 }
-
-/// Thresholds below this take the pro-rata path with one exact floating
-/// division per acceptor.
-const SMALL_THRESHOLD: u32 = 1 << 20;
 
 /// `⌈2^32 / n⌉` for `n = 0..=8` (entry 0 unused).
 const RECIPROCAL: [u64; 9] = {
@@ -151,6 +147,8 @@ pub(crate) fn full_block<const N: usize, const RULE: u8>(p: &Params, step: u64, 
             *g = ab as u64;
         }
         let mut placed = 0u64;
+        // Thresholds below SMALL_THRESHOLD take the pro-rata path with one
+        // exact floating division per acceptor.
         if absorbance > 0 && t < SMALL_THRESHOLD {
             // E·(T−m) ≤ E·T < 2^52 and A < 2^23: the product is exact in f64
             // and so is the floor of the correctly rounded quotient, since a

@@ -13,11 +13,12 @@
 //! written to the lattice, [`group8_masked`] on any 8 blocks (clipped,
 //! holding walls, or fewer): a member mask per cell takes non-members out of
 //! the acceptor and donor counts, so that only a segment's last lone block
-//! and thresholds of `2^20` and more leave the lanes.
+//! and thresholds of [`crate::rule::SMALL_THRESHOLD`] (`2^20`) and more
+//! leave the lanes.
 //!
-//! Exactness. With `T < 2^20` (the caller checks) and a total mass below
-//! `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata numerators
-//! `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
+//! Exactness. With `T < SMALL_THRESHOLD = 2^20` (the caller checks) and a
+//! total mass below `2^32`: `E`, `A` fit `u32` (`A ≤ 8T < 2^23`); pro-rata
+//! numerators `E·(T−m) < 2^52` are exact in `f64`, and the floor of a correctly rounded
 //! quotient is exact whenever `num + A < 2^53` (a non-integer quotient sits
 //! at least `1/A` below the next integer, more than the rounding error
 //! `(q+1)·2^-53`). The same holds for `x / n`. Measured before these
@@ -212,9 +213,10 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
             }
             rem = excess - placed;
         } else {
-            // Greedy fill without a sort (module notes). `ab < 2^20`, so it
-            // compares as i32; equal `ab` are equal masses, except donors,
-            // whose `ab = 0` adds nothing and gains nothing. For `k < l`,
+            // Greedy fill without a sort (module notes). `ab < 2^20`
+            // (`SMALL_THRESHOLD`), so it compares as i32; equal `ab` are
+            // equal masses, except donors, whose `ab = 0` adds nothing and
+            // gains nothing. For `k < l`,
             // `k` comes first unless `ab_l > ab_k`.
             let mut before = [zero; C];
             for l in 1..C {
@@ -260,7 +262,7 @@ fn kernel<V: Lanes, const C: usize, const RULE: u8, const MASKED: bool>(
 mod tests {
     use super::*;
     use crate::block::{MAX_MEMBERS, redistribute};
-    use crate::rule::{AlphaQ16, block_hash, splitmix64};
+    use crate::rule::{AlphaQ16, SMALL_THRESHOLD, block_hash, splitmix64};
     use crate::simd::Portable;
 
     /// Masses around `t` with a few far above it and some equal ones.
@@ -280,7 +282,7 @@ mod tests {
     fn full_groups_equal_redistribute<V: Lanes, const R: usize, const C: usize>() {
         let mut z = 11u64;
         for case in 0..3000 {
-            let t = [0, 1, 3, 100, 1000, (1 << 20) - 1][case % 6];
+            let t = [0, 1, 3, 100, 1000, SMALL_THRESHOLD - 1][case % 6];
             let rule = Rule::ALL[case / 6 % 4];
             z = splitmix64(z);
             let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());
@@ -316,7 +318,7 @@ mod tests {
     fn masked_groups_equal_redistribute<V: Lanes, const S: usize, const C: usize>() {
         let mut z = 5u64;
         for case in 0..3000 {
-            let t = [0, 2, 100, (1 << 20) - 1][case % 4];
+            let t = [0, 2, 100, SMALL_THRESHOLD - 1][case % 4];
             let rule = Rule::ALL[case / 4 % 4];
             z = splitmix64(z);
             let p = Params::new(rule, t).with_seed(z).with_alpha(AlphaQ16::new(1 + (z >> 48) as u32 % 65535).unwrap());

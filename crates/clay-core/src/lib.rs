@@ -11,7 +11,9 @@
 //!
 //! # Layout
 //! - [`lattice`]: sizes, indexing, the mass and owner arrays (SPEC §1).
-//! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`.
+//! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`, the
+//!   small-threshold bound ([`rule::SMALL_THRESHOLD`]).
+//! - [`defaults`]: SPEC §6 and §7's defaults (T, m0, the step cap, alpha, seed).
 //! - `block`: the per-block redistribution of any block (SPEC §2).
 //! - `full_block`: the branch-free kernel for blocks wholly inside and free.
 //! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
@@ -25,6 +27,7 @@
 
 pub mod activity;
 mod block;
+pub mod defaults;
 pub mod error;
 mod full_block;
 pub mod history;
