@@ -19,10 +19,10 @@ pub(crate) struct RuleArgs {
     #[arg(long)]
     threshold: u32,
     /// Alpha of Arata's rule, a real number mapped to Q16.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = clay_core::defaults::ALPHA)]
     alpha: f64,
     /// Seed of the remainder placement.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = clay_core::defaults::SEED)]
     seed: u64,
 }
 

@@ -72,7 +72,7 @@ pub struct SessionConfig {
 
 impl Default for SessionConfig {
     fn default() -> SessionConfig {
-        SessionConfig { max_run_steps: 100_000, max_history: 1 << 16, snapshot_every: 1000 }
+        SessionConfig { max_run_steps: clay_core::defaults::MAX_STEPS, max_history: 1 << 16, snapshot_every: 1000 }
     }
 }
 

@@ -85,7 +85,7 @@ async fn demo(a: DemoArgs) -> Result<()> {
     let (sid, moves) = (s.session_id.clone(), a.moves);
     tokio::spawn(async move {
         for k in 0..moves {
-            if tx.send(press(&sid, k, 1, true, 100_000)).await.is_err() {
+            if tx.send(press(&sid, k, 1, true, clay_core::defaults::MAX_STEPS)).await.is_err() {
                 return;
             }
             tokio::time::sleep(Duration::from_millis(60)).await;

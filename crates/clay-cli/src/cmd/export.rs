@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use clay_core::defaults;
 use clay_export::{ExportOptions, Format, State, encode_mesh, export, mesh};
 
 #[derive(Args)]
@@ -21,7 +22,7 @@ pub(crate) struct ExportArgs {
     #[arg(long)]
     level: Option<u32>,
     /// Threshold T: centres a picture's colour ramp and sets the default level.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = defaults::THRESHOLD)]
     threshold: u32,
     #[command(flatten)]
     limit: crate::args::LimitArgs,

@@ -11,6 +11,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use clay_client::command::{authed, box_shape, command, empty, params, press, scenario};
 use clay_client::{Client, connect, pb};
+use clay_core::defaults;
 use hdrhistogram::Histogram;
 use tokio_stream::StreamExt;
 
@@ -153,12 +154,17 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
             let mid = (a.size / 2) as i64;
             let boxed = |x: i64, y: i64, w: i64| Some(box_shape([x, y, 0], [w, w, 1]));
             let cmds = vec![
-                command(&s.session_id, 0, Place(pb::PlaceTool { tool: 0, shape: boxed(mid - 2, mid - 2, 4) }), 100_000),
+                command(
+                    &s.session_id,
+                    0,
+                    Place(pb::PlaceTool { tool: 0, shape: boxed(mid - 2, mid - 2, 4) }),
+                    defaults::MAX_STEPS,
+                ),
                 command(
                     &s.session_id,
                     1,
                     Deposit(pb::Deposit { shape: boxed(mid + 2, mid - 12, 24), amount: 90 }),
-                    100_000,
+                    defaults::MAX_STEPS,
                 ),
             ];
             let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: cmds };

@@ -13,6 +13,7 @@ use clay_client::keys::{command_key, key_prefix};
 use clay_client::route::clone_request;
 use clay_client::session::Session;
 use clay_client::{Repeat, Replicas, Retrying, Route, RoutePolicy, pb};
+use clay_core::defaults;
 
 use crate::args::runtime;
 use crate::picture::write_grid;
@@ -52,7 +53,7 @@ enum RemoteCommand {
         size: u32,
         #[arg(long, default_value = "bingham")]
         rule: String,
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = defaults::THRESHOLD)]
         threshold: u32,
         #[arg(long, default_value_t = 1)]
         threads: u32,
@@ -92,7 +93,7 @@ enum RemoteCommand {
         #[arg(long, default_value_t = 8)]
         moves: u64,
         /// Run to stability after each move (cap); 0 lets the session run on.
-        #[arg(long, default_value_t = 100_000)]
+        #[arg(long, default_value_t = defaults::MAX_STEPS)]
         settle: u64,
         /// Idempotency key prefix (move k is `KEY-k`): the same command run
         /// again with the same key applies nothing twice. Default: unique to
@@ -106,7 +107,7 @@ enum RemoteCommand {
         points: PathBuf,
         #[arg(long, default_value_t = 0)]
         tool: u32,
-        #[arg(long, default_value_t = 100_000)]
+        #[arg(long, default_value_t = defaults::MAX_STEPS)]
         settle: u64,
         /// Idempotency key of the stroke (as for `press`).
         #[arg(long)]

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use clay_core::defaults;
 
 use crate::args::LimitArgs;
 use crate::picture;
@@ -17,7 +18,7 @@ pub(crate) struct RenderArgs {
     #[arg(long)]
     out: PathBuf,
     /// Threshold T that the colour ramp is centred on.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = defaults::THRESHOLD)]
     threshold: u32,
     #[command(flatten)]
     limit: LimitArgs,

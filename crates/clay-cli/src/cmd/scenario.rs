@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use clay_core::scenario::{ScenarioConfig, ScenarioKind, ScenarioReport, interior_density_stats, run_scenario};
-use clay_core::{AlphaQ16, npz};
+use clay_core::{AlphaQ16, defaults, npz};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::picture::{self, Series};
@@ -22,17 +22,17 @@ pub(crate) struct ScenarioArgs {
     /// Lattice side N (default: 256 in 2D, 96 in 3D).
     #[arg(long)]
     size: Option<usize>,
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = defaults::THRESHOLD)]
     threshold: u32,
     /// Mass of each clay cell at the start.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = defaults::M0)]
     m0: u32,
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = defaults::ALPHA)]
     alpha: f64,
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = defaults::SEED)]
     seed: u64,
     /// Cap of each run to stability.
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = defaults::MAX_STEPS)]
     max_steps: u64,
     /// Worker threads.
     #[arg(long, default_value_t = 1)]

@@ -3,7 +3,7 @@
 
 use anyhow::{Context, Result};
 use clap::Args;
-use clay_core::npz;
+use clay_core::{defaults, npz};
 use clay_engine::RunRequest;
 
 use crate::args::{IoArgs, RuleArgs, pool};
@@ -15,7 +15,7 @@ pub(crate) struct StabilizeArgs {
     #[command(flatten)]
     rule: RuleArgs,
     /// Cap M on the steps run.
-    #[arg(long, default_value_t = 100_000)]
+    #[arg(long, default_value_t = defaults::MAX_STEPS)]
     max_steps: u64,
 }
 
