@@ -41,15 +41,12 @@ impl From<ServiceError> for Status {
 
 /// tonic refuses a message over the size limit with OUT_OF_RANGE before the
 /// handler sees it; by our table that is RESOURCE_EXHAUSTED (as in gRPC's
-/// own implementations). Rewrites such a trailers-only response.
+/// own implementations). Rewrites such a trailers-only response. It is told
+/// by its code alone: no error of ours maps to OUT_OF_RANGE ([`code`] has
+/// none), so every OUT_OF_RANGE on the way out is tonic's size check.
 pub fn oversize_as_resource_exhausted<B>(mut response: http::Response<B>) -> http::Response<B> {
     let headers = response.headers_mut();
-    let oversize = headers.get("grpc-status").is_some_and(|v| v == "11")
-        && headers.get("grpc-message").is_some_and(|m| {
-            // grpc-message is percent-encoded on the wire.
-            m.to_str().is_ok_and(|m| m.replace("%20", " ").contains("message length too large"))
-        });
-    if oversize {
+    if headers.get("grpc-status").is_some_and(|v| v == "11") {
         headers.insert("grpc-status", http::HeaderValue::from_static("8"));
     }
     response
@@ -71,5 +68,17 @@ mod tests {
         assert_eq!(Status::from(ServiceError::from(StoreError::Corrupt("a gap".into()))).code(), Code::Internal);
         let held = Status::from(ServiceError::Held { holder: "127.0.0.1:7".into() });
         assert_eq!(held.metadata().get("x-clay-holder").unwrap(), "127.0.0.1:7");
+    }
+
+    #[test]
+    fn only_out_of_range_is_rewritten() {
+        let answer = |status: &'static str| {
+            let r = http::Response::builder().header("grpc-status", status).body(()).unwrap();
+            oversize_as_resource_exhausted(r).headers()["grpc-status"].to_str().unwrap().to_string()
+        };
+        assert_eq!(answer("11"), "8");
+        for other in ["0", "3", "8", "14"] {
+            assert_eq!(answer(other), other);
+        }
     }
 }
