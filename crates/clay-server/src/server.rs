@@ -15,8 +15,8 @@ use crate::grpc::service::ClayService;
 use crate::grpc::status::oversize_as_resource_exhausted;
 use crate::registry::Registry;
 use crate::replicas::Replicas;
-use crate::store::jetstream::JetStreamStore;
 use crate::store::Store;
+use crate::store::jetstream::JetStreamStore;
 use crate::store::redb::RedbStore;
 
 /// Why the server could not start or stopped abnormally.

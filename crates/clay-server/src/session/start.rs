@@ -12,14 +12,14 @@ use tokio::sync::{mpsc, watch};
 
 use super::actor::{Actor, Channels, Settings};
 use super::fatal::Fatal;
+use super::frozen::Frozen;
 use super::handle::{Session, Shared};
 use super::recovery::{self, Restored, Stored};
-use super::frozen::Frozen;
 use super::values::{Fault, Life, Published, Status, now_us, tool_positions};
-use crate::data::RunState;
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::config::SessionConfig;
+use crate::data::RunState;
 use crate::data::SessionRecord;
 use crate::error::ServiceError;
 use crate::store::Store;

@@ -22,8 +22,8 @@ use super::run::Run;
 use clay_core::Scene;
 
 use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
-use crate::data::RunState;
 use crate::config::SessionConfig;
+use crate::data::RunState;
 use crate::data::{Cut, Landed, LogEntry};
 use crate::error::ServiceError;
 use crate::store::{Appended, Store, StoreError};
