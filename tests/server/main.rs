@@ -152,24 +152,8 @@ pub async fn create(
         .map(|r| r.into_inner())
 }
 
-pub fn scenario(name: &str, size: u32) -> pb::create_session_request::Initial {
-    pb::create_session_request::Initial::Scenario(pb::ScenarioInit { name: name.into(), size, m0: 0 })
-}
-
-pub fn empty(sides: &[u32]) -> pb::create_session_request::Initial {
-    pb::create_session_request::Initial::Empty(pb::EmptyInit { sides: sides.to_vec() })
-}
-
-/// A command of any kind.
-pub fn command(session: &str, id: u64, c: pb::tool_command::Command, settle: u64) -> pb::ToolCommand {
-    pb::ToolCommand {
-        session_id: session.into(),
-        command_id: id,
-        command: Some(c),
-        settle_max_steps: settle,
-        ..Default::default()
-    }
-}
+/// Initial states and commands, as every client builds them.
+pub use clay_client::command::{command, empty, scenario};
 
 pub fn point(x: i64, y: i64, z: i64) -> Option<pb::Point> {
     Some(pb::Point { x, y, z })
