@@ -626,6 +626,67 @@ mod tests {
         }
     }
 
+    /// A format-1 store (one snapshot per session in the `snapshots`
+    /// table; log values `step u64 | ToolCommand`, with no run), built here
+    /// from the bytes the protobuf-era clayd wrote: it upgrades through
+    /// format 2 and 3 to this one, its entries running with 0 steps (format
+    /// 1 did not record the run).
+    #[test]
+    fn a_format_1_store_is_upgraded_through_every_format() {
+        use crate::codec::tests::{golden_entries, split_values};
+        let dir = tempfile::tempdir().unwrap();
+        let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/store/golden/store-format3");
+        std::fs::create_dir_all(dir.path().join("snapshots")).unwrap();
+        let file = "00c0ffee00c0ffee-0.npz";
+        std::fs::copy(fixture.join("snapshots").join(file), dir.path().join("snapshots").join(file)).unwrap();
+        let id = "00c0ffee00c0ffee";
+        let record = SessionRecord {
+            id: id.into(),
+            rule: 1,
+            threshold: 100,
+            alpha_q16: 32768,
+            seed: 0,
+            threads: 1,
+            sides: vec![16, 16],
+            created_unix_ms: 1,
+            owner_hash: "ab".repeat(32),
+            viewer_hash: "cd".repeat(32),
+        };
+        {
+            let db = Database::create(dir.path().join("clayd.redb")).unwrap();
+            let tx = db.begin_write().unwrap();
+            {
+                tx.open_table(META).unwrap().insert("format", 1).unwrap();
+                let json = serde_json::to_vec(&record).unwrap();
+                tx.open_table(SESSIONS).unwrap().insert(id, json.as_slice()).unwrap();
+                let mut one = 0u64.to_le_bytes().to_vec();
+                one.extend_from_slice(&0u64.to_le_bytes());
+                one.extend_from_slice(file.as_bytes());
+                tx.open_table(SNAPSHOTS_V1).unwrap().insert(id, one.as_slice()).unwrap();
+                let mut log = tx.open_table(LOG).unwrap();
+                let golden = include_bytes!("../codec/golden/redb-format3-log-values.bin");
+                for (e, v) in golden_entries().iter().zip(split_values(golden)) {
+                    // Format 1: the step, then the command (no run).
+                    let mut v1 = v[..8].to_vec();
+                    v1.extend_from_slice(&v[17..]);
+                    log.insert((id, e.seq), v1.as_slice()).unwrap();
+                }
+            }
+            tx.commit().unwrap();
+        }
+        let store = RedbStore::open(dir.path()).unwrap();
+        let s = store.load().unwrap().into_iter().next().unwrap().unwrap();
+        assert_eq!(s.record, record);
+        assert_eq!(s.base.cut, Cut::after(0, 0));
+        let running = Landed { state: RunState::Running, run_steps: 0, quiet: false };
+        let expected: Vec<LogEntry> = golden_entries().into_iter().map(|e| LogEntry { landed: running, ..e }).collect();
+        assert_eq!(s.log, expected);
+        drop(store);
+        let db = Database::create(dir.path().join("clayd.redb")).unwrap();
+        let tx = db.begin_read().unwrap();
+        assert_eq!(tx.open_table(META).unwrap().get("format").unwrap().unwrap().value(), FORMAT);
+    }
+
     /// A store written by the protobuf-era clayd (format 3): a press2d 16²
     /// session with three unit moves (keys "a", none, "c"), a snapshot after
     /// the second, the third undone.
