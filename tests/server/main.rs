@@ -61,13 +61,11 @@ impl TestServer {
 
 /// A request carrying a bearer token.
 pub fn authed<T>(msg: T, token: &str) -> tonic::Request<T> {
-    let mut r = tonic::Request::new(msg);
-    r.metadata_mut().insert("authorization", format!("Bearer {token}").parse().unwrap());
-    r
+    clay_client::command::authed(msg, token).expect("a test token is a header value")
 }
 
 pub fn params(rule: pb::Rule, threshold: u32) -> Option<pb::Params> {
-    Some(pb::Params { rule: rule as i32, threshold, alpha: 0.0, seed: 0 })
+    Some(clay_client::command::params(rule, threshold))
 }
 
 pub async fn create_press(client: &mut ClayClient<Channel>, size: u32, threads: u32) -> pb::CreateSessionResponse {
