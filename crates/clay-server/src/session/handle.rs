@@ -55,12 +55,13 @@ impl Shared {
         }
     }
 
-    /// Marks a living session failed (`why` is what its calls are told).
-    pub(super) fn fail(&self, why: String) {
+    /// Ends a living session's life with `why` (a session already ended
+    /// keeps its first reason).
+    pub(super) fn end(&self, why: Life) {
         self.life.send_if_modified(|l| {
             let alive = *l == Life::Alive;
             if alive {
-                *l = Life::Failed(why);
+                *l = why;
             }
             alive
         });
@@ -238,13 +239,7 @@ impl Session {
     /// Ends the session: from now on its calls get `why`'s error, its
     /// streams end with it, and its actor stops after the current slice.
     pub fn end(&self, why: Life) {
-        self.shared.life.send_if_modified(|l| {
-            let alive = *l == Life::Alive;
-            if alive {
-                *l = why;
-            }
-            alive
-        });
+        self.shared.end(why);
         self.shared.stop.store(true, Ordering::Release);
         let _ = self.control.try_send(Control::Stop);
     }

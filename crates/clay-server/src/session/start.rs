@@ -81,8 +81,9 @@ impl Session {
             Origin::Recovered(stored) => recovery::restore(scene, params, pool, &config, run_cap, stored)
                 .map_err(|e| ServiceError::Cause(Box::new(e)))?,
         };
-        let shared = Arc::new(Shared::new(status_of(&restored), Life::Alive, false));
-        let (frames_tx, frames) = watch::channel(Arc::new(first_publication(&restored)));
+        let status = status_of(&restored);
+        let (frames_tx, frames) = watch::channel(Arc::new(first_publication(&restored, &status)));
+        let shared = Arc::new(Shared::new(status, Life::Alive, false));
         let (ops, ops_rx) = mpsc::channel(OPS_QUEUE);
         let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
         let (ended_tx, ended) = watch::channel(false);
@@ -106,7 +107,7 @@ impl Session {
                 };
                 if let Some(fatal) = failure {
                     tracing::error!(error = %fatal, "session failed");
-                    actor_shared.fail(fatal.to_string());
+                    actor_shared.end(Life::Failed(fatal.to_string()));
                 }
                 // The engine (and its workers) are gone by now: give the
                 // limits back, then say so.
@@ -194,16 +195,16 @@ fn status_of(r: &Restored) -> Status {
     }
 }
 
-/// The publication a session starts with.
-fn first_publication(r: &Restored) -> Published {
+/// The publication a session starts with, as `status` reports it.
+fn first_publication(r: &Restored, status: &Status) -> Published {
     Published {
         seq: 0,
         version: 0,
-        step: r.engine.step_index(),
-        state: r.run.state,
-        total_mass: r.engine.lattice().total_mass() as u64,
+        step: status.step,
+        state: status.state,
+        total_mass: status.total_mass,
         lattice: Frozen::capture(r.engine.lattice(), 0),
-        tools: tool_positions(r.engine.scene()),
+        tools: status.tools.clone(),
         published_us: now_us(),
     }
 }

@@ -160,10 +160,12 @@ impl Actor {
     pub(super) fn new(id: String, r: Restored, channels: Channels, shared: Arc<Shared>, settings: Settings) -> Actor {
         let Channels { ops, control, frames, runtime } = channels;
         let Settings { run_cap, config, store, fault } = settings;
+        // The status was just made from the same state: no second scan.
+        let total_mass = shared.status.lock().total_mass;
         Actor {
             id,
             seq: r.seq,
-            total_mass: r.engine.lattice().total_mass() as u64,
+            total_mass,
             engine: r.engine,
             ops,
             control,
