@@ -93,6 +93,21 @@ fn required<'a>(fields: &[(u64, Value<'a>)], number: u64, what: &'static str) ->
     message(fields, number).ok_or(CodecError::Malformed { what, why: "missing".into() })
 }
 
+/// The member of a oneof (its field numbers `members`; the last one set
+/// wins) that a message sets, and that member's fields.
+fn oneof<'a>(
+    fields: &[(u64, Value<'a>)],
+    members: std::ops::RangeInclusive<u64>,
+    what: &'static str,
+) -> Result<(u64, Vec<(u64, Value<'a>)>), CodecError> {
+    let set = fields.iter().rev().find_map(|(n, v)| match v {
+        Value::Bytes(b) if members.contains(n) => Some((*n, *b)),
+        _ => None,
+    });
+    let (number, body) = set.ok_or(CodecError::Malformed { what, why: "missing".into() })?;
+    Ok((number, self::fields(body)?))
+}
+
 /// `clay.v1.Point`: int64 x = 1, y = 2, z = 3.
 fn point(bytes: &[u8]) -> Result<[i64; 3], CodecError> {
     let f = fields(bytes)?;
@@ -116,15 +131,7 @@ fn tool_field(v: u64) -> Result<clay_core::tool::ToolId, CodecError> {
 /// uint32 radius 2), cylinder = 3 (Axis axis 1, center 2, uint32 radius 3,
 /// uint64 length 4).
 fn shape(bytes: &[u8]) -> Result<Shape, CodecError> {
-    let f = fields(bytes)?;
-    let kind = f.iter().rev().find_map(|(n, v)| match v {
-        Value::Bytes(b) if (1..=3).contains(n) => Some((*n, *b)),
-        _ => None,
-    });
-    let Some((kind, body)) = kind else {
-        return Err(CodecError::Malformed { what: "shape", why: "missing".into() });
-    };
-    let g = fields(body)?;
+    let (kind, g) = oneof(&fields(bytes)?, 1..=3, "shape")?;
     Ok(match kind {
         1 => {
             let size = point(required(&g, 2, "box size")?)?;
@@ -146,14 +153,7 @@ fn shape(bytes: &[u8]) -> Result<Shape, CodecError> {
 /// A `clay.v1.ToolCommand` as its operation and idempotency key (field 21).
 pub fn tool_command(bytes: &[u8]) -> Result<(Operation, Option<String>), CodecError> {
     let f = fields(bytes)?;
-    let command = f.iter().rev().find_map(|(n, v)| match v {
-        Value::Bytes(b) if (10..=15).contains(n) => Some((*n, *b)),
-        _ => None,
-    });
-    let Some((kind, body)) = command else {
-        return Err(CodecError::Malformed { what: "command", why: "missing".into() });
-    };
-    let g = fields(body)?;
+    let (kind, g) = oneof(&f, 10..=15, "command")?;
     let op = match kind {
         // PlaceTool: tool 1, shape 2.
         10 => Operation::Place { tool: tool_field(scalar(&g, 1))?, shape: shape(required(&g, 2, "place shape")?)? },
@@ -214,25 +214,22 @@ pub fn jetstream_entry(r: &mut Reader) -> Result<LogEntry, CodecError> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::tests::{golden_entries, split_values};
+    use super::super::tests::golden_pairs;
     use super::*;
 
     #[test]
     fn version_0_values_written_by_the_old_clayd_read_as_the_entries_it_wrote() {
         // Written by clayd's protobuf-era store (format 3) for these entries.
         let golden = include_bytes!("golden/redb-format3-log-values.bin");
-        let values = split_values(golden);
-        let entries = golden_entries();
-        assert_eq!(values.len(), entries.len());
-        for (e, v) in entries.iter().zip(values) {
-            assert_eq!(&redb_value(e.seq, v).unwrap(), e);
+        for (e, v) in golden_pairs(golden) {
+            assert_eq!(redb_value(e.seq, v).unwrap(), e);
         }
     }
 
     #[test]
     fn cut_version_0_values_are_refused() {
         let golden = include_bytes!("golden/redb-format3-log-values.bin");
-        for (e, v) in golden_entries().iter().zip(split_values(golden)) {
+        for (e, v) in golden_pairs(golden) {
             for n in 0..v.len() {
                 // A cut inside the message may still parse as a shorter
                 // one; it must never panic or read past, and a cut of the

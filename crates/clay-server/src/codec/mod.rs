@@ -402,26 +402,26 @@ pub(crate) mod tests {
         ]
     }
 
-    /// Files of length-prefixed (u32 LE) values.
-    pub fn split_values(bytes: &[u8]) -> Vec<&[u8]> {
+    /// The golden entries, each beside its value in a golden file of
+    /// length-prefixed (u32 LE) values written for them, one for one.
+    pub fn golden_pairs(bytes: &[u8]) -> Vec<(LogEntry, &[u8])> {
         let mut r = Reader::new(bytes);
-        let mut out = Vec::new();
+        let mut values = Vec::new();
         while !r.rest().is_empty() {
             let n = r.u32("golden").unwrap() as usize;
-            out.push(r.take(n, "golden").unwrap());
+            values.push(r.take(n, "golden").unwrap());
         }
-        out
+        let entries = golden_entries();
+        assert_eq!(values.len(), entries.len(), "one value per golden entry");
+        entries.into_iter().zip(values).collect()
     }
 
     #[test]
     fn version_1_entries_are_the_golden_bytes_and_read_back() {
         let golden = include_bytes!("golden/entries-v1.bin");
-        let values = split_values(golden);
-        let entries = golden_entries();
-        assert_eq!(values.len(), entries.len());
-        for (e, v) in entries.iter().zip(values) {
-            assert_eq!(entry_bytes(e), v, "entry {} encodes as it did when the format was fixed", e.seq);
-            assert_eq!(&entry_from_bytes(v).unwrap(), e);
+        for (e, v) in golden_pairs(golden) {
+            assert_eq!(entry_bytes(&e), v, "entry {} encodes as it did when the format was fixed", e.seq);
+            assert_eq!(entry_from_bytes(v).unwrap(), e);
         }
     }
 

@@ -633,7 +633,7 @@ mod tests {
     /// 1 did not record the run).
     #[test]
     fn a_format_1_store_is_upgraded_through_every_format() {
-        use crate::codec::tests::{golden_entries, split_values};
+        use crate::codec::tests::{golden_entries, golden_pairs};
         let dir = tempfile::tempdir().unwrap();
         let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/store/golden/store-format3");
         std::fs::create_dir_all(dir.path().join("snapshots")).unwrap();
@@ -665,7 +665,7 @@ mod tests {
                 tx.open_table(SNAPSHOTS_V1).unwrap().insert(id, one.as_slice()).unwrap();
                 let mut log = tx.open_table(LOG).unwrap();
                 let golden = include_bytes!("../codec/golden/redb-format3-log-values.bin");
-                for (e, v) in golden_entries().iter().zip(split_values(golden)) {
+                for (e, v) in golden_pairs(golden) {
                     // Format 1: the step, then the command (no run).
                     let mut v1 = v[..8].to_vec();
                     v1.extend_from_slice(&v[17..]);
