@@ -152,6 +152,13 @@ pub struct Watch {
 }
 
 impl Watch {
+    /// The same watch of one plane or the whole volume of a 3D session
+    /// (`slice`; None: the server's default plane), keeping every
+    /// `downsample`-th cell (0 or 1: all).
+    pub fn with_view(self, slice: Option<pb::SliceSpec>, downsample: u32) -> Watch {
+        Watch { req: pb::WatchRequest { slice, downsample, ..self.req }, ..self }
+    }
+
     /// The next whole frame (its grid is [`Watch::grid`]), or `None` once
     /// the server ends the stream (the session deleted, the server closing).
     pub async fn next(&mut self, route: &mut Route) -> Result<Option<FrameHead>, ClientError> {
