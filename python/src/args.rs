@@ -74,7 +74,11 @@ pub(crate) fn alpha(v: &Bound<'_, PyAny>) -> PyResult<AlphaQ16> {
 }
 
 /// An optional argument: `default` when not given (or None).
-pub(crate) fn opt<T>(v: Option<&Bound<'_, PyAny>>, default: T, f: impl Fn(&Bound<'_, PyAny>) -> PyResult<T>) -> PyResult<T> {
+pub(crate) fn opt<T>(
+    v: Option<&Bound<'_, PyAny>>,
+    default: T,
+    f: impl Fn(&Bound<'_, PyAny>) -> PyResult<T>,
+) -> PyResult<T> {
     match v {
         Some(v) if !v.is_none() => f(v),
         _ => Ok(default),
@@ -92,9 +96,12 @@ pub(crate) fn params(
 ) -> PyResult<Params> {
     use clay_core::defaults;
     let alpha_default = AlphaQ16::from_real(defaults::ALPHA).map_err(value_error)?;
-    Ok(Params::new(opt(rule_v, Rule::Prorata, rule)?, opt(threshold, defaults::THRESHOLD, |v| u32_arg("threshold", v))?)
-        .with_alpha(opt(alpha_v, alpha_default, alpha)?)
-        .with_seed(opt(seed, defaults::SEED, |v| u64_arg("seed", v))?))
+    Ok(Params::new(
+        opt(rule_v, Rule::Prorata, rule)?,
+        opt(threshold, defaults::THRESHOLD, |v| u32_arg("threshold", v))?,
+    )
+    .with_alpha(opt(alpha_v, alpha_default, alpha)?)
+    .with_seed(opt(seed, defaults::SEED, |v| u64_arg("seed", v))?))
 }
 
 /// A point of 2 or 3 integers (`z` = 0 when two are given).

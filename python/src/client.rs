@@ -260,9 +260,8 @@ impl Client {
                 Ok(bytes) if n.is_instance_of::<PyBytes>() => bytes,
                 _ => {
                     let path: PathBuf = n.extract()?;
-                    std::fs::read(&path).map_err(|e| {
-                        pyo3::exceptions::PyOSError::new_err(format!("reading {}: {e}", path.display()))
-                    })?
+                    std::fs::read(&path)
+                        .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("reading {}: {e}", path.display())))?
                 }
             }),
             (.., Some(sides)) => cmd::empty(&sides),
@@ -388,13 +387,12 @@ fn shape_pb(s: &clay_core::Shape) -> pb::Shape {
         clay_core::Shape::Box { min, size } => {
             Kind::Box(pb::BoxShape { min: Some(point(min)), size: Some(point(size.map(|v| v as i64))) })
         }
-        clay_core::Shape::Sphere { center, radius } => Kind::Sphere(pb::SphereShape { center: Some(point(center)), radius }),
-        clay_core::Shape::Cylinder { axis, center, radius, length } => Kind::Cylinder(pb::CylinderShape {
-            axis: axis.index() as i32,
-            center: Some(point(center)),
-            radius,
-            length,
-        }),
+        clay_core::Shape::Sphere { center, radius } => {
+            Kind::Sphere(pb::SphereShape { center: Some(point(center)), radius })
+        }
+        clay_core::Shape::Cylinder { axis, center, radius, length } => {
+            Kind::Cylinder(pb::CylinderShape { axis: axis.index() as i32, center: Some(point(center)), radius, length })
+        }
     };
     pb::Shape { kind: Some(kind) }
 }
@@ -437,7 +435,13 @@ impl Session {
     /// a press sent again after a failure applies nothing twice. The acks,
     /// in order.
     #[pyo3(signature = (moves=8, settle=None, key=None))]
-    fn press(&self, py: Python<'_>, moves: u64, settle: Option<&Bound<'_, PyAny>>, key: Option<String>) -> PyResult<Vec<Ack>> {
+    fn press(
+        &self,
+        py: Python<'_>,
+        moves: u64,
+        settle: Option<&Bound<'_, PyAny>>,
+        key: Option<String>,
+    ) -> PyResult<Vec<Ack>> {
         let settle = settle_arg(settle)?;
         let vertical = self.info_now(py)?.sides.len().saturating_sub(1);
         self.send(py, moves, settle, key, move |id, k| cmd::press(id, k, vertical, true, settle))
@@ -492,7 +496,13 @@ impl Session {
 
     /// Removes tool `tool`.
     #[pyo3(signature = (tool, settle=None, key=None))]
-    fn remove(&self, py: Python<'_>, tool: u32, settle: Option<&Bound<'_, PyAny>>, key: Option<String>) -> PyResult<Ack> {
+    fn remove(
+        &self,
+        py: Python<'_>,
+        tool: u32,
+        settle: Option<&Bound<'_, PyAny>>,
+        key: Option<String>,
+    ) -> PyResult<Ack> {
         let settle = settle_arg(settle)?;
         self.one(py, settle, key, pb::tool_command::Command::Remove(pb::RemoveTool { tool }))
     }
@@ -528,7 +538,10 @@ impl Session {
     /// state after.
     #[pyo3(signature = (count=1))]
     fn undo(&self, py: Python<'_>, count: u64) -> PyResult<SessionInfo> {
-        let req = self.handle.request(pb::UndoRequest { session_id: self.handle.id.clone(), count }).map_err(|e| py_error(py, e))?;
+        let req = self
+            .handle
+            .request(pb::UndoRequest { session_id: self.handle.id.clone(), count })
+            .map_err(|e| py_error(py, e))?;
         let info = self.route.run(py, move |mut r| async move {
             let out = r
                 .call("undo", Repeat::OnlyIfRefused, |mut c| {
@@ -544,7 +557,10 @@ impl Session {
     /// Applies again the first `count` undone operations (owner token).
     #[pyo3(signature = (count=1))]
     fn redo(&self, py: Python<'_>, count: u64) -> PyResult<SessionInfo> {
-        let req = self.handle.request(pb::RedoRequest { session_id: self.handle.id.clone(), count }).map_err(|e| py_error(py, e))?;
+        let req = self
+            .handle
+            .request(pb::RedoRequest { session_id: self.handle.id.clone(), count })
+            .map_err(|e| py_error(py, e))?;
         let info = self.route.run(py, move |mut r| async move {
             let out = r
                 .call("redo", Repeat::OnlyIfRefused, |mut c| {
@@ -616,7 +632,10 @@ impl Session {
 
     /// Deletes the session (owner token).
     fn delete(&self, py: Python<'_>) -> PyResult<()> {
-        let req = self.handle.request(pb::DeleteSessionRequest { session_id: self.handle.id.clone() }).map_err(|e| py_error(py, e))?;
+        let req = self
+            .handle
+            .request(pb::DeleteSessionRequest { session_id: self.handle.id.clone() })
+            .map_err(|e| py_error(py, e))?;
         self.route.run(py, move |mut r| async move {
             let out = r
                 .call("delete", Repeat::OnlyIfRefused, |mut c| {
@@ -633,7 +652,13 @@ impl Session {
     /// file is written and its path returned; other formats ("png", "vti",
     /// "stl", "obj", "ply", with `level` for meshes) without `path`: bytes.
     #[pyo3(signature = (path=None, format="npz", level=0))]
-    fn export<'py>(&self, py: Python<'py>, path: Option<PathBuf>, format: &str, level: u32) -> PyResult<Bound<'py, PyAny>> {
+    fn export<'py>(
+        &self,
+        py: Python<'py>,
+        path: Option<PathBuf>,
+        format: &str,
+        level: u32,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let fmt = match format.to_ascii_lowercase().as_str() {
             "npz" => pb::ExportFormat::Npz,
             "png" => pb::ExportFormat::Png,
@@ -659,7 +684,9 @@ impl Session {
                     .map_err(|e| pyo3::exceptions::PyOSError::new_err(format!("writing {}: {e}", p.display())))?;
                 Ok(p.into_pyobject(py)?.into_any())
             }
-            (None, pb::ExportFormat::Npz) => Ok(Bound::new(py, Lattice::from_npz_bytes(&bytes, usize::MAX)?)?.into_any()),
+            (None, pb::ExportFormat::Npz) => {
+                Ok(Bound::new(py, Lattice::from_npz_bytes(&bytes, usize::MAX)?)?.into_any())
+            }
             (None, _) => Ok(PyBytes::new(py, &bytes).into_any()),
         }
     }

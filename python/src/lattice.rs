@@ -88,9 +88,7 @@ fn read_mass(mass: &Bound<'_, PyAny>) -> PyResult<(Dims, Vec<u32>)> {
         let high: i128 = a.call_method0("max")?.extract()?;
         if low < 0 || high > u32::MAX as i128 {
             let bad = if low < 0 { low } else { high };
-            return Err(PyValueError::new_err(format!(
-                "array `mass`: holds {bad}, outside a uint32's 0..=4294967295"
-            )));
+            return Err(PyValueError::new_err(format!("array `mass`: holds {bad}, outside a uint32's 0..=4294967295")));
         }
         a.call_method1("astype", ("uint32",))?
     } else {
@@ -106,7 +104,9 @@ fn read_obstacle(obstacle: &Bound<'_, PyAny>, shape: &[usize]) -> PyResult<Vec<u
     let a = asarray(obstacle)?;
     let (kind, name) = dtype_of(&a)?;
     if !matches!(kind.as_str(), "b" | "u" | "i") {
-        return Err(PyTypeError::new_err(format!("array `obstacle`: must be a bool or uint8 array, not dtype '{name}'")));
+        return Err(PyTypeError::new_err(format!(
+            "array `obstacle`: must be a bool or uint8 array, not dtype '{name}'"
+        )));
     }
     let got: Vec<usize> = a.getattr("shape")?.extract()?;
     if got != shape {
@@ -129,9 +129,9 @@ fn c_order<T: numpy::Element + Copy>(arr: &PyReadonlyArrayDyn<'_, T>) -> Vec<T> 
 }
 
 fn end_step(start: u64, count: u64, what: &str) -> PyResult<u64> {
-    start.checked_add(count).ok_or_else(|| {
-        PyValueError::new_err(format!("invalid parameter `{what}`: start + {what} overflows"))
-    })
+    start
+        .checked_add(count)
+        .ok_or_else(|| PyValueError::new_err(format!("invalid parameter `{what}`: start + {what} overflows")))
 }
 
 #[pymethods]
@@ -284,8 +284,7 @@ impl Lattice {
     /// stopped early (or None).
     fn stroke(&mut self, tool: &Bound<'_, PyAny>, path: &Bound<'_, PyAny>) -> PyResult<(u64, Option<String>)> {
         let id = tool_arg(tool)?;
-        let points: Vec<[i64; 3]> =
-            path.try_iter()?.map(|p| args::point("path", &p?)).collect::<PyResult<_>>()?;
+        let points: Vec<[i64; 3]> = path.try_iter()?.map(|p| args::point("path", &p?)).collect::<PyResult<_>>()?;
         match self.scene.stroke(id, &points).map_err(value_error)? {
             OpOutcome::Moved { unit_moves, refused } => Ok((unit_moves, refused)),
             _ => Ok((0, None)),

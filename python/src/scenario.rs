@@ -1,8 +1,8 @@
 //! The paper's experiments (SPEC §6), as `clay scenario` runs them: one
 //! rule at a time, on the engine's pool, with the GIL released.
 
-use clay_core::scenario::{ScenarioConfig, ScenarioKind, interior_density_stats, run_scenario};
 use clay_core::defaults;
+use clay_core::scenario::{ScenarioConfig, ScenarioKind, interior_density_stats, run_scenario};
 use clay_engine::{Pool, PoolConfig};
 use pyo3::prelude::*;
 use pyo3::types::PyList;

@@ -86,7 +86,8 @@ pub(crate) fn axis_arg(v: &Bound<'_, PyAny>) -> PyResult<Axis> {
         },
         Err(_) => usize_arg("axis", v)?,
     };
-    Axis::from_index(i).ok_or_else(|| PyValueError::new_err(format!("invalid parameter `axis`: {v} is not 0, 1, 2 (x, y, z)")))
+    Axis::from_index(i)
+        .ok_or_else(|| PyValueError::new_err(format!("invalid parameter `axis`: {v} is not 0, 1, 2 (x, y, z)")))
 }
 
 /// The core's shape of a `clay.Box`, `clay.Sphere` or `clay.Cylinder`.

@@ -42,8 +42,7 @@ pub(crate) fn mass_view<'py>(
     // SAFETY: the pointer comes from a live `&mut [u32]` of `shape`'s
     // length; the memory belongs to `owner`, kept alive by the array's base
     // and never reallocated while it lives (module invariant).
-    let view: ArrayViewMut<'_, u32, IxDyn> =
-        unsafe { ArrayViewMut::from_shape_ptr(IxDyn(shape), cells.as_mut_ptr()) };
+    let view: ArrayViewMut<'_, u32, IxDyn> = unsafe { ArrayViewMut::from_shape_ptr(IxDyn(shape), cells.as_mut_ptr()) };
     // SAFETY: as above: `owner` owns the memory and outlives the array.
     Ok(unsafe { PyArray::borrow_from_array(&view, owner) })
 }
