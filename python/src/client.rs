@@ -232,23 +232,27 @@ impl Client {
     /// state (`lattice=`, a `clay.Lattice`, or `npz=`, a path or bytes), or
     /// an empty lattice (`empty=(nx, ny[, nz])`), with the CLI's defaults
     /// (`clay remote create`): bingham, T = 100, one thread.
-    #[pyo3(signature = (scenario=None, size=0, rule=None, threshold=None, alpha=None, seed=None, threads=1, lattice=None, npz=None, empty=None))]
+    #[pyo3(signature = (scenario=None, size=None, rule=None, threshold=None, alpha=None, seed=None, threads=None, lattice=None, npz=None, empty=None))]
     #[allow(clippy::too_many_arguments)]
     fn create(
         &self,
         py: Python<'_>,
         scenario: Option<String>,
-        size: u32,
+        size: Option<&Bound<'_, PyAny>>,
         rule: Option<&Bound<'_, PyAny>>,
         threshold: Option<&Bound<'_, PyAny>>,
         alpha: Option<f64>,
         seed: Option<&Bound<'_, PyAny>>,
-        threads: u32,
+        threads: Option<&Bound<'_, PyAny>>,
         lattice: Option<PyRef<'_, Lattice>>,
         npz: Option<&Bound<'_, PyAny>>,
-        empty: Option<Vec<u32>>,
+        empty: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Session> {
         use pb::create_session_request::Initial;
+        let size = args::opt(size, 0, |v| u32_arg("size", v))?;
+        let threads = args::opt(threads, 1, |v| u32_arg("threads", v))?;
+        let empty =
+            empty.map(|e| e.try_iter()?.map(|v| u32_arg("empty", &v?)).collect::<PyResult<Vec<u32>>>()).transpose()?;
         let given = [scenario.is_some(), lattice.is_some(), npz.is_some(), empty.is_some()];
         let initial = match (scenario, lattice, npz, empty) {
             _ if given.iter().filter(|g| **g).count() != 1 => {
@@ -434,31 +438,31 @@ impl Session {
     /// the idempotency key `KEY-k` (`key` given, or unique to this call), so
     /// a press sent again after a failure applies nothing twice. The acks,
     /// in order.
-    #[pyo3(signature = (moves=8, settle=None, key=None))]
+    #[pyo3(signature = (moves=None, settle=None, key=None))]
     fn press(
         &self,
         py: Python<'_>,
-        moves: u64,
+        moves: Option<&Bound<'_, PyAny>>,
         settle: Option<&Bound<'_, PyAny>>,
         key: Option<String>,
     ) -> PyResult<Vec<Ack>> {
-        let settle = settle_arg(settle)?;
+        let (moves, settle) = (args::opt(moves, 8, |v| u64_arg("moves", v))?, settle_arg(settle)?);
         let vertical = self.info_now(py)?.sides.len().saturating_sub(1);
         self.send(py, moves, settle, key, move |id, k| cmd::press(id, k, vertical, true, settle))
     }
 
     /// Moves tool `tool` along `path` (points of 2 or 3 integers), as
     /// `clay remote stroke`, keyed: its ack.
-    #[pyo3(signature = (path, tool=0, settle=None, key=None))]
+    #[pyo3(signature = (path, tool=None, settle=None, key=None))]
     fn stroke(
         &self,
         py: Python<'_>,
         path: &Bound<'_, PyAny>,
-        tool: u32,
+        tool: Option<&Bound<'_, PyAny>>,
         settle: Option<&Bound<'_, PyAny>>,
         key: Option<String>,
     ) -> PyResult<Ack> {
-        let settle = settle_arg(settle)?;
+        let (settle, tool) = (settle_arg(settle)?, args::opt(tool, 0, |v| u32_arg("tool", v))?);
         let points: Vec<pb::Point> =
             path.try_iter()?.map(|p| args::point("path", &p?).map(point)).collect::<PyResult<_>>()?;
         self.one(py, settle, key, pb::tool_command::Command::Move(pb::MoveTool { tool, path: points }))
@@ -469,13 +473,13 @@ impl Session {
     fn unit_move(
         &self,
         py: Python<'_>,
-        tool: u32,
+        tool: &Bound<'_, PyAny>,
         axis: &Bound<'_, PyAny>,
         positive: bool,
         settle: Option<&Bound<'_, PyAny>>,
         key: Option<String>,
     ) -> PyResult<Ack> {
-        let settle = settle_arg(settle)?;
+        let (settle, tool) = (settle_arg(settle)?, u32_arg("tool", tool)?);
         let axis = axis_arg(axis)?.index() as i32;
         self.one(py, settle, key, pb::tool_command::Command::UnitMove(pb::UnitMove { tool, axis, positive }))
     }
@@ -485,12 +489,13 @@ impl Session {
     fn place(
         &self,
         py: Python<'_>,
-        tool: u32,
+        tool: &Bound<'_, PyAny>,
         shape: &Bound<'_, PyAny>,
         settle: Option<&Bound<'_, PyAny>>,
         key: Option<String>,
     ) -> PyResult<Ack> {
         let (settle, shape) = (settle_arg(settle)?, shape_pb(&shape_arg(shape)?));
+        let tool = u32_arg("tool", tool)?;
         self.one(py, settle, key, pb::tool_command::Command::Place(pb::PlaceTool { tool, shape: Some(shape) }))
     }
 
@@ -499,11 +504,11 @@ impl Session {
     fn remove(
         &self,
         py: Python<'_>,
-        tool: u32,
+        tool: &Bound<'_, PyAny>,
         settle: Option<&Bound<'_, PyAny>>,
         key: Option<String>,
     ) -> PyResult<Ack> {
-        let settle = settle_arg(settle)?;
+        let (settle, tool) = (settle_arg(settle)?, u32_arg("tool", tool)?);
         self.one(py, settle, key, pb::tool_command::Command::Remove(pb::RemoveTool { tool }))
     }
 
@@ -536,8 +541,9 @@ impl Session {
 
     /// Takes back the last `count` operations (owner token): the session's
     /// state after.
-    #[pyo3(signature = (count=1))]
-    fn undo(&self, py: Python<'_>, count: u64) -> PyResult<SessionInfo> {
+    #[pyo3(signature = (count=None))]
+    fn undo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
+        let count = args::opt(count, 1, |v| u64_arg("count", v))?;
         let req = self
             .handle
             .request(pb::UndoRequest { session_id: self.handle.id.clone(), count })
@@ -555,8 +561,9 @@ impl Session {
     }
 
     /// Applies again the first `count` undone operations (owner token).
-    #[pyo3(signature = (count=1))]
-    fn redo(&self, py: Python<'_>, count: u64) -> PyResult<SessionInfo> {
+    #[pyo3(signature = (count=None))]
+    fn redo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
+        let count = args::opt(count, 1, |v| u64_arg("count", v))?;
         let req = self
             .handle
             .request(pb::RedoRequest { session_id: self.handle.id.clone(), count })
@@ -575,8 +582,15 @@ impl Session {
 
     /// The operations applied to the session, oldest first, from seq
     /// `start` (1: the first), at most `limit` of them.
-    #[pyo3(signature = (start=1, limit=1000))]
-    fn history(&self, py: Python<'_>, start: u64, limit: u64) -> PyResult<Vec<HistoryEntry>> {
+    #[pyo3(signature = (start=None, limit=None))]
+    fn history(
+        &self,
+        py: Python<'_>,
+        start: Option<&Bound<'_, PyAny>>,
+        limit: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Vec<HistoryEntry>> {
+        let start = args::opt(start, 1, |v| u64_arg("start", v))?;
+        let limit = args::opt(limit, 1000, |v| u64_arg("limit", v))?;
         let handle = self.handle.clone();
         let entries = self.route.run(py, move |mut r| async move {
             let out = async {
@@ -611,8 +625,15 @@ impl Session {
 
     /// A new session from this one's state just before operation `before`
     /// (0: its current state), on `threads` threads (0: this one's).
-    #[pyo3(signature = (before=0, threads=0))]
-    fn fork(&self, py: Python<'_>, before: u64, threads: u32) -> PyResult<Session> {
+    #[pyo3(signature = (before=None, threads=None))]
+    fn fork(
+        &self,
+        py: Python<'_>,
+        before: Option<&Bound<'_, PyAny>>,
+        threads: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Session> {
+        let before = args::opt(before, 0, |v| u64_arg("before", v))?;
+        let threads = args::opt(threads, 0, |v| u32_arg("threads", v))?;
         let req = self
             .handle
             .request(pb::ForkSessionRequest { session_id: self.handle.id.clone(), before_seq: before, threads })
@@ -651,14 +672,15 @@ impl Session {
     /// `format="npz"` without `path`: a `clay.Lattice`; with `path`: the
     /// file is written and its path returned; other formats ("png", "vti",
     /// "stl", "obj", "ply", with `level` for meshes) without `path`: bytes.
-    #[pyo3(signature = (path=None, format="npz", level=0))]
+    #[pyo3(signature = (path=None, format="npz", level=None))]
     fn export<'py>(
         &self,
         py: Python<'py>,
         path: Option<PathBuf>,
         format: &str,
-        level: u32,
+        level: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let level = args::opt(level, 0, |v| u32_arg("level", v))?;
         let fmt = match format.to_ascii_lowercase().as_str() {
             "npz" => pb::ExportFormat::Npz,
             "png" => pb::ExportFormat::Png,
@@ -696,18 +718,21 @@ impl Session {
     /// stream ends), or until the session rests with `until_rest`. A 3D
     /// session sends one plane (normal `axis`, at `index`; default y =
     /// ny / 2), or its whole volume with `full_volume`.
-    #[pyo3(signature = (frames=None, fps=10.0, until_rest=false, axis=None, index=None, full_volume=false, downsample=0))]
+    #[pyo3(signature = (frames=None, fps=10.0, until_rest=false, axis=None, index=None, full_volume=false, downsample=None))]
     #[allow(clippy::too_many_arguments)]
     fn watch(
         &self,
-        frames: Option<u64>,
+        frames: Option<&Bound<'_, PyAny>>,
         fps: f64,
         until_rest: bool,
         axis: Option<&Bound<'_, PyAny>>,
-        index: Option<u32>,
+        index: Option<&Bound<'_, PyAny>>,
         full_volume: bool,
-        downsample: u32,
+        downsample: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Watch> {
+        let frames = frames.filter(|f| !f.is_none()).map(|f| u64_arg("frames", f)).transpose()?;
+        let index = index.filter(|i| !i.is_none()).map(|i| u32_arg("index", i)).transpose()?;
+        let downsample = args::opt(downsample, 0, |v| u32_arg("downsample", v))?;
         if !(fps.is_finite() && fps >= 0.0) {
             return Err(PyValueError::new_err(format!("invalid parameter `fps`: {fps} is not a frame rate")));
         }

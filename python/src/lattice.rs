@@ -149,12 +149,21 @@ impl Lattice {
         Ok(Lattice::from_scene(Scene::new(lattice)))
     }
 
-    /// An empty lattice of NumPy shape `shape` (`(ny, nx)` or `(nz, ny, nx)`).
+    /// An empty lattice of NumPy shape `shape` (`(ny, nx)` or `(nz, ny, nx)`),
+    /// of at most `max_cells` cells (checked before anything is allocated;
+    /// the default is the CLI's `--max-cells`).
     #[staticmethod]
-    fn empty(shape: &Bound<'_, PyAny>) -> PyResult<Lattice> {
+    #[pyo3(signature = (shape, max_cells=DEFAULT_MAX_CELLS))]
+    fn empty(shape: &Bound<'_, PyAny>, max_cells: usize) -> PyResult<Lattice> {
         let sides: Vec<Bound<'_, PyAny>> = shape.try_iter()?.collect::<PyResult<_>>()?;
         let shape: Vec<usize> = sides.iter().map(|s| usize_arg("shape", s)).collect::<PyResult<_>>()?;
         let dims = Dims::from_numpy_shape(&shape).map_err(value_error)?;
+        if dims.len() > max_cells {
+            return Err(PyValueError::new_err(format!(
+                "invalid lattice size: {} cells is more than max_cells = {max_cells}",
+                dims.len()
+            )));
+        }
         Ok(Lattice::from_scene(Scene::new(clay_core::Lattice::new(dims))))
     }
 
@@ -162,7 +171,7 @@ impl Lattice {
     #[getter]
     fn mass<'py>(slf: Bound<'py, Self>) -> PyResult<Bound<'py, PyArrayDyn<u32>>> {
         let owner = slf.clone().into_any();
-        let mut this = slf.borrow_mut();
+        let mut this = slf.try_borrow_mut()?;
         let shape = this.scene.lattice().dims().numpy_shape();
         let (cells, _) = this.scene.lattice_mut().parts_mut();
         views::mass_view(cells, &shape, owner)
@@ -173,7 +182,7 @@ impl Lattice {
     #[getter]
     fn obstacle<'py>(slf: Bound<'py, Self>) -> PyResult<Bound<'py, PyArrayDyn<u8>>> {
         let owner = slf.clone().into_any();
-        let this = slf.borrow();
+        let this = slf.try_borrow()?;
         let shape = this.scene.lattice().dims().numpy_shape();
         views::owner_view(this.scene.lattice().owner(), &shape, owner)
     }
@@ -202,7 +211,8 @@ impl Lattice {
     fn tools<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         for (id, tool) in self.scene.tools() {
-            d.set_item(id.0, (crate::shapes::to_py(py, tool.shape())?, tool.position()))?;
+            let [x, y, z] = tool.position();
+            d.set_item(id.0, (crate::shapes::to_py(py, tool.shape())?, (x, y, z)))?;
         }
         Ok(d)
     }
@@ -341,13 +351,12 @@ impl Lattice {
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyBytes>,))> {
         let from = slf.get_type().getattr("from_npz_bytes")?;
-        Ok((from, (slf.borrow().to_npz_bytes(slf.py())?,)))
+        Ok((from, (slf.try_borrow()?.to_npz_bytes(slf.py())?,)))
     }
 
     /// Equal cells, owners and tools.
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
-        other.cast::<Lattice>().is_ok_and(|o| {
-            let o = o.borrow();
+        other.cast::<Lattice>().ok().and_then(|o| o.try_borrow().ok()).is_some_and(|o| {
             self.scene.lattice() == o.scene.lattice()
                 && self.scene.tools().map(|(i, t)| (i, t.clone())).eq(o.scene.tools().map(|(i, t)| (i, t.clone())))
         })
@@ -356,8 +365,8 @@ impl Lattice {
     fn __repr__(&self) -> String {
         let l = self.scene.lattice();
         format!(
-            "clay.Lattice(shape={:?}, total_mass={}, tools={})",
-            l.dims().numpy_shape(),
+            "clay.Lattice(shape=({}), total_mass={}, tools={})",
+            l.dims().numpy_shape().iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", "),
             l.mass().iter().map(|&m| m as u64).sum::<u64>(),
             self.scene.tools().count()
         )

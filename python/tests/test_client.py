@@ -117,6 +117,23 @@ def test_refusals_name_what_is_wrong(clayd):
         c.create(scenario="press2d", rule="clay")
     with pytest.raises(ValueError, match="format"):
         s.export(format="gif")
+    for call, match in [
+        (lambda: s.press(moves=-1), "invalid parameter `moves`: -1"),
+        (lambda: s.press(settle=2**64), "invalid parameter `settle`"),
+        (lambda: s.unit_move(-1, "y"), "invalid parameter `tool`: -1"),
+        (lambda: s.unit_move(0, "w"), "invalid parameter `axis`"),
+        (lambda: s.undo(-2), "invalid parameter `count`"),
+        (lambda: s.history(limit=-1), "invalid parameter `limit`"),
+        (lambda: s.watch(fps=float("nan")), "invalid parameter `fps`"),
+        (lambda: s.stroke([(1, 2, 3, 4)]), "2 or 3 coordinates"),
+        (lambda: c.create(scenario="press2d", size=-16), "invalid parameter `size`"),
+        (lambda: c.create(empty=(8, -8)), "invalid parameter `empty`"),
+    ]:
+        with pytest.raises(ValueError, match=match):
+            call()
+    with pytest.raises(TypeError):
+        s.press(moves="many")
+    assert s.info().history_len == 0, "nothing was sent"
     with pytest.raises(ValueError, match="retry_for"):
         clay.connect(clayd.url, retry_for=-1)
     with pytest.raises(ValueError, match="no TLS"):

@@ -271,6 +271,14 @@ def test_bad_obstacles_and_parameters_are_refused():
     assert np.array_equal(lat.mass, before)
 
 
+def test_huge_empty_lattices_are_refused_before_allocating():
+    with pytest.raises(ValueError, match="more than max_cells"):
+        clay.Lattice.empty((1 << 15, 1 << 15))
+    with pytest.raises(ValueError, match="invalid lattice size"):
+        clay.Lattice.empty((1 << 20, 1 << 20, 1 << 20), max_cells=2**64 - 1)
+    assert clay.Lattice.empty((4, 1 << 15), max_cells=1 << 17).shape == (4, 1 << 15)
+
+
 def test_stabilize_releases_the_gil():
     rng = np.random.default_rng(1)
     lat = clay.Lattice(rng.integers(0, 400, size=(384, 384), dtype=np.uint32))
@@ -288,5 +296,10 @@ def test_stabilize_releases_the_gil():
     # it ends.
     time.sleep(0.01)
     seen_running = running[0]
+    # The views are the running lattice's: refused while it runs, never a race.
+    if seen_running:
+        with pytest.raises(RuntimeError, match="borrow"):
+            lat.mass
     worker.join()
     assert seen_running, "the main thread ran while the steps did"
+    assert lat.mass.sum() > 0
