@@ -306,6 +306,11 @@ impl Client {
         new_session(&self.route.get(), id, token, None, None)
     }
 
+    /// The state of session `id`, read with `token` (owner or viewer).
+    fn get(&self, py: Python<'_>, id: String, token: String) -> PyResult<SessionInfo> {
+        self.session(id, token).info(py)
+    }
+
     /// The sessions the credentials open: the client's token (the admin
     /// token lists all), or the session tokens given.
     #[pyo3(signature = (tokens=None))]

@@ -90,6 +90,7 @@ def test_list_and_delete(clayd):
     assert s.id in [i.session_id for i in c.list()]
     viewer = c.session(s.id, s.viewer_token)
     assert viewer.info().role == "viewer"
+    assert c.get(s.id, s.viewer_token).session_id == s.id
     mine = clay.connect(clayd.url).list(tokens=[s.owner_token])
     assert [i.session_id for i in mine] == [s.id]
     s.delete()
