@@ -3,6 +3,7 @@
 //! and the engine know nothing of protobuf.
 
 pub mod grid;
+pub mod size;
 
 #[allow(clippy::all, missing_docs)]
 pub mod v1 {

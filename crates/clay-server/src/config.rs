@@ -77,6 +77,10 @@ impl Default for SessionConfig {
 }
 
 /// The gRPC (and gRPC-web) connection.
+/// The smallest `max_message_bytes`: a frame's widest header (every tool
+/// a scene may hold, about 11 KB) and a row of a viewer's grid must fit.
+pub const MIN_MESSAGE_BYTES: usize = 64 << 10;
+
 #[derive(Clone, Debug)]
 pub struct TransportConfig {
     /// Largest message in either direction (state uploads; frames and

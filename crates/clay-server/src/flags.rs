@@ -9,7 +9,9 @@ use std::time::Duration;
 
 use clap::{Args, Parser};
 
-use crate::config::{JetStreamConfig, Limits, ServerConfig, SessionConfig, Storage, TransportConfig};
+use crate::config::{
+    JetStreamConfig, Limits, MIN_MESSAGE_BYTES, ServerConfig, SessionConfig, Storage, TransportConfig,
+};
 
 /// The address `clayd` serves on unless told otherwise (loopback).
 pub const DEFAULT_ADDR: &str = "127.0.0.1:50051";
@@ -90,7 +92,12 @@ pub struct SessionFlags {
 #[derive(Args, Debug)]
 pub struct TransportFlags {
     /// Largest gRPC message either way (state uploads, exports).
-    #[arg(long, env = "CLAYD_MAX_MESSAGE_BYTES", default_value_t = TransportConfig::default().max_message_bytes)]
+    #[arg(
+        long,
+        env = "CLAYD_MAX_MESSAGE_BYTES",
+        default_value_t = TransportConfig::default().max_message_bytes,
+        value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(MIN_MESSAGE_BYTES as u64..)
+    )]
     pub max_message_bytes: usize,
     /// Seconds that streams get to end after SIGINT/SIGTERM.
     #[arg(long, env = "CLAYD_DRAIN_SECONDS", default_value_t = TransportConfig::default().drain_timeout.as_secs())]

@@ -4,7 +4,9 @@
 //! since the frame before. Masses travel as little-endian `u32` bytes and
 //! obstacles as one byte a cell: no per-cell message. A frame larger than
 //! the message limit leaves as several messages, split between tiles
-//! (`partial` on all but the last). Decoding is `clay_proto::grid`.
+//! (`partial` on all but the last), each at most the limit encoded, its
+//! envelope (header, tools, every tile's key and lengths) counted. Decoding
+//! is `clay_proto::grid`.
 //!
 //! Cost follows change: a publication says which bands of layers changed
 //! since which publication (`published::Frozen`), and an encoder refreshes
@@ -19,6 +21,7 @@ use std::sync::Arc;
 use clay_core::Dims;
 use clay_core::lattice::{FREE, WALL};
 pub use clay_proto::grid::{Grid, apply_frame};
+use clay_proto::size;
 use clay_proto::v1 as pb;
 
 use super::convert;
@@ -30,8 +33,6 @@ use crate::session::{Frozen, Published};
 pub const TILE_ROWS: usize = 4;
 /// Bytes per cell on the wire: a `u32` mass and an obstacle byte.
 const CELL_BYTES: usize = 5;
-/// Room in a message for everything but the tiles' cells.
-const FRAME_SLACK: usize = 16 * 1024;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 enum Cut {
@@ -46,8 +47,44 @@ pub struct View {
     cut: Cut,
     step: usize,
     tile_rows: usize,
-    /// Bytes of tiles one message may carry.
-    budget: usize,
+    /// The largest message, encoded: frames are cut under it.
+    max_message: usize,
+}
+
+/// The most a frame's message takes without its tiles: every scalar field
+/// at its widest and the most tools a scene holds, at the widest positions.
+fn header_bound() -> usize {
+    let p = pb::Point { x: i64::MIN, y: i64::MIN, z: i64::MIN };
+    let tool = pb::ToolState { id: u32::MAX, position: Some(p) };
+    let f = pb::Frame {
+        step: u64::MAX,
+        total_mass: u64::MAX,
+        stable: true,
+        keyframe: true,
+        width: u32::MAX,
+        height: u32::MAX,
+        tiles: Vec::new(),
+        tools: vec![tool; clay_core::tool::MAX_TOOLS],
+        skipped: u64::MAX,
+        published_us: u64::MAX,
+        partial: true,
+        state: i32::MAX,
+    };
+    size::encoded_len(&f)
+}
+
+/// The most a tile of `rows` rows of `width` cells adds to a message.
+fn tile_bound(width: usize, rows: usize) -> usize {
+    let cells = width * rows;
+    let t = pb::Tile { row_start: u32::MAX, rows: rows as u32, mass: Vec::new(), obstacle: Vec::new() };
+    // The empty tile's scalars, plus both byte fields at their lengths, in
+    // the tile's own length prefix.
+    let body = size::encoded_len(&t) + size::bytes_field_len(4 * cells) + size::bytes_field_len(cells);
+    1 + varint_len(body) + body
+}
+
+fn varint_len(n: usize) -> usize {
+    (64 - (n as u64 | 1).leading_zeros() as usize).div_ceil(7)
 }
 
 impl View {
@@ -86,15 +123,17 @@ impl View {
             _ => d.nx(),
         }
         .div_ceil(step);
-        let budget = max_message_bytes.saturating_sub(FRAME_SLACK).max(1024);
-        let row_bytes = width * CELL_BYTES;
-        if row_bytes > budget {
+        // A message must hold the widest header and at least one tile.
+        let room = max_message_bytes.saturating_sub(header_bound());
+        let Some(tile_rows) = (1..=TILE_ROWS).rev().find(|&r| tile_bound(width, r) <= room) else {
             return Err(ServiceError::ResourceExhausted(format!(
-                "a row of this view holds {row_bytes} bytes, more than the message limit of {max_message_bytes}; \
-                 downsample it"
+                "a row of this view takes {} bytes encoded ({} cells of {CELL_BYTES} bytes and its envelope), \
+                 more than the message limit of {max_message_bytes} leaves beside a frame's header; downsample it",
+                tile_bound(width, 1),
+                width
             )));
-        }
-        Ok(View { cut, step, tile_rows: (budget / row_bytes).clamp(1, TILE_ROWS), budget })
+        };
+        Ok(View { cut, step, tile_rows, max_message: max_message_bytes })
     }
 }
 
@@ -280,19 +319,41 @@ impl FrameEncoder {
             partial: false,
             state: convert::state_to_pb(p.state) as i32,
         };
-        let tile_bytes = rows * g.width * CELL_BYTES;
-        let per_message = (self.view.budget / tile_bytes.max(1)).max(1);
-        let mut parts: Vec<pb::Frame> = changed
-            .chunks(per_message)
-            .enumerate()
-            .map(|(k, ts)| header(ts.iter().map(|&t| tile(&g, t, rows)).collect(), k == 0))
-            .collect();
-        if parts.is_empty() {
-            parts.push(header(Vec::new(), true));
-        }
-        let last = parts.len() - 1;
-        for f in &mut parts[..last] {
-            f.partial = true;
+        // Tiles go into a message while it stays under the limit encoded,
+        // its header included as it will be sent: the last message is not
+        // `partial`, only the first may be a keyframe.
+        let max = self.view.max_message;
+        let head = |first: bool, partial: bool| size::encoded_len(&pb::Frame { partial, ..header(Vec::new(), first) });
+        let mut tiles: Vec<(pb::Tile, usize)> = changed
+            .iter()
+            .map(|&t| {
+                let tile = tile(&g, t, rows);
+                let cost = size::field_len(&tile);
+                (tile, cost)
+            })
+            .collect::<Vec<_>>();
+        tiles.reverse();
+        // How many of the next tiles fit after a header of `head` bytes
+        // (one at least: a view guarantees the widest header and a tile fit).
+        let fitting = |tiles: &[(pb::Tile, usize)], head: usize| {
+            let mut used = head;
+            let n = tiles.iter().rev().take_while(|(_, c)| {
+                used += c;
+                used <= max
+            });
+            n.count().max(1)
+        };
+        let mut parts: Vec<pb::Frame> = Vec::new();
+        loop {
+            let first = parts.is_empty();
+            let n = fitting(&tiles, head(first, false));
+            let (n, partial) =
+                if n >= tiles.len() { (tiles.len(), false) } else { (fitting(&tiles, head(first, true)), true) };
+            let batch: Vec<pb::Tile> = (0..n).filter_map(|_| tiles.pop()).map(|(t, _)| t).collect();
+            parts.push(pb::Frame { partial, ..header(batch, first) });
+            if !partial {
+                break;
+            }
         }
         self.last = Some(g);
         Some(parts)
@@ -430,6 +491,43 @@ mod tests {
         }
     }
 
+    /// A keyframe that fits the limit exactly goes as one message; one byte
+    /// less and it goes as two, each under the limit, together the same grid.
+    #[test]
+    fn frames_are_cut_by_their_encoded_size_at_the_limit_and_one_byte_under() {
+        let mut lattice = Lattice::new(Dims::new2(200, 90).unwrap());
+        let mut z = 3u64;
+        for y in 0..90 {
+            for x in 0..200 {
+                z = clay_core::rule::splitmix64(z);
+                lattice.set_mass([x, y, 0], (z % 100_000) as u32).unwrap();
+            }
+        }
+        let p = published(&lattice, None, 1, &[]);
+        let whole = FrameEncoder::new(View::new(&p.lattice, None, 1, 64 << 20).unwrap()).frame(&p).unwrap();
+        assert_eq!(whole.len(), 1);
+        let exact = size::encoded_len(&whole[0]);
+        for (limit, messages) in [(exact, 1), (exact - 1, 2)] {
+            let view = View::new(&p.lattice, None, 1, limit).unwrap();
+            assert_eq!(view.tile_rows, TILE_ROWS, "the same tiles at {limit}");
+            let parts = FrameEncoder::new(view).frame(&p).unwrap();
+            assert_eq!(parts.len(), messages, "at {limit}");
+            let mut grid = None;
+            for (k, part) in parts.iter().enumerate() {
+                assert!(size::encoded_len(part) <= limit, "part {k} at {limit}");
+                assert_eq!(part.partial, k + 1 < parts.len());
+                assert_eq!(part.keyframe, k == 0);
+                apply_frame(&mut grid, part).unwrap();
+            }
+            let grid = grid.unwrap();
+            assert_eq!(grid.mass, lattice.mass());
+        }
+        // Below what a header and one row need, the view is refused, saying why.
+        let err = View::new(&p.lattice, None, 1, header_bound() + 100).unwrap_err();
+        assert!(err.to_string().contains("downsample"), "{err}");
+        assert!(View::new(&p.lattice, None, 4, header_bound() + 400).is_ok());
+    }
+
     /// Viewers sharing encodings send exactly what viewers encoding on
     /// their own send, whether they keep up, lag (skip publications) or
     /// join late, and end with the same grids.
@@ -438,7 +536,7 @@ mod tests {
         let mut lattice = Lattice::new(Dims::new2(70, 45).unwrap());
         let shared = SharedFrames::default();
         let mut p = published(&lattice, None, 0, &[]);
-        let view = View::new(&p.lattice, None, 1, 6000).unwrap();
+        let view = View::new(&p.lattice, None, 1, header_bound() + 6000).unwrap();
         // (alone, shared) pairs: keeping up, lagging every other frame, joining at 5.
         let mut pairs: Vec<(FrameEncoder, FrameEncoder)> =
             (0..3).map(|_| (FrameEncoder::new(view), FrameEncoder::new(view))).collect();

@@ -588,7 +588,7 @@ impl Clay for ClayService {
             .await
             .map_err(|e| ServiceError::Internal(e.to_string()))??;
         let total = bytes.len() as u64;
-        let chunk = self.max_message_bytes().saturating_sub(1024).max(1024);
+        let chunk = export_chunk_bytes(self.max_message_bytes());
         let (tx, rx) = mpsc::channel(2);
         tokio::spawn(async move {
             for (i, c) in bytes.chunks(chunk).enumerate() {
@@ -599,5 +599,38 @@ impl Clay for ClayService {
             }
         });
         Ok(Response::new(Box::pin(ReceiverStream::new(rx))))
+    }
+}
+
+/// Data bytes an export chunk carries so that it is at most `max_message`
+/// encoded: its offset and total at their widest, the data field's key and
+/// length counted.
+fn export_chunk_bytes(max_message: usize) -> usize {
+    let envelope =
+        clay_proto::size::encoded_len(&pb::ExportChunk { data: Vec::new(), offset: u64::MAX, total: u64::MAX });
+    let room = max_message.saturating_sub(envelope);
+    // The data field takes 1 + varint(n) + n bytes: the largest n that fits
+    // (a varint is at most 10 bytes, so this runs at most 11 times).
+    let mut n = room.saturating_sub(1);
+    while n > 0 && clay_proto::size::bytes_field_len(n) > room {
+        n -= 1;
+    }
+    n.max(1)
+}
+
+#[cfg(test)]
+mod export_chunk_tests {
+    use super::*;
+
+    #[test]
+    fn an_export_chunk_fills_the_limit_and_no_more() {
+        for max in [crate::config::MIN_MESSAGE_BYTES, 1 << 20, 64 << 20, 64 << 20 | 127] {
+            let n = export_chunk_bytes(max);
+            let len = |n: usize| {
+                clay_proto::size::encoded_len(&pb::ExportChunk { data: vec![0; n], offset: u64::MAX, total: u64::MAX })
+            };
+            assert!(len(n) <= max, "{n} bytes at {max}");
+            assert!(len(n + 1) > max, "{n} bytes at {max}: one more fits");
+        }
     }
 }
