@@ -1,10 +1,38 @@
 """Type stubs of the extension module `clay._clay` (re-exported by `clay`)."""
 
 from os import PathLike
-from typing import Iterator, Optional, Sequence, Union
+from typing import Any, Iterator, Optional, Sequence, Union, final
 
 import numpy as np
 import numpy.typing as npt
+
+__all__ = [
+    "__version__",
+    "THRESHOLD",
+    "M0",
+    "MAX_STEPS",
+    "ALPHA",
+    "SEED",
+    "RULES",
+    "Lattice",
+    "Box",
+    "Sphere",
+    "Cylinder",
+    "ScenarioResult",
+    "load_npz",
+    "save_npz",
+    "scenario",
+    "scenario_setup",
+    "RemoteError",
+    "Client",
+    "Session",
+    "SessionInfo",
+    "Ack",
+    "HistoryEntry",
+    "Frame",
+    "Watch",
+    "connect",
+]
 
 __version__: str
 THRESHOLD: int
@@ -14,28 +42,32 @@ ALPHA: float
 SEED: int
 RULES: list[str]
 
-Rule = Union[str, int]
+_Rule = Union[str, int]
 """A rule by name ("arata", "bingham", "sorted", "prorata") or number 0-3."""
-Point = Sequence[int]
+_Point = Sequence[int]
 """2 or 3 integers, (x, y[, z]); z = 0 when two are given."""
-Axis = Union[int, str]
+_Axis = Union[int, str]
 """A lattice axis: 0, 1, 2 or "x", "y", "z"."""
-StrPath = Union[str, PathLike[str]]
+_StrPath = Union[str, PathLike[str]]
 
+@final
 class Box:
     """An axis-aligned box from its low corner and its size."""
-    def __init__(self, min: Point, size: Point) -> None: ...
+    def __new__(cls, min: _Point, size: _Point) -> Box: ...
 
+@final
 class Sphere:
     """A ball of `radius` around `center`."""
-    def __init__(self, center: Point, radius: int) -> None: ...
+    def __new__(cls, center: _Point, radius: int) -> Sphere: ...
 
+@final
 class Cylinder:
     """A cylinder along `axis` of `radius`, from `center` over `length` cells (3D)."""
-    def __init__(self, axis: Axis, center: Point, radius: int, length: int) -> None: ...
+    def __new__(cls, axis: _Axis, center: _Point, radius: int, length: int) -> Cylinder: ...
 
-Shape = Union[Box, Sphere, Cylinder]
+_Shape = Union[Box, Sphere, Cylinder]
 
+@final
 class Lattice:
     """A lattice of clay: uint32 masses, obstacles and tools, in NumPy's axis
     order (ny, nx) or (nz, ny, nx).
@@ -46,9 +78,9 @@ class Lattice:
     another thread must not write `mass` while they run.
     """
 
-    def __init__(self, mass: npt.ArrayLike, obstacle: Optional[npt.ArrayLike] = None) -> None: ...
+    def __new__(cls, mass: npt.ArrayLike, obstacle: Optional[npt.ArrayLike] = None) -> Lattice: ...
     @staticmethod
-    def empty(shape: Sequence[int]) -> Lattice: ...
+    def empty(shape: Sequence[int], max_cells: int = 268435456) -> Lattice: ...
     @staticmethod
     def from_npz_bytes(data: bytes, max_cells: int = 268435456) -> Lattice: ...
     @property
@@ -62,11 +94,11 @@ class Lattice:
     @property
     def total_mass(self) -> int: ...
     @property
-    def tools(self) -> dict[int, tuple[Shape, tuple[int, int, int]]]:
+    def tools(self) -> dict[int, tuple[_Shape, tuple[int, int, int]]]:
         """{tool id: (shape, anchor position (x, y, z))}."""
     def step(
         self,
-        rule: Rule = "prorata",
+        rule: _Rule = "prorata",
         threshold: int = 100,
         alpha: float = 0.5,
         seed: int = 0,
@@ -77,7 +109,7 @@ class Lattice:
         """Steps start_step .. start_step + steps - 1, as `clay step`."""
     def stabilize(
         self,
-        rule: Rule = "prorata",
+        rule: _Rule = "prorata",
         threshold: int = 100,
         alpha: float = 0.5,
         seed: int = 0,
@@ -86,27 +118,30 @@ class Lattice:
         threads: int = 1,
     ) -> tuple[int, bool]:
         """Until stable (two quiet steps) or max_steps: (steps, stable), as `clay stabilize`."""
-    def place(self, tool: int, shape: Shape) -> int:
+    def place(self, tool: int, shape: _Shape) -> int:
         """Places tool `tool` (0-253); returns the cells it covers."""
-    def unit_move(self, tool: int, axis: Axis, positive: bool = True) -> None:
+    def unit_move(self, tool: int, axis: _Axis, positive: bool = True) -> None:
         """One cell along `axis`, pushing clay (SPEC §4); a refusal raises ValueError and changes nothing."""
-    def stroke(self, tool: int, path: Sequence[Point]) -> tuple[int, Optional[str]]:
+    def stroke(self, tool: int, path: Sequence[_Point]) -> tuple[int, Optional[str]]:
         """Through the points in turn: (unit moves done, why it stopped early or None)."""
     def remove(self, tool: int) -> None: ...
-    def deposit(self, shape: Shape, amount: int) -> int:
+    def deposit(self, shape: _Shape, amount: int) -> int:
         """Adds `amount` to every free cell of `shape`: the mass added."""
-    def carve(self, shape: Shape) -> int:
+    def carve(self, shape: _Shape) -> int:
         """Empties the free cells of `shape`: the mass removed."""
     def copy(self) -> Lattice: ...
+    def __copy__(self) -> Lattice: ...
+    def __deepcopy__(self, memo: Any, /) -> Lattice: ...
     def to_npz_bytes(self) -> bytes: ...
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, other: object, /) -> bool: ...
 
-def load_npz(path: StrPath, max_cells: int = 268435456) -> Lattice:
+def load_npz(path: _StrPath, max_cells: int = 268435456) -> Lattice:
     """A state file of the CLI (mass, obstacle, tools)."""
 
-def save_npz(path: StrPath, lattice: Lattice) -> None:
+def save_npz(path: _StrPath, lattice: Lattice) -> None:
     """Writes a state file the CLI reads."""
 
+@final
 class ScenarioResult:
     name: str
     rule: str
@@ -127,7 +162,7 @@ class ScenarioResult:
 
 def scenario(
     name: str,
-    rule: Rule = "prorata",
+    rule: _Rule = "prorata",
     size: Optional[int] = None,
     threshold: int = 100,
     m0: int = 50,
@@ -149,6 +184,7 @@ class RemoteError(Exception):
     code: Optional[str]
     status_message: str
 
+@final
 class SessionInfo:
     session_id: str
     sides: list[int]
@@ -170,6 +206,7 @@ class SessionInfo:
     role: str
     holder: str
 
+@final
 class Ack:
     command_id: int
     step: int
@@ -181,6 +218,7 @@ class Ack:
     stable: bool
     duplicate: bool
 
+@final
 class HistoryEntry:
     seq: int
     step: int
@@ -188,6 +226,7 @@ class HistoryEntry:
     kind: str
     command: dict[str, object]
 
+@final
 class Frame:
     step: int
     total_mass: int
@@ -200,10 +239,12 @@ class Frame:
     mass: npt.NDArray[np.uint32]
     obstacle: npt.NDArray[np.uint8]
 
+@final
 class Watch(Iterator[Frame]):
     def __iter__(self) -> Watch: ...
     def __next__(self) -> Frame: ...
 
+@final
 class Session:
     @property
     def id(self) -> str: ...
@@ -215,46 +256,47 @@ class Session:
     def wait_for_rest(self) -> None: ...
     def press(self, moves: int = 8, settle: int = 100000, key: Optional[str] = None) -> list[Ack]:
         """Tool 0 down, `moves` unit moves, each settled, keyed KEY-k: as `clay remote press`."""
-    def stroke(self, path: Sequence[Point], tool: int = 0, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
+    def stroke(self, path: Sequence[_Point], tool: int = 0, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
     def unit_move(
-        self, tool: int, axis: Axis, positive: bool = True, settle: int = 100000, key: Optional[str] = None
+        self, tool: int, axis: _Axis, positive: bool = True, settle: int = 100000, key: Optional[str] = None
     ) -> Ack: ...
-    def place(self, tool: int, shape: Shape, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
+    def place(self, tool: int, shape: _Shape, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
     def remove(self, tool: int, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
-    def deposit(self, shape: Shape, amount: int, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
-    def carve(self, shape: Shape, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
+    def deposit(self, shape: _Shape, amount: int, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
+    def carve(self, shape: _Shape, settle: int = 100000, key: Optional[str] = None) -> Ack: ...
     def undo(self, count: int = 1) -> SessionInfo: ...
     def redo(self, count: int = 1) -> SessionInfo: ...
     def history(self, start: int = 1, limit: int = 1000) -> list[HistoryEntry]: ...
     def fork(self, before: int = 0, threads: int = 0) -> Session: ...
     def delete(self) -> None: ...
     def export(
-        self, path: Optional[StrPath] = None, format: str = "npz", level: int = 0
-    ) -> Union[Lattice, bytes, StrPath]:
+        self, path: Optional[_StrPath] = None, format: str = "npz", level: int = 0
+    ) -> Union[Lattice, bytes, _StrPath]:
         """npz without path: a Lattice; with path: the path written; other formats: bytes."""
     def watch(
         self,
         frames: Optional[int] = None,
         fps: float = 10.0,
         until_rest: bool = False,
-        axis: Optional[Axis] = None,
+        axis: Optional[_Axis] = None,
         index: Optional[int] = None,
         full_volume: bool = False,
         downsample: int = 0,
     ) -> Watch: ...
 
+@final
 class Client:
     def create(
         self,
         scenario: Optional[str] = None,
         size: int = 0,
-        rule: Rule = "bingham",
+        rule: _Rule = "bingham",
         threshold: int = 100,
         alpha: Optional[float] = None,
         seed: int = 0,
         threads: int = 1,
         lattice: Optional[Lattice] = None,
-        npz: Union[StrPath, bytes, None] = None,
+        npz: Union[_StrPath, bytes, None] = None,
         empty: Optional[Sequence[int]] = None,
     ) -> Session: ...
     def session(self, id: str, token: str) -> Session: ...

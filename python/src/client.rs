@@ -232,7 +232,7 @@ impl Client {
     /// state (`lattice=`, a `clay.Lattice`, or `npz=`, a path or bytes), or
     /// an empty lattice (`empty=(nx, ny[, nz])`), with the CLI's defaults
     /// (`clay remote create`): bingham, T = 100, one thread.
-    #[pyo3(signature = (scenario=None, size=None, rule=None, threshold=None, alpha=None, seed=None, threads=None, lattice=None, npz=None, empty=None))]
+    #[pyo3(signature = (scenario=None, size=None, rule=None, threshold=None, alpha=None, seed=None, threads=None, lattice=None, npz=None, empty=None), text_signature = "($self, scenario=None, size=0, rule='bingham', threshold=100, alpha=None, seed=0, threads=1, lattice=None, npz=None, empty=None)")]
     #[allow(clippy::too_many_arguments)]
     fn create(
         &self,
@@ -443,7 +443,7 @@ impl Session {
     /// the idempotency key `KEY-k` (`key` given, or unique to this call), so
     /// a press sent again after a failure applies nothing twice. The acks,
     /// in order.
-    #[pyo3(signature = (moves=None, settle=None, key=None))]
+    #[pyo3(signature = (moves=None, settle=None, key=None), text_signature = "($self, moves=8, settle=100000, key=None)")]
     fn press(
         &self,
         py: Python<'_>,
@@ -458,7 +458,7 @@ impl Session {
 
     /// Moves tool `tool` along `path` (points of 2 or 3 integers), as
     /// `clay remote stroke`, keyed: its ack.
-    #[pyo3(signature = (path, tool=None, settle=None, key=None))]
+    #[pyo3(signature = (path, tool=None, settle=None, key=None), text_signature = "($self, path, tool=0, settle=100000, key=None)")]
     fn stroke(
         &self,
         py: Python<'_>,
@@ -474,7 +474,7 @@ impl Session {
     }
 
     /// One unit move of tool `tool` along `axis` (0–2 or "x"/"y"/"z").
-    #[pyo3(signature = (tool, axis, positive=true, settle=None, key=None))]
+    #[pyo3(signature = (tool, axis, positive=true, settle=None, key=None), text_signature = "($self, tool, axis, positive=True, settle=100000, key=None)")]
     fn unit_move(
         &self,
         py: Python<'_>,
@@ -490,7 +490,7 @@ impl Session {
     }
 
     /// Places tool `tool` of `shape` (`clay.Box`, `clay.Sphere`, `clay.Cylinder`).
-    #[pyo3(signature = (tool, shape, settle=None, key=None))]
+    #[pyo3(signature = (tool, shape, settle=None, key=None), text_signature = "($self, tool, shape, settle=100000, key=None)")]
     fn place(
         &self,
         py: Python<'_>,
@@ -505,7 +505,7 @@ impl Session {
     }
 
     /// Removes tool `tool`.
-    #[pyo3(signature = (tool, settle=None, key=None))]
+    #[pyo3(signature = (tool, settle=None, key=None), text_signature = "($self, tool, settle=100000, key=None)")]
     fn remove(
         &self,
         py: Python<'_>,
@@ -518,7 +518,7 @@ impl Session {
     }
 
     /// Adds `amount` to every free cell of `shape`.
-    #[pyo3(signature = (shape, amount, settle=None, key=None))]
+    #[pyo3(signature = (shape, amount, settle=None, key=None), text_signature = "($self, shape, amount, settle=100000, key=None)")]
     fn deposit(
         &self,
         py: Python<'_>,
@@ -532,7 +532,7 @@ impl Session {
     }
 
     /// Empties the free cells of `shape`.
-    #[pyo3(signature = (shape, settle=None, key=None))]
+    #[pyo3(signature = (shape, settle=None, key=None), text_signature = "($self, shape, settle=100000, key=None)")]
     fn carve(
         &self,
         py: Python<'_>,
@@ -546,7 +546,7 @@ impl Session {
 
     /// Takes back the last `count` operations (owner token): the session's
     /// state after.
-    #[pyo3(signature = (count=None))]
+    #[pyo3(signature = (count=None), text_signature = "($self, count=1)")]
     fn undo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
         let count = args::opt(count, 1, |v| u64_arg("count", v))?;
         let req = self
@@ -566,7 +566,7 @@ impl Session {
     }
 
     /// Applies again the first `count` undone operations (owner token).
-    #[pyo3(signature = (count=None))]
+    #[pyo3(signature = (count=None), text_signature = "($self, count=1)")]
     fn redo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
         let count = args::opt(count, 1, |v| u64_arg("count", v))?;
         let req = self
@@ -587,7 +587,7 @@ impl Session {
 
     /// The operations applied to the session, oldest first, from seq
     /// `start` (1: the first), at most `limit` of them.
-    #[pyo3(signature = (start=None, limit=None))]
+    #[pyo3(signature = (start=None, limit=None), text_signature = "($self, start=1, limit=1000)")]
     fn history(
         &self,
         py: Python<'_>,
@@ -630,7 +630,7 @@ impl Session {
 
     /// A new session from this one's state just before operation `before`
     /// (0: its current state), on `threads` threads (0: this one's).
-    #[pyo3(signature = (before=None, threads=None))]
+    #[pyo3(signature = (before=None, threads=None), text_signature = "($self, before=0, threads=0)")]
     fn fork(
         &self,
         py: Python<'_>,
@@ -677,7 +677,7 @@ impl Session {
     /// `format="npz"` without `path`: a `clay.Lattice`; with `path`: the
     /// file is written and its path returned; other formats ("png", "vti",
     /// "stl", "obj", "ply", with `level` for meshes) without `path`: bytes.
-    #[pyo3(signature = (path=None, format="npz", level=None))]
+    #[pyo3(signature = (path=None, format="npz", level=None), text_signature = "($self, path=None, format='npz', level=0)")]
     fn export<'py>(
         &self,
         py: Python<'py>,
@@ -723,7 +723,7 @@ impl Session {
     /// stream ends), or until the session rests with `until_rest`. A 3D
     /// session sends one plane (normal `axis`, at `index`; default y =
     /// ny / 2), or its whole volume with `full_volume`.
-    #[pyo3(signature = (frames=None, fps=10.0, until_rest=false, axis=None, index=None, full_volume=false, downsample=None))]
+    #[pyo3(signature = (frames=None, fps=10.0, until_rest=false, axis=None, index=None, full_volume=false, downsample=None), text_signature = "($self, frames=None, fps=10.0, until_rest=False, axis=None, index=None, full_volume=False, downsample=0)")]
     #[allow(clippy::too_many_arguments)]
     fn watch(
         &self,

@@ -153,7 +153,7 @@ impl Lattice {
     /// of at most `max_cells` cells (checked before anything is allocated;
     /// the default is the CLI's `--max-cells`).
     #[staticmethod]
-    #[pyo3(signature = (shape, max_cells=DEFAULT_MAX_CELLS))]
+    #[pyo3(signature = (shape, max_cells=DEFAULT_MAX_CELLS), text_signature = "(shape, max_cells=268435456)")]
     fn empty(shape: &Bound<'_, PyAny>, max_cells: usize) -> PyResult<Lattice> {
         let sides: Vec<Bound<'_, PyAny>> = shape.try_iter()?.collect::<PyResult<_>>()?;
         let shape: Vec<usize> = sides.iter().map(|s| usize_arg("shape", s)).collect::<PyResult<_>>()?;
@@ -218,7 +218,7 @@ impl Lattice {
     }
 
     /// Runs steps `start_step .. start_step + steps` (as `clay step`).
-    #[pyo3(signature = (rule=None, threshold=None, alpha=None, seed=None, steps=None, start_step=None, threads=None))]
+    #[pyo3(signature = (rule=None, threshold=None, alpha=None, seed=None, steps=None, start_step=None, threads=None), text_signature = "($self, rule='prorata', threshold=100, alpha=0.5, seed=0, steps=1, start_step=0, threads=1)")]
     #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
@@ -244,7 +244,7 @@ impl Lattice {
 
     /// Runs from `start_step` until the lattice is stable (two quiet steps)
     /// or `max_steps` have run (as `clay stabilize`): `(steps, stable)`.
-    #[pyo3(signature = (rule=None, threshold=None, alpha=None, seed=None, max_steps=None, start_step=None, threads=None))]
+    #[pyo3(signature = (rule=None, threshold=None, alpha=None, seed=None, max_steps=None, start_step=None, threads=None), text_signature = "($self, rule='prorata', threshold=100, alpha=0.5, seed=0, max_steps=100000, start_step=0, threads=1)")]
     #[allow(clippy::too_many_arguments)]
     fn stabilize(
         &mut self,
@@ -344,7 +344,7 @@ impl Lattice {
 
     /// A lattice from `.npz` bytes (as `load_npz` reads a file).
     #[staticmethod]
-    #[pyo3(signature = (data, max_cells=DEFAULT_MAX_CELLS))]
+    #[pyo3(signature = (data, max_cells=DEFAULT_MAX_CELLS), text_signature = "(data, max_cells=268435456)")]
     pub(crate) fn from_npz_bytes(data: &[u8], max_cells: usize) -> PyResult<Lattice> {
         scene_of(npz::from_bytes_limited(data, max_cells).map_err(value_error)?)
     }
@@ -387,7 +387,7 @@ fn scene_of(state: npz::StateFile) -> PyResult<Lattice> {
 /// writer recorded them), refusing one that declares more than `max_cells`
 /// cells before reading its data (as the CLI's `--max-cells`).
 #[pyfunction]
-#[pyo3(signature = (path, max_cells=DEFAULT_MAX_CELLS))]
+#[pyo3(signature = (path, max_cells=DEFAULT_MAX_CELLS), text_signature = "(path, max_cells=268435456)")]
 pub fn load_npz(py: Python<'_>, path: PathBuf, max_cells: usize) -> PyResult<Lattice> {
     if !path.exists() {
         return Err(pyo3::exceptions::PyFileNotFoundError::new_err(format!("{}: no such file", path.display())));

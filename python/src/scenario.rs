@@ -63,7 +63,7 @@ fn kind_and_size(name: &str, size: Option<&Bound<'_, PyAny>>) -> PyResult<(Scena
 /// Runs scenario `name` (press2d, cube-small-plate, cube-big-plate,
 /// cube-two-plates) for one rule, as `clay scenario NAME --rule RULE` does.
 #[pyfunction]
-#[pyo3(signature = (name, rule=None, size=None, threshold=None, m0=None, alpha=None, seed=None, max_steps=None, threads=None))]
+#[pyo3(signature = (name, rule=None, size=None, threshold=None, m0=None, alpha=None, seed=None, max_steps=None, threads=None), text_signature = "(name, rule='prorata', size=None, threshold=100, m0=50, alpha=0.5, seed=0, max_steps=100000, threads=1)")]
 #[allow(clippy::too_many_arguments)]
 pub fn scenario(
     py: Python<'_>,
@@ -116,7 +116,7 @@ pub fn scenario(
 /// driving the experiment by hand (`lattice.unit_move(*m)`, then
 /// `lattice.stabilize(…)`).
 #[pyfunction]
-#[pyo3(signature = (name, size=None, m0=None))]
+#[pyo3(signature = (name, size=None, m0=None), text_signature = "(name, size=None, m0=50)")]
 pub fn scenario_setup<'py>(
     py: Python<'py>,
     name: &str,
