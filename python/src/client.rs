@@ -605,6 +605,7 @@ impl Session {
                         session_id: handle.id.clone(),
                         start_seq: next,
                         limit: left.min(1000) as u32,
+                        ..Default::default()
                     })?;
                     let page = r
                         .call("history", Repeat::Safe, |mut c| {

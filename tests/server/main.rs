@@ -10,6 +10,7 @@ mod hostile;
 mod limits;
 mod power;
 mod replicas;
+mod truthful;
 mod streams;
 mod undo;
 
@@ -193,7 +194,12 @@ pub struct Clayd {
 
 impl Clayd {
     pub async fn spawn(args: &[&str]) -> Clayd {
-        Self::spawn_in(tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd")), args).await
+        Self::spawn_at("127.0.0.1:0", args).await
+    }
+
+    /// `clayd` listening on `addr` (a restart on the address another had).
+    pub async fn spawn_at(addr: &str, args: &[&str]) -> Clayd {
+        Self::spawn_in(tokio::process::Command::new(env!("CARGO_BIN_EXE_clayd")), addr, args).await
     }
 
     /// `clayd` unable to grow any file past `kib` KiB (RLIMIT_FSIZE, with
@@ -201,14 +207,14 @@ impl Clayd {
     pub async fn spawn_with_file_limit(kib: u64, args: &[&str]) -> Clayd {
         let mut cmd = tokio::process::Command::new("bash");
         cmd.args(["-c", &format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""), env!("CARGO_BIN_EXE_clayd")]);
-        Self::spawn_in(cmd, args).await
+        Self::spawn_in(cmd, "127.0.0.1:0", args).await
     }
 
-    async fn spawn_in(mut cmd: tokio::process::Command, args: &[&str]) -> Clayd {
+    async fn spawn_in(mut cmd: tokio::process::Command, addr: &str, args: &[&str]) -> Clayd {
         use std::process::Stdio;
         use tokio::io::{AsyncBufReadExt, BufReader};
         let mut child = cmd
-            .args(["--addr", "127.0.0.1:0"])
+            .args(["--addr", addr])
             .args(if args.contains(&"--data-dir") || args.contains(&"--store") {
                 &[][..]
             } else {

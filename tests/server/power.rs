@@ -154,6 +154,7 @@ fn entry(seq: u64) -> LogEntry {
         op: deposit(seq),
         landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
         key: None,
+        command_id: seq,
     }
 }
 

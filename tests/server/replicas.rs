@@ -28,8 +28,8 @@ use crate::{Clayd, authed, box_shape, command, empty, params};
 
 /// The lease of the tests' replicas: a killed replica's sessions move
 /// after about this long.
-const LEASE_MS: &str = "1000";
-const SIDE: u32 = 40;
+pub(crate) const LEASE_MS: &str = "1000";
+pub(crate) const SIDE: u32 = 40;
 
 fn nats_binary() -> Option<String> {
     if let Ok(p) = std::env::var("CLAY_NATS_SERVER") {
@@ -41,7 +41,7 @@ fn nats_binary() -> Option<String> {
 
 /// The NATS server, or `None` (with a message) where it is absent and not
 /// required.
-fn nats_or_skip(test: &str) -> Option<String> {
+pub(crate) fn nats_or_skip(test: &str) -> Option<String> {
     match nats_binary() {
         Some(b) => Some(b),
         None if std::env::var_os("CLAY_REQUIRE_NATS").is_some() => {
@@ -54,12 +54,12 @@ fn nats_or_skip(test: &str) -> Option<String> {
     }
 }
 
-fn free_port() -> u16 {
+pub(crate) fn free_port() -> u16 {
     std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
 }
 
 /// `nats-server -js` on a fixed port and directory, so it can be restarted.
-struct Nats {
+pub(crate) struct Nats {
     binary: String,
     port: u16,
     dir: tempfile::TempDir,
@@ -67,18 +67,18 @@ struct Nats {
 }
 
 impl Nats {
-    fn start(binary: String) -> Nats {
+    pub(crate) fn start(binary: String) -> Nats {
         let dir = tempfile::tempdir().unwrap();
         let mut n = Nats { binary, port: free_port(), dir, child: None };
         n.restart();
         n
     }
 
-    fn url(&self) -> String {
+    pub(crate) fn url(&self) -> String {
         format!("nats://127.0.0.1:{}", self.port)
     }
 
-    fn restart(&mut self) {
+    pub(crate) fn restart(&mut self) {
         let conf = self.dir.path().join("nats.conf");
         let store = self.dir.path().join("js");
         std::fs::write(
@@ -104,7 +104,7 @@ impl Nats {
         }
     }
 
-    fn kill(&mut self) {
+    pub(crate) fn kill(&mut self) {
         if let Some(mut c) = self.child.take() {
             let _ = c.kill();
             let _ = c.wait();
@@ -118,12 +118,12 @@ impl Drop for Nats {
     }
 }
 
-fn signal(clayd: &Clayd, sig: &str) {
+pub(crate) fn signal(clayd: &Clayd, sig: &str) {
     let pid = clayd.child.id().unwrap().to_string();
     assert!(std::process::Command::new("kill").args([sig, &pid]).status().unwrap().success());
 }
 
-async fn replica(nats: &Nats, extra: &[&str]) -> Clayd {
+pub(crate) async fn replica(nats: &Nats, extra: &[&str]) -> Clayd {
     let url = nats.url();
     let mut args = vec!["--store", url.as_str(), "--lease-ms", LEASE_MS];
     args.extend_from_slice(extra);
@@ -135,7 +135,7 @@ async fn replica(nats: &Nats, extra: &[&str]) -> Clayd {
 /// `x-clay-holder` naming a live replica sends the client there; a replica
 /// that went away, or does not answer within 1.5 s, sends it to the next
 /// one; tries 50 ms apart. Holders not in the live set are not followed.
-fn policy() -> RoutePolicy {
+pub(crate) fn policy() -> RoutePolicy {
     RoutePolicy {
         first_backoff: Duration::from_millis(50),
         max_backoff: Duration::from_millis(50),
@@ -146,17 +146,17 @@ fn policy() -> RoutePolicy {
 }
 
 /// The live replicas' addresses, as the router knows them.
-fn live(replicas: &[Clayd]) -> Vec<String> {
+pub(crate) fn live(replicas: &[Clayd]) -> Vec<String> {
     replicas.iter().map(|r| r.addr.clone()).collect()
 }
 
 /// A client of the replica at `addr`, connected on first use.
-fn lazy(addr: &str) -> ClayClient<Channel> {
+pub(crate) fn lazy(addr: &str) -> ClayClient<Channel> {
     Replicas::new([addr]).unwrap().client(addr).unwrap()
 }
 
 /// A client's route through `router`, starting at `at`.
-fn route(router: &Replicas, at: &str) -> Route {
+pub(crate) fn route(router: &Replicas, at: &str) -> Route {
     Route::new(router.clone(), at, policy())
 }
 
@@ -164,7 +164,7 @@ fn route(router: &Replicas, at: &str) -> Route {
 /// other than the server gone (or a timeout), retrying elsewhere as the
 /// errors say for `deadline` (not at all unless `retry`); counts the tries
 /// that found no replica answering.
-async fn routed<T, F, Fut>(at: &mut Route, deadline: Duration, retry: bool, call: F) -> (Result<T, tonic::Status>, u64)
+pub(crate) async fn routed<T, F, Fut>(at: &mut Route, deadline: Duration, retry: bool, call: F) -> (Result<T, tonic::Status>, u64)
 where
     F: FnMut(ClayClient<Channel>) -> Fut,
     Fut: std::future::Future<Output = Result<T, tonic::Status>>,
@@ -176,7 +176,7 @@ where
 
 /// A client's operations on a `SIDE`² lattice: its tool placed, then
 /// deposits and unit moves; each settles, so each lands at rest.
-fn ops(session: &str, tool: u8, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
+pub(crate) fn ops(session: &str, tool: u8, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
     let mut z = seed;
     (0..n)
         .map(|k| {
@@ -205,7 +205,7 @@ fn ops(session: &str, tool: u8, n: u64, seed: u64) -> Vec<pb::ToolCommand> {
         .collect()
 }
 
-async fn create_on(at: &mut Route) -> pb::CreateSessionResponse {
+pub(crate) async fn create_on(at: &mut Route) -> pb::CreateSessionResponse {
     let (r, _) = routed(at, Duration::from_secs(20), true, |mut c| async move {
         c.create_session(pb::CreateSessionRequest {
             params: params(pb::Rule::Bingham, 100),
@@ -222,22 +222,22 @@ async fn create_on(at: &mut Route) -> pb::CreateSessionResponse {
 /// What one client saw: the operations acknowledged (as applied, with
 /// their steps), and how long it was refused around a failover.
 #[derive(Default)]
-struct Seen {
+pub(crate) struct Seen {
     /// Operations sent (each at most once into the history).
-    sent: usize,
+    pub(crate) sent: usize,
     /// Sends again after a failed call by a writer that is not alone (it
     /// cannot tell whether the operation landed: each may land twice).
-    resent: usize,
-    acked: Vec<(u64, pb::ToolCommand)>,
-    gaps: Vec<Duration>,
-    refusals: u64,
+    pub(crate) resent: usize,
+    pub(crate) acked: Vec<(u64, pb::ToolCommand)>,
+    pub(crate) gaps: Vec<Duration>,
+    pub(crate) refusals: u64,
 }
 
 /// Sends `cmds` one by one through the router. A sole writer (`sole`),
 /// after a failed call, asks the session's history length whether the
 /// operation landed anyway and sends it again only if it did not, so that
 /// nothing lands twice; several writers just send it again.
-async fn drive(
+pub(crate) async fn drive(
     at: &mut Route,
     s: &pb::CreateSessionResponse,
     cmds: Vec<pb::ToolCommand>,
@@ -315,7 +315,7 @@ async fn history_len(at: &mut Route, s: &pb::CreateSessionResponse) -> (u64, u64
 }
 
 /// The session's whole history, its resting step and its state.
-async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
+pub(crate) async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
     let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
         let req = authed(pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 }, &s.owner_token);
         async move { c.run_until_stable(req).await.map(|r| r.into_inner()) }
@@ -326,7 +326,7 @@ async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::
     let mut start_seq = 1;
     loop {
         let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
-            let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000 };
+            let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000, ..Default::default() };
             let req = authed(req, &s.viewer_token);
             async move { c.list_history(req).await.map(|r| r.into_inner()) }
         })
@@ -345,7 +345,7 @@ async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::
 /// Every acknowledged operation is in the history (at its step), no
 /// operation is there twice, and the state is the history replayed
 /// sequentially from the initial state, bit for bit.
-fn check(entries: &[pb::HistoryEntry], step: u64, lattice: &Lattice, seen: &[&Seen], sent: usize) {
+pub(crate) fn check(entries: &[pb::HistoryEntry], step: u64, lattice: &Lattice, seen: &[&Seen], sent: usize) {
     for (k, e) in entries.iter().enumerate() {
         assert_eq!(e.seq, k as u64 + 1, "consecutive seqs");
     }
@@ -542,6 +542,7 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
             op: clay_core::Operation::Carve { shape: clay_core::Shape::Box { min: [0, 0, 0], size: [1, 1, 1] } },
             landed: Landed { state: clay_server::session::RunState::Stable, run_steps: 2, quiet: true },
             key: None,
+            command_id: seq,
         };
         a.append(&record.id, vec![entry(1)]).unwrap();
         // Behind A's back: its lease goes, as if it had expired.
@@ -694,7 +695,7 @@ async fn nats_restart_under_load_loses_nothing() {
     );
 }
 
-async fn export_at(at: &mut Route, s: &pb::CreateSessionResponse) -> Lattice {
+pub(crate) async fn export_at(at: &mut Route, s: &pb::CreateSessionResponse) -> Lattice {
     let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
         let req = authed(pb::ExportRequest { session_id: s.session_id.clone(), ..Default::default() }, &s.viewer_token);
         async move { clay_client::export::read_chunks(c.export(req).await?.into_inner()).await }

@@ -316,3 +316,43 @@ async fn three_d_sessions_are_watched_by_slice_or_whole_volume() {
     assert!(e.message().contains("slice.index"), "{}", e.message());
     server.shutdown().await;
 }
+
+/// The status a stream ends with, within `LIMIT` (a silent end or none
+/// fails).
+async fn end_of<T>(stream: &mut tonic::Streaming<T>) -> tonic::Status {
+    let ended = tokio::time::timeout(LIMIT, async {
+        loop {
+            match stream.next().await {
+                Some(Ok(_)) => continue,
+                Some(Err(e)) => return e,
+                None => panic!("a silent end, not a status"),
+            }
+        }
+    });
+    ended.await.expect("the stream ended")
+}
+
+/// Deleting a session ends its open streams at once with NOT_FOUND saying
+/// it was deleted: the Watch stream, and the Stroke stream though its
+/// client sends nothing more.
+#[tokio::test]
+async fn streams_of_a_deleted_session_end_saying_so() {
+    let server = TestServer::start(ServerConfig::default()).await;
+    let mut c = server.client().await;
+    let s = create_press(&mut c, 32, 1).await;
+    let mut frames = c.watch(authed(watch_req(&s.session_id, 30.0), &s.viewer_token)).await.unwrap().into_inner();
+    assert!(frames.next().await.unwrap().is_ok());
+    let (commands, rx) = tokio::sync::mpsc::channel(4);
+    let stream = tokio_stream::wrappers::ReceiverStream::new(rx);
+    let mut acks = c.stroke(authed(stream, &s.owner_token)).await.unwrap().into_inner();
+    commands.send(press_down(&s.session_id, 0, 0)).await.unwrap();
+    assert!(!acks.next().await.unwrap().unwrap().refused);
+    let delete = pb::DeleteSessionRequest { session_id: s.session_id.clone() };
+    c.delete_session(authed(delete, &s.owner_token)).await.unwrap();
+    for (what, e) in [("watch", end_of(&mut frames).await), ("stroke", end_of(&mut acks).await)] {
+        assert_eq!(e.code(), tonic::Code::NotFound, "{what}: {e:?}");
+        assert!(e.message().contains("was deleted"), "{what}: {e:?}");
+    }
+    drop(commands);
+    server.shutdown().await;
+}

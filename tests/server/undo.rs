@@ -55,7 +55,7 @@ async fn redo(c: &mut ClayClient<Channel>, s: &pb::CreateSessionResponse, count:
 }
 
 async fn history(c: &mut ClayClient<Channel>, s: &pb::CreateSessionResponse) -> Vec<pb::HistoryEntry> {
-    let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: 1, limit: 1000 };
+    let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: 1, limit: 1000, ..Default::default() };
     c.list_history(authed(req, &s.viewer_token)).await.unwrap().into_inner().entries
 }
 
@@ -263,6 +263,9 @@ async fn undo_and_redo_survive_a_restart() {
     assert_eq!((i.history_len, i.redo_len), (n as u64 - 2, 2));
     let h = history(&mut c, &s).await;
     assert_eq!(h.iter().filter(|e| e.undone).map(|e| e.seq).collect::<Vec<_>>(), vec![n as u64 - 1, n as u64]);
+    // Each names the command it came from (move i was sent as command i),
+    // undone ones too, as the log kept them.
+    assert_eq!(h.iter().map(|e| e.command_id).collect::<Vec<_>>(), (0..n as u64).collect::<Vec<_>>());
     // Back past the newest snapshot (after operation 6), then forward.
     undo(&mut c, &s, 4).await;
     check_is(&mut c, &s, &rests[n - 6], "undo 6 in all, across a restart").await;
@@ -274,13 +277,26 @@ async fn undo_and_redo_survive_a_restart() {
     undo(&mut c, &s, 3).await;
     let plan = setup(&cfg).unwrap().moves;
     let (tool, dir) = plan[n - 3];
-    apply(&mut c, &s, vec![unit(&s.session_id, 77, tool.0, dir, cfg.max_steps)]).await;
+    let keyed = pb::ToolCommand { idempotency_key: "again".into(), ..unit(&s.session_id, 77, tool.0, dir, cfg.max_steps) };
+    apply(&mut c, &s, vec![keyed]).await;
     drop(c);
     clayd.kill().await;
     let clayd = Clayd::spawn(&args).await;
     let mut c = clayd.client().await;
     let i = info(&mut c, &s).await;
     assert_eq!((i.history_len, i.redo_len), (n as u64 - 2, 0));
+    let h = history(&mut c, &s).await;
+    let ids: Vec<(u64, &str)> = h.iter().map(|e| (e.command_id, e.idempotency_key.as_str())).collect();
+    let mut want: Vec<(u64, &str)> = (0..n as u64 - 3).map(|k| (k, "")).collect();
+    want.push((77, "again"));
+    assert_eq!(ids, want, "redone ones and the new one, named as sent, after a restart");
+    let req = pb::ListHistoryRequest {
+        session_id: s.session_id.clone(),
+        idempotency_key: "again".into(),
+        ..Default::default()
+    };
+    let by_key = c.list_history(authed(req, &s.viewer_token)).await.unwrap().into_inner().entries;
+    assert_eq!(by_key.iter().map(|e| (e.seq, e.command_id)).collect::<Vec<_>>(), vec![(n as u64 - 2, 77)]);
     let again = at_rest(&mut c, &s).await;
     assert!(same_state(&again.lattice, &rests[n - 2].lattice), "the same move again, after a restart");
 }

@@ -490,6 +490,10 @@ fn remote_history_undo_redo_and_fork_work_against_a_server() {
     let lines: Vec<String> = stdout(&o).lines().map(String::from).collect();
     assert_eq!(lines.len(), 3, "{lines:?}");
     assert!(lines[0].starts_with("seq=1 step=0 ") && !lines[0].contains("undone"), "{lines:?}");
+    // Each names the command it came from: its id and key, as sent.
+    for (k, line) in lines.iter().enumerate() {
+        assert!(line.contains(&format!(" command={k} key=clay-")) && line.contains(&format!("-{k} ")), "{lines:?}");
+    }
     let o = remote(&t, &["undo", "--count", "2"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("history=1 undo=1 redo=2"), "{}", stdout(&o));

@@ -43,6 +43,9 @@ pub struct LogEntry {
     pub landed: Landed,
     /// The command's idempotency key, if it had one.
     pub key: Option<String>,
+    /// The command's id, as its client sent it (0 where it was logged by a
+    /// clayd that did not keep it).
+    pub command_id: u64,
 }
 
 /// What is kept of a session besides its log.
@@ -151,6 +154,7 @@ mod tests {
             op: Operation::Move { tool: clay_core::ToolId(0), direction: clay_core::Direction::DOWN_2D },
             landed: Landed { state: RunState::Stable, run_steps: 2, quiet: true },
             key: None,
+            command_id: 0,
         };
         let run = Some(Landed { state: RunState::Stable, run_steps: 9, quiet: true });
         let cut = Cut { seq: 3, step: 30, run };

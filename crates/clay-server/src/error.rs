@@ -14,12 +14,18 @@
 //! | shutting down                         | UNAVAILABLE         |
 //! | the session is held by another replica| UNAVAILABLE, `x-clay-holder: ADDR` |
 //! | the store cannot write (not full)     | UNAVAILABLE         |
+//! | the store did not confirm a write     | UNAVAILABLE         |
+//! | this replica lost the session's lease | UNAVAILABLE, `x-clay-holder: ADDR` if known |
 //! | the store is full                     | RESOURCE_EXHAUSTED  |
 //! | the session failed                    | INTERNAL            |
 //! | internal                              | INTERNAL            |
 //!
 //! Refused tool operations are not errors: they are acknowledged as refused,
 //! with the reason, and change nothing.
+//!
+//! A message never claims more than the code knows: "not applied" only
+//! where the store proves the command is not durable (`NotStored`), "may
+//! have been applied" where it cannot tell (`Unconfirmed`).
 //!
 //! Errors of the layers below (the store, the engine, the core) convert
 //! here by their variants, never by their text, and keep their cause as
@@ -53,16 +59,37 @@ pub enum ServiceError {
     /// Another replica steps the session (`--store nats://…`): retry there.
     #[error("the session is held by the replica at {holder}; retry there")]
     Held { holder: String },
-    /// The store could not make a command durable (it was not applied).
+    /// This replica lost the session's lease (paused or cut off past it,
+    /// or fenced by a takeover): its copy stopped. `holder`: who holds the
+    /// lease now, if anyone.
+    #[error(
+        "this replica lost the lease of session `{id}`{}",
+        match holder {
+            Some(h) => format!("; the replica at {h} holds it now: retry there"),
+            None => "; no replica holds it now: retry (the next call takes it over)".to_string(),
+        }
+    )]
+    LeaseLost { id: String, holder: Option<String> },
+    /// The store refused to make a command durable, and it is known not to
+    /// be (it was refused before it was written, or the log proves it
+    /// never lands): it was not applied.
     #[error("not stored, not applied: {0}")]
     NotStored(#[source] StoreError),
+    /// The store was handed the command and failed before it confirmed
+    /// it: whether it was applied is not known until the log is read.
+    #[error(
+        "not confirmed, so it may have been applied or not: {0}; a command sent again with the same idempotency \
+         key is applied once, and ListHistory shows whether one without a key landed (by its command id)"
+    )]
+    Unconfirmed(#[source] StoreError),
     /// The store is full: the command was not applied.
     #[error("not stored, not applied: {0}")]
     StoreFull(#[source] StoreError),
     /// What the store holds of a session cannot be read.
     #[error("{0}")]
     StoreCorrupt(#[source] StoreError),
-    /// The session's lease kept changing under a takeover: retry.
+    /// A takeover met a lease or a log that kept changing under it, or a
+    /// lease it cannot read: nothing was applied; retry.
     #[error("{0}; retry")]
     Contended(#[source] TakeError),
     #[error("session `{id}` failed: {why}")]
@@ -82,6 +109,19 @@ impl ServiceError {
     pub fn invalid(field: &str, why: impl std::fmt::Display) -> ServiceError {
         ServiceError::InvalidArgument(format!("`{field}`: {why}"))
     }
+
+    /// The replica a client should send the call to instead, where the
+    /// error knows it (`x-clay-holder`).
+    pub fn holder(&self) -> Option<&str> {
+        match self {
+            ServiceError::Held { holder } => Some(holder),
+            ServiceError::LeaseLost { holder, .. } => holder.as_deref(),
+            ServiceError::NotStored(StoreError::TakenOver { holder, .. } | StoreError::NotHeld { holder, .. }) => {
+                holder.as_deref()
+            }
+            _ => None,
+        }
+    }
 }
 
 impl From<StoreError> for ServiceError {
@@ -89,6 +129,7 @@ impl From<StoreError> for ServiceError {
         match e {
             e @ StoreError::Full(_) => ServiceError::StoreFull(e),
             e @ StoreError::Corrupt(_) => ServiceError::StoreCorrupt(e),
+            e @ StoreError::Unconfirmed { .. } => ServiceError::Unconfirmed(e),
             e => ServiceError::NotStored(e),
         }
     }
@@ -99,7 +140,9 @@ impl From<TakeError> for ServiceError {
         match e {
             TakeError::NotFound(id) => ServiceError::NotFound(id),
             TakeError::Held(holder) => ServiceError::Held { holder },
-            e @ TakeError::Contended(_) => ServiceError::Contended(e),
+            e @ (TakeError::Contended(_) | TakeError::MovedOn(_) | TakeError::Unreadable(_)) => {
+                ServiceError::Contended(e)
+            }
             TakeError::Store(e) => e.into(),
         }
     }

@@ -73,9 +73,7 @@ impl Replicas {
                     return Ok(s);
                 }
                 local.forget(id);
-                tracing::info!(session = %id, "lease lost: the local copy stops");
-                s.end(Life::ShuttingDown);
-                s.join();
+                self.stop_lost(&s);
             }
             let t0 = Instant::now();
             let stored = self.store.take_over(id)?;
@@ -93,6 +91,16 @@ impl Replicas {
 }
 
 impl Replicas {
+    /// Stops a local copy whose lease this replica lost: its calls and
+    /// streams end saying so, naming the replica that holds the lease now
+    /// (asked of the store; none if nobody does, or NATS does not answer soon).
+    fn stop_lost(&self, s: &Session) {
+        let holder = self.store.holder_elsewhere(&s.id);
+        tracing::info!(session = %s.id, holder = holder.as_deref().unwrap_or("none"), "lease lost: the local copy stops");
+        s.end(Life::LeaseLost { holder });
+        s.join();
+    }
+
     /// Stops the local copies of sessions whose leases this replica lost
     /// (taken over elsewhere, or not renewable): they are not served
     /// anyway, and their threads and admission go. The server calls this
@@ -111,9 +119,7 @@ impl Replicas {
                     continue;
                 }
                 if let Some(s) = local.forget(&id) {
-                    tracing::info!(session = %id, "lease lost: the local copy stops");
-                    s.end(Life::ShuttingDown);
-                    s.join();
+                    self.stop_lost(&s);
                 }
                 leases.forget(&id);
             }

@@ -232,6 +232,7 @@ async fn history(r: &mut Route, s: &Session, from: u64, limit: u64) -> Result<()
             session_id: s.id.clone(),
             start_seq: next,
             limit: left.min(1000) as u32,
+            ..Default::default()
         })?;
         let page = r
             .call("history", Repeat::Safe, |mut c| {
@@ -243,7 +244,10 @@ async fn history(r: &mut Route, s: &Session, from: u64, limit: u64) -> Result<()
         for e in &page.entries {
             let undone = if e.undone { " undone" } else { "" };
             let cmd = e.command.as_ref().and_then(|c| c.command.as_ref());
-            println!("seq={} step={}{undone} {cmd:?}", e.seq, e.step);
+            // The command it came from, as it was sent: what a client
+            // matches against before it sends one again.
+            let key = if e.idempotency_key.is_empty() { String::new() } else { format!(" key={}", e.idempotency_key) };
+            println!("seq={} step={}{undone} command={}{key} {cmd:?}", e.seq, e.step, e.command_id);
         }
         left = left.saturating_sub(page.entries.len() as u64);
         next = page.next_seq;

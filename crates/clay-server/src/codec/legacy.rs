@@ -197,7 +197,7 @@ pub fn redb_value(seq: u64, bytes: &[u8]) -> Result<LogEntry, CodecError> {
     let run_steps = r.u64("log entry")?;
     let landed = landed_from(run_steps, r.u8("log entry")?)?;
     let (op, key) = tool_command(r.rest())?;
-    Ok(LogEntry { seq, step, op, landed, key })
+    Ok(LogEntry { seq, step, op, landed, key, command_id: 0 })
 }
 
 /// One entry of a JetStream operations record of format 1.
@@ -209,7 +209,7 @@ pub fn jetstream_entry(r: &mut Reader) -> Result<LogEntry, CodecError> {
     let len = r.u64("entry")?;
     let len = usize::try_from(len).map_err(|_| CodecError::Truncated { what: "entry" })?;
     let (op, key) = tool_command(r.take(len, "entry")?)?;
-    Ok(LogEntry { seq, step, op, landed, key })
+    Ok(LogEntry { seq, step, op, landed, key, command_id: 0 })
 }
 
 #[cfg(test)]

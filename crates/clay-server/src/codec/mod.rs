@@ -7,10 +7,10 @@
 //! encoded entry opens with its version byte, so a reader knows what it
 //! holds; [`VERSION`] is what this clayd writes.
 //!
-//! Version 1 (this clayd), after the version byte:
+//! Version 2 (this clayd), after the version byte:
 //!
 //! ```text
-//! seq u64 | step u64 | run_steps u64 | run flags u8 | operation | key
+//! seq u64 | step u64 | run_steps u64 | run flags u8 | operation | key | command_id u64
 //! run flags  bit 0 the run's last step was quiet; bits 1-2: 0 running, 1 stable, 2 capped
 //! operation  kind u8, then
 //!            1 place   tool u8, shape
@@ -24,13 +24,18 @@
 //!            2 sphere   center (3 x i64), radius u32
 //!            3 cylinder axis u8, center (3 x i64), radius u32, length u64
 //! key        length u16 (0: none), then that many bytes of UTF-8
+//! command_id the command's id as its client sent it
 //! ```
+//!
+//! Version 1 is version 2 without `command_id` (read as 0): what clayd
+//! wrote before the history named its commands.
 //!
 //! Version 0 is what clayd wrote before this codec existed: the operation
 //! as a `clay.v1.ToolCommand` message. [`legacy`] reads it, by hand and
 //! frozen, for the stores' upgrade paths; nothing writes it any more.
-//! Golden files (`golden/`) pin both: version-0 bytes written by that
-//! clayd, and version-1 bytes this one writes.
+//! Golden files (`golden/`) pin every version: version-0 bytes written by
+//! that clayd, version-1 bytes written by the clayd before this one, and
+//! version-2 bytes this one writes.
 //!
 //! Decoding never trusts a length: every read is bounds-checked, counts
 //! are checked against the bytes left before anything is allocated, and
@@ -44,7 +49,7 @@ use thiserror::Error;
 use crate::data::{Landed, LogEntry, RunState};
 
 /// The entry version this clayd writes.
-pub const VERSION: u8 = 1;
+pub const VERSION: u8 = 2;
 
 /// Longest idempotency key, in bytes (what the service accepts; the codec
 /// refuses more on either side).
@@ -288,6 +293,7 @@ pub fn encode_entry(out: &mut Vec<u8>, e: &LogEntry) {
     assert!(key.len() <= MAX_KEY_BYTES, "an idempotency key of {} bytes", key.len());
     out.extend_from_slice(&(key.len() as u16).to_le_bytes());
     out.extend_from_slice(key);
+    out.extend_from_slice(&e.command_id.to_le_bytes());
 }
 
 /// `e` encoded alone.
@@ -301,11 +307,11 @@ pub fn entry_bytes(e: &LogEntry) -> Vec<u8> {
 /// version byte: the stores know where they are and read them with
 /// [`legacy`]).
 pub fn decode_entry(r: &mut Reader) -> Result<LogEntry, CodecError> {
-    match r.u8("entry")? {
-        VERSION => {}
+    let version = match r.u8("entry")? {
+        v @ 1..=VERSION => v,
         v if v > VERSION => return Err(CodecError::Newer(v)),
         v => return Err(CodecError::Invalid { what: "entry version", value: v as u64 }),
-    }
+    };
     let seq = r.u64("entry")?;
     let step = r.u64("entry")?;
     let run_steps = r.u64("entry")?;
@@ -317,7 +323,9 @@ pub fn decode_entry(r: &mut Reader) -> Result<LogEntry, CodecError> {
     }
     let key = std::str::from_utf8(r.take(key_len, "key")?)
         .map_err(|e| CodecError::Malformed { what: "key", why: e.to_string() })?;
-    Ok(LogEntry { seq, step, op, landed, key: (!key.is_empty()).then(|| key.to_string()) })
+    let key = (!key.is_empty()).then(|| key.to_string());
+    let command_id = if version >= 2 { r.u64("command id")? } else { 0 };
+    Ok(LogEntry { seq, step, op, landed, key, command_id })
 }
 
 /// Reads `bytes` as exactly one entry.
@@ -344,6 +352,7 @@ pub(crate) mod tests {
                 op: Operation::Place { tool: ToolId(0), shape: Shape::Box { min: [1, -2, 0], size: [4, 1, 1] } },
                 landed: l(RunState::Stable, 0, true),
                 key: None,
+                command_id: 0,
             },
             LogEntry {
                 seq: 2,
@@ -351,6 +360,7 @@ pub(crate) mod tests {
                 op: Operation::Move { tool: ToolId(0), direction: y_down },
                 landed: l(RunState::Running, 3, false),
                 key: Some("k-2".into()),
+                command_id: 0,
             },
             LogEntry {
                 seq: 3,
@@ -358,6 +368,7 @@ pub(crate) mod tests {
                 op: Operation::Move { tool: ToolId(3), direction: Direction { axis: Axis::Z, positive: true } },
                 landed: l(RunState::Capped, 100_000, false),
                 key: None,
+                command_id: 0,
             },
             LogEntry {
                 seq: 4,
@@ -368,6 +379,7 @@ pub(crate) mod tests {
                 },
                 landed: l(RunState::Stable, 12, true),
                 key: Some("ключ ✓".into()),
+                command_id: 0,
             },
             LogEntry {
                 seq: 5,
@@ -375,6 +387,7 @@ pub(crate) mod tests {
                 op: Operation::Remove { tool: ToolId(253) },
                 landed: l(RunState::Running, 0, true),
                 key: None,
+                command_id: 0,
             },
             LogEntry {
                 seq: 6,
@@ -382,6 +395,7 @@ pub(crate) mod tests {
                 op: Operation::Deposit { shape: Shape::Sphere { center: [3, 4, -5], radius: 6 }, amount: u32::MAX },
                 landed: l(RunState::Stable, 2, true),
                 key: Some("x".repeat(128)),
+                command_id: 0,
             },
             LogEntry {
                 seq: 7,
@@ -391,6 +405,7 @@ pub(crate) mod tests {
                 },
                 landed: l(RunState::Capped, u64::MAX, true),
                 key: None,
+                command_id: 0,
             },
             LogEntry {
                 seq: 8,
@@ -398,8 +413,16 @@ pub(crate) mod tests {
                 op: Operation::Deposit { shape: Shape::Box { min: [0, 0, 0], size: [0, 0, 0] }, amount: 0 },
                 landed: l(RunState::Running, 1, false),
                 key: None,
+                command_id: 0,
             },
         ]
+    }
+
+    /// The golden entries with command ids (version 2 keeps them): the
+    /// extremes, and 0 (a command sent without one).
+    pub fn golden_entries_with_ids() -> Vec<LogEntry> {
+        let ids = [1, 2, 0, u64::MAX, 5, 1 << 40, 7, 0x0102_0304_0506_0708];
+        golden_entries().into_iter().zip(ids).map(|(e, command_id)| LogEntry { command_id, ..e }).collect()
     }
 
     /// The golden entries, each beside its value in a golden file of
@@ -416,12 +439,25 @@ pub(crate) mod tests {
         entries.into_iter().zip(values).collect()
     }
 
+    /// Written by the clayd before this one (no command ids): read as
+    /// they were written, with command id 0.
     #[test]
-    fn version_1_entries_are_the_golden_bytes_and_read_back() {
+    fn version_1_entries_read_as_they_were_written() {
         let golden = include_bytes!("golden/entries-v1.bin");
         for (e, v) in golden_pairs(golden) {
-            assert_eq!(entry_bytes(&e), v, "entry {} encodes as it did when the format was fixed", e.seq);
+            assert_eq!(v[0], 1, "entry {} is a version-1 value", e.seq);
             assert_eq!(entry_from_bytes(v).unwrap(), e);
+        }
+    }
+
+    #[test]
+    fn version_2_entries_are_the_golden_bytes_and_read_back() {
+        let golden = include_bytes!("golden/entries-v2.bin");
+        let entries = golden_entries_with_ids();
+        let values = golden_pairs(golden);
+        for (e, (_, v)) in entries.iter().zip(values) {
+            assert_eq!(entry_bytes(e), v, "entry {} encodes as it did when the format was fixed", e.seq);
+            assert_eq!(&entry_from_bytes(v).unwrap(), e);
         }
     }
 

@@ -9,7 +9,7 @@ use clay_proto::v1 as pb;
 
 use crate::data::Listed;
 use crate::error::ServiceError;
-use crate::session::{Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
+use crate::session::{HistoryItem, Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
 
 type R<T> = Result<T, ServiceError>;
 
@@ -146,7 +146,7 @@ pub fn op_request(c: &pb::ToolCommand, max_path: usize) -> OpRequest {
     } else {
         operation(c, max_path).map_err(|e| e.to_string())
     };
-    OpRequest { op, settle_max_steps: c.settle_max_steps, key }
+    OpRequest { op, settle_max_steps: c.settle_max_steps, key, command_id: c.command_id }
 }
 
 pub fn state_to_pb(s: RunState) -> pb::SessionState {
@@ -314,6 +314,22 @@ pub fn shape_to_pb(s: &Shape) -> pb::Shape {
 
 /// A core operation as a command (for histories); `operation` turns it
 /// back into the same operation.
+/// A history entry, naming the command it came from (in the entry and in
+/// its command, as the client sent it).
+pub fn history_entry(e: &HistoryItem) -> pb::HistoryEntry {
+    let key = e.key.clone().unwrap_or_default();
+    let command =
+        pb::ToolCommand { command_id: e.command_id, idempotency_key: key.clone(), ..operation_to_pb(&e.op) };
+    pb::HistoryEntry {
+        seq: e.seq,
+        step: e.step,
+        command: Some(command),
+        undone: e.undone,
+        command_id: e.command_id,
+        idempotency_key: key,
+    }
+}
+
 pub fn operation_to_pb(op: &Operation) -> pb::ToolCommand {
     use pb::tool_command::Command as C;
     let command = match op {

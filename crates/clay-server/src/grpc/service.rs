@@ -170,6 +170,31 @@ impl ClayService {
     }
 }
 
+/// Resolves, with the status a stream ends with, once the stream must end:
+/// its session (if it has one yet) ended, or the server drains.
+async fn stream_over(s: Option<&Session>, shutdown: &mut watch::Receiver<bool>) -> Status {
+    let ended = async {
+        match s {
+            Some(s) => {
+                let mut life = s.life();
+                let _ = life.wait_for(|l| *l != Life::Alive).await;
+                ClayService::ended_status(s)
+            }
+            None => std::future::pending().await,
+        }
+    };
+    let draining = async {
+        if shutdown.wait_for(|stop| *stop).await.is_err() {
+            // No drain can come any more (the server is gone with its sender).
+            std::future::pending::<()>().await;
+        }
+    };
+    tokio::select! {
+        status = ended => status,
+        () = draining => ServiceError::Unavailable.into(),
+    }
+}
+
 /// A stream's batch on its way: submitted to the session (its results to
 /// come, in order), or the status that ends the stream after the batches
 /// before it are acknowledged.
@@ -228,18 +253,17 @@ impl Clay for ClayService {
             0 => 100,
             l => l.min(1000) as usize,
         };
-        let (first_seq, page) = s.history(req.start_seq.max(1), limit + 1).await?;
+        if req.idempotency_key.len() > convert::MAX_IDEMPOTENCY_KEY {
+            return Err(ServiceError::invalid(
+                "idempotency_key",
+                format!("{} bytes, more than {}", req.idempotency_key.len(), convert::MAX_IDEMPOTENCY_KEY),
+            )
+            .into());
+        }
+        let key = Some(req.idempotency_key).filter(|k| !k.is_empty());
+        let (first_seq, page) = s.history(req.start_seq.max(1), limit + 1, key).await?;
         let more = page.len() > limit;
-        let entries: Vec<pb::HistoryEntry> = page
-            .iter()
-            .take(limit)
-            .map(|e| pb::HistoryEntry {
-                seq: e.seq,
-                step: e.step,
-                command: Some(convert::operation_to_pb(&e.op)),
-                undone: e.undone,
-            })
-            .collect();
+        let entries: Vec<pb::HistoryEntry> = page.iter().take(limit).map(convert::history_entry).collect();
         let next_seq = if more { page[limit].seq } else { 0 };
         Ok(Response::new(pb::ListHistoryResponse { entries, next_seq, first_seq }))
     }
@@ -375,14 +399,30 @@ impl Clay for ClayService {
                 }
             }
         });
+        let mut shutdown = self.shutdown.clone();
         tokio::spawn(async move {
             let mut session: Option<Arc<Session>> = None;
             let mut batch: Vec<pb::ToolCommand> = Vec::with_capacity(STROKE_BATCH);
             loop {
                 // Everything the client has sent so far, up to a batch: acks
-                // then leave together, in few DATA frames.
+                // then leave together, in few DATA frames. A stream waiting
+                // for its client's next command ends, saying why, when its
+                // session ends (deleted, its lease lost) or the server
+                // drains, after the acks of what it took before.
                 batch.clear();
-                let Some(first) = commands.recv().await else { return };
+                let next = tokio::select! {
+                    biased;
+                    over = stream_over(session.as_deref(), &mut shutdown) => Err(over),
+                    c = commands.recv() => Ok(c),
+                };
+                let first = match next {
+                    Ok(Some(c)) => c,
+                    Ok(None) => return,
+                    Err(over) => {
+                        let _ = in_flight.send(InFlight::End(over)).await;
+                        return;
+                    }
+                };
                 let mut failure = None;
                 let mut next = Some(first);
                 while let Some(msg) = next.take() {

@@ -17,7 +17,9 @@ pub fn code(e: &ServiceError) -> Code {
         ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
         ServiceError::Unavailable
         | ServiceError::NotStored(_)
+        | ServiceError::Unconfirmed(_)
         | ServiceError::Held { .. }
+        | ServiceError::LeaseLost { .. }
         | ServiceError::Contended(_) => Code::Unavailable,
         ServiceError::SessionFailed { .. }
         | ServiceError::StoreCorrupt(_)
@@ -30,7 +32,7 @@ pub fn code(e: &ServiceError) -> Code {
 impl From<ServiceError> for Status {
     fn from(e: ServiceError) -> Status {
         let mut status = Status::new(code(&e), e.to_string());
-        if let ServiceError::Held { holder } = &e
+        if let Some(holder) = e.holder()
             && let Ok(v) = holder.parse()
         {
             status.metadata_mut().insert("x-clay-holder", v);
@@ -68,6 +70,23 @@ mod tests {
         assert_eq!(Status::from(ServiceError::from(StoreError::Corrupt("a gap".into()))).code(), Code::Internal);
         let held = Status::from(ServiceError::Held { holder: "127.0.0.1:7".into() });
         assert_eq!(held.metadata().get("x-clay-holder").unwrap(), "127.0.0.1:7");
+        // What the store cannot confirm is never said to be not applied.
+        let lost = StoreError::unconfirmed("s", StoreError::Closing);
+        let status = Status::from(ServiceError::from(lost));
+        assert_eq!(status.code(), Code::Unavailable);
+        assert!(!status.message().contains("not applied"), "{}", status.message());
+        assert!(status.message().contains("may have been applied"), "{}", status.message());
+        // Unconfirmed twice is unconfirmed once.
+        let twice = StoreError::unconfirmed("s", StoreError::unconfirmed("s", StoreError::Closing));
+        assert!(matches!(&twice, StoreError::Unconfirmed { cause, .. } if matches!(**cause, StoreError::Closing)));
+        // A fence proves it: not applied, and who holds the session now.
+        let fenced = StoreError::TakenOver { id: "s".into(), holder: Some("127.0.0.1:8".into()) };
+        let status = Status::from(ServiceError::from(fenced));
+        assert!(status.message().starts_with("not stored, not applied: "), "{}", status.message());
+        assert_eq!(status.metadata().get("x-clay-holder").unwrap(), "127.0.0.1:8");
+        let lost = Status::from(ServiceError::LeaseLost { id: "s".into(), holder: Some("127.0.0.1:9".into()) });
+        assert_eq!((lost.code(), lost.metadata().get("x-clay-holder").unwrap().to_str().unwrap()), (Code::Unavailable, "127.0.0.1:9"));
+        assert!(lost.message().contains("lost the lease"), "{}", lost.message());
     }
 
     #[test]

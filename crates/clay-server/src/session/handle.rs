@@ -17,7 +17,8 @@ use crate::error::ServiceError;
 
 pub(super) enum Control {
     Export { reply: oneshot::Sender<(u64, Scene)> },
-    History { start_seq: u64, limit: usize, reply: oneshot::Sender<HistoryPage> },
+    /// `key`: only the operations with this idempotency key.
+    History { start_seq: u64, limit: usize, key: Option<String>, reply: oneshot::Sender<HistoryPage> },
     ForkState { before_seq: u64, reply: oneshot::Sender<Result<(Scene, u64), ServiceError>> },
     Publish,
     WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
@@ -97,6 +98,9 @@ impl Session {
             Life::Alive => Ok(()),
             Life::Deleted => Err(ServiceError::Deleted(self.id.clone())),
             Life::ShuttingDown => Err(ServiceError::Unavailable),
+            Life::LeaseLost { holder } => {
+                Err(ServiceError::LeaseLost { id: self.id.clone(), holder: holder.clone() })
+            }
             Life::Failed(why) => Err(ServiceError::SessionFailed { id: self.id.clone(), why: why.clone() }),
         }
     }
@@ -182,9 +186,10 @@ impl Session {
         self.ask(|reply| Control::WaitRest { max_steps, reply }).await
     }
 
-    /// A page of the history from `start_seq`.
-    pub async fn history(&self, start_seq: u64, limit: usize) -> Result<HistoryPage, ServiceError> {
-        self.ask(|reply| Control::History { start_seq, limit, reply }).await
+    /// A page of the history from `start_seq`; with `key`, of the
+    /// operations with that idempotency key only.
+    pub async fn history(&self, start_seq: u64, limit: usize, key: Option<String>) -> Result<HistoryPage, ServiceError> {
+        self.ask(|reply| Control::History { start_seq, limit, key, reply }).await
     }
 
     /// The state just before operation `before_seq` landed (0: now), and

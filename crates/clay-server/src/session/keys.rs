@@ -33,10 +33,6 @@ impl Keys {
         self.by_key.get(key).copied()
     }
 
-    pub(super) fn key_of(&self, seq: u64) -> Option<String> {
-        self.by_seq.get(&seq).cloned()
-    }
-
     /// Forgets the keys of operations `from` on.
     pub(super) fn forget_from(&mut self, from: u64) {
         for (_, k) in self.by_seq.split_off(&from) {

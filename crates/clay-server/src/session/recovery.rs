@@ -24,14 +24,31 @@ pub struct Stored {
     pub undone_from: Option<u64>,
 }
 
+/// What a session keeps of each retained operation beside the engine's
+/// history: the run it found (undo returns there) and the command it came
+/// from (the history names it).
+#[derive(Clone, Debug)]
+pub(super) struct Retained {
+    pub(super) seq: u64,
+    pub(super) landed: Landed,
+    pub(super) command_id: u64,
+    pub(super) key: Option<String>,
+}
+
+impl Retained {
+    pub(super) fn of(e: &LogEntry) -> Retained {
+        Retained { seq: e.seq, landed: e.landed, command_id: e.command_id, key: e.key.clone() }
+    }
+}
+
 /// A session's engine and where it stands, as its actor starts.
 pub(super) struct Restored {
     pub(super) engine: Engine,
     pub(super) run: Run,
     /// Operations applied so far.
     pub(super) seq: u64,
-    /// The run each retained operation found, by seq, oldest first.
-    pub(super) landed: VecDeque<(u64, Landed)>,
+    /// Each retained operation's run and command, by seq, oldest first.
+    pub(super) landed: VecDeque<Retained>,
     /// Undone operations, oldest first.
     pub(super) redo: Vec<LogEntry>,
     pub(super) keys: Keys,
@@ -125,7 +142,7 @@ pub(super) fn restore(
     let history = clay_core::history::History::restored(base_scene, base_step, folded, entries, params, checkpoint)?;
     engine.extend_history(history).map_err(Fatal::Engine)?;
     engine.set_history_limit(config.max_history);
-    let landed = active.iter().filter(|e| e.seq > folded).map(|e| (e.seq, e.landed)).collect();
+    let landed = active.iter().filter(|e| e.seq > folded).map(Retained::of).collect();
     let mut keys = Keys::default();
     for e in &active {
         if let Some(k) = &e.key {

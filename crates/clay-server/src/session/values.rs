@@ -15,6 +15,9 @@ pub enum Life {
     Alive,
     Deleted,
     ShuttingDown,
+    /// This replica lost the session's lease; the replica that holds it
+    /// now, if one does.
+    LeaseLost { holder: Option<String> },
     Failed(String),
 }
 
@@ -65,6 +68,8 @@ pub struct OpRequest {
     pub settle_max_steps: u64,
     /// Its idempotency key, if any.
     pub key: Option<String>,
+    /// Its id, as the client sent it (logged with the operation).
+    pub command_id: u64,
 }
 
 /// What became of one command.
@@ -107,6 +112,9 @@ pub struct HistoryItem {
     pub op: Operation,
     /// Undone: Redo can apply it again.
     pub undone: bool,
+    /// The command it came from: its id and idempotency key as sent.
+    pub command_id: u64,
+    pub key: Option<String>,
 }
 
 /// A page of a session's history: the oldest seq kept, and its entries.

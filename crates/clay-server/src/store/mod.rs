@@ -42,20 +42,35 @@ pub enum StoreError {
     /// A state could not be encoded as a state file.
     #[error("the store failed: encoding a state file: {0}")]
     Encode(#[source] Arc<clay_core::ClayError>),
-    /// The store is closing, or its committer or writer has stopped.
+    /// The store is closing, or its committer or writer has stopped,
+    /// before the write was handed to it.
     #[error("the store failed: the store is closing")]
     Closing,
+    /// The write was handed to the store, which stopped (or NATS went
+    /// away) before it said whether the write is durable: it may be, or
+    /// not. Only a later read of the log can tell.
+    #[error("the store did not confirm the write of session `{id}`, which may or may not be stored: {cause}")]
+    Unconfirmed { id: String, cause: Box<StoreError> },
     /// An append that does not follow the last committed one of its
     /// session (a batch behind one that failed): the log never has a hole.
     #[error("the store failed: session {0}: an append after a failed one is refused until the session takes it back")]
     OutOfOrder(String),
-    /// This replica does not hold the session (any more).
-    #[error("the store failed: session `{0}` is no longer held by this replica")]
-    NotHeld(String),
-    /// The session's log moved on under another writer: this replica lost
-    /// it and dropped it.
-    #[error("the store failed: session `{0}` was taken over by another replica; this one dropped it")]
-    TakenOver(String),
+    /// This replica does not hold the session (any more), so it wrote
+    /// nothing; `holder` is who does, if anyone.
+    #[error(
+        "the store refused the write: session `{id}` is no longer held by this replica{}",
+        holder.as_ref().map(|h| format!(" (the replica at {h} holds it)")).unwrap_or_default()
+    )]
+    NotHeld { id: String, holder: Option<String> },
+    /// The session's log moved on under another writer: the message after
+    /// the position this replica wrote at is another's, so this replica's
+    /// (which could only land right there) never will. It lost the session
+    /// and dropped it; `holder` is who holds its lease now, if anyone.
+    #[error(
+        "the store refused the write: the log of session `{id}` moved on under another writer{}; this replica dropped it",
+        holder.as_ref().map(|h| format!(" (the session is held by the replica at {h})")).unwrap_or_default()
+    )]
+    TakenOver { id: String, holder: Option<String> },
     /// A snapshot later in a run found the log moved on since this replica
     /// last wrote or read it.
     #[error("the store failed: session `{id}` moved on elsewhere (its log ends at {end}, not {expected})")]
@@ -104,6 +119,27 @@ impl StoreError {
     /// Whether it is the disk being full.
     pub fn is_full(&self) -> bool {
         matches!(self, StoreError::Full(_))
+    }
+
+    /// `cause` met a write of `id` after it was handed over: whether it is
+    /// stored is not known.
+    pub fn unconfirmed(id: &str, cause: StoreError) -> StoreError {
+        match cause {
+            e @ StoreError::Unconfirmed { .. } => e,
+            cause => StoreError::Unconfirmed { id: id.to_string(), cause: Box::new(cause) },
+        }
+    }
+
+    /// The reply to a write of `id` never came: the store stopped (or its
+    /// writer did) with the write in its hands.
+    pub fn dropped(id: &str) -> StoreError {
+        StoreError::unconfirmed(id, StoreError::Closing)
+    }
+
+    /// Whether the write this error answers may be durable after all (the
+    /// caller must not say "not applied").
+    pub fn is_unconfirmed(&self) -> bool {
+        matches!(self, StoreError::Unconfirmed { .. })
     }
 }
 

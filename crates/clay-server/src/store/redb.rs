@@ -15,7 +15,8 @@
 //!   - `undone`: session id → the first undone seq (absent: none undone);
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
-//! Formats: 4 (this clayd) keeps log values in `codec` version 1. Older
+//! Formats: 4 (this clayd) keeps log values in `codec` versions 1 and 2
+//! (each value says which; version 2 adds the command id). Older
 //! stores are upgraded in place when opened, in one transaction: format 3
 //! (log values of `codec::legacy`), format 2 (the same, without drain
 //! snapshots), format 1 (one snapshot per session and no run in the log:
@@ -369,6 +370,16 @@ fn drop_refs(
     Ok(gone.into_iter().filter_map(|(_, f)| f).collect())
 }
 
+/// Commits `tx`, a write of session `id`. A commit that fails past its
+/// first fsync may have reached the disk all the same: only a lack of space
+/// (met writing pages, before anything is committed) proves it did not.
+fn commit(tx: redb::WriteTransaction, id: &str) -> Result<(), StoreError> {
+    tx.commit().map_err(|e| match StoreError::from(e) {
+        e if e.is_full() => e,
+        e => StoreError::unconfirmed(id, e),
+    })
+}
+
 /// The committer: takes every append waiting now, writes them in one
 /// transaction, commits (fsync), then answers each.
 fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
@@ -396,6 +407,9 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
             continue;
         }
         let mut stale = Vec::new();
+        // Whether the failure, if any, came from the commit itself (up to
+        // it nothing is durable).
+        let mut committing = false;
         let result = (|| {
             let tx = db.begin_write()?;
             {
@@ -415,8 +429,11 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
                     }
                 }
             }
+            committing = true;
             Ok(tx.commit()?)
         })();
+        // As `commit` says: past the first fsync, not knowing.
+        let unconfirmed = committing && result.as_ref().is_err_and(|e| !e.is_full());
         metrics::counter!("clay_store_commits_total").increment(1);
         if result.is_ok() {
             for f in stale {
@@ -424,6 +441,7 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
             }
         }
         for Request::Append { id, entries, reply } in batch {
+            reply.send(result.clone().map_err(|e| if unconfirmed { StoreError::unconfirmed(&id, e) } else { e }));
             match (&result, entries.first(), entries.last()) {
                 (Ok(()), _, Some(e)) => {
                     last.insert(id, e.seq);
@@ -436,7 +454,6 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
                 }
                 _ => {}
             }
-            reply.send(result.clone());
         }
     }
 }
@@ -464,7 +481,7 @@ impl Store for RedbStore {
             let json = serde_json::to_vec(record).expect("a session record encodes");
             sessions.insert(record.id.as_str(), json.as_slice())?;
         }
-        Ok(tx.commit()?)
+        commit(tx, &record.id)
     }
 
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
@@ -477,7 +494,7 @@ impl Store for RedbStore {
             .ok_or(StoreError::Closing)?
             .send(Request::Append { id: id.to_string(), entries, reply: Reply::Wait(reply) })
             .map_err(|_| StoreError::Closing)?;
-        rx.recv().map_err(|_| StoreError::Closing)?
+        rx.recv().map_err(|_| StoreError::dropped(id))?
     }
 
     fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> Appended {
@@ -515,7 +532,7 @@ impl Store for RedbStore {
                 None => undone.remove(id)?,
             };
         }
-        Ok(tx.commit()?)
+        commit(tx, id)
     }
 
     fn delete(&self, id: &str) -> Result<(), StoreError> {
@@ -706,6 +723,7 @@ mod tests {
             op: clay_core::Operation::Move { tool: clay_core::ToolId(0), direction: clay_core::Direction::DOWN_2D },
             landed: Landed { state: RunState::Stable, run_steps: 5, quiet: true },
             key: key.map(String::from),
+            command_id: 0,
         };
         for opening in 0..2 {
             let store = RedbStore::open(dir.path()).unwrap();

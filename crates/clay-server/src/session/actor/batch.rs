@@ -14,6 +14,7 @@ use super::{Actor, Before, Committing, PendingBatch};
 use crate::data::{Cut, LogEntry};
 use crate::error::ServiceError;
 use crate::session::fatal::Fatal;
+use crate::session::recovery::Retained;
 use crate::session::run::Run;
 use crate::session::values::{Fault, OpRequest, OpResult};
 use crate::store::StoreError;
@@ -106,13 +107,21 @@ impl Actor {
                             // A new operation discards the redo branch.
                             p.before.redo = Some(std::mem::take(&mut self.redo));
                         }
-                        self.landed.push_back((self.seq, found));
+                        let (command_id, key) = (req.command_id, req.key.clone());
+                        self.landed.push_back(Retained { seq: self.seq, landed: found, command_id, key });
                         self.prune_landed();
                         if let Some(k) = &req.key {
                             self.keys.insert(k, self.seq, step);
                         }
                         if let Some(op) = logged {
-                            p.log.push(LogEntry { seq: self.seq, step, op, landed: found, key: req.key.clone() });
+                            p.log.push(LogEntry {
+                                seq: self.seq,
+                                step,
+                                op,
+                                landed: found,
+                                key: req.key.clone(),
+                                command_id: req.command_id,
+                            });
                             if self.seq.is_multiple_of(self.config.snapshot_every.max(1)) {
                                 // Right after the operation, before any step.
                                 let cut = Cut::after(self.seq, step);
@@ -169,9 +178,9 @@ impl Actor {
                         Err(oneshot::error::TryRecvError::Empty) if !block => return Ok(()),
                         Err(oneshot::error::TryRecvError::Empty) => {
                             let rx = front.commit.take().expect("checked");
-                            self.runtime.block_on(rx).unwrap_or_else(|_| Err(StoreError::Closing))
+                            self.runtime.block_on(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id)))
                         }
-                        Err(oneshot::error::TryRecvError::Closed) => Err(StoreError::Closing),
+                        Err(oneshot::error::TryRecvError::Closed) => Err(StoreError::dropped(&self.id)),
                     },
                 }
             };
@@ -233,8 +242,17 @@ impl Actor {
         }
         self.update_status();
         let _ = c.reply.send(Err(e.clone().into()));
-        for l in later {
-            let _ = l.reply.send(Err(e.clone().into()));
+        // Each later batch is answered by its own commit, which the store
+        // refuses (it never follows a failed one) or, where it shared the
+        // failed one's fate, leaves as unknown as that one: so a batch is
+        // said not to be applied only where that is known of it.
+        for mut l in later {
+            let own = match (l.result.take(), l.commit.take()) {
+                (Some(r), _) => r,
+                (None, Some(rx)) => self.runtime.block_on(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id))),
+                (None, None) => Err(e.clone()),
+            };
+            let _ = l.reply.send(Err(own.err().unwrap_or_else(|| e.clone()).into()));
         }
         Ok(())
     }

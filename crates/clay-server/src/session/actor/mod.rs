@@ -17,7 +17,7 @@ use tokio::sync::{mpsc, oneshot, watch};
 use super::fatal::Fatal;
 use super::handle::{Control, OpsMsg, Shared};
 use super::keys::Keys;
-use super::recovery::Restored;
+use super::recovery::{Restored, Retained};
 use super::run::Run;
 use clay_core::Scene;
 
@@ -124,8 +124,8 @@ pub(super) struct Actor {
     pub(super) run: Run,
     pub(super) pending: Option<PendingBatch>,
     pub(super) waiters: Vec<Waiter>,
-    /// The run each retained operation found, by seq, oldest first.
-    pub(super) landed: VecDeque<(u64, Landed)>,
+    /// Each retained operation's run and command, by seq, oldest first.
+    pub(super) landed: VecDeque<Retained>,
     /// Undone operations, oldest first: what Redo applies again.
     pub(super) redo: Vec<LogEntry>,
     /// The idempotency keys of the operations in effect.
@@ -283,12 +283,12 @@ impl Actor {
             }
             // At rest with nothing to do: block until a command comes or
             // the oldest commit is done.
-            let (ops, control, runtime) = (&mut self.ops, &mut self.control, &self.runtime);
+            let (ops, control, runtime, id) = (&mut self.ops, &mut self.control, &self.runtime, &self.id);
             let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
             let wake = runtime.block_on(async {
                 let committed = async {
                     match commit {
-                        Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::Closing)),
+                        Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::dropped(id))),
                         None => std::future::pending().await,
                     }
                 };
@@ -324,18 +324,26 @@ impl Actor {
             Control::Export { reply } => {
                 let _ = reply.send((self.engine.step_index(), self.engine.scene().clone()));
             }
-            Control::History { start_seq, limit, reply } => {
+            Control::History { start_seq, limit, key, reply } => {
                 let entries = &self.engine.history().entries;
                 let first = self.first_retained();
                 let from = start_seq.max(first);
-                let active = entries.iter().enumerate().map(|(k, e)| (first + k as u64, e.step, &e.op, false));
-                let undone = self.redo.iter().map(|e| (e.seq, e.step, &e.op, true));
-                let page = active
-                    .chain(undone)
-                    .skip_while(|(seq, ..)| *seq < from)
-                    .take(limit)
-                    .map(|(seq, step, op, undone)| HistoryItem { seq, step, op: op.clone(), undone })
-                    .collect();
+                let active = entries.iter().zip(first..).skip_while(|(_, seq)| *seq < from).map(|(e, seq)| {
+                    let (command_id, sent_key) = match self.retained(seq) {
+                        Ok(r) => (r.command_id, r.key.clone()),
+                        Err(_) => (0, None),
+                    };
+                    HistoryItem { seq, step: e.step, op: e.op.clone(), undone: false, command_id, key: sent_key }
+                });
+                let undone = self.redo.iter().skip_while(|e| e.seq < from).map(|e| HistoryItem {
+                    seq: e.seq,
+                    step: e.step,
+                    op: e.op.clone(),
+                    undone: true,
+                    command_id: e.command_id,
+                    key: e.key.clone(),
+                });
+                let page = active.chain(undone).filter(|i| key.is_none() || i.key == key).take(limit).collect();
                 let _ = reply.send((first, page));
             }
             Control::ForkState { before_seq, reply } => {
@@ -396,13 +404,18 @@ impl Actor {
     /// Forgets the runs of operations the history has folded.
     pub(super) fn prune_landed(&mut self) {
         let first = self.first_retained();
-        while self.landed.front().is_some_and(|(s, _)| *s < first) {
+        while self.landed.front().is_some_and(|r| r.seq < first) {
             self.landed.pop_front();
         }
     }
 
-    pub(super) fn landed_of(&self, seq: u64) -> Result<Landed, Fatal> {
-        self.landed.iter().find(|(s, _)| *s == seq).map(|(_, l)| *l).ok_or(Fatal::NoRun(seq))
+    pub(super) fn retained(&self, seq: u64) -> Result<&Retained, Fatal> {
+        // In seq order and consecutive: found where it must be, else searched.
+        let at = self.landed.front().and_then(|r| seq.checked_sub(r.seq)).map(|k| k as usize);
+        match at.and_then(|k| self.landed.get(k)).filter(|r| r.seq == seq) {
+            Some(r) => Ok(r),
+            None => self.landed.iter().find(|r| r.seq == seq).ok_or(Fatal::NoRun(seq)),
+        }
     }
 
     /// One slice of the current run.

@@ -10,7 +10,7 @@ use super::{Actor, Waiter};
 use crate::data::LogEntry;
 use crate::error::ServiceError;
 use crate::session::fatal::Fatal;
-use crate::session::recovery::run_to;
+use crate::session::recovery::{Retained, run_to};
 use crate::session::run::Run;
 
 impl Actor {
@@ -35,8 +35,9 @@ impl Actor {
         let first = self.seq - k + 1;
         let mut undone = Vec::with_capacity(k as usize);
         for (e, seq) in self.engine.history().entries[keep..].iter().zip(first..) {
-            let (op, landed, key) = (e.op.clone(), self.landed_of(seq)?, self.keys.key_of(seq));
-            undone.push(LogEntry { seq, step: e.step, op, landed, key });
+            let r = self.retained(seq)?;
+            let (landed, key, command_id) = (r.landed, r.key.clone(), r.command_id);
+            undone.push(LogEntry { seq, step: e.step, op: e.op.clone(), landed, key, command_id });
         }
         if let Some(store) = &self.store
             && let Err(e) = store.set_undone(&self.id, Some(first))
@@ -50,7 +51,7 @@ impl Actor {
         self.run = Run::of(undone[0].landed, self.run_cap);
         undone.append(&mut self.redo);
         self.redo = undone;
-        self.landed.retain(|(s, _)| *s < first);
+        self.landed.retain(|r| r.seq < first);
         self.keys.forget_from(first);
         self.seq = first - 1;
         tracing::info!(count = k, step, "undone");
@@ -89,9 +90,10 @@ impl Actor {
         let again: Vec<LogEntry> = self.redo.drain(..j).collect();
         for e in again {
             run_to(&mut self.engine, &e)?;
+            let retained = Retained::of(&e);
             self.engine.apply(e.op).map_err(|source| Fatal::Redo { seq: e.seq, source })?;
             self.changed_since_publish = true;
-            self.landed.push_back((e.seq, e.landed));
+            self.landed.push_back(retained);
             if let Some(k) = &e.key {
                 self.keys.insert(k, e.seq, e.step);
             }

@@ -6,10 +6,13 @@
 //!   entries age out after the lease's time to live (the bucket's `max_age`,
 //!   enforced by the NATS server, so no two replicas' clocks are compared).
 //!   Its value names the holder (the address clients should retry at) and
-//!   the holding process (a random instance id). Taking a lease is a
-//!   create (only if absent or expired); renewing it is an update with the
-//!   last revision (a compare-and-set); releasing it deletes it, with the
-//!   revision too.
+//!   the holding process (a random instance id), as JSON (`golden/`
+//!   pins it). Taking a lease is a create (only if absent or expired), or
+//!   an update with the last revision (a compare-and-set) where it names
+//!   this address under another instance: a replica restarted on its
+//!   address takes its former process's sessions at once, since that
+//!   process is gone (this one holds the address); renewing it is an update with the
+//!   last revision; releasing it deletes it, with the revision too.
 //! - **Held, locally.** A replica counts a lease as held only while its last
 //!   renewal began less than three quarters of the time to live ago (on the
 //!   monotonic clock, which also runs while the process is stopped): past
@@ -74,6 +77,12 @@ pub enum TakeError {
     /// The lease changed under every try.
     #[error("the lease of `{0}` kept changing")]
     Contended(String),
+    /// The lease names a holder this clayd cannot read (it expires).
+    #[error("the lease of `{0}` cannot be read")]
+    Unreadable(String),
+    /// The session's log moved on while it was read for a takeover.
+    #[error("the log of `{0}` moved on while it was read")]
+    MovedOn(String),
     /// NATS did not answer, or what it holds cannot be read.
     #[error(transparent)]
     Store(#[from] StoreError),
@@ -134,8 +143,24 @@ impl Leases {
             };
             let value: Option<LeaseValue> = serde_json::from_slice(&entry.value).ok();
             match value {
-                Some(v) if v == self.me => match self.kv.update(id, self.value(), entry.revision).await {
+                // This process's, or that of a former process at this
+                // address: this one has bound the address, so that one is
+                // gone, and waiting out its lease would only send clients
+                // here, to retry here. Taken at once; the claim a takeover
+                // writes fences whatever it left in the log.
+                Some(v) if v == self.me || v.holder == self.me.holder => match self
+                    .kv
+                    .update(id, self.value(), entry.revision)
+                    .await
+                {
                     Ok(revision) => {
+                        if v != self.me {
+                            tracing::info!(
+                                session = %id,
+                                former = %v.instance,
+                                "taken from a former process at this address"
+                            );
+                        }
                         self.held.lock().insert(id.to_string(), Held { revision, renewed: started, valid: true });
                         return Ok(());
                     }
@@ -143,7 +168,8 @@ impl Leases {
                     Err(e) => return Err(TakeError::Store(StoreError::nats(e))),
                 },
                 Some(v) => return Err(TakeError::Held(v.holder)),
-                None => return Err(TakeError::Held("unknown".into())),
+                // Naming no one: a client must not be sent to "unknown".
+                None => return Err(TakeError::Unreadable(id.to_string())),
             }
         }
         Err(TakeError::Contended(id.to_string()))
@@ -231,5 +257,21 @@ impl Leases {
             .filter(|e| e.operation == kv::Operation::Put)
             .and_then(|e| serde_json::from_slice::<LeaseValue>(&e.value).ok())
             .map(|v| v.holder))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The lease value as every clayd so far has written it: a newer one
+    /// must read it (and what this one writes must read as it).
+    #[test]
+    fn lease_values_read_as_they_were_written() {
+        let golden = include_bytes!("golden/lease-1.json");
+        let v: LeaseValue = serde_json::from_slice(golden).unwrap();
+        let want = LeaseValue { holder: "10.0.0.7:50051".into(), instance: "b7c1e0d2a9f34c58".into() };
+        assert_eq!(v, want);
+        assert_eq!(serde_json::to_vec(&want).unwrap(), golden.trim_ascii_end());
     }
 }

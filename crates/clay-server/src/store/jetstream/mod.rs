@@ -39,6 +39,13 @@
 //! - A session's messages are appended only by the holder of its lease, at
 //!   the position the holder last wrote or read; anything else is refused
 //!   by JetStream (wrong last sequence) and the session is dropped here.
+//! - A publish without a clear answer (no acknowledgement, or `wrong last
+//!   sequence`, which nats-server also gives a retry of one that landed)
+//!   is settled by reading the subject's first message after the expected
+//!   position, the only place it can land: ours (acknowledged), another's
+//!   (refused: not applied), or none or no answer (unconfirmed: the caller
+//!   is told it may have been applied, and the session is reloaded from
+//!   the log before it is served again).
 //!
 //! Every method blocks its caller (the session's actor thread) and runs
 //! its I/O on the store's own tokio runtime.
@@ -104,6 +111,9 @@ pub struct Meta {
     pub snapshots: Vec<SnapshotRef>,
 }
 
+/// How long a refusal waits to learn who holds the session instead.
+const HOLDER_LOOKUP: Duration = Duration::from_millis(500);
+
 /// At most this many sessions are listed from the store in one call.
 pub const MAX_LISTED: usize = 10_000;
 
@@ -119,6 +129,16 @@ struct Held {
     recent: Vec<(u64, u64, u64)>,
     /// The undo mark as this replica last wrote or read it.
     undone: Option<u64>,
+}
+
+/// What the log says of a publish that got no clear answer.
+enum Outcome {
+    /// It is the subject's first message after the expected sequence: stored, here.
+    Landed(u64),
+    /// Another message is there: this one can never land.
+    Another(u64),
+    /// No message follows the expected sequence (yet).
+    Nothing,
 }
 
 /// The JetStream store.
@@ -147,6 +167,7 @@ struct Write {
 #[derive(Clone)]
 struct Appender {
     js: jetstream::Context,
+    stream: stream::Stream,
     leases: Arc<Leases>,
     held: Arc<Mutex<HashMap<String, Held>>>,
 }
@@ -250,7 +271,8 @@ impl JetStreamStore {
                 leases.renew_all().await;
             }
         });
-        let appender = Appender { js: js.clone(), leases: leases.clone(), held: Arc::default() };
+        let appender =
+            Appender { js: js.clone(), stream: stream.clone(), leases: leases.clone(), held: Arc::default() };
         Ok(JetStreamStore {
             runtime: Some(runtime),
             js,
@@ -272,6 +294,13 @@ impl JetStreamStore {
         &self.leases
     }
 
+    /// Who holds the lease of `id` now if another replica does, as the
+    /// bucket says (`None`: nobody, or NATS did not answer soon).
+    pub fn holder_elsewhere(&self, id: &str) -> Option<String> {
+        let (appender, key) = (self.appender.clone(), id.to_string());
+        self.block(async move { appender.holder_elsewhere(&key).await })
+    }
+
     /// Runs `f` on the store's runtime and waits for it: callable from any
     /// thread, including (inside `block_in_place`) the server's runtime.
     fn block<T: Send + 'static>(&self, f: impl Future<Output = T> + Send + 'static) -> T {
@@ -282,34 +311,90 @@ impl JetStreamStore {
         rx.recv().expect("the store's runtime finishes what it started")
     }
 
-    /// Publishes `record` on `id`'s subject expecting `last` there; the new
-    /// last sequence. A retry after a lost acknowledgement is deduplicated
-    /// by the message id. `Ok(Err(()))`: fenced (the subject moved on).
+    /// Publishes `payload` on `id`'s subject expecting `last` there; the
+    /// new last sequence.
+    ///
+    /// A try that gets no acknowledgement (a timeout, NATS away) is made
+    /// again with the same message id and expectation. Once one try has
+    /// landed, nats-server answers the next with `wrong last sequence`
+    /// (the expectation is checked before the duplicate window), exactly
+    /// as it answers a writer that was fenced: so the answer alone never
+    /// says what happened, and the log is read instead ([`Self::outcome`]).
+    /// `Err(TakenOver)` only where the log proves that this message never
+    /// lands; `Err(Unconfirmed)` where it cannot tell.
     async fn publish(
         js: &jetstream::Context,
+        stream: &stream::Stream,
         writer: &str,
         id: &str,
         last: u64,
         payload: Bytes,
         attempts: usize,
-    ) -> Result<Result<u64, ()>, StoreError> {
-        let mut last_error = None;
+    ) -> Result<u64, StoreError> {
+        let msg_id = format!("{id}.{writer}.{last}");
+        let mut unclear = None;
         for _ in 0..attempts.max(1) {
             let msg = jetstream::message::PublishMessage::build()
                 .payload(payload.clone())
-                .message_id(format!("{id}.{writer}.{last}"))
+                .message_id(msg_id.clone())
                 .expected_last_subject_sequence(last);
             let sent = match js.send_publish(subject(id), msg).await {
                 Ok(ack) => ack.await,
                 Err(e) => Err(e),
             };
             match sent {
-                Ok(ack) => return Ok(Ok(ack.sequence)),
-                Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => return Ok(Err(())),
-                Err(e) => last_error = Some(e),
+                Ok(ack) => return Ok(ack.sequence),
+                Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => {
+                    unclear = None;
+                    break;
+                }
+                Err(e) => unclear = Some(e),
             }
         }
-        Err(StoreError::nats(last_error.expect("at least one attempt")))
+        let outcome = Self::outcome(stream, id, last, &msg_id, &payload).await;
+        match (outcome, unclear) {
+            (Ok(Outcome::Landed(seq)), _) => {
+                tracing::info!(session = %id, seq, "a publish without an answer had landed: it counts");
+                Ok(seq)
+            }
+            (Ok(Outcome::Another(seq)), _) => {
+                tracing::warn!(session = %id, after = last, other = seq, "append fenced: the log moved on under another writer");
+                Err(StoreError::TakenOver { id: id.to_string(), holder: None })
+            }
+            (Ok(Outcome::Nothing), Some(e)) | (Err(_), Some(e)) => Err(StoreError::unconfirmed(id, StoreError::nats(e))),
+            // Refused as past `last`, yet nothing follows it: the subject
+            // was purged meanwhile (a delete), and what it held is gone.
+            (Ok(Outcome::Nothing), None) => Err(StoreError::unconfirmed(
+                id,
+                StoreError::nats(std::io::Error::other(format!("the subject is past {last}, with no message after it"))),
+            )),
+            (Err(e), None) => Err(StoreError::unconfirmed(id, e)),
+        }
+    }
+
+    /// What the log says of a message published with `msg_id` expecting
+    /// `last`: it can only ever be the subject's first message after
+    /// `last`, so that message (read at the stream's leader) is it, or
+    /// proves it never lands, or there is none yet (a try may still be on
+    /// its way). One read: where NATS does not answer it, the caller says
+    /// it does not know, rather than keep its client waiting.
+    async fn outcome(
+        stream: &stream::Stream,
+        id: &str,
+        last: u64,
+        msg_id: &str,
+        payload: &[u8],
+    ) -> Result<Outcome, StoreError> {
+        let next = stream.raw_message_builder().sequence(last + 1).next_by_subject(subject(id)).send().await;
+        match next {
+            Ok(m) => {
+                let ours = m.headers.get(async_nats::header::NATS_MESSAGE_ID).map(|v| v.as_str()) == Some(msg_id)
+                    && m.payload.as_ref() == payload;
+                Ok(if ours { Outcome::Landed(m.sequence) } else { Outcome::Another(m.sequence) })
+            }
+            Err(e) if e.kind() == stream::RawMessageErrorKind::NoMessageFound => Ok(Outcome::Nothing),
+            Err(e) => Err(StoreError::nats(e)),
+        }
     }
 
     /// Takes `id` over: its lease, then its metadata, newest snapshot and
@@ -378,8 +463,14 @@ impl JetStreamStore {
             }
             // The claim moves the subject on: a former holder is fenced.
             let claim: Bytes = Record::Claim(instance.clone()).encode().into();
-            let Ok(claimed) = Self::publish(&js, &instance, &key, last, claim, 3).await? else {
-                return Ok(Err(TakeError::Held("another replica (it wrote meanwhile)".into())));
+            let claimed = match Self::publish(&js, &stream, &instance, &key, last, claim, 3).await {
+                Ok(seq) => seq,
+                // Another message followed what was read: read it again.
+                Err(StoreError::TakenOver { .. }) => return Ok(Err(TakeError::MovedOn(key))),
+                // Whether the claim landed does not matter (a claim changes
+                // no session): the takeover failed, and nothing was applied.
+                Err(StoreError::Unconfirmed { cause, .. }) => return Err(*cause),
+                Err(e) => return Err(e),
             };
             Ok(Ok((meta, entry.revision, objects, records, claimed)))
         });
@@ -491,21 +582,36 @@ impl JetStreamStore {
         tx
     }
 
-    fn not_held(id: &str) -> StoreError {
-        StoreError::NotHeld(id.to_string())
+    /// `id` is not held here: the refusal names who holds it.
+    fn not_held(&self, id: &str) -> StoreError {
+        let (appender, key) = (self.appender.clone(), id.to_string());
+        self.block(async move { appender.not_held(&key).await })
     }
 }
 
 impl Appender {
+    /// `id` is not held here: the refusal names who holds it.
+    async fn not_held(&self, id: &str) -> StoreError {
+        StoreError::NotHeld { id: id.to_string(), holder: self.holder_elsewhere(id).await }
+    }
+
+    /// Who holds `id`'s lease now if not this replica, asked briefly: a
+    /// refusal that waits on a NATS that is away names nobody.
+    async fn holder_elsewhere(&self, id: &str) -> Option<String> {
+        let asked = tokio::time::timeout(HOLDER_LOOKUP, self.leases.holder_of(id)).await;
+        asked.ok().and_then(|r| r.ok()).flatten().filter(|h| h.as_str() != self.leases.holder())
+    }
+
     /// The outcome of a publish on `id`'s subject: its sequence, or the
     /// session dropped (fenced, or whether it landed is unknown, so that it
-    /// is reloaded from the log before it is served again).
-    fn published(&self, id: &str, outcome: Result<Result<u64, ()>, StoreError>) -> Result<u64, StoreError> {
+    /// is reloaded from the log before it is served again). A fenced one
+    /// names who holds the session now, if the lease says.
+    async fn published(&self, id: &str, outcome: Result<u64, StoreError>) -> Result<u64, StoreError> {
         let e = match outcome {
-            Ok(Ok(seq)) => return Ok(seq),
-            Ok(Err(())) => {
-                tracing::warn!(session = %id, "append fenced: another replica took the session over");
-                StoreError::TakenOver(id.to_string())
+            Ok(seq) => return Ok(seq),
+            Err(StoreError::TakenOver { id, .. }) => {
+                let holder = self.holder_elsewhere(&id).await;
+                StoreError::TakenOver { id, holder }
             }
             Err(e) => e,
         };
@@ -518,10 +624,8 @@ impl Appender {
         if entries.is_empty() {
             return Ok(());
         }
-        if !self.leases.holds(id) {
-            return Err(JetStreamStore::not_held(id));
-        }
-        let mut last = self.held.lock().get(id).map(|h| h.last).ok_or_else(|| JetStreamStore::not_held(id))?;
+        let held = self.held.lock().get(id).map(|h| h.last).filter(|_| self.leases.holds(id));
+        let Some(mut last) = held else { return Err(self.not_held(id).await) };
         // Messages of at most MAX_MESSAGE bytes, in order.
         let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
         let mut part: Vec<LogEntry> = Vec::new();
@@ -544,8 +648,9 @@ impl Appender {
         flush(&mut part, &mut chunks);
         for (first, lastop, payload) in chunks {
             let published =
-                JetStreamStore::publish(&self.js, self.leases.instance(), id, last, payload.into(), 3).await;
-            let seq = self.published(id, published)?;
+                JetStreamStore::publish(&self.js, &self.stream, self.leases.instance(), id, last, payload.into(), 3)
+                    .await;
+            let seq = self.published(id, published).await?;
             last = seq;
             if let Some(h) = self.held.lock().get_mut(id) {
                 h.last = seq;
@@ -580,7 +685,9 @@ impl Store for JetStreamStore {
                 other => StoreError::IdTaken { id: key.clone(), holder: other.to_string() },
             })?;
             snapshots.put(name.as_str(), &mut bytes.as_slice()).await.map_err(StoreError::nats)?;
-            meta_kv.create(&key, json).await.map_err(StoreError::nats)
+            // The write that makes the session: one that got no answer may
+            // have landed.
+            meta_kv.create(&key, json).await.map_err(|e| StoreError::unconfirmed(&key, StoreError::nats(e)))
         })?;
         self.appender
             .held
@@ -590,7 +697,7 @@ impl Store for JetStreamStore {
     }
 
     fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
-        self.append_async(id, entries).blocking_recv().unwrap_or(Err(StoreError::Closing))
+        self.append_async(id, entries).blocking_recv().unwrap_or_else(|_| Err(StoreError::dropped(id)))
     }
 
     /// Queued behind the session's earlier appends, published by its writer
@@ -620,11 +727,14 @@ impl Store for JetStreamStore {
 
     fn snapshot(&self, id: &str, Cut { seq, step, run }: Cut, scene: &Scene, keep_from: u64) -> Result<(), StoreError> {
         if run.is_some() && !self.leases.holds(id) {
-            return Err(Self::not_held(id));
+            return Err(self.not_held(id));
         }
         let (mut meta, revision, from, last) = {
             let held = self.appender.held.lock();
-            let h = held.get(id).ok_or_else(|| Self::not_held(id))?;
+            let Some(h) = held.get(id) else {
+                drop(held);
+                return Err(self.not_held(id));
+            };
             // The message holding operation `seq`: one this replica wrote or
             // read, or the one a kept snapshot of it names (0: the start).
             let from = h
@@ -692,15 +802,24 @@ impl Store for JetStreamStore {
     }
 
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
-        if !self.leases.holds(id) {
-            return Err(Self::not_held(id));
-        }
-        let last = self.appender.held.lock().get(id).map(|h| h.last).ok_or_else(|| Self::not_held(id))?;
-        let (js, writer) = (self.js.clone(), self.leases.instance().to_string());
+        let last = self.appender.held.lock().get(id).map(|h| h.last).filter(|_| self.leases.holds(id));
+        let Some(last) = last else { return Err(self.not_held(id)) };
+        let appender = self.appender.clone();
         let key = id.to_string();
         let payload: Bytes = Record::Undone(from).encode().into();
-        let published = self.block(async move { Self::publish(&js, &writer, &key, last, payload, 3).await });
-        self.appender.published(id, published)?;
+        self.block(async move {
+            let published = Self::publish(
+                &appender.js,
+                &appender.stream,
+                appender.leases.instance(),
+                &key,
+                last,
+                payload,
+                3,
+            )
+            .await;
+            appender.published(&key, published).await
+        })?;
         if let Some(h) = self.appender.held.lock().get_mut(id) {
             h.undone = from;
         }

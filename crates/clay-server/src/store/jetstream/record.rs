@@ -3,7 +3,9 @@
 //!
 //! A message is `format u8 | kind u8 | body`:
 //! - kind 1, operations: `count u64`, then the entries. Format 2 (this
-//!   clayd): `codec` entries, each with its version byte. Format 1 (the
+//!   clayd): `codec` entries, each with its version byte (version 1 from
+//!   the clayd before this one, version 2 now: the record format did not
+//!   change, its entries say what they are). Format 1 (the
 //!   protobuf era, still read: messages are never rewritten):
 //!   `codec::legacy::jetstream_entry`s.
 //! - kind 2, undo mark: `from u64` (0: none undone).
@@ -93,7 +95,7 @@ impl Record {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::codec::tests::golden_entries;
+    use crate::codec::tests::{golden_entries, golden_entries_with_ids};
 
     /// Written by the protobuf-era clayd (record format 1).
     #[test]
@@ -108,10 +110,18 @@ mod tests {
         );
     }
 
+    /// Written by the clayd before this one: format 2 with version-1
+    /// entries (no command ids), read as they were written.
+    #[test]
+    fn format_2_records_of_version_1_entries_read_as_they_were_written() {
+        let ops = Record::decode(include_bytes!("golden/format2-ops.bin")).unwrap();
+        assert_eq!(ops, Record::Ops(golden_entries()));
+    }
+
     #[test]
     fn format_2_records_are_the_golden_bytes_and_read_back() {
         for (record, golden) in [
-            (Record::Ops(golden_entries()), &include_bytes!("golden/format2-ops.bin")[..]),
+            (Record::Ops(golden_entries_with_ids()), &include_bytes!("golden/format2-ops-v2.bin")[..]),
             (Record::Undone(Some(4)), &include_bytes!("golden/format2-undone-4.bin")[..]),
             (Record::Undone(None), &include_bytes!("golden/format2-undone-none.bin")[..]),
             (Record::Claim("b7c1e0d2a9f34c58".into()), &include_bytes!("golden/format2-claim.bin")[..]),
