@@ -15,7 +15,7 @@
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use clay_client::{Replicas, Route};
 use clay_proto::v1 as pb;
@@ -163,6 +163,8 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
 /// What one client without idempotency keys saw.
 #[derive(Default)]
 struct Trusting {
+    /// When each call was sent and answered.
+    calls: Vec<(Instant, Instant)>,
     seen: Seen,
     /// Refusals that said "not applied" (or named the holder), trusted:
     /// the command was sent again.
@@ -218,11 +220,13 @@ async fn drive_trusting(
         t.seen.sent += 1;
         loop {
             let req = pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![cmd.clone()] };
+            let sent_at = Instant::now();
             let (r, _) = routed(at, Duration::ZERO, false, |mut c| {
                 let req = authed(req.clone(), &s.owner_token);
                 async move { c.apply_strokes(req).await.map(|r| r.into_inner()) }
             })
             .await;
+            t.calls.push((sent_at, Instant::now()));
             match r {
                 Ok(resp) => {
                     let ack = &resp.acks[0];
@@ -283,12 +287,13 @@ async fn through_a_nats_restart_clients_without_keys_that_trust_the_refusals_app
         }));
     }
     tokio::time::sleep(Duration::from_millis(800)).await;
+    let killed = Instant::now();
     nats.kill();
     tokio::time::sleep(Duration::from_millis(1500)).await;
     nats.restart();
     tokio::time::sleep(Duration::from_millis(3000)).await;
     stop.store(true, Ordering::Release);
-    let (mut not_applied, mut unclear, mut landed_anyway, mut acked) = (0, 0, 0, 0);
+    let (mut not_applied, mut unclear, mut landed_anyway, mut acked, mut across) = (0, 0, 0, 0, 0);
     for c in clients {
         let (s, t, mut at) = c.await.unwrap();
         let (entries, step, lattice) = final_state(&mut at, &s).await;
@@ -307,15 +312,20 @@ async fn through_a_nats_restart_clients_without_keys_that_trust_the_refusals_app
             (0..times.len()).filter(|&k| times[k] == 0 && !t.refused.contains(&(k as u64))).collect();
         assert!(lost.is_empty(), "commands {lost:?} never landed");
         check(&entries, step, &lattice, &[&t.seen], t.seen.sent);
+        across += t.calls.iter().filter(|(sent, answered)| *sent <= killed && killed < *answered).count();
         not_applied += t.not_applied;
         unclear += t.unclear;
         landed_anyway += t.landed_anyway;
         acked += t.seen.acked.len();
     }
-    assert!(not_applied + unclear > 0, "the clients met NATS's absence");
+    // Calls were in flight as NATS went: each was answered truthfully
+    // (most, held until NATS was back, acknowledged).
+    assert!(across > 0, "no call was in flight when NATS was killed");
+    let settled: usize = replicas.iter().map(|r| r.logged("a publish without an answer had landed").len()).sum();
     eprintln!(
-        "NATS restart without keys: {acked} commands each landed once; {not_applied} refusals said 'not applied' \
-         (believed), {unclear} answers could not say ({landed_anyway} of those had landed)"
+        "NATS restart without keys: {acked} commands each landed once; {across} calls in flight at the kill; \
+         {settled} publishes without an answer found landed (acknowledged); {not_applied} refusals said 'not \
+         applied' (believed), {unclear} answers could not say ({landed_anyway} of those had landed)"
     );
 }
 

@@ -433,7 +433,7 @@ fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
             Ok(tx.commit()?)
         })();
         // As `commit` says: past the first fsync, not knowing.
-        let unconfirmed = committing && result.as_ref().is_err_and(|e| !e.is_full());
+        let unconfirmed = committing && result.as_ref().is_err_and(|e: &StoreError| !e.is_full());
         metrics::counter!("clay_store_commits_total").increment(1);
         if result.is_ok() {
             for f in stale {

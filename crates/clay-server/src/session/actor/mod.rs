@@ -24,7 +24,7 @@ use clay_core::Scene;
 use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
 use crate::config::SessionConfig;
 use crate::data::RunState;
-use crate::data::{Cut, Landed, LogEntry};
+use crate::data::{Cut, LogEntry};
 use crate::error::ServiceError;
 use crate::store::{Appended, Store, StoreError};
 

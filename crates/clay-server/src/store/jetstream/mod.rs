@@ -807,7 +807,7 @@ impl Store for JetStreamStore {
         let appender = self.appender.clone();
         let key = id.to_string();
         let payload: Bytes = Record::Undone(from).encode().into();
-        self.block(async move {
+        let seq = self.block(async move {
             let published = Self::publish(
                 &appender.js,
                 &appender.stream,
@@ -820,7 +820,11 @@ impl Store for JetStreamStore {
             .await;
             appender.published(&key, published).await
         })?;
+        // The mark moved the subject on: the next write expects it there
+        // (expecting the position before it, the replica's own next append
+        // or mark would look fenced).
         if let Some(h) = self.appender.held.lock().get_mut(id) {
+            h.last = seq;
             h.undone = from;
         }
         Ok(())
