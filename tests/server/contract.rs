@@ -219,7 +219,12 @@ async fn forks_and_histories_follow_the_replay() {
     let mut seen = Vec::new();
     let mut next = 1;
     while next != 0 {
-        let req = pb::ListHistoryRequest { session_id: src.session_id.clone(), start_seq: next, limit: 2, ..Default::default() };
+        let req = pb::ListHistoryRequest {
+            session_id: src.session_id.clone(),
+            start_seq: next,
+            limit: 2,
+            ..Default::default()
+        };
         let page = c.list_history(authed(req, &src.viewer_token)).await.unwrap().into_inner();
         assert!(page.entries.len() <= 2);
         seen.extend(page.entries);

@@ -204,7 +204,12 @@ async fn replay_history(
 ) -> (Scene, u64, u64) {
     let (mut scene, mut step, mut next, mut n) = (initial, 0u64, 1u64, 0u64);
     while next != 0 {
-        let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: next, limit: 1000, ..Default::default() };
+        let req = pb::ListHistoryRequest {
+            session_id: s.session_id.clone(),
+            start_seq: next,
+            limit: 1000,
+            ..Default::default()
+        };
         let page = c.list_history(authed(req, &s.viewer_token)).await.unwrap().into_inner();
         for e in &page.entries {
             assert_eq!(e.seq, n + 1, "the history has no hole");

@@ -10,8 +10,8 @@ mod hostile;
 mod limits;
 mod power;
 mod replicas;
-mod truthful;
 mod streams;
+mod truthful;
 mod undo;
 
 use std::net::SocketAddr;

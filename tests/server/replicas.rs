@@ -164,7 +164,12 @@ pub(crate) fn route(router: &Replicas, at: &str) -> Route {
 /// other than the server gone (or a timeout), retrying elsewhere as the
 /// errors say for `deadline` (not at all unless `retry`); counts the tries
 /// that found no replica answering.
-pub(crate) async fn routed<T, F, Fut>(at: &mut Route, deadline: Duration, retry: bool, call: F) -> (Result<T, tonic::Status>, u64)
+pub(crate) async fn routed<T, F, Fut>(
+    at: &mut Route,
+    deadline: Duration,
+    retry: bool,
+    call: F,
+) -> (Result<T, tonic::Status>, u64)
 where
     F: FnMut(ClayClient<Channel>) -> Fut,
     Fut: std::future::Future<Output = Result<T, tonic::Status>>,
@@ -315,7 +320,10 @@ async fn history_len(at: &mut Route, s: &pb::CreateSessionResponse) -> (u64, u64
 }
 
 /// The session's whole history, its resting step and its state.
-pub(crate) async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
+pub(crate) async fn final_state(
+    at: &mut Route,
+    s: &pb::CreateSessionResponse,
+) -> (Vec<pb::HistoryEntry>, u64, Lattice) {
     let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
         let req = authed(pb::RunUntilStableRequest { session_id: s.session_id.clone(), max_steps: 0 }, &s.owner_token);
         async move { c.run_until_stable(req).await.map(|r| r.into_inner()) }
@@ -326,7 +334,12 @@ pub(crate) async fn final_state(at: &mut Route, s: &pb::CreateSessionResponse) -
     let mut start_seq = 1;
     loop {
         let (r, _) = routed(at, Duration::from_secs(30), true, |mut c| {
-            let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000, ..Default::default() };
+            let req = pb::ListHistoryRequest {
+                session_id: s.session_id.clone(),
+                start_seq,
+                limit: 1000,
+                ..Default::default()
+            };
             let req = authed(req, &s.viewer_token);
             async move { c.list_history(req).await.map(|r| r.into_inner()) }
         })

@@ -13,8 +13,8 @@
 //!
 //! Without `nats-server` these say so and pass, as `replicas.rs` does.
 
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use clay_client::{Replicas, Route};
@@ -65,7 +65,10 @@ async fn nats_refuses_a_landed_publish_sent_again_as_a_wrong_last_sequence() {
     // A writer whose position another message took gets the same answer.
     let fenced = PublishMessage::build().payload("other".into()).message_id("s.v.0").expected_last_subject_sequence(0);
     let e = js.send_publish("pin.s", fenced).await.unwrap().await.unwrap_err();
-    assert_eq!((e.kind(), code(&e)), (PublishErrorKind::WrongLastSequence, Some(ErrorCode::STREAM_WRONG_LAST_SEQUENCE)));
+    assert_eq!(
+        (e.kind(), code(&e)),
+        (PublishErrorKind::WrongLastSequence, Some(ErrorCode::STREAM_WRONG_LAST_SEQUENCE))
+    );
     // The subject's first message after the expected sequence is the one
     // that landed, with its id: the store reads this to tell them apart.
     let next = s.raw_message_builder().sequence(1).next_by_subject("pin.s").send().await.unwrap();
@@ -147,8 +150,9 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
     let after = stream.get_last_raw_message_by_subject(&subject).await.unwrap();
     assert_eq!((after.sequence, after.payload.as_ref()), (ahead, payload.as_slice()), "logged once");
     // Another writer's message where the store's next one must go.
-    let intruder =
-        PublishMessage::build().payload(Record::Claim("another".into()).encode().into()).expected_last_subject_sequence(ahead);
+    let intruder = PublishMessage::build()
+        .payload(Record::Claim("another".into()).encode().into())
+        .expected_last_subject_sequence(ahead);
     js.send_publish(subject.clone(), intruder).await.unwrap().await.unwrap();
     let (store, key) = (a.clone(), id.clone());
     let refused = tokio::task::spawn_blocking(move || store.append(&key, vec![entry(3)])).await.unwrap().unwrap_err();
@@ -186,7 +190,12 @@ async fn step_of_command(at: &mut Route, s: &pb::CreateSessionResponse, id: u64)
     let mut start_seq = 1;
     loop {
         let (r, _) = routed(at, Duration::from_secs(60), true, |mut c| {
-            let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq, limit: 1000, ..Default::default() };
+            let req = pb::ListHistoryRequest {
+                session_id: s.session_id.clone(),
+                start_seq,
+                limit: 1000,
+                ..Default::default()
+            };
             let req = authed(req, &s.viewer_token);
             async move { c.list_history(req).await.map(|r| r.into_inner()) }
         })
@@ -237,7 +246,10 @@ async fn drive_trusting(
                     }
                     break;
                 }
-                Err(e) if e.message().starts_with("not stored, not applied") || e.metadata().get("x-clay-holder").is_some() => {
+                Err(e)
+                    if e.message().starts_with("not stored, not applied")
+                        || e.metadata().get("x-clay-holder").is_some() =>
+                {
                     assert!(!e.message().contains("may have been applied"), "{e:?}");
                     t.not_applied += 1;
                 }
@@ -271,10 +283,11 @@ async fn through_a_nats_restart_clients_without_keys_that_trust_the_refusals_app
     let mut clients = Vec::new();
     for k in 0..4u64 {
         // Each answer waited for, however long NATS keeps it.
-        let mut at = Route::new(router.clone(), &replicas[k as usize % 2].addr, clay_client::RoutePolicy {
-            attempt_timeout: None,
-            ..policy()
-        });
+        let mut at = Route::new(
+            router.clone(),
+            &replicas[k as usize % 2].addr,
+            clay_client::RoutePolicy { attempt_timeout: None, ..policy() },
+        );
         let s = create_on(&mut at).await;
         let stop = stop.clone();
         let cmds: Vec<pb::ToolCommand> = ops(&s.session_id, 0, 5000, k + 17)
@@ -361,7 +374,11 @@ fn identities(entries: &[pb::HistoryEntry]) -> Vec<(u64, u64, u64, String, bool)
 fn check_names(entries: &[pb::HistoryEntry], sent: &[pb::ToolCommand], undone: std::ops::Range<u64>, when: &str) {
     assert_eq!(entries.len(), sent.len(), "{when}");
     for (e, c) in entries.iter().zip(sent) {
-        assert_eq!((e.command_id, e.idempotency_key.as_str()), (c.command_id, c.idempotency_key.as_str()), "{when}: {e:?}");
+        assert_eq!(
+            (e.command_id, e.idempotency_key.as_str()),
+            (c.command_id, c.idempotency_key.as_str()),
+            "{when}: {e:?}"
+        );
         let inner = e.command.as_ref().unwrap();
         assert_eq!((inner.command_id, inner.idempotency_key.as_str()), (c.command_id, c.idempotency_key.as_str()));
         assert_eq!(inner.command, c.command, "{when}: seq {}", e.seq);
@@ -460,7 +477,8 @@ async fn open_streams(addr: &str, s: &pb::CreateSessionResponse, first: pb::Tool
     let mut frames = c.watch(authed(watch, &s.viewer_token)).await.unwrap().into_inner();
     assert!(frames.next().await.unwrap().is_ok());
     let (commands, rx) = tokio::sync::mpsc::channel(8);
-    let mut acks = c.stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token)).await.unwrap().into_inner();
+    let mut acks =
+        c.stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token)).await.unwrap().into_inner();
     commands.send(first.clone()).await.unwrap();
     let ack = acks.next().await.unwrap().unwrap();
     assert!(!ack.refused, "{ack:?}");
@@ -503,7 +521,9 @@ async fn streams_of_a_paused_replica_end_naming_the_lost_lease_and_the_new_holde
     let cmds = ops(&s.session_id, 0, 8, 21);
     let mut open = open_streams(&a.addr, &s, cmds[0].clone()).await;
     signal(&a, "-STOP");
-    let moved = crate::replicas::drive(&mut at, &s, cmds[1..4].to_vec(), &AtomicU64::new(0), true, &AtomicBool::new(false)).await;
+    let moved =
+        crate::replicas::drive(&mut at, &s, cmds[1..4].to_vec(), &AtomicU64::new(0), true, &AtomicBool::new(false))
+            .await;
     assert_eq!(at.current(), b.addr, "B took the session over");
     signal(&a, "-CONT");
     let watch_end = end_of(&mut open.frames, "the watch stream").await;

@@ -55,7 +55,8 @@ async fn redo(c: &mut ClayClient<Channel>, s: &pb::CreateSessionResponse, count:
 }
 
 async fn history(c: &mut ClayClient<Channel>, s: &pb::CreateSessionResponse) -> Vec<pb::HistoryEntry> {
-    let req = pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: 1, limit: 1000, ..Default::default() };
+    let req =
+        pb::ListHistoryRequest { session_id: s.session_id.clone(), start_seq: 1, limit: 1000, ..Default::default() };
     c.list_history(authed(req, &s.viewer_token)).await.unwrap().into_inner().entries
 }
 
@@ -277,7 +278,8 @@ async fn undo_and_redo_survive_a_restart() {
     undo(&mut c, &s, 3).await;
     let plan = setup(&cfg).unwrap().moves;
     let (tool, dir) = plan[n - 3];
-    let keyed = pb::ToolCommand { idempotency_key: "again".into(), ..unit(&s.session_id, 77, tool.0, dir, cfg.max_steps) };
+    let keyed =
+        pb::ToolCommand { idempotency_key: "again".into(), ..unit(&s.session_id, 77, tool.0, dir, cfg.max_steps) };
     apply(&mut c, &s, vec![keyed]).await;
     drop(c);
     clayd.kill().await;

@@ -318,8 +318,7 @@ pub fn shape_to_pb(s: &Shape) -> pb::Shape {
 /// its command, as the client sent it).
 pub fn history_entry(e: &HistoryItem) -> pb::HistoryEntry {
     let key = e.key.clone().unwrap_or_default();
-    let command =
-        pb::ToolCommand { command_id: e.command_id, idempotency_key: key.clone(), ..operation_to_pb(&e.op) };
+    let command = pb::ToolCommand { command_id: e.command_id, idempotency_key: key.clone(), ..operation_to_pb(&e.op) };
     pb::HistoryEntry {
         seq: e.seq,
         step: e.step,

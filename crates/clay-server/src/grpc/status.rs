@@ -85,7 +85,10 @@ mod tests {
         assert!(status.message().starts_with("not stored, not applied: "), "{}", status.message());
         assert_eq!(status.metadata().get("x-clay-holder").unwrap(), "127.0.0.1:8");
         let lost = Status::from(ServiceError::LeaseLost { id: "s".into(), holder: Some("127.0.0.1:9".into()) });
-        assert_eq!((lost.code(), lost.metadata().get("x-clay-holder").unwrap().to_str().unwrap()), (Code::Unavailable, "127.0.0.1:9"));
+        assert_eq!(
+            (lost.code(), lost.metadata().get("x-clay-holder").unwrap().to_str().unwrap()),
+            (Code::Unavailable, "127.0.0.1:9")
+        );
         assert!(lost.message().contains("lost the lease"), "{}", lost.message());
     }
 

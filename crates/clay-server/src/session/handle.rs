@@ -16,12 +16,25 @@ use crate::auth::Tokens;
 use crate::error::ServiceError;
 
 pub(super) enum Control {
-    Export { reply: oneshot::Sender<(u64, Scene)> },
+    Export {
+        reply: oneshot::Sender<(u64, Scene)>,
+    },
     /// `key`: only the operations with this idempotency key.
-    History { start_seq: u64, limit: usize, key: Option<String>, reply: oneshot::Sender<HistoryPage> },
-    ForkState { before_seq: u64, reply: oneshot::Sender<Result<(Scene, u64), ServiceError>> },
+    History {
+        start_seq: u64,
+        limit: usize,
+        key: Option<String>,
+        reply: oneshot::Sender<HistoryPage>,
+    },
+    ForkState {
+        before_seq: u64,
+        reply: oneshot::Sender<Result<(Scene, u64), ServiceError>>,
+    },
     Publish,
-    WaitRest { max_steps: u64, reply: oneshot::Sender<RestReport> },
+    WaitRest {
+        max_steps: u64,
+        reply: oneshot::Sender<RestReport>,
+    },
     Stop,
 }
 
@@ -98,9 +111,7 @@ impl Session {
             Life::Alive => Ok(()),
             Life::Deleted => Err(ServiceError::Deleted(self.id.clone())),
             Life::ShuttingDown => Err(ServiceError::Unavailable),
-            Life::LeaseLost { holder } => {
-                Err(ServiceError::LeaseLost { id: self.id.clone(), holder: holder.clone() })
-            }
+            Life::LeaseLost { holder } => Err(ServiceError::LeaseLost { id: self.id.clone(), holder: holder.clone() }),
             Life::Failed(why) => Err(ServiceError::SessionFailed { id: self.id.clone(), why: why.clone() }),
         }
     }
@@ -188,7 +199,12 @@ impl Session {
 
     /// A page of the history from `start_seq`; with `key`, of the
     /// operations with that idempotency key only.
-    pub async fn history(&self, start_seq: u64, limit: usize, key: Option<String>) -> Result<HistoryPage, ServiceError> {
+    pub async fn history(
+        &self,
+        start_seq: u64,
+        limit: usize,
+        key: Option<String>,
+    ) -> Result<HistoryPage, ServiceError> {
         self.ask(|reply| Control::History { start_seq, limit, key, reply }).await
     }
 

@@ -17,7 +17,9 @@ pub enum Life {
     ShuttingDown,
     /// This replica lost the session's lease; the replica that holds it
     /// now, if one does.
-    LeaseLost { holder: Option<String> },
+    LeaseLost {
+        holder: Option<String>,
+    },
     Failed(String),
 }
 

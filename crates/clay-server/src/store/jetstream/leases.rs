@@ -148,25 +148,23 @@ impl Leases {
                 // gone, and waiting out its lease would only send clients
                 // here, to retry here. Taken at once; the claim a takeover
                 // writes fences whatever it left in the log.
-                Some(v) if v == self.me || v.holder == self.me.holder => match self
-                    .kv
-                    .update(id, self.value(), entry.revision)
-                    .await
-                {
-                    Ok(revision) => {
-                        if v != self.me {
-                            tracing::info!(
-                                session = %id,
-                                former = %v.instance,
-                                "taken from a former process at this address"
-                            );
+                Some(v) if v == self.me || v.holder == self.me.holder => {
+                    match self.kv.update(id, self.value(), entry.revision).await {
+                        Ok(revision) => {
+                            if v != self.me {
+                                tracing::info!(
+                                    session = %id,
+                                    former = %v.instance,
+                                    "taken from a former process at this address"
+                                );
+                            }
+                            self.held.lock().insert(id.to_string(), Held { revision, renewed: started, valid: true });
+                            return Ok(());
                         }
-                        self.held.lock().insert(id.to_string(), Held { revision, renewed: started, valid: true });
-                        return Ok(());
+                        Err(e) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => continue,
+                        Err(e) => return Err(TakeError::Store(StoreError::nats(e))),
                     }
-                    Err(e) if e.kind() == kv::UpdateErrorKind::WrongLastRevision => continue,
-                    Err(e) => return Err(TakeError::Store(StoreError::nats(e))),
-                },
+                }
                 Some(v) => return Err(TakeError::Held(v.holder)),
                 // Naming no one: a client must not be sent to "unknown".
                 None => return Err(TakeError::Unreadable(id.to_string())),

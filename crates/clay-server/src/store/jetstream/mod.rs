@@ -361,12 +361,16 @@ impl JetStreamStore {
                 tracing::warn!(session = %id, after = last, other = seq, "append fenced: the log moved on under another writer");
                 Err(StoreError::TakenOver { id: id.to_string(), holder: None })
             }
-            (Ok(Outcome::Nothing), Some(e)) | (Err(_), Some(e)) => Err(StoreError::unconfirmed(id, StoreError::nats(e))),
+            (Ok(Outcome::Nothing), Some(e)) | (Err(_), Some(e)) => {
+                Err(StoreError::unconfirmed(id, StoreError::nats(e)))
+            }
             // Refused as past `last`, yet nothing follows it: the subject
             // was purged meanwhile (a delete), and what it held is gone.
             (Ok(Outcome::Nothing), None) => Err(StoreError::unconfirmed(
                 id,
-                StoreError::nats(std::io::Error::other(format!("the subject is past {last}, with no message after it"))),
+                StoreError::nats(std::io::Error::other(format!(
+                    "the subject is past {last}, with no message after it"
+                ))),
             )),
             (Err(e), None) => Err(StoreError::unconfirmed(id, e)),
         }
@@ -808,16 +812,8 @@ impl Store for JetStreamStore {
         let key = id.to_string();
         let payload: Bytes = Record::Undone(from).encode().into();
         let seq = self.block(async move {
-            let published = Self::publish(
-                &appender.js,
-                &appender.stream,
-                appender.leases.instance(),
-                &key,
-                last,
-                payload,
-                3,
-            )
-            .await;
+            let published =
+                Self::publish(&appender.js, &appender.stream, appender.leases.instance(), &key, last, payload, 3).await;
             appender.published(&key, published).await
         })?;
         // The mark moved the subject on: the next write expects it there
