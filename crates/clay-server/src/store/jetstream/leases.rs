@@ -229,11 +229,23 @@ impl Leases {
     /// Gives the lease of `id` up (after its session stopped).
     pub async fn release(&self, id: &str) {
         let held = self.held.lock().remove(id);
-        if let Some(h) = held
-            && h.valid
-            && let Err(e) = self.kv.delete_expect_revision(id, Some(h.revision)).await
-        {
-            tracing::debug!(session = %id, error = %e, "lease release failed; it expires on its own");
+        let Some(h) = held.filter(|h| h.valid) else { return };
+        if self.kv.delete_expect_revision(id, Some(h.revision)).await.is_ok() {
+            return;
+        }
+        // A renewal that timed out may have landed, moving the revision on:
+        // the lease is still this process's if it still names it, and is
+        // released at the revision it has (else the next holder would wait
+        // it out, being told to retry here).
+        let entry = self.kv.entry(id).await.ok().flatten().filter(|e| e.operation == kv::Operation::Put);
+        let released = match entry {
+            Some(e) if serde_json::from_slice::<LeaseValue>(&e.value).ok().as_ref() == Some(&self.me) => {
+                self.kv.delete_expect_revision(id, Some(e.revision)).await.is_ok()
+            }
+            _ => false,
+        };
+        if !released {
+            tracing::debug!(session = %id, "lease release failed; it expires on its own");
         }
     }
 
