@@ -586,13 +586,16 @@ impl Session {
     }
 
     /// The operations applied to the session, oldest first, from seq
-    /// `start` (1: the first), at most `limit` of them.
-    #[pyo3(signature = (start=None, limit=None), text_signature = "($self, start=1, limit=1000)")]
+    /// `start` (1: the first), at most `limit` of them; with `key`, only
+    /// the one sent with that idempotency key (how a client without a
+    /// clear answer learns whether its command landed).
+    #[pyo3(signature = (start=None, limit=None, key=None), text_signature = "($self, start=1, limit=1000, key=None)")]
     fn history(
         &self,
         py: Python<'_>,
         start: Option<&Bound<'_, PyAny>>,
         limit: Option<&Bound<'_, PyAny>>,
+        key: Option<String>,
     ) -> PyResult<Vec<HistoryEntry>> {
         let start = args::opt(start, 1, |v| u64_arg("start", v))?;
         let limit = args::opt(limit, 1000, |v| u64_arg("limit", v))?;
@@ -605,7 +608,7 @@ impl Session {
                         session_id: handle.id.clone(),
                         start_seq: next,
                         limit: left.min(1000) as u32,
-                        ..Default::default()
+                        idempotency_key: key.clone().unwrap_or_default(),
                     })?;
                     let page = r
                         .call("history", Repeat::Safe, |mut c| {
@@ -989,13 +992,17 @@ impl Ack {
 }
 
 /// One operation of a session's history: its seq, the step before which
-/// it landed, whether it is undone, and the command (`kind`: "unit_move",
-/// "move", "place", "remove", "deposit", "carve"; `command`: its fields).
+/// it landed, whether it is undone, the `command_id` and
+/// `idempotency_key` it was sent with (the key "" when it had none), and
+/// the command (`kind`: "unit_move", "move", "place", "remove", "deposit",
+/// "carve"; `command`: its fields).
 #[pyclass(module = "clay", frozen, get_all)]
 pub struct HistoryEntry {
     pub seq: u64,
     pub step: u64,
     pub undone: bool,
+    pub command_id: u64,
+    pub idempotency_key: String,
     pub kind: String,
     pub command: Py<PyDict>,
 }
@@ -1053,7 +1060,15 @@ impl HistoryEntry {
             }
             None => "none",
         };
-        Ok(HistoryEntry { seq: e.seq, step: e.step, undone: e.undone, kind: kind.to_owned(), command: d.unbind() })
+        Ok(HistoryEntry {
+            seq: e.seq,
+            step: e.step,
+            undone: e.undone,
+            command_id: e.command_id,
+            idempotency_key: e.idempotency_key,
+            kind: kind.to_owned(),
+            command: d.unbind(),
+        })
     }
 }
 

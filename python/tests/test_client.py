@@ -36,6 +36,10 @@ def test_a_keyed_press_sent_again_applies_nothing_twice(clayd):
     assert [a.duplicate for a in again] == [True] * 3
     assert [a.step for a in again] == [a.step for a in first]
     assert s.info().history_len == 3
+    h = s.history()
+    assert [(e.command_id, e.idempotency_key) for e in h] == [(k, f"job-1-{k}") for k in range(3)]
+    assert [e.seq for e in s.history(key="job-1-1")] == [2]
+    assert s.history(key="job-9-0") == []
 
 
 def test_watch_frames_are_arrays_of_the_session(clayd):
