@@ -549,18 +549,10 @@ impl Session {
     #[pyo3(signature = (count=None), text_signature = "($self, count=1)")]
     fn undo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
         let count = args::opt(count, 1, |v| u64_arg("count", v))?;
-        let req = self
-            .handle
-            .request(pb::UndoRequest { session_id: self.handle.id.clone(), count })
-            .map_err(|e| py_error(py, e))?;
+        let handle = self.handle.clone();
         let info = self.route.run(py, move |mut r| async move {
-            let out = r
-                .call("undo", Repeat::OnlyIfRefused, |mut c| {
-                    let req = clone_request(&req);
-                    async move { c.undo(req).await }
-                })
-                .await;
-            (r, out.map(|r| r.into_inner()))
+            let out = handle.undo(&mut r, count).await;
+            (r, out)
         })?;
         Ok(SessionInfo::from(info))
     }
@@ -569,18 +561,10 @@ impl Session {
     #[pyo3(signature = (count=None), text_signature = "($self, count=1)")]
     fn redo(&self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<SessionInfo> {
         let count = args::opt(count, 1, |v| u64_arg("count", v))?;
-        let req = self
-            .handle
-            .request(pb::RedoRequest { session_id: self.handle.id.clone(), count })
-            .map_err(|e| py_error(py, e))?;
+        let handle = self.handle.clone();
         let info = self.route.run(py, move |mut r| async move {
-            let out = r
-                .call("redo", Repeat::OnlyIfRefused, |mut c| {
-                    let req = clone_request(&req);
-                    async move { c.redo(req).await }
-                })
-                .await;
-            (r, out.map(|r| r.into_inner()))
+            let out = handle.redo(&mut r, count).await;
+            (r, out)
         })?;
         Ok(SessionInfo::from(info))
     }
@@ -601,32 +585,7 @@ impl Session {
         let limit = args::opt(limit, 1000, |v| u64_arg("limit", v))?;
         let handle = self.handle.clone();
         let entries = self.route.run(py, move |mut r| async move {
-            let out = async {
-                let (mut next, mut left, mut all) = (start.max(1), limit, Vec::new());
-                while next != 0 && left > 0 {
-                    let req = handle.request(pb::ListHistoryRequest {
-                        session_id: handle.id.clone(),
-                        start_seq: next,
-                        limit: left.min(1000) as u32,
-                        idempotency_key: key.clone().unwrap_or_default(),
-                    })?;
-                    let page = r
-                        .call("history", Repeat::Safe, |mut c| {
-                            let req = clone_request(&req);
-                            async move { c.list_history(req).await }
-                        })
-                        .await?
-                        .into_inner();
-                    if page.entries.is_empty() {
-                        break;
-                    }
-                    left = left.saturating_sub(page.entries.len() as u64);
-                    all.extend(page.entries);
-                    next = page.next_seq;
-                }
-                Ok(all)
-            }
-            .await;
+            let out = handle.history(&mut r, start, limit, key.as_deref()).await;
             (r, out)
         })?;
         entries.into_iter().map(|e| HistoryEntry::new(py, e)).collect()

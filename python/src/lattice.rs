@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use clay_core::lattice::Dims;
 use clay_core::tool::{Direction, OpOutcome, ToolId};
-use clay_core::{Scene, npz};
+use clay_core::{Scene, Stabilization, npz};
 use clay_engine::{Pool, PoolConfig, RunRequest};
 use numpy::{PyArrayDyn, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -42,14 +42,24 @@ impl Lattice {
         Lattice { scene, pool: None }
     }
 
-    /// The pool for `threads` workers (made on first use) and the cells.
-    fn pool_and_lattice(&mut self, threads: usize) -> PyResult<(&mut Pool, &mut clay_core::Lattice)> {
+    /// Runs `req` on the pool for `threads` (`threads` as Python gave it;
+    /// the pool is made on first use and kept for the same count), the
+    /// cells checked first (a view may have written them), the GIL released.
+    fn run(
+        &mut self,
+        py: Python<'_>,
+        threads: Option<&Bound<'_, PyAny>>,
+        req: RunRequest<'_>,
+    ) -> PyResult<Stabilization> {
+        let threads = args::opt(threads, 1, |v| usize_arg("threads", v))?;
+        self.scene.lattice().validate().map_err(value_error)?;
         if self.pool.as_ref().map(|(p, _)| *p) != Some(threads) {
             self.pool = None;
             self.pool = Some((threads, Pool::new(PoolConfig::new(threads)).map_err(engine_error)?));
         }
         let (_, pool) = self.pool.as_mut().expect("just made");
-        Ok((pool, self.scene.lattice_mut()))
+        let lattice = self.scene.lattice_mut();
+        py.detach(|| pool.run(lattice, req)).map_err(engine_error)
     }
 }
 
@@ -235,10 +245,7 @@ impl Lattice {
         let start = args::opt(start_step, 0, |v| u64_arg("start_step", v))?;
         let count = args::opt(steps, 1, |v| u64_arg("steps", v))?;
         end_step(start, count, "steps")?;
-        let threads = args::opt(threads, 1, |v| usize_arg("threads", v))?;
-        self.scene.lattice().validate().map_err(value_error)?;
-        let (pool, lattice) = self.pool_and_lattice(threads)?;
-        py.detach(|| pool.run(lattice, RunRequest::steps(&params, start, count))).map_err(engine_error)?;
+        self.run(py, threads, RunRequest::steps(&params, start, count))?;
         Ok(())
     }
 
@@ -261,11 +268,7 @@ impl Lattice {
         let start = args::opt(start_step, 0, |v| u64_arg("start_step", v))?;
         let max = args::opt(max_steps, clay_core::defaults::MAX_STEPS, |v| u64_arg("max_steps", v))?;
         end_step(start, max, "max-steps")?;
-        let threads = args::opt(threads, 1, |v| usize_arg("threads", v))?;
-        self.scene.lattice().validate().map_err(value_error)?;
-        let (pool, lattice) = self.pool_and_lattice(threads)?;
-        let run =
-            py.detach(|| pool.run(lattice, RunRequest::until_stable(&params, start, max))).map_err(engine_error)?;
+        let run = self.run(py, threads, RunRequest::until_stable(&params, start, max))?;
         Ok((run.steps, run.stable))
     }
 

@@ -115,6 +115,69 @@ impl Session {
         Ok(())
     }
 
+    /// Takes back the last `count` operations (owner token); the session's
+    /// state after. Sent again only after an answer proving it was not applied.
+    pub async fn undo(&self, route: &mut Route, count: u64) -> Result<pb::SessionInfo, ClientError> {
+        let req = self.request(pb::UndoRequest { session_id: self.id.clone(), count })?;
+        let info = route
+            .call("undo", Repeat::OnlyIfRefused, |mut c| {
+                let req = clone_request(&req);
+                async move { c.undo(req).await }
+            })
+            .await?;
+        Ok(info.into_inner())
+    }
+
+    /// Applies again the first `count` undone operations (owner token); the
+    /// session's state after. Sent again as `undo` is.
+    pub async fn redo(&self, route: &mut Route, count: u64) -> Result<pb::SessionInfo, ClientError> {
+        let req = self.request(pb::RedoRequest { session_id: self.id.clone(), count })?;
+        let info = route
+            .call("redo", Repeat::OnlyIfRefused, |mut c| {
+                let req = clone_request(&req);
+                async move { c.redo(req).await }
+            })
+            .await?;
+        Ok(info.into_inner())
+    }
+
+    /// The session's operations from seq `start` (1: the first), oldest
+    /// first, at most `limit` of them, read a page (at most 1000) at a
+    /// time; with `key`, only the one sent with that idempotency key.
+    pub async fn history(
+        &self,
+        route: &mut Route,
+        start: u64,
+        limit: u64,
+        key: Option<&str>,
+    ) -> Result<Vec<pb::HistoryEntry>, ClientError> {
+        let (mut next, mut left, mut all) = (start.max(1), limit, Vec::new());
+        while next != 0 && left > 0 {
+            let req = self.request(pb::ListHistoryRequest {
+                session_id: self.id.clone(),
+                start_seq: next,
+                limit: left.min(1000) as u32,
+                idempotency_key: key.unwrap_or_default().to_owned(),
+            })?;
+            let page = route
+                .call("history", Repeat::Safe, |mut c| {
+                    let req = clone_request(&req);
+                    async move { c.list_history(req).await }
+                })
+                .await?
+                .into_inner();
+            // An empty page ends it whatever `next_seq` says: the loop is
+            // bounded by what the server sends.
+            if page.entries.is_empty() {
+                break;
+            }
+            left = left.saturating_sub(page.entries.len() as u64);
+            all.extend(page.entries);
+            next = page.next_seq;
+        }
+        Ok(all)
+    }
+
     /// The session exported (`.npz` by default), asked for whole again
     /// after a cut: chunks are not resumable.
     pub async fn export(&self, route: &mut Route, req: pb::ExportRequest) -> Result<Vec<u8>, ClientError> {

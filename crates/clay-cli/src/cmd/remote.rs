@@ -226,52 +226,19 @@ async fn info(r: &mut Route, s: &Session) -> Result<()> {
 }
 
 async fn history(r: &mut Route, s: &Session, from: u64, limit: u64) -> Result<()> {
-    let (mut next, mut left) = (from.max(1), limit);
-    while next != 0 && left > 0 {
-        let req = s.request(pb::ListHistoryRequest {
-            session_id: s.id.clone(),
-            start_seq: next,
-            limit: left.min(1000) as u32,
-            ..Default::default()
-        })?;
-        let page = r
-            .call("history", Repeat::Safe, |mut c| {
-                let req = clone_request(&req);
-                async move { c.list_history(req).await }
-            })
-            .await?
-            .into_inner();
-        for e in &page.entries {
-            let undone = if e.undone { " undone" } else { "" };
-            let cmd = e.command.as_ref().and_then(|c| c.command.as_ref());
-            // The command it came from, as it was sent: what a client
-            // matches against before it sends one again.
-            let key = if e.idempotency_key.is_empty() { String::new() } else { format!(" key={}", e.idempotency_key) };
-            println!("seq={} step={}{undone} command={}{key} {cmd:?}", e.seq, e.step, e.command_id);
-        }
-        left = left.saturating_sub(page.entries.len() as u64);
-        next = page.next_seq;
+    for e in s.history(r, from, limit, None).await? {
+        let undone = if e.undone { " undone" } else { "" };
+        let cmd = e.command.as_ref().and_then(|c| c.command.as_ref());
+        // The command it came from, as it was sent: what a client
+        // matches against before it sends one again.
+        let key = if e.idempotency_key.is_empty() { String::new() } else { format!(" key={}", e.idempotency_key) };
+        println!("seq={} step={}{undone} command={}{key} {cmd:?}", e.seq, e.step, e.command_id);
     }
     Ok(())
 }
 
 async fn undo_or_redo(r: &mut Route, s: &Session, count: u64, undo: bool) -> Result<()> {
-    let i = if undo {
-        let req = s.request(pb::UndoRequest { session_id: s.id.clone(), count })?;
-        r.call("undo", Repeat::OnlyIfRefused, |mut c| {
-            let req = clone_request(&req);
-            async move { c.undo(req).await }
-        })
-        .await?
-    } else {
-        let req = s.request(pb::RedoRequest { session_id: s.id.clone(), count })?;
-        r.call("redo", Repeat::OnlyIfRefused, |mut c| {
-            let req = clone_request(&req);
-            async move { c.redo(req).await }
-        })
-        .await?
-    }
-    .into_inner();
+    let i = if undo { s.undo(r, count).await? } else { s.redo(r, count).await? };
     println!(
         "step={} state={:?} total_mass={} history={} undo={} redo={}",
         i.step,
