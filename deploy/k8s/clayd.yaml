@@ -65,12 +65,16 @@ spec:
             # probes, which cannot speak TLS.
             - { name: CLAYD_HEALTH_ADDR, value: "0.0.0.0:8081" }
             # Creating and forking need `authorization: Bearer <key>` for a
-            # key this file names; each key has the quotas below.
+            # key this file names; each key has the quotas below (held by
+            # each replica: a key may reach them on every replica).
             - { name: CLAYD_CREATE_TOKENS, value: /etc/clayd/create-tokens/create-tokens }
             - { name: CLAYD_QUOTA_SESSIONS, value: "16" }
-            - { name: CLAYD_QUOTA_CELLS, value: "67108864" }
+            - { name: CLAYD_QUOTA_CELLS, value: "67108864" }   # 2^26: two sessions of the largest size
             - { name: CLAYD_QUOTA_CREATES_PER_MINUTE, value: "60" }
-            - { name: CLAYD_QUOTA_COMMANDS_PER_SECOND, value: "2000" }
+            # Also the burst: an ApplyStrokes batch larger than this is
+            # refused outright, so keep it at least the largest batch
+            # clients send (--max-commands-per-batch, 4096).
+            - { name: CLAYD_QUOTA_COMMANDS_PER_SECOND, value: "4096" }
             - name: CLAYD_ADMIN_TOKEN
               valueFrom: { secretKeyRef: { name: clayd-admin, key: token, optional: true } }
             # Sessions live in JetStream (k8s/nats.yaml), replicated 3 ways:
