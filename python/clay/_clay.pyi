@@ -305,5 +305,12 @@ class Client:
     def get(self, id: str, token: str) -> SessionInfo: ...
     def list(self, tokens: Optional[Sequence[str]] = None) -> list[SessionInfo]: ...
 
-def connect(addr: str = "http://127.0.0.1:50051", token: Optional[str] = None, retry_for: float = 30.0) -> Client:
+def connect(
+    addr: str = "http://127.0.0.1:50051",
+    token: Optional[str] = None,
+    retry_for: float = 30.0,
+    ca_cert: Optional[_StrPath] = None,
+    client_cert: Optional[_StrPath] = None,
+    client_key: Optional[_StrPath] = None,
+) -> Client:
     """A client of clayd at `addr` (replicas comma-separated)."""

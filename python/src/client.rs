@@ -183,28 +183,46 @@ impl SharedRoute {
     }
 }
 
-/// Connects to `clayd` at `addr` ("http://host:port"; several replicas of
-/// one store comma-separated) and returns a client. `token` is presented
-/// with calls that need a credential of their own (the admin token for
-/// `list()`). Calls are sent again for `retry_for` seconds after the server
-/// went away or named another replica as the session's holder (reads and
-/// keyed commands; others only where the answer proves they were not
-/// applied), as `clay remote --retry-for`.
+/// Connects to `clayd` at `addr` ("http://host:port" or "https://…";
+/// several replicas of one store comma-separated) and returns a client.
+/// `token` is presented with calls that need a credential of their own
+/// (the admin token for `list()`, a create key for `create()` on a server
+/// with `--create-tokens`). `ca_cert` (the CA that signed the server's
+/// certificate; else the public web PKI) and `client_cert` / `client_key`
+/// (for mTLS) are PEM file paths. Calls are sent again for `retry_for`
+/// seconds after the server went away or named another replica as the
+/// session's holder (reads and keyed commands; others only where the
+/// answer proves they were not applied), as `clay remote --retry-for`, and
+/// after a quota's refusal once the wait it asks for is over.
 #[pyfunction]
-#[pyo3(signature = (addr="http://127.0.0.1:50051", token=None, retry_for=30.0))]
-fn connect(py: Python<'_>, addr: &str, token: Option<String>, retry_for: f64) -> PyResult<Client> {
+#[pyo3(signature = (addr="http://127.0.0.1:50051", token=None, retry_for=30.0, ca_cert=None, client_cert=None, client_key=None))]
+fn connect(
+    py: Python<'_>,
+    addr: &str,
+    token: Option<String>,
+    retry_for: f64,
+    ca_cert: Option<std::path::PathBuf>,
+    client_cert: Option<std::path::PathBuf>,
+    client_key: Option<std::path::PathBuf>,
+) -> PyResult<Client> {
     if !(retry_for.is_finite() && (0.0..=86_400.0).contains(&retry_for)) {
         return Err(PyValueError::new_err(format!(
             "invalid parameter `retry_for`: {retry_for} is not a number of seconds in 0..=86400"
         )));
     }
-    if addr.split(',').any(|a| a.trim().starts_with("https://")) {
-        return Err(PyValueError::new_err(format!(
-            "invalid parameter `addr`: {addr}: this client speaks plaintext http:// only (clayd has no TLS yet)"
-        )));
-    }
+    let tls = if ca_cert.is_some() || client_cert.is_some() || client_key.is_some() {
+        let tls = clay_client::ClientTls::from_files(ca_cert.as_deref(), client_cert.as_deref(), client_key.as_deref())
+            .map_err(|e| {
+                // Named as the keywords are here, not as the CLI's flags.
+                let m = format!("invalid parameter: {e:#}");
+                PyValueError::new_err(m.replace("--ca-cert", "ca_cert").replace("--client-", "client_"))
+            })?;
+        Some(tls)
+    } else {
+        None
+    };
     let policy = RoutePolicy::new(Duration::from_secs_f64(retry_for));
-    let replicas = Replicas::parse(addr).map_err(|e| py_error(py, e))?;
+    let replicas = Replicas::parse(addr).map_err(|e| py_error(py, e))?.with_tls(tls);
     let route = block_on(py, Route::connect_first(replicas, policy))?;
     Ok(Client { route: SharedRoute(Mutex::new(route)), token, addr: addr.to_owned() })
 }

@@ -141,8 +141,8 @@ def test_refusals_name_what_is_wrong(clayd):
     assert s.info().history_len == 0, "nothing was sent"
     with pytest.raises(ValueError, match="retry_for"):
         clay.connect(clayd.url, retry_for=-1)
-    with pytest.raises(ValueError, match="no TLS"):
-        clay.connect("https://127.0.0.1:1")
+    with pytest.raises(ValueError, match="ca_cert `/nonexistent/ca.pem`"):
+        clay.connect("https://127.0.0.1:1", ca_cert="/nonexistent/ca.pem")
     # Nothing listens there: refused at once, with no retries.
     with pytest.raises(ConnectionError):
         clay.connect("http://127.0.0.1:1", retry_for=0)

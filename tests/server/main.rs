@@ -11,6 +11,7 @@ mod limits;
 mod power;
 mod replicas;
 mod streams;
+mod tls;
 mod truthful;
 mod undo;
 

@@ -139,6 +139,7 @@ fn record(id: &str) -> SessionRecord {
         created_unix_ms: 0,
         owner_hash: "00".repeat(32),
         viewer_hash: "11".repeat(32),
+        creator: String::new(),
     }
 }
 

@@ -529,6 +529,7 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
         lease_ttl: Duration::from_secs(60),
         replicas: 1,
         ack_timeout: Duration::from_secs(2),
+        ..JetStreamConfig::new("")
     };
     let (ca, cb) = (config("a:1"), config("b:1"));
     let a = tokio::task::spawn_blocking(move || JetStreamStore::connect(ca)).await.unwrap().unwrap();
@@ -546,6 +547,7 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
             created_unix_ms: 0,
             owner_hash: String::new(),
             viewer_hash: String::new(),
+            creator: String::new(),
         };
         let scene = Scene::new(Lattice::new(Dims::new2(8, 8).unwrap()));
         a.create(&record, &scene, 0).unwrap();

@@ -102,6 +102,7 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
         lease_ttl: Duration::from_secs(60),
         replicas: 1,
         ack_timeout: Duration::from_secs(2),
+        ..JetStreamConfig::new("")
     };
     let a = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap());
     let id = "settled000000000".to_string();
@@ -126,6 +127,7 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
             created_unix_ms: 0,
             owner_hash: String::new(),
             viewer_hash: String::new(),
+            creator: String::new(),
         };
         store.create(&record, &Scene::new(Lattice::new(Dims::new2(8, 8).unwrap())), 0).unwrap();
         store.append(&key, vec![entry(1)]).unwrap();

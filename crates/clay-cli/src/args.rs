@@ -86,3 +86,37 @@ pub(crate) fn parse_rules(s: &str) -> Result<Vec<Rule>> {
 pub(crate) fn runtime() -> Result<tokio::runtime::Runtime> {
     Ok(tokio::runtime::Builder::new_multi_thread().enable_all().build()?)
 }
+
+/// How `clay` reaches a server over TLS (`https://` addresses), and the
+/// create key a server with `--create-tokens` asks of CreateSession and
+/// ForkSession.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub(crate) struct ConnectArgs {
+    /// The CA that signed the server's certificate (PEM); without it,
+    /// `https://` trusts the public web PKI.
+    #[arg(long, env = "CLAY_CA_CERT")]
+    pub ca_cert: Option<std::path::PathBuf>,
+    /// A client certificate (PEM), for a server that requires one (mTLS).
+    #[arg(long, env = "CLAY_CLIENT_CERT", requires = "client_key")]
+    pub client_cert: Option<std::path::PathBuf>,
+    #[arg(long, env = "CLAY_CLIENT_KEY", requires = "client_cert")]
+    pub client_key: Option<std::path::PathBuf>,
+    /// The create key (clayd --create-tokens) sent with create and fork.
+    #[arg(long, env = "CLAY_CREATE_KEY", hide_env_values = true)]
+    pub create_key: Option<String>,
+}
+
+impl ConnectArgs {
+    /// The TLS options, if any is given (then addresses without a scheme
+    /// are `https://`); `https://` alone needs none.
+    pub fn tls(&self) -> anyhow::Result<Option<clay_client::ClientTls>> {
+        if self.ca_cert.is_none() && self.client_cert.is_none() {
+            return Ok(None);
+        }
+        Ok(Some(clay_client::ClientTls::from_files(
+            self.ca_cert.as_deref(),
+            self.client_cert.as_deref(),
+            self.client_key.as_deref(),
+        )?))
+    }
+}

@@ -30,9 +30,25 @@ pub fn params(rule: pb::Rule, threshold: u32) -> pb::Params {
 /// A request carrying a bearer token.
 pub fn authed<T>(msg: T, token: &str) -> Result<tonic::Request<T>, ClientError> {
     let mut r = tonic::Request::new(msg);
-    let value = format!("Bearer {token}").parse().map_err(|_| ClientError::Token)?;
-    r.metadata_mut().insert("authorization", value);
+    add_bearer(&mut r, token)?;
     Ok(r)
+}
+
+/// Adds one more `authorization: Bearer` entry (a create key beside a
+/// session's token, for ForkSession on a server with create keys).
+pub fn add_bearer<T>(r: &mut tonic::Request<T>, token: &str) -> Result<(), ClientError> {
+    let value = format!("Bearer {token}").parse().map_err(|_| ClientError::Token)?;
+    r.metadata_mut().append("authorization", value);
+    Ok(())
+}
+
+/// A request with the create key, if one is given (CreateSession on a
+/// server with `--create-tokens`).
+pub fn with_key<T>(msg: T, key: Option<&str>) -> Result<tonic::Request<T>, ClientError> {
+    match key {
+        Some(k) => authed(msg, k),
+        None => Ok(tonic::Request::new(msg)),
+    }
 }
 
 /// The initial state of a named scenario (`press2d`, `cube-small-plate`, …)

@@ -28,6 +28,18 @@ pub enum ClientError {
         #[source]
         status: Box<tonic::Status>,
     },
+    /// A TLS file (`--ca-cert`, `--client-cert`, `--client-key`) that
+    /// cannot be read.
+    #[error("{flag} `{path}`")]
+    TlsFile {
+        flag: &'static str,
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// TLS options that do not go together, or with the address.
+    #[error("{0}")]
+    TlsConfig(String),
     /// A bearer token that cannot go into a header.
     #[error("the token is not valid ASCII")]
     Token,

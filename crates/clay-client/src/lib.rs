@@ -31,7 +31,7 @@ pub mod session;
 
 pub use clay_proto::v1 as pb;
 pub use error::ClientError;
-pub use replicas::{MAX_MESSAGE_BYTES, Replicas, connect};
+pub use replicas::{ClientTls, MAX_MESSAGE_BYTES, Replicas, connect, connect_with};
 pub use route::{Attempts, Repeat, Retrying, Route, RoutePolicy};
 
 /// The generated client type every call goes through.

@@ -115,6 +115,18 @@ enum Failure {
     Silent(Duration),
 }
 
+/// How long a refusal over a quota asks to wait (gRPC's standard
+/// `grpc-retry-pushback-ms`); a refusal with the hint was not applied, so
+/// any call may be sent again after it.
+pub fn pushback(status: &tonic::Status) -> Option<Duration> {
+    if status.code() != tonic::Code::ResourceExhausted {
+        return None;
+    }
+    let ms: i64 = status.metadata().get("grpc-retry-pushback-ms")?.to_str().ok()?.trim().parse().ok()?;
+    // Negative: the server asks not to retry.
+    u64::try_from(ms).ok().map(Duration::from_millis)
+}
+
 /// The replica a refusal names as the session's holder.
 fn holder(status: &tonic::Status) -> Option<&str> {
     let h = status.metadata().get("x-clay-holder")?.to_str().ok()?.trim();
@@ -204,25 +216,36 @@ impl Route {
         if gone {
             attempts.unanswered += 1;
         }
-        let may = match repeat {
-            Repeat::Safe => gone,
-            Repeat::OnlyIfRefused => refused_elsewhere,
-        };
+        let wait = pushback(&status);
+        let may = wait.is_some()
+            || match repeat {
+                Repeat::Safe => gone,
+                Repeat::OnlyIfRefused => refused_elsewhere,
+            };
         // The next call goes elsewhere after these, whether this one is
         // sent again or not.
         let from = self.at.clone();
         if gone || refused_elsewhere {
             self.at = self.replicas.next_after(&from, named, self.policy.learn_holders);
         }
-        if !may || Instant::now() >= attempts.deadline {
+        // A wait the server asks for that would end past the deadline is
+        // not begun: the refusal is reported at once.
+        let due = Instant::now() + wait.unwrap_or_default();
+        if !may || due >= attempts.deadline {
             return Err(ClientError::Call { what: what.to_owned(), addr: from, status: Box::new(status) });
         }
         tracing::info!(what, %from, to = %self.at, code = ?status.code(), message = status.message(), "retrying");
         if let Some(f) = &self.on_retry {
             f(&Retrying { what, status: &status, from: &from, to: &self.at });
         }
-        tokio::time::sleep(attempts.backoff).await;
-        attempts.backoff = (attempts.backoff * 2).min(self.policy.max_backoff);
+        match wait {
+            // The server's hint, as asked: not doubled, not cut.
+            Some(wait) => tokio::time::sleep(wait).await,
+            None => {
+                tokio::time::sleep(attempts.backoff).await;
+                attempts.backoff = (attempts.backoff * 2).min(self.policy.max_backoff);
+            }
+        }
         Ok(())
     }
 
@@ -303,6 +326,43 @@ mod tests {
         // A server gone: the next address, round the list.
         r.retry_after("x", tonic::Status::unavailable("down"), &mut att, Repeat::Safe).await.unwrap();
         assert_eq!(r.current(), "http://a:1");
+    }
+
+    #[tokio::test]
+    async fn a_pushback_is_waited_for_then_any_call_is_sent_again_where_it_was() {
+        let mut r = route(&["http://a:1", "http://b:2"]);
+        let mut att = r.attempts();
+        let mut refused = tonic::Status::resource_exhausted("over the quota");
+        refused.metadata_mut().insert("grpc-retry-pushback-ms", "120".parse().unwrap());
+        assert_eq!(pushback(&refused), Some(Duration::from_millis(120)));
+        let t0 = Instant::now();
+        r.retry_after("create", refused.clone(), &mut att, Repeat::OnlyIfRefused).await.unwrap();
+        assert!(t0.elapsed() >= Duration::from_millis(120), "{:?}", t0.elapsed());
+        assert_eq!(r.current(), "http://a:1", "a quota is the same everywhere: no other replica is tried");
+        // Without the hint (or with a negative one), not sent again.
+        let mut never = tonic::Status::resource_exhausted("over");
+        never.metadata_mut().insert("grpc-retry-pushback-ms", "-1".parse().unwrap());
+        assert!(r.retry_after("create", never, &mut att, Repeat::Safe).await.is_err());
+        // A wait past the deadline is not begun.
+        let mut short = r.attempts_for(Duration::from_millis(50));
+        let t0 = Instant::now();
+        assert!(r.retry_after("create", refused, &mut short, Repeat::Safe).await.is_err());
+        assert!(t0.elapsed() < Duration::from_millis(100));
+    }
+
+    #[tokio::test]
+    async fn with_tls_addresses_without_a_scheme_are_https_and_holders_match_by_host() {
+        let replicas = Replicas::new(["https://a:1", "b:2"]).unwrap().with_tls(Some(crate::ClientTls::default()));
+        let mut r = Route::new(replicas.clone(), "https://a:1", RoutePolicy::new(Duration::from_secs(5)));
+        let mut att = r.attempts();
+        r.retry_after("x", status_with_holder(tonic::Code::Unavailable, "a:1"), &mut att, Repeat::Safe).await.unwrap();
+        assert_eq!(r.current(), "https://a:1", "the holder is the known replica, whatever its scheme");
+        r.retry_after("x", status_with_holder(tonic::Code::Unavailable, "c:3"), &mut att, Repeat::Safe).await.unwrap();
+        assert_eq!(r.current(), "https://c:3");
+        assert!(replicas.client("b:2").is_ok());
+        let plain = Replicas::new(["http://a:1"]).unwrap().with_tls(Some(crate::ClientTls::default()));
+        let e = plain.client("http://a:1").err().unwrap().to_string();
+        assert!(e.contains("use https://"), "{e}");
     }
 
     #[tokio::test]

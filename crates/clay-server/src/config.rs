@@ -22,6 +22,9 @@ pub struct ServerConfig {
     pub storage: Storage,
     /// A token that may list every session (`ListSessions`).
     pub admin_token: Option<String>,
+    /// TLS, create keys, quotas: what stands between clayd and clients it
+    /// does not know (docs/SECURITY.md).
+    pub security: SecurityConfig,
     /// Honour the `x-clay-fault` test header (never in production).
     pub fault_injection: bool,
 }
@@ -97,6 +100,25 @@ pub struct TransportConfig {
     /// flood budget (half the connection window) allows.
     pub stream_window: u32,
     pub connection_window: u32,
+    /// A plaintext port serving only `grpc.health.v1.Health` (kubelet's
+    /// gRPC probes cannot speak TLS).
+    pub health_addr: Option<std::net::SocketAddr>,
+    /// Where `/metrics` is served, and what it serves.
+    pub metrics: Option<MetricsEndpoint>,
+}
+
+/// The metrics endpoint: its address and the exposition it serves (the
+/// installed recorder's, in `clayd`).
+#[derive(Clone)]
+pub struct MetricsEndpoint {
+    pub addr: std::net::SocketAddr,
+    pub render: std::sync::Arc<dyn Fn() -> String + Send + Sync>,
+}
+
+impl std::fmt::Debug for MetricsEndpoint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MetricsEndpoint").field("addr", &self.addr).finish_non_exhaustive()
+    }
 }
 
 impl Default for TransportConfig {
@@ -107,6 +129,8 @@ impl Default for TransportConfig {
             cors_origins: Vec::new(),
             stream_window: 256 << 10,
             connection_window: 8 << 20,
+            health_addr: None,
+            metrics: None,
         }
     }
 }
@@ -123,6 +147,61 @@ pub enum Storage {
     JetStream(JetStreamConfig),
 }
 
+/// TLS, who may create sessions, and how much each creator may hold and do.
+#[derive(Clone, Debug)]
+pub struct SecurityConfig {
+    /// TLS on the service's port (`None`: plaintext).
+    pub tls: Option<TlsFiles>,
+    /// The metrics endpoint serves with the same TLS.
+    pub metrics_tls: bool,
+    /// The create keys' file (`--create-tokens`): when set, creating and
+    /// forking need a key it names.
+    pub create_keys: Option<PathBuf>,
+    /// Per creator.
+    pub quotas: QuotaConfig,
+    /// How often the certificate, key, CA and create-key files are checked
+    /// for a change (SIGHUP reloads at once).
+    pub reload_every: Duration,
+}
+
+impl Default for SecurityConfig {
+    fn default() -> SecurityConfig {
+        SecurityConfig {
+            tls: None,
+            metrics_tls: false,
+            create_keys: None,
+            quotas: QuotaConfig::default(),
+            reload_every: Duration::from_secs(2),
+        }
+    }
+}
+
+/// Where the server's certificate, key and (for mTLS) client CA are.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TlsFiles {
+    /// The certificate chain, leaf first (PEM).
+    pub cert: PathBuf,
+    /// Its private key (PEM: PKCS#8, PKCS#1 or SEC1).
+    pub key: PathBuf,
+    /// When set, clients must present a certificate this CA signed.
+    pub client_ca: Option<PathBuf>,
+}
+
+/// Each quota, per creator (who created the session: the create key's
+/// name, else the client certificate's subject, else the peer's address);
+/// 0 turns it off.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct QuotaConfig {
+    /// Sessions held at once.
+    pub sessions: usize,
+    /// Lattice cells of the sessions held.
+    pub cells: usize,
+    /// Sessions created (and forked) per minute; bursts of as many.
+    pub creates_per_minute: u32,
+    /// Commands (tool commands, undo, redo) per second; bursts of as many.
+    pub commands_per_second: u32,
+}
+
 /// How to reach and lay out the JetStream store.
 #[derive(Clone, Debug)]
 pub struct JetStreamConfig {
@@ -137,6 +216,38 @@ pub struct JetStreamConfig {
     pub replicas: usize,
     /// How long one publish waits for JetStream's acknowledgement.
     pub ack_timeout: Duration,
+    /// TLS to NATS: the CA that signed its certificate, and this client's
+    /// certificate and key if NATS asks for one.
+    pub ca: Option<PathBuf>,
+    pub client_cert: Option<(PathBuf, PathBuf)>,
+    /// How clayd authenticates to NATS.
+    pub auth: NatsAuth,
+}
+
+/// NATS credentials; secrets come from files or the environment, never
+/// from the command line.
+#[derive(Clone, Default)]
+pub enum NatsAuth {
+    #[default]
+    None,
+    /// A `.creds` file (a user JWT and its nkey seed).
+    CredsFile(PathBuf),
+    /// A file holding an nkey seed (`SU…`).
+    NkeyFile(PathBuf),
+    /// A user and password.
+    UserPassword { user: String, password: String },
+}
+
+impl std::fmt::Debug for NatsAuth {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NatsAuth::None => f.write_str("None"),
+            NatsAuth::CredsFile(p) => f.debug_tuple("CredsFile").field(p).finish(),
+            NatsAuth::NkeyFile(p) => f.debug_tuple("NkeyFile").field(p).finish(),
+            // Never the password, not even in a debug print.
+            NatsAuth::UserPassword { user, .. } => write!(f, "UserPassword {{ user: {user:?}, password: <hidden> }}"),
+        }
+    }
 }
 
 impl JetStreamConfig {
@@ -148,6 +259,9 @@ impl JetStreamConfig {
             lease_ttl: Duration::from_secs(3),
             replicas: 1,
             ack_timeout: Duration::from_secs(2),
+            ca: None,
+            client_cert: None,
+            auth: NatsAuth::None,
         }
     }
 }

@@ -61,6 +61,10 @@ pub struct SessionRecord {
     pub created_unix_ms: u64,
     pub owner_hash: String,
     pub viewer_hash: String,
+    /// Who created it (`key:NAME`, `cert:SUBJECT`, `addr:IP`): whose quotas
+    /// it counts against. Empty in sessions an older clayd stored.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub creator: String,
 }
 
 impl SessionRecord {

@@ -7,6 +7,7 @@
 //! |---------------------------------------|---------------------|
 //! | invalid input                         | INVALID_ARGUMENT    |
 //! | over a limit (incl. too-large upload) | RESOURCE_EXHAUSTED  |
+//! | over a creator's quota                | RESOURCE_EXHAUSTED, `grpc-retry-pushback-ms` where waiting helps; QuotaFailure, RetryInfo details |
 //! | no such session (or deleted)          | NOT_FOUND           |
 //! | missing or unknown token              | UNAUTHENTICATED     |
 //! | viewer token on an owner call         | PERMISSION_DENIED   |
@@ -50,6 +51,11 @@ pub enum ServiceError {
     PermissionDenied(String),
     #[error("{0}")]
     ResourceExhausted(String),
+    /// A creator's quota (`--quota-*`) refuses the call: what was exceeded,
+    /// and when a retry can pass (`None`: not by waiting, e.g. sessions
+    /// held, until some are deleted).
+    #[error("{0}")]
+    Quota(crate::quota::Exceeded),
     /// The session is not in a state that allows the call (undo with
     /// nothing to undo, a fork of an undone operation).
     #[error("{0}")]

@@ -7,24 +7,38 @@ use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::time::Duration;
 
-use clap::{Args, Parser};
+use clap::{Args, Parser, Subcommand};
 
 use crate::config::{
-    JetStreamConfig, Limits, MIN_MESSAGE_BYTES, ServerConfig, SessionConfig, Storage, TransportConfig,
+    JetStreamConfig, Limits, MIN_MESSAGE_BYTES, NatsAuth, QuotaConfig, SecurityConfig, ServerConfig, SessionConfig,
+    Storage, TlsFiles, TransportConfig,
 };
 
 /// The address `clayd` serves on unless told otherwise (loopback).
 pub const DEFAULT_ADDR: &str = "127.0.0.1:50051";
 
 #[derive(Parser, Debug)]
-#[command(name = "clayd", version, about = "gRPC server of virtual-clay sessions on the pipelined Margolus engine")]
+#[command(
+    name = "clayd",
+    version,
+    about = "gRPC server of virtual-clay sessions on the pipelined Margolus engine",
+    args_conflicts_with_subcommands = true
+)]
 pub struct Flags {
-    /// Address to serve gRPC (and gRPC-web) on.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Address to serve gRPC (and gRPC-web, and the viewer) on.
     #[arg(long, env = "CLAYD_ADDR", default_value = DEFAULT_ADDR)]
     pub addr: SocketAddr,
     /// Address for Prometheus metrics over HTTP (`/metrics`); off if unset.
     #[arg(long, env = "CLAYD_METRICS_ADDR")]
     pub metrics_addr: Option<SocketAddr>,
+    /// A plaintext port serving only gRPC health (for probes that cannot
+    /// speak TLS, as kubelet's); off if unset.
+    #[arg(long, env = "CLAYD_HEALTH_ADDR")]
+    pub health_addr: Option<SocketAddr>,
+    #[command(flatten)]
+    pub security: SecurityFlags,
     #[command(flatten)]
     pub limits: LimitFlags,
     #[command(flatten)]
@@ -40,6 +54,61 @@ pub struct Flags {
     /// Test hook: honour the `x-clay-fault` header on CreateSession.
     #[arg(long, env = "CLAYD_FAULT_INJECTION", hide = true)]
     pub fault_injection: bool,
+}
+
+/// What else `clayd` does.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Reads a create key from stdin and prints its `--create-tokens` line
+    /// (`NAME sha256:HEX`): the file holds the hash, never the key.
+    HashToken {
+        /// The key's name (what the admin listing and metrics show).
+        name: String,
+    },
+}
+
+/// [`SecurityConfig`] as flags (docs/SECURITY.md).
+#[derive(Args, Debug)]
+pub struct SecurityFlags {
+    /// The server's certificate chain (PEM): serve TLS (h2 and http/1.1).
+    /// Reloaded on SIGHUP and when the file changes.
+    #[arg(long, env = "CLAYD_TLS_CERT", requires = "tls_key")]
+    pub tls_cert: Option<PathBuf>,
+    /// The certificate's private key (PEM).
+    #[arg(long, env = "CLAYD_TLS_KEY", requires = "tls_cert")]
+    pub tls_key: Option<PathBuf>,
+    /// Require client certificates signed by this CA (PEM): mutual TLS.
+    #[arg(long, env = "CLAYD_TLS_CLIENT_CA", requires = "tls_cert")]
+    pub tls_client_ca: Option<PathBuf>,
+    /// Serve `--metrics-addr` with the same TLS (and client CA).
+    #[arg(long, env = "CLAYD_METRICS_TLS", requires = "tls_cert")]
+    pub metrics_tls: bool,
+    /// The create keys (`NAME sha256:HEX` a line; `clayd hash-token`):
+    /// creating and forking sessions need one. Reloaded on SIGHUP and when
+    /// the file changes.
+    #[arg(long, env = "CLAYD_CREATE_TOKENS")]
+    pub create_tokens: Option<PathBuf>,
+    /// Without `--create-tokens`, let anyone who reaches a non-loopback
+    /// `--addr` create sessions (within the quotas).
+    #[arg(long, env = "CLAYD_OPEN")]
+    pub open: bool,
+    /// Sessions one creator may hold (0: no quota).
+    #[arg(long, env = "CLAYD_QUOTA_SESSIONS", default_value_t = 0)]
+    pub quota_sessions: usize,
+    /// Lattice cells one creator's sessions may hold (0: no quota).
+    #[arg(long, env = "CLAYD_QUOTA_CELLS", default_value_t = 0)]
+    pub quota_cells: usize,
+    /// Sessions one creator may create (or fork) a minute (0: no quota).
+    #[arg(long, env = "CLAYD_QUOTA_CREATES_PER_MINUTE", default_value_t = 0)]
+    pub quota_creates_per_minute: u32,
+    /// Commands a second in one creator's sessions (0: no quota); stroke
+    /// streams are paced to it, unary calls refused past it.
+    #[arg(long, env = "CLAYD_QUOTA_COMMANDS_PER_SECOND", default_value_t = 0)]
+    pub quota_commands_per_second: u32,
+    /// How often, in milliseconds, the TLS and create-key files are checked
+    /// for a change.
+    #[arg(long, env = "CLAYD_RELOAD_MS", default_value_t = SecurityConfig::default().reload_every.as_millis() as u64, value_parser = clap::value_parser!(u64).range(10..))]
+    pub reload_ms: u64,
 }
 
 /// [`Limits`] as flags.
@@ -142,13 +211,44 @@ pub struct StorageFlags {
     /// clayd creates (3 on a 3-node NATS cluster).
     #[arg(long, env = "CLAYD_STORE_REPLICAS", default_value_t = JetStreamConfig::new("").replicas)]
     pub store_replicas: usize,
+    /// The CA that signed NATS's certificate (PEM): TLS to the store
+    /// (`tls://` URLs, or a server that requires it).
+    #[arg(long, env = "CLAYD_STORE_CA", requires = "store")]
+    pub store_ca: Option<PathBuf>,
+    /// A client certificate for NATS (PEM), with `--store-client-key`.
+    #[arg(long, env = "CLAYD_STORE_CLIENT_CERT", requires_all = ["store", "store_client_key"])]
+    pub store_client_cert: Option<PathBuf>,
+    #[arg(long, env = "CLAYD_STORE_CLIENT_KEY", requires = "store_client_cert")]
+    pub store_client_key: Option<PathBuf>,
+    /// NATS credentials: a `.creds` file (user JWT and nkey seed).
+    #[arg(long, env = "CLAYD_STORE_CREDS", requires = "store", conflicts_with_all = ["store_nkey_file", "store_user"])]
+    pub store_creds: Option<PathBuf>,
+    /// NATS credentials: a file holding an nkey seed.
+    #[arg(long, env = "CLAYD_STORE_NKEY_FILE", requires = "store", conflicts_with = "store_user")]
+    pub store_nkey_file: Option<PathBuf>,
+    /// NATS credentials: a user, whose password comes from
+    /// `--store-password-file` or `CLAYD_STORE_PASSWORD` (never a flag).
+    #[arg(long, env = "CLAYD_STORE_USER", requires = "store")]
+    pub store_user: Option<String>,
+    #[arg(long, env = "CLAYD_STORE_PASSWORD_FILE", requires = "store_user")]
+    pub store_password_file: Option<PathBuf>,
 }
 
 /// Flags that do not make a configuration.
 #[derive(Debug, thiserror::Error)]
 pub enum FlagError {
-    #[error("`--store {0}`: expected nats://HOST:PORT")]
+    #[error("`--store {0}`: expected nats://HOST:PORT or tls://HOST:PORT")]
     Store(String),
+    #[error(
+        "`--addr {0}` can be reached from other machines, and anyone who reaches it could create sessions: \
+         give `--create-tokens FILE` (the keys that may create; `clayd hash-token NAME` makes a line) \
+         or `--open` (anyone may, within the `--quota-*` flags)"
+    )]
+    Open(SocketAddr),
+    #[error("`--store-user {user}` needs a password: `--store-password-file FILE` or CLAYD_STORE_PASSWORD")]
+    NoPassword { user: String },
+    #[error("`--store-password-file {}`: {why}", path.display())]
+    PasswordFile { path: PathBuf, why: String },
 }
 
 impl Flags {
@@ -156,6 +256,10 @@ impl Flags {
     pub fn config(&self) -> Result<ServerConfig, FlagError> {
         let l = &self.limits;
         let t = &self.transport;
+        let sec = &self.security;
+        if !self.addr.ip().is_loopback() && sec.create_tokens.is_none() && !sec.open {
+            return Err(FlagError::Open(self.addr));
+        }
         Ok(ServerConfig {
             limits: Limits {
                 max_sessions: l.max_sessions,
@@ -178,9 +282,29 @@ impl Flags {
                 cors_origins: t.cors_allow_origins.clone(),
                 stream_window: t.stream_window,
                 connection_window: t.connection_window,
+                health_addr: self.health_addr,
+                // The exposition is the installed recorder's: `clayd` sets it.
+                metrics: None,
             },
             storage: self.storage.storage()?,
             admin_token: self.admin_token.clone(),
+            security: SecurityConfig {
+                tls: match (&sec.tls_cert, &sec.tls_key) {
+                    (Some(cert), Some(key)) => {
+                        Some(TlsFiles { cert: cert.clone(), key: key.clone(), client_ca: sec.tls_client_ca.clone() })
+                    }
+                    _ => None,
+                },
+                metrics_tls: sec.metrics_tls,
+                create_keys: sec.create_tokens.clone(),
+                quotas: QuotaConfig {
+                    sessions: sec.quota_sessions,
+                    cells: sec.quota_cells,
+                    creates_per_minute: sec.quota_creates_per_minute,
+                    commands_per_second: sec.quota_commands_per_second,
+                },
+                reload_every: Duration::from_millis(sec.reload_ms),
+            },
             fault_injection: self.fault_injection,
         })
     }
@@ -194,6 +318,9 @@ impl StorageFlags {
                     advertise: self.advertise_addr.clone().unwrap_or_default(),
                     lease_ttl: Duration::from_millis(self.lease_ms),
                     replicas: self.store_replicas,
+                    ca: self.store_ca.clone(),
+                    client_cert: self.store_client_cert.clone().zip(self.store_client_key.clone()),
+                    auth: self.nats_auth()?,
                     ..JetStreamConfig::new(url.clone())
                 })
             }
@@ -201,6 +328,26 @@ impl StorageFlags {
             None if self.ephemeral => Storage::Memory,
             None => Storage::Dir(self.data_dir.clone()),
         })
+    }
+}
+
+impl StorageFlags {
+    fn nats_auth(&self) -> Result<NatsAuth, FlagError> {
+        if let Some(creds) = &self.store_creds {
+            return Ok(NatsAuth::CredsFile(creds.clone()));
+        }
+        if let Some(seed) = &self.store_nkey_file {
+            return Ok(NatsAuth::NkeyFile(seed.clone()));
+        }
+        let Some(user) = &self.store_user else { return Ok(NatsAuth::None) };
+        let password = match &self.store_password_file {
+            Some(path) => std::fs::read_to_string(path)
+                .map_err(|e| FlagError::PasswordFile { path: path.clone(), why: e.to_string() })?
+                .trim_end_matches(['\r', '\n'])
+                .to_owned(),
+            None => std::env::var("CLAYD_STORE_PASSWORD").map_err(|_| FlagError::NoPassword { user: user.clone() })?,
+        };
+        Ok(NatsAuth::UserPassword { user: user.clone(), password })
     }
 }
 
@@ -255,5 +402,43 @@ mod tests {
         let bad = Flags::try_parse_from(["clayd", "--store", "redis://x"]).unwrap().config().unwrap_err();
         assert!(bad.to_string().contains("nats://"), "{bad}");
         assert!(Flags::try_parse_from(["clayd", "--max-run-steps", "1"]).is_err());
+    }
+
+    #[test]
+    fn a_reachable_address_needs_create_keys_or_open() {
+        let config = |args: &[&str]| Flags::try_parse_from(args.iter().copied()).unwrap().config();
+        let e = config(&["clayd", "--addr", "0.0.0.0:50051"]).unwrap_err().to_string();
+        assert!(e.contains("--create-tokens") && e.contains("--open") && e.contains("0.0.0.0:50051"), "{e}");
+        assert!(config(&["clayd", "--addr", "0.0.0.0:50051", "--open"]).is_ok());
+        let keyed = config(&["clayd", "--addr", "[::]:50051", "--create-tokens", "/k"]).unwrap();
+        assert_eq!(keyed.security.create_keys.as_deref(), Some(std::path::Path::new("/k")));
+        assert!(config(&["clayd", "--addr", "[::1]:50051"]).is_ok(), "loopback stays open");
+    }
+
+    #[test]
+    fn tls_and_quota_flags_land_in_the_security_config() {
+        let flags = Flags::try_parse_from([
+            "clayd",
+            "--tls-cert",
+            "c.pem",
+            "--tls-key",
+            "k.pem",
+            "--tls-client-ca",
+            "ca.pem",
+            "--quota-sessions",
+            "5",
+            "--quota-creates-per-minute",
+            "60",
+        ])
+        .unwrap();
+        let c = flags.config().unwrap();
+        let tls = c.security.tls.unwrap();
+        assert_eq!((tls.cert.to_str(), tls.client_ca.as_deref().and_then(|p| p.to_str())), (Some("c.pem"), Some("ca.pem")));
+        assert_eq!((c.security.quotas.sessions, c.security.quotas.creates_per_minute), (5, 60));
+        assert!(Flags::try_parse_from(["clayd", "--tls-cert", "c.pem"]).is_err(), "a certificate needs its key");
+        assert!(matches!(
+            Flags::try_parse_from(["clayd", "hash-token", "alice"]).unwrap().command,
+            Some(Command::HashToken { name }) if name == "alice"
+        ));
     }
 }

@@ -13,14 +13,16 @@
 //! 2. [`store`]: where sessions are kept, behind one trait: the embedded
 //!    redb store and the replicated JetStream store (with its leases).
 //! 3. [`error`]: the service's errors, one per gRPC code.
-//! 4. [`auth`] (session tokens, as hashes) and [`admission`] (sessions and
-//!    cells against the limits).
+//! 4. [`auth`] (session tokens, as hashes), [`create_keys`] (who may
+//!    create), [`quota`] (what each creator may hold and do) and
+//!    [`admission`] (sessions and cells against the limits and quotas).
 //! 5. [`session`]: one session's actor around a `clay_engine::Engine`.
 //! 6. [`replicas`] (which replica serves a session) and [`registry`] (the
 //!    sessions this server holds).
 //! 7. The edge: [`grpc`] (handlers, `convert`, `frames`), [`web`] (the
-//!    browser viewer), [`server`] (assembling and draining), [`flags`]
-//!    (`clayd`'s command line).
+//!    browser viewer), [`metrics_http`] (`/metrics`), [`tls`] (the reloadable acceptor), [`server`]
+//!    (assembling, reloading and draining), [`flags`] (`clayd`'s command
+//!    line).
 //!
 //! Nothing below [`grpc`] names protobuf or tonic.
 
@@ -28,15 +30,19 @@ pub mod admission;
 pub mod auth;
 pub mod codec;
 pub mod config;
+pub mod create_keys;
 pub mod data;
 pub mod error;
 pub mod flags;
 pub mod grpc;
+pub mod metrics_http;
+pub mod quota;
 pub mod registry;
 pub mod replicas;
 pub mod server;
 pub mod session;
 pub mod store;
+pub mod tls;
 pub mod web;
 
 pub use config::{Limits, ServerConfig};

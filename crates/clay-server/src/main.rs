@@ -1,10 +1,14 @@
 //! `clayd`: serves clay sessions over gRPC. Configuration by flags or
 //! environment; graceful shutdown on SIGINT and SIGTERM.
 
+use std::io::Read;
+use std::sync::Arc;
+
 use anyhow::Context;
 use clap::Parser;
-use clay_server::flags::Flags;
-use clay_server::serve;
+use clay_server::config::MetricsEndpoint;
+use clay_server::flags::{Command, Flags};
+use clay_server::{create_keys, serve};
 
 async fn shutdown_signal() {
     let ctrl_c = async {
@@ -33,16 +37,36 @@ async fn main() -> anyhow::Result<()> {
         .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("CLAYD_LOG").unwrap_or_else(|_| "info".into()))
         .init();
     let flags = Flags::parse();
-    let config = flags.config()?;
+    if let Some(Command::HashToken { name }) = &flags.command {
+        return hash_token(name);
+    }
+    let mut config = flags.config()?;
     if let Some(addr) = flags.metrics_addr {
-        metrics_exporter_prometheus::PrometheusBuilder::new()
-            .with_http_listener(addr)
-            .install()
-            .with_context(|| format!("starting the metrics listener on {addr}"))?;
-        tracing::info!(%addr, "metrics on /metrics");
+        let handle = metrics_exporter_prometheus::PrometheusBuilder::new()
+            .install_recorder()
+            .context("installing the metrics recorder")?;
+        config.transport.metrics = Some(MetricsEndpoint { addr, render: Arc::new(move || handle.render()) });
     }
     let listener =
         tokio::net::TcpListener::bind(flags.addr).await.with_context(|| format!("binding {}", flags.addr))?;
-    tracing::info!("viewer at http://{}/", listener.local_addr().unwrap_or(flags.addr));
+    let scheme = if config.security.tls.is_some() { "https" } else { "http" };
+    tracing::info!("viewer at {scheme}://{}/", listener.local_addr().unwrap_or(flags.addr));
     Ok(serve(listener, config, shutdown_signal()).await?)
+}
+
+/// `clayd hash-token NAME`: the key from stdin (one line; a trailing
+/// newline is not part of it), its file line on stdout.
+fn hash_token(name: &str) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        create_keys::valid_name(name),
+        "`{name}`: a key's name is 1–{} of A–Z a–z 0–9 . _ -",
+        create_keys::MAX_NAME
+    );
+    let mut key = String::new();
+    std::io::stdin().read_to_string(&mut key).context("reading the key from stdin")?;
+    let key = key.trim_end_matches(['\r', '\n']);
+    anyhow::ensure!(!key.is_empty(), "no key on stdin (give it one line, e.g. `openssl rand -hex 32 | tee key | clayd hash-token {name}`)");
+    anyhow::ensure!(key.trim() == key, "the key on stdin starts or ends with spaces; clients send it trimmed");
+    println!("{}", create_keys::line(name, key));
+    Ok(())
 }

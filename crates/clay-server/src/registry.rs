@@ -18,6 +18,7 @@ use crate::auth::{PlainTokens, Tokens};
 use crate::config::ServerConfig;
 use crate::data::{Cut, SessionRecord, StoredSession};
 use crate::error::ServiceError;
+use crate::quota::{Creator, UNKNOWN_CREATOR};
 use crate::replicas::{LocalSessions, Replicas};
 use crate::session::{Fault, Life, Origin, Session, SessionSpec, Stored};
 use crate::store::Store;
@@ -39,7 +40,12 @@ impl Registry {
     pub fn new(config: Arc<ServerConfig>, store: Option<Arc<dyn Store>>, replicas: Option<Arc<Replicas>>) -> Registry {
         Registry {
             sessions: RwLock::default(),
-            admission: Admission::new(config.limits.max_sessions, config.limits.max_cells_total),
+            admission: Admission::new(
+                config.limits.max_sessions,
+                config.limits.max_cells_total,
+                config.security.quotas.sessions,
+                config.security.quotas.cells,
+            ),
             config,
             store,
             replicas,
@@ -55,10 +61,15 @@ impl Registry {
         self.replicas.as_ref()
     }
 
-    /// A session slot, taken before anything is built, so that parallel
-    /// creates past the limit cost nothing.
-    pub fn reserve(&self) -> Result<Reservation, ServiceError> {
-        self.admission.reserve_session()
+    /// A session slot for `creator`, taken before anything is built, so
+    /// that parallel creates past the limit cost nothing.
+    pub fn reserve(&self, creator: &Creator) -> Result<Reservation, ServiceError> {
+        self.admission.reserve_session(creator)
+    }
+
+    /// What the server and each creator hold.
+    pub fn admission(&self) -> &Admission {
+        &self.admission
     }
 
     /// Worker threads a new session asks for, within the limit.
@@ -112,6 +123,7 @@ impl Registry {
             created_unix_ms: SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_millis() as u64).unwrap_or(0),
             owner_hash,
             viewer_hash,
+            creator: reservation.creator().to_string(),
         };
         let origin = Origin::New { record, step };
         let session = Arc::new(Session::start(self.spec(
@@ -126,7 +138,8 @@ impl Registry {
         ))?);
         self.sessions.write().insert(id.clone(), session.clone());
         self.count();
-        tracing::info!(session = %id, cells = session.cells, threads, rule = %params.rule, "session created");
+        metrics::counter!("clay_sessions_created_total", "creator" => crate::quota::label(&session.creator)).increment(1);
+        tracing::info!(session = %id, creator = %session.creator, cells = session.cells, threads, rule = %params.rule, "session created");
         Ok((session, plain))
     }
 
@@ -203,7 +216,7 @@ impl Registry {
         let params = r.params().map_err(|e| ServiceError::Internal(format!("the stored parameters: {e}")))?;
         let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
             .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
-        let mut reservation = self.admission.reserve_session()?;
+        let mut reservation = self.admission.reserve_recovered(&creator_of(r))?;
         reservation.add_cells(stored.base.scene.lattice().dims().len())?;
         let latest = stored.latest.filter(|l| {
             let fits = l.cut.fits(&stored.log);
@@ -277,8 +290,14 @@ impl Registry {
     }
 }
 
+/// Whom a stored session counts against.
+fn creator_of(r: &SessionRecord) -> Creator {
+    if r.creator.is_empty() { UNKNOWN_CREATOR.into() } else { r.creator.as_str().into() }
+}
+
 /// A stored session that cannot be rebuilt, shown failed with `why`.
 fn failed_session(id: String, record: Option<SessionRecord>, why: String) -> Session {
+    let creator = record.as_ref().map_or_else(|| UNKNOWN_CREATOR.into(), creator_of);
     let tokens = record
         .as_ref()
         .and_then(|r| Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash))
@@ -288,7 +307,7 @@ fn failed_session(id: String, record: Option<SessionRecord>, why: String) -> Ses
         .and_then(|r| r.params().ok())
         .unwrap_or_else(|| clay_core::Params::new(clay_core::Rule::Bingham, 1));
     let sides = record.map(|r| r.sides).unwrap_or_default();
-    Session::failed(id, tokens, params, sides, why)
+    Session::failed(id, tokens, creator, params, sides, why)
 }
 
 /// What a takeover needs of the registry.

@@ -1,5 +1,6 @@
 //! Assembling and running the gRPC server: the clay service, standard health
-//! and reflection, gRPC-web, graceful drain.
+//! and reflection, gRPC-web, TLS and the files it reloads, the health and
+//! metrics ports, graceful drain.
 
 use std::future::Future;
 use std::sync::Arc;
@@ -11,7 +12,10 @@ use tokio::sync::watch;
 use tokio_stream::wrappers::TcpListenerStream;
 
 use crate::config::{ServerConfig, Storage};
+use crate::create_keys::{CreateKeys, KeysError};
 use crate::grpc::service::ClayService;
+use crate::quota::Rates;
+use crate::tls::{ServerTls, TlsError};
 use crate::grpc::status::oversize_as_resource_exhausted;
 use crate::registry::Registry;
 use crate::replicas::Replicas;
@@ -30,8 +34,14 @@ pub enum ServeError {
     Store(#[from] crate::store::StoreError),
     #[error("recovering the stored sessions: {0}")]
     Recovery(#[from] crate::error::ServiceError),
+    #[error(transparent)]
+    Tls(#[from] TlsError),
+    #[error(transparent)]
+    CreateKeys(#[from] KeysError),
     #[error("the listener: {0}")]
     Io(#[from] std::io::Error),
+    #[error("binding {what} {addr}: {source}")]
+    Bind { what: &'static str, addr: std::net::SocketAddr, source: std::io::Error },
     #[error("serving: {0}")]
     Transport(#[from] tonic::transport::Error),
     #[error("a server task failed: {0}")]
@@ -94,6 +104,13 @@ pub async fn serve(
     config: ServerConfig,
     shutdown: impl Future<Output = ()> + Send,
 ) -> Result<(), ServeError> {
+    // Every file first: a bad one stops clayd before it serves anything.
+    let security = config.security.clone();
+    let tls = security.tls.clone().map(ServerTls::load).transpose()?.map(Arc::new);
+    let create_keys = security.create_keys.as_deref().map(CreateKeys::load).transpose()?.map(Arc::new);
+    if let Some(keys) = &create_keys {
+        tracing::info!(file = %keys.path().display(), keys = keys.names().len(), "creating sessions needs a create key");
+    }
     let (health, health_service) = tonic_health::server::health_reporter();
     health.set_serving::<ClayServer<ClayService>>().await;
     // Both reflection versions: grpcurl speaks v1, many tools only v1alpha.
@@ -108,7 +125,30 @@ pub async fn serve(
     let (store, replicas) = open_store(&config.storage, listener.local_addr()?).await?;
     let config = Arc::new(config);
     let registry = Arc::new(Registry::new(config.clone(), store, replicas.clone()));
-    let service = ClayService::new(registry.clone(), streams_stopped);
+    let service = ClayService::new(registry.clone(), create_keys.clone(), streams_stopped);
+    let reloader = tokio::spawn(reload(tls.clone(), create_keys, service.rates().clone(), security.reload_every));
+    let health_port = match config.transport.health_addr {
+        Some(addr) => {
+            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind { what: "--health-addr", addr, source })?;
+            tracing::info!(addr = %l.local_addr()?, "gRPC health (plaintext) serving");
+            let health = tonic::transport::Server::builder()
+                .add_service(health_service.clone())
+                .serve_with_incoming(TcpListenerStream::new(l));
+            Some(tokio::spawn(health))
+        }
+        None => None,
+    };
+    let metrics_port = match &config.transport.metrics {
+        Some(m) => {
+            let addr = m.addr;
+            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind { what: "--metrics-addr", addr, source })?;
+            let metrics_tls = tls.clone().filter(|_| security.metrics_tls);
+            let scheme = if metrics_tls.is_some() { "https" } else { "http" };
+            tracing::info!("metrics on {scheme}://{}/metrics", l.local_addr()?);
+            Some(tokio::spawn(crate::metrics_http::serve(l, Arc::new(m.clone()), metrics_tls)))
+        }
+        None => None,
+    };
     let recovered = {
         let r = registry.clone();
         tokio::task::spawn_blocking(move || r.recover()).await??
@@ -133,7 +173,7 @@ pub async fn serve(
         .max_decoding_message_size(transport.max_message_bytes)
         .max_encoding_message_size(transport.max_message_bytes);
     let addr = listener.local_addr()?;
-    tracing::info!(%addr, "clayd serving");
+    tracing::info!(%addr, tls = tls.is_some(), mtls = tls.as_ref().is_some_and(|t| t.requires_client_certs()), "clayd serving");
     let drain = registry.clone();
     let timeout = transport.drain_timeout;
     let (forced_tx, forced_rx) = tokio::sync::oneshot::channel::<()>();
@@ -149,7 +189,7 @@ pub async fn serve(
             let _ = forced_tx.send(());
         });
     };
-    let server = tonic::transport::Server::builder()
+    let router = tonic::transport::Server::builder()
         // A span per RPC; each session's actor has its own span too.
         .trace_fn(|req: &tonic::codegen::http::Request<()>| tracing::info_span!("rpc", path = %req.uri().path()))
         .initial_stream_window_size(transport.stream_window)
@@ -163,15 +203,22 @@ pub async fn serve(
         .add_service(health_service)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
-        .add_service(clay)
-        .serve_with_incoming_shutdown(TcpListenerStream::new(listener), graceful);
+        .add_service(clay);
+    let server = async move {
+        match tls {
+            Some(tls) => router.serve_with_incoming_shutdown(crate::tls::incoming(listener, tls), graceful).await,
+            None => router.serve_with_incoming_shutdown(TcpListenerStream::new(listener), graceful).await,
+        }
+    };
     tokio::select! {
         r = server => r?,
         _ = forced_rx => tracing::warn!("drain timeout reached; closing remaining streams"),
     }
-    if let Some(s) = sweeper {
-        s.abort();
+    let tasks = [sweeper.map(|t| t.abort_handle()), health_port.map(|t| t.abort_handle()), metrics_port.map(|t| t.abort_handle())];
+    for task in tasks.into_iter().flatten() {
+        task.abort();
     }
+    reloader.abort();
     tokio::task::spawn_blocking(move || {
         registry.stop_all();
         // Every session has stopped: hand them over at once rather than
@@ -183,4 +230,67 @@ pub async fn serve(
     .await?;
     tracing::info!("clayd stopped");
     Ok(())
+}
+
+/// Reads the certificate, key, client CA and create-key files again on
+/// SIGHUP, and whenever `every` finds them changed. A file that cannot be
+/// used keeps what is in force, and says why (once per distinct error,
+/// not every poll). Also forgets the rate state of creators long idle.
+async fn reload(tls: Option<Arc<ServerTls>>, keys: Option<Arc<CreateKeys>>, rates: Arc<Rates>, every: Duration) {
+    #[cfg(unix)]
+    let mut hangup = if tls.is_some() || keys.is_some() {
+        tokio::signal::unix::signal(tokio::signal::unix::SignalKind::hangup()).ok()
+    } else {
+        None
+    };
+    let (mut tls_error, mut keys_error) = (None::<String>, None::<String>);
+    loop {
+        #[cfg(unix)]
+        let asked = tokio::select! {
+            _ = tokio::time::sleep(every) => false,
+            Some(()) = async { match hangup.as_mut() { Some(h) => h.recv().await, None => std::future::pending().await } } => true,
+        };
+        #[cfg(not(unix))]
+        let asked = {
+            tokio::time::sleep(every).await;
+            false
+        };
+        if asked {
+            tracing::info!("SIGHUP: reading the TLS and create-key files again");
+        }
+        rates.forget_idle();
+        if let Some(tls) = &tls {
+            let t = tls.clone();
+            match tokio::task::spawn_blocking(move || t.reload()).await {
+                Ok(Ok(changed)) => {
+                    tls_error = None;
+                    if changed {
+                        tracing::info!(cert = %tls.files().cert.display(), "TLS certificate reloaded: new connections get it");
+                    }
+                }
+                Ok(Err(e)) => warn_once(&mut tls_error, e.to_string(), asked, "keeping the TLS certificate in use"),
+                Err(e) => tracing::error!(error = %e, "reloading TLS"),
+            }
+        }
+        if let Some(keys) = &keys {
+            let k = keys.clone();
+            match tokio::task::spawn_blocking(move || k.reload()).await {
+                Ok(Ok(changed)) => {
+                    keys_error = None;
+                    if changed {
+                        tracing::info!(file = %keys.path().display(), keys = keys.names().len(), "create keys reloaded");
+                    }
+                }
+                Ok(Err(e)) => warn_once(&mut keys_error, e.to_string(), asked, "keeping the create keys in force"),
+                Err(e) => tracing::error!(error = %e, "reloading create keys"),
+            }
+        }
+    }
+}
+
+fn warn_once(last: &mut Option<String>, error: String, asked: bool, keeping: &str) {
+    if asked || last.as_deref() != Some(error.as_str()) {
+        tracing::warn!(%error, "{keeping}");
+    }
+    *last = Some(error);
 }

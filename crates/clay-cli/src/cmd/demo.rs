@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use clay_client::command::{authed, params, press, scenario};
 use clay_client::frames::Assembler;
-use clay_client::{connect, pb};
+use clay_client::{ClientTls, connect_with, pb};
 use indicatif::{ProgressBar, ProgressStyle};
 use tokio_stream::StreamExt;
 
@@ -30,6 +30,15 @@ pub(crate) struct DemoArgs {
     moves: u64,
     #[arg(long, default_value_t = 2)]
     threads: u32,
+    /// Serve the demo's clayd over TLS with this certificate (PEM; its
+    /// names must include 127.0.0.1) and `--tls-key`, and call it with
+    /// `https://`, trusting `--ca-cert`.
+    #[arg(long, requires_all = ["tls_key", "ca_cert"])]
+    tls_cert: Option<PathBuf>,
+    #[arg(long, requires = "tls_cert")]
+    tls_key: Option<PathBuf>,
+    #[arg(long, requires = "tls_cert")]
+    ca_cert: Option<PathBuf>,
 }
 
 pub(crate) fn run(a: DemoArgs) -> Result<()> {
@@ -41,12 +50,17 @@ async fn demo(a: DemoArgs) -> Result<()> {
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
     let addr = listener.local_addr()?;
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(clay_server::serve(listener, clay_server::ServerConfig::default(), async {
+    let mut config = clay_server::ServerConfig::default();
+    config.security.tls = a.tls_cert.clone().zip(a.tls_key.clone()).map(|(cert, key)| {
+        clay_server::config::TlsFiles { cert, key, client_ca: None }
+    });
+    let tls = a.ca_cert.as_deref().map(|ca| ClientTls::from_files(Some(ca), None, None)).transpose()?;
+    let server = tokio::spawn(clay_server::serve(listener, config, async {
         let _ = stopped.await;
     }));
-    println!("clayd on {addr}");
-    let url = format!("http://{addr}");
-    let mut c = connect(&url).await?;
+    let url = format!("{}://{addr}", if tls.is_some() { "https" } else { "http" });
+    println!("clayd on {url}");
+    let mut c = connect_with(&url, tls.as_ref()).await?;
     let s = c
         .create_session(pb::CreateSessionRequest {
             params: Some(params(pb::Rule::Bingham, 100)),

@@ -9,18 +9,20 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use clay_client::command::{authed, box_shape, command, empty, params, press, scenario};
-use clay_client::{Client, connect, pb};
+use clay_client::command::{authed, box_shape, command, empty, params, press, scenario, with_key};
+use clay_client::{Client, connect_with, pb};
 use clay_core::defaults;
 use hdrhistogram::Histogram;
 use tokio_stream::StreamExt;
 
-use crate::args::runtime;
+use crate::args::{ConnectArgs, runtime};
 
 #[derive(Args)]
 pub(crate) struct LoadArgs {
     #[arg(long, env = "CLAY_ADDR", default_value = "http://127.0.0.1:50051")]
     addr: String,
+    #[command(flatten)]
+    connect: ConnectArgs,
     /// Sessions to create.
     #[arg(long, default_value_t = 4)]
     sessions: usize,
@@ -138,7 +140,7 @@ fn now_us() -> u64 {
 }
 
 async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
-    let c = connect(&a.addr).await?;
+    let c = connect_with(&a.addr, a.connect.tls()?.as_ref()).await?;
     let mut sessions = Vec::new();
     for _ in 0..a.sessions {
         let mut c = c.clone();
@@ -148,7 +150,8 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
             "spot" => empty(&[a.size, a.size]),
             other => bail!("--scene {other}: give press2d or spot"),
         };
-        let s = c.create_session(pb::CreateSessionRequest { params, threads, initial: Some(init) }).await?.into_inner();
+        let req = with_key(pb::CreateSessionRequest { params, threads, initial: Some(init) }, a.connect.create_key.as_deref())?;
+        let s = c.create_session(req).await?.into_inner();
         if a.scene == "spot" {
             use pb::tool_command::Command::{Deposit, Place};
             let mid = (a.size / 2) as i64;

@@ -8,14 +8,14 @@ use std::time::Duration;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
-use clay_client::command::{parse_points, press, rule_pb, stroke};
+use clay_client::command::{add_bearer, parse_points, press, rule_pb, stroke, with_key};
 use clay_client::keys::{command_key, key_prefix};
 use clay_client::route::clone_request;
 use clay_client::session::Session;
 use clay_client::{Repeat, Replicas, Retrying, Route, RoutePolicy, pb};
 use clay_core::defaults;
 
-use crate::args::runtime;
+use crate::args::{ConnectArgs, runtime};
 use crate::picture::write_grid;
 
 #[derive(Args)]
@@ -36,6 +36,8 @@ pub(crate) struct RemoteArgs {
     /// Owner or viewer token of the session.
     #[arg(long, env = "CLAY_TOKEN")]
     token: Option<String>,
+    #[command(flatten)]
+    connect: ConnectArgs,
     #[command(subcommand)]
     command: RemoteCommand,
 }
@@ -155,20 +157,22 @@ async fn remote(a: RemoteArgs) -> Result<()> {
         a.retry_for
     );
     let policy = RoutePolicy::new(Duration::from_secs_f64(a.retry_for));
-    let mut r = Route::connect_first(Replicas::parse(&a.addr)?, policy).await?.on_retry(tell);
+    let replicas = Replicas::parse(&a.addr)?.with_tls(a.connect.tls()?);
+    let mut r = Route::connect_first(replicas, policy).await?.on_retry(tell);
+    let key = a.connect.create_key.as_deref();
     let need = |v: &Option<String>, what: &str| {
         v.clone().with_context(|| format!("--{what} is required (or CLAY_{})", what.to_uppercase()))
     };
     let session = || -> Result<Session> { Ok(Session::new(need(&a.session, "session")?, need(&a.token, "token")?)) };
     match a.command {
         RemoteCommand::Create { scenario, file, size, rule, threshold, threads } => {
-            create(&mut r, scenario, file, size, &rule, threshold, threads).await
+            create(&mut r, key, scenario, file, size, &rule, threshold, threads).await
         }
         RemoteCommand::Info => info(&mut r, &session()?).await,
         RemoteCommand::History { from, limit } => history(&mut r, &session()?, from, limit).await,
         RemoteCommand::Undo { count } => undo_or_redo(&mut r, &session()?, count, true).await,
         RemoteCommand::Redo { count } => undo_or_redo(&mut r, &session()?, count, false).await,
-        RemoteCommand::Fork { before, threads } => fork(&mut r, &session()?, before, threads).await,
+        RemoteCommand::Fork { before, threads } => fork(&mut r, key, &session()?, before, threads).await,
         RemoteCommand::Press { moves, settle, key } => press_down(&mut r, &session()?, moves, settle, key).await,
         RemoteCommand::Stroke { points, tool, settle, key } => {
             stroke_path(&mut r, &session()?, &points, tool, settle, key).await
@@ -180,8 +184,10 @@ async fn remote(a: RemoteArgs) -> Result<()> {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 async fn create(
     r: &mut Route,
+    key: Option<&str>,
     scenario: Option<String>,
     file: Option<PathBuf>,
     size: u32,
@@ -196,10 +202,10 @@ async fn create(
         _ => bail!("give --scenario NAME or --file S.npz"),
     };
     let params = Some(pb::Params { rule: rule_pb(rule)?, threshold, alpha: 0.0, seed: 0 });
-    let req = pb::CreateSessionRequest { params, threads, initial: Some(initial) };
+    let req = with_key(pb::CreateSessionRequest { params, threads, initial: Some(initial) }, key)?;
     let s = r
         .call("create", Repeat::OnlyIfRefused, |mut c| {
-            let req = req.clone();
+            let req = clone_request(&req);
             async move { c.create_session(req).await }
         })
         .await?
@@ -251,8 +257,11 @@ async fn undo_or_redo(r: &mut Route, s: &Session, count: u64, undo: bool) -> Res
     Ok(())
 }
 
-async fn fork(r: &mut Route, s: &Session, before: u64, threads: u32) -> Result<()> {
-    let req = s.request(pb::ForkSessionRequest { session_id: s.id.clone(), before_seq: before, threads })?;
+async fn fork(r: &mut Route, key: Option<&str>, s: &Session, before: u64, threads: u32) -> Result<()> {
+    let mut req = s.request(pb::ForkSessionRequest { session_id: s.id.clone(), before_seq: before, threads })?;
+    if let Some(key) = key {
+        add_bearer(&mut req, key)?;
+    }
     let f = r
         .call("fork", Repeat::OnlyIfRefused, |mut c| {
             let req = clone_request(&req);

@@ -217,6 +217,7 @@ pub fn session_info(s: &Session, status: &Status, life: &Life, role: pb::Role) -
         redo_len: status.redo_len,
         undo_len: status.undo_len,
         holder: String::new(),
+        creator: if role == pb::Role::Admin { s.creator.to_string() } else { String::new() },
     }
 }
 
@@ -242,6 +243,7 @@ pub fn stored_session_info(listed: &Listed, params: &Params, run_cap: u64, role:
         run_cap,
         caller_role: role as i32,
         holder: listed.holder.clone().unwrap_or_else(|| "-".into()),
+        creator: if role == pb::Role::Admin { listed.record.creator.clone() } else { String::new() },
         ..Default::default()
     }
 }

@@ -27,6 +27,8 @@ use super::credentials;
 use super::frames::{FrameEncoder, SharedFrames, View};
 use crate::auth::{self, Access, Tokens};
 use crate::config::Limits;
+use crate::create_keys::CreateKeys;
+use crate::quota::{Creator, Rates};
 use crate::error::ServiceError;
 use crate::registry::Registry;
 use crate::session::{Fault, Life, OpRequest, Session};
@@ -36,6 +38,10 @@ use crate::session::{Fault, Life, OpRequest, Session};
 pub struct ClayService {
     registry: Arc<Registry>,
     admin: Option<auth::TokenHash>,
+    /// `--create-tokens`: creating and forking need one of these keys.
+    create_keys: Option<Arc<CreateKeys>>,
+    /// Each creator's create and command rates.
+    rates: Arc<Rates>,
     /// Flips to true when the server drains: streams end.
     shutdown: watch::Receiver<bool>,
 }
@@ -47,9 +53,45 @@ type BoxStream<T> = Pin<Box<dyn Stream<Item = Result<T, Status>> + Send + 'stati
 const STROKE_BATCH: usize = 256;
 
 impl ClayService {
-    pub fn new(registry: Arc<Registry>, shutdown: watch::Receiver<bool>) -> ClayService {
+    pub fn new(
+        registry: Arc<Registry>,
+        create_keys: Option<Arc<CreateKeys>>,
+        shutdown: watch::Receiver<bool>,
+    ) -> ClayService {
         let admin = registry.config().admin_token.as_deref().map(auth::hash);
-        ClayService { registry, admin, shutdown }
+        let rates = Arc::new(Rates::new(&registry.config().security.quotas));
+        ClayService { registry, admin, create_keys, rates, shutdown }
+    }
+
+    /// The rates' state, for the server's housekeeping.
+    pub fn rates(&self) -> &Arc<Rates> {
+        &self.rates
+    }
+
+    /// Who a create (or fork) is charged to: the create key it presents
+    /// (required with `--create-tokens`), else its client certificate's
+    /// subject, else its peer's address. Then the creator's create rate.
+    fn creator<T>(&self, req: &Request<T>, call: &str) -> Result<Creator, ServiceError> {
+        let creator: Creator = if let Some(keys) = &self.create_keys {
+            let presented = credentials::presented(req.metadata()).map_err(|_| {
+                ServiceError::Unauthenticated(format!(
+                    "{call} needs a create key: `authorization: Bearer <key>` (this clayd has --create-tokens)"
+                ))
+            })?;
+            let name = keys.find(&presented).ok_or_else(|| {
+                ServiceError::Unauthenticated(format!("{call}: no create key presented is valid here (revoked, or never issued)"))
+            })?;
+            format!("key:{name}").into()
+        } else if let Some(subject) = req.peer_certs().and_then(|c| c.first().and_then(crate::tls::subject)) {
+            format!("cert:{subject}").into()
+        } else {
+            match req.remote_addr() {
+                Some(a) => format!("addr:{}", a.ip()).into(),
+                None => crate::quota::UNKNOWN_CREATOR.into(),
+            }
+        };
+        self.rates.create(&creator)?;
+        Ok(creator)
     }
 
     fn limits(&self) -> &Limits {
@@ -230,12 +272,13 @@ async fn read_ahead(mut inbound: Streaming<pb::ToolCommand>, tx: mpsc::Sender<Re
 impl Clay for ClayService {
     async fn create_session(&self, request: Request<pb::CreateSessionRequest>) -> Rpc<pb::CreateSessionResponse> {
         self.check_open()?;
+        let creator = self.creator(&request, "CreateSession")?;
         let fault = self.fault(&request)?;
         let req = request.into_inner();
         let params = convert::params(req.params.as_ref())?;
         let threads = self.registry.check_threads(req.threads)?;
         // A slot first, so that parallel creates past the limit cost nothing.
-        let reservation = self.registry.reserve()?;
+        let reservation = self.registry.reserve(&creator)?;
         let service = self.clone();
         let created = tokio::task::spawn_blocking(move || {
             let scene = service.initial_scene(&req, &params)?;
@@ -271,9 +314,10 @@ impl Clay for ClayService {
     async fn fork_session(&self, request: Request<pb::ForkSessionRequest>) -> Rpc<pb::CreateSessionResponse> {
         self.check_open()?;
         let source = self.authorized(&request, &request.get_ref().session_id, Access::View)?;
+        let creator = self.creator(&request, "ForkSession")?;
         let req = request.into_inner();
         let threads = if req.threads == 0 { source.threads } else { self.registry.check_threads(req.threads)? };
-        let reservation = self.registry.reserve()?;
+        let reservation = self.registry.reserve(&creator)?;
         let (scene, step) = source.fork_state(req.before_seq).await?;
         let params = source.params;
         let service = self.clone();
@@ -289,6 +333,7 @@ impl Clay for ClayService {
     async fn undo(&self, request: Request<pb::UndoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
+        self.rates.commands(&s.creator, 1)?;
         let status = s.undo(request.get_ref().count).await?;
         Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
@@ -296,6 +341,7 @@ impl Clay for ClayService {
     async fn redo(&self, request: Request<pb::RedoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
+        self.rates.commands(&s.creator, 1)?;
         let status = s.redo(request.get_ref().count).await?;
         Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
@@ -465,6 +511,17 @@ impl Clay for ClayService {
                 let ids: Vec<u64> = batch[..same].iter().map(|c| c.command_id).collect();
                 let requests: Vec<OpRequest> = batch[..same].iter().map(|c| convert::op_request(c, max_path)).collect();
                 if !requests.is_empty() {
+                    // Over its creator's command rate, a stream is paced,
+                    // not refused: its acknowledgements come slower.
+                    // A drain or the session's end cuts the wait short.
+                    tokio::select! {
+                        biased;
+                        over = stream_over(Some(&s), &mut shutdown) => {
+                            let _ = in_flight.send(InFlight::End(over)).await;
+                            return;
+                        }
+                        () = service.rates.pace_commands(&s.creator, requests.len()) => {}
+                    }
                     // Submitted now, acknowledged by the acking task once
                     // committed: the next batch is applied meanwhile.
                     let submitted = match s.submit(requests).await {
@@ -509,6 +566,7 @@ impl Clay for ClayService {
             )
             .into());
         }
+        self.rates.commands(&s.creator, req.commands.len())?;
         let max_path = self.limits().max_path_points;
         let requests = req.commands.iter().map(|c| convert::op_request(c, max_path)).collect();
         let results = s.apply(requests).await?;

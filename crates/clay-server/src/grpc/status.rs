@@ -13,7 +13,7 @@ pub fn code(e: &ServiceError) -> Code {
         ServiceError::NotFound(_) | ServiceError::Deleted(_) => Code::NotFound,
         ServiceError::Unauthenticated(_) => Code::Unauthenticated,
         ServiceError::PermissionDenied(_) => Code::PermissionDenied,
-        ServiceError::ResourceExhausted(_) | ServiceError::StoreFull(_) => Code::ResourceExhausted,
+        ServiceError::ResourceExhausted(_) | ServiceError::Quota(_) | ServiceError::StoreFull(_) => Code::ResourceExhausted,
         ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
         ServiceError::Unavailable
         | ServiceError::NotStored(_)
@@ -31,6 +31,9 @@ pub fn code(e: &ServiceError) -> Code {
 
 impl From<ServiceError> for Status {
     fn from(e: ServiceError) -> Status {
+        if let ServiceError::Quota(q) = &e {
+            return quota_status(q);
+        }
         let mut status = Status::new(code(&e), e.to_string());
         if let Some(holder) = e.holder()
             && let Ok(v) = holder.parse()
@@ -39,6 +42,23 @@ impl From<ServiceError> for Status {
         }
         status
     }
+}
+
+/// A quota's refusal: RESOURCE_EXHAUSTED with gRPC's standard retry hint,
+/// `grpc-retry-pushback-ms` (only where waiting helps), and in the details
+/// a `google.rpc.QuotaFailure` naming what was exceeded and, with the hint,
+/// a `google.rpc.RetryInfo`.
+fn quota_status(q: &crate::quota::Exceeded) -> Status {
+    use tonic_types::{ErrorDetails, QuotaViolation, StatusExt};
+    let mut details = ErrorDetails::with_quota_failure(vec![QuotaViolation::new(q.subject(), q.to_string())]);
+    let mut metadata = tonic::metadata::MetadataMap::new();
+    if let Some(wait) = q.retry_after {
+        // Rounded up: a client that waits exactly this long passes.
+        let ms = wait.as_nanos().div_ceil(1_000_000).max(1) as u64;
+        metadata.insert("grpc-retry-pushback-ms", ms.into());
+        details.set_retry_info(Some(std::time::Duration::from_millis(ms)));
+    }
+    Status::with_error_details_and_metadata(Code::ResourceExhausted, q.to_string(), details, metadata)
 }
 
 /// tonic refuses a message over the size limit with OUT_OF_RANGE before the

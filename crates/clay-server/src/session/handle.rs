@@ -86,6 +86,8 @@ impl Shared {
 pub struct Session {
     pub id: String,
     pub tokens: Tokens,
+    /// Who created it: whose quotas it counts against.
+    pub creator: crate::quota::Creator,
     pub params: Params,
     pub threads: usize,
     pub sides: Vec<u32>,

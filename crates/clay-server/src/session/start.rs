@@ -64,6 +64,7 @@ impl Session {
     /// recovered, then its actor runs on a thread of its own.
     pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
         let SessionSpec { id, tokens, scene, params, threads, config, store, fault, reservation, origin } = spec;
+        let creator = reservation.creator().clone();
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
         let mut pool = PoolConfig::new(threads);
@@ -118,6 +119,7 @@ impl Session {
         Ok(Session {
             id,
             tokens,
+            creator,
             params,
             threads,
             sides,
@@ -136,7 +138,14 @@ impl Session {
     /// A stored session that could not be rebuilt: it answers every call
     /// with its failure (INTERNAL, naming why) until it is deleted. No
     /// engine, no threads, no cells reserved.
-    pub fn failed(id: String, tokens: Tokens, params: Params, sides: Vec<u32>, why: String) -> Session {
+    pub fn failed(
+        id: String,
+        tokens: Tokens,
+        creator: crate::quota::Creator,
+        params: Params,
+        sides: Vec<u32>,
+        why: String,
+    ) -> Session {
         let lattice = Lattice::new(clay_core::Dims::new2(2, 2).expect("2 × 2 is a lattice"));
         let status = Status {
             step: 0,
@@ -165,6 +174,7 @@ impl Session {
         Session {
             id,
             tokens,
+            creator,
             params,
             threads: 1,
             cells: 0,

@@ -668,6 +668,7 @@ mod tests {
             created_unix_ms: 1,
             owner_hash: "ab".repeat(32),
             viewer_hash: "cd".repeat(32),
+            creator: String::new(),
         };
         {
             let db = Database::create(dir.path().join("clayd.redb")).unwrap();

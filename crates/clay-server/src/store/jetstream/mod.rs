@@ -186,6 +186,46 @@ impl std::fmt::Debug for JetStreamStore {
     }
 }
 
+/// The connection's TLS and credentials. Each file is read here first, so
+/// that one that is missing or unreadable is named by its flag.
+async fn nats_options(c: &JetStreamConfig) -> Result<async_nats::ConnectOptions, String> {
+    use crate::config::NatsAuth;
+    let readable = |flag: &str, path: &std::path::Path| {
+        std::fs::metadata(path).map(|_| ()).map_err(|e| format!("{flag} `{}`: {e}", path.display()))
+    };
+    let mut o = match &c.auth {
+        NatsAuth::None => async_nats::ConnectOptions::new(),
+        NatsAuth::CredsFile(path) => {
+            readable("--store-creds", path)?;
+            async_nats::ConnectOptions::with_credentials_file(path)
+                .await
+                .map_err(|e| format!("--store-creds `{}`: {e}", path.display()))?
+        }
+        NatsAuth::NkeyFile(path) => {
+            let seed = std::fs::read_to_string(path).map_err(|e| format!("--store-nkey-file `{}`: {e}", path.display()))?;
+            let seed = seed.trim().to_owned();
+            nkeys::KeyPair::from_seed(&seed).map_err(|e| format!("--store-nkey-file `{}`: not an nkey seed: {e}", path.display()))?;
+            async_nats::ConnectOptions::with_nkey(seed)
+        }
+        NatsAuth::UserPassword { user, password } => {
+            async_nats::ConnectOptions::with_user_and_password(user.clone(), password.clone())
+        }
+    };
+    if let Some(ca) = &c.ca {
+        readable("--store-ca", ca)?;
+        o = o.add_root_certificates(ca.clone()).require_tls(true);
+    }
+    if let Some((cert, key)) = &c.client_cert {
+        readable("--store-client-cert", cert)?;
+        readable("--store-client-key", key)?;
+        o = o.add_client_certificate(cert.clone(), key.clone()).require_tls(true);
+    }
+    if c.url.split(',').any(|u| u.trim().starts_with("tls://")) {
+        o = o.require_tls(true);
+    }
+    Ok(o)
+}
+
 impl JetStreamStore {
     /// Connects, and creates the stream and buckets if they are missing.
     /// NATS must be reachable now; later outages are ridden out (commands
@@ -201,7 +241,8 @@ impl JetStreamStore {
         let c = config.clone();
         let (js, stream, meta, snapshots, leases) = runtime
             .block_on(async move {
-                let client = async_nats::ConnectOptions::new()
+                let client = nats_options(&c)
+                    .await?
                     .name(format!("clayd {}", c.advertise))
                     .connection_timeout(Duration::from_secs(5))
                     .reconnect_delay_callback(|n| Duration::from_millis((100 * n as u64).min(1000)))
