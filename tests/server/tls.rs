@@ -217,12 +217,13 @@ async fn mtls_refuses_clients_without_a_certificate_of_its_ca_and_names_the_subj
     let (pki, clients, strangers) = (Pki::new("server CA"), Pki::new("client CA"), Pki::new("stranger CA"));
     let dir = tempfile::tempdir().unwrap();
     let server = TestServer::start(tls_config(dir.path(), &pki.leaf("clayd"), Some(&clients.ca_pem))).await;
-    let create = |tls: ClientTls| async move {
-        let mut c = connect_with(&https(server.addr), Some(&tls)).await?;
-        c.create_session(press_request()).await.map(|r| r.into_inner()).map_err(|s| {
-            clay_client::ClientError::Call { what: "create".into(), addr: String::new(), status: Box::new(s) }
-        })
-    };
+    let create =
+        |tls: ClientTls| async move {
+            let mut c = connect_with(&https(server.addr), Some(&tls)).await?;
+            c.create_session(press_request()).await.map(|r| r.into_inner()).map_err(|s| {
+                clay_client::ClientError::Call { what: "create".into(), addr: String::new(), status: Box::new(s) }
+            })
+        };
     assert!(create(client_tls(&pki, None)).await.is_err(), "no client certificate");
     assert!(create(client_tls(&pki, Some(&strangers.leaf("mallory")))).await.is_err(), "another CA's certificate");
     let s = create(client_tls(&pki, Some(&clients.leaf("alice")))).await.unwrap();
@@ -262,15 +263,15 @@ async fn a_rotated_certificate_reaches_new_connections_while_live_streams_go_on(
     let s = c.create_session(press_request()).await.unwrap().into_inner();
     // A live Stroke stream and a live Watch, on the first certificate.
     let (tx, rx) = tokio::sync::mpsc::channel(16);
-    let mut acks = c
-        .stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token))
-        .await
-        .unwrap()
-        .into_inner();
+    let mut acks =
+        c.stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token)).await.unwrap().into_inner();
     tx.send(press_down(&s.session_id, 1, 0)).await.unwrap();
     assert_eq!(acks.next().await.unwrap().unwrap().command_id, 1);
     let mut frames = c
-        .watch(authed(pb::WatchRequest { session_id: s.session_id.clone(), max_fps: 100.0, ..Default::default() }, &s.viewer_token))
+        .watch(authed(
+            pb::WatchRequest { session_id: s.session_id.clone(), max_fps: 100.0, ..Default::default() },
+            &s.viewer_token,
+        ))
         .await
         .unwrap()
         .into_inner();
@@ -296,7 +297,10 @@ async fn a_rotated_certificate_reaches_new_connections_while_live_streams_go_on(
     assert!(frame.step > 0, "the watch still delivers");
     // New connections work, on the new certificate.
     let mut again = connect_with(&https(server.addr), Some(&tls)).await.unwrap();
-    again.get_session(authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token)).await.unwrap();
+    again
+        .get_session(authed(pb::GetSessionRequest { session_id: s.session_id.clone() }, &s.viewer_token))
+        .await
+        .unwrap();
     drop(tx);
     server.shutdown().await;
 }
@@ -381,8 +385,7 @@ async fn quotas_hold_a_hostile_key_while_another_creates_and_the_client_waits_fo
     let path = keys_file(dir.path(), &[("hostile", "h"), ("other", "o")]);
     let mut config = ServerConfig::default();
     config.security.create_keys = Some(path);
-    config.security.quotas =
-        QuotaConfig { sessions: 4, cells: 0, creates_per_minute: 120, commands_per_second: 10 };
+    config.security.quotas = QuotaConfig { sessions: 4, cells: 0, creates_per_minute: 120, commands_per_second: 10 };
     let server = TestServer::start(config).await;
     let mut c = server.client().await;
     // The hostile key floods: held to 4 sessions, whatever it sends.
@@ -403,7 +406,9 @@ async fn quotas_hold_a_hostile_key_while_another_creates_and_the_client_waits_fo
     let theirs = c.create_session(keyed("o")).await.unwrap().into_inner();
 
     // The create rate: a burst of 120 a minute, then one every 0.5 s.
-    let del = |s: &pb::CreateSessionResponse| authed(pb::DeleteSessionRequest { session_id: s.session_id.clone() }, &s.owner_token);
+    let del = |s: &pb::CreateSessionResponse| {
+        authed(pb::DeleteSessionRequest { session_id: s.session_id.clone() }, &s.owner_token)
+    };
     let mut rate_refusal = None;
     for _ in 0..200 {
         let s = match c.create_session(keyed("h")).await {
@@ -458,7 +463,9 @@ async fn quotas_hold_a_hostile_key_while_another_creates_and_the_client_waits_fo
     // The command rate: unary calls past the burst are refused with the hint.
     let s = &theirs;
     let cmds = |n: u64| (0..n).map(|k| press_down("", 100 + k, 0)).collect::<Vec<_>>();
-    let apply = |n: u64| authed(pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: cmds(n) }, &s.owner_token);
+    let apply = |n: u64| {
+        authed(pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: cmds(n) }, &s.owner_token)
+    };
     let e = c.apply_strokes(apply(11)).await.unwrap_err();
     assert_eq!((e.code(), quota_of(&e).1), (Code::ResourceExhausted, None), "more than the burst: never by waiting");
     c.apply_strokes(apply(10)).await.unwrap();
@@ -468,11 +475,8 @@ async fn quotas_hold_a_hostile_key_while_another_creates_and_the_client_waits_fo
     // A stroke stream is paced, not refused: 30 commands at 10 a second.
     let (tx, rx) = tokio::sync::mpsc::channel(64);
     let t0 = Instant::now();
-    let mut acks = c
-        .stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token))
-        .await
-        .unwrap()
-        .into_inner();
+    let mut acks =
+        c.stroke(authed(tokio_stream::wrappers::ReceiverStream::new(rx), &s.owner_token)).await.unwrap().into_inner();
     for k in 0..30 {
         tx.send(press_down(&s.session_id, 1000 + k, 0)).await.unwrap();
     }
@@ -495,9 +499,10 @@ async fn bad_tls_and_key_files_stop_the_server_naming_the_file() {
     let (cert, key) = write_leaf(dir.path(), &leaf);
     let serve = |config: ServerConfig| async move {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-        let r = tokio::time::timeout(Duration::from_secs(10), clay_server::serve(listener, config, std::future::pending()))
-            .await
-            .expect("a bad configuration stops clayd at once");
+        let r =
+            tokio::time::timeout(Duration::from_secs(10), clay_server::serve(listener, config, std::future::pending()))
+                .await
+                .expect("a bad configuration stops clayd at once");
         r.unwrap_err().to_string()
     };
     let with = |cert: &Path, key: &Path, ca: Option<&Path>| {
@@ -585,7 +590,8 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
     // Without the CA, the server's certificate is not trusted.
     let e = connect(JetStreamConfig { ca: None, ..config(good.clone()) }).await.unwrap().unwrap_err().to_string();
     assert!(e.contains(&url), "{e}");
-    let e = connect(JetStreamConfig { ca: Some(dir.path().join("nope.pem")), ..config(good) }).await.unwrap().unwrap_err();
+    let e =
+        connect(JetStreamConfig { ca: Some(dir.path().join("nope.pem")), ..config(good) }).await.unwrap().unwrap_err();
     assert!(e.to_string().contains("--store-ca") && e.to_string().contains("nope.pem"), "{e}");
     let _ = child.kill();
     let _ = child.wait();

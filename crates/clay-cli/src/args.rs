@@ -101,6 +101,11 @@ pub(crate) struct ConnectArgs {
     pub client_cert: Option<std::path::PathBuf>,
     #[arg(long, env = "CLAY_CLIENT_KEY", requires = "client_cert")]
     pub client_key: Option<std::path::PathBuf>,
+    /// The name to check servers' certificates against instead of each
+    /// address's host: replicas found by `x-clay-holder` are named by IP,
+    /// which their certificates rarely list.
+    #[arg(long, env = "CLAY_TLS_SERVER_NAME")]
+    pub tls_server_name: Option<String>,
     /// The create key (clayd --create-tokens) sent with create and fork.
     #[arg(long, env = "CLAY_CREATE_KEY", hide_env_values = true)]
     pub create_key: Option<String>,
@@ -110,13 +115,15 @@ impl ConnectArgs {
     /// The TLS options, if any is given (then addresses without a scheme
     /// are `https://`); `https://` alone needs none.
     pub fn tls(&self) -> anyhow::Result<Option<clay_client::ClientTls>> {
-        if self.ca_cert.is_none() && self.client_cert.is_none() {
+        if self.ca_cert.is_none() && self.client_cert.is_none() && self.tls_server_name.is_none() {
             return Ok(None);
         }
-        Ok(Some(clay_client::ClientTls::from_files(
+        let mut tls = clay_client::ClientTls::from_files(
             self.ca_cert.as_deref(),
             self.client_cert.as_deref(),
             self.client_key.as_deref(),
-        )?))
+        )?;
+        tls.domain = self.tls_server_name.clone();
+        Ok(Some(tls))
     }
 }

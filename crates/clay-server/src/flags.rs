@@ -433,7 +433,10 @@ mod tests {
         .unwrap();
         let c = flags.config().unwrap();
         let tls = c.security.tls.unwrap();
-        assert_eq!((tls.cert.to_str(), tls.client_ca.as_deref().and_then(|p| p.to_str())), (Some("c.pem"), Some("ca.pem")));
+        assert_eq!(
+            (tls.cert.to_str(), tls.client_ca.as_deref().and_then(|p| p.to_str())),
+            (Some("c.pem"), Some("ca.pem"))
+        );
         assert_eq!((c.security.quotas.sessions, c.security.quotas.creates_per_minute), (5, 60));
         assert!(Flags::try_parse_from(["clayd", "--tls-cert", "c.pem"]).is_err(), "a certificate needs its key");
         assert!(matches!(

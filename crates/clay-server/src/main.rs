@@ -65,7 +65,10 @@ fn hash_token(name: &str) -> anyhow::Result<()> {
     let mut key = String::new();
     std::io::stdin().read_to_string(&mut key).context("reading the key from stdin")?;
     let key = key.trim_end_matches(['\r', '\n']);
-    anyhow::ensure!(!key.is_empty(), "no key on stdin (give it one line, e.g. `openssl rand -hex 32 | tee key | clayd hash-token {name}`)");
+    anyhow::ensure!(
+        !key.is_empty(),
+        "no key on stdin (give it one line, e.g. `openssl rand -hex 32 | tee key | clayd hash-token {name}`)"
+    );
     anyhow::ensure!(key.trim() == key, "the key on stdin starts or ends with spaces; clients send it trimmed");
     println!("{}", create_keys::line(name, key));
     Ok(())

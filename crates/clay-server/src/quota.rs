@@ -25,7 +25,6 @@ pub type Creator = Arc<str>;
 /// clayd), and of those made in code without a caller.
 pub const UNKNOWN_CREATOR: &str = "unknown";
 
-
 /// What a quota refused.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Limit {

@@ -138,7 +138,8 @@ impl Registry {
         ))?);
         self.sessions.write().insert(id.clone(), session.clone());
         self.count();
-        metrics::counter!("clay_sessions_created_total", "creator" => crate::quota::label(&session.creator)).increment(1);
+        metrics::counter!("clay_sessions_created_total", "creator" => crate::quota::label(&session.creator))
+            .increment(1);
         tracing::info!(session = %id, creator = %session.creator, cells = session.cells, threads, rule = %params.rule, "session created");
         Ok((session, plain))
     }

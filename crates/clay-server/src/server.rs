@@ -14,14 +14,14 @@ use tokio_stream::wrappers::TcpListenerStream;
 use crate::config::{ServerConfig, Storage};
 use crate::create_keys::{CreateKeys, KeysError};
 use crate::grpc::service::ClayService;
-use crate::quota::Rates;
-use crate::tls::{ServerTls, TlsError};
 use crate::grpc::status::oversize_as_resource_exhausted;
+use crate::quota::Rates;
 use crate::registry::Registry;
 use crate::replicas::Replicas;
 use crate::store::Store;
 use crate::store::jetstream::JetStreamStore;
 use crate::store::redb::RedbStore;
+use crate::tls::{ServerTls, TlsError};
 
 /// Why the server could not start or stopped abnormally.
 #[derive(Debug, thiserror::Error)]
@@ -129,7 +129,11 @@ pub async fn serve(
     let reloader = tokio::spawn(reload(tls.clone(), create_keys, service.rates().clone(), security.reload_every));
     let health_port = match config.transport.health_addr {
         Some(addr) => {
-            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind { what: "--health-addr", addr, source })?;
+            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind {
+                what: "--health-addr",
+                addr,
+                source,
+            })?;
             tracing::info!(addr = %l.local_addr()?, "gRPC health (plaintext) serving");
             let health = tonic::transport::Server::builder()
                 .add_service(health_service.clone())
@@ -141,7 +145,11 @@ pub async fn serve(
     let metrics_port = match &config.transport.metrics {
         Some(m) => {
             let addr = m.addr;
-            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind { what: "--metrics-addr", addr, source })?;
+            let l = TcpListener::bind(addr).await.map_err(|source| ServeError::Bind {
+                what: "--metrics-addr",
+                addr,
+                source,
+            })?;
             let metrics_tls = tls.clone().filter(|_| security.metrics_tls);
             let scheme = if metrics_tls.is_some() { "https" } else { "http" };
             tracing::info!("metrics on {scheme}://{}/metrics", l.local_addr()?);
@@ -214,7 +222,11 @@ pub async fn serve(
         r = server => r?,
         _ = forced_rx => tracing::warn!("drain timeout reached; closing remaining streams"),
     }
-    let tasks = [sweeper.map(|t| t.abort_handle()), health_port.map(|t| t.abort_handle()), metrics_port.map(|t| t.abort_handle())];
+    let tasks = [
+        sweeper.map(|t| t.abort_handle()),
+        health_port.map(|t| t.abort_handle()),
+        metrics_port.map(|t| t.abort_handle()),
+    ];
     for task in tasks.into_iter().flatten() {
         task.abort();
     }

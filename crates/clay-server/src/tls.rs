@@ -31,7 +31,6 @@ use tokio_stream::wrappers::ReceiverStream;
 
 pub use crate::config::TlsFiles;
 
-
 /// A TLS file or configuration that cannot be used; the message names the
 /// file.
 #[derive(Debug, thiserror::Error)]
@@ -70,7 +69,8 @@ fn read(files: &TlsFiles) -> Result<Read, TlsError> {
 }
 
 fn certificates(what: &'static str, path: &Path, pem: &[u8]) -> Result<Vec<CertificateDer<'static>>, TlsError> {
-    let certs = CertificateDer::pem_slice_iter(pem).collect::<Result<Vec<_>, _>>().map_err(|e| file_error(what, path, e))?;
+    let certs =
+        CertificateDer::pem_slice_iter(pem).collect::<Result<Vec<_>, _>>().map_err(|e| file_error(what, path, e))?;
     if certs.is_empty() {
         return Err(file_error(what, path, "no PEM `CERTIFICATE` block in it"));
     }
@@ -106,7 +106,11 @@ fn config(files: &TlsFiles, read: &Read) -> Result<ServerConfig, TlsError> {
         _ => builder.with_no_client_auth(),
     };
     let mut config = builder.with_single_cert(chain, key).map_err(|e| {
-        file_error("--tls-key", &files.key, format_args!("does not go with the certificate `{}`: {e}", files.cert.display()))
+        file_error(
+            "--tls-key",
+            &files.key,
+            format_args!("does not go with the certificate `{}`: {e}", files.cert.display()),
+        )
     })?;
     config.alpn_protocols = vec![b"h2".to_vec(), b"http/1.1".to_vec()];
     Ok(config)

@@ -51,8 +51,10 @@ async fn demo(a: DemoArgs) -> Result<()> {
     let addr = listener.local_addr()?;
     let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
     let mut config = clay_server::ServerConfig::default();
-    config.security.tls = a.tls_cert.clone().zip(a.tls_key.clone()).map(|(cert, key)| {
-        clay_server::config::TlsFiles { cert, key, client_ca: None }
+    config.security.tls = a.tls_cert.clone().zip(a.tls_key.clone()).map(|(cert, key)| clay_server::config::TlsFiles {
+        cert,
+        key,
+        client_ca: None,
     });
     let tls = a.ca_cert.as_deref().map(|ca| ClientTls::from_files(Some(ca), None, None)).transpose()?;
     let server = tokio::spawn(clay_server::serve(listener, config, async {

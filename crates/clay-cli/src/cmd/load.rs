@@ -150,7 +150,10 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
             "spot" => empty(&[a.size, a.size]),
             other => bail!("--scene {other}: give press2d or spot"),
         };
-        let req = with_key(pb::CreateSessionRequest { params, threads, initial: Some(init) }, a.connect.create_key.as_deref())?;
+        let req = with_key(
+            pb::CreateSessionRequest { params, threads, initial: Some(init) },
+            a.connect.create_key.as_deref(),
+        )?;
         let s = c.create_session(req).await?.into_inner();
         if a.scene == "spot" {
             use pb::tool_command::Command::{Deposit, Place};

@@ -28,8 +28,8 @@ use super::frames::{FrameEncoder, SharedFrames, View};
 use crate::auth::{self, Access, Tokens};
 use crate::config::Limits;
 use crate::create_keys::CreateKeys;
-use crate::quota::{Creator, Rates};
 use crate::error::ServiceError;
+use crate::quota::{Creator, Rates};
 use crate::registry::Registry;
 use crate::session::{Fault, Life, OpRequest, Session};
 
@@ -79,7 +79,9 @@ impl ClayService {
                 ))
             })?;
             let name = keys.find(&presented).ok_or_else(|| {
-                ServiceError::Unauthenticated(format!("{call}: no create key presented is valid here (revoked, or never issued)"))
+                ServiceError::Unauthenticated(format!(
+                    "{call}: no create key presented is valid here (revoked, or never issued)"
+                ))
             })?;
             format!("key:{name}").into()
         } else if let Some(subject) = req.peer_certs().and_then(|c| c.first().and_then(crate::tls::subject)) {

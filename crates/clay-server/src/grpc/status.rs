@@ -13,7 +13,9 @@ pub fn code(e: &ServiceError) -> Code {
         ServiceError::NotFound(_) | ServiceError::Deleted(_) => Code::NotFound,
         ServiceError::Unauthenticated(_) => Code::Unauthenticated,
         ServiceError::PermissionDenied(_) => Code::PermissionDenied,
-        ServiceError::ResourceExhausted(_) | ServiceError::Quota(_) | ServiceError::StoreFull(_) => Code::ResourceExhausted,
+        ServiceError::ResourceExhausted(_) | ServiceError::Quota(_) | ServiceError::StoreFull(_) => {
+            Code::ResourceExhausted
+        }
         ServiceError::FailedPrecondition(_) => Code::FailedPrecondition,
         ServiceError::Unavailable
         | ServiceError::NotStored(_)

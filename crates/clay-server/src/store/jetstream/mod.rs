@@ -202,9 +202,11 @@ async fn nats_options(c: &JetStreamConfig) -> Result<async_nats::ConnectOptions,
                 .map_err(|e| format!("--store-creds `{}`: {e}", path.display()))?
         }
         NatsAuth::NkeyFile(path) => {
-            let seed = std::fs::read_to_string(path).map_err(|e| format!("--store-nkey-file `{}`: {e}", path.display()))?;
+            let seed =
+                std::fs::read_to_string(path).map_err(|e| format!("--store-nkey-file `{}`: {e}", path.display()))?;
             let seed = seed.trim().to_owned();
-            nkeys::KeyPair::from_seed(&seed).map_err(|e| format!("--store-nkey-file `{}`: not an nkey seed: {e}", path.display()))?;
+            nkeys::KeyPair::from_seed(&seed)
+                .map_err(|e| format!("--store-nkey-file `{}`: not an nkey seed: {e}", path.display()))?;
             async_nats::ConnectOptions::with_nkey(seed)
         }
         NatsAuth::UserPassword { user, password } => {
