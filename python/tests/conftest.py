@@ -61,7 +61,10 @@ class Clayd:
                 break
         if addr is None:
             raise RuntimeError("clayd exited before logging its address:\n" + "".join(self.log))
-        self.url = f"http://{addr}"
+        # `clayd serving addr=… tls=true` with --tls-cert: then https://.
+        self.addr = addr
+        self.tls = "tls=true" in line
+        self.url = f"{'https' if self.tls else 'http'}://{addr}"
         # Keep reading its log so that it never blocks on a full pipe.
         threading.Thread(target=lambda: self.log.extend(self.proc.stdout), daemon=True).start()
 
