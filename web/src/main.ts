@@ -45,6 +45,54 @@ const auth = (token: string) => ({ headers: { authorization: `Bearer ${token}` }
 const describe = (e: unknown): string =>
   e instanceof ConnectError ? `${Code[e.code]}: ${e.rawMessage}` : e instanceof Error ? e.message : String(e);
 
+/** Resolves after `ms`, or at once when `signal` aborts. */
+const sleep = (ms: number, signal?: AbortSignal): Promise<void> =>
+  new Promise((resolve) => {
+    const done = () => {
+      clearTimeout(timer);
+      signal?.removeEventListener("abort", done);
+      resolve();
+    };
+    const timer = setTimeout(done, ms);
+    signal?.addEventListener("abort", done);
+  });
+
+// ---- quotas -----------------------------------------------------------------
+
+/**
+ * How long a refusal over a quota asks to wait, in ms: gRPC's standard
+ * `grpc-retry-pushback-ms` (gRPC-web's trailers, or the headers of a
+ * response without a body, are the error's metadata). Null without it, or
+ * with a negative one: waiting would not help (a quota of sessions or cells,
+ * a batch past the burst).
+ */
+function pushback(e: unknown): number | null {
+  if (!(e instanceof ConnectError) || e.code !== Code.ResourceExhausted) return null;
+  const ms = e.metadata.get("grpc-retry-pushback-ms")?.trim() ?? "";
+  return /^\d+$/.test(ms) ? Number(ms) : null;
+}
+
+const waitText = (e: unknown, ms: number): string => `${describe(e)}; waiting ${(ms / 1000).toFixed(1)} s to try again`;
+
+/**
+ * Runs `call` until it answers; a refusal over a quota that says when to try
+ * again is shown (`waiting`) and sent again after that long, never sooner (it
+ * was not applied, so any call may be). Any other error, or a refusal
+ * without the hint, is thrown for the caller to report.
+ */
+async function patiently<T>(call: () => Promise<T>, waiting: (text: string) => void): Promise<T> {
+  for (;;) {
+    try {
+      return await call();
+    } catch (e) {
+      const ms = pushback(e);
+      if (ms === null) throw e;
+      waiting(waitText(e, ms));
+      await sleep(ms);
+    }
+  }
+}
+
 // ---- tokens -------------------------------------------------------------
 
 const STORE = "clay.tokens.v1";
@@ -123,7 +171,10 @@ async function listSessions(): Promise<void> {
       });
       li.append(a);
       try {
-        const info = await client.getSession({ sessionId: id }, auth(h.token));
+        const info = await patiently(
+          () => client.getSession({ sessionId: id }, auth(h.token)),
+          (text) => setStatus(`session list: ${text}`, true),
+        );
         li.append(` ${info.sides.join("×")} · step ${info.step} · ${stateName(info.state, info.stable)} · ${roleOf(info)}`);
       } catch (e) {
         if (e instanceof ConnectError && e.code === Code.NotFound) {
@@ -155,17 +206,27 @@ async function create(ev: Event): Promise<void> {
     const initial = file
       ? { case: "npz" as const, value: new Uint8Array(await file.arrayBuffer()) }
       : { case: "scenario" as const, value: { name: $<HTMLSelectElement>("scenario").value, size } };
-    const res = await client.createSession({
+    const req = {
       params: { rule: Number($<HTMLSelectElement>("rule").value) as Rule },
       threads: Number($<HTMLInputElement>("threads").value || 1),
       initial,
-    });
+    };
+    const res = await patiently(
+      () => client.createSession(req),
+      (text) => {
+        err.textContent = text;
+        err.className = "waiting";
+        err.hidden = false;
+      },
+    );
+    err.hidden = true;
     hold(res.sessionId, { token: res.ownerToken, role: "owner" });
     viewerTokens.set(res.sessionId, res.viewerToken);
     navigate(res.sessionId, res.ownerToken);
     void refreshList();
   } catch (e) {
     err.textContent = describe(e);
+    err.className = "error";
     err.hidden = false;
   } finally {
     button.disabled = false;
@@ -179,8 +240,9 @@ const viewerTokens = new Map<string, string>();
 
 /**
  * Runs a Watch stream until `signal` aborts, handing each message to
- * `frame`; a dropped stream is retried after a second (with `reset` first,
- * since the next stream begins with a keyframe).
+ * `frame`; a dropped stream is retried after a second, or after the wait a
+ * refusal over a quota asks for (with `reset` first, since the next stream
+ * begins with a keyframe). A refusal that retrying cannot mend ends it.
  */
 function watchLoop(
   req: MessageInitShape<typeof WatchRequestSchema>,
@@ -192,20 +254,29 @@ function watchLoop(
 ): void {
   void (async () => {
     while (!signal.aborted) {
+      let wait = 1000;
       try {
         status("watching");
         for await (const f of client.watch(req, { ...auth(token), signal })) frame(f);
         if (!signal.aborted) status("stream ended; reconnecting");
       } catch (e) {
         if (signal.aborted) return;
-        if (e instanceof ConnectError && (e.code === Code.NotFound || e.code === Code.PermissionDenied)) {
+        const ms = pushback(e);
+        if (ms !== null) {
+          wait = ms;
+          status(waitText(e, ms), true);
+        } else if (
+          e instanceof ConnectError &&
+          (e.code === Code.NotFound || e.code === Code.PermissionDenied || e.code === Code.ResourceExhausted)
+        ) {
           status(describe(e), true);
           return;
+        } else {
+          status(`${describe(e)}; reconnecting`, true);
         }
-        status(`${describe(e)}; reconnecting`, true);
       }
       reset();
-      await new Promise((r) => setTimeout(r, 1000));
+      await sleep(wait, signal);
     }
   })();
 }
@@ -250,7 +321,10 @@ class Viewer {
     $("viewer").hidden = false;
     $("title").textContent = `session ${this.id}`;
     setStatus("connecting…");
-    const info = await client.getSession({ sessionId: this.id }, auth(this.token));
+    const info = await patiently(
+      () => client.getSession({ sessionId: this.id }, auth(this.token)),
+      (text) => setStatus(text, true),
+    );
     this.info = info;
     this.palette = new Palette(info.params?.threshold || 100);
     this.role = roleOf(info);
@@ -354,7 +428,10 @@ class Viewer {
   }
 
   private async refreshInfo(): Promise<void> {
-    const info = await client.getSession({ sessionId: this.id }, auth(this.token));
+    const info = await patiently(
+      () => client.getSession({ sessionId: this.id }, auth(this.token)),
+      (text) => setStatus(text, true),
+    );
     this.info = info;
     this.showHistory(info);
   }
@@ -363,7 +440,10 @@ class Viewer {
   undoRedo(redo: boolean): void {
     this.enqueue(async () => {
       const req = { sessionId: this.id, count: 1n };
-      const info = await (redo ? client.redo(req, auth(this.token)) : client.undo(req, auth(this.token)));
+      const info = await patiently(
+        () => (redo ? client.redo(req, auth(this.token)) : client.undo(req, auth(this.token))),
+        showWaiting,
+      );
       this.info = info;
       this.showHistory(info);
       showAck(`${redo ? "redone" : "undone"}: at step ${info.step} (${stateName(info.state, info.stable)})`, false);
@@ -628,7 +708,10 @@ class Viewer {
     this.enqueue(() => this.send(commands, 100000n));
   }
 
-  /** One request in flight at a time; while one is, the latest next one waits (older ones are merged or dropped). */
+  /**
+   * One request in flight at a time; while one is (or waits out a quota's
+   * pushback), the latest next one waits (older ones are merged or dropped).
+   */
   private enqueue(job: () => Promise<void>): void {
     if (this.busy) {
       this.pending = job;
@@ -652,7 +735,7 @@ class Viewer {
 
   private async send(commands: Cmd[], settle: bigint): Promise<void> {
     const full = commands.map((c) => ({ ...c, commandId: this.commandId++, settleMaxSteps: settle }));
-    const res = await client.applyStrokes({ sessionId: this.id, commands: full }, auth(this.token));
+    const res = await patiently(() => client.applyStrokes({ sessionId: this.id, commands: full }, auth(this.token)), showWaiting);
     showAck(res.acks.map(ackText).join("; "), res.acks.some((a) => a.refused));
     await this.refreshInfo();
     void refreshList();
@@ -676,6 +759,13 @@ function showAck(text: string, refused: boolean): void {
   el.textContent = text;
   el.className = refused ? "refused" : "muted";
   el.dataset.refused = String(refused);
+}
+
+/** A call of the sculpting controls waits out a quota's pushback (then its answer replaces this). */
+function showWaiting(text: string): void {
+  const el = $("ack");
+  el.textContent = text;
+  el.className = "waiting";
 }
 
 function setStatus(text: string, error = false): void {

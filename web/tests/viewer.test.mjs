@@ -3,17 +3,21 @@
 // through the page, press the plate, watch the canvas change, check that a
 // viewer link cannot sculpt, undo and redo, create a session from an
 // uploaded .npz (made by the `clay` CLI), and rotate and zoom the 3D view
-// of a cube. Screenshots go to $SCREENSHOTS (default web/test-results/;
-// docs/img/viewer-*.png are copies of them).
+// of a cube; over https (certificates made here with the openssl CLI), a
+// browser that trusts exactly clayd's certificate renders frames and one that
+// does not refuses the page; over a command-rate quota the page waits out the
+// server's pushback. Screenshots go to $SCREENSHOTS (default
+// web/test-results/; docs/img/viewer-*.png are copies of them).
 //
 // CLAYD: the clayd binary (default target/release/clayd); CLAY: the clay CLI
-// (default: beside CLAYD); CHROMIUM: the browser (default /usr/bin/chromium).
+// (default: beside CLAYD); CHROMIUM: the browser (default /usr/bin/chromium);
+// OPENSSL: the openssl CLI (default /usr/bin/openssl).
 
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, spawnSync } from "node:child_process";
-import { createServer } from "node:net";
-import { mkdirSync, mkdtempSync, readdirSync, rmSync } from "node:fs";
+import { createHash, X509Certificate } from "node:crypto";
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -23,73 +27,77 @@ const root = fileURLToPath(new URL("../../", import.meta.url));
 const clayd = process.env.CLAYD ?? `${root}target/release/clayd`;
 const clay = process.env.CLAY ?? join(dirname(clayd), "clay");
 const executablePath = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const openssl = process.env.OPENSSL ?? "/usr/bin/openssl";
 const shots = process.env.SCREENSHOTS ?? `${root}web/test-results/`;
 const WAIT = 60_000;
 
 let server;
 let browser;
 let base;
-let serverLog = "";
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once("error", reject);
-    s.listen(0, "127.0.0.1", () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-/** Polls until the page serves (bounded), instead of sleeping a fixed time. */
-async function waitForServer(url, exited) {
-  const deadline = Date.now() + WAIT;
-  for (;;) {
-    if (exited()) throw new Error(`clayd exited:\n${serverLog}`);
-    try {
-      const r = await fetch(url);
-      if (r.ok) return;
-    } catch {
-      // not listening yet
-    }
-    if (Date.now() > deadline) throw new Error(`clayd did not serve ${url} in ${WAIT} ms:\n${serverLog}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
-
-before(async () => {
-  mkdirSync(shots, { recursive: true });
-  const port = await freePort();
-  base = `http://127.0.0.1:${port}`;
+/**
+ * Starts clayd on a port of its choosing (`--addr 127.0.0.1:0`) and waits
+ * for the log line that says where it serves (bounded), instead of sleeping
+ * a fixed time. `stop()` ends it and waits for it to exit.
+ */
+async function startClayd(extra = [], scheme = "http") {
   // Keep no data on disk where this clayd has the option (durable sessions).
   const help = spawnSync(clayd, ["--help"], { encoding: "utf8" });
   if (help.error) throw new Error(`cannot run ${clayd}: ${help.error.message}`);
-  const args = ["--addr", `127.0.0.1:${port}`, ...(help.stdout.includes("--ephemeral") ? ["--ephemeral"] : [])];
-  server = spawn(clayd, args, { stdio: ["ignore", "pipe", "pipe"] });
-  let exited = false;
-  server.on("exit", () => (exited = true));
-  server.stdout.on("data", (d) => (serverLog += d));
-  server.stderr.on("data", (d) => (serverLog += d));
-  await waitForServer(`${base}/`, () => exited);
-  browser = await chromium.launch({
-    executablePath,
-    args: [
-      "--headless",
-      "--no-sandbox",
-      "--disable-gpu",
-      "--disable-quic",
-      "--no-first-run",
-      "--disable-background-networking",
-      "--disable-component-update",
-      "--disable-sync",
-    ],
+  const args = ["--addr", "127.0.0.1:0", ...(help.stdout.includes("--ephemeral") ? ["--ephemeral"] : []), ...extra];
+  const proc = spawn(clayd, args, { stdio: ["ignore", "pipe", "pipe"] });
+  let log = "";
+  const addr = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => {
+      proc.kill("SIGKILL");
+      reject(new Error(`clayd did not serve in ${WAIT} ms:\n${log}`));
+    }, WAIT);
+    const seen = (d) => {
+      log += d;
+      // tracing colours its fields even into a pipe.
+      const m = /clayd serving addr=(\S+)/.exec(log.replace(/\x1b\[[0-9;]*m/g, ""));
+      if (m) {
+        clearTimeout(timer);
+        resolve(m[1]);
+      }
+    };
+    proc.stdout.on("data", seen);
+    proc.stderr.on("data", seen);
+    proc.on("exit", (code, signal) => {
+      clearTimeout(timer);
+      reject(new Error(`clayd ${args.join(" ")} exited (${code ?? signal}):\n${log}`));
+    });
   });
+  const stop = async () => {
+    if (proc.exitCode !== null || proc.signalCode !== null) return;
+    const exited = new Promise((r) => proc.once("exit", r));
+    proc.kill("SIGTERM");
+    await exited;
+  };
+  return { base: `${scheme}://${addr}`, log: () => log, stop };
+}
+
+const chromiumArgs = [
+  "--headless",
+  "--no-sandbox",
+  "--disable-gpu",
+  "--disable-quic",
+  "--no-first-run",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+];
+
+before(async () => {
+  mkdirSync(shots, { recursive: true });
+  server = await startClayd();
+  base = server.base;
+  browser = await chromium.launch({ executablePath, args: chromiumArgs });
 });
 
 after(async () => {
   await browser?.close();
-  server?.kill("SIGTERM");
+  await server?.stop();
 });
 
 /** The canvas' data-* attributes. */
@@ -613,5 +621,224 @@ test("a session from an uploaded .npz (written by `clay scenario`) shows that st
     await page.close();
   } finally {
     rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+/** Runs the openssl CLI in `dir`; fails the test with its output if it fails. */
+function ssl(dir, ...args) {
+  const r = spawnSync(openssl, args, { cwd: dir, encoding: "utf8" });
+  assert.equal(r.status, 0, `openssl ${args.join(" ")}: ${r.error?.message ?? ""}${r.stderr}`);
+}
+
+/**
+ * A CA and a server certificate it signs for 127.0.0.1 (P-256 keys), in
+ * `dir`; and the server certificate's pin for chromium's
+ * --ignore-certificate-errors-spki-list: the base64 SHA-256 of its
+ * SubjectPublicKeyInfo (DER).
+ */
+function makeCertificates(dir) {
+  const ec = ["-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:P-256", "-nodes"];
+  ssl(dir, "req", "-x509", ...ec, "-keyout", "ca.key", "-out", "ca.pem", "-days", "2", "-subj", "/CN=clay viewer test CA",
+    "-addext", "basicConstraints=critical,CA:TRUE", "-addext", "keyUsage=critical,keyCertSign,cRLSign");
+  ssl(dir, "req", ...ec, "-keyout", "server.key", "-out", "server.csr", "-subj", "/CN=127.0.0.1");
+  writeFileSync(join(dir, "server.ext"),
+    "subjectAltName=IP:127.0.0.1\nbasicConstraints=critical,CA:FALSE\nkeyUsage=critical,digitalSignature\nextendedKeyUsage=serverAuth\n");
+  ssl(dir, "x509", "-req", "-in", "server.csr", "-CA", "ca.pem", "-CAkey", "ca.key", "-CAcreateserial", "-days", "2",
+    "-extfile", "server.ext", "-out", "server.pem");
+  const pin = (pem) =>
+    createHash("sha256").update(new X509Certificate(pem).publicKey.export({ type: "spki", format: "der" })).digest("base64");
+  return {
+    ca: join(dir, "ca.pem"),
+    cert: join(dir, "server.pem"),
+    key: join(dir, "server.key"),
+    spki: pin(readFileSync(join(dir, "server.pem"))),
+    caSpki: pin(readFileSync(join(dir, "ca.pem"))),
+  };
+}
+
+test("over https, a browser trusting exactly clayd's certificate renders frames; without that trust the page does not load", async () => {
+  const dir = mkdtempSync(join(tmpdir(), "clay-tls-"));
+  const certs = makeCertificates(dir);
+  const tls = await startClayd(["--tls-cert", certs.cert, "--tls-key", certs.key], "https");
+  let trusting;
+  try {
+    assert.match(tls.log(), /viewer at https:\/\//);
+    // A session made by the CLI over TLS, trusting the test's CA.
+    const made = spawnSync(clay, ["remote", "--addr", tls.base, "--ca-cert", certs.ca, "create", "--scenario", "press2d", "--size", "48"], {
+      encoding: "utf8",
+    });
+    assert.equal(made.status, 0, `clay remote create over https failed: ${made.error?.message ?? ""}${made.stderr}\n${tls.log()}`);
+    const [, id, owner] = /session=(\S+) owner=(\S+)/.exec(made.stdout) ?? [];
+    assert.ok(id && owner, `clay remote create printed a session: ${made.stdout}`);
+    const link = `${tls.base}/?session=${encodeURIComponent(id)}#token=${encodeURIComponent(owner)}`;
+
+    // Pinned to the server certificate's public key, not every certificate error ignored.
+    trusting = await chromium.launch({ executablePath, args: [...chromiumArgs, `--ignore-certificate-errors-spki-list=${certs.spki}`] });
+    const page = await trusting.newPage({ viewport: { width: 1000, height: 760 } });
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    const response = await page.goto(link);
+    assert.equal(response.status(), 200);
+    const security = await response.securityDetails();
+    assert.equal(security?.subjectName, "127.0.0.1", `the page came over TLS: ${JSON.stringify(security)}`);
+    assert.equal(security?.issuer, "clay viewer test CA");
+    await page
+      .waitForFunction(() => {
+        const c = document.querySelector("#heatmap");
+        return c?.dataset.role === "owner" && c.dataset.state === "stable" && Number(c.dataset.frames) > 0;
+      }, null, { timeout: WAIT })
+      .catch(async (e) => {
+        throw new Error(`${e.message}; status: ${await page.textContent("#status")}\n${tls.log()}`);
+      });
+    const rest = await attrs(page);
+    assert.equal(rest.mass, String(16 * 24 * 50), "press2d's clay is N/3 × N/2 cells of 50");
+    assert.equal(await page.$eval("#heatmap", (c) => `${c.width}x${c.height}`), "48x48");
+    // A press goes out over gRPC-web too, and its frames come back.
+    const before = await pixels(page);
+    const pressed = await pressOnce(page);
+    assert.ok(Number(pressed.step) > Number(rest.step));
+    assert.notEqual(pressed.pixels, before, "the canvas changed");
+    // The calls went over TLS on the one port (HTTP/2 by ALPN, or HTTP/1.1).
+    const protocols = await page.evaluate(() => [
+      ...new Set(
+        performance
+          .getEntriesByType("resource")
+          .filter((e) => e.name.includes("/clay.v1.Clay/"))
+          .map((e) => `${new URL(e.name).protocol}${e.nextHopProtocol}`),
+      ),
+    ]);
+    assert.ok(protocols.length > 0 && protocols.every((p) => /^https:(h2|http\/1\.1)$/.test(p)), `gRPC-web over https: ${protocols}`);
+    console.log(`viewer over https: ${protocols.join(", ")}`);
+    await page.screenshot({ path: `${shots}viewer-https.png` });
+    assert.deepEqual(errors, []);
+    await trusting.close();
+
+    // A browser that does not trust it (no pin) refuses the page ...
+    const refusing = await browser.newPage();
+    await assert.rejects(refusing.goto(link), /net::ERR_CERT_AUTHORITY_INVALID/);
+    await refusing.close();
+    // ... and so does one pinned to another key (the CA's, which the server does not send).
+    trusting = await chromium.launch({ executablePath, args: [...chromiumArgs, `--ignore-certificate-errors-spki-list=${certs.caSpki}`] });
+    const other = await trusting.newPage();
+    await assert.rejects(other.goto(link), /net::ERR_CERT_AUTHORITY_INVALID/);
+  } finally {
+    await trusting?.close();
+    await tls.stop();
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test("over a command-rate quota the viewer waits out the pushback; refusals without one are reported, not retried", async () => {
+  // One command a second per creator (every page here is addr:127.0.0.1), two sessions.
+  const q = await startClayd(["--quota-commands-per-second", "1", "--quota-sessions", "2"]);
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  try {
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    // Every call the page makes: when it went out, and how it was answered.
+    const calls = [];
+    page.on("request", (r) => {
+      if (r.url().includes("/clay.v1.Clay/")) calls.push({ request: r, method: r.url().split("/").pop() });
+    });
+    const sent = (method) => calls.filter((c) => c.method === method).length;
+    const answered = (method) =>
+      Promise.all(
+        calls
+          .filter((c) => c.method === method)
+          .map(async (c) => {
+            const res = await c.request.response();
+            const h = res ? await res.allHeaders() : {};
+            const t = c.request.timing();
+            return {
+              sent: t.startTime,
+              answered: t.startTime + t.responseStart,
+              // A refusal is trailers-only: its status is in the headers; an answer's, in the body.
+              status: h["grpc-status"] ?? "0",
+              pushback: h["grpc-retry-pushback-ms"] === undefined ? null : Number(h["grpc-retry-pushback-ms"]),
+            };
+          }),
+      );
+    await page.goto(`${q.base}/`);
+    await page.selectOption("#scenario", "press2d");
+    await page.fill("#size", "32");
+    await page.click("#create");
+    await page.waitForFunction(() => document.querySelector("#heatmap")?.dataset.state === "stable", null, { timeout: WAIT });
+
+    // Two presses at once: the second is over the rate, waits as told, then lands.
+    const start = Number((await attrs(page)).step);
+    let waited = false;
+    for (let round = 0; round < 5 && !waited; round++) {
+      const n = sent("ApplyStrokes");
+      await page.click("#press");
+      await page.click("#press");
+      waited = await page
+        .waitForFunction(() => /waiting \d+\.\d s to try again/.test(document.querySelector("#ack").textContent), null, { timeout: 3000 })
+        .then(() => true, () => false);
+      if (waited) {
+        assert.equal(await page.$eval("#ack", (e) => e.className), "waiting");
+        assert.match(await page.textContent("#ack"), /ResourceExhausted: .*--quota-commands-per-second/);
+      }
+      // Both presses land, one after the other.
+      await page.waitForFunction(
+        () =>
+          /applied at step \d+, 1 unit moves/.test(document.querySelector("#ack").textContent) &&
+          document.querySelector("#heatmap").dataset.state === "stable",
+        null,
+        { timeout: WAIT },
+      ).catch(async (e) => {
+        throw new Error(`${e.message}; ack: ${await page.textContent("#ack")}; status: ${await page.textContent("#status")}`);
+      });
+      assert.ok(sent("ApplyStrokes") >= n + 2);
+    }
+    assert.ok(waited, "a second press within the second was over the rate and waited");
+    assert.ok(Number((await attrs(page)).step) > start, "the presses landed");
+    const strokes = await answered("ApplyStrokes");
+    const refused = strokes.filter((c) => c.status === "8");
+    assert.ok(refused.length > 0, `a refusal came: ${JSON.stringify(strokes)}`);
+    for (const r of refused) {
+      assert.ok(r.pushback > 0 && r.pushback <= 1000, `the hint is at most a second: ${r.pushback}`);
+      const next = strokes.find((c) => c.sent > r.sent);
+      assert.ok(next, "the refused press was sent again");
+      assert.ok(next.sent >= r.answered + r.pushback - 20, `sent again ${next.sent - r.answered} ms after a pushback of ${r.pushback} ms`);
+    }
+    console.log(`quota: ${strokes.map((c) => (c.status === "8" ? `refused (${c.pushback} ms)` : "ok")).join(", ")}`);
+
+    // A batch past the burst (a two-plate press: two commands) has no hint: reported, not sent again.
+    await page.selectOption("#scenario", "cube-two-plates");
+    await page.fill("#size", "24");
+    await page.click("#create");
+    await page.waitForFunction(
+      () => {
+        const c = document.querySelector("#heatmap");
+        return !document.querySelector("#slice-controls").hidden && c.width === 24 && c.dataset.state === "stable";
+      },
+      null,
+      { timeout: WAIT },
+    );
+    const n = sent("ApplyStrokes");
+    await page.click("#press");
+    await page.waitForFunction(() => document.querySelector("#ack").dataset.refused === "true", null, { timeout: WAIT });
+    assert.match(await page.textContent("#ack"), /ResourceExhausted: .*2 at once is more than the burst of 1/);
+    await page.waitForTimeout(1500);
+    assert.equal(sent("ApplyStrokes"), n + 1, "sent once");
+    assert.deepEqual((await answered("ApplyStrokes")).at(-1).pushback, null);
+
+    // A third session is past --quota-sessions: no hint, reported, not sent again.
+    const creates = sent("CreateSession");
+    await page.selectOption("#scenario", "press2d");
+    await page.fill("#size", "16");
+    await page.click("#create");
+    await page.waitForSelector("#create-error:not([hidden])", { timeout: WAIT });
+    assert.match(await page.textContent("#create-error"), /ResourceExhausted: .*--quota-sessions/);
+    assert.equal(await page.$eval("#create-error", (e) => e.className), "error");
+    await page.waitForTimeout(1500);
+    assert.equal(sent("CreateSession"), creates + 1, "sent once");
+    const last = (await answered("CreateSession")).at(-1);
+    assert.deepEqual([last.status, last.pushback], ["8", null]);
+    await page.screenshot({ path: `${shots}viewer-quota.png` });
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+    await q.stop();
   }
 });
