@@ -184,15 +184,12 @@ async fn tls_serves_grpc_the_page_and_metrics_and_refuses_plaintext() {
     let plain = tokio::net::TcpStream::connect(server.addr).await.unwrap();
     let answer = http1_get(plain, "/").await;
     assert!(answer.starts_with("HTTP/1.1 400") && answer.contains("https://"), "{answer}");
-    let refused = async {
-        let mut c = clay_client::connect(&format!("http://{}", server.addr)).await?;
-        c.create_session(press_request()).await.map_err(|s| clay_client::ClientError::Call {
-            what: "create".into(),
-            addr: String::new(),
-            status: Box::new(s),
-        })
-    };
-    assert!(refused.await.is_err(), "a plaintext gRPC client must not be served");
+    // A gRPC client with http:// gets a status that says why (the
+    // connection opens: the refusal is the first call's answer).
+    let mut plain = clay_client::connect(&format!("http://{}", server.addr)).await.unwrap();
+    let e = plain.create_session(press_request()).await.unwrap_err();
+    assert_eq!(e.code(), Code::FailedPrecondition, "{e:?}");
+    assert!(e.message().contains("use https://"), "{}", e.message());
     // A client that does not trust the server's CA cannot connect.
     let other = Pki::new("another CA");
     assert!(connect_with(&https(server.addr), Some(&client_tls(&other, None))).await.is_err());

@@ -201,10 +201,17 @@ pub fn incoming(listener: TcpListener, tls: Arc<ServerTls>) -> ReceiverStream<io
                 let _ = stream.set_nodelay(true);
                 match tokio::time::timeout(HANDSHAKE_TIMEOUT, handshake(stream, acceptor)).await {
                     Ok(Ok(Some(tls))) => {
+                        // mTLS: who connected, once per connection.
+                        if let Some(leaf) = tls.get_ref().1.peer_certificates().and_then(|c| c.first()) {
+                            let subject = subject(leaf).unwrap_or_else(|| "(unparsable)".into());
+                            tracing::info!(%peer, %subject, "client certificate accepted");
+                        }
                         let _ = tx.send(Ok(tls)).await;
                     }
                     Ok(Ok(None)) => tracing::info!(%peer, "a plaintext connection to the TLS port was refused"),
-                    Ok(Err(e)) => tracing::debug!(%peer, error = %e, "TLS handshake failed"),
+                    // At info: a refused client (no certificate, another
+                    // CA) is what an operator looks for first.
+                    Ok(Err(e)) => tracing::info!(%peer, error = %e, "TLS handshake failed"),
                     Err(_) => tracing::debug!(%peer, "TLS handshake timed out"),
                 }
             });
@@ -235,42 +242,119 @@ const PLAINTEXT_REFUSED: &str = "clayd serves TLS on this port: use https:// (a 
 
 /// Tells a plaintext peer in its own protocol that this port wants TLS.
 async fn refuse_plaintext(mut stream: TcpStream) {
-    let mut start = [0u8; 14];
-    let n = tokio::time::timeout(Duration::from_secs(1), stream.read(&mut start)).await.ok().and_then(Result::ok);
-    let reply = if n.is_some_and(|n| start[..n] == H2_PREFACE[..n] && n > 0) {
-        h2_goaway(PLAINTEXT_REFUSED.trim_end())
-    } else {
-        format!(
-            "HTTP/1.1 400 Bad Request\r\ncontent-type: text/plain\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{PLAINTEXT_REFUSED}",
-            PLAINTEXT_REFUSED.len()
-        )
-        .into_bytes()
-    };
-    let _ = tokio::time::timeout(Duration::from_secs(1), async {
-        let _ = stream.write_all(&reply).await;
-        let _ = stream.shutdown().await;
+    let _ = tokio::time::timeout(Duration::from_secs(2), async {
+        let mut start = [0u8; 14];
+        let Ok(n) = stream.read(&mut start).await else { return };
+        if n > 0 && start[..n] == H2_PREFACE[..n] {
+            refuse_h2(&mut stream).await;
+        } else {
+            let reply = format!(
+                "HTTP/1.1 400 Bad Request\r\ncontent-type: text/plain\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{PLAINTEXT_REFUSED}",
+                PLAINTEXT_REFUSED.len()
+            );
+            let _ = stream.write_all(reply.as_bytes()).await;
+        }
+        // Then leave the peer to close first, reading what it still sends:
+        // closing with its bytes unread makes the kernel send a reset,
+        // which a client may see before the answer.
+        let mut sink = [0u8; 4096];
+        let mut left = 64usize << 10;
+        while left > 0 {
+            match stream.read(&mut sink).await {
+                Ok(0) | Err(_) => break,
+                Ok(n) => left = left.saturating_sub(n),
+            }
+        }
     })
     .await;
+    let _ = stream.shutdown().await;
 }
 
-/// An HTTP/2 server preface (empty SETTINGS) and a GOAWAY with
-/// PROTOCOL_ERROR and `why` as its debug data: what an HTTP/2 client
-/// reports when the server will not talk to it.
-fn h2_goaway(why: &str) -> Vec<u8> {
-    let frame = |kind: u8, payload: &[u8]| {
-        let len = payload.len() as u32;
-        let mut f = vec![(len >> 16) as u8, (len >> 8) as u8, len as u8, kind, 0, 0, 0, 0, 0];
-        f.extend_from_slice(payload);
-        f
-    };
-    const SETTINGS: u8 = 0x4;
-    const GOAWAY: u8 = 0x7;
+const H2_SETTINGS: u8 = 0x4;
+const H2_HEADERS: u8 = 0x1;
+const H2_GOAWAY: u8 = 0x7;
+const H2_ACK: u8 = 0x1;
+
+/// A plaintext HTTP/2 peer, its preface's first 14 bytes read: the
+/// server's preface, then the answer to its first request as a gRPC
+/// status that says why ([`h2_refusal`]) and a GOAWAY. A GOAWAY alone
+/// would be retried without end by grpc-go and grpcio (it proves the
+/// request was never processed). Reads at most 64 KiB of frames.
+async fn refuse_h2(stream: &mut TcpStream) {
+    let why = PLAINTEXT_REFUSED.trim_end();
+    let mut rest_of_preface = [0u8; 24 - 14];
+    if stream.read_exact(&mut rest_of_preface).await.is_err()
+        || stream.write_all(&h2_frame(H2_SETTINGS, 0, 0, &[])).await.is_err()
+    {
+        return;
+    }
+    let mut budget = 64usize << 10;
+    let mut request = None;
+    while request.is_none() {
+        let mut head = [0u8; 9];
+        if stream.read_exact(&mut head).await.is_err() {
+            break;
+        }
+        let len = u32::from_be_bytes([0, head[0], head[1], head[2]]) as usize;
+        let id = u32::from_be_bytes([head[5], head[6], head[7], head[8]]) & 0x7fff_ffff;
+        let Some(left) = budget.checked_sub(9 + len) else { break };
+        budget = left;
+        let mut payload = vec![0u8; len];
+        if stream.read_exact(&mut payload).await.is_err() {
+            break;
+        }
+        match head[3] {
+            H2_SETTINGS if head[4] & H2_ACK == 0 => {
+                if stream.write_all(&h2_frame(H2_SETTINGS, H2_ACK, 0, &[])).await.is_err() {
+                    return;
+                }
+            }
+            H2_HEADERS => request = Some(id),
+            _ => {}
+        }
+    }
+    let _ = stream.write_all(&h2_refusal(request, why)).await;
+}
+
+fn h2_frame(kind: u8, flags: u8, stream_id: u32, payload: &[u8]) -> Vec<u8> {
+    let len = payload.len() as u32;
+    let mut f = vec![(len >> 16) as u8, (len >> 8) as u8, len as u8, kind, flags];
+    f.extend_from_slice(&stream_id.to_be_bytes());
+    f.extend_from_slice(payload);
+    f
+}
+
+/// An HPACK literal header field without indexing, new name (no Huffman:
+/// names and values here are short ASCII).
+fn hpack_literal(out: &mut Vec<u8>, name: &str, value: &str) {
+    debug_assert!(name.len() < 127 && value.len() < 127);
+    out.push(0x00);
+    out.push(name.len() as u8);
+    out.extend_from_slice(name.as_bytes());
+    out.push(value.len() as u8);
+    out.extend_from_slice(value.as_bytes());
+}
+
+/// The end of the answer to a plaintext HTTP/2 peer: if it sent a
+/// request, a trailers-only gRPC response on that stream (`grpc-status`
+/// 9, FAILED_PRECONDITION — not UNAVAILABLE, which clients retry — with
+/// `why`); then a GOAWAY (PROTOCOL_ERROR, `why` as debug data) closing the
+/// connection.
+fn h2_refusal(stream_id: Option<u32>, why: &str) -> Vec<u8> {
+    const END_STREAM_AND_HEADERS: u8 = 0x1 | 0x4;
     const PROTOCOL_ERROR: u32 = 0x1;
-    let mut goaway = 0u32.to_be_bytes().to_vec(); // last stream id: none was processed
+    let mut out = Vec::new();
+    if let Some(id) = stream_id {
+        let mut block = vec![0x88]; // `:status: 200`, HPACK static index 8
+        hpack_literal(&mut block, "content-type", "application/grpc");
+        hpack_literal(&mut block, "grpc-status", "9");
+        hpack_literal(&mut block, "grpc-message", why);
+        out.extend(h2_frame(H2_HEADERS, END_STREAM_AND_HEADERS, id, &block));
+    }
+    let mut goaway = stream_id.unwrap_or(0).to_be_bytes().to_vec();
     goaway.extend_from_slice(&PROTOCOL_ERROR.to_be_bytes());
     goaway.extend_from_slice(why.as_bytes());
-    let mut out = frame(SETTINGS, &[]);
-    out.extend(frame(GOAWAY, &goaway));
+    out.extend(h2_frame(H2_GOAWAY, 0, 0, &goaway));
     out
 }
 
@@ -286,13 +370,23 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_goaway_is_a_settings_frame_then_a_goaway_frame_with_the_reason() {
-        let bytes = h2_goaway("why");
-        assert_eq!(&bytes[..9], &[0, 0, 0, 4, 0, 0, 0, 0, 0], "an empty SETTINGS frame first");
-        let g = &bytes[9..];
-        assert_eq!((g[3], u32::from_be_bytes([0, g[0], g[1], g[2]])), (7, 8 + 3));
+    fn a_plaintext_h2_request_gets_a_grpc_status_on_its_stream_then_a_goaway() {
+        let bytes = h2_refusal(Some(3), "why");
+        let len = u32::from_be_bytes([0, bytes[0], bytes[1], bytes[2]]) as usize;
+        let head = (bytes[3], bytes[4], u32::from_be_bytes([bytes[5], bytes[6], bytes[7], bytes[8]]));
+        assert_eq!(head, (1, 5, 3), "HEADERS, ended, on stream 3");
+        let block = &bytes[9..9 + len];
+        assert_eq!(block[0], 0x88, ":status 200");
+        let text = String::from_utf8_lossy(block);
+        assert!(text.contains("grpc-status\u{1}9") && text.contains("grpc-message\u{3}why"), "{text:?}");
+        let g = &bytes[9 + len..];
+        assert_eq!((g[3], u32::from_be_bytes([0, g[0], g[1], g[2]])), (7, 8 + 3), "a GOAWAY");
+        assert_eq!(&g[9..13], &3u32.to_be_bytes(), "stream 3 was the last one answered");
         assert_eq!(&g[13..17], &1u32.to_be_bytes(), "PROTOCOL_ERROR");
         assert_eq!(&g[17..], b"why");
+        // No request: the GOAWAY only, naming no stream.
+        let bare = h2_refusal(None, "why");
+        assert_eq!((bare.len(), bare[3], &bare[9..13]), (9 + 8 + 3, 7, &[0u8; 4][..]));
     }
 
     #[test]

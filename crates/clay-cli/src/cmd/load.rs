@@ -67,6 +67,63 @@ pub(crate) struct LoadArgs {
     /// come back), so that runs with and without viewers do the same work.
     #[arg(long, default_value_t = 0.0)]
     rate: f64,
+    /// Meanwhile, a hostile client: CreateSession attempts at this rate
+    /// (a second) for the whole run, with `--flood-key` (quotas hold it;
+    /// what it got is reported). 0: none.
+    #[arg(long, default_value_t = 0.0)]
+    flood_creates: f64,
+    /// The create key the flood presents (the measured clients present
+    /// `--create-key`).
+    #[arg(long, env = "CLAY_FLOOD_KEY", hide_env_values = true)]
+    flood_key: Option<String>,
+}
+
+/// What a create flood got: created, refused over a quota, other errors.
+#[derive(Default)]
+struct Flood {
+    created: AtomicU64,
+    over_quota: AtomicU64,
+    failed: AtomicU64,
+}
+
+/// CreateSession attempts at `rate` a second until `deadline`, each on a
+/// task of its own (at most 4096 in flight: a flooder does not wait for
+/// answers); sessions it gets are deleted at once.
+async fn flood(c: Client, key: Option<String>, rate: f64, size: u32, deadline: Instant, got: Arc<Flood>) {
+    let inflight = Arc::new(tokio::sync::Semaphore::new(4096));
+    let every = Duration::from_secs_f64(1.0 / rate);
+    let mut tick = tokio::time::interval(every);
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Burst);
+    while Instant::now() < deadline {
+        tick.tick().await;
+        let Ok(permit) = inflight.clone().acquire_owned().await else { return };
+        let (mut c, key, got) = (c.clone(), key.clone(), got.clone());
+        tokio::spawn(async move {
+            let _permit = permit;
+            let req = pb::CreateSessionRequest {
+                params: Some(params(pb::Rule::Bingham, 100)),
+                threads: 1,
+                initial: Some(scenario("press2d", size)),
+            };
+            let Ok(req) = with_key(req, key.as_deref()) else { return };
+            match c.create_session(req).await {
+                Ok(s) => {
+                    got.created.fetch_add(1, Ordering::Relaxed);
+                    let s = s.into_inner();
+                    if let Ok(del) = authed(pb::DeleteSessionRequest { session_id: s.session_id }, &s.owner_token) {
+                        let _ = c.delete_session(del).await;
+                    }
+                }
+                // gRPC code 8, RESOURCE_EXHAUSTED (the code enum is tonic's, not a dependency here).
+                Err(e) if e.code() as i32 == 8 => {
+                    got.over_quota.fetch_add(1, Ordering::Relaxed);
+                }
+                Err(_) => {
+                    got.failed.fetch_add(1, Ordering::Relaxed);
+                }
+            }
+        });
+    }
 }
 
 /// CPU seconds a process has used so far (user + system).
@@ -188,6 +245,14 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
     let frames = Arc::new(AtomicU64::new(0));
     let skipped = Arc::new(AtomicU64::new(0));
     let max_lag_us = Arc::new(AtomicU64::new(0));
+    let flooded = Arc::new(Flood::default());
+    // The flood on a connection of its own, as another client's would be.
+    let flooder = if a.flood_creates > 0.0 {
+        let own = connect_with(&a.addr, a.connect.tls()?.as_ref()).await?;
+        Some(tokio::spawn(flood(own, a.flood_key.clone(), a.flood_creates, a.size, deadline, flooded.clone())))
+    } else {
+        None
+    };
     let mut tasks = Vec::new();
     for s in &sessions {
         for _ in 0..a.viewers {
@@ -244,6 +309,16 @@ async fn load(a: &LoadArgs, threads: u32) -> Result<()> {
         latency.add(t.await??)?;
     }
     let secs = a.duration;
+    if let Some(f) = flooder {
+        f.await?;
+        println!(
+            "flood: {:.0} creates/s asked; created={} over quota={} failed={}",
+            a.flood_creates,
+            flooded.created.load(Ordering::Relaxed),
+            flooded.over_quota.load(Ordering::Relaxed),
+            flooded.failed.load(Ordering::Relaxed)
+        );
+    }
     if let (Some(pid), Some(cpu0)) = (a.server_pid, cpu0) {
         let used = process_cpu_seconds(pid)? - cpu0;
         println!(
