@@ -35,12 +35,12 @@ start() { # start NAME ARGS...: clayd in the background, waits for its port
   cat "$dir/$name.log" >&2; exit 1
 }
 stop() { kill "$(cat "$dir/$1.pid")"; wait "$(cat "$dir/$1.pid")" 2>/dev/null || true; }
-load() { "$CLAY" load --viewers 0 --duration 6 --size 64 "$@" | grep -o 'ack p50=[0-9]*µs p99=[0-9]*µs\|flood:.*'; }
+load() { "$CLAY" load --duration 6 --size 64 "$@" | grep -o 'ack p50=[0-9]*µs p99=[0-9]*µs\|flood:.*'; }
 
 echo "== 1. TLS vs plaintext (ack latency, ApplyStrokes closed loop), $repeats runs each, alternating"
 plain=$(start plain)
 tls=$(start tls --tls-cert "$dir/cert.pem" --tls-key "$dir/key.pem")
-for shape in "--sessions 1" "--sessions 32 --viewers 4"; do
+for shape in "--sessions 1 --viewers 0" "--sessions 32 --viewers 4"; do
   for r in $(seq "$repeats"); do
     echo "plain $shape: $(load --addr "http://127.0.0.1:$plain" $shape)"
     echo "tls   $shape: $(load --addr "https://127.0.0.1:$tls" --ca-cert "$dir/ca.pem" $shape)"
@@ -53,7 +53,7 @@ printf %s flood-key | "$CLAYD" hash-token flood >"$dir/keys"
 printf %s quiet-key | "$CLAYD" hash-token quiet >>"$dir/keys"
 q=$(start quota --create-tokens "$dir/keys" --quota-creates-per-minute 60 --quota-sessions 8)
 for r in $(seq "$repeats"); do
-  echo "quiet:   $(load --addr "http://127.0.0.1:$q" --sessions 4 --create-key quiet-key)"
-  echo "flooded: $(load --addr "http://127.0.0.1:$q" --sessions 4 --create-key quiet-key --flood-creates 10000 --flood-key flood-key | tr '\n' ' ')"
+  echo "quiet:   $(load --addr "http://127.0.0.1:$q" --sessions 4 --viewers 0 --create-key quiet-key)"
+  echo "flooded: $(load --addr "http://127.0.0.1:$q" --sessions 4 --viewers 0 --create-key quiet-key --flood-creates 10000 --flood-key flood-key | tr '\n' ' ')"
 done
 stop quota

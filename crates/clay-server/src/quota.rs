@@ -78,7 +78,9 @@ impl Exceeded {
 pub fn refuse(e: Exceeded) -> ServiceError {
     metrics::counter!("clay_quota_refusals_total", "quota" => e.limit.label(), "creator" => label(&e.creator))
         .increment(1);
-    tracing::info!(creator = %e.creator, quota = e.limit.label(), retry_after_ms = e.retry_after.map(|d| d.as_millis() as u64), "over quota");
+    // At debug: a flood is thousands a second, and a log line each would
+    // be its costliest part (`clay_quota_refusals_total` counts them).
+    tracing::debug!(creator = %e.creator, quota = e.limit.label(), retry_after_ms = e.retry_after.map(|d| d.as_millis() as u64), "over quota");
     ServiceError::Quota(e)
 }
 

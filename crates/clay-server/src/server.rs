@@ -215,7 +215,19 @@ pub async fn serve(
     let server = async move {
         match tls {
             Some(tls) => router.serve_with_incoming_shutdown(crate::tls::incoming(listener, tls), graceful).await,
-            None => router.serve_with_incoming_shutdown(TcpListenerStream::new(listener), graceful).await,
+            None => {
+                // Nagle off, as for TLS connections (`tls::incoming`): an
+                // ack is one small write, and Nagle held it back behind the
+                // client's delayed ACK (p99 of 32 sessions × 4 viewers on
+                // loopback: 24–30 ms with it, 6–7 ms without).
+                let incoming = tokio_stream::StreamExt::map(TcpListenerStream::new(listener), |s| {
+                    if let Ok(s) = &s {
+                        let _ = s.set_nodelay(true);
+                    }
+                    s
+                });
+                router.serve_with_incoming_shutdown(incoming, graceful).await
+            }
         }
     };
     tokio::select! {
