@@ -72,6 +72,10 @@ fn cors(origins: &[String]) -> Result<tower_http::cors::CorsLayer, ServeError> {
             http::HeaderName::from_static("grpc-status"),
             http::HeaderName::from_static("grpc-message"),
             http::HeaderName::from_static("grpc-status-details-bin"),
+            // What a page on another origin needs to follow a holder and
+            // to wait as a quota asks.
+            http::HeaderName::from_static("grpc-retry-pushback-ms"),
+            http::HeaderName::from_static("x-clay-holder"),
         ])
         .max_age(Duration::from_secs(600)))
 }
