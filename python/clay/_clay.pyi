@@ -205,6 +205,7 @@ class SessionInfo:
     failure: str
     role: str
     holder: str
+    creator: str
 
 @final
 class Ack:

@@ -186,8 +186,8 @@ impl SharedRoute {
 /// Connects to `clayd` at `addr` ("http://host:port" or "https://…";
 /// several replicas of one store comma-separated) and returns a client.
 /// `token` is presented with calls that need a credential of their own
-/// (the admin token for `list()`, a create key for `create()` on a server
-/// with `--create-tokens`). `ca_cert` (the CA that signed the server's
+/// (the admin token for `list()`, a create key for `create()` and
+/// `fork()` on a server with `--create-tokens`). `ca_cert` (the CA that signed the server's
 /// certificate; else the public web PKI) and `client_cert` / `client_key`
 /// (for mTLS) are PEM file paths. Calls are sent again for `retry_for`
 /// seconds after the server went away or named another replica as the
@@ -235,12 +235,19 @@ pub struct Client {
     addr: String,
 }
 
-fn new_session(route: &Route, id: String, token: String, owner: Option<String>, viewer: Option<String>) -> Session {
+fn new_session(
+    route: &Route,
+    (id, token): (String, String),
+    owner: Option<String>,
+    viewer: Option<String>,
+    create_key: Option<String>,
+) -> Session {
     Session {
         handle: Handle::new(id, token),
         route: SharedRoute(Mutex::new(route.clone())),
         owner_token: owner,
         viewer_token: viewer,
+        create_key,
     }
 }
 
@@ -316,12 +323,13 @@ impl Client {
             (r, out.map(|r| r.into_inner()))
         })?;
         let route = self.route.get();
-        Ok(new_session(&route, s.session_id, s.owner_token.clone(), Some(s.owner_token), Some(s.viewer_token)))
+        let key = self.token.clone();
+        Ok(new_session(&route, (s.session_id, s.owner_token.clone()), Some(s.owner_token), Some(s.viewer_token), key))
     }
 
     /// A session already there, by id and token (owner or viewer).
     fn session(&self, id: String, token: String) -> Session {
-        new_session(&self.route.get(), id, token, None, None)
+        new_session(&self.route.get(), (id, token), None, None, self.token.clone())
     }
 
     /// The state of session `id`, read with `token` (owner or viewer).
@@ -366,6 +374,9 @@ pub struct Session {
     owner_token: Option<String>,
     #[pyo3(get)]
     viewer_token: Option<String>,
+    /// The client's token, sent beside the session's with `fork()` (a
+    /// create key, on a clayd with `--create-tokens`).
+    create_key: Option<String>,
 }
 
 impl Session {
@@ -620,10 +631,13 @@ impl Session {
     ) -> PyResult<Session> {
         let before = args::opt(before, 0, |v| u64_arg("before", v))?;
         let threads = args::opt(threads, 0, |v| u32_arg("threads", v))?;
-        let req = self
+        let mut req = self
             .handle
             .request(pb::ForkSessionRequest { session_id: self.handle.id.clone(), before_seq: before, threads })
             .map_err(|e| py_error(py, e))?;
+        if let Some(key) = &self.create_key {
+            clay_client::command::add_bearer(&mut req, key).map_err(|e| py_error(py, e))?;
+        }
         let f = self.route.run(py, move |mut r| async move {
             let out = r
                 .call("fork", Repeat::OnlyIfRefused, |mut c| {
@@ -634,7 +648,8 @@ impl Session {
             (r, out.map(|r| r.into_inner()))
         })?;
         let route = self.route.get();
-        Ok(new_session(&route, f.session_id, f.owner_token.clone(), Some(f.owner_token), Some(f.viewer_token)))
+        let key = self.create_key.clone();
+        Ok(new_session(&route, (f.session_id, f.owner_token.clone()), Some(f.owner_token), Some(f.viewer_token), key))
     }
 
     /// Deletes the session (owner token).
@@ -880,6 +895,9 @@ pub struct SessionInfo {
     pub role: String,
     /// On a replica, for a session another replica steps: that one.
     pub holder: String,
+    /// Who created it (`key:NAME`, `cert:SUBJECT`, `addr:IP`); shown to
+    /// the admin only, empty otherwise.
+    pub creator: String,
 }
 
 impl From<pb::SessionInfo> for SessionInfo {
@@ -912,6 +930,7 @@ impl From<pb::SessionInfo> for SessionInfo {
             }
             .to_owned(),
             holder: i.holder,
+            creator: i.creator,
         }
     }
 }

@@ -150,3 +150,33 @@ def test_refusals_name_what_is_wrong(clayd):
     lat = clay.Lattice(np.full((16, 16), 10, np.uint32))
     up = c.create(lattice=lat, rule="arata")
     assert up.export() == lat
+
+
+def test_create_and_fork_with_a_create_key(clayd_bin, tmp_path):
+    """On a clayd with --create-tokens, the client's token is the create
+    key: create() and fork() send it; without it both are refused."""
+    from conftest import Clayd
+
+    line = subprocess.run([clayd_bin, "hash-token", "py"], input="py-key", capture_output=True, text=True, check=True)
+    keys = tmp_path / "create-tokens"
+    keys.write_text(line.stdout)
+    server = Clayd(clayd_bin, "--create-tokens", str(keys), "--admin-token", "admin-secret")
+    try:
+        with pytest.raises(clay.RemoteError) as e:
+            clay.connect(server.url).create(scenario="press2d", size=32)
+        assert e.value.code == "UNAUTHENTICATED" and "create key" in e.value.status_message
+        keyed = clay.connect(server.url, token="py-key")
+        s = keyed.create(scenario="press2d", size=32)
+        s.press(moves=2)
+        fork = s.fork()
+        assert fork.info().step == s.info().step
+        # The same session opened by a client without the key: its fork is refused.
+        bare = clay.connect(server.url).session(s.id, s.viewer_token)
+        with pytest.raises(clay.RemoteError) as e:
+            bare.fork()
+        assert e.value.code == "UNAUTHENTICATED"
+        listed = {i.session_id: i for i in clay.connect(server.url, token="admin-secret").list()}
+        assert set(listed) == {s.id, fork.id}
+        assert listed[s.id].creator == listed[fork.id].creator == "key:py"
+    finally:
+        server.stop()

@@ -68,9 +68,25 @@ fn read(files: &TlsFiles) -> Result<Read, TlsError> {
     Ok(Read { cert, key, client_ca, fingerprint: h.finalize().into() })
 }
 
+/// A PEM error as words (pki-types prints the markers it names as bytes).
+fn pem_error(e: rustls_pki_types::pem::Error) -> String {
+    use rustls_pki_types::pem::Error;
+    match e {
+        Error::MissingSectionEnd { end_marker } => {
+            format!("a PEM block has no end line (`-----END {}-----`)", String::from_utf8_lossy(&end_marker))
+        }
+        Error::IllegalSectionStart { line } => {
+            format!("a malformed PEM begin line: `{}`", String::from_utf8_lossy(&line))
+        }
+        Error::NoItemsFound => "no PEM block of the kind expected in it".into(),
+        other => other.to_string(),
+    }
+}
+
 fn certificates(what: &'static str, path: &Path, pem: &[u8]) -> Result<Vec<CertificateDer<'static>>, TlsError> {
-    let certs =
-        CertificateDer::pem_slice_iter(pem).collect::<Result<Vec<_>, _>>().map_err(|e| file_error(what, path, e))?;
+    let certs = CertificateDer::pem_slice_iter(pem)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| file_error(what, path, pem_error(e)))?;
     if certs.is_empty() {
         return Err(file_error(what, path, "no PEM `CERTIFICATE` block in it"));
     }
@@ -83,7 +99,8 @@ fn certificates(what: &'static str, path: &Path, pem: &[u8]) -> Result<Vec<Certi
 /// client CA is set.
 fn config(files: &TlsFiles, read: &Read) -> Result<ServerConfig, TlsError> {
     let chain = certificates("--tls-cert", &files.cert, &read.cert)?;
-    let key = PrivateKeyDer::from_pem_slice(&read.key).map_err(|e| file_error("--tls-key", &files.key, e))?;
+    let key =
+        PrivateKeyDer::from_pem_slice(&read.key).map_err(|e| file_error("--tls-key", &files.key, pem_error(e)))?;
     // ring, as tonic's `tls-ring` and async-nats use: aws-lc-rs would add a
     // C toolchain (cmake) and minutes to a cold build. rustls deprecates
     // it for lacking post-quantum key exchange (X25519MLKEM768).
@@ -303,14 +320,12 @@ async fn refuse_h2(stream: &mut TcpStream) {
         if stream.read_exact(&mut payload).await.is_err() {
             break;
         }
-        match head[3] {
-            H2_SETTINGS if head[4] & H2_ACK == 0 => {
-                if stream.write_all(&h2_frame(H2_SETTINGS, H2_ACK, 0, &[])).await.is_err() {
-                    return;
-                }
-            }
-            H2_HEADERS => request = Some(id),
-            _ => {}
+        let settings_to_ack = head[3] == H2_SETTINGS && head[4] & H2_ACK == 0;
+        if settings_to_ack && stream.write_all(&h2_frame(H2_SETTINGS, H2_ACK, 0, &[])).await.is_err() {
+            return;
+        }
+        if head[3] == H2_HEADERS {
+            request = Some(id);
         }
     }
     let _ = stream.write_all(&h2_refusal(request, why)).await;
