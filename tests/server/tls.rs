@@ -530,9 +530,9 @@ async fn bad_tls_and_key_files_stop_the_server_naming_the_file() {
     assert!(e.contains("--create-tokens") && e.contains("line 1"), "{e}");
 }
 
-/// NATS over TLS with a user and password: clayd's store connects with
-/// the CA and the credentials, and wrong ones stop it with an error naming
-/// the store.
+/// NATS over TLS with a user and password, or an nkey: clayd's store
+/// connects with the CA and the credentials, and wrong ones stop it with an
+/// error naming the store (or the file).
 #[tokio::test]
 async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are_named() {
     use clay_server::config::{JetStreamConfig, NatsAuth};
@@ -544,6 +544,10 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
     let (cert, key) = write_leaf(dir.path(), &leaf);
     let ca = dir.path().join("ca.pem");
     std::fs::write(&ca, &pki.ca_pem).unwrap();
+    // A second user, known by its nkey: clayd holds its seed in a file.
+    let nkey = nkeys::KeyPair::new_user();
+    let seed_file = dir.path().join("clayd.nk");
+    std::fs::write(&seed_file, nkey.seed().unwrap() + "\n").unwrap();
     let port = crate::replicas::free_port();
     let conf = dir.path().join("nats.conf");
     std::fs::write(
@@ -551,10 +555,11 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
         format!(
             "listen: 127.0.0.1:{port}\njetstream {{ store_dir: \"{}\" }}\n\
              tls {{ cert_file: \"{}\", key_file: \"{}\" }}\n\
-             authorization {{ users: [ {{ user: clayd, password: \"s3cret pass\" }} ] }}\n",
+             authorization {{ users: [ {{ user: clayd, password: \"s3cret pass\" }}, {{ nkey: {} }} ] }}\n",
             dir.path().join("js").display(),
             cert.display(),
-            key.display()
+            key.display(),
+            nkey.public_key(),
         ),
     )
     .unwrap();
@@ -579,6 +584,15 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
     let connect = |c: JetStreamConfig| tokio::task::spawn_blocking(move || JetStreamStore::connect(c).map(|_| ()));
     let good = NatsAuth::UserPassword { user: "clayd".into(), password: "s3cret pass".into() };
     connect(config(good.clone())).await.unwrap().unwrap();
+    connect(config(NatsAuth::NkeyFile(seed_file.clone()))).await.unwrap().unwrap();
+    let stranger = dir.path().join("stranger.nk");
+    std::fs::write(&stranger, nkeys::KeyPair::new_user().seed().unwrap()).unwrap();
+    let e = connect(config(NatsAuth::NkeyFile(stranger))).await.unwrap().unwrap_err().to_string();
+    assert!(e.contains(&url) && e.to_lowercase().contains("author"), "{e}");
+    let not_a_seed = dir.path().join("garbage.nk");
+    std::fs::write(&not_a_seed, "SUnot-a-seed").unwrap();
+    let e = connect(config(NatsAuth::NkeyFile(not_a_seed))).await.unwrap().unwrap_err().to_string();
+    assert!(e.contains("--store-nkey-file") && e.contains("garbage.nk"), "{e}");
     let wrong = NatsAuth::UserPassword { user: "clayd".into(), password: "guess".into() };
     let e = connect(config(wrong)).await.unwrap().unwrap_err().to_string();
     assert!(e.contains(&url) && e.to_lowercase().contains("author"), "{e}");
