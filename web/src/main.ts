@@ -1,7 +1,10 @@
 // The clay viewer: a gRPC-web client of clay.v1, served by clayd on its own
 // port. Tokens live in localStorage and in the page's fragment
 // (`?session=<id>#token=<token>`); they travel only as `authorization:
-// Bearer` metadata, never in a request's URL.
+// Bearer` metadata, never in a request's URL. A create key (a clayd with
+// `--create-tokens`) is kept only in the create form's password field, in
+// this page's memory: never in the URL, localStorage or sessionStorage (the
+// page keeps nothing there), so a reload or a shared link carries none.
 
 import { Code, ConnectError, createClient, type Client } from "@connectrpc/connect";
 import { createGrpcWebTransport } from "@connectrpc/connect-web";
@@ -194,13 +197,26 @@ async function listSessions(): Promise<void> {
 
 // ---- creating -------------------------------------------------------------
 
+/** A create's failure in words: UNAUTHENTICATED means this server wants a create key. */
+function createFailure(e: unknown, keyGiven: boolean): string {
+  if (e instanceof ConnectError && e.code === Code.Unauthenticated) {
+    return keyGiven
+      ? `this server needs a create key and refused this one (${describe(e)})`
+      : `this server needs a create key: enter it under "Create key" (${describe(e)})`;
+  }
+  return describe(e);
+}
+
 async function create(ev: Event): Promise<void> {
   ev.preventDefault();
   const err = $("create-error");
   err.hidden = true;
   const button = $<HTMLButtonElement>("create");
   button.disabled = true;
+  // Sent as `authorization: Bearer <key>` when given (the server trims it too).
+  const key = $<HTMLInputElement>("create-key").value.trim();
   try {
+    if (!/^[\x21-\x7e]*$/.test(key)) throw new Error("a create key is printable ASCII without spaces");
     const size = Number($<HTMLInputElement>("size").value || 0);
     const file = $<HTMLInputElement>("npz").files?.[0];
     const initial = file
@@ -212,7 +228,7 @@ async function create(ev: Event): Promise<void> {
       initial,
     };
     const res = await patiently(
-      () => client.createSession(req),
+      () => client.createSession(req, key ? auth(key) : {}),
       (text) => {
         err.textContent = text;
         err.className = "waiting";
@@ -225,9 +241,10 @@ async function create(ev: Event): Promise<void> {
     navigate(res.sessionId, res.ownerToken);
     void refreshList();
   } catch (e) {
-    err.textContent = describe(e);
+    err.textContent = createFailure(e, key !== "");
     err.className = "error";
     err.hidden = false;
+    if (e instanceof ConnectError && e.code === Code.Unauthenticated) $("create-key").focus();
   } finally {
     button.disabled = false;
   }

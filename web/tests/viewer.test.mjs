@@ -6,7 +6,9 @@
 // of a cube; over https (certificates made here with the openssl CLI), a
 // browser that trusts exactly clayd's certificate renders frames and one that
 // does not refuses the page; over a command-rate quota the page waits out the
-// server's pushback. Screenshots go to $SCREENSHOTS (default
+// server's pushback; on a clayd with `--create-tokens` the page creates only
+// with a create key (typed into its form, sent as `authorization`, kept
+// nowhere else). Screenshots go to $SCREENSHOTS (default
 // web/test-results/; docs/img/viewer-*.png are copies of them).
 //
 // CLAYD: the clayd binary (default target/release/clayd); CLAY: the clay CLI
@@ -16,7 +18,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, spawnSync } from "node:child_process";
-import { createHash, X509Certificate } from "node:crypto";
+import { createHash, randomBytes, X509Certificate } from "node:crypto";
 import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
@@ -840,5 +842,90 @@ test("over a command-rate quota the viewer waits out the pushback; refusals with
   } finally {
     await page.close();
     await q.stop();
+  }
+});
+
+test("on a clayd with --create-tokens the page says a create key is needed, and creates with one", async () => {
+  const dir = mkdtempSync(join(tmpdir(), "clay-keys-"));
+  const key = randomBytes(32).toString("hex");
+  // The file holds the key's hash, as `clayd hash-token` prints it.
+  const line = spawnSync(clayd, ["hash-token", "viewer-test"], { input: key, encoding: "utf8" });
+  assert.equal(line.status, 0, `clayd hash-token failed: ${line.error?.message ?? ""}${line.stderr}`);
+  assert.match(line.stdout, /^viewer-test sha256:[0-9a-f]{64}\n?$/);
+  assert.ok(!line.stdout.includes(key), "the file line holds no key");
+  const file = join(dir, "create-tokens");
+  writeFileSync(file, line.stdout);
+  const k = await startClayd(["--create-tokens", file]);
+  const page = await browser.newPage({ viewport: { width: 1000, height: 760 } });
+  try {
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(String(e)));
+    const tokens = [key];
+    const leaked = watchUrls(page, () => tokens);
+    // The `authorization` each CreateSession went out with.
+    const creates = [];
+    page.on("request", (r) => {
+      if (r.url().endsWith("/clay.v1.Clay/CreateSession")) creates.push(r.allHeaders().then((h) => h.authorization ?? null));
+    });
+    await page.goto(`${k.base}/`);
+    assert.equal(await page.getAttribute("#create-key", "type"), "password");
+    await page.selectOption("#scenario", "press2d");
+    await page.fill("#size", "32");
+    const refusal = async () => {
+      await page.waitForSelector("#create-error:not([hidden])", { timeout: WAIT });
+      assert.equal(await page.$eval("#create-error", (e) => e.className), "error");
+      return page.textContent("#create-error");
+    };
+
+    // Without a key: refused, and the page says why.
+    await page.click("#create");
+    const none = await refusal();
+    assert.match(none, /this server needs a create key: enter it under "Create key"/, none);
+    assert.match(none, /Unauthenticated: CreateSession needs a create key/, none);
+    assert.equal(await page.isVisible("#viewer"), false, "no session opened");
+    assert.equal(await page.evaluate(() => document.activeElement?.id), "create-key", "the key field has the focus");
+
+    // A key this server never issued: refused too.
+    await page.fill("#create-key", randomBytes(32).toString("hex"));
+    await page.click("#create");
+    await page.waitForFunction(() => /refused this one/.test(document.querySelector("#create-error").textContent), null, {
+      timeout: WAIT,
+    });
+    assert.match(await refusal(), /this server needs a create key and refused this one \(Unauthenticated: .*no create key presented is valid/);
+
+    // The issued key (pasted with spaces around it): the session is created and renders.
+    await page.fill("#create-key", ` ${key} `);
+    await page.click("#create");
+    await page
+      .waitForFunction(() => {
+        const c = document.querySelector("#heatmap");
+        return c?.dataset.role === "owner" && c.dataset.state === "stable" && Number(c.dataset.frames) > 0;
+      }, null, { timeout: WAIT })
+      .catch(async (e) => {
+        throw new Error(`${e.message}; create: ${await page.textContent("#create-error")}; status: ${await page.textContent("#status")}\n${k.log()}`);
+      });
+    assert.equal(await page.isVisible("#create-error"), false, "the refusal is gone");
+    assert.equal((await attrs(page)).mass, String((32 / 3 | 0) * 16 * 50), "press2d's clay is N/3 × N/2 cells of 50");
+    const sent = await Promise.all(creates);
+    assert.equal(sent.length, 3, "three creates went out");
+    assert.equal(sent[0], null, "none without a key");
+    assert.match(sent[1], /^Bearer [0-9a-f]{64}$/);
+    assert.equal(sent[2], `Bearer ${key}`, "the key as authorization, trimmed");
+    // The owner token it answered with sculpts (the create key is for creating only).
+    await pressOnce(page);
+    assert.match(await page.textContent("#ack"), /applied at step \d+, 1 unit moves/);
+    await page.screenshot({ path: `${shots}viewer-create-key.png` });
+
+    // The key is nowhere but the field: not in the URL, the links, or storage.
+    tokens.push(new URL(await page.$eval("#owner-link", (a) => a.href)).hash.slice(7));
+    const kept = await page.evaluate(() => JSON.stringify([location.href, { ...localStorage }, { ...sessionStorage }, document.cookie]));
+    assert.ok(!kept.includes(key), `the key is kept only in the form: ${kept}`);
+    assert.ok(!(await page.content()).includes(key), "nor in the page's markup");
+    assert.deepEqual(leaked, [], "no request URL carries the key or a token");
+    assert.deepEqual(errors, []);
+  } finally {
+    await page.close();
+    await k.stop();
+    rmSync(dir, { recursive: true, force: true });
   }
 });
