@@ -325,15 +325,6 @@ def log_count(server, text):
     return sum(text in line for line in list(server.log))
 
 
-def wait_for_count(server, text, n, seconds=10):
-    """The count of log lines with `text`, once it is `n` (or after
-    `seconds`)."""
-    deadline = time.monotonic() + seconds
-    while log_count(server, text) < n and time.monotonic() < deadline:
-        time.sleep(0.05)
-    return log_count(server, text)
-
-
 def tuple_addr(addr):
     host, port = addr.rsplit(":", 1)
     return host, int(port)
@@ -713,9 +704,6 @@ def test_create_rate_quota_refuses_with_the_hint_and_clay_remote_waits_for_it(pb
     assert again.code() == grpc.StatusCode.RESOURCE_EXHAUSTED and pushback_ms(again) > 500, again
 
     # `clay remote create` now is refused with the hint, waits, and succeeds.
-    # Both refusals so far are in the log before the count starts.
-    refusals_before = wait_for_count(s, "over quota", 2)
-    assert refusals_before == 2, "".join(s.log[-20:])
     t0 = time.monotonic()
     late = clay_remote(clay_bin, url, *args, ca=ca, create_key=alice, retry_for=30)
     took = time.monotonic() - t0
@@ -724,11 +712,11 @@ def test_create_rate_quota_refuses_with_the_hint_and_clay_remote_waits_for_it(pb
     print(f"clay remote create: {quick * 1000:.0f} ms within the burst, {took * 1000:.0f} ms after it")
     assert took >= 0.4, f"clay remote create took {took:.3f} s: it cannot have waited for the hint"
     assert took < 10, f"clay remote create took {took:.3f} s for a wait of at most 1 s"
-    # It waited rather than hammered: one or two refusals, not a loop.
-    wait_for_count(s, "over quota", refusals_before + 1)
-    time.sleep(0.3)
-    refusals = log_count(s, "over quota") - refusals_before
-    assert 1 <= refusals <= 3, f"{refusals} refusals logged during one waiting create"
+    # It waited rather than hammered: one or two refusals, not a loop
+    # (clay remote tells each retry on stderr; clayd logs refusals only at
+    # debug, a flood being thousands a second).
+    refusals = sum("over the quota" in line for line in late.stderr.splitlines())
+    assert 1 <= refusals <= 3, f"{refusals} refusals during one waiting create:\n{late.stderr}"
 
 
 # -------------------------------------------------------------------- capture
