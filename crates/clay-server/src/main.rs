@@ -35,6 +35,8 @@ async fn shutdown_signal() {
 async fn main() -> anyhow::Result<()> {
     tracing_subscriber::fmt()
         .with_env_filter(tracing_subscriber::EnvFilter::try_from_env("CLAYD_LOG").unwrap_or_else(|_| "info".into()))
+        // Colours on a terminal only: a log file or a pipe gets plain text.
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stdout()))
         .init();
     let flags = Flags::parse();
     if let Some(Command::HashToken { name }) = &flags.command {
