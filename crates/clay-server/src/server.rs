@@ -116,7 +116,11 @@ pub async fn serve(
         tracing::info!(file = %keys.path().display(), keys = keys.names().len(), "creating sessions needs a create key");
     }
     let (health, health_service) = tonic_health::server::health_reporter();
-    health.set_serving::<ClayServer<ClayService>>().await;
+    // Not ready until the stored sessions are back: the health port
+    // (`--health-addr`) answers during recovery, and a readiness probe
+    // must not send traffic to a replica still replaying. The overall
+    // status ("", what liveness probes ask) is SERVING throughout.
+    health.set_not_serving::<ClayServer<ClayService>>().await;
     // Both reflection versions: grpcurl speaks v1, many tools only v1alpha.
     let reflection = || {
         tonic_reflection::server::Builder::configure()
@@ -168,6 +172,7 @@ pub async fn serve(
     if recovered > 0 {
         tracing::info!(recovered, "sessions back from the store");
     }
+    health.set_serving::<ClayServer<ClayService>>().await;
     // Sessions whose leases were lost stop here, whether or not a call
     // comes for them.
     let sweeper = replicas.clone().map(|r| {
