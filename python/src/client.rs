@@ -210,17 +210,13 @@ fn connect(
             "invalid parameter `retry_for`: {retry_for} is not a number of seconds in 0..=86400"
         )));
     }
-    let tls = if ca_cert.is_some() || client_cert.is_some() || client_key.is_some() {
-        let tls = clay_client::ClientTls::from_files(ca_cert.as_deref(), client_cert.as_deref(), client_key.as_deref())
+    let tls =
+        clay_client::ClientTls::from_options(ca_cert.as_deref(), client_cert.as_deref(), client_key.as_deref(), None)
             .map_err(|e| {
-                // Named as the keywords are here, not as the CLI's flags.
-                let m = format!("invalid parameter: {e:#}");
-                PyValueError::new_err(m.replace("--ca-cert", "ca_cert").replace("--client-", "client_"))
-            })?;
-        Some(tls)
-    } else {
-        None
-    };
+            // Named as the keywords are here, not as the CLI's flags.
+            let m = format!("invalid parameter: {e:#}");
+            PyValueError::new_err(m.replace("--ca-cert", "ca_cert").replace("--client-", "client_"))
+        })?;
     let policy = RoutePolicy::new(Duration::from_secs_f64(retry_for));
     let replicas = Replicas::parse(addr).map_err(|e| py_error(py, e))?.with_tls(tls);
     let route = block_on(py, Route::connect_first(replicas, policy))?;

@@ -63,15 +63,27 @@ pub(crate) struct Nats {
     binary: String,
     port: u16,
     dir: tempfile::TempDir,
+    /// Configuration added after the listener and JetStream's (TLS, an
+    /// authorization block).
+    extra: String,
     child: Option<std::process::Child>,
 }
 
 impl Nats {
     pub(crate) fn start(binary: String) -> Nats {
+        Nats::start_with(binary, String::new())
+    }
+
+    /// With `extra` added to its configuration.
+    pub(crate) fn start_with(binary: String, extra: String) -> Nats {
         let dir = tempfile::tempdir().unwrap();
-        let mut n = Nats { binary, port: free_port(), dir, child: None };
+        let mut n = Nats { binary, port: free_port(), dir, extra, child: None };
         n.restart();
         n
+    }
+
+    pub(crate) fn port(&self) -> u16 {
+        self.port
     }
 
     pub(crate) fn url(&self) -> String {
@@ -84,9 +96,10 @@ impl Nats {
         std::fs::write(
             &conf,
             format!(
-                "listen: 127.0.0.1:{}\njetstream {{\n  store_dir: \"{}\"\n  sync_interval: always\n}}\n",
+                "listen: 127.0.0.1:{}\njetstream {{\n  store_dir: \"{}\"\n  sync_interval: always\n}}\n{}",
                 self.port,
-                store.display()
+                store.display(),
+                self.extra
             ),
         )
         .unwrap();

@@ -159,15 +159,8 @@ async fn tls_serves_grpc_the_page_and_metrics_and_refuses_plaintext() {
     // gRPC over TLS (ALPN h2), by the project's client.
     let mut c = connect_with(&https(server.addr), Some(&client_tls(&pki, None))).await.unwrap();
     let s = c.create_session(press_request()).await.unwrap().into_inner();
-    let ack = c
-        .apply_strokes(authed(
-            pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![press_down("", 1, 0)] },
-            &s.owner_token,
-        ))
-        .await
-        .unwrap()
-        .into_inner();
-    assert!(!ack.acks[0].refused);
+    let acks = crate::apply(&mut c, &s, vec![press_down("", 1, 0)]).await;
+    assert!(!acks[0].refused);
 
     // The viewer's page over TLS with HTTP/1.1 (as a browser without h2).
     let (stream, _, alpn) = raw_tls(server.addr, &pki.ca_pem, &[b"http/1.1"]).await.unwrap();
@@ -353,15 +346,8 @@ async fn create_keys_guard_create_and_fork_and_a_revoked_key_stops_while_its_ses
     }
     c.create_session(keyed("bob-key")).await.unwrap();
     // Her session goes on with its own tokens.
-    let ack = c
-        .apply_strokes(authed(
-            pb::ApplyStrokesRequest { session_id: s.session_id.clone(), commands: vec![press_down("", 7, 0)] },
-            &s.owner_token,
-        ))
-        .await
-        .unwrap()
-        .into_inner();
-    assert_eq!(ack.acks[0].command_id, 7);
+    let acks = crate::apply(&mut c, &s, vec![press_down("", 7, 0)]).await;
+    assert_eq!(acks[0].command_id, 7);
     server.shutdown().await;
 }
 
@@ -548,33 +534,17 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
     let nkey = nkeys::KeyPair::new_user();
     let seed_file = dir.path().join("clayd.nk");
     std::fs::write(&seed_file, nkey.seed().unwrap() + "\n").unwrap();
-    let port = crate::replicas::free_port();
-    let conf = dir.path().join("nats.conf");
-    std::fs::write(
-        &conf,
+    let nats = crate::replicas::Nats::start_with(
+        bin,
         format!(
-            "listen: 127.0.0.1:{port}\njetstream {{ store_dir: \"{}\" }}\n\
-             tls {{ cert_file: \"{}\", key_file: \"{}\" }}\n\
+            "tls {{ cert_file: \"{}\", key_file: \"{}\" }}\n\
              authorization {{ users: [ {{ user: clayd, password: \"s3cret pass\" }}, {{ nkey: {} }} ] }}\n",
-            dir.path().join("js").display(),
             cert.display(),
             key.display(),
             nkey.public_key(),
         ),
-    )
-    .unwrap();
-    let mut child = std::process::Command::new(bin)
-        .args(["-c", conf.to_str().unwrap()])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
-    let t0 = Instant::now();
-    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(t0.elapsed() < Duration::from_secs(20), "nats-server did not come up");
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    let url = format!("tls://127.0.0.1:{port}");
+    );
+    let url = format!("tls://127.0.0.1:{}", nats.port());
     let config = |auth: NatsAuth| JetStreamConfig {
         advertise: "a:1".into(),
         ca: Some(ca.clone()),
@@ -604,6 +574,4 @@ async fn the_store_connects_to_nats_over_tls_with_credentials_and_wrong_ones_are
     let e =
         connect(JetStreamConfig { ca: Some(dir.path().join("nope.pem")), ..config(good) }).await.unwrap().unwrap_err();
     assert!(e.to_string().contains("--store-ca") && e.to_string().contains("nope.pem"), "{e}");
-    let _ = child.kill();
-    let _ = child.wait();
 }

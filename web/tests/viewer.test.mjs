@@ -488,6 +488,19 @@ test("a large 3D session's surface is downsampled to at most 48 cells a side", a
 });
 
 /** Presses the plate once through the page and waits for the session to rest after it. */
+/** Waits until the page shows an owned session at rest with frames drawn;
+ * on a timeout, says so with what `context()` reports of the page. */
+async function untilOwnedAndRendered(page, context) {
+  await page
+    .waitForFunction(() => {
+      const c = document.querySelector("#heatmap");
+      return c?.dataset.role === "owner" && c.dataset.state === "stable" && Number(c.dataset.frames) > 0;
+    }, null, { timeout: WAIT })
+    .catch(async (e) => {
+      throw new Error(`${e.message}; ${await context()}`);
+    });
+}
+
 async function pressOnce(page) {
   const step = Number((await attrs(page)).step);
   await page.click("#press");
@@ -684,14 +697,7 @@ test("over https, a browser trusting exactly clayd's certificate renders frames;
     const security = await response.securityDetails();
     assert.equal(security?.subjectName, "127.0.0.1", `the page came over TLS: ${JSON.stringify(security)}`);
     assert.equal(security?.issuer, "clay viewer test CA");
-    await page
-      .waitForFunction(() => {
-        const c = document.querySelector("#heatmap");
-        return c?.dataset.role === "owner" && c.dataset.state === "stable" && Number(c.dataset.frames) > 0;
-      }, null, { timeout: WAIT })
-      .catch(async (e) => {
-        throw new Error(`${e.message}; status: ${await page.textContent("#status")}\n${tls.log()}`);
-      });
+    await untilOwnedAndRendered(page, async () => `status: ${await page.textContent("#status")}\n${tls.log()}`);
     const rest = await attrs(page);
     assert.equal(rest.mass, String(16 * 24 * 50), "press2d's clay is N/3 × N/2 cells of 50");
     assert.equal(await page.$eval("#heatmap", (c) => `${c.width}x${c.height}`), "48x48");
@@ -896,14 +902,10 @@ test("on a clayd with --create-tokens the page says a create key is needed, and 
     // The issued key (pasted with spaces around it): the session is created and renders.
     await page.fill("#create-key", ` ${key} `);
     await page.click("#create");
-    await page
-      .waitForFunction(() => {
-        const c = document.querySelector("#heatmap");
-        return c?.dataset.role === "owner" && c.dataset.state === "stable" && Number(c.dataset.frames) > 0;
-      }, null, { timeout: WAIT })
-      .catch(async (e) => {
-        throw new Error(`${e.message}; create: ${await page.textContent("#create-error")}; status: ${await page.textContent("#status")}\n${k.log()}`);
-      });
+    await untilOwnedAndRendered(
+      page,
+      async () => `create: ${await page.textContent("#create-error")}; status: ${await page.textContent("#status")}\n${k.log()}`,
+    );
     assert.equal(await page.isVisible("#create-error"), false, "the refusal is gone");
     assert.equal((await attrs(page)).mass, String((32 / 3 | 0) * 16 * 50), "press2d's clay is N/3 × N/2 cells of 50");
     const sent = await Promise.all(creates);

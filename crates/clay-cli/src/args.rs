@@ -115,15 +115,11 @@ impl ConnectArgs {
     /// The TLS options, if any is given (then addresses without a scheme
     /// are `https://`); `https://` alone needs none.
     pub fn tls(&self) -> anyhow::Result<Option<clay_client::ClientTls>> {
-        if self.ca_cert.is_none() && self.client_cert.is_none() && self.tls_server_name.is_none() {
-            return Ok(None);
-        }
-        let mut tls = clay_client::ClientTls::from_files(
+        Ok(clay_client::ClientTls::from_options(
             self.ca_cert.as_deref(),
             self.client_cert.as_deref(),
             self.client_key.as_deref(),
-        )?;
-        tls.domain = self.tls_server_name.clone();
-        Ok(Some(tls))
+            self.tls_server_name.clone(),
+        )?)
     }
 }

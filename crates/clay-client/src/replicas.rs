@@ -56,6 +56,20 @@ impl ClientTls {
         Ok(ClientTls { ca_pem: ca.map(|p| read("--ca-cert", p)).transpose()?, identity, domain: None })
     }
 
+    /// The options the flags (or keywords) give, `None` when none is
+    /// given: an `https://` address alone needs none.
+    pub fn from_options(
+        ca: Option<&Path>,
+        cert: Option<&Path>,
+        key: Option<&Path>,
+        domain: Option<String>,
+    ) -> Result<Option<ClientTls>, ClientError> {
+        if ca.is_none() && cert.is_none() && key.is_none() && domain.is_none() {
+            return Ok(None);
+        }
+        Ok(Some(ClientTls { domain, ..ClientTls::from_files(ca, cert, key)? }))
+    }
+
     fn config(&self) -> ClientTlsConfig {
         let mut c = ClientTlsConfig::new();
         c = match &self.ca_pem {

@@ -67,11 +67,6 @@ impl Registry {
         self.admission.reserve_session(creator)
     }
 
-    /// What the server and each creator hold.
-    pub fn admission(&self) -> &Admission {
-        &self.admission
-    }
-
     /// Worker threads a new session asks for, within the limit.
     pub fn check_threads(&self, asked: u32) -> Result<usize, ServiceError> {
         let threads = asked.max(1) as usize;

@@ -293,31 +293,48 @@ async fn reload(tls: Option<Arc<ServerTls>>, keys: Option<Arc<CreateKeys>>, rate
         }
         rates.forget_idle();
         if let Some(tls) = &tls {
-            let t = tls.clone();
-            match tokio::task::spawn_blocking(move || t.reload()).await {
-                Ok(Ok(changed)) => {
-                    tls_error = None;
-                    if changed {
-                        tracing::info!(cert = %tls.files().cert.display(), "TLS certificate reloaded: new connections get it");
-                    }
-                }
-                Ok(Err(e)) => warn_once(&mut tls_error, e.to_string(), asked, "keeping the TLS certificate in use"),
-                Err(e) => tracing::error!(error = %e, "reloading TLS"),
-            }
+            reload_one(tls, ServerTls::reload, &mut tls_error, asked, "keeping the TLS certificate in use", |t| {
+                tracing::info!(cert = %t.files().cert.display(), "TLS certificate reloaded: new connections get it")
+            })
+            .await;
         }
         if let Some(keys) = &keys {
-            let k = keys.clone();
-            match tokio::task::spawn_blocking(move || k.reload()).await {
-                Ok(Ok(changed)) => {
-                    keys_error = None;
-                    if changed {
-                        tracing::info!(file = %keys.path().display(), keys = keys.names().len(), "create keys reloaded");
-                    }
-                }
-                Ok(Err(e)) => warn_once(&mut keys_error, e.to_string(), asked, "keeping the create keys in force"),
-                Err(e) => tracing::error!(error = %e, "reloading create keys"),
-            }
+            reload_one(
+                keys,
+                CreateKeys::reload,
+                &mut keys_error,
+                asked,
+                "keeping the create keys in force",
+                |k| tracing::info!(file = %k.path().display(), keys = k.names().len(), "create keys reloaded"),
+            )
+            .await;
         }
+    }
+}
+
+/// One reloadable thing's files read again (off the runtime): `changed`
+/// is told when they changed; an error keeps what is in force and is
+/// warned of once per distinct error (every time when `asked`, a SIGHUP).
+async fn reload_one<T, E>(
+    thing: &Arc<T>,
+    reload: fn(&T) -> Result<bool, E>,
+    last_error: &mut Option<String>,
+    asked: bool,
+    keeping: &str,
+    changed: impl Fn(&T),
+) where
+    T: Send + Sync + 'static,
+    E: std::fmt::Display + Send + 'static,
+{
+    let t = thing.clone();
+    match tokio::task::spawn_blocking(move || reload(&t)).await {
+        Ok(Ok(true)) => {
+            *last_error = None;
+            changed(thing);
+        }
+        Ok(Ok(false)) => *last_error = None,
+        Ok(Err(e)) => warn_once(last_error, e.to_string(), asked, keeping),
+        Err(e) => tracing::error!(error = %e, "{keeping}: the reload task failed"),
     }
 }
 

@@ -515,14 +515,15 @@ impl Clay for ClayService {
                 if !requests.is_empty() {
                     // Over its creator's command rate, a stream is paced,
                     // not refused: its acknowledgements come slower.
-                    // A drain or the session's end cuts the wait short.
+                    // A drain or the session's end cuts a wait short; a
+                    // batch within the rate goes on at once, as without one.
                     tokio::select! {
                         biased;
+                        () = service.rates.pace_commands(&s.creator, requests.len()) => {}
                         over = stream_over(Some(&s), &mut shutdown) => {
                             let _ = in_flight.send(InFlight::End(over)).await;
                             return;
                         }
-                        () = service.rates.pace_commands(&s.creator, requests.len()) => {}
                     }
                     // Submitted now, acknowledged by the acking task once
                     // committed: the next batch is applied meanwhile.
