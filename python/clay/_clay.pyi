@@ -206,6 +206,8 @@ class SessionInfo:
     role: str
     holder: str
     creator: str
+    resident: bool
+    last_used_unix_ms: int
 
 @final
 class Ack:

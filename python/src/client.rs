@@ -339,20 +339,38 @@ impl Client {
     fn list(&self, py: Python<'_>, tokens: Option<Vec<String>>) -> PyResult<Vec<SessionInfo>> {
         let tokens: Vec<String> = tokens.unwrap_or_default().into_iter().chain(self.token.clone()).collect();
         let out = self.route.run(py, move |mut r| async move {
-            let out = r
-                .call("list", Repeat::Safe, |mut c| {
-                    let mut req = tonic::Request::new(pb::ListSessionsRequest {});
-                    for t in &tokens {
-                        if let Ok(v) = format!("Bearer {t}").parse() {
-                            req.metadata_mut().append("authorization", v);
+            // Every page, in id order.
+            let mut sessions = Vec::new();
+            let mut page_token = String::new();
+            loop {
+                let page = r
+                    .call("list", Repeat::Safe, |mut c| {
+                        let mut req = tonic::Request::new(pb::ListSessionsRequest {
+                            page_size: 0,
+                            page_token: page_token.clone(),
+                        });
+                        for t in &tokens {
+                            if let Ok(v) = format!("Bearer {t}").parse() {
+                                req.metadata_mut().append("authorization", v);
+                            }
                         }
+                        async move { c.list_sessions(req).await }
+                    })
+                    .await;
+                match page {
+                    Ok(p) => {
+                        let p = p.into_inner();
+                        sessions.extend(p.sessions);
+                        if p.next_page_token.is_empty() {
+                            return (r, Ok(sessions));
+                        }
+                        page_token = p.next_page_token;
                     }
-                    async move { c.list_sessions(req).await }
-                })
-                .await;
-            (r, out.map(|r| r.into_inner()))
+                    Err(e) => return (r, Err(e)),
+                }
+            }
         })?;
-        Ok(out.sessions.into_iter().map(SessionInfo::from).collect())
+        Ok(out.into_iter().map(SessionInfo::from).collect())
     }
 
     fn __repr__(&self) -> String {
@@ -894,6 +912,10 @@ pub struct SessionInfo {
     /// Who created it (`key:NAME`, `cert:SUBJECT`, `addr:IP`); shown to
     /// the admin only, empty otherwise.
     pub creator: String,
+    /// In memory now (false: hibernated; the next call brings it back).
+    pub resident: bool,
+    /// When a call last named it (Unix milliseconds).
+    pub last_used_unix_ms: u64,
 }
 
 impl From<pb::SessionInfo> for SessionInfo {
@@ -927,6 +949,8 @@ impl From<pb::SessionInfo> for SessionInfo {
             .to_owned(),
             holder: i.holder,
             creator: i.creator,
+            resident: i.resident,
+            last_used_unix_ms: i.last_used_unix_ms,
         }
     }
 }

@@ -24,11 +24,13 @@ async fn session_lifecycle() {
     assert_eq!(got.session_id, created.session_id);
     assert_eq!(got.threads, 2);
     // Listing needs a credential, and shows only the sessions it opens.
-    let e = c.list_sessions(pb::ListSessionsRequest {}).await.unwrap_err();
+    let e = c.list_sessions(pb::ListSessionsRequest::default()).await.unwrap_err();
     assert_eq!(e.code(), Code::Unauthenticated);
-    let list = c.list_sessions(authed(pb::ListSessionsRequest {}, &created.viewer_token)).await.unwrap().into_inner();
+    let list =
+        c.list_sessions(authed(pb::ListSessionsRequest::default(), &created.viewer_token)).await.unwrap().into_inner();
     assert_eq!(list.sessions.len(), 1);
-    let stranger = c.list_sessions(authed(pb::ListSessionsRequest {}, "not-a-token")).await.unwrap().into_inner();
+    let stranger =
+        c.list_sessions(authed(pb::ListSessionsRequest::default(), "not-a-token")).await.unwrap().into_inner();
     assert!(stranger.sessions.is_empty());
     c.delete_session(authed(pb::DeleteSessionRequest { session_id: created.session_id.clone() }, &created.owner_token))
         .await
@@ -39,7 +41,7 @@ async fn session_lifecycle() {
         .unwrap_err();
     assert_eq!(err.code(), Code::NotFound);
     assert!(
-        c.list_sessions(authed(pb::ListSessionsRequest {}, &created.owner_token))
+        c.list_sessions(authed(pb::ListSessionsRequest::default(), &created.owner_token))
             .await
             .unwrap()
             .into_inner()

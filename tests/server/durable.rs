@@ -317,7 +317,8 @@ async fn an_unreadable_session_is_marked_failed_and_the_others_recover() {
         .unwrap_err();
     assert_eq!(e.code(), tonic::Code::Internal, "{e:?}");
     assert!(e.message().contains(&format!("{}-0.npz", bad.session_id)), "names the file: {}", e.message());
-    let listed = c.list_sessions(authed(pb::ListSessionsRequest {}, &bad.owner_token)).await.unwrap().into_inner();
+    let listed =
+        c.list_sessions(authed(pb::ListSessionsRequest::default(), &bad.owner_token)).await.unwrap().into_inner();
     assert_eq!(listed.sessions.len(), 1);
     assert_eq!(listed.sessions[0].state, pb::SessionState::Failed as i32);
     let e = c.stroke(authed(tokio_stream::iter(vec![press_down(&bad.session_id, 0, 0)]), &bad.owner_token)).await;
@@ -432,9 +433,10 @@ async fn a_drained_session_goes_on_where_it_stood() {
         assert!(stood_at >= before.step, "{stored:?} vs {before:?}");
 
         let restarted = Clayd::spawn(&args).await;
-        went_on_from_a_drain(&restarted);
         let mut c = restarted.client().await;
+        // Stored sessions come back when first called.
         let back = info(&mut c, &s).await;
+        went_on_from_a_drain(&restarted);
         assert!(back.step >= stood_at, "{back:?} stood at {stood_at}");
         if cap == "7" {
             // Capped runs: exactly where it stood, capped, with its run's steps.

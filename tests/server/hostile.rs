@@ -237,7 +237,8 @@ async fn reads_and_other_sessions_proceed_during_a_long_run() {
     for k in 0..5 {
         let i = info(&mut c, &long).await;
         assert_eq!(i.state, pb::SessionState::Running as i32);
-        let list = c.list_sessions(authed(pb::ListSessionsRequest {}, &long.viewer_token)).await.unwrap().into_inner();
+        let list =
+            c.list_sessions(authed(pb::ListSessionsRequest::default(), &long.viewer_token)).await.unwrap().into_inner();
         assert_eq!(list.sessions.len(), 1);
         let ack = apply(&mut c, &other, vec![press_down(&other.session_id, k, 100_000)]).await;
         assert!(ack[0].stable, "{:?}", ack[0]);
@@ -307,7 +308,8 @@ async fn a_fault_stays_inside_its_session() {
             }
         };
         assert_eq!(end.code(), Code::Internal, "{fault}: {end:?}");
-        let list = c.list_sessions(authed(pb::ListSessionsRequest {}, &bad.viewer_token)).await.unwrap().into_inner();
+        let list =
+            c.list_sessions(authed(pb::ListSessionsRequest::default(), &bad.viewer_token)).await.unwrap().into_inner();
         assert_eq!(list.sessions[0].state, pb::SessionState::Failed as i32);
         // The other session goes on.
         let ack = apply(&mut c, &healthy, vec![press_down(&healthy.session_id, 1, 100_000)]).await;

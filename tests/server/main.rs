@@ -7,6 +7,7 @@ mod contract;
 mod durable;
 mod flags;
 mod hostile;
+mod lifecycle;
 mod limits;
 mod power;
 mod replicas;

@@ -501,7 +501,8 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
     // A stops its stale copy on its own (its sweep, every half lease).
     tokio::time::sleep(Duration::from_millis(1200)).await;
     let mut direct = router.client(&a.addr).unwrap();
-    let listed = direct.list_sessions(authed(pb::ListSessionsRequest {}, &s.owner_token)).await.unwrap().into_inner();
+    let listed =
+        direct.list_sessions(authed(pb::ListSessionsRequest::default(), &s.owner_token)).await.unwrap().into_inner();
     // Listed from the store, as B's: A's own copy would say no holder.
     let mine: Vec<_> = listed.sessions.iter().filter(|i| i.session_id == s.session_id).collect();
     assert!(mine.len() == 1 && mine[0].holder == b.addr, "A dropped its copy: {mine:?}");
@@ -841,7 +842,7 @@ async fn sessions_are_listed_on_every_replica() {
     };
     let (on_a, on_b, unseen) = (new(&a).await, new(&b).await, new(&a).await);
     let list = |addr: String, tokens: Vec<String>| async move {
-        let mut req = tonic::Request::new(pb::ListSessionsRequest {});
+        let mut req = tonic::Request::new(pb::ListSessionsRequest::default());
         for t in tokens {
             req.metadata_mut().append("authorization", format!("Bearer {t}").parse().unwrap());
         }

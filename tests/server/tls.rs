@@ -219,7 +219,7 @@ async fn mtls_refuses_clients_without_a_certificate_of_its_ca_and_names_the_subj
     let s = create(client_tls(&pki, Some(&clients.leaf("alice")))).await.unwrap();
     // The subject is the creator, which the admin sees.
     let mut c = connect_with(&https(server.addr), Some(&client_tls(&pki, Some(&clients.leaf("admin"))))).await.unwrap();
-    let list = c.list_sessions(authed(pb::ListSessionsRequest {}, "admin")).await.unwrap().into_inner();
+    let list = c.list_sessions(authed(pb::ListSessionsRequest::default(), "admin")).await.unwrap().into_inner();
     let info = list.sessions.iter().find(|i| i.session_id == s.session_id).unwrap();
     assert_eq!((info.caller_role, info.creator.as_str()), (pb::Role::Admin as i32, "cert:CN=alice"));
     // The owner is not shown who created it.
@@ -331,7 +331,7 @@ async fn create_keys_guard_create_and_fork_and_a_revoked_key_stops_while_its_ses
     let mut both = authed(fork, &s.viewer_token);
     clay_client::command::add_bearer(&mut both, "bob-key").unwrap();
     let forked = c.fork_session(both).await.unwrap().into_inner();
-    let list = c.list_sessions(authed(pb::ListSessionsRequest {}, "admin")).await.unwrap().into_inner();
+    let list = c.list_sessions(authed(pb::ListSessionsRequest::default(), "admin")).await.unwrap().into_inner();
     let creators: std::collections::BTreeMap<String, String> =
         list.sessions.into_iter().map(|i| (i.session_id, i.creator)).collect();
     assert_eq!(creators[&s.session_id], "key:alice");

@@ -7,6 +7,12 @@
 //!
 //! The same reservations count, per creator, what each holds against its
 //! quotas (`--quota-sessions`, `--quota-cells`).
+//!
+//! A reservation is what a *resident* session holds (`--max-sessions`,
+//! cells). Hibernated sessions hold no reservation, but are counted here
+//! too ([`Admission::hibernated`], [`Admission::unhibernated`]): a creator's
+//! session quota and `--max-stored-sessions` count resident and hibernated
+//! sessions alike, so that leaving memory never frees a quota.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -25,15 +31,20 @@ pub struct Held {
 
 #[derive(Debug, Default)]
 struct Usage {
+    /// Resident sessions and their cells.
     all: Held,
     /// Creators holding anything (an entry leaves at zero).
     by_creator: HashMap<Creator, Held>,
+    /// Hibernated sessions, in all and per creator (an entry leaves at zero).
+    dormant: usize,
+    dormant_by_creator: HashMap<Creator, usize>,
 }
 
 /// The limits reservations are checked against (0 in a quota: none).
 #[derive(Clone, Copy, Debug)]
 struct Bounds {
     max_sessions: usize,
+    max_stored: usize,
     max_cells_total: usize,
     quota_sessions: usize,
     quota_cells: usize,
@@ -63,8 +74,51 @@ impl Admission {
     pub fn new(max_sessions: usize, max_cells_total: usize, quota_sessions: usize, quota_cells: usize) -> Admission {
         Admission {
             usage: Arc::default(),
-            bounds: Bounds { max_sessions, max_cells_total, quota_sessions, quota_cells },
+            bounds: Bounds { max_sessions, max_stored: usize::MAX, max_cells_total, quota_sessions, quota_cells },
         }
+    }
+
+    /// The same, with a bound on the sessions stored (resident and
+    /// hibernated together).
+    pub fn with_max_stored(mut self, max_stored: usize) -> Admission {
+        self.bounds.max_stored = max_stored;
+        self
+    }
+
+    /// A session of `creator` left memory: it holds no reservation now,
+    /// but still counts against the stored bound and the creator's quota.
+    pub fn hibernated(&self, creator: &Creator) {
+        let mut u = self.usage.lock();
+        u.dormant += 1;
+        *u.dormant_by_creator.entry(creator.clone()).or_default() += 1;
+    }
+
+    /// A hibernated session of `creator` woke (and reserves again) or was
+    /// deleted.
+    pub fn unhibernated(&self, creator: &Creator) {
+        let mut u = self.usage.lock();
+        u.dormant = u.dormant.saturating_sub(1);
+        if let Some(n) = u.dormant_by_creator.get_mut(creator) {
+            *n -= 1;
+            if *n == 0 {
+                u.dormant_by_creator.remove(creator);
+            }
+        }
+    }
+
+    /// Whether `cells` more cells, and (with `slot`) a resident session
+    /// more, fit the server's resident limits now; the registry hibernates
+    /// the least recently used resting sessions until they do.
+    pub fn resident_room_for(&self, slot: bool, cells: usize) -> bool {
+        let b = self.bounds;
+        let u = self.usage.lock();
+        (!slot || u.all.sessions < b.max_sessions)
+            && u.all.cells.checked_add(cells).is_some_and(|t| t <= b.max_cells_total)
+    }
+
+    /// Hibernated sessions (in all).
+    pub fn dormant(&self) -> usize {
+        self.usage.lock().dormant
     }
 
     /// Takes a session slot for `creator`, or refuses if the server holds
@@ -85,16 +139,25 @@ impl Admission {
         let mut u = self.usage.lock();
         if u.all.sessions >= b.max_sessions {
             return Err(ServiceError::ResourceExhausted(format!(
-                "the server holds its limit of {} sessions",
+                "the server holds its limit of {} resident sessions, none of them resting unused",
                 b.max_sessions
             )));
         }
+        // A new session counts against the stored bound; one recovered or
+        // woken is stored already.
+        if quota_checked && u.all.sessions.saturating_add(u.dormant) >= b.max_stored {
+            return Err(ServiceError::ResourceExhausted(format!(
+                "the server stores its limit of {} sessions; delete one to create another",
+                b.max_stored
+            )));
+        }
         let mine = u.by_creator.get(creator).copied().unwrap_or_default();
-        if quota_checked && b.quota_sessions > 0 && mine.sessions >= b.quota_sessions {
+        let mine_stored = mine.sessions + u.dormant_by_creator.get(creator).copied().unwrap_or(0);
+        if quota_checked && b.quota_sessions > 0 && mine_stored >= b.quota_sessions {
             return Err(refuse(Exceeded {
                 creator: creator.clone(),
                 limit: Limit::Sessions,
-                detail: format!("it holds {} sessions, its quota; delete one to create another", mine.sessions),
+                detail: format!("it holds {mine_stored} sessions, its quota; delete one to create another"),
                 retry_after: None,
             }));
         }
@@ -213,5 +276,36 @@ mod tests {
         assert_eq!(a.held_by(&hostile), Held { sessions: 3, cells: 520 });
         drop(kept);
         a.reserve_session(&hostile).unwrap();
+    }
+
+    #[test]
+    fn hibernated_sessions_count_against_quotas_and_the_stored_bound_but_not_residence() {
+        let a = Admission::new(3, 1000, 3, 0).with_max_stored(5);
+        let (me, other): (Creator, Creator) = ("key:me".into(), "key:other".into());
+        let kept: Vec<_> = (0..3).map(|_| a.reserve_session(&me).unwrap()).collect();
+        assert!(!a.resident_room_for(true, 0), "three resident of three");
+        assert!(a.resident_room_for(false, 10), "but room for cells");
+        // All three hibernate: residence is free, the quota is not.
+        drop(kept);
+        for _ in 0..3 {
+            a.hibernated(&me);
+        }
+        assert!(a.resident_room_for(true, 10));
+        let Err(ServiceError::Quota(e)) = a.reserve_session(&me) else { panic!("a fourth session of a quota of 3") };
+        assert_eq!(e.limit, Limit::Sessions);
+        // The stored bound: 3 hibernated + 2 resident = 5, then no more.
+        let theirs = [a.reserve_session(&other).unwrap(), a.reserve_session(&other).unwrap()];
+        let Err(ServiceError::ResourceExhausted(why)) = a.reserve_session(&other) else { panic!("past 5 stored") };
+        assert!(why.contains("stores its limit of 5"), "{why}");
+        // Waking one is never refused by the stored bound or the quota.
+        a.unhibernated(&me);
+        let woke = a.reserve_recovered(&me).unwrap();
+        assert_eq!(a.dormant(), 2);
+        drop((woke, theirs));
+        a.unhibernated(&me);
+        a.unhibernated(&me);
+        assert_eq!(a.dormant(), 0);
+        assert!(a.usage.lock().dormant_by_creator.is_empty());
+        assert_eq!(a.usage(), Held::default());
     }
 }

@@ -20,6 +20,8 @@ pub struct ServerConfig {
     pub transport: TransportConfig,
     /// Where sessions are kept.
     pub storage: Storage,
+    /// When sessions leave memory and when they expire.
+    pub lifecycle: LifecycleConfig,
     /// A token that may list every session (`ListSessions`).
     pub admin_token: Option<String>,
     /// TLS, create keys, quotas: what stands between clayd and clients it
@@ -33,8 +35,12 @@ pub struct ServerConfig {
 /// (`clayd --help`).
 #[derive(Clone, Debug)]
 pub struct Limits {
-    /// Sessions held at once.
+    /// Sessions resident (in memory) at once; past it, the least recently
+    /// used resting one hibernates to make room.
     pub max_sessions: usize,
+    /// Sessions stored, resident or hibernated (with a store; without one
+    /// every session is resident and `max_sessions` bounds them).
+    pub max_stored_sessions: usize,
     pub max_cells_per_session: usize,
     pub max_cells_total: usize,
     pub max_threads_per_session: usize,
@@ -49,6 +55,7 @@ impl Default for Limits {
     fn default() -> Limits {
         Limits {
             max_sessions: 64,
+            max_stored_sessions: 100_000,
             max_cells_per_session: 1 << 25,
             max_cells_total: 1 << 27,
             max_threads_per_session: 16,
@@ -131,6 +138,34 @@ impl Default for TransportConfig {
             connection_window: 8 << 20,
             health_addr: None,
             metrics: None,
+        }
+    }
+}
+
+/// When sessions leave memory (hibernate: the store keeps them, the next
+/// call brings them back) and when they expire (deleted from the store).
+/// Both need a store; in memory only, sessions live until deleted.
+#[derive(Clone, Debug)]
+pub struct LifecycleConfig {
+    /// A resting session with no call and no open stream for this long
+    /// hibernates (zero: never).
+    pub idle: Duration,
+    /// A stored session nobody called for this long is deleted (zero:
+    /// never).
+    pub ttl: Duration,
+    /// How often the sweep looks (a manual clock's move wakes it at once).
+    pub sweep_every: Duration,
+    /// What `idle`, `ttl` and `last_used` are measured by.
+    pub clock: crate::clock::Clock,
+}
+
+impl Default for LifecycleConfig {
+    fn default() -> LifecycleConfig {
+        LifecycleConfig {
+            idle: Duration::from_secs(300),
+            ttl: Duration::from_secs(30 * 24 * 3600),
+            sweep_every: Duration::from_secs(1),
+            clock: crate::clock::Clock::system(),
         }
     }
 }

@@ -138,12 +138,17 @@ pub struct Unreadable {
 pub type Loaded = Result<StoredSession, Unreadable>;
 
 /// A stored session as a replica that does not step it lists it.
+#[derive(Clone, Debug)]
 pub struct Listed {
     pub record: SessionRecord,
     /// Where its newest kept snapshot was cut.
     pub newest: Option<Cut>,
-    /// The replica holding its lease (`None`: nobody does).
+    /// The replica holding its lease (`None`: nobody does, or the store
+    /// has no leases).
     pub holder: Option<String>,
+    /// When a call last named it (Unix ms), as the store last heard; its
+    /// creation time if never told.
+    pub last_used_ms: u64,
 }
 
 #[cfg(test)]

@@ -10,8 +10,8 @@ use std::time::Duration;
 use clap::{Args, Parser, Subcommand};
 
 use crate::config::{
-    JetStreamConfig, Limits, MIN_MESSAGE_BYTES, NatsAuth, QuotaConfig, SecurityConfig, ServerConfig, SessionConfig,
-    Storage, TlsFiles, TransportConfig,
+    JetStreamConfig, LifecycleConfig, Limits, MIN_MESSAGE_BYTES, NatsAuth, QuotaConfig, SecurityConfig, ServerConfig,
+    SessionConfig, Storage, TlsFiles, TransportConfig,
 };
 
 /// The address `clayd` serves on unless told otherwise (loopback).
@@ -114,9 +114,13 @@ pub struct SecurityFlags {
 /// [`Limits`] as flags.
 #[derive(Args, Debug)]
 pub struct LimitFlags {
-    /// Sessions the server holds at once.
+    /// Sessions resident in memory at once; past it the least recently
+    /// used resting one hibernates (with a store), else a create is refused.
     #[arg(long, env = "CLAYD_MAX_SESSIONS", default_value_t = Limits::default().max_sessions)]
     pub max_sessions: usize,
+    /// Sessions stored at once, resident or hibernated (with a store).
+    #[arg(long, env = "CLAYD_MAX_STORED_SESSIONS", default_value_t = Limits::default().max_stored_sessions)]
+    pub max_stored_sessions: usize,
     /// Lattice cells one session may have.
     #[arg(long, env = "CLAYD_MAX_CELLS_PER_SESSION", default_value_t = Limits::default().max_cells_per_session)]
     pub max_cells_per_session: usize,
@@ -155,6 +159,33 @@ pub struct SessionFlags {
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = SessionConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
     pub snapshot_every: u64,
+    /// Seconds a resting session with no call and no open stream stays in
+    /// memory; then it hibernates (the store keeps it, the next call brings
+    /// it back). 0: never. Needs a store.
+    #[arg(long, env = "CLAYD_IDLE_SECONDS", default_value_t = LifecycleConfig::default().idle.as_secs())]
+    pub idle_seconds: u64,
+    /// A stored session nobody called for this long is deleted: `30d`,
+    /// `12h`, `90m`, `45s` or seconds; 0: never. Needs a store.
+    #[arg(long, env = "CLAYD_SESSION_TTL", default_value = "30d", value_parser = parse_span)]
+    pub session_ttl: Duration,
+}
+
+/// `30d`, `12h`, `90m`, `45s`, or plain seconds.
+fn parse_span(s: &str) -> Result<Duration, String> {
+    let s = s.trim();
+    let (digits, unit) = match s.find(|c: char| !c.is_ascii_digit()) {
+        Some(i) => s.split_at(i),
+        None => (s, "s"),
+    };
+    let n: u64 = digits.parse().map_err(|_| format!("`{s}`: expected a number and one of d, h, m, s"))?;
+    let per = match unit {
+        "d" => 86_400,
+        "h" => 3_600,
+        "m" => 60,
+        "s" => 1,
+        other => return Err(format!("`{s}`: unknown unit `{other}` (d, h, m or s)")),
+    };
+    n.checked_mul(per).map(Duration::from_secs).ok_or_else(|| format!("`{s}` is too long"))
 }
 
 /// [`TransportConfig`] as flags.
@@ -263,6 +294,7 @@ impl Flags {
         Ok(ServerConfig {
             limits: Limits {
                 max_sessions: l.max_sessions,
+                max_stored_sessions: l.max_stored_sessions,
                 max_cells_per_session: l.max_cells_per_session,
                 max_cells_total: l.max_cells_total,
                 max_threads_per_session: l.max_threads_per_session,
@@ -287,6 +319,11 @@ impl Flags {
                 metrics: None,
             },
             storage: self.storage.storage()?,
+            lifecycle: LifecycleConfig {
+                idle: Duration::from_secs(self.session.idle_seconds),
+                ttl: self.session.session_ttl,
+                ..LifecycleConfig::default()
+            },
             admin_token: self.admin_token.clone(),
             security: SecurityConfig {
                 tls: match (&sec.tls_cert, &sec.tls_key) {
@@ -402,6 +439,26 @@ mod tests {
         let bad = Flags::try_parse_from(["clayd", "--store", "redis://x"]).unwrap().config().unwrap_err();
         assert!(bad.to_string().contains("nats://"), "{bad}");
         assert!(Flags::try_parse_from(["clayd", "--max-run-steps", "1"]).is_err());
+    }
+
+    #[test]
+    fn lifetimes_read_as_spans_and_the_defaults_are_the_configs() {
+        let c = Flags::try_parse_from(["clayd"]).unwrap().config().unwrap();
+        let d = LifecycleConfig::default();
+        assert_eq!((c.lifecycle.idle, c.lifecycle.ttl), (d.idle, d.ttl));
+        assert_eq!(d.ttl, Duration::from_secs(30 * 86_400));
+        for (arg, secs) in [("30d", 30 * 86_400), ("12h", 43_200), ("90m", 5_400), ("45s", 45), ("7", 7), ("0", 0)] {
+            let c = Flags::try_parse_from(["clayd", "--session-ttl", arg, "--idle-seconds", "9"]).unwrap().config();
+            let c = c.unwrap();
+            assert_eq!(
+                (c.lifecycle.ttl, c.lifecycle.idle),
+                (Duration::from_secs(secs), Duration::from_secs(9)),
+                "{arg}"
+            );
+        }
+        for bad in ["", "d", "3w", "-1d", "99999999999999999999d", "18446744073709551615d"] {
+            assert!(Flags::try_parse_from(["clayd", "--session-ttl", bad]).is_err(), "{bad:?}");
+        }
     }
 
     #[test]

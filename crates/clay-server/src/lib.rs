@@ -28,6 +28,7 @@
 
 pub mod admission;
 pub mod auth;
+pub mod clock;
 pub mod codec;
 pub mod config;
 pub mod create_keys;

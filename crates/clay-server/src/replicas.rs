@@ -38,7 +38,7 @@ pub struct Replicas {
 
 /// Runs blocking work from a handler: off the runtime's cooperative part
 /// when there is a multi-threaded runtime (there always is in `clayd`).
-fn in_place<T>(f: impl FnOnce() -> T) -> T {
+pub(crate) fn in_place<T>(f: impl FnOnce() -> T) -> T {
     match tokio::runtime::Handle::try_current() {
         Ok(h) if h.runtime_flavor() == tokio::runtime::RuntimeFlavor::MultiThread => tokio::task::block_in_place(f),
         _ => f(),
@@ -91,6 +91,18 @@ impl Replicas {
 }
 
 impl Replicas {
+    /// Runs `f` with no takeover of `id` under way or starting here
+    /// meanwhile (a hibernation); `None`, without running it, if one is.
+    pub fn exclusive<T>(&self, id: &str, f: impl FnOnce() -> T) -> Option<T> {
+        let one = self.takeovers.lock().entry(id.to_string()).or_default().clone();
+        let out = one.try_lock().map(|_one| f());
+        let mut takeovers = self.takeovers.lock();
+        if Arc::strong_count(&one) == 2 {
+            takeovers.remove(id);
+        }
+        out
+    }
+
     /// Stops a local copy whose lease this replica lost: its calls and
     /// streams end saying so, naming the replica that holds the lease now
     /// (asked of the store; none if nobody does, or NATS does not answer soon).

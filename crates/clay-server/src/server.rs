@@ -172,6 +172,11 @@ pub async fn serve(
     if recovered > 0 {
         tracing::info!(recovered, "sessions back from the store");
     }
+    // What expired while the server was down goes before it serves.
+    if registry.has_store() {
+        let r = registry.clone();
+        tokio::task::spawn_blocking(move || r.sweep()).await?;
+    }
     health.set_serving::<ClayServer<ClayService>>().await;
     // Sessions whose leases were lost stop here, whether or not a call
     // comes for them.
@@ -182,6 +187,17 @@ pub async fn serve(
                 tokio::time::sleep(every).await;
                 let (r, registry) = (r.clone(), registry.clone());
                 let _ = tokio::task::spawn_blocking(move || r.sweep(&*registry)).await;
+            }
+        })
+    });
+    // Idle sessions hibernate, abandoned ones expire (a store's only).
+    let lifecycle = registry.has_store().then(|| {
+        let (registry, clock, every) = (registry.clone(), config.lifecycle.clock.clone(), config.lifecycle.sweep_every);
+        tokio::spawn(async move {
+            loop {
+                clock.tick(every).await;
+                let r = registry.clone();
+                let _ = tokio::task::spawn_blocking(move || r.sweep()).await;
             }
         })
     });
@@ -245,6 +261,7 @@ pub async fn serve(
     }
     let tasks = [
         sweeper.map(|t| t.abort_handle()),
+        lifecycle.map(|t| t.abort_handle()),
         health_port.map(|t| t.abort_handle()),
         metrics_port.map(|t| t.abort_handle()),
     ];

@@ -9,6 +9,7 @@ use clay_proto::v1 as pb;
 
 use crate::data::Listed;
 use crate::error::ServiceError;
+use crate::registry::Dormant;
 use crate::session::{HistoryItem, Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
 
 type R<T> = Result<T, ServiceError>;
@@ -218,6 +219,46 @@ pub fn session_info(s: &Session, status: &Status, life: &Life, role: pb::Role) -
         undo_len: status.undo_len,
         holder: String::new(),
         creator: if role == pb::Role::Admin { s.creator.to_string() } else { String::new() },
+        resident: true,
+        last_used_unix_ms: s.last_used(),
+    }
+}
+
+/// A hibernated session: what it said as it hibernated, or, not resident
+/// since the server started, its newest stored cut (see
+/// `SessionInfo.resident`).
+pub fn dormant_session_info(d: &Dormant, run_cap: u64, role: pb::Role) -> pb::SessionInfo {
+    let creator = if role == pb::Role::Admin { d.creator.to_string() } else { String::new() };
+    let (step, state, history_len, total_mass, undo_len, redo_len) = match (&d.status, d.newest.as_ref()) {
+        (Some(st), _) => (st.step, state_to_pb(st.state), st.history_len, st.total_mass, st.undo_len, st.redo_len),
+        (None, Some(n)) => {
+            let state = match n.run {
+                Some(run) => state_to_pb(run.state),
+                None if n.seq > 0 => pb::SessionState::Running,
+                None => pb::SessionState::Unspecified,
+            };
+            (n.step, state, n.seq, 0, 0, 0)
+        }
+        (None, None) => (0, pb::SessionState::Unspecified, 0, 0, 0, 0),
+    };
+    pb::SessionInfo {
+        session_id: d.id.clone(),
+        sides: d.sides.clone(),
+        params: Some(params_to_pb(&d.params)),
+        threads: d.threads as u32,
+        step,
+        stable: state == pb::SessionState::Stable,
+        total_mass,
+        history_len,
+        state: state as i32,
+        run_cap,
+        caller_role: role as i32,
+        undo_len,
+        redo_len,
+        creator,
+        resident: false,
+        last_used_unix_ms: d.last_used_ms,
+        ..Default::default()
     }
 }
 
@@ -244,6 +285,7 @@ pub fn stored_session_info(listed: &Listed, params: &Params, run_cap: u64, role:
         caller_role: role as i32,
         holder: listed.holder.clone().unwrap_or_else(|| "-".into()),
         creator: if role == pb::Role::Admin { listed.record.creator.clone() } else { String::new() },
+        last_used_unix_ms: listed.last_used_ms,
         ..Default::default()
     }
 }

@@ -20,6 +20,7 @@ use clay_proto::v1::clay_server::Clay;
 use tokio::sync::{mpsc, watch};
 use tokio_stream::wrappers::ReceiverStream;
 use tokio_stream::{Stream, StreamExt};
+use tonic::metadata::MetadataMap;
 use tonic::{Request, Response, Status, Streaming};
 
 use super::convert;
@@ -112,14 +113,14 @@ impl ClayService {
         self.registry.check_open()
     }
 
-    fn session(&self, id: &str) -> Result<Arc<Session>, ServiceError> {
-        self.registry.get(id)
+    /// The session `id`, if the metadata's credential gives `need` in it
+    /// (checked before a hibernated session is woken for it).
+    fn session(&self, id: &str, metadata: &MetadataMap, need: Access) -> Result<Arc<Session>, ServiceError> {
+        self.registry.get(id, |tokens| credentials::check(tokens, metadata, need).map(|_| ()))
     }
 
     fn authorized<T>(&self, req: &Request<T>, id: &str, need: Access) -> Result<Arc<Session>, ServiceError> {
-        let s = self.session(id)?;
-        credentials::check(&s.tokens, req.metadata(), need)?;
-        Ok(s)
+        self.session(id, req.metadata(), need)
     }
 
     /// A created session's response: its tokens, once.
@@ -212,6 +213,18 @@ impl ClayService {
     fn ended_status(s: &Session) -> Status {
         s.check_alive().err().unwrap_or_else(|| ServiceError::Internal("the session stopped".into())).into()
     }
+}
+
+/// ListSessions' page when the request gives no size, and its largest.
+const DEFAULT_PAGE: usize = 1000;
+const MAX_PAGE: usize = 10_000;
+
+/// A session as ListSessions finds it.
+enum Listing {
+    Resident(Arc<Session>),
+    Dormant(crate::registry::Dormant),
+    /// On a replica: stored, stepped elsewhere or nowhere.
+    Stored(crate::data::Listed, Tokens),
 }
 
 /// Resolves, with the status a stream ends with, once the stream must end:
@@ -358,36 +371,61 @@ impl Clay for ClayService {
     async fn list_sessions(&self, request: Request<pb::ListSessionsRequest>) -> Rpc<pb::ListSessionsResponse> {
         let presented = credentials::presented(request.metadata())?;
         let admin = self.is_admin(&presented);
-        let all = self.registry.all();
-        let mut sessions: Vec<pb::SessionInfo> = all
-            .iter()
-            .filter(|s| admin || presented.iter().any(|p| s.tokens.access(p).is_some()))
-            .map(|s| self.info(s, self.role(&request, s)))
-            .collect();
-        // On a replica, the sessions the others step are listed too, from
-        // the store, so that the list does not depend on where the proxy
-        // sent the call.
+        let pb::ListSessionsRequest { page_size, page_token } = request.get_ref().clone();
+        let page = match page_size {
+            0 => DEFAULT_PAGE,
+            n => (n as usize).min(MAX_PAGE),
+        };
+        let after = |id: &str| page_token.is_empty() || id > page_token.as_str();
+        let visible = |tokens: &Tokens| admin || presented.iter().any(|p| tokens.access(p).is_some());
+        let run_cap = self.max_run_steps();
+        // Ids first, cheaply; infos only for the page.
+        let mut listed: Vec<(String, Listing)> = Vec::new();
+        let resident = self.registry.all();
+        for s in resident.iter().filter(|s| after(&s.id) && visible(&s.tokens)) {
+            listed.push((s.id.clone(), Listing::Resident(s.clone())));
+        }
+        for d in self.registry.dormant().into_iter().filter(|d| after(&d.id) && visible(&d.tokens)) {
+            listed.push((d.id.clone(), Listing::Dormant(d)));
+        }
+        // On a replica, the sessions the others step (or none does) are
+        // listed too, from the store, so that the list does not depend on
+        // where the proxy sent the call.
         if let Some(replicas) = self.registry.replicas().filter(|_| !presented.is_empty()) {
-            let here = all.iter().map(|s| s.id.clone()).collect();
+            let here = resident.iter().map(|s| s.id.clone()).collect();
             let store = replicas.store().clone();
-            let listed = tokio::task::spawn_blocking(move || store.list(here))
+            let stored = tokio::task::spawn_blocking(move || store.list(here))
                 .await
                 .map_err(|e| ServiceError::Internal(e.to_string()))?
                 .map_err(ServiceError::from)?;
-            for l in &listed {
+            for l in stored.into_iter().filter(|l| after(&l.record.id)) {
                 let Some(tokens) = Tokens::from_hashes_hex(&l.record.owner_hash, &l.record.viewer_hash) else {
                     continue;
                 };
-                let role = self.role_of(&tokens, &presented);
-                if role == pb::Role::Unspecified {
-                    continue;
+                if visible(&tokens) {
+                    listed.push((l.record.id.clone(), Listing::Stored(l, tokens)));
                 }
-                let Ok(params) = l.record.params() else { continue };
-                sessions.push(convert::stored_session_info(l, &params, self.max_run_steps(), role));
             }
         }
-        sessions.sort_by(|a, b| a.session_id.cmp(&b.session_id));
-        Ok(Response::new(pb::ListSessionsResponse { sessions }))
+        listed.sort_by(|a, b| a.0.cmp(&b.0));
+        let more = listed.len() > page;
+        listed.truncate(page);
+        let next_page_token =
+            if more { listed.last().map(|(id, _)| id.clone()).unwrap_or_default() } else { String::new() };
+        let sessions = listed
+            .into_iter()
+            .filter_map(|(_, l)| match l {
+                Listing::Resident(s) => Some(self.info(&s, self.role_of(&s.tokens, &presented))),
+                Listing::Dormant(d) => {
+                    Some(convert::dormant_session_info(&d, run_cap, self.role_of(&d.tokens, &presented)))
+                }
+                Listing::Stored(l, tokens) => {
+                    let params = l.record.params().ok()?;
+                    Some(convert::stored_session_info(&l, &params, run_cap, self.role_of(&tokens, &presented)))
+                }
+            })
+            .collect();
+        Ok(Response::new(pb::ListSessionsResponse { sessions, next_page_token }))
     }
 
     async fn delete_session(&self, request: Request<pb::DeleteSessionRequest>) -> Rpc<pb::DeleteSessionResponse> {
@@ -487,10 +525,7 @@ impl Clay for ClayService {
                 }
                 let s = match (&session, batch.first()) {
                     (Some(s), _) => s.clone(),
-                    (None, Some(c)) => match service
-                        .session(&c.session_id)
-                        .and_then(|s| credentials::check(&s.tokens, &metadata, Access::Own).map(|_| s))
-                    {
+                    (None, Some(c)) => match service.session(&c.session_id, &metadata, Access::Own) {
                         Ok(s) => {
                             session = Some(s.clone());
                             s

@@ -100,6 +100,8 @@ pub struct Session {
     /// Becomes true when the actor thread has ended and its workers with it.
     pub(super) ended: watch::Receiver<bool>,
     pub(super) thread: Mutex<Option<std::thread::JoinHandle<()>>>,
+    /// When a call last named it (Unix ms, the lifecycle clock's).
+    pub(super) last_used: AtomicU64,
     /// What an upper layer keeps per session for as long as it lives (the
     /// service: frames encoded for one viewer, reused by the others of its
     /// view). Opaque here: the session knows nothing of frames.
@@ -112,7 +114,7 @@ impl Session {
         match &*self.shared.life.borrow() {
             Life::Alive => Ok(()),
             Life::Deleted => Err(ServiceError::Deleted(self.id.clone())),
-            Life::ShuttingDown => Err(ServiceError::Unavailable),
+            Life::ShuttingDown | Life::Hibernating => Err(ServiceError::Unavailable),
             Life::LeaseLost { holder } => Err(ServiceError::LeaseLost { id: self.id.clone(), holder: holder.clone() }),
             Life::Failed(why) => Err(ServiceError::SessionFailed { id: self.id.clone(), why: why.clone() }),
         }
@@ -278,6 +280,24 @@ impl Session {
         if let Some(t) = self.thread.lock().take() {
             let _ = t.join();
         }
+    }
+
+    /// A call names the session at `now_ms`.
+    pub fn touch(&self, now_ms: u64) {
+        self.last_used.fetch_max(now_ms, Ordering::AcqRel);
+    }
+
+    /// When a call last named it (Unix ms).
+    pub fn last_used(&self) -> u64 {
+        self.last_used.load(Ordering::Acquire)
+    }
+
+    /// At rest, alive and unwatched: nothing it does would be missed if it
+    /// left memory (whether a call holds it is the registry's to see).
+    pub fn resting_unwatched(&self) -> bool {
+        *self.shared.life.borrow() == Life::Alive
+            && self.shared.viewers.load(Ordering::Acquire) == 0
+            && self.shared.status.lock().state.at_rest()
     }
 
     /// The upper layer's value kept with this session, made on first use.

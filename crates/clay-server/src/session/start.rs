@@ -4,6 +4,7 @@
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
+use std::sync::atomic::AtomicU64;
 
 use clay_core::{Lattice, Params, Scene};
 use clay_engine::PoolConfig;
@@ -47,6 +48,9 @@ pub struct SessionSpec {
     pub reservation: Reservation,
     /// A new session (stored at start) or one recovered from the store.
     pub origin: Origin,
+    /// When a call last named it (Unix ms): now for a new one, the store's
+    /// for one recovered.
+    pub last_used_ms: u64,
 }
 
 /// Where a session comes from.
@@ -63,7 +67,8 @@ impl Session {
     /// Starts the session: stored first if it is new, rebuilt if it is
     /// recovered, then its actor runs on a thread of its own.
     pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
-        let SessionSpec { id, tokens, scene, params, threads, config, store, fault, reservation, origin } = spec;
+        let SessionSpec { id, tokens, scene, params, threads, config, store, fault, reservation, origin, last_used_ms } =
+            spec;
         let creator = reservation.creator().clone();
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
@@ -131,6 +136,7 @@ impl Session {
             shared,
             ended,
             thread: Mutex::new(Some(thread)),
+            last_used: AtomicU64::new(last_used_ms),
             attachment: Default::default(),
         })
     }
@@ -186,6 +192,7 @@ impl Session {
             shared,
             ended,
             thread: Mutex::new(None),
+            last_used: AtomicU64::new(0),
             attachment: Default::default(),
         }
     }

@@ -15,6 +15,9 @@ pub enum Life {
     Alive,
     Deleted,
     ShuttingDown,
+    /// Idle: stored as it stands and leaving memory; the next call brings
+    /// it back from the store (on a replica, wherever it lands).
+    Hibernating,
     /// This replica lost the session's lease; the replica that holds it
     /// now, if one does.
     LeaseLost {

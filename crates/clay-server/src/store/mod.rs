@@ -21,7 +21,7 @@ use std::sync::Arc;
 use clay_core::Scene;
 use thiserror::Error;
 
-use crate::data::{Cut, Loaded, LogEntry, SessionRecord};
+use crate::data::{Cut, Listed, Loaded, LogEntry, SessionRecord};
 
 /// Why a store call failed. Cloned to every batch an append carried.
 #[derive(Debug, Error, Clone)]
@@ -217,6 +217,16 @@ pub trait Store: Send + Sync + 'static {
     /// Every stored session; one that cannot be read comes back as its id
     /// and the reason, without stopping the others.
     fn load(&self) -> Result<Vec<Loaded>, StoreError>;
+    /// One stored session as [`Store::load`] gives it (`None`: not stored):
+    /// what a hibernated session wakes from.
+    fn load_one(&self, id: &str) -> Result<Option<Loaded>, StoreError>;
+    /// Every stored session's record, newest cut and last use, without
+    /// reading states or logs: what a server starts with when sessions
+    /// come back only when called, and what expiry looks at.
+    fn list_stored(&self) -> Result<Vec<Listed>, StoreError>;
+    /// Records when sessions were last used (Unix ms), for expiry after a
+    /// restart. Rows of sessions no longer stored are not written.
+    fn touch(&self, used: &[(String, u64)]) -> Result<(), StoreError>;
 }
 
 impl std::fmt::Debug for dyn Store {

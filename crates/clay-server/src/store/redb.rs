@@ -13,6 +13,11 @@
 //!     run it was cut in (`0xFF`, steps 8 bytes LE, the run flags byte of
 //!     `codec`), then the file name (UTF-8, so never starting with `0xFF`);
 //!   - `undone`: session id → the first undone seq (absent: none undone);
+//!   - `last_used`: session id → when a call last named it (Unix ms;
+//!     written as it hibernates or stops, and by the lifecycle sweep at
+//!     most once a minute for the sessions in use; absent: its creation
+//!     time stands). Added within format 4: an older store gets it, empty,
+//!     when it is opened, and an older clayd ignores it;
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
 //! Formats: 4 (this clayd) keeps log values in `codec` versions 1 and 2
@@ -56,7 +61,7 @@ use redb::{Database, ReadableDatabase, ReadableTable, TableDefinition};
 
 use super::{Appended, Store, StoreError};
 use crate::codec::{self, CodecError, landed_from, run_flags};
-use crate::data::{Cut, Landed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot, Unreadable};
+use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot, Unreadable};
 
 /// The store's format version: a store written by a newer clayd is
 /// refused, an older one upgraded (module notes).
@@ -67,6 +72,7 @@ const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
 const LOG: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("log");
 const SNAPSHOT_REFS: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("snapshot_refs");
 const UNDONE: TableDefinition<&str, u64> = TableDefinition::new("undone");
+const LAST_USED: TableDefinition<&str, u64> = TableDefinition::new("last_used");
 /// Format 1's table: session id → the one snapshot's (seq, step, file).
 const SNAPSHOTS_V1: TableDefinition<&str, &[u8]> = TableDefinition::new("snapshots");
 
@@ -287,6 +293,7 @@ impl RedbStore {
             tx.open_table(LOG)?;
             tx.open_table(SNAPSHOT_REFS)?;
             tx.open_table(UNDONE)?;
+            tx.open_table(LAST_USED)?;
         }
         tx.commit()?;
         Ok(())
@@ -544,6 +551,7 @@ impl Store for RedbStore {
             log.retain_in((id, 0)..=(id, u64::MAX), |_, _| false)?;
             let mut undone = tx.open_table(UNDONE)?;
             undone.remove(id)?;
+            tx.open_table(LAST_USED)?.remove(id)?;
             let mut refs = tx.open_table(SNAPSHOT_REFS)?;
             drop_refs(&mut refs, id, 0..u64::MAX)?
         };
@@ -556,53 +564,129 @@ impl Store for RedbStore {
 
     fn load(&self) -> Result<Vec<Loaded>, StoreError> {
         let tx = self.db.begin_read()?;
-        let sessions = tx.open_table(SESSIONS)?;
-        let log = tx.open_table(LOG)?;
-        let refs = tx.open_table(SNAPSHOT_REFS)?;
-        let undone = tx.open_table(UNDONE)?;
+        let tables = Tables::open(&tx)?;
         let mut out = Vec::new();
-        for row in sessions.iter()? {
+        for row in tables.sessions.iter()? {
             let (k, v) = row?;
-            let id = k.value().to_string();
+            out.push(self.load_session(&tables, k.value(), v.value())?);
+        }
+        Ok(out)
+    }
+
+    fn load_one(&self, id: &str) -> Result<Option<Loaded>, StoreError> {
+        let tx = self.db.begin_read()?;
+        let tables = Tables::open(&tx)?;
+        let Some(v) = tables.sessions.get(id)? else { return Ok(None) };
+        Ok(Some(self.load_session(&tables, id, v.value())?))
+    }
+
+    fn list_stored(&self) -> Result<Vec<Listed>, StoreError> {
+        let tx = self.db.begin_read()?;
+        let tables = Tables::open(&tx)?;
+        let mut out = Vec::new();
+        for row in tables.sessions.iter()? {
+            let (k, v) = row?;
+            let id = k.value();
             let record: SessionRecord = match serde_json::from_slice(v.value()) {
                 Ok(r) => r,
                 Err(e) => {
-                    out.push(Err(Unreadable { id, record: None, why: format!("session record: {e}") }));
+                    tracing::warn!(session = %id, error = %e, "an unreadable session record is left out of the list");
                     continue;
                 }
             };
-            let one = (|| -> Result<StoredSession, String> {
-                let record = record.clone();
-                let cells = record.sides.iter().map(|&s| s as usize).product::<usize>();
-                let undone_from = undone.get(id.as_str()).map_err(|e| e.to_string())?.map(|v| v.value());
-                let mut kept = Vec::new();
-                for row in refs.range((id.as_str(), 0)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())? {
-                    let (k, v) = row.map_err(|e| e.to_string())?;
-                    kept.push((k.value().1, v.value().to_vec()));
+            let newest = match tables.refs.range((id, 0)..=(id, u64::MAX))?.next_back() {
+                Some(row) => {
+                    let (k, v) = row?;
+                    parse_ref(v.value()).ok().map(|(step, run, _)| Cut { seq: k.value().1, step, run })
                 }
-                let (base_seq, base_ref) = kept.first().ok_or("no snapshot reference")?;
-                let base = self.load_snapshot(&id, *base_seq, base_ref, cells)?;
-                let latest = kept
-                    .iter()
-                    .rev()
-                    .find(|(seq, _)| *seq > base.cut.seq && undone_from.is_none_or(|u| *seq < u))
-                    .map(|(seq, v)| self.load_snapshot(&id, *seq, v, cells))
-                    .transpose()?;
-                let mut entries = Vec::new();
-                for row in
-                    log.range((id.as_str(), base.cut.seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())?
-                {
-                    let (k, v) = row.map_err(|e| e.to_string())?;
-                    entries.push(read_entry(k.value().1, v.value())?);
-                }
-                if let Some(gap) = entries.iter().zip(base.cut.seq + 1..).find(|(e, seq)| e.seq != *seq) {
-                    return Err(format!("the log misses operation {} (it goes on at {})", gap.1, gap.0.seq));
-                }
-                Ok(StoredSession { record, base, latest, log: entries, undone_from })
-            })();
-            out.push(one.map_err(|why| Unreadable { id, record: Some(record), why }));
+                None => None,
+            };
+            let last_used_ms = tables.last_used.get(id)?.map_or(record.created_unix_ms, |v| v.value());
+            out.push(Listed { record, newest, holder: None, last_used_ms });
         }
         Ok(out)
+    }
+
+    fn touch(&self, used: &[(String, u64)]) -> Result<(), StoreError> {
+        if used.is_empty() {
+            return Ok(());
+        }
+        let tx = self.db.begin_write()?;
+        {
+            let sessions = tx.open_table(SESSIONS)?;
+            let mut last_used = tx.open_table(LAST_USED)?;
+            for (id, ms) in used {
+                // A session deleted meanwhile is not brought back as a row.
+                if sessions.get(id.as_str())?.is_some() {
+                    last_used.insert(id.as_str(), *ms)?;
+                }
+            }
+        }
+        tx.commit()?;
+        Ok(())
+    }
+}
+
+/// The tables a read of stored sessions needs, open in one transaction.
+struct Tables {
+    sessions: redb::ReadOnlyTable<&'static str, &'static [u8]>,
+    log: redb::ReadOnlyTable<(&'static str, u64), &'static [u8]>,
+    refs: redb::ReadOnlyTable<(&'static str, u64), &'static [u8]>,
+    undone: redb::ReadOnlyTable<&'static str, u64>,
+    last_used: redb::ReadOnlyTable<&'static str, u64>,
+}
+
+impl Tables {
+    fn open(tx: &redb::ReadTransaction) -> Result<Tables, StoreError> {
+        Ok(Tables {
+            sessions: tx.open_table(SESSIONS)?,
+            log: tx.open_table(LOG)?,
+            refs: tx.open_table(SNAPSHOT_REFS)?,
+            undone: tx.open_table(UNDONE)?,
+            last_used: tx.open_table(LAST_USED)?,
+        })
+    }
+}
+
+impl RedbStore {
+    /// One stored session from its record's bytes: rebuilt as recovery
+    /// needs it, or why it cannot be.
+    fn load_session(&self, t: &Tables, id: &str, record: &[u8]) -> Result<Loaded, StoreError> {
+        let id = id.to_string();
+        let record: SessionRecord = match serde_json::from_slice(record) {
+            Ok(r) => r,
+            Err(e) => return Ok(Err(Unreadable { id, record: None, why: format!("session record: {e}") })),
+        };
+        let one = (|| -> Result<StoredSession, String> {
+            let record = record.clone();
+            let cells = record.sides.iter().map(|&s| s as usize).product::<usize>();
+            let undone_from = t.undone.get(id.as_str()).map_err(|e| e.to_string())?.map(|v| v.value());
+            let mut kept = Vec::new();
+            for row in t.refs.range((id.as_str(), 0)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())? {
+                let (k, v) = row.map_err(|e| e.to_string())?;
+                kept.push((k.value().1, v.value().to_vec()));
+            }
+            let (base_seq, base_ref) = kept.first().ok_or("no snapshot reference")?;
+            let base = self.load_snapshot(&id, *base_seq, base_ref, cells)?;
+            let latest = kept
+                .iter()
+                .rev()
+                .find(|(seq, _)| *seq > base.cut.seq && undone_from.is_none_or(|u| *seq < u))
+                .map(|(seq, v)| self.load_snapshot(&id, *seq, v, cells))
+                .transpose()?;
+            let mut entries = Vec::new();
+            for row in
+                t.log.range((id.as_str(), base.cut.seq + 1)..=(id.as_str(), u64::MAX)).map_err(|e| e.to_string())?
+            {
+                let (k, v) = row.map_err(|e| e.to_string())?;
+                entries.push(read_entry(k.value().1, v.value())?);
+            }
+            if let Some(gap) = entries.iter().zip(base.cut.seq + 1..).find(|(e, seq)| e.seq != *seq) {
+                return Err(format!("the log misses operation {} (it goes on at {})", gap.1, gap.0.seq));
+            }
+            Ok(StoredSession { record, base, latest, log: entries, undone_from })
+        })();
+        Ok(one.map_err(|why| Unreadable { id, record: Some(record), why }))
     }
 }
 

@@ -201,15 +201,16 @@ impl Actor {
         // refusal) before the actor ends.
         let last = self.finish_commits(true);
         let out = out.and(last);
-        if out.is_ok() && *self.shared.life.borrow() == Life::ShuttingDown {
+        let handing_over = matches!(*self.shared.life.borrow(), Life::ShuttingDown | Life::Hibernating);
+        if out.is_ok() && handing_over {
             self.hand_over()?;
         }
         out
     }
 
-    /// The server is stopping (a drain): the session is stored as it
-    /// stands, so that whoever recovers it — this server restarted, or
-    /// another replica — goes on from this step in this run rather than
+    /// The server is stopping (a drain), or the session hibernates: it is
+    /// stored as it stands, so that whoever recovers it — this server
+    /// restarted or waking it, or another replica — goes on from this step in this run rather than
     /// replaying from the last snapshot. A batch still waiting for its
     /// settle run was never stored: it is refused (UNAVAILABLE, to be sent
     /// again wherever the session goes) and taken back first. With an undo

@@ -601,10 +601,19 @@ impl JetStreamStore {
                 };
                 let holder = leases.holder_of(&key).await?;
                 let newest = meta.snapshots.last().map(|r| Cut { seq: r.seq, step: r.step, run: r.run });
-                out.push(Listed { record: meta.record, newest, holder });
+                let last_used_ms = meta.record.created_unix_ms;
+                out.push(Listed { record: meta.record, newest, holder, last_used_ms });
             }
             Ok(out)
         })
+    }
+
+    /// Releases the lease of `id`, whose local copy has stopped (it
+    /// hibernated): any replica may take it over at once.
+    pub fn release(&self, id: &str) {
+        let (leases, key) = (self.leases.clone(), id.to_string());
+        self.block(async move { leases.release(&key).await });
+        self.appender.held.lock().remove(id);
     }
 
     /// Releases every lease this replica holds (the sessions have stopped).
@@ -890,5 +899,24 @@ impl Store for JetStreamStore {
     /// replica that gets a call for it ([`JetStreamStore::take_over`]).
     fn load(&self) -> Result<Vec<Loaded>, StoreError> {
         Ok(Vec::new())
+    }
+
+    /// Replicas bring sessions back by takeover, which takes the lease
+    /// first; a load without it would step a session another may hold.
+    fn load_one(&self, id: &str) -> Result<Option<Loaded>, StoreError> {
+        Err(StoreError::unusable(
+            format!("session {id}"),
+            "on JetStream a session comes back by takeover (its lease first), not by a plain load",
+        ))
+    }
+
+    fn list_stored(&self) -> Result<Vec<Listed>, StoreError> {
+        self.list(Default::default())
+    }
+
+    /// Not kept on JetStream yet: expiry (`--session-ttl`) is the
+    /// embedded store's only (the README says so).
+    fn touch(&self, _used: &[(String, u64)]) -> Result<(), StoreError> {
+        Ok(())
     }
 }

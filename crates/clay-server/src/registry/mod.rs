@@ -3,6 +3,14 @@
 //! at start, found for a call (on a replica: taken over, or refused with
 //! the holder), drained and stopped. Knows nothing of gRPC: the service
 //! asks it for sessions and converts what they answer.
+//!
+//! With a store, sessions are resident (an actor and an engine in memory)
+//! only while used: `lifecycle` hibernates the idle ones, wakes them on
+//! the next call, and expires the abandoned ones.
+
+mod lifecycle;
+
+pub use self::lifecycle::Dormant;
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -10,11 +18,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 use clay_core::{Params, Scene};
-use parking_lot::RwLock;
+use parking_lot::{Mutex, RwLock};
 use rand::RngExt;
 
 use crate::admission::{Admission, Reservation};
 use crate::auth::{PlainTokens, Tokens};
+use crate::clock::Clock;
 use crate::config::ServerConfig;
 use crate::data::{Cut, SessionRecord, StoredSession};
 use crate::error::ServiceError;
@@ -25,7 +34,16 @@ use crate::store::Store;
 
 /// The registry of sessions.
 pub struct Registry {
+    /// Resident sessions. Lock order: `sessions`, then `dormant`.
     sessions: RwLock<HashMap<String, Arc<Session>>>,
+    /// Hibernated sessions (embedded store only: on a replica the store
+    /// itself is the directory, and a call takes a session over).
+    dormant: RwLock<HashMap<String, Dormant>>,
+    /// One wake or hibernation at a time per session.
+    gates: Mutex<HashMap<String, Arc<Mutex<()>>>>,
+    /// When each session's last use was last written to the store.
+    persisted_use: Mutex<HashMap<String, u64>>,
+    clock: Clock,
     admission: Admission,
     config: Arc<ServerConfig>,
     /// Where sessions are kept (`None`: ephemeral).
@@ -40,12 +58,17 @@ impl Registry {
     pub fn new(config: Arc<ServerConfig>, store: Option<Arc<dyn Store>>, replicas: Option<Arc<Replicas>>) -> Registry {
         Registry {
             sessions: RwLock::default(),
+            dormant: RwLock::default(),
+            gates: Mutex::default(),
+            persisted_use: Mutex::default(),
+            clock: config.lifecycle.clock.clone(),
             admission: Admission::new(
                 config.limits.max_sessions,
                 config.limits.max_cells_total,
                 config.security.quotas.sessions,
                 config.security.quotas.cells,
-            ),
+            )
+            .with_max_stored(if store.is_some() { config.limits.max_stored_sessions } else { usize::MAX }),
             config,
             store,
             replicas,
@@ -57,13 +80,20 @@ impl Registry {
         &self.config
     }
 
+    pub fn has_store(&self) -> bool {
+        self.store.is_some()
+    }
+
     pub fn replicas(&self) -> Option<&Arc<Replicas>> {
         self.replicas.as_ref()
     }
 
     /// A session slot for `creator`, taken before anything is built, so
-    /// that parallel creates past the limit cost nothing.
+    /// that parallel creates past the limit cost nothing. With a store, the
+    /// least recently used resting sessions hibernate to make room first;
+    /// blocking.
     pub fn reserve(&self, creator: &Creator) -> Result<Reservation, ServiceError> {
+        self.make_room(true, 0, None);
         self.admission.reserve_session(creator)
     }
 
@@ -102,7 +132,9 @@ impl Registry {
         fault: Option<Fault>,
         mut reservation: Reservation,
     ) -> Result<(Arc<Session>, PlainTokens), ServiceError> {
-        reservation.add_cells(scene.lattice().dims().len())?;
+        let cells = scene.lattice().dims().len();
+        self.make_room(false, cells, None);
+        reservation.add_cells(cells)?;
         let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
         let (tokens, plain) = Tokens::generate();
         let (owner_hash, viewer_hash) = tokens.hashes_hex();
@@ -121,6 +153,7 @@ impl Registry {
             creator: reservation.creator().to_string(),
         };
         let origin = Origin::New { record, step };
+        let now = self.clock.now_ms();
         let session = Arc::new(Session::start(self.spec(
             id.clone(),
             tokens,
@@ -130,8 +163,10 @@ impl Registry {
             fault,
             reservation,
             origin,
+            now,
         ))?);
         self.sessions.write().insert(id.clone(), session.clone());
+        self.persisted_use.lock().insert(id.clone(), now);
         self.count();
         metrics::counter!("clay_sessions_created_total", "creator" => crate::quota::label(&session.creator))
             .increment(1);
@@ -150,8 +185,10 @@ impl Registry {
         fault: Option<Fault>,
         reservation: Reservation,
         origin: Origin,
+        last_used_ms: u64,
     ) -> SessionSpec {
         SessionSpec {
+            last_used_ms,
             id,
             tokens,
             scene,
@@ -165,8 +202,15 @@ impl Registry {
         }
     }
 
+    /// The session gauges: `clay_sessions` (resident, as before),
+    /// `clay_sessions_resident`, `_hibernated` and `_stored`.
     fn count(&self) {
-        metrics::gauge!("clay_sessions").set(self.sessions.read().len() as f64);
+        let resident = self.sessions.read().len();
+        let dormant = self.dormant.read().len();
+        metrics::gauge!("clay_sessions").set(resident as f64);
+        metrics::gauge!("clay_sessions_resident").set(resident as f64);
+        metrics::gauge!("clay_sessions_hibernated").set(dormant as f64);
+        metrics::gauge!("clay_sessions_stored").set((resident + dormant) as f64);
     }
 
     /// Brings back every stored session (its newest snapshot before any
@@ -176,14 +220,21 @@ impl Registry {
     /// stopping the others. Returns how many came back alive; blocking.
     pub fn recover(&self) -> Result<usize, ServiceError> {
         let Some(store) = self.store.clone() else { return Ok(0) };
+        if self.hibernates() {
+            return self.register_stored(&*store);
+        }
         let t0 = Instant::now();
         let mut n = 0;
+        // When each was last used, for expiry (records only: cheap).
+        let used: HashMap<String, u64> =
+            store.list_stored()?.into_iter().map(|l| (l.record.id, l.last_used_ms)).collect();
         for stored in store.load()? {
             let (id, session) = match stored {
                 Ok(stored) => {
                     let id = stored.record.id.clone();
                     let record = stored.record.clone();
-                    match self.recover_one(stored) {
+                    let used = used.get(&id).copied().unwrap_or(record.created_unix_ms);
+                    match self.recover_one(stored, used) {
                         Ok(s) => {
                             n += 1;
                             (id, s)
@@ -207,7 +258,7 @@ impl Registry {
         Ok(n)
     }
 
-    fn recover_one(&self, stored: StoredSession) -> Result<Session, ServiceError> {
+    fn recover_one(&self, stored: StoredSession, last_used_ms: u64) -> Result<Session, ServiceError> {
         let r = &stored.record;
         let params = r.params().map_err(|e| ServiceError::Internal(format!("the stored parameters: {e}")))?;
         let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
@@ -228,7 +279,17 @@ impl Registry {
         };
         let origin =
             Origin::Recovered(Stored { cut: start.cut, base, log: stored.log, undone_from: stored.undone_from });
-        Session::start(self.spec(r.id.clone(), tokens, start.scene, params, r.threads, None, reservation, origin))
+        Session::start(self.spec(
+            r.id.clone(),
+            tokens,
+            start.scene,
+            params,
+            r.threads,
+            None,
+            reservation,
+            origin,
+            last_used_ms,
+        ))
     }
 
     /// Refuses new work from now on (health goes NOT_SERVING elsewhere).
@@ -242,37 +303,63 @@ impl Registry {
     }
 
     /// Ends every session and joins its actor (after the server stopped
-    /// serving); blocking.
+    /// serving), then writes when each was last used; blocking.
     pub fn stop_all(&self) {
         let all: Vec<Arc<Session>> = self.sessions.write().drain().map(|(_, s)| s).collect();
         for s in &all {
             s.end(Life::ShuttingDown);
         }
+        let used: Vec<(String, u64)> = all.iter().map(|s| (s.id.clone(), s.last_used())).collect();
         for s in all {
             s.join();
         }
+        if let Some(store) = &self.store
+            && let Err(e) = store.touch(&used)
+        {
+            tracing::warn!(error = %e, "writing when the sessions were last used failed");
+        }
     }
 
-    /// The session a call names: here, or (on a replica) taken over now,
-    /// or refused with its holder.
-    pub fn get(&self, id: &str) -> Result<Arc<Session>, ServiceError> {
+    /// The session a call names, if `check` accepts its tokens: here, woken
+    /// from hibernation (its tokens checked first: a stranger wakes
+    /// nothing), or (on a replica) taken over now, or refused with its
+    /// holder. Counts as a use. Blocking when it wakes or takes over.
+    pub fn get(
+        &self,
+        id: &str,
+        check: impl Fn(&Tokens) -> Result<(), ServiceError>,
+    ) -> Result<Arc<Session>, ServiceError> {
         if id.is_empty() {
             return Err(ServiceError::invalid("session_id", "missing"));
         }
-        if let Some(replicas) = &self.replicas {
-            return replicas.session(self, id);
-        }
-        self.sessions.read().get(id).cloned().ok_or_else(|| ServiceError::NotFound(id.to_string()))
+        let s = if let Some(replicas) = &self.replicas {
+            replicas.session(self, id)?
+        } else {
+            let resident = self.sessions.read().get(id).cloned();
+            match resident {
+                Some(s) => s,
+                None => self.wake(id, &check)?,
+            }
+        };
+        check(&s.tokens)?;
+        s.touch(self.clock.now_ms());
+        Ok(s)
     }
 
-    /// Every session held here.
+    /// Every session resident here.
     pub fn all(&self) -> Vec<Arc<Session>> {
         self.sessions.read().values().cloned().collect()
+    }
+
+    /// Every hibernated session (embedded store).
+    pub fn dormant(&self) -> Vec<Dormant> {
+        self.dormant.read().values().cloned().collect()
     }
 
     /// Takes `id` out of the registry; the caller ends it.
     pub fn remove(&self, id: &str) -> Option<Arc<Session>> {
         let removed = self.sessions.write().remove(id);
+        self.persisted_use.lock().remove(id);
         self.count();
         removed
     }
@@ -317,7 +404,8 @@ impl LocalSessions for Registry {
     }
 
     fn adopt(&self, stored: StoredSession) -> Result<Arc<Session>, ServiceError> {
-        let s = Arc::new(self.recover_one(stored)?);
+        self.make_room(true, stored.base.scene.lattice().dims().len(), Some(&stored.record.id));
+        let s = Arc::new(self.recover_one(stored, self.clock.now_ms())?);
         self.sessions.write().insert(s.id.clone(), s.clone());
         Ok(s)
     }

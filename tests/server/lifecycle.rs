@@ -1,0 +1,328 @@
+//! Sessions as virtual actors (README, "Sessions at scale"):
+//! idle ones hibernate and wake bit for bit, the least recently used make
+//! room, abandoned ones expire. Real servers on the embedded store (and on
+//! JetStream, replicas.rs), with the lifecycle's clock injected: a 30-day
+//! expiry is tested by moving the clock, never by sleeping.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use clay_proto::v1 as pb;
+use clay_proto::v1::clay_client::ClayClient;
+use clay_server::clock::{Clock, Manual};
+use clay_server::config::{LifecycleConfig, Storage};
+use clay_server::{Limits, ServerConfig};
+use tokio_stream::StreamExt;
+use tonic::transport::Channel;
+
+use crate::durable::rest;
+use crate::{TestServer, apply, authed, create, export, info, params, press_down, same_state, scenario};
+
+type Client = ClayClient<Channel>;
+
+const ADMIN: &str = "lifecycle-admin";
+const DAY: Duration = Duration::from_secs(86_400);
+
+/// A server on `dir` whose lifecycle runs by `clock` only (its own timer
+/// is an hour: every sweep in these tests follows a move of the clock).
+fn config(dir: &std::path::Path, clock: Clock, limits: Limits) -> ServerConfig {
+    ServerConfig {
+        storage: Storage::Dir(dir.to_path_buf()),
+        lifecycle: LifecycleConfig {
+            idle: Duration::from_secs(300),
+            ttl: 30 * DAY,
+            sweep_every: Duration::from_secs(3600),
+            clock,
+        },
+        admin_token: Some(ADMIN.into()),
+        limits,
+        ..ServerConfig::default()
+    }
+}
+
+fn manual_clock() -> (Clock, Arc<Manual>) {
+    Clock::manual(Clock::system().now_ms())
+}
+
+/// Every session as the admin lists it, all pages.
+async fn listed(c: &mut Client) -> Vec<pb::SessionInfo> {
+    let mut out = Vec::new();
+    let mut token = String::new();
+    for _ in 0..1000 {
+        let req = pb::ListSessionsRequest { page_size: 2, page_token: token.clone() };
+        let page = c.list_sessions(authed(req, ADMIN)).await.unwrap().into_inner();
+        assert!(page.sessions.len() <= 2, "a page holds page_size at most");
+        out.extend(page.sessions);
+        if page.next_page_token.is_empty() {
+            return out;
+        }
+        token = page.next_page_token;
+    }
+    panic!("the listing never ended");
+}
+
+async fn listed_one(c: &mut Client, id: &str) -> Option<pb::SessionInfo> {
+    listed(c).await.into_iter().find(|s| s.session_id == id)
+}
+
+/// Waits (bounded) until the sweep that a clock move woke has made
+/// `id`'s residence `resident`.
+async fn until_resident(c: &mut Client, id: &str, resident: bool) -> pb::SessionInfo {
+    for _ in 0..500 {
+        if let Some(s) = listed_one(c, id).await.filter(|s| s.resident == resident) {
+            return s;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    panic!("session {id} never became resident={resident}");
+}
+
+async fn until_gone(c: &mut Client, id: &str) {
+    for _ in 0..500 {
+        if listed_one(c, id).await.is_none() {
+            return;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    panic!("session {id} never expired");
+}
+
+async fn press(c: &mut Client, s: &pb::CreateSessionResponse, keys: &[&str]) -> Vec<pb::Ack> {
+    let cmds = keys
+        .iter()
+        .enumerate()
+        .map(|(k, key)| pb::ToolCommand {
+            idempotency_key: key.to_string(),
+            ..press_down(&s.session_id, k as u64, 100_000)
+        })
+        .collect();
+    apply(c, s, cmds).await
+}
+
+async fn undo_or_redo(c: &mut Client, s: &pb::CreateSessionResponse, undo: bool) -> pb::SessionInfo {
+    let id = s.session_id.clone();
+    if undo {
+        c.undo(authed(pb::UndoRequest { session_id: id, count: 1 }, &s.owner_token)).await.unwrap().into_inner()
+    } else {
+        c.redo(authed(pb::RedoRequest { session_id: id, count: 1 }, &s.owner_token)).await.unwrap().into_inner()
+    }
+}
+
+/// What must come back from hibernation as it was (and what the listing
+/// of a hibernated session shows).
+fn standing(i: &pb::SessionInfo) -> (u64, i32, u64, u64, u64, u64) {
+    (i.step, i.state, i.history_len, i.undo_len, i.redo_len, i.total_mass)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_idle_session_hibernates_and_wakes_bit_for_bit_with_its_history_and_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let (clock, hand) = manual_clock();
+    let server = TestServer::start(config(dir.path(), clock, Limits::default())).await;
+    let mut c = server.client().await;
+    // `a` hibernates; its twin `b` is watched all along, so stays resident.
+    let a = create(&mut c, params(pb::Rule::Prorata, 100), 2, scenario("press2d", 64)).await.unwrap();
+    let b = create(&mut c, params(pb::Rule::Prorata, 100), 2, scenario("press2d", 64)).await.unwrap();
+    let watch = pb::WatchRequest { session_id: b.session_id.clone(), max_fps: 5.0, slice: None, downsample: 0 };
+    let mut frames = c.watch(authed(watch, &b.viewer_token)).await.unwrap().into_inner();
+    frames.next().await.unwrap().unwrap();
+    for s in [&a, &b] {
+        let acks = press(&mut c, s, &["k0", "k1", "k2"]).await;
+        assert!(acks.iter().all(|a| !a.refused && !a.duplicate), "{acks:?}");
+        rest(&mut c, &s.session_id, &s.owner_token).await;
+        undo_or_redo(&mut c, s, true).await;
+        rest(&mut c, &s.session_id, &s.owner_token).await;
+    }
+    let before = info(&mut c, &a).await;
+    assert!(before.resident && before.last_used_unix_ms > 0, "{before:?}");
+    assert_eq!((before.undo_len, before.redo_len), (2, 1));
+
+    // Five minutes and a second unused: `a` leaves memory, watched `b` stays.
+    hand.advance(Duration::from_secs(301));
+    let asleep = until_resident(&mut c, &a.session_id, false).await;
+    assert!(listed_one(&mut c, &b.session_id).await.unwrap().resident, "a watched session stays resident");
+    assert_eq!(standing(&asleep), standing(&before), "listed as it hibernated: {asleep:?}");
+
+    // A stranger wakes nothing.
+    let stranger = pb::GetSessionRequest { session_id: a.session_id.clone() };
+    let e = c.get_session(authed(stranger, &b.owner_token)).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::Unauthenticated, "{e:?}");
+    assert!(!listed_one(&mut c, &a.session_id).await.unwrap().resident, "a refused call wakes nothing");
+
+    // The next call brings it back as it was: step, run, tools, undo/redo
+    // reach, the same cells as its twin, and its idempotency keys.
+    let woke = info(&mut c, &a).await;
+    assert!(woke.resident);
+    assert_eq!((standing(&woke), &woke.tools, woke.run_steps), (standing(&before), &before.tools, before.run_steps));
+    assert!(same_state(
+        &export(&mut c, &a.session_id, &a.viewer_token).await,
+        &export(&mut c, &b.session_id, &b.viewer_token).await
+    ));
+    let again = press(&mut c, &a, &["k0", "k1"]).await;
+    assert!(again.iter().all(|a| a.duplicate), "the keys came back with it: {again:?}");
+    for s in [&a, &b] {
+        undo_or_redo(&mut c, s, false).await;
+    }
+    let (ra, rb) =
+        (rest(&mut c, &a.session_id, &a.owner_token).await, rest(&mut c, &b.session_id, &b.owner_token).await);
+    assert_eq!(ra.step, rb.step, "redo after the wake goes on as its twin's");
+    let b_cells = export(&mut c, &b.session_id, &b.viewer_token).await;
+    assert!(same_state(&export(&mut c, &a.session_id, &a.viewer_token).await, &b_cells));
+    let a_now = info(&mut c, &a).await;
+
+    // A restarted server registers it without loading it; the first call
+    // brings it back, still as it was.
+    drop(frames);
+    server.shutdown().await;
+    let (clock, _hand) = manual_clock();
+    let server = TestServer::start(config(dir.path(), clock, Limits::default())).await;
+    let mut c = server.client().await;
+    let listed = listed_one(&mut c, &a.session_id).await.expect("still stored");
+    assert!(!listed.resident, "not loaded at start: {listed:?}");
+    assert!(listed.last_used_unix_ms >= a_now.last_used_unix_ms, "its last use was kept: {listed:?}");
+    assert_eq!(standing(&info(&mut c, &a).await), standing(&a_now));
+    assert!(same_state(&export(&mut c, &a.session_id, &a.viewer_token).await, &b_cells));
+    server.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn abandoned_sessions_expire_and_used_ones_stay() {
+    let dir = tempfile::tempdir().unwrap();
+    let (clock, hand) = manual_clock();
+    let server = TestServer::start(config(dir.path(), clock, Limits::default())).await;
+    let mut c = server.client().await;
+    let gone = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    let kept = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    hand.advance(29 * DAY);
+    until_resident(&mut c, &gone.session_id, false).await;
+    until_resident(&mut c, &kept.session_id, false).await;
+    // Used on day 29: its 30 days start again.
+    info(&mut c, &kept).await;
+    hand.advance(2 * DAY);
+    until_gone(&mut c, &gone.session_id).await;
+    let req = pb::GetSessionRequest { session_id: gone.session_id.clone() };
+    assert_eq!(c.get_session(authed(req, &gone.owner_token)).await.unwrap_err().code(), tonic::Code::NotFound);
+    let k = until_resident(&mut c, &kept.session_id, false).await;
+    assert!(!k.resident);
+    server.shutdown().await;
+
+    // The expiry is in the store: a restart does not bring it back. And the
+    // kept one's last use (day 29) survived the restart: the server's first
+    // sweep, before it serves, would have expired it by its creation time.
+    let (clock, _hand) = Clock::manual(Clock::system().now_ms() + 31 * DAY.as_millis() as u64);
+    let server = TestServer::start(config(dir.path(), clock, Limits::default())).await;
+    let mut c = server.client().await;
+    let ids: Vec<String> = listed(&mut c).await.into_iter().map(|s| s.session_id).collect();
+    assert_eq!(ids, vec![kept.session_id.clone()]);
+    assert_eq!(info(&mut c, &kept).await.session_id, kept.session_id);
+    server.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_least_recently_used_resting_sessions_make_room_and_used_ones_do_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let (clock, hand) = manual_clock();
+    let limits = Limits { max_sessions: 3, ..Limits::default() };
+    let server = TestServer::start(config(dir.path(), clock, limits)).await;
+    let mut c = server.client().await;
+    let mut s = Vec::new();
+    for _ in 0..3 {
+        s.push(create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap());
+        hand.advance(Duration::from_secs(1));
+    }
+    // Used in the order 1, 2, 0: session 1 is the least recently used.
+    for k in [1, 2, 0] {
+        info(&mut c, &s[k]).await;
+        hand.advance(Duration::from_secs(1));
+    }
+    let fourth = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    let resident: Vec<bool> = {
+        let all = listed(&mut c).await;
+        s.iter().map(|x| all.iter().find(|l| l.session_id == x.session_id).unwrap().resident).collect()
+    };
+    assert_eq!(resident, vec![true, false, true], "the least recently used hibernated, the others stayed");
+    // Every resident one watched: nothing can hibernate, so a create is
+    // refused, and so is waking the hibernated one; it stays stored.
+    let mut streams = Vec::new();
+    for x in [&s[0], &s[2], &fourth] {
+        let w = pb::WatchRequest { session_id: x.session_id.clone(), max_fps: 5.0, slice: None, downsample: 0 };
+        let mut st = c.watch(authed(w, &x.viewer_token)).await.unwrap().into_inner();
+        st.next().await.unwrap().unwrap();
+        streams.push(st);
+    }
+    let e = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    let req = pb::GetSessionRequest { session_id: s[1].session_id.clone() };
+    let e = c.get_session(authed(req, &s[1].viewer_token)).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert!(!listed_one(&mut c, &s[1].session_id).await.unwrap().resident);
+    // One viewer leaves: its session makes room for the wake.
+    streams.pop();
+    let mut woke = None;
+    for _ in 0..500 {
+        let req = pb::GetSessionRequest { session_id: s[1].session_id.clone() };
+        match c.get_session(authed(req, &s[1].viewer_token)).await {
+            Ok(r) => {
+                woke = Some(r.into_inner());
+                break;
+            }
+            // The stream's end reaches the server a moment later.
+            Err(e) if e.code() == tonic::Code::ResourceExhausted => tokio::time::sleep(Duration::from_millis(10)).await,
+            Err(e) => panic!("{e:?}"),
+        }
+    }
+    assert!(woke.expect("woke once a viewer left").resident);
+    assert!(!listed_one(&mut c, &fourth.session_id).await.unwrap().resident, "the unwatched one made room");
+    drop(streams);
+    server.shutdown().await;
+}
+
+/// On replicas, hibernating releases the lease: the session wakes on
+/// whichever replica the next call reaches, as it was.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_session_hibernated_on_one_replica_wakes_on_another() {
+    use crate::replicas::{Nats, nats_or_skip};
+    use clay_server::jetstream::JetStreamConfig;
+    let Some(bin) = nats_or_skip("hibernate on a replica") else { return };
+    let nats = Nats::start(bin);
+    let replica = |clock: Clock| ServerConfig {
+        storage: Storage::JetStream(JetStreamConfig { lease_ttl: Duration::from_secs(30), ..JetStreamConfig::new(nats.url()) }),
+        ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
+    };
+    let (clock_a, hand_a) = manual_clock();
+    let (clock_b, _hand_b) = manual_clock();
+    let a = TestServer::start(replica(clock_a)).await;
+    let b = TestServer::start(replica(clock_b)).await;
+    let (mut ca, mut cb) = (a.client().await, b.client().await);
+    let s = create(&mut ca, params(pb::Rule::Prorata, 100), 2, scenario("press2d", 48)).await.unwrap();
+    assert!(press(&mut ca, &s, &["j0", "j1"]).await.iter().all(|a| !a.refused));
+    rest(&mut ca, &s.session_id, &s.owner_token).await;
+    let before = info(&mut ca, &s).await;
+    let cells = export(&mut ca, &s.session_id, &s.viewer_token).await;
+    // Its lease lasts 30 s, but A hibernates it (and lets it go) at once.
+    hand_a.advance(Duration::from_secs(301));
+    let mut woke = None;
+    for _ in 0..500 {
+        let req = pb::GetSessionRequest { session_id: s.session_id.clone() };
+        match cb.get_session(authed(req, &s.viewer_token)).await {
+            Ok(r) => {
+                woke = Some(r.into_inner());
+                break;
+            }
+            // Still held by A until its sweep has run.
+            Err(e) if e.code() == tonic::Code::Unavailable => tokio::time::sleep(Duration::from_millis(10)).await,
+            Err(e) => panic!("{e:?}"),
+        }
+    }
+    let woke = woke.expect("B took it over once A let it go");
+    assert_eq!(standing(&woke), standing(&before));
+    assert!(same_state(&export(&mut cb, &s.session_id, &s.viewer_token).await, &cells), "bit for bit, on B");
+    assert!(press(&mut cb, &s, &["j1"]).await[0].duplicate, "its keys came along");
+    // A now sends callers to B.
+    let req = pb::GetSessionRequest { session_id: s.session_id.clone() };
+    let e = ca.get_session(authed(req, &s.viewer_token)).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::Unavailable, "{e:?}");
+    assert_eq!(e.metadata().get("x-clay-holder").and_then(|v| v.to_str().ok()), Some(b.addr.to_string().as_str()));
+    a.shutdown().await;
+    b.shutdown().await;
+}
