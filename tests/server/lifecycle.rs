@@ -286,7 +286,10 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
     let Some(bin) = nats_or_skip("hibernate on a replica") else { return };
     let nats = Nats::start(bin);
     let replica = |clock: Clock| ServerConfig {
-        storage: Storage::JetStream(JetStreamConfig { lease_ttl: Duration::from_secs(30), ..JetStreamConfig::new(nats.url()) }),
+        storage: Storage::JetStream(JetStreamConfig {
+            lease_ttl: Duration::from_secs(30),
+            ..JetStreamConfig::new(nats.url())
+        }),
         ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
     };
     let (clock_a, hand_a) = manual_clock();
@@ -325,4 +328,133 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
     assert_eq!(e.metadata().get("x-clay-holder").and_then(|v| v.to_str().ok()), Some(b.addr.to_string().as_str()));
     a.shutdown().await;
     b.shutdown().await;
+}
+
+/// Many sessions on one `clayd` (`CLAY_SCALE_SESSIONS`, default 10 000,
+/// press2d of side `CLAY_SCALE_SIDE`, default 64, one thread each): at most `--max-sessions` of them
+/// resident, so the threads stay at that plus a fixed few however many are
+/// stored; every one of them answers (each call wakes one and hibernates
+/// another); the listing pages through all. Prints the figures the
+/// closing notes quote (create rate, wake latency, RSS, store size).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() {
+    use crate::Clayd;
+    let n: usize = std::env::var("CLAY_SCALE_SESSIONS").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000);
+    let side: u32 = std::env::var("CLAY_SCALE_SIDE").ok().and_then(|v| v.parse().ok()).unwrap_or(64);
+    const RESIDENT: usize = 64;
+    const PARALLEL: usize = 8;
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().to_str().unwrap();
+    let max = RESIDENT.to_string();
+    let stored = (n + 10).to_string();
+    let args = ["--data-dir", data, "--max-sessions", &max, "--max-stored-sessions", &stored, "--admin-token", ADMIN];
+    let clayd = Clayd::spawn(&args).await;
+    let threads_at_start = clayd.proc_status("Threads:");
+    // Creates, PARALLEL at a time.
+    let t0 = std::time::Instant::now();
+    let (tx, mut rx) = tokio::sync::mpsc::channel(n.max(1));
+    let mut tasks = Vec::new();
+    for w in 0..PARALLEL {
+        let (mut c, tx) = (clayd.client().await, tx.clone());
+        tasks.push(tokio::spawn(async move {
+            for _ in (w..n).step_by(PARALLEL) {
+                let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", side)).await.unwrap();
+                // At rest before the next: a running session is in use, and
+                // only resting ones make room.
+                rest(&mut c, &s.session_id, &s.owner_token).await;
+                tx.send(s).await.unwrap();
+            }
+        }));
+    }
+    drop(tx);
+    for t in tasks {
+        t.await.unwrap();
+    }
+    let create_seconds = t0.elapsed().as_secs_f64();
+    let mut sessions = Vec::with_capacity(n);
+    while let Some(s) = rx.recv().await {
+        sessions.push(s);
+    }
+    assert_eq!(sessions.len(), n);
+    let threads_after_creates = clayd.proc_status("Threads:");
+    // Every session answers, each call waking it.
+    let t1 = std::time::Instant::now();
+    let sessions = Arc::new(sessions);
+    let mut tasks = Vec::new();
+    for w in 0..PARALLEL {
+        let (mut c, sessions) = (clayd.client().await, sessions.clone());
+        tasks.push(tokio::spawn(async move {
+            let mut waits = Vec::new();
+            for k in (w..sessions.len()).step_by(PARALLEL) {
+                let t = std::time::Instant::now();
+                let req = pb::GetSessionRequest { session_id: sessions[k].session_id.clone() };
+                let i = match c.get_session(authed(req, &sessions[k].viewer_token)).await {
+                    Ok(i) => i.into_inner(),
+                    Err(e) => return Err(format!("session {k}: {e:?}")),
+                };
+                waits.push(t.elapsed().as_secs_f64());
+                assert_eq!(
+                    (i.session_id.as_str(), i.state),
+                    (sessions[k].session_id.as_str(), pb::SessionState::Stable as i32)
+                );
+            }
+            Ok(waits)
+        }));
+    }
+    let mut waits = Vec::new();
+    for t in tasks {
+        match t.await.unwrap() {
+            Ok(w) => waits.extend(w),
+            Err(e) => panic!("{e}\n{}", clayd.logged("no resting session").join("\n")),
+        }
+    }
+    let answer_seconds = t1.elapsed().as_secs_f64();
+    waits.sort_by(f64::total_cmp);
+    let q = |p: f64| waits[((waits.len() - 1) as f64 * p) as usize] * 1e3;
+    let threads = clayd.proc_status("Threads:");
+    let rss_mib = clayd.proc_status("VmRSS:") as f64 / 1024.0;
+    // The listing pages through every one of them.
+    let mut c = clayd.client().await;
+    let (mut listed, mut token, mut resident) = (0, String::new(), 0);
+    loop {
+        let req = pb::ListSessionsRequest { page_size: 1000, page_token: token.clone() };
+        let page = c.list_sessions(authed(req, ADMIN)).await.unwrap().into_inner();
+        listed += page.sessions.len();
+        resident += page.sessions.iter().filter(|s| s.resident).count();
+        if page.next_page_token.is_empty() {
+            break;
+        }
+        token = page.next_page_token;
+    }
+    let store_mib = dir_bytes(dir.path()) as f64 / (1 << 20) as f64;
+    eprintln!(
+        "{n} sessions of {side}²: created in {create_seconds:.1} s ({:.0}/s); all answered in {answer_seconds:.1} s, \
+         GetSession waking each p50 {:.1} ms p99 {:.1} ms; threads {threads_at_start} at start, \
+         {threads_after_creates} after the creates, {threads} after; RSS {rss_mib:.0} MiB; \
+         {resident} resident; store {store_mib:.0} MiB",
+        n as f64 / create_seconds,
+        q(0.5),
+        q(0.99),
+    );
+    assert_eq!(listed, n, "the listing pages through every session");
+    assert!(resident <= RESIDENT, "{resident} resident, past --max-sessions");
+    // One thread per resident session (an actor; a one-thread session
+    // starts no worker) plus the runtime's, the store's and the blocking
+    // pool's, whatever the number stored.
+    let bound = threads_at_start as usize + RESIDENT + 2 * PARALLEL + 8;
+    assert!(
+        (threads as usize) <= bound && (threads_after_creates as usize) <= bound,
+        "{threads} threads, bound {bound}"
+    );
+}
+
+fn dir_bytes(p: &std::path::Path) -> u64 {
+    std::fs::read_dir(p)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            let m = e.metadata().unwrap();
+            if m.is_dir() { dir_bytes(&e.path()) } else { m.len() }
+        })
+        .sum()
 }

@@ -223,7 +223,7 @@ impl Clayd {
                 &["--ephemeral"][..]
             })
             .args(args)
-            .env("CLAYD_LOG", "info")
+            .env("CLAYD_LOG", std::env::var("CLAY_TEST_CLAYD_LOG").unwrap_or_else(|_| "info".into()))
             .env("NO_COLOR", "1")
             .stdout(Stdio::piped())
             .kill_on_drop(true)
@@ -277,8 +277,13 @@ impl Clayd {
 
     /// The process's peak resident memory, in KiB.
     pub fn peak_rss_kib(&self) -> u64 {
+        self.proc_status("VmHWM:")
+    }
+
+    /// A number of its `/proc/PID/status` (`Threads:`, `VmRSS:` in KiB…).
+    pub fn proc_status(&self, field: &str) -> u64 {
         let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id().unwrap())).unwrap();
-        let line = status.lines().find(|l| l.starts_with("VmHWM:")).unwrap();
+        let line = status.lines().find(|l| l.starts_with(field)).unwrap();
         line.split_whitespace().nth(1).unwrap().parse().unwrap()
     }
 }

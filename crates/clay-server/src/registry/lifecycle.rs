@@ -79,10 +79,6 @@ impl Dormant {
             last_used_ms: l.last_used_ms,
         })
     }
-
-    fn cells(&self) -> usize {
-        self.sides.iter().map(|&s| s as usize).product()
-    }
 }
 
 impl Registry {
@@ -163,7 +159,6 @@ impl Registry {
         }
         let Some(d) = self.dormant.read().get(id).cloned() else { return Err(ServiceError::NotFound(id.to_string())) };
         let t0 = Instant::now();
-        self.make_room(true, d.cells(), Some(id));
         let session = match store.load_one(id)? {
             None => {
                 // Deleted under us (another server on the same directory
@@ -213,6 +208,9 @@ impl Registry {
         if !self.hibernates() {
             return;
         }
+        // Sessions another call is hibernating (or waking) right now: the
+        // next least recently used one is taken instead.
+        let mut busy: Vec<String> = Vec::new();
         for _ in 0..MAX_EVICTIONS {
             if self.admission.resident_room_for(slot, cells) {
                 return;
@@ -221,12 +219,15 @@ impl Registry {
                 .sessions
                 .read()
                 .values()
-                .filter(|s| Some(s.id.as_str()) != except && unused(s))
+                .filter(|s| Some(s.id.as_str()) != except && !busy.contains(&s.id) && unused(s))
                 .min_by_key(|s| s.last_used())
                 .map(|s| s.id.clone());
-            let Some(id) = lru else { return };
-            if !self.hibernate(&id, None) {
+            let Some(id) = lru else {
+                tracing::debug!(busy = busy.len(), "no resting session left to hibernate for room");
                 return;
+            };
+            if !self.hibernate(&id, None) {
+                busy.push(id);
             }
         }
     }

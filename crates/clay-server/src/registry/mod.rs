@@ -93,8 +93,34 @@ impl Registry {
     /// least recently used resting sessions hibernate to make room first;
     /// blocking.
     pub fn reserve(&self, creator: &Creator) -> Result<Reservation, ServiceError> {
-        self.make_room(true, 0, None);
-        self.admission.reserve_session(creator)
+        crate::replicas::in_place(|| self.with_room(true, 0, None, || self.admission.reserve_session(creator)))
+    }
+
+    /// `take` (a reservation, or cells added to one), with the least
+    /// recently used resting sessions hibernated first to make room, and
+    /// again if a parallel call took the room made (a few times at most).
+    fn with_room<T>(
+        &self,
+        slot: bool,
+        cells: usize,
+        except: Option<&str>,
+        mut take: impl FnMut() -> Result<T, ServiceError>,
+    ) -> Result<T, ServiceError> {
+        let mut tries = 0;
+        loop {
+            self.make_room(slot, cells, except);
+            match take() {
+                Err(ServiceError::ResourceExhausted(_))
+                    if tries < 8 && self.hibernates() && !self.admission.resident_room_for(slot, cells) =>
+                {
+                    // A parallel call took the room, or is still giving
+                    // back what it hibernated.
+                    tries += 1;
+                    std::thread::sleep(std::time::Duration::from_millis(1));
+                }
+                taken => return taken,
+            }
+        }
     }
 
     /// Worker threads a new session asks for, within the limit.
@@ -133,8 +159,7 @@ impl Registry {
         mut reservation: Reservation,
     ) -> Result<(Arc<Session>, PlainTokens), ServiceError> {
         let cells = scene.lattice().dims().len();
-        self.make_room(false, cells, None);
-        reservation.add_cells(cells)?;
+        self.with_room(false, cells, None, || reservation.add_cells(cells))?;
         let id: String = rand::rng().random::<[u8; 8]>().iter().map(|b| format!("{b:02x}")).collect();
         let (tokens, plain) = Tokens::generate();
         let (owner_hash, viewer_hash) = tokens.hashes_hex();
@@ -263,8 +288,10 @@ impl Registry {
         let params = r.params().map_err(|e| ServiceError::Internal(format!("the stored parameters: {e}")))?;
         let tokens = Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash)
             .ok_or_else(|| ServiceError::Internal("the stored token hashes are malformed".into()))?;
-        let mut reservation = self.admission.reserve_recovered(&creator_of(r))?;
-        reservation.add_cells(stored.base.scene.lattice().dims().len())?;
+        let (creator, cells) = (creator_of(r), stored.base.scene.lattice().dims().len());
+        let mut reservation =
+            self.with_room(true, cells, Some(&r.id), || self.admission.reserve_recovered(&creator))?;
+        self.with_room(false, cells, Some(&r.id), || reservation.add_cells(cells))?;
         let latest = stored.latest.filter(|l| {
             let fits = l.cut.fits(&stored.log);
             if !fits {
@@ -404,7 +431,6 @@ impl LocalSessions for Registry {
     }
 
     fn adopt(&self, stored: StoredSession) -> Result<Arc<Session>, ServiceError> {
-        self.make_room(true, stored.base.scene.lattice().dims().len(), Some(&stored.record.id));
         let s = Arc::new(self.recover_one(stored, self.clock.now_ms())?);
         self.sessions.write().insert(s.id.clone(), s.clone());
         Ok(s)
