@@ -458,3 +458,44 @@ fn dir_bytes(p: &std::path::Path) -> u64 {
         })
         .sum()
 }
+
+/// `--max-history-bytes`: a flood of long no-op strokes (4096 points there
+/// and back) keeps within the bound in memory, the older ones folded into
+/// the base as past `--max-history`; what is kept can still be undone.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_flood_of_long_strokes_keeps_the_history_within_its_bytes() {
+    use crate::{box_shape, command};
+    use clay_proto::v1::tool_command::Command as C;
+    const ONE: usize = 4096 * 24; // a stroke's path, about
+    let mut config = ServerConfig::default();
+    config.session.max_history_bytes = 8 * ONE;
+    let server = TestServer::start(config).await;
+    let mut c = server.client().await;
+    let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[32, 32])).await.unwrap();
+    let place = C::Place(pb::PlaceTool { tool: 0, shape: box_shape([10, 10, 0], [2, 2, 1]) });
+    assert!(!apply(&mut c, &s, vec![command(&s.session_id, 1, place, 0)]).await[0].refused);
+    let pt = |x| pb::Point { x, y: 10, z: 0 };
+    let there_and_back: Vec<pb::Point> = (0..4096).map(|k| pt(if k % 2 == 0 { 11 } else { 10 })).collect();
+    for batch in 0..10 {
+        let cmds = (0..10)
+            .map(|k| {
+                let stroke = C::Move(pb::MoveTool { tool: 0, path: there_and_back.clone() });
+                command(&s.session_id, 2 + batch * 10 + k, stroke, 0)
+            })
+            .collect();
+        assert!(apply(&mut c, &s, cmds).await.iter().all(|a| !a.refused));
+        let i = info(&mut c, &s).await;
+        // Between half the bound and the bound, once past it.
+        assert!(i.undo_len <= 8, "{} strokes kept, past the bound of 8: {i:?}", i.undo_len);
+        assert!(batch == 0 || i.undo_len >= 3, "{i:?}");
+    }
+    let i = info(&mut c, &s).await;
+    assert_eq!(i.history_len, 101, "every one is in the history's length");
+    // All that is kept can be undone; no further.
+    let req = pb::UndoRequest { session_id: s.session_id.clone(), count: i.undo_len };
+    let undone = c.undo(authed(req, &s.owner_token)).await.unwrap().into_inner();
+    assert_eq!(undone.undo_len, 0);
+    let req = pb::UndoRequest { session_id: s.session_id.clone(), count: 1 };
+    assert_eq!(c.undo(authed(req, &s.owner_token)).await.unwrap_err().code(), tonic::Code::FailedPrecondition);
+    server.shutdown().await;
+}

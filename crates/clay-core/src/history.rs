@@ -16,7 +16,12 @@
 //! checkpoint into the base (the checkpoint becomes the base: a move, no
 //! replay) and checkpoints the present. So after the first fold between
 //! `H` and `L` entries stay, and each fold, one scene copy, comes about
-//! every `L/2` records. The copy comes from the caller
+//! every `L/2` records. A bound in bytes (`B`, [`History::set_byte_limit`],
+//! each entry weighed by [`entry_bytes`]) works the same way, alone or with
+//! `L`: a checkpoint once the retained entries weigh `⌈B/2⌉`, a fold when a
+//! record takes them past `B`, so that they weigh at most `B` after every
+//! record (an operation heavier than `B` alone folds everything into the
+//! present). The copy comes from the caller
 //! ([`History::record_applied`]; the engine passes its live scene) or, for
 //! [`History::record`], from a replay.
 
@@ -39,6 +44,22 @@ struct Checkpoint {
     scene: Scene,
     step: u64,
     entries: usize,
+    /// What those entries weigh ([`entry_bytes`]).
+    bytes: usize,
+}
+
+/// What one retained entry costs in memory, about: the entry itself and
+/// what its operation holds on the heap (a stroke's path).
+pub fn entry_bytes(e: &Entry) -> usize {
+    let heap = match &e.op {
+        Operation::Stroke { path, .. } => path.len() * std::mem::size_of::<[i64; 3]>(),
+        _ => 0,
+    };
+    std::mem::size_of::<Entry>() + heap
+}
+
+fn weigh(entries: &[Entry]) -> usize {
+    entries.iter().map(entry_bytes).sum()
 }
 
 /// The record of a session.
@@ -55,7 +76,9 @@ struct Checkpoint {
 ///   (unless no checkpoint folds enough, after the limit was lowered or
 ///   with limit 0: then everything is folded into the present);
 /// - with a limit `L`, `entries.len() ≤ L` after every record (a limit set
-///   below the current length applies from the next record on).
+///   below the current length applies from the next record on); with a
+///   byte limit `B`, the same of `bytes`;
+/// - `bytes` is what `entries` weigh ([`entry_bytes`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct History {
     base: Scene,
@@ -67,13 +90,25 @@ pub struct History {
     pub entries: Vec<Entry>,
     folded: u64,
     limit: Option<usize>,
+    byte_limit: Option<usize>,
+    bytes: usize,
     checkpoint: Option<Checkpoint>,
 }
 
 impl History {
     /// A history that keeps every operation.
     pub fn new(initial: Scene, params: Params) -> History {
-        History { base: initial, base_step: 0, params, entries: Vec::new(), folded: 0, limit: None, checkpoint: None }
+        History {
+            base: initial,
+            base_step: 0,
+            params,
+            entries: Vec::new(),
+            folded: 0,
+            limit: None,
+            byte_limit: None,
+            bytes: 0,
+            checkpoint: None,
+        }
     }
 
     /// A history whose base is `base` at step `base_step` (a state restored
@@ -112,10 +147,11 @@ impl History {
                     return Err(bad(format!("a checkpoint after {k} operations at step {step} does not fit")));
                 }
                 scene.take_touched();
-                Some(Checkpoint { scene, step, entries: k })
+                Some(Checkpoint { scene, step, entries: k, bytes: weigh(&entries[..k]) })
             }
         };
-        Ok(History { base, base_step, params, entries, folded, limit: None, checkpoint })
+        let bytes = weigh(&entries);
+        Ok(History { base, base_step, params, entries, folded, limit: None, byte_limit: None, bytes, checkpoint })
     }
 
     /// Forgets the retained operations after the first `keep` (operations
@@ -129,6 +165,7 @@ impl History {
             });
         }
         self.entries.truncate(keep);
+        self.bytes = weigh(&self.entries);
         if self.checkpoint.as_ref().is_some_and(|cp| cp.entries > keep) {
             self.checkpoint = None;
         }
@@ -150,6 +187,40 @@ impl History {
     /// The retention limit, if any.
     pub fn limit(&self) -> Option<usize> {
         self.limit
+    }
+
+    /// Keeps the retained operations within `max_bytes` ([`entry_bytes`])
+    /// from the next record on, besides any limit in entries.
+    pub fn set_byte_limit(&mut self, max_bytes: usize) {
+        self.byte_limit = Some(max_bytes);
+    }
+
+    /// The byte limit, if any.
+    pub fn byte_limit(&self) -> Option<usize> {
+        self.byte_limit
+    }
+
+    /// This history with `other`'s limits, in entries and in bytes (a
+    /// history that replaces `other`).
+    pub fn with_limits_of(mut self, other: &History) -> History {
+        self.limit = other.limit;
+        self.byte_limit = other.byte_limit;
+        self
+    }
+
+    /// What the retained operations weigh ([`entry_bytes`]).
+    pub fn bytes(&self) -> usize {
+        self.bytes
+    }
+
+    /// Past a limit with `n` entries weighing `bytes`.
+    fn over(&self, n: usize, bytes: usize) -> bool {
+        self.limit.is_some_and(|l| n > l) || self.byte_limit.is_some_and(|b| bytes > b)
+    }
+
+    /// Half way to a limit: time for a checkpoint.
+    fn half_way(&self, n: usize, bytes: usize) -> bool {
+        self.limit.is_some_and(|l| n >= l.div_ceil(2)) || self.byte_limit.is_some_and(|b| bytes >= b.div_ceil(2))
     }
     pub fn params(&self) -> &Params {
         &self.params
@@ -198,24 +269,29 @@ impl History {
 
     fn push(&mut self, step: u64, op: Operation, after: Option<&Scene>) {
         debug_assert!(self.entries.last().map_or(self.base_step, |e| e.step) <= step, "history goes forward");
-        self.entries.push(Entry { step, op });
-        let Some(limit) = self.limit else { return };
+        let entry = Entry { step, op };
+        self.bytes += entry_bytes(&entry);
+        self.entries.push(entry);
+        if self.limit.is_none() && self.byte_limit.is_none() {
+            return;
+        }
         let n = self.entries.len();
-        if n > limit {
+        if self.over(n, self.bytes) {
             match self.checkpoint.take() {
-                Some(cp) if n - cp.entries <= limit => {
+                Some(cp) if !self.over(n - cp.entries, self.bytes - cp.bytes) => {
                     self.fold(cp);
                     self.checkpoint = self.checkpoint_now(step, after);
                 }
-                // No checkpoint folds enough (the limit was lowered, or is
-                // 0): fold everything into the present.
+                // No checkpoint folds enough (the limit was lowered, is 0,
+                // or one operation outweighs it): fold everything into the
+                // present.
                 _ => {
                     if let Some(cp) = self.checkpoint_now(step, after) {
                         self.fold(cp);
                     }
                 }
             }
-        } else if self.checkpoint.is_none() && n >= limit.div_ceil(2) {
+        } else if self.checkpoint.is_none() && self.half_way(n, self.bytes) {
             self.checkpoint = self.checkpoint_now(step, after);
         }
     }
@@ -229,11 +305,12 @@ impl History {
             None => self.replay(step).ok()?.0,
         };
         scene.take_touched();
-        Some(Checkpoint { scene, step, entries: self.entries.len() })
+        Some(Checkpoint { scene, step, entries: self.entries.len(), bytes: self.bytes })
     }
 
     fn fold(&mut self, cp: Checkpoint) {
         self.entries.drain(..cp.entries);
+        self.bytes -= cp.bytes;
         self.folded += cp.entries as u64;
         self.base = cp.scene;
         self.base_step = cp.step;

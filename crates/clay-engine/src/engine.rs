@@ -133,6 +133,12 @@ impl Engine {
         self.history.set_limit(max_entries);
     }
 
+    /// Keeps the retained history within `max_bytes`
+    /// (`clay_core::history::entry_bytes`), besides the limit in entries.
+    pub fn set_history_byte_limit(&mut self, max_bytes: usize) {
+        self.history.set_byte_limit(max_bytes);
+    }
+
     fn run_pool(&mut self, steps: u64, detect_stability: bool) -> Result<Stabilization> {
         self.run_pool_outcome(steps, detect_stability, false).map(RunOutcome::stabilization)
     }
@@ -218,24 +224,20 @@ impl Engine {
         if self.step != 0 || !self.history.entries.is_empty() || self.history.folded() > 0 {
             return Err(EngineError::param("start_at", "only a fresh engine can start at another step"));
         }
-        self.history = History::starting_at(self.scene.clone(), step, self.params)
-            .with_limit(self.history.limit().unwrap_or(usize::MAX));
+        self.history = History::starting_at(self.scene.clone(), step, self.params).with_limits_of(&self.history);
         self.step = step;
         Ok(())
     }
 
     /// Replaces the history by `history`, which must record the same
     /// operations as the present one and more before them (an older base:
-    /// a recovered session's undo window). Keeps the current limit.
-    pub fn extend_history(&mut self, mut history: History) -> Result<()> {
+    /// a recovered session's undo window). Keeps the current limits.
+    pub fn extend_history(&mut self, history: History) -> Result<()> {
         let (new, old) = (&history.entries, &self.history.entries);
         if !new.ends_with(old) || history.recorded() < self.history.recorded() {
             return Err(EngineError::param("history", "does not end with the operations this engine applied"));
         }
-        if let Some(limit) = self.history.limit() {
-            history.set_limit(limit);
-        }
-        self.history = history;
+        self.history = history.with_limits_of(&self.history);
         Ok(())
     }
 

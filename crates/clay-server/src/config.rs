@@ -76,13 +76,22 @@ pub struct SessionConfig {
     /// Operations kept in the in-memory history; older ones fold into the
     /// base state.
     pub max_history: usize,
+    /// What those operations may weigh in memory
+    /// (`clay_core::history::entry_bytes`: a stroke's path counts); the
+    /// older ones fold into the base past it, as past `max_history`.
+    pub max_history_bytes: usize,
     /// A snapshot every this many operations (bounds recovery's replay).
     pub snapshot_every: u64,
 }
 
 impl Default for SessionConfig {
     fn default() -> SessionConfig {
-        SessionConfig { max_run_steps: clay_core::defaults::MAX_STEPS, max_history: 1 << 16, snapshot_every: 1000 }
+        SessionConfig {
+            max_run_steps: clay_core::defaults::MAX_STEPS,
+            max_history: 1 << 16,
+            max_history_bytes: 64 << 20,
+            snapshot_every: 1000,
+        }
     }
 }
 

@@ -155,6 +155,10 @@ pub struct SessionFlags {
     /// base state (replay stays exact).
     #[arg(long, env = "CLAYD_MAX_HISTORY", default_value_t = SessionConfig::default().max_history)]
     pub max_history: usize,
+    /// What a session's kept operations may weigh in memory, in bytes (a
+    /// stroke's path counts); older ones are folded past it too.
+    #[arg(long, env = "CLAYD_MAX_HISTORY_BYTES", default_value_t = SessionConfig::default().max_history_bytes)]
+    pub max_history_bytes: usize,
     /// A snapshot of a session every this many operations (bounds the log
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = SessionConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
@@ -306,6 +310,7 @@ impl Flags {
             session: SessionConfig {
                 max_run_steps: self.session.max_run_steps,
                 max_history: self.session.max_history,
+                max_history_bytes: self.session.max_history_bytes,
                 snapshot_every: self.session.snapshot_every,
             },
             transport: TransportConfig {

@@ -109,3 +109,78 @@ fn a_history_folds_about_half_its_limit_at_a_time() {
     // Entries past the end of a replay are an error, not a panic.
     assert!(history.replay(18).unwrap_err().to_string().contains("past the replay end"));
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 120, ..ProptestConfig::default() })]
+
+    /// A history bounded in bytes (and maybe in entries too) replays like
+    /// the whole one from its base on, and its retained operations weigh at
+    /// most the bound after every record — strokes of long paths included.
+    #[test]
+    fn a_history_bounded_in_bytes_replays_like_the_whole_one_and_keeps_within_its_bytes(
+        max_bytes in 0usize..4000, limit in prop::option::of(1usize..12),
+        script in prop::collection::vec((arb_op(), 0usize..40, 0u64..4), 1..60),
+    ) {
+        use clay_core::history::entry_bytes;
+        let p = Params::new(Rule::Prorata, 60).with_seed(5);
+        let mut live = scene();
+        let mut whole = History::new(live.clone(), p);
+        let mut bounded = History::new(live.clone(), p);
+        bounded.set_byte_limit(max_bytes);
+        if let Some(l) = limit {
+            bounded.set_limit(l);
+        }
+        let mut s = 0u64;
+        for (op, long, steps) in script {
+            // A stroke back and forth: a long path that ends where it began.
+            let op = match op {
+                Operation::Stroke { tool, path } if long > 0 => {
+                    let there = path[0];
+                    let back = live.tool(tool).map(|t| t.shape().anchor()).unwrap_or(there);
+                    Operation::Stroke { tool, path: (0..long).map(|k| if k % 2 == 0 { there } else { back }).collect() }
+                }
+                op => op,
+            };
+            if live.apply(&op).is_ok() {
+                whole.record(s, op.clone());
+                bounded.record_applied(s, op, &live);
+                let weight: usize = bounded.entries.iter().map(entry_bytes).sum();
+                prop_assert_eq!(weight, bounded.bytes());
+                prop_assert!(weight <= max_bytes, "{} bytes retained, over {}", weight, max_bytes);
+                prop_assert!(limit.is_none_or(|l| bounded.len() <= l));
+            }
+            step::run(live.lattice_mut(), &p, s, steps);
+            s += steps;
+        }
+        prop_assert_eq!(&bounded.entries[..], &whole.entries[whole.entries.len() - bounded.len()..]);
+        prop_assert_eq!(&bounded.replay(s).unwrap().0, &live);
+        let base = bounded.base_step();
+        if whole.entries.last().is_none_or(|e| e.step <= base) {
+            prop_assert_eq!(bounded.replay(base.max(s)).unwrap().0, whole.replay(base.max(s)).unwrap().0);
+        }
+    }
+}
+
+#[test]
+fn a_byte_bound_folds_about_half_its_weight_at_a_time() {
+    use clay_core::history::entry_bytes;
+    let p = Params::new(Rule::Sorted, 10);
+    let mut live = scene();
+    let op = Operation::Stroke { tool: ToolId(0), path: vec![[5, 5, 0]; 100] };
+    let place = Operation::Place { tool: ToolId(0), shape: Shape::Box { min: [5, 5, 0], size: [1, 1, 1] } };
+    live.apply(&place).unwrap();
+    let one = entry_bytes(&clay_core::history::Entry { step: 0, op: op.clone() });
+    let mut history = History::new(live.clone(), p);
+    history.set_byte_limit(4 * one);
+    let mut kept = Vec::new();
+    for s in 0..12 {
+        live.apply(&op).unwrap();
+        history.record_applied(s, op.clone(), &live);
+        kept.push(history.len());
+        step::run(live.lattice_mut(), &p, s, 1);
+    }
+    // The same rhythm as four entries of a count bound.
+    assert_eq!(kept, [1, 2, 3, 4, 3, 4, 2, 3, 4, 3, 4, 2]);
+    assert_eq!(history.bytes(), 2 * one);
+    assert_eq!(history.replay(12).unwrap().0, live);
+}

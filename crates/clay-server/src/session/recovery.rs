@@ -77,6 +77,7 @@ pub(super) fn fresh(
 ) -> Result<Restored, EngineError> {
     let mut engine = Engine::new(scene, params, pool)?;
     engine.set_history_limit(config.max_history);
+    engine.set_history_byte_limit(config.max_history_bytes);
     engine.start_at(step)?;
     let run = first_steps(&mut engine, run_cap)?;
     let stored_at = (stored && engine.step_index() == step).then_some((0, step));
@@ -142,6 +143,7 @@ pub(super) fn restore(
     let history = clay_core::history::History::restored(base_scene, base_step, folded, entries, params, checkpoint)?;
     engine.extend_history(history).map_err(Fatal::Engine)?;
     engine.set_history_limit(config.max_history);
+    engine.set_history_byte_limit(config.max_history_bytes);
     let landed = active.iter().filter(|e| e.seq > folded).map(Retained::of).collect();
     let mut keys = Keys::default();
     for e in &active {
