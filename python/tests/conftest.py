@@ -39,13 +39,14 @@ def clayd_bin():
 
 
 class Clayd:
-    """A real clayd (ephemeral store) on 127.0.0.1:0; its address is read
-    from its log."""
+    """A real clayd on 127.0.0.1:0 (ephemeral unless `args` name a
+    `--data-dir`); its address is read from its log."""
 
     def __init__(self, exe, *args):
         env = dict(os.environ, CLAYD_LOG="info", NO_COLOR="1")
+        store = [] if "--data-dir" in args else ["--ephemeral"]
         self.proc = subprocess.Popen(
-            [exe, "--addr", "127.0.0.1:0", "--ephemeral", *args],
+            [exe, "--addr", "127.0.0.1:0", *store, *args],
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,

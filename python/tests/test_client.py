@@ -180,3 +180,31 @@ def test_create_and_fork_with_a_create_key(clayd_bin, tmp_path):
         assert listed[s.id].creator == listed[fork.id].creator == "key:py"
     finally:
         server.stop()
+
+
+def test_hibernated_sessions_are_listed_page_by_page_and_wake_when_called(clayd_bin, tmp_path):
+    """With a store and room for one resident session, the other
+    hibernates: the listing (every page) shows which is resident, and a call
+    brings the hibernated one back as it was."""
+    from conftest import Clayd
+
+    server = Clayd(clayd_bin, "--data-dir", str(tmp_path), "--max-sessions", "1", "--admin-token", "admin-secret")
+    try:
+        c = clay.connect(server.url)
+        first = c.create(scenario="press2d", size=32)
+        first.press(moves=2)
+        before = first.info()
+        second = c.create(scenario="press2d", size=32)
+        second.wait_for_rest()  # only a resting session makes room
+        listed = {i.session_id: i for i in clay.connect(server.url, token="admin-secret").list()}
+        assert set(listed) == {first.id, second.id}
+        assert (listed[first.id].resident, listed[second.id].resident) == (False, True)
+        assert listed[first.id].last_used_unix_ms > 0
+        woke = first.info()
+        assert woke.resident and (woke.step, woke.history_len, woke.total_mass) == (
+            before.step,
+            before.history_len,
+            before.total_mass,
+        )
+    finally:
+        server.stop()

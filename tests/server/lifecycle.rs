@@ -499,3 +499,46 @@ async fn a_flood_of_long_strokes_keeps_the_history_within_its_bytes() {
     assert_eq!(c.undo(authed(req, &s.owner_token)).await.unwrap_err().code(), tonic::Code::FailedPrecondition);
     server.shutdown().await;
 }
+
+/// The lifecycle's gauges, counters and wake histogram on `/metrics`, and
+/// its log lines, from the real binary.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn hibernations_and_wakes_are_counted_and_logged() {
+    use crate::Clayd;
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let dir = tempfile::tempdir().unwrap();
+    let port = crate::replicas::free_port();
+    let metrics = format!("127.0.0.1:{port}");
+    let args = ["--data-dir", dir.path().to_str().unwrap(), "--max-sessions", "1", "--metrics-addr", &metrics];
+    let clayd = Clayd::spawn(&args).await;
+    let mut c = clayd.client().await;
+    let mut made = Vec::new();
+    for _ in 0..2 {
+        let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+        rest(&mut c, &s.session_id, &s.owner_token).await;
+        made.push(s);
+    }
+    // The first made room for the second; calling it again wakes it and
+    // hibernates the second.
+    info(&mut c, &made[0]).await;
+    let scrape = || async {
+        let mut tcp = tokio::net::TcpStream::connect(&metrics).await.unwrap();
+        tcp.write_all(b"GET /metrics HTTP/1.1\r\nHost: clayd\r\nConnection: close\r\n\r\n").await.unwrap();
+        let mut text = String::new();
+        tcp.read_to_string(&mut text).await.unwrap();
+        text
+    };
+    let value = |text: &str, name: &str| -> f64 {
+        let line = text.lines().find(|l| l.starts_with(name) && l[name.len()..].starts_with(' '));
+        line.unwrap_or_else(|| panic!("no `{name}` in\n{text}")).rsplit(' ').next().unwrap().parse().unwrap()
+    };
+    let text = scrape().await;
+    assert_eq!(value(&text, "clay_sessions_resident"), 1.0);
+    assert_eq!(value(&text, "clay_sessions_hibernated"), 1.0);
+    assert_eq!(value(&text, "clay_sessions_stored"), 2.0);
+    assert_eq!(value(&text, "clay_hibernations_total"), 2.0);
+    assert!(text.contains("clay_wake_seconds"), "the wake histogram: {text}");
+    assert_eq!(clayd.logged("session hibernated").len(), 2);
+    let woke = clayd.logged("session woke");
+    assert!(woke.len() == 1 && woke[0].contains(&made[0].session_id), "{woke:?}");
+}

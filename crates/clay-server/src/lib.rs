@@ -9,7 +9,8 @@
 //!      the stores hand back;
 //!    - [`codec`]: the operation log's one encoding (versioned, with the
 //!      reader of the protobuf-era version);
-//!    - [`config`]: the configuration tree and every default.
+//!    - [`config`]: the configuration tree and every default;
+//!    - [`clock`]: the wall clock session lifetimes run by (a test's own).
 //! 2. [`store`]: where sessions are kept, behind one trait: the embedded
 //!    redb store and the replicated JetStream store (with its leases).
 //! 3. [`error`]: the service's errors, one per gRPC code.
@@ -18,7 +19,8 @@
 //!    [`admission`] (sessions and cells against the limits and quotas).
 //! 5. [`session`]: one session's actor around a `clay_engine::Engine`.
 //! 6. [`replicas`] (which replica serves a session) and [`registry`] (the
-//!    sessions this server holds).
+//!    sessions this server holds, resident or hibernated: when they leave
+//!    memory, wake and expire).
 //! 7. The edge: [`grpc`] (handlers, `convert`, `frames`), [`web`] (the
 //!    browser viewer), [`metrics_http`] (`/metrics`), [`tls`] (the reloadable acceptor), [`server`]
 //!    (assembling, reloading and draining), [`flags`] (`clayd`'s command
