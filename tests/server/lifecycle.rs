@@ -326,6 +326,14 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
     let e = ca.get_session(authed(req, &s.viewer_token)).await.unwrap_err();
     assert_eq!(e.code(), tonic::Code::Unavailable, "{e:?}");
     assert_eq!(e.metadata().get("x-clay-holder").and_then(|v| v.to_str().ok()), Some(b.addr.to_string().as_str()));
+    // A replica started now registers nothing of its own: the store lists
+    // the session once, held by B.
+    let (clock_c, _hand_c) = manual_clock();
+    let third = TestServer::start(replica(clock_c)).await;
+    let all = listed(&mut third.client().await).await;
+    assert_eq!(all.iter().filter(|l| l.session_id == s.session_id).count(), 1, "{all:?}");
+    assert_eq!(all[0].holder, b.addr.to_string());
+    third.shutdown().await;
     a.shutdown().await;
     b.shutdown().await;
 }

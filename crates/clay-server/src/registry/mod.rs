@@ -245,7 +245,9 @@ impl Registry {
     /// stopping the others. Returns how many came back alive; blocking.
     pub fn recover(&self) -> Result<usize, ServiceError> {
         let Some(store) = self.store.clone() else { return Ok(0) };
-        if self.hibernates() {
+        // On a replica the store is the directory: a call takes a session
+        // over, and nothing is registered here.
+        if self.hibernates() && self.replicas.is_none() {
             return self.register_stored(&*store);
         }
         let t0 = Instant::now();
