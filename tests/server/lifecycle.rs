@@ -339,9 +339,9 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
 }
 
 /// Many sessions on one `clayd` (`CLAY_SCALE_SESSIONS`, default 10 000,
-/// press2d of side `CLAY_SCALE_SIDE`, default 64, one thread each): at most `--max-sessions` of them
-/// resident, so the threads stay at that plus a fixed few however many are
-/// stored; every one of them answers (each call wakes one and hibernates
+/// press2d of side `CLAY_SCALE_SIDE`, default 64, one thread each): at most
+/// `--max-sessions` of them resident, and the threads a fixed few however
+/// many are resident or stored; every one of them answers (each call wakes one and hibernates
 /// another); the listing pages through all. Prints the figures the
 /// closing notes quote (create rate, wake latency, RSS, store size).
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -349,11 +349,12 @@ async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() 
     use crate::Clayd;
     let n: usize = std::env::var("CLAY_SCALE_SESSIONS").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000);
     let side: u32 = std::env::var("CLAY_SCALE_SIDE").ok().and_then(|v| v.parse().ok()).unwrap_or(64);
-    const RESIDENT: usize = 64;
+    // `CLAY_SCALE_RESIDENT`: `--max-sessions` (default 64).
+    let resident_max: usize = std::env::var("CLAY_SCALE_RESIDENT").ok().and_then(|v| v.parse().ok()).unwrap_or(64);
     const PARALLEL: usize = 8;
     let dir = tempfile::tempdir().unwrap();
     let data = dir.path().to_str().unwrap();
-    let max = RESIDENT.to_string();
+    let max = resident_max.to_string();
     let stored = (n + 10).to_string();
     let args = ["--data-dir", data, "--max-sessions", &max, "--max-stored-sessions", &stored, "--admin-token", ADMIN];
     let clayd = Clayd::spawn(&args).await;
@@ -445,11 +446,12 @@ async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() 
         q(0.99),
     );
     assert_eq!(listed, n, "the listing pages through every session");
-    assert!(resident <= RESIDENT, "{resident} resident, past --max-sessions");
-    // One thread per resident session (an actor; a one-thread session
-    // starts no worker) plus the runtime's, the store's and the blocking
-    // pool's, whatever the number stored.
-    let bound = threads_at_start as usize + RESIDENT + 2 * PARALLEL + 8;
+    assert!(resident <= resident_max, "{resident} resident, past --max-sessions");
+    // No thread per session, resident or not (an actor at rest is a task;
+    // a one-thread session starts no worker): the runtime's, the store's
+    // and the blocking pool's (a busy phase each at most), whatever the
+    // number stored.
+    let bound = threads_at_start as usize + 2 * PARALLEL + 8;
     assert!(
         (threads as usize) <= bound && (threads_after_creates as usize) <= bound,
         "{threads} threads, bound {bound}"

@@ -82,6 +82,19 @@ pub struct SessionConfig {
     pub max_history_bytes: usize,
     /// A snapshot every this many operations (bounds recovery's replay).
     pub snapshot_every: u64,
+    /// Sessions' busy phases run on at most this many workers at once,
+    /// queued fairly past it (0: one per core).
+    pub worker_threads: usize,
+}
+
+impl SessionConfig {
+    /// `worker_threads`, with 0 read as the machine's cores.
+    pub fn worker_threads(&self) -> usize {
+        match self.worker_threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            n => n,
+        }
+    }
 }
 
 impl Default for SessionConfig {
@@ -91,6 +104,7 @@ impl Default for SessionConfig {
             max_history: 1 << 16,
             max_history_bytes: 64 << 20,
             snapshot_every: 1000,
+            worker_threads: 0,
         }
     }
 }

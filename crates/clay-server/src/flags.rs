@@ -163,6 +163,10 @@ pub struct SessionFlags {
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = SessionConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
     pub snapshot_every: u64,
+    /// Sessions' runs compute on at most this many workers at once, queued
+    /// fairly past it (0: one per core).
+    #[arg(long, env = "CLAYD_WORKER_THREADS", default_value_t = SessionConfig::default().worker_threads)]
+    pub worker_threads: usize,
     /// Seconds a resting session with no call and no open stream stays in
     /// memory; then it hibernates (the store keeps it, the next call brings
     /// it back). 0: never. Needs a store.
@@ -311,6 +315,7 @@ impl Flags {
                 max_run_steps: self.session.max_run_steps,
                 max_history: self.session.max_history,
                 max_history_bytes: self.session.max_history_bytes,
+                worker_threads: self.session.worker_threads,
                 snapshot_every: self.session.snapshot_every,
             },
             transport: TransportConfig {

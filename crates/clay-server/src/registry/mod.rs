@@ -29,7 +29,7 @@ use crate::data::{Cut, SessionRecord, StoredSession};
 use crate::error::ServiceError;
 use crate::quota::{Creator, UNKNOWN_CREATOR};
 use crate::replicas::{LocalSessions, Replicas};
-use crate::session::{Fault, Life, Origin, Session, SessionSpec, Stored};
+use crate::session::{Fault, Life, Origin, Session, SessionSpec, Stored, Workers};
 use crate::store::Store;
 
 /// The registry of sessions.
@@ -44,6 +44,8 @@ pub struct Registry {
     /// When each session's last use was last written to the store.
     persisted_use: Mutex<HashMap<String, u64>>,
     clock: Clock,
+    /// The worker permits every session's busy phases take.
+    workers: Workers,
     admission: Admission,
     config: Arc<ServerConfig>,
     /// Where sessions are kept (`None`: ephemeral).
@@ -62,6 +64,7 @@ impl Registry {
             gates: Mutex::default(),
             persisted_use: Mutex::default(),
             clock: config.lifecycle.clock.clone(),
+            workers: Workers::new(config.session.worker_threads()),
             admission: Admission::new(
                 config.limits.max_sessions,
                 config.limits.max_cells_total,
@@ -78,6 +81,11 @@ impl Registry {
 
     pub fn config(&self) -> &ServerConfig {
         &self.config
+    }
+
+    /// The worker permits (for the busy and idle gauges).
+    pub fn workers(&self) -> &Workers {
+        &self.workers
     }
 
     pub fn has_store(&self) -> bool {
@@ -214,6 +222,7 @@ impl Registry {
     ) -> SessionSpec {
         SessionSpec {
             last_used_ms,
+            workers: self.workers.clone(),
             id,
             tokens,
             scene,

@@ -27,3 +27,11 @@ pub enum Fatal {
     #[error("the session's actor panicked: {0}")]
     Panicked(String),
 }
+
+/// What a caught panic says.
+pub(super) fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
+    e.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| e.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "panic".into())
+}

@@ -97,9 +97,11 @@ pub struct Session {
     pub(super) control: mpsc::Sender<Control>,
     pub(super) frames: watch::Receiver<Arc<Published>>,
     pub(super) shared: Arc<Shared>,
-    /// Becomes true when the actor thread has ended and its workers with it.
+    /// Becomes true when the actor has ended and its engine's workers with
+    /// it.
     pub(super) ended: watch::Receiver<bool>,
-    pub(super) thread: Mutex<Option<std::thread::JoinHandle<()>>>,
+    /// The same, for a blocking wait ([`Session::join`]).
+    pub(super) done: Arc<Latch>,
     /// When a call last named it (Unix ms, the lifecycle clock's).
     pub(super) last_used: AtomicU64,
     /// What an upper layer keeps per session for as long as it lives (the
@@ -275,11 +277,11 @@ impl Session {
         let _ = ended.wait_for(|e| *e).await;
     }
 
-    /// Joins the actor thread (after `end`); blocking.
+    /// Waits until the actor and its engine's workers have ended (after
+    /// `end`); blocking, off the runtime's workers (the actor's last phase
+    /// runs on the blocking pool).
     pub fn join(&self) {
-        if let Some(t) = self.thread.lock().take() {
-            let _ = t.join();
-        }
+        self.done.wait();
     }
 
     /// A call names the session at `now_ms`.
@@ -305,6 +307,27 @@ impl Session {
     pub fn attachment<T: Default + Send + Sync + 'static>(&self) -> Arc<T> {
         let any = self.attachment.get_or_init(|| Arc::new(T::default())).clone();
         any.downcast::<T>().unwrap_or_else(|_| panic!("a session keeps one type of attachment"))
+    }
+}
+
+/// A one-way flag a blocking caller can wait for.
+#[derive(Default)]
+pub(super) struct Latch {
+    set: parking_lot::Mutex<bool>,
+    changed: parking_lot::Condvar,
+}
+
+impl Latch {
+    pub(super) fn set(&self) {
+        *self.set.lock() = true;
+        self.changed.notify_all();
+    }
+
+    pub(super) fn wait(&self) {
+        let mut set = self.set.lock();
+        while !*set {
+            self.changed.wait(&mut set);
+        }
     }
 }
 

@@ -1,13 +1,14 @@
-//! A session (SPEC §8): an engine owned by its own thread (the actor), fed
-//! through two bounded queues, publishing its state through a latest-value
-//! channel and a status snapshot.
+//! A session (SPEC §8): an engine owned by its actor — a task on the
+//! server's runtime that holds a thread (and worker permits) only while it
+//! has work — fed through two bounded queues, publishing its state through
+//! a latest-value channel and a status snapshot.
 //!
 //! - **Running or at rest.** After creation and after each applied
 //!   operation the actor runs steps until two consecutive quiet steps (SPEC
 //!   §3) or the per-run cap, in slices of about 2 ms so that it stays
 //!   responsive; a quiet step that ends one slice counts toward the two that
 //!   the next may complete, so the resting step does not depend on the
-//!   slicing. At rest it blocks on its queues and uses no CPU.
+//!   slicing. At rest it awaits its queues as a task: no thread, no CPU.
 //! - **Where an operation lands.** Operations are applied between slices,
 //!   at the step the engine is at: at rest, the resting step.
 //! - **Read your writes.** The status snapshot (`GetSession`) is updated
@@ -29,7 +30,8 @@
 //! # Layout
 //! - `handle`: [`Session`], what the service holds and calls: queues in,
 //!   status and publications out.
-//! - `start`: making one, new or recovered, and its actor thread.
+//! - `start`: making one, new or recovered, and its actor's task.
+//! - `workers`: the server's worker permits that busy phases take, fairly.
 //! - `recovery`: SPEC §8 replay of a stored session.
 //! - `actor`: the actor's state and loop (queues, slices of the run,
 //!   waits, drain), with what it does in files of their own:
@@ -57,6 +59,7 @@ mod recovery;
 mod run;
 mod start;
 mod values;
+mod workers;
 
 pub use self::fatal::Fatal;
 pub use self::frozen::Frozen;
@@ -67,4 +70,5 @@ pub use self::start::{Origin, SessionSpec};
 pub use self::values::{
     Fault, HistoryItem, HistoryPage, Life, OpRequest, OpResult, Published, RestReport, Status, ToolPos,
 };
+pub use self::workers::Workers;
 pub use crate::data::RunState;

@@ -1,22 +1,21 @@
 //! Making a session: its engine (new, or rebuilt from the store), its
-//! queues and channels, and its actor on a thread of its own; and the
-//! stand-in for a stored session that cannot be rebuilt.
+//! queues and channels, and its actor as a task on the server's runtime;
+//! and the stand-in for a stored session that cannot be rebuilt.
 
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::AtomicU64;
 
 use clay_core::{Lattice, Params, Scene};
 use clay_engine::PoolConfig;
-use parking_lot::Mutex;
 use tokio::sync::{mpsc, watch};
+use tracing::Instrument;
 
 use super::actor::{Actor, Channels, Settings};
-use super::fatal::Fatal;
 use super::frozen::Frozen;
-use super::handle::{Session, Shared};
+use super::handle::{Latch, Session, Shared};
 use super::recovery::{self, Restored, Stored};
 use super::values::{Fault, Life, Published, Status, now_us, tool_positions};
+use super::workers::Workers;
 use crate::admission::Reservation;
 use crate::auth::Tokens;
 use crate::config::SessionConfig;
@@ -44,13 +43,15 @@ pub struct SessionSpec {
     /// A test hook (the server's fault injection).
     pub fault: Option<Fault>,
     /// The session's share of the server's limits, given back when its
-    /// threads have ended.
+    /// actor and engine have ended.
     pub reservation: Reservation,
     /// A new session (stored at start) or one recovered from the store.
     pub origin: Origin,
     /// When a call last named it (Unix ms): now for a new one, the store's
     /// for one recovered.
     pub last_used_ms: u64,
+    /// The server's worker permits its busy phases take.
+    pub workers: Workers,
 }
 
 /// Where a session comes from.
@@ -65,10 +66,25 @@ pub enum Origin {
 
 impl Session {
     /// Starts the session: stored first if it is new, rebuilt if it is
-    /// recovered, then its actor runs on a thread of its own.
+    /// recovered, then its actor runs as a task on the server's runtime.
     pub fn start(spec: SessionSpec) -> Result<Session, ServiceError> {
-        let SessionSpec { id, tokens, scene, params, threads, config, store, fault, reservation, origin, last_used_ms } =
-            spec;
+        let SessionSpec {
+            id,
+            tokens,
+            scene,
+            params,
+            threads,
+            config,
+            store,
+            fault,
+            reservation,
+            origin,
+            last_used_ms,
+            workers,
+        } = spec;
+        // The actor is a task: a session needs the server's runtime.
+        let handle = tokio::runtime::Handle::try_current()
+            .map_err(|_| ServiceError::Internal("a session runs on the server's runtime, and there is none".into()))?;
         let creator = reservation.creator().clone();
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
@@ -98,29 +114,24 @@ impl Session {
             .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
         let channels = Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime };
         let settings = Settings { run_cap, config, store, fault };
-        let actor = Actor::new(id.clone(), restored, channels, shared.clone(), settings);
+        let actor = Box::new(Actor::new(id.clone(), restored, channels, shared.clone(), settings));
         let span = tracing::info_span!("session", id = %id);
-        let actor_shared = shared.clone();
-        let thread = std::thread::Builder::new()
-            .name(format!("session-{}", &id[..8.min(id.len())]))
-            .spawn(move || {
-                let _enter = span.enter();
-                let outcome = catch_unwind(AssertUnwindSafe(move || actor.run()));
-                let failure = match outcome {
-                    Ok(Ok(())) => None,
-                    Ok(Err(fatal)) => Some(fatal),
-                    Err(panic) => Some(Fatal::Panicked(panic_message(&*panic))),
-                };
-                if let Some(fatal) = failure {
+        let (actor_shared, done) = (shared.clone(), Arc::new(Latch::default()));
+        let ended_latch = done.clone();
+        handle.spawn(
+            async move {
+                if let Err(fatal) = actor.drive(workers).await {
                     tracing::error!(error = %fatal, "session failed");
                     actor_shared.end(Life::Failed(fatal.to_string()));
                 }
                 // The engine (and its workers) are gone by now: give the
                 // limits back, then say so.
                 drop(reservation);
+                ended_latch.set();
                 let _ = ended_tx.send(true);
-            })
-            .map_err(|e| ServiceError::Internal(format!("cannot start session thread: {e}")))?;
+            }
+            .instrument(span),
+        );
         Ok(Session {
             id,
             tokens,
@@ -135,7 +146,7 @@ impl Session {
             frames,
             shared,
             ended,
-            thread: Mutex::new(Some(thread)),
+            done,
             last_used: AtomicU64::new(last_used_ms),
             attachment: Default::default(),
         })
@@ -176,6 +187,8 @@ impl Session {
         let (ops, _) = mpsc::channel(1);
         let (control, _) = mpsc::channel(1);
         let (_, ended) = watch::channel(true);
+        let done = Arc::new(Latch::default());
+        done.set();
         let shared = Arc::new(Shared::new(status, Life::Failed(why), true));
         Session {
             id,
@@ -191,7 +204,7 @@ impl Session {
             frames,
             shared,
             ended,
-            thread: Mutex::new(None),
+            done,
             last_used: AtomicU64::new(0),
             attachment: Default::default(),
         }
@@ -224,11 +237,4 @@ fn first_publication(r: &Restored, status: &Status) -> Published {
         tools: status.tools.clone(),
         published_us: now_us(),
     }
-}
-
-fn panic_message(e: &(dyn std::any::Any + Send)) -> String {
-    e.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| e.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "panic".into())
 }

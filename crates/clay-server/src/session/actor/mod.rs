@@ -1,11 +1,18 @@
-//! The actor: the one thread that owns a session's engine. It runs the
-//! current run in slices of about [`RUN_SLICE`], and between slices takes
-//! what its queues bring (control first, then changes, unless a batch waits
-//! for its settle run or too many commits are in flight); at rest it blocks
-//! on its queues and its oldest commit, using no CPU. A fatal error ends it
-//! and marks the session failed.
+//! The actor: what owns a session's engine. It runs the current run in
+//! slices of about [`RUN_SLICE`], and between slices takes what its queues
+//! bring (control first, then changes, unless a batch waits for its settle
+//! run or too many commits are in flight). A fatal error ends it and marks
+//! the session failed.
+//!
+//! It holds a thread only while it has work: it is a task on the server's
+//! runtime ([`Actor::drive`]) that, while busy, runs phases of at most
+//! [`BUSY_BUDGET`] on the blocking pool, each with a permit of the server's
+//! workers (`Workers`: a fair queue, so a long run goes to the back after
+//! each phase and cannot starve short ones); at rest it awaits its queues
+//! and its oldest commit as a task, holding no thread and using no CPU.
 
 use std::collections::VecDeque;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
@@ -14,11 +21,12 @@ use clay_core::scenario::density_stats;
 use clay_engine::Engine;
 use tokio::sync::{mpsc, oneshot, watch};
 
-use super::fatal::Fatal;
+use super::fatal::{Fatal, panic_message};
 use super::handle::{Control, OpsMsg, Shared};
 use super::keys::Keys;
 use super::recovery::{Restored, Retained};
 use super::run::Run;
+use super::workers::Workers;
 use clay_core::Scene;
 
 use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
@@ -34,6 +42,9 @@ mod undo;
 
 /// Target length of one slice of a run.
 const RUN_SLICE: Duration = Duration::from_millis(2);
+/// The longest a busy phase keeps its thread and permits: then it queues
+/// again behind whoever waits.
+pub(super) const BUSY_BUDGET: Duration = Duration::from_millis(20);
 /// Viewers never see more than this many publications a second.
 pub(super) const MAX_PUBLISH_HZ: f64 = 120.0;
 
@@ -88,7 +99,8 @@ pub(super) struct Channels {
     pub(super) ops: mpsc::Receiver<OpsMsg>,
     pub(super) control: mpsc::Receiver<Control>,
     pub(super) frames: watch::Sender<Arc<Published>>,
-    /// Blocks on both queues at rest (no I/O, no timers, no threads).
+    /// Waits for a commit within a busy phase (no I/O, no timers, no
+    /// threads of its own).
     pub(super) runtime: tokio::runtime::Runtime,
 }
 
@@ -109,7 +121,8 @@ pub(super) struct Actor {
     pub(super) control: mpsc::Receiver<Control>,
     pub(super) frames: watch::Sender<Arc<Published>>,
     pub(super) shared: Arc<Shared>,
-    /// Blocks on both queues at rest (no I/O, no timers, no threads).
+    /// Waits for a commit within a busy phase (no I/O, no timers, no
+    /// threads of its own).
     pub(super) runtime: tokio::runtime::Runtime,
     /// Steps a run may take before it rests, capped (at least 2).
     pub(super) run_cap: u64,
@@ -141,13 +154,26 @@ pub(super) struct Actor {
     /// The (seq, step) of the newest stored snapshot, while no operation,
     /// undo or redo came after it: a drain need not store it again.
     pub(super) stored_at: Option<(u64, u64)>,
+    /// What woke it at rest, handled first by the next busy phase.
+    pub(super) woken: Option<Wake>,
 }
 
-enum Wake {
+/// What woke an actor at rest.
+pub(super) enum Wake {
     Ops(OpsMsg),
     Control(Control),
     Committed(Result<(), StoreError>),
     Closed,
+}
+
+/// How a busy phase ended.
+pub(super) enum Busy {
+    /// At rest with nothing to do: wait for a wake.
+    Rest,
+    /// Its budget is spent with work left: queue again.
+    Yield,
+    /// The session stops.
+    Stop,
 }
 
 pub(super) struct Waiter {
@@ -190,15 +216,65 @@ impl Actor {
             changed_since_publish: true,
             stored_at: r.stored_at,
             keys: r.keys,
+            woken: None,
         }
     }
 
-    /// The actor's loop; `Err` marks the session failed.
-    pub(super) fn run(mut self) -> Result<(), Fatal> {
-        self.update_status();
-        let out = self.serve();
-        // What was applied and is committing still gets its acks (or its
-        // refusal) before the actor ends.
+    /// The actor's life on the server's runtime: busy phases on the
+    /// blocking pool, each with `permits` of `workers`, and waits at rest
+    /// as a task. `Err` marks the session failed. Returns once the engine
+    /// (and its workers) are gone.
+    pub(super) async fn drive(self: Box<Self>, workers: Workers) -> Result<(), Fatal> {
+        let span = tracing::Span::current();
+        let mut actor = self;
+        actor.update_status();
+        let permits = actor.engine.threads().clamp(1, workers.size());
+        let out = loop {
+            let held = workers.acquire(permits).await;
+            let phase = span.clone();
+            let (back, busy) = tokio::task::spawn_blocking(move || {
+                let _in = phase.enter();
+                let busy = catch_unwind(AssertUnwindSafe(|| actor.busy()));
+                (actor, busy)
+            })
+            .await
+            .map_err(|e| Fatal::Panicked(format!("a busy phase did not finish: {e}")))?;
+            drop(held);
+            actor = back;
+            match busy {
+                Err(panic) => {
+                    // No last phase on a state a panic left: dropped as it
+                    // is (off the runtime: it holds a runtime of its own).
+                    let _ = tokio::task::spawn_blocking(move || drop(actor)).await;
+                    return Err(Fatal::Panicked(panic_message(&*panic)));
+                }
+                Ok(Err(fatal)) => break Err(fatal),
+                Ok(Ok(Busy::Stop)) => break Ok(()),
+                Ok(Ok(Busy::Yield)) => {}
+                Ok(Ok(Busy::Rest)) => match actor.wait().await {
+                    Wake::Closed => break Ok(()),
+                    wake => actor.woken = Some(wake),
+                },
+            }
+        };
+        let phase = span.clone();
+        tokio::task::spawn_blocking(move || {
+            let _in = phase.enter();
+            match catch_unwind(AssertUnwindSafe(|| actor.finish(out))) {
+                Ok(out) => out,
+                Err(panic) => Err(Fatal::Panicked(panic_message(&*panic))),
+            }
+            // The actor, its engine and its workers are dropped here, off
+            // the runtime.
+        })
+        .await
+        .map_err(|e| Fatal::Panicked(format!("the last phase did not finish: {e}")))?
+    }
+
+    /// What was applied and is committing still gets its acks (or its
+    /// refusal) before the actor ends; then, stopping for a drain or a
+    /// hibernation, the session is stored as it stands.
+    fn finish(&mut self, out: Result<(), Fatal>) -> Result<(), Fatal> {
         let last = self.finish_commits(true);
         let out = out.and(last);
         let handing_over = matches!(*self.shared.life.borrow(), Life::ShuttingDown | Life::Hibernating);
@@ -251,10 +327,21 @@ impl Actor {
         Ok(())
     }
 
-    pub(super) fn serve(&mut self) -> Result<(), Fatal> {
+    /// One busy phase: what woke it, then slices and queued work until the
+    /// session rests with nothing to do, stops, or [`BUSY_BUDGET`] is spent.
+    pub(super) fn busy(&mut self) -> Result<Busy, Fatal> {
+        let t0 = Instant::now();
+        if let Some(wake) = self.woken.take()
+            && !self.on_wake(wake)?
+        {
+            return Ok(Busy::Stop);
+        }
         loop {
             if self.shared.stop.load(Ordering::Acquire) {
-                return Ok(());
+                return Ok(Busy::Stop);
+            }
+            if t0.elapsed() >= BUSY_BUDGET {
+                return Ok(Busy::Yield);
             }
             self.finish_commits(false)?;
             if self.pending.as_ref().is_some_and(|p| self.run.state.at_rest() || self.run.steps >= p.due_at) {
@@ -264,17 +351,16 @@ impl Actor {
             }
             while let Ok(c) = self.control.try_recv() {
                 if !self.on_control(c)? {
-                    return Ok(());
+                    return Ok(Busy::Stop);
                 }
             }
-            let can_take = self.pending.is_none() && self.committing.len() < MAX_COMMITTING;
-            if can_take {
+            if self.can_take() {
                 match self.ops.try_recv() {
                     Ok(msg) => {
                         self.on_ops(msg)?;
                         continue;
                     }
-                    Err(mpsc::error::TryRecvError::Disconnected) => return Ok(()),
+                    Err(mpsc::error::TryRecvError::Disconnected) => return Ok(Busy::Stop),
                     Err(mpsc::error::TryRecvError::Empty) => {}
                 }
             }
@@ -282,39 +368,48 @@ impl Actor {
                 self.slice()?;
                 continue;
             }
-            // At rest with nothing to do: block until a command comes or
-            // the oldest commit is done.
-            let (ops, control, runtime, id) = (&mut self.ops, &mut self.control, &self.runtime, &self.id);
-            let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
-            let wake = runtime.block_on(async {
-                let committed = async {
-                    match commit {
-                        Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::dropped(id))),
-                        None => std::future::pending().await,
-                    }
-                };
-                tokio::select! {
-                    c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
-                    m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
-                    r = committed => Wake::Committed(r),
-                }
-            });
-            match wake {
-                Wake::Ops(msg) => self.on_ops(msg)?,
-                Wake::Control(c) => {
-                    if !self.on_control(c)? {
-                        return Ok(());
-                    }
-                }
-                Wake::Committed(r) => {
-                    if let Some(front) = self.committing.front_mut() {
-                        front.commit = None;
-                        front.result = Some(r);
-                    }
-                }
-                Wake::Closed => return Ok(()),
-            }
+            return Ok(Busy::Rest);
         }
+    }
+
+    /// Whether the next change may be taken now.
+    fn can_take(&self) -> bool {
+        self.pending.is_none() && self.committing.len() < MAX_COMMITTING
+    }
+
+    /// At rest with nothing to do: waits, as a task, until a command
+    /// comes or the oldest commit is done.
+    pub(super) async fn wait(&mut self) -> Wake {
+        let can_take = self.can_take();
+        let (ops, control, id) = (&mut self.ops, &mut self.control, &self.id);
+        let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
+        let committed = async {
+            match commit {
+                Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::dropped(id))),
+                None => std::future::pending().await,
+            }
+        };
+        tokio::select! {
+            c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
+            m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
+            r = committed => Wake::Committed(r),
+        }
+    }
+
+    /// Handles what woke it; false means stop.
+    fn on_wake(&mut self, wake: Wake) -> Result<bool, Fatal> {
+        match wake {
+            Wake::Ops(msg) => self.on_ops(msg)?,
+            Wake::Control(c) => return self.on_control(c),
+            Wake::Committed(r) => {
+                if let Some(front) = self.committing.front_mut() {
+                    front.commit = None;
+                    front.result = Some(r);
+                }
+            }
+            Wake::Closed => return Ok(false),
+        }
+        Ok(true)
     }
 
     /// Handles a control message; false means stop.
