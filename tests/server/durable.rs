@@ -348,8 +348,16 @@ pub(crate) async fn rest_like_twin(
 }
 
 /// `clayd` recovered one session, from a drain's snapshot, replaying nothing.
-pub(crate) fn went_on_from_a_drain(clayd: &Clayd) {
-    let restored = clayd.logged("session restored");
+pub(crate) async fn went_on_from_a_drain(clayd: &Clayd) {
+    // Its log is read as it comes: the line may follow the reply.
+    let mut restored = clayd.logged("session restored");
+    for _ in 0..500 {
+        if !restored.is_empty() {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+        restored = clayd.logged("session restored");
+    }
     assert_eq!(restored.len(), 1, "{restored:?}");
     let fields = ["cut_in_run=true", "replayed_ops=0", "replayed_steps=0"];
     assert!(fields.iter().all(|f| restored[0].contains(f)), "it went on from the drain's snapshot: {restored:?}");
@@ -436,7 +444,7 @@ async fn a_drained_session_goes_on_where_it_stood() {
         let mut c = restarted.client().await;
         // Stored sessions come back when first called.
         let back = info(&mut c, &s).await;
-        went_on_from_a_drain(&restarted);
+        went_on_from_a_drain(&restarted).await;
         assert!(back.step >= stood_at, "{back:?} stood at {stood_at}");
         if cap == "7" {
             // Capped runs: exactly where it stood, capped, with its run's steps.

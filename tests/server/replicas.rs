@@ -811,7 +811,7 @@ async fn a_drained_replica_hands_its_sessions_over_as_they_stand() {
         .into_inner();
     let took = t0.elapsed();
     assert_eq!(moved.history_len, 5);
-    went_on_from_a_drain(&b);
+    went_on_from_a_drain(&b).await;
     let mut tc = twin.client().await;
     rest_like_twin((&mut c, &s), (&mut tc, &t), "after the hand-over").await;
     eprintln!("drain hand-over: taken over by the first call in {took:?}; it had stood at {stored:?}");

@@ -82,16 +82,20 @@ pub struct SessionConfig {
     pub max_history_bytes: usize,
     /// A snapshot every this many operations (bounds recovery's replay).
     pub snapshot_every: u64,
-    /// Sessions' busy phases run on at most this many workers at once,
-    /// queued fairly past it (0: one per core).
+    /// Threads computing sessions' runs at once (a session takes as many as
+    /// its engine's threads for each busy phase), queued fairly past it
+    /// (0: 32 per core).
     pub worker_threads: usize,
 }
 
 impl SessionConfig {
-    /// `worker_threads`, with 0 read as the machine's cores.
+    /// `worker_threads`, with 0 read as 32 per core: a busy phase also
+    /// waits (for a commit, a token), and with one permit per core 32
+    /// durable sessions lost a third of their strokes/s to the queue
+    /// (docs/BENCHMARKS.md, "Issue 20").
     pub fn worker_threads(&self) -> usize {
         match self.worker_threads {
-            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            0 => 32 * std::thread::available_parallelism().map_or(1, |n| n.get()),
             n => n,
         }
     }

@@ -163,8 +163,8 @@ pub struct SessionFlags {
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = SessionConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
     pub snapshot_every: u64,
-    /// Sessions' runs compute on at most this many workers at once, queued
-    /// fairly past it (0: one per core).
+    /// Threads computing sessions' runs at once, queued fairly past it (0:
+    /// 32 per core).
     #[arg(long, env = "CLAYD_WORKER_THREADS", default_value_t = SessionConfig::default().worker_threads)]
     pub worker_threads: usize,
     /// Seconds a resting session with no call and no open stream stays in

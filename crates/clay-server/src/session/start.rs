@@ -110,6 +110,7 @@ impl Session {
         let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
         let (ended_tx, ended) = watch::channel(false);
         let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_time()
             .build()
             .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
         let channels = Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime };

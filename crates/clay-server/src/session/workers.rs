@@ -41,6 +41,14 @@ impl Workers {
         Held { permit: Some(permit), workers: self.clone() }
     }
 
+    /// `n` permits now, if they are free and nobody waits for them.
+    pub(super) fn try_acquire(&self, n: usize) -> Option<Held> {
+        let n = n.clamp(1, self.size) as u32;
+        let permit = self.permits.clone().try_acquire_many_owned(n).ok()?;
+        self.gauge();
+        Some(Held { permit: Some(permit), workers: self.clone() })
+    }
+
     /// `clay_workers_busy` and `clay_workers_idle`.
     fn gauge(&self) {
         let idle = self.idle();

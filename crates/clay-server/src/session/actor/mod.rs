@@ -26,7 +26,7 @@ use super::handle::{Control, OpsMsg, Shared};
 use super::keys::Keys;
 use super::recovery::{Restored, Retained};
 use super::run::Run;
-use super::workers::Workers;
+use super::workers::{Held, Workers};
 use clay_core::Scene;
 
 use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
@@ -45,6 +45,9 @@ const RUN_SLICE: Duration = Duration::from_millis(2);
 /// The longest a busy phase keeps its thread and permits: then it queues
 /// again behind whoever waits.
 pub(super) const BUSY_BUDGET: Duration = Duration::from_millis(20);
+/// How long a busy phase at rest keeps its thread for what may come next
+/// (no permits held): then the actor waits as a task.
+pub(super) const GRACE: Duration = Duration::from_millis(10);
 /// Viewers never see more than this many publications a second.
 pub(super) const MAX_PUBLISH_HZ: f64 = 120.0;
 
@@ -230,16 +233,16 @@ impl Actor {
         actor.update_status();
         let permits = actor.engine.threads().clamp(1, workers.size());
         let out = loop {
-            let held = workers.acquire(permits).await;
-            let phase = span.clone();
+            let mut held = Some(workers.acquire(permits).await);
+            let (phase, phase_workers) = (span.clone(), workers.clone());
             let (back, busy) = tokio::task::spawn_blocking(move || {
                 let _in = phase.enter();
-                let busy = catch_unwind(AssertUnwindSafe(|| actor.busy()));
+                let busy = catch_unwind(AssertUnwindSafe(|| actor.busy(&mut held, &phase_workers, permits)));
+                drop(held);
                 (actor, busy)
             })
             .await
             .map_err(|e| Fatal::Panicked(format!("a busy phase did not finish: {e}")))?;
-            drop(held);
             actor = back;
             match busy {
                 Err(panic) => {
@@ -327,9 +330,14 @@ impl Actor {
         Ok(())
     }
 
-    /// One busy phase: what woke it, then slices and queued work until the
-    /// session rests with nothing to do, stops, or [`BUSY_BUDGET`] is spent.
-    pub(super) fn busy(&mut self) -> Result<Busy, Fatal> {
+    /// One busy phase, holding `held` (`permits` of `workers`): what woke
+    /// it, then slices and queued work until the session rests with nothing
+    /// to do, stops, or [`BUSY_BUDGET`] is spent. At rest it gives its
+    /// permits back and waits on its thread for [`GRACE`]: what comes
+    /// within it (the next stroke of a client, the commit of the last)
+    /// goes on, with the permits taken again in turn, without the hop to a
+    /// task and back.
+    pub(super) fn busy(&mut self, held: &mut Option<Held>, workers: &Workers, permits: usize) -> Result<Busy, Fatal> {
         let t0 = Instant::now();
         if let Some(wake) = self.woken.take()
             && !self.on_wake(wake)?
@@ -368,7 +376,27 @@ impl Actor {
                 self.slice()?;
                 continue;
             }
-            return Ok(Busy::Rest);
+            // At rest: the permits go back while it waits out its grace.
+            *held = None;
+            let can_take = self.can_take();
+            let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
+            let wait = wait_on(&mut self.ops, &mut self.control, commit, &self.id, can_take);
+            // On its own runtime (a timer, no threads).
+            let woke = self.runtime.block_on(async { tokio::time::timeout(GRACE, wait).await });
+            let Ok(wake) = woke else { return Ok(Busy::Rest) };
+            if let Wake::Closed = wake {
+                return Ok(Busy::Stop);
+            }
+            // The permits again, in turn, waiting on this thread (the
+            // session is busy again: a hop to a task and back would only
+            // add to the wait).
+            *held = Some(match workers.try_acquire(permits) {
+                Some(h) => h,
+                None => self.runtime.block_on(workers.acquire(permits)),
+            });
+            if !self.on_wake(wake)? {
+                return Ok(Busy::Stop);
+            }
         }
     }
 
@@ -381,19 +409,8 @@ impl Actor {
     /// comes or the oldest commit is done.
     pub(super) async fn wait(&mut self) -> Wake {
         let can_take = self.can_take();
-        let (ops, control, id) = (&mut self.ops, &mut self.control, &self.id);
         let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
-        let committed = async {
-            match commit {
-                Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::dropped(id))),
-                None => std::future::pending().await,
-            }
-        };
-        tokio::select! {
-            c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
-            m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
-            r = committed => Wake::Committed(r),
-        }
+        wait_on(&mut self.ops, &mut self.control, commit, &self.id, can_take).await
     }
 
     /// Handles what woke it; false means stop.
@@ -565,5 +582,27 @@ impl Actor {
         s.history_len = self.seq;
         s.undo_len = self.engine.history().len() as u64;
         s.redo_len = self.redo.len() as u64;
+    }
+}
+
+/// What wakes an actor at rest: a control message, a change (if it may
+/// take one), or its oldest commit's result.
+async fn wait_on(
+    ops: &mut mpsc::Receiver<OpsMsg>,
+    control: &mut mpsc::Receiver<Control>,
+    commit: Option<&mut Appended>,
+    id: &str,
+    can_take: bool,
+) -> Wake {
+    let committed = async {
+        match commit {
+            Some(rx) => (&mut *rx).await.unwrap_or_else(|_| Err(StoreError::dropped(id))),
+            None => std::future::pending().await,
+        }
+    };
+    tokio::select! {
+        c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
+        m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
+        r = committed => Wake::Committed(r),
     }
 }
