@@ -560,3 +560,34 @@ async fn hibernations_and_wakes_are_counted_and_logged() {
     let woke = clayd.logged("session woke");
     assert!(woke.len() == 1 && woke[0].contains(&made[0].session_id), "{woke:?}");
 }
+
+/// Fair queuing: with one worker permit and eight sessions in long runs, a
+/// short command of a ninth session is acknowledged while all eight are
+/// still running — it waited its turn behind their phases, not behind
+/// their runs.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_short_command_is_not_starved_by_long_runs() {
+    use crate::{box_shape, command};
+    use clay_proto::v1::tool_command::Command as C;
+    let mut config = ServerConfig::default();
+    config.session.worker_threads = 1;
+    let server = TestServer::start(config).await;
+    let mut c = server.client().await;
+    let mut long = Vec::new();
+    for _ in 0..8 {
+        let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[256, 256])).await.unwrap();
+        // A heap poured on, acknowledged at once: its run spreads it for
+        // tens of thousands of steps.
+        let heap = C::Deposit(pb::Deposit { shape: box_shape([124, 124, 0], [8, 8, 1]), amount: 500_000 });
+        assert!(!apply(&mut c, &s, vec![command(&s.session_id, 1, heap, 0)]).await[0].refused);
+        long.push(s);
+    }
+    let short = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 16)).await.unwrap();
+    let acks = apply(&mut c, &short, vec![press_down(&short.session_id, 1, 100_000)]).await;
+    assert!(!acks[0].refused, "{acks:?}");
+    for s in &long {
+        let i = info(&mut c, s).await;
+        assert_eq!(i.state, pb::SessionState::Running as i32, "a long run ended before the short command: {i:?}");
+    }
+    server.shutdown().await;
+}

@@ -10,7 +10,7 @@ use clay_engine::PoolConfig;
 use tokio::sync::{mpsc, watch};
 use tracing::Instrument;
 
-use super::actor::{Actor, Channels, Settings};
+use super::actor::{Actor, Channels, Settings, WaitRuntime};
 use super::frozen::Frozen;
 use super::handle::{Latch, Session, Shared};
 use super::recovery::{self, Restored, Stored};
@@ -113,7 +113,8 @@ impl Session {
             .enable_time()
             .build()
             .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
-        let channels = Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime };
+        let channels =
+            Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime: WaitRuntime::new(runtime) };
         let settings = Settings { run_cap, config, store, fault };
         let actor = Box::new(Actor::new(id.clone(), restored, channels, shared.clone(), settings));
         let span = tracing::info_span!("session", id = %id);

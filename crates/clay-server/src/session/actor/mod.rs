@@ -104,7 +104,7 @@ pub(super) struct Channels {
     pub(super) frames: watch::Sender<Arc<Published>>,
     /// Waits for a commit within a busy phase (no I/O, no timers, no
     /// threads of its own).
-    pub(super) runtime: tokio::runtime::Runtime,
+    pub(super) runtime: WaitRuntime,
 }
 
 /// How the actor runs its session.
@@ -126,7 +126,7 @@ pub(super) struct Actor {
     pub(super) shared: Arc<Shared>,
     /// Waits for a commit within a busy phase (no I/O, no timers, no
     /// threads of its own).
-    pub(super) runtime: tokio::runtime::Runtime,
+    pub(super) runtime: WaitRuntime,
     /// Steps a run may take before it rests, capped (at least 2).
     pub(super) run_cap: u64,
     pub(super) config: SessionConfig,
@@ -604,5 +604,29 @@ async fn wait_on(
         c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
         m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
         r = committed => Wake::Committed(r),
+    }
+}
+
+/// The actor's own current-thread runtime, for the waits within a busy
+/// phase (a timer, no threads). Dropped without blocking, so that an actor
+/// dropped anywhere (a task cancelled as the runtime shuts down) cannot
+/// panic for dropping a runtime in an async context.
+pub(super) struct WaitRuntime(Option<tokio::runtime::Runtime>);
+
+impl WaitRuntime {
+    pub(super) fn new(runtime: tokio::runtime::Runtime) -> WaitRuntime {
+        WaitRuntime(Some(runtime))
+    }
+
+    pub(super) fn block_on<F: std::future::Future>(&self, f: F) -> F::Output {
+        self.0.as_ref().expect("present until dropped").block_on(f)
+    }
+}
+
+impl Drop for WaitRuntime {
+    fn drop(&mut self) {
+        if let Some(rt) = self.0.take() {
+            rt.shutdown_background();
+        }
     }
 }
