@@ -190,12 +190,18 @@ pub async fn serve(
             }
         })
     });
-    // Idle sessions hibernate, abandoned ones expire (a store's only).
+    // Idle sessions hibernate, abandoned ones expire (a store's only). It
+    // is stopped, not aborted, at the end: a sweep under way finishes
+    // first, so that nothing holds the store once `serve` returns.
+    let (lifecycle_stop, mut lifecycle_stopped) = watch::channel(false);
     let lifecycle = registry.has_store().then(|| {
         let (registry, clock, every) = (registry.clone(), config.lifecycle.clock.clone(), config.lifecycle.sweep_every);
         tokio::spawn(async move {
             loop {
-                clock.tick(every).await;
+                tokio::select! {
+                    () = clock.tick(every) => {}
+                    _ = lifecycle_stopped.changed() => return,
+                }
                 let r = registry.clone();
                 let _ = tokio::task::spawn_blocking(move || r.sweep()).await;
             }
@@ -259,9 +265,12 @@ pub async fn serve(
         r = server => r?,
         _ = forced_rx => tracing::warn!("drain timeout reached; closing remaining streams"),
     }
+    let _ = lifecycle_stop.send(true);
+    if let Some(t) = lifecycle {
+        let _ = t.await;
+    }
     let tasks = [
         sweeper.map(|t| t.abort_handle()),
-        lifecycle.map(|t| t.abort_handle()),
         health_port.map(|t| t.abort_handle()),
         metrics_port.map(|t| t.abort_handle()),
     ];
