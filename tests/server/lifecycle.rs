@@ -65,26 +65,45 @@ async fn listed_one(c: &mut Client, id: &str) -> Option<pb::SessionInfo> {
     listed(c).await.into_iter().find(|s| s.session_id == id)
 }
 
-/// Waits (bounded) until the sweep that a clock move woke has made
-/// `id`'s residence `resident`.
-async fn until_resident(c: &mut Client, id: &str, resident: bool) -> pb::SessionInfo {
+/// Waits (bounded) until `id`'s listing (`None`: not listed) is `done`,
+/// as the sweep that a clock move woke makes it.
+async fn until_listed(
+    c: &mut Client,
+    id: &str,
+    what: &str,
+    done: impl Fn(&Option<pb::SessionInfo>) -> bool,
+) -> Option<pb::SessionInfo> {
     for _ in 0..500 {
-        if let Some(s) = listed_one(c, id).await.filter(|s| s.resident == resident) {
-            return s;
+        let l = listed_one(c, id).await;
+        if done(&l) {
+            return l;
         }
         tokio::time::sleep(Duration::from_millis(10)).await;
     }
-    panic!("session {id} never became resident={resident}");
+    panic!("session {id} never {what}");
+}
+
+async fn until_resident(c: &mut Client, id: &str, resident: bool) -> pb::SessionInfo {
+    let what = format!("became resident={resident}");
+    until_listed(c, id, &what, |l| l.as_ref().is_some_and(|s| s.resident == resident)).await.expect("listed")
 }
 
 async fn until_gone(c: &mut Client, id: &str) {
+    until_listed(c, id, "expired", |l| l.is_none()).await;
+}
+
+/// GetSession of `s` on `c`, sent again (bounded) while it is refused with
+/// `meanwhile` — a state that a moment ends.
+async fn info_once_not(c: &mut Client, s: &pb::CreateSessionResponse, meanwhile: tonic::Code) -> pb::SessionInfo {
     for _ in 0..500 {
-        if listed_one(c, id).await.is_none() {
-            return;
+        let req = pb::GetSessionRequest { session_id: s.session_id.clone() };
+        match c.get_session(authed(req, &s.viewer_token)).await {
+            Ok(r) => return r.into_inner(),
+            Err(e) if e.code() == meanwhile => tokio::time::sleep(Duration::from_millis(10)).await,
+            Err(e) => panic!("{e:?}"),
         }
-        tokio::time::sleep(Duration::from_millis(10)).await;
     }
-    panic!("session {id} never expired");
+    panic!("session {} still refused with {meanwhile:?}", s.session_id);
 }
 
 async fn press(c: &mut Client, s: &pb::CreateSessionResponse, keys: &[&str]) -> Vec<pb::Ack> {
@@ -258,20 +277,9 @@ async fn the_least_recently_used_resting_sessions_make_room_and_used_ones_do_not
     assert!(!listed_one(&mut c, &s[1].session_id).await.unwrap().resident);
     // One viewer leaves: its session makes room for the wake.
     streams.pop();
-    let mut woke = None;
-    for _ in 0..500 {
-        let req = pb::GetSessionRequest { session_id: s[1].session_id.clone() };
-        match c.get_session(authed(req, &s[1].viewer_token)).await {
-            Ok(r) => {
-                woke = Some(r.into_inner());
-                break;
-            }
-            // The stream's end reaches the server a moment later.
-            Err(e) if e.code() == tonic::Code::ResourceExhausted => tokio::time::sleep(Duration::from_millis(10)).await,
-            Err(e) => panic!("{e:?}"),
-        }
-    }
-    assert!(woke.expect("woke once a viewer left").resident);
+    // The stream's end reaches the server a moment later.
+    let woke = info_once_not(&mut c, &s[1], tonic::Code::ResourceExhausted).await;
+    assert!(woke.resident, "woke once a viewer left");
     assert!(!listed_one(&mut c, &fourth.session_id).await.unwrap().resident, "the unwatched one made room");
     drop(streams);
     server.shutdown().await;
@@ -304,20 +312,8 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
     let cells = export(&mut ca, &s.session_id, &s.viewer_token).await;
     // Its lease lasts 30 s, but A hibernates it (and lets it go) at once.
     hand_a.advance(Duration::from_secs(301));
-    let mut woke = None;
-    for _ in 0..500 {
-        let req = pb::GetSessionRequest { session_id: s.session_id.clone() };
-        match cb.get_session(authed(req, &s.viewer_token)).await {
-            Ok(r) => {
-                woke = Some(r.into_inner());
-                break;
-            }
-            // Still held by A until its sweep has run.
-            Err(e) if e.code() == tonic::Code::Unavailable => tokio::time::sleep(Duration::from_millis(10)).await,
-            Err(e) => panic!("{e:?}"),
-        }
-    }
-    let woke = woke.expect("B took it over once A let it go");
+    // Still held by A until its sweep has run; then B takes it over.
+    let woke = info_once_not(&mut cb, &s, tonic::Code::Unavailable).await;
     assert_eq!(standing(&woke), standing(&before));
     assert!(same_state(&export(&mut cb, &s.session_id, &s.viewer_token).await, &cells), "bit for bit, on B");
     assert!(press(&mut cb, &s, &["j1"]).await[0].duplicate, "its keys came along");

@@ -10,7 +10,8 @@
 //!    - [`codec`]: the operation log's one encoding (versioned, with the
 //!      reader of the protobuf-era version);
 //!    - [`config`]: the configuration tree and every default;
-//!    - [`clock`]: the wall clock session lifetimes run by (a test's own).
+//!    - [`clock`]: the wall clock session lifetimes run by (a test's own);
+//!    - [`gates`]: one holder at a time per session id.
 //! 2. [`store`]: where sessions are kept, behind one trait: the embedded
 //!    redb store and the replicated JetStream store (with its leases).
 //! 3. [`error`]: the service's errors, one per gRPC code.
@@ -37,6 +38,7 @@ pub mod create_keys;
 pub mod data;
 pub mod error;
 pub mod flags;
+pub mod gates;
 pub mod grpc;
 pub mod metrics_http;
 pub mod quota;

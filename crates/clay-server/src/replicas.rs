@@ -4,14 +4,12 @@
 //! replay) or tells the caller who holds it. Copies whose leases were lost
 //! are stopped. The leases themselves are `store::jetstream::leases`.
 
-use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::Instant;
 
-use parking_lot::Mutex;
-
 use crate::data::StoredSession;
 use crate::error::ServiceError;
+use crate::gates::Gates;
 use crate::session::{Life, Session};
 use crate::store::jetstream::JetStreamStore;
 
@@ -33,7 +31,7 @@ pub trait LocalSessions {
 pub struct Replicas {
     store: Arc<JetStreamStore>,
     /// One takeover at a time per session.
-    takeovers: Mutex<HashMap<String, Arc<Mutex<()>>>>,
+    takeovers: Gates,
 }
 
 /// Runs blocking work from a handler: off the runtime's cooperative part
@@ -47,7 +45,7 @@ pub(crate) fn in_place<T>(f: impl FnOnce() -> T) -> T {
 
 impl Replicas {
     pub fn new(store: Arc<JetStreamStore>) -> Replicas {
-        Replicas { store, takeovers: Mutex::default() }
+        Replicas { store, takeovers: Gates::default() }
     }
 
     pub fn store(&self) -> &Arc<JetStreamStore> {
@@ -65,28 +63,23 @@ impl Replicas {
         {
             return Ok(s);
         }
-        let one = self.takeovers.lock().entry(id.to_string()).or_default().clone();
-        let taken = in_place(|| {
-            let _one = one.lock();
-            if let Some(s) = local.running(id) {
-                if self.store.leases().holds(id) {
-                    return Ok(s);
+        in_place(|| {
+            self.takeovers.with(id, || {
+                if let Some(s) = local.running(id) {
+                    if self.store.leases().holds(id) {
+                        return Ok(s);
+                    }
+                    local.forget(id);
+                    self.stop_lost(&s);
                 }
-                local.forget(id);
-                self.stop_lost(&s);
-            }
-            let t0 = Instant::now();
-            let stored = self.store.take_over(id)?;
-            let s = local.adopt(stored)?;
-            metrics::histogram!("clay_takeover_seconds").record(t0.elapsed().as_secs_f64());
-            tracing::info!(session = %id, seconds = t0.elapsed().as_secs_f64(), "session running here");
-            Ok(s)
-        });
-        let mut takeovers = self.takeovers.lock();
-        if Arc::strong_count(&one) == 2 {
-            takeovers.remove(id);
-        }
-        taken
+                let t0 = Instant::now();
+                let stored = self.store.take_over(id)?;
+                let s = local.adopt(stored)?;
+                metrics::histogram!("clay_takeover_seconds").record(t0.elapsed().as_secs_f64());
+                tracing::info!(session = %id, seconds = t0.elapsed().as_secs_f64(), "session running here");
+                Ok(s)
+            })
+        })
     }
 }
 
@@ -94,13 +87,7 @@ impl Replicas {
     /// Runs `f` with no takeover of `id` under way or starting here
     /// meanwhile (a hibernation); `None`, without running it, if one is.
     pub fn exclusive<T>(&self, id: &str, f: impl FnOnce() -> T) -> Option<T> {
-        let one = self.takeovers.lock().entry(id.to_string()).or_default().clone();
-        let out = one.try_lock().map(|_one| f());
-        let mut takeovers = self.takeovers.lock();
-        if Arc::strong_count(&one) == 2 {
-            takeovers.remove(id);
-        }
-        out
+        self.takeovers.try_with(id, f)
     }
 
     /// Stops a local copy whose lease this replica lost: its calls and
@@ -124,21 +111,15 @@ impl Replicas {
             if leases.holds(&id) {
                 continue;
             }
-            let one = self.takeovers.lock().entry(id.clone()).or_default().clone();
-            {
-                let _one = one.lock();
+            self.takeovers.with(&id, || {
                 if leases.holds(&id) {
-                    continue;
+                    return;
                 }
                 if let Some(s) = local.forget(&id) {
                     self.stop_lost(&s);
                 }
                 leases.forget(&id);
-            }
-            let mut takeovers = self.takeovers.lock();
-            if Arc::strong_count(&one) == 2 {
-                takeovers.remove(&id);
-            }
+            });
         }
     }
 }

@@ -7,7 +7,7 @@ use clay_core::tool::{Axis, Direction, Operation, Shape, ToolId};
 use clay_core::{AlphaQ16, Params, Rule};
 use clay_proto::v1 as pb;
 
-use crate::data::Listed;
+use crate::data::{Cut, Listed};
 use crate::error::ServiceError;
 use crate::registry::Dormant;
 use crate::session::{HistoryItem, Life, OpRequest, OpResult, RunState, Session, Status, ToolPos};
@@ -231,15 +231,7 @@ pub fn dormant_session_info(d: &Dormant, run_cap: u64, role: pb::Role) -> pb::Se
     let creator = if role == pb::Role::Admin { d.creator.to_string() } else { String::new() };
     let (step, state, history_len, total_mass, undo_len, redo_len) = match (&d.status, d.newest.as_ref()) {
         (Some(st), _) => (st.step, state_to_pb(st.state), st.history_len, st.total_mass, st.undo_len, st.redo_len),
-        (None, Some(n)) => {
-            let state = match n.run {
-                Some(run) => state_to_pb(run.state),
-                None if n.seq > 0 => pb::SessionState::Running,
-                None => pb::SessionState::Unspecified,
-            };
-            (n.step, state, n.seq, 0, 0, 0)
-        }
-        (None, None) => (0, pb::SessionState::Unspecified, 0, 0, 0, 0),
+        (None, n) => (n.map_or(0, |n| n.step), cut_state(n), n.map_or(0, |n| n.seq), 0, 0, 0),
     };
     pb::SessionInfo {
         session_id: d.id.clone(),
@@ -262,16 +254,21 @@ pub fn dormant_session_info(d: &Dormant, run_cap: u64, role: pb::Role) -> pb::Se
     }
 }
 
-/// A session another replica steps (or none does), as the store has it:
-/// its record and newest snapshot (see `SessionInfo.holder`).
-pub fn stored_session_info(listed: &Listed, params: &Params, run_cap: u64, role: pb::Role) -> pb::SessionInfo {
-    let newest = listed.newest.as_ref();
-    let state = match newest.and_then(|n| n.run) {
+/// The state a session stood in where its newest stored snapshot was cut.
+fn cut_state(newest: Option<&Cut>) -> pb::SessionState {
+    match newest.and_then(|n| n.run) {
         Some(run) => state_to_pb(run.state),
         // Right after an operation: its run had just begun.
         None if newest.is_some_and(|n| n.seq > 0) => pb::SessionState::Running,
         None => pb::SessionState::Unspecified,
-    };
+    }
+}
+
+/// A session another replica steps (or none does), as the store has it:
+/// its record and newest snapshot (see `SessionInfo.holder`).
+pub fn stored_session_info(listed: &Listed, params: &Params, run_cap: u64, role: pb::Role) -> pb::SessionInfo {
+    let newest = listed.newest.as_ref();
+    let state = cut_state(newest);
     pb::SessionInfo {
         session_id: listed.record.id.clone(),
         sides: listed.record.sides.clone(),

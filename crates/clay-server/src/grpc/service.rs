@@ -385,7 +385,7 @@ impl Clay for ClayService {
         for s in resident.iter().filter(|s| after(&s.id) && visible(&s.tokens)) {
             listed.push((s.id.clone(), Listing::Resident(s.clone())));
         }
-        for d in self.registry.dormant().into_iter().filter(|d| after(&d.id) && visible(&d.tokens)) {
+        for d in self.registry.dormant(|d| after(&d.id) && visible(&d.tokens)) {
             listed.push((d.id.clone(), Listing::Dormant(d)));
         }
         // On a replica, the sessions the others step (or none does) are

@@ -27,7 +27,7 @@ use std::time::Instant;
 
 use clay_core::Params;
 
-use super::{Registry, creator_of, failed_session};
+use super::{Registry, creator_of, failed_session, unreadable, unrecoverable};
 use crate::auth::Tokens;
 use crate::data::{Cut, Listed};
 use crate::error::ServiceError;
@@ -60,8 +60,8 @@ pub struct Dormant {
 }
 
 impl Dormant {
-    /// A stored session as the store lists it, or `None` (and why, logged)
-    /// if its record cannot be used.
+    /// A stored session as the store lists it, or `None` if its record
+    /// cannot be used (its tokens or parameters do not read).
     fn from_listed(l: Listed) -> Option<Dormant> {
         let r = &l.record;
         let (Some(tokens), Ok(params)) = (Tokens::from_hashes_hex(&r.owner_hash, &r.viewer_hash), r.params()) else {
@@ -115,19 +115,6 @@ impl Registry {
         Ok(n)
     }
 
-    /// One wake, hibernation or expiry at a time per session.
-    fn gate(&self, id: &str) -> Arc<parking_lot::Mutex<()>> {
-        self.gates.lock().entry(id.to_string()).or_default().clone()
-    }
-
-    fn release_gate(&self, id: &str, gate: Arc<parking_lot::Mutex<()>>) {
-        let mut gates = self.gates.lock();
-        drop(gate);
-        if gates.get(id).is_some_and(|g| Arc::strong_count(g) == 1) {
-            gates.remove(id);
-        }
-    }
-
     /// Brings hibernated `id` back, if `check` accepts its tokens; blocking.
     pub(super) fn wake(
         &self,
@@ -140,15 +127,7 @@ impl Registry {
             Some(d) => check(&d.tokens)?,
             None => return Err(not_found()),
         }
-        in_place(|| {
-            let gate = self.gate(id);
-            let out = {
-                let _one = gate.lock();
-                self.wake_locked(id, &*store)
-            };
-            self.release_gate(id, gate);
-            out
-        })
+        in_place(|| self.gates.with(id, || self.wake_locked(id, &*store)))
     }
 
     fn wake_locked(&self, id: &str, store: &dyn Store) -> Result<Arc<Session>, ServiceError> {
@@ -174,16 +153,10 @@ impl Registry {
                     Ok(s) => s,
                     // No room: it stays hibernated, and the caller is told.
                     Err(e @ (ServiceError::ResourceExhausted(_) | ServiceError::Quota(_))) => return Err(e),
-                    Err(e) => {
-                        tracing::error!(session = %id, error = %e, "cannot wake the session; it is marked failed");
-                        failed_session(id.to_string(), Some(record), format!("cannot be recovered: {e}"))
-                    }
+                    Err(e) => unrecoverable(id, Some(record), &e),
                 }
             }
-            Some(Err(bad)) => {
-                tracing::error!(session = %id, error = %bad.why, "cannot read the stored session; it is marked failed");
-                failed_session(id.to_string(), bad.record, format!("its stored data cannot be read: {}", bad.why))
-            }
+            Some(Err(bad)) => unreadable(bad),
         };
         let s = Arc::new(session);
         {
@@ -247,15 +220,7 @@ impl Registry {
                     done
                 })
                 .unwrap_or(false),
-            None => {
-                let gate = self.gate(id);
-                let done = match gate.try_lock() {
-                    Some(_one) => self.hibernate_locked(id, unused_since, &*store),
-                    None => false,
-                };
-                self.release_gate(id, gate);
-                done
-            }
+            None => self.gates.try_with(id, || self.hibernate_locked(id, unused_since, &*store)).unwrap_or(false),
         }
     }
 
@@ -338,26 +303,22 @@ impl Registry {
     }
 
     fn expire_dormant(&self, id: &str, before: u64, store: &dyn Store) {
-        let gate = self.gate(id);
-        if let Some(_one) = gate.try_lock() {
+        self.gates.try_with(id, || {
             let d = self.dormant.read().get(id).cloned();
-            if let Some(d) = d.filter(|d| d.last_used_ms <= before) {
-                match store.delete(id) {
-                    Ok(()) => {
-                        self.dormant.write().remove(id);
-                        self.admission.unhibernated(&d.creator);
-                        self.expired(id, d.last_used_ms);
-                    }
-                    Err(e) => tracing::warn!(session = %id, error = %e, "deleting an expired session failed; retried"),
+            let Some(d) = d.filter(|d| d.last_used_ms <= before) else { return };
+            match store.delete(id) {
+                Ok(()) => {
+                    self.dormant.write().remove(id);
+                    self.admission.unhibernated(&d.creator);
+                    self.expired(id, d.last_used_ms);
                 }
+                Err(e) => tracing::warn!(session = %id, error = %e, "deleting an expired session failed; retried"),
             }
-        }
-        self.release_gate(id, gate);
+        });
     }
 
     fn expire_resident(&self, id: &str, before: u64, store: &dyn Store) {
-        let gate = self.gate(id);
-        if let Some(_one) = gate.try_lock() {
+        self.gates.try_with(id, || {
             let s = {
                 let mut sessions = self.sessions.write();
                 match sessions.get(id) {
@@ -365,17 +326,15 @@ impl Registry {
                     _ => None,
                 }
             };
-            if let Some(s) = s {
-                s.end(Life::Deleted);
-                s.join();
-                match store.delete(id) {
-                    Ok(()) => self.expired(id, s.last_used()),
-                    Err(e) => tracing::warn!(session = %id, error = %e, "deleting an expired session failed"),
-                }
-                self.persisted_use.lock().remove(id);
+            let Some(s) = s else { return };
+            s.end(Life::Deleted);
+            s.join();
+            match store.delete(id) {
+                Ok(()) => self.expired(id, s.last_used()),
+                Err(e) => tracing::warn!(session = %id, error = %e, "deleting an expired session failed"),
             }
-        }
-        self.release_gate(id, gate);
+            self.persisted_use.lock().remove(id);
+        });
     }
 
     fn expired(&self, id: &str, last_used_ms: u64) {

@@ -25,8 +25,9 @@ use crate::admission::{Admission, Reservation};
 use crate::auth::{PlainTokens, Tokens};
 use crate::clock::Clock;
 use crate::config::ServerConfig;
-use crate::data::{Cut, SessionRecord, StoredSession};
+use crate::data::{Cut, SessionRecord, StoredSession, Unreadable};
 use crate::error::ServiceError;
+use crate::gates::Gates;
 use crate::quota::{Creator, UNKNOWN_CREATOR};
 use crate::replicas::{LocalSessions, Replicas};
 use crate::session::{Fault, Life, Origin, Session, SessionSpec, Stored, Workers};
@@ -39,8 +40,8 @@ pub struct Registry {
     /// Hibernated sessions (embedded store only: on a replica the store
     /// itself is the directory, and a call takes a session over).
     dormant: RwLock<HashMap<String, Dormant>>,
-    /// One wake or hibernation at a time per session.
-    gates: Mutex<HashMap<String, Arc<Mutex<()>>>>,
+    /// One wake, hibernation or expiry at a time per session.
+    gates: Gates,
     /// When each session's last use was last written to the store.
     persisted_use: Mutex<HashMap<String, u64>>,
     clock: Clock,
@@ -61,7 +62,7 @@ impl Registry {
         Registry {
             sessions: RwLock::default(),
             dormant: RwLock::default(),
-            gates: Mutex::default(),
+            gates: Gates::default(),
             persisted_use: Mutex::default(),
             clock: config.lifecycle.clock.clone(),
             workers: Workers::new(config.session.worker_threads()),
@@ -81,11 +82,6 @@ impl Registry {
 
     pub fn config(&self) -> &ServerConfig {
         &self.config
-    }
-
-    /// The worker permits (for the busy and idle gauges).
-    pub fn workers(&self) -> &Workers {
-        &self.workers
     }
 
     pub fn has_store(&self) -> bool {
@@ -275,17 +271,10 @@ impl Registry {
                             n += 1;
                             (id, s)
                         }
-                        Err(e) => {
-                            tracing::error!(session = %id, error = %e, "cannot recover the session; it is marked failed");
-                            (id.clone(), failed_session(id, Some(record), format!("cannot be recovered: {e}")))
-                        }
+                        Err(e) => (id.clone(), unrecoverable(&id, Some(record), &e)),
                     }
                 }
-                Err(bad) => {
-                    tracing::error!(session = %bad.id, error = %bad.why, "cannot read the stored session; it is marked failed");
-                    let why = format!("its stored data cannot be read: {}", bad.why);
-                    (bad.id.clone(), failed_session(bad.id, bad.record, why))
-                }
+                Err(bad) => (bad.id.clone(), unreadable(bad)),
             };
             self.sessions.write().insert(id, Arc::new(session));
         }
@@ -389,9 +378,10 @@ impl Registry {
         self.sessions.read().values().cloned().collect()
     }
 
-    /// Every hibernated session (embedded store).
-    pub fn dormant(&self) -> Vec<Dormant> {
-        self.dormant.read().values().cloned().collect()
+    /// The hibernated sessions (embedded store) that `keep` keeps: only
+    /// those are copied (a listing's page of 10^5).
+    pub fn dormant(&self, keep: impl Fn(&Dormant) -> bool) -> Vec<Dormant> {
+        self.dormant.read().values().filter(|d| keep(d)).cloned().collect()
     }
 
     /// Takes `id` out of the registry; the caller ends it.
@@ -414,6 +404,20 @@ impl Registry {
 /// Whom a stored session counts against.
 fn creator_of(r: &SessionRecord) -> Creator {
     if r.creator.is_empty() { UNKNOWN_CREATOR.into() } else { r.creator.as_str().into() }
+}
+
+/// A stored session whose rebuilding failed with `e`, shown failed (and
+/// logged).
+fn unrecoverable(id: &str, record: Option<SessionRecord>, e: &ServiceError) -> Session {
+    tracing::error!(session = %id, error = %e, "cannot recover the session; it is marked failed");
+    failed_session(id.to_string(), record, format!("cannot be recovered: {e}"))
+}
+
+/// A stored session whose data cannot be read, shown failed (and logged).
+fn unreadable(bad: Unreadable) -> Session {
+    tracing::error!(session = %bad.id, error = %bad.why, "cannot read the stored session; it is marked failed");
+    let why = format!("its stored data cannot be read: {}", bad.why);
+    failed_session(bad.id, bad.record, why)
 }
 
 /// A stored session that cannot be rebuilt, shown failed with `why`.
