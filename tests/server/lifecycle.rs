@@ -335,7 +335,7 @@ async fn a_session_hibernated_on_one_replica_wakes_on_another() {
 }
 
 /// Many sessions on one `clayd` (`CLAY_SCALE_SESSIONS`, default 10 000,
-/// press2d of side `CLAY_SCALE_SIDE`, default 64, one thread each): at most
+/// press2d of side `CLAY_SCALE_SIDE`, default 64, two threads each): at most
 /// `--max-sessions` of them resident, and the threads a fixed few however
 /// many are resident or stored; every one of them answers (each call wakes one and hibernates
 /// another); the listing pages through all. Prints the figures the
@@ -363,7 +363,7 @@ async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() 
         let (mut c, tx) = (clayd.client().await, tx.clone());
         tasks.push(tokio::spawn(async move {
             for _ in (w..n).step_by(PARALLEL) {
-                let s = create(&mut c, params(pb::Rule::Bingham, 100), 1, scenario("press2d", side)).await.unwrap();
+                let s = create(&mut c, params(pb::Rule::Bingham, 100), 2, scenario("press2d", side)).await.unwrap();
                 // At rest before the next: a running session is in use, and
                 // only resting ones make room.
                 rest(&mut c, &s.session_id, &s.owner_token).await;
@@ -444,10 +444,13 @@ async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() 
     assert_eq!(listed, n, "the listing pages through every session");
     assert!(resident <= resident_max, "{resident} resident, past --max-sessions");
     // No thread per session, resident or not (an actor at rest is a task;
-    // a one-thread session starts no worker): the runtime's, the store's
-    // and the blocking pool's (a busy phase each at most), whatever the
-    // number stored.
-    let bound = threads_at_start as usize + 2 * PARALLEL + 8;
+    // its engine borrows the server's workers for each chunk): the
+    // runtime's, the store's, the blocking pool's (a busy phase each at
+    // most) and the workers' (one per core, ending 10 s after their last
+    // chunk), whatever the number stored.
+    let cores = std::thread::available_parallelism().unwrap().get();
+    let bound = threads_at_start as usize + 2 * PARALLEL + 8 + cores;
+    assert!(clayd.threads_named("clay-worker-") <= cores, "more engine workers than --worker-threads");
     // Blocking-pool threads left idle by the bursts go within a second or
     // two (clayd keeps them alive for one).
     let mut settled = threads;
@@ -566,7 +569,7 @@ async fn a_short_command_is_not_starved_by_long_runs() {
     use crate::{box_shape, command};
     use clay_proto::v1::tool_command::Command as C;
     let mut config = ServerConfig::default();
-    config.session.worker_threads = 1;
+    config.session.busy_sessions = 1;
     let server = TestServer::start(config).await;
     let mut c = server.client().await;
     let mut long = Vec::new();
@@ -586,4 +589,55 @@ async fn a_short_command_is_not_starved_by_long_runs() {
         assert_eq!(i.state, pb::SessionState::Running as i32, "a long run ended before the short command: {i:?}");
     }
     server.shutdown().await;
+}
+
+/// The engine's workers are the server's (`--worker-threads 2`): sessions
+/// of four threads each, running at once, borrow them chunk by chunk and
+/// never hold more than there are, and each rests at the step and with the
+/// bits of a one-thread session given the same commands. (Whether a chunk
+/// splits at all is the busy-cores policy's call, on a host this test
+/// keeps busy; the engine's `crew` tests force the splits.)
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sessions_borrow_the_servers_engine_workers_and_keep_their_bits() {
+    use crate::Clayd;
+    let clayd = Clayd::spawn(&["--worker-threads", "2"]).await;
+    let mut c = clayd.client().await;
+    // Forty presses of the plate, acknowledged at once: the session runs
+    // on after them.
+    let start = |c: &mut Client, threads| {
+        let mut c = c.clone();
+        async move {
+            let s = create(&mut c, params(pb::Rule::Bingham, 100), threads, scenario("press2d", 256)).await.unwrap();
+            let presses = (1..=40).map(|k| press_down(&s.session_id, k, 0)).collect();
+            assert!(apply(&mut c, &s, presses).await.iter().all(|a| !a.refused));
+            s
+        }
+    };
+    let twin = start(&mut c, 1).await;
+    let mut sessions = Vec::new();
+    for _ in 0..3 {
+        sessions.push(start(&mut c, 4).await);
+    }
+    // While they run: never more worker threads than the crew has.
+    let mut most = 0;
+    let rests: Vec<_> = sessions
+        .iter()
+        .map(|s| {
+            let (mut c, s) = (c.clone(), s.clone());
+            tokio::spawn(async move { rest(&mut c, &s.session_id, &s.owner_token).await })
+        })
+        .collect();
+    while rests.iter().any(|r| !r.is_finished()) {
+        most = most.max(clayd.threads_named("clay-worker-"));
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    assert!(most <= 2, "{most} worker threads, past --worker-threads 2");
+    let want_rest = rest(&mut c, &twin.session_id, &twin.owner_token).await;
+    let want = export(&mut c, &twin.session_id, &twin.viewer_token).await;
+    for (s, r) in sessions.iter().zip(rests) {
+        let got_rest = r.await.unwrap();
+        assert_eq!((got_rest.step, got_rest.stable), (want_rest.step, want_rest.stable), "the same resting step");
+        assert!(same_state(&export(&mut c, &s.session_id, &s.viewer_token).await, &want), "bit for bit");
+        assert_eq!(info(&mut c, s).await.threads, 4, "a session keeps the threads it asked for");
+    }
 }

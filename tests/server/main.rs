@@ -281,6 +281,15 @@ impl Clayd {
     }
 
     /// A number of its `/proc/PID/status` (`Threads:`, `VmRSS:` in KiB…).
+    /// Its threads whose name starts with `prefix` (`/proc/PID/task/*/comm`).
+    pub fn threads_named(&self, prefix: &str) -> usize {
+        let Ok(tasks) = std::fs::read_dir(format!("/proc/{}/task", self.child.id().unwrap())) else { return 0 };
+        tasks
+            .filter_map(|t| std::fs::read_to_string(t.ok()?.path().join("comm")).ok())
+            .filter(|name| name.starts_with(prefix))
+            .count()
+    }
+
     pub fn proc_status(&self, field: &str) -> u64 {
         let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id().unwrap())).unwrap();
         let line = status.lines().find(|l| l.starts_with(field)).unwrap();

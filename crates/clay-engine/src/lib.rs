@@ -14,7 +14,9 @@
 //! - [`changes`]: which row bands changed since a step (for delta frames).
 //! - [`pool`]: the run loop — a run as a chain of chunks, each lent to its
 //!   workers; `pool::worker`: a worker's steps and token waits (waiting
-//!   workers poll briefly, then park).
+//!   workers poll briefly, then park); `pool::crew`: the threads that carry
+//!   the workers, a pool's own or one [`Crew`] shared by many pools (a
+//!   server's), which lends each chunk the threads it has free.
 //! - `policy`: what the run loop asks between chunks — each chunk's width,
 //!   steps and split. Pure decisions, one policy to a module:
 //!   [`width`] (the busy-cores policy: fewer workers while they do not get
@@ -42,5 +44,5 @@ pub use engine::Engine;
 pub use error::{EngineError, Result};
 pub use ledger::MAX_WORKERS;
 pub use policy::width;
-pub use pool::{Pool, PoolConfig, RunOutcome, RunRequest, Schedule, WorkerGauge};
+pub use pool::{Crew, CrewCounts, Pool, PoolConfig, RunOutcome, RunRequest, Schedule, WorkerGauge};
 pub use width::WindowStats;

@@ -82,23 +82,40 @@ pub struct SessionConfig {
     pub max_history_bytes: usize,
     /// A snapshot every this many operations (bounds recovery's replay).
     pub snapshot_every: u64,
-    /// Threads computing sessions' runs at once (a session takes as many as
-    /// its engine's threads for each busy phase), queued fairly past it
-    /// (0: 32 per core).
+    /// The server-wide engine workers: threads lent to the sessions' runs,
+    /// p of them to a chunk of a session with `threads` = p, for its length
+    /// (0: one per core). Started as runs need them, ended after
+    /// `clay_engine::pool::KEEP_ALIVE` without work.
     pub worker_threads: usize,
+    /// Sessions in a busy phase at once (each takes as many turns as its
+    /// engine's threads, for at most `BUSY_BUDGET`), queued fairly past it
+    /// (0: 32 per core).
+    pub busy_sessions: usize,
 }
 
 impl SessionConfig {
-    /// `worker_threads`, with 0 read as 32 per core: a busy phase also
-    /// waits (for a commit, a token), and with one permit per core 32
-    /// durable sessions lost a third of their strokes/s to the queue
-    /// (docs/BENCHMARKS.md, "Issue 20").
+    /// `worker_threads`, with 0 read as one per core.
     pub fn worker_threads(&self) -> usize {
         match self.worker_threads {
-            0 => 32 * std::thread::available_parallelism().map_or(1, |n| n.get()),
+            0 => cores(),
             n => n,
         }
     }
+
+    /// `busy_sessions`, with 0 read as 32 per core: a busy phase also
+    /// waits (for a commit, a token), and with one turn per core 32
+    /// durable sessions lost a third of their strokes/s to the queue
+    /// (docs/BENCHMARKS.md, "Issue 20").
+    pub fn busy_sessions(&self) -> usize {
+        match self.busy_sessions {
+            0 => 32 * cores(),
+            n => n,
+        }
+    }
+}
+
+fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 impl Default for SessionConfig {
@@ -109,6 +126,7 @@ impl Default for SessionConfig {
             max_history_bytes: 64 << 20,
             snapshot_every: 1000,
             worker_threads: 0,
+            busy_sessions: 0,
         }
     }
 }

@@ -163,10 +163,20 @@ pub struct SessionFlags {
     /// that recovery replays).
     #[arg(long, env = "CLAYD_SNAPSHOT_EVERY", default_value_t = SessionConfig::default().snapshot_every, value_parser = clap::value_parser!(u64).range(1..))]
     pub snapshot_every: u64,
-    /// Threads computing sessions' runs at once, queued fairly past it (0:
-    /// 32 per core).
-    #[arg(long, env = "CLAYD_WORKER_THREADS", default_value_t = SessionConfig::default().worker_threads)]
+    /// The engine's worker threads, shared by every session: a chunk of a
+    /// session's run borrows its `threads` of them for its length (0: one
+    /// per core). Idle ones end after 10 s.
+    #[arg(
+        long,
+        env = "CLAYD_WORKER_THREADS",
+        default_value_t = SessionConfig::default().worker_threads,
+        value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(0..=clay_engine::pool::MAX_CREW as u64)
+    )]
     pub worker_threads: usize,
+    /// Sessions computing at once, each for busy phases of at most 20 ms,
+    /// queued fairly past it (0: 32 per core).
+    #[arg(long, env = "CLAYD_BUSY_SESSIONS", default_value_t = SessionConfig::default().busy_sessions)]
+    pub busy_sessions: usize,
     /// Seconds a resting session with no call and no open stream stays in
     /// memory; then it hibernates (the store keeps it, the next call brings
     /// it back). 0: never. Needs a store.
@@ -316,6 +326,7 @@ impl Flags {
                 max_history: self.session.max_history,
                 max_history_bytes: self.session.max_history_bytes,
                 worker_threads: self.session.worker_threads,
+                busy_sessions: self.session.busy_sessions,
                 snapshot_every: self.session.snapshot_every,
             },
             transport: TransportConfig {

@@ -12,11 +12,11 @@
 //! A one-worker chunk runs on the calling thread (no handoff, no wake-up);
 //! a pool of one starts no thread at all.
 
+mod crew;
 mod worker;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::thread::JoinHandle;
 use std::time::Instant;
 
 use clay_core::step::Activity;
@@ -32,7 +32,9 @@ pub use crate::policy::Schedule;
 use crate::policy::width::{Sample, WindowStats, free_cores};
 use crate::shared::{SharedLattice, lend};
 use crate::thread_clock::{ThreadClock, other_runnable_threads};
-use worker::{Hooks, JITTER_SEED, Job, Ports, Report, RunSpec, Token, WorkerStats};
+use crew::Lease;
+pub use crew::{Crew, CrewCounts, KEEP_ALIVE, MAX_CREW};
+use worker::{Assignment, Hooks, JITTER_SEED, Ports, Report, RunSpec, Token, WorkerStats};
 
 /// How a pool behaves; the defaults suit production.
 #[derive(Clone, Debug)]
@@ -47,6 +49,12 @@ pub struct PoolConfig {
     /// from clones of one config share it: a session that keeps a clone
     /// reads the width of whatever pool its engine runs now.
     pub gauge: WorkerGauge,
+    /// Where the workers' threads come from: `None`, the pool's own
+    /// `threads` threads, kept while it lives; or a crew shared with other
+    /// pools (a server's), which lends each chunk the threads it has free,
+    /// at most `threads` (fewer: the chunk runs on fewer workers, the same
+    /// bits).
+    pub crew: Option<Crew>,
     /// Test hook: yield or sleep at random between transitions.
     pub jitter: bool,
     /// Test hook: worker `.0` panics when it reaches step `.1`.
@@ -67,6 +75,7 @@ impl PoolConfig {
             threads,
             adapt: true,
             gauge: WorkerGauge::new(threads),
+            crew: None,
             jitter: false,
             fault: None,
             schedule: None,
@@ -157,14 +166,23 @@ impl<'a> RunRequest<'a> {
     }
 }
 
-struct Worker {
-    jobs: Sender<Job>,
-    thread: Option<JoinHandle<()>>,
+/// The threads a pool's chunks run on.
+enum Threads {
+    /// A pool of one: every chunk on the calling thread.
+    None,
+    /// Its own crew, lent to it for good.
+    Own(Lease),
+    /// A crew it shares, which lends each chunk what it has free.
+    Shared(Crew),
 }
 
 pub struct Pool {
     config: PoolConfig,
-    workers: Vec<Worker>,
+    threads: Threads,
+    /// Worker `w`'s token channels and stop wake-up, handed to the thread
+    /// that carries it in each chunk.
+    ports: Arc<[Ports]>,
+    report_tx: Sender<Report>,
     reports: Receiver<Report>,
     /// Per boundary `w` (between workers `w − 1` and `w`, `1..p`): the up
     /// channel (to worker `w`) and the down channel (to worker `w − 1`).
@@ -209,31 +227,35 @@ impl Pool {
         let others_at_creation = if adaptive { other_runnable_threads() } else { None };
         // A one-worker run happens on the calling thread: a pool of one
         // starts no thread at all.
-        let spawned = if p > 1 { p } else { 0 };
-        let mut workers = Vec::with_capacity(spawned);
-        for w in 0..spawned {
-            let (jobs, job_rx) = unbounded::<Job>();
-            let ports = Ports {
+        let threads = match &config.crew {
+            _ if p == 1 => Threads::None,
+            Some(crew) => Threads::Shared(crew.clone()),
+            None => {
+                let own = Crew::private(p)?;
+                let lease = own.lease(p);
+                if lease.len() < p {
+                    return Err(EngineError::param("threads", "cannot start the worker threads"));
+                }
+                Threads::Own(lease)
+            }
+        };
+        let ports: Arc<[Ports]> = (0..if p > 1 { p } else { 0 })
+            .map(|w| Ports {
                 from_below: up[w].1.clone(),
                 from_above: down[w + 1].1.clone(),
                 to_below: down[w].0.clone(),
                 to_above: up[w + 1].0.clone(),
                 stop: stops[w].1.clone(),
-            };
-            let report_tx = report_tx.clone();
-            let hooks = worker_hooks(&config);
-            let thread = std::thread::Builder::new()
-                .name(format!("clay-worker-{w}"))
-                .spawn(move || worker::worker_loop(w, ports, job_rx, report_tx, hooks))
-                .map_err(|e| EngineError::param("threads", format!("cannot start worker thread: {e}")))?;
-            workers.push(Worker { jobs, thread: Some(thread) });
-        }
+            })
+            .collect();
         config.gauge.set(p);
         Ok(Pool {
             planner: ChunkPlanner::new(p, config.schedule.clone(), config.follow_activity, adaptive),
             others_at_creation,
             config,
-            workers,
+            threads,
+            ports,
+            report_tx,
             reports,
             up,
             down,
@@ -356,7 +378,7 @@ impl Pool {
         let activity = req.activity.expect("run_split_outcome gives every run an activity");
         let shape = self.planner.shape(lattice.dims().layers(), split.as_ref());
         if let Some(split) = self.planner.single_chunk(&shape) {
-            return self.run_chunk(lattice, req, &split).map(|(out, _)| out);
+            return self.run_chunk(lattice, req, &split).map(|(out, ..)| out);
         }
         self.start_on_free_cores();
         let mut at = req.start;
@@ -365,10 +387,12 @@ impl Pool {
             let chunk = self.planner.next_chunk(&shape, req.end - at, activity, req.params.threshold);
             let run = RunRequest { start: at, end: at + chunk.steps, quiet_before, ..req };
             let t0 = Instant::now();
-            let (out, mut sample) = self.run_chunk(lattice, run, &chunk.split)?;
+            // On the split it ran on: coarser than the plan's where a
+            // shared crew lent fewer threads.
+            let (out, mut sample, ran) = self.run_chunk(lattice, run, &chunk.split)?;
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
             let now_ns = self.origin.elapsed().as_nanos() as u64;
-            if let Some(width) = self.planner.record(&shape, &chunk.split, sample, &self.worker_waits, now_ns) {
+            if let Some(width) = self.planner.record(&shape, &ran, sample, &self.worker_waits, now_ns) {
                 self.config.gauge.set(width);
             }
             at += out.steps;
@@ -394,11 +418,29 @@ impl Pool {
         }
     }
 
-    /// One run on `split` exactly, with the workers' accounts summed.
-    fn run_chunk(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: &Split) -> Result<(RunOutcome, Sample)> {
+    /// One run on `split` — or, where a shared crew lends fewer threads
+    /// than it has layers, on it coarsened to those (returned with the
+    /// outcome) — with the workers' accounts summed.
+    fn run_chunk(
+        &mut self,
+        lattice: &mut Lattice,
+        req: RunRequest<'_>,
+        split: &Split,
+    ) -> Result<(RunOutcome, Sample, Split)> {
         let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes, activity } = req;
         let activity = activity.expect("run_split_outcome gives every run an activity");
-        let split = split.clone();
+        let mut split = split.clone();
+        let lease = match &self.threads {
+            Threads::Shared(crew) if split.workers() > 1 => {
+                let lease = crew.lease(split.workers());
+                if lease.len() < split.workers() {
+                    split = split.coarsen(lease.len());
+                }
+                // Fewer than two: the chunk runs on this thread.
+                (lease.len() > 1).then_some(lease)
+            }
+            _ => None,
+        };
         let p = split.workers();
         // Workers are idle: drain stale tokens, then lay the initial marking.
         for (_, rx) in self.up.iter().chain(&self.down) {
@@ -416,7 +458,7 @@ impl Pool {
             shared: SharedLattice::new(lattice, changes, activity),
             dims,
             params: *params,
-            split,
+            split: split.clone(),
             start,
             ledger: StepLedger::continuing(
                 start,
@@ -435,7 +477,7 @@ impl Pool {
             let mut waits = std::mem::take(&mut self.worker_waits);
             waits.clear();
             waits.resize(p, 0);
-            let failure = self.run_on_workers(&spec, &mut sample, &mut waits);
+            let failure = self.run_on_workers(&spec, &mut sample, &mut waits, lease.as_ref());
             self.worker_waits = waits;
             failure
         };
@@ -452,7 +494,7 @@ impl Pool {
             },
         };
         sample.steps = out.steps;
-        Ok((out, sample))
+        Ok((out, sample, split))
     }
 
     /// A one-worker run on the calling thread.
@@ -468,15 +510,29 @@ impl Pool {
         outcome.err().map(|(step, message)| EngineError::WorkerPanicked { worker: 0, step, message })
     }
 
-    /// A run lent to `spec.split.workers()` worker threads.
-    fn run_on_workers(&self, spec: &RunSpec, sample: &mut Sample, waits: &mut [u64]) -> Option<EngineError> {
+    /// A run lent to `spec.split.workers()` worker threads: those of
+    /// `lease`, or the pool's own.
+    fn run_on_workers(
+        &self,
+        spec: &RunSpec,
+        sample: &mut Sample,
+        waits: &mut [u64],
+        lease: Option<&Lease>,
+    ) -> Option<EngineError> {
         let p = spec.split.workers();
-        let workers = &self.workers;
+        let lease = match (lease, &self.threads) {
+            (Some(lease), _) | (None, Threads::Own(lease)) => lease,
+            _ => return Some(EngineError::Poisoned("a chunk on several workers with no thread lent".into())),
+        };
+        let hooks = worker_hooks(&self.config);
         let reports = &self.reports;
         lend(
             spec,
             p,
-            |w, job| workers[w].jobs.send(job).map_err(|e| e.into_inner()),
+            |w, job| {
+                let a = Assignment { w, job, ports: self.ports.clone(), reports: self.report_tx.clone(), hooks };
+                lease.send(w, a).map_err(|a| a.job)
+            },
             |delivered| {
                 // Wait for every worker that got the job, whatever happens.
                 let mut failure: Option<EngineError> = None;
@@ -522,21 +578,6 @@ fn add_stats(sample: &mut Sample, stats: &WorkerStats) {
     sample.queued_ns += stats.queued_ns;
     sample.spin_ns += stats.spin_ns;
     sample.parked_ns += stats.parked_ns;
-}
-
-impl Drop for Pool {
-    fn drop(&mut self) {
-        for w in &mut self.workers {
-            // Closing the job channel ends the worker loop.
-            let (dead, _) = unbounded();
-            w.jobs = dead;
-        }
-        for w in &mut self.workers {
-            if let Some(t) = w.thread.take() {
-                let _ = t.join();
-            }
-        }
-    }
 }
 
 impl Automaton for Pool {

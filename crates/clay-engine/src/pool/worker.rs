@@ -4,7 +4,7 @@
 //!
 //! Hot path per step: at most one token receive, one `step_layers_tracked`
 //! per band, one token send, one ledger report. No lock, no barrier, no
-//! allocation. Between runs a worker thread blocks on its job channel and
+//! allocation. Between runs a crew thread (`crew`) blocks on its job channel and
 //! uses no CPU.
 //!
 //! A worker waiting for a token polls for a while, then parks; how long it
@@ -14,6 +14,7 @@
 
 use std::any::Any;
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use clay_core::step::step_layers_tracked;
@@ -106,21 +107,42 @@ struct Waits {
     parked_ns: u64,
 }
 
-/// A worker thread: runs each job it gets, reports it, until its job
-/// channel closes.
-pub(super) fn worker_loop(w: usize, ports: Ports, jobs: Receiver<Job>, reports: Sender<Report>, hooks: Hooks) {
-    let mut rng = JITTER_SEED ^ w as u64;
-    let clock = ThreadClock::open();
-    let mut spin_rounds = SPIN_MAX;
-    for job in jobs {
-        let spec = job.get();
-        let (outcome, stats, rounds) = run_job(w, spec, &ports, hooks, &mut rng, &clock, spin_rounds);
-        spin_rounds = rounds;
-        drop(job);
-        if reports.send(Report { worker: w, outcome, stats }).is_err() {
-            return;
-        }
+/// A chunk's part for one lent crew thread (`crew`): worker `w` of a
+/// run, with the run's ports (`ports[w]` are its own), where to report, and
+/// the pool's test hooks.
+pub(super) struct Assignment {
+    pub(super) w: usize,
+    pub(super) job: Job,
+    pub(super) ports: Arc<[Ports]>,
+    pub(super) reports: Sender<Report>,
+    pub(super) hooks: Hooks,
+}
+
+/// What a crew thread keeps from one assignment to the next: its jitter
+/// generator, its scheduler account and how long it polls.
+pub(super) struct ThreadState {
+    rng: u64,
+    clock: ThreadClock,
+    spin_rounds: u32,
+}
+
+impl ThreadState {
+    pub(super) fn new(slot: usize) -> ThreadState {
+        ThreadState { rng: JITTER_SEED ^ slot as u64, clock: ThreadClock::open(), spin_rounds: SPIN_MAX }
     }
+}
+
+/// Runs one assignment on a crew thread and reports it.
+pub(super) fn run_assignment(a: Assignment, state: &mut ThreadState) {
+    let Assignment { w, job, ports, reports, hooks } = a;
+    let spec = job.get();
+    let (outcome, stats, rounds) = run_job(w, spec, &ports[w], hooks, &mut state.rng, &state.clock, state.spin_rounds);
+    state.spin_rounds = rounds;
+    // The lattice is given back before the report says so.
+    drop(job);
+    // The pool waits for every report while it lends the lattice, so the
+    // channel is open; if not, nobody waits for this one.
+    let _ = reports.send(Report { worker: w, outcome, stats });
 }
 
 /// A one-worker run on the calling thread: no handoff, no wake-up

@@ -4,6 +4,7 @@
 
 mod activity;
 mod busy;
+mod crew;
 mod equivalence;
 mod faults;
 mod model;

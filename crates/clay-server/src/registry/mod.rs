@@ -65,7 +65,7 @@ impl Registry {
             gates: Gates::default(),
             persisted_use: Mutex::default(),
             clock: config.lifecycle.clock.clone(),
-            workers: Workers::new(config.session.worker_threads()),
+            workers: Workers::new(config.session.worker_threads(), config.session.busy_sessions()),
             admission: Admission::new(
                 config.limits.max_sessions,
                 config.limits.max_cells_total,

@@ -88,7 +88,8 @@ impl Session {
         let creator = reservation.creator().clone();
         let dims = scene.lattice().dims();
         let sides = dims.sides()[..dims.rank()].iter().map(|&s| s as u32).collect();
-        let mut pool = PoolConfig::new(threads);
+        // The engine's workers are the server's, lent to each chunk.
+        let mut pool = PoolConfig { crew: Some(workers.crew().clone()), ..PoolConfig::new(threads) };
         if let Some(Fault::WorkerPanic(step)) = fault {
             pool.fault = Some((0, step));
         }
@@ -109,12 +110,8 @@ impl Session {
         let (ops, ops_rx) = mpsc::channel(OPS_QUEUE);
         let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
         let (ended_tx, ended) = watch::channel(false);
-        let runtime = tokio::runtime::Builder::new_current_thread()
-            .enable_time()
-            .build()
-            .map_err(|e| ServiceError::Internal(format!("cannot start the session's waiting loop: {e}")))?;
         let channels =
-            Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime: WaitRuntime::new(runtime) };
+            Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime: WaitRuntime::new(handle.clone()) };
         let settings = Settings { run_cap, config, store, fault };
         let actor = Box::new(Actor::new(id.clone(), restored, channels, shared.clone(), settings));
         let span = tracing::info_span!("session", id = %id);

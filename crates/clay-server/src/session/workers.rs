@@ -1,63 +1,86 @@
-//! The server's workers, as permits: a session's actor holds as many as its
-//! engine's threads (at most all of them) for each busy phase, so that no
-//! more runs compute at once than the machine has cores for
-//! (`--worker-threads`). Tokio's semaphore is fair: a phase waiting for
-//! permits is served before any asked later, and every phase is short
-//! (`BUSY_BUDGET`), so a long run queues again behind short commands and
-//! cannot starve them.
+//! The server's workers: the engine's threads, one [`Crew`] shared by every
+//! session (`--worker-threads`), and the turns that say which sessions
+//! compute now (`--busy-sessions`).
+//!
+//! A session's actor holds as many turns as its engine's threads (at most
+//! all of them) for each busy phase. Tokio's semaphore is fair: a phase
+//! waiting for turns is served before any asked later, and every phase is
+//! short (`BUSY_BUDGET`), so a long run queues again behind short commands
+//! and cannot starve them. Within a phase, each chunk of a run borrows its
+//! p workers from the crew, which lends what it has free (fewer: the chunk
+//! runs on fewer workers, with the same bits).
 
 use std::sync::Arc;
 
+use clay_engine::pool::MAX_CREW;
+use clay_engine::{Crew, CrewCounts};
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 
-/// The server's worker permits; clones share them.
+/// The server's crew and turns; clones share them.
 #[derive(Clone, Debug)]
 pub struct Workers {
-    permits: Arc<Semaphore>,
+    turns: Arc<Semaphore>,
     size: usize,
+    crew: Crew,
 }
 
 impl Workers {
-    /// `size` workers (at least one).
-    pub fn new(size: usize) -> Workers {
-        let size = size.max(1);
-        Workers { permits: Arc::new(Semaphore::new(size)), size }
+    /// A crew of `threads` (within `1..=MAX_CREW`) and `turns` busy
+    /// sessions at once (at least one).
+    pub fn new(threads: usize, turns: usize) -> Workers {
+        let size = turns.max(1);
+        let crew = Crew::shared(threads.clamp(1, MAX_CREW), Some(Box::new(crew_gauges)))
+            .expect("a crew's size within 1..=MAX_CREW is accepted");
+        crew_gauges(crew.counts());
+        Workers { turns: Arc::new(Semaphore::new(size)), size, crew }
     }
 
+    /// The most turns a phase takes.
     pub fn size(&self) -> usize {
         self.size
     }
 
-    /// Permits free now (for the busy and idle gauges).
-    pub fn idle(&self) -> usize {
-        self.permits.available_permits()
+    /// The engine's threads, for the sessions' pools.
+    pub fn crew(&self) -> &Crew {
+        &self.crew
     }
 
-    /// Waits, in turn, for `n` permits (at most `size`).
+    /// Turns free now.
+    pub fn idle(&self) -> usize {
+        self.turns.available_permits()
+    }
+
+    /// Waits, in turn, for `n` turns (at most `size`).
     pub(super) async fn acquire(&self, n: usize) -> Held {
         let n = n.clamp(1, self.size) as u32;
-        let permit = self.permits.clone().acquire_many_owned(n).await.expect("the workers' semaphore is never closed");
+        let permit = self.turns.clone().acquire_many_owned(n).await.expect("the turns' semaphore is never closed");
         self.gauge();
         Held { permit: Some(permit), workers: self.clone() }
     }
 
-    /// `n` permits now, if they are free and nobody waits for them.
+    /// `n` turns now, if they are free and nobody waits for them.
     pub(super) fn try_acquire(&self, n: usize) -> Option<Held> {
         let n = n.clamp(1, self.size) as u32;
-        let permit = self.permits.clone().try_acquire_many_owned(n).ok()?;
+        let permit = self.turns.clone().try_acquire_many_owned(n).ok()?;
         self.gauge();
         Some(Held { permit: Some(permit), workers: self.clone() })
     }
 
-    /// `clay_workers_busy` and `clay_workers_idle`.
+    /// `clay_busy_sessions`: the turns taken.
     fn gauge(&self) {
-        let idle = self.idle();
-        metrics::gauge!("clay_workers_busy").set(self.size.saturating_sub(idle) as f64);
-        metrics::gauge!("clay_workers_idle").set(idle as f64);
+        metrics::gauge!("clay_busy_sessions").set(self.size.saturating_sub(self.idle()) as f64);
     }
 }
 
-/// Permits held for one busy phase; the gauges follow their release.
+/// `clay_workers_busy` (lent to a chunk), `clay_workers_idle` (the rest
+/// of `--worker-threads`) and `clay_worker_threads` (running now).
+fn crew_gauges(c: CrewCounts) {
+    metrics::gauge!("clay_workers_busy").set(c.lent as f64);
+    metrics::gauge!("clay_workers_idle").set(c.size.saturating_sub(c.lent) as f64);
+    metrics::gauge!("clay_worker_threads").set(c.threads as f64);
+}
+
+/// Turns held for one busy phase; the gauge follows their release.
 pub(super) struct Held {
     permit: Option<OwnedSemaphorePermit>,
     workers: Workers,

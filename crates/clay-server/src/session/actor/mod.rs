@@ -247,7 +247,8 @@ impl Actor {
             match busy {
                 Err(panic) => {
                     // No last phase on a state a panic left: dropped as it
-                    // is (off the runtime: it holds a runtime of its own).
+                    // is (off the runtime's workers: dropping an engine
+                    // joins nothing, but its history may be large).
                     let _ = tokio::task::spawn_blocking(move || drop(actor)).await;
                     return Err(Fatal::Panicked(panic_message(&*panic)));
                 }
@@ -381,7 +382,7 @@ impl Actor {
             let can_take = self.can_take();
             let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
             let wait = wait_on(&mut self.ops, &mut self.control, commit, &self.id, can_take);
-            // On its own runtime (a timer, no threads).
+            // On the server's runtime, blocking this thread (a timer).
             let woke = self.runtime.block_on(async { tokio::time::timeout(GRACE, wait).await });
             let Ok(wake) = woke else { return Ok(Busy::Rest) };
             if let Wake::Closed = wake {
@@ -607,26 +608,19 @@ async fn wait_on(
     }
 }
 
-/// The actor's own current-thread runtime, for the waits within a busy
-/// phase (a timer, no threads). Dropped without blocking, so that an actor
-/// dropped anywhere (a task cancelled as the runtime shuts down) cannot
-/// panic for dropping a runtime in an async context.
-pub(super) struct WaitRuntime(Option<tokio::runtime::Runtime>);
+/// The server's runtime, for the waits within a busy phase (a timer, a
+/// commit, turns), blocking the phase's thread of the blocking pool (never
+/// a runtime worker: `Handle::block_on` there would panic). One handle per
+/// actor, not a runtime of its own (about 9 KiB each, measured: 2000
+/// current-thread runtimes with a timer).
+pub(super) struct WaitRuntime(tokio::runtime::Handle);
 
 impl WaitRuntime {
-    pub(super) fn new(runtime: tokio::runtime::Runtime) -> WaitRuntime {
-        WaitRuntime(Some(runtime))
+    pub(super) fn new(handle: tokio::runtime::Handle) -> WaitRuntime {
+        WaitRuntime(handle)
     }
 
     pub(super) fn block_on<F: std::future::Future>(&self, f: F) -> F::Output {
-        self.0.as_ref().expect("present until dropped").block_on(f)
-    }
-}
-
-impl Drop for WaitRuntime {
-    fn drop(&mut self) {
-        if let Some(rt) = self.0.take() {
-            rt.shutdown_background();
-        }
+        self.0.block_on(f)
     }
 }
