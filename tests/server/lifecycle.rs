@@ -641,3 +641,70 @@ async fn sessions_borrow_the_servers_engine_workers_and_keep_their_bits() {
         assert_eq!(info(&mut c, s).await.threads, 4, "a session keeps the threads it asked for");
     }
 }
+
+/// `--max-resident-bytes`, set to hold three 64² sessions and a half: a
+/// fourth makes the least recently used one hibernate; a history that
+/// grows past the budget (a long stroke) makes the next least recently
+/// used go at the next sweep; without a store, a create past the budget is
+/// refused, naming it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn resident_bytes_keep_within_their_budget_least_recently_used_first() {
+    use crate::{box_shape, command};
+    use clay_proto::v1::tool_command::Command as C;
+    use clay_server::admission::resident_estimate;
+    let per = resident_estimate(64 * 64);
+    let limits = Limits { max_resident_bytes: 3 * per + per / 2, ..Limits::default() };
+    let dir = tempfile::tempdir().unwrap();
+    let (clock, hand) = manual_clock();
+    let server = TestServer::start(config(dir.path(), clock, limits.clone())).await;
+    let mut c = server.client().await;
+    let mut s = Vec::new();
+    for _ in 0..3 {
+        s.push(create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[64, 64])).await.unwrap());
+        hand.advance(Duration::from_secs(1));
+    }
+    for k in [1, 2, 0] {
+        info(&mut c, &s[k]).await;
+        hand.advance(Duration::from_secs(1));
+    }
+    let fourth = create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[64, 64])).await.unwrap();
+    let resident = |all: &[pb::SessionInfo], x: &pb::CreateSessionResponse| {
+        all.iter().find(|l| l.session_id == x.session_id).expect("listed").resident
+    };
+    let all = listed(&mut c).await;
+    let now: Vec<bool> = s.iter().map(|x| resident(&all, x)).collect();
+    assert_eq!(now, vec![true, false, true], "the least recently used made room");
+    // About 100 KB of path in the fourth's history: past the budget.
+    let place = C::Place(pb::PlaceTool { tool: 0, shape: box_shape([10, 10, 0], [2, 2, 1]) });
+    let pt = |x| pb::Point { x, y: 10, z: 0 };
+    let stroke =
+        C::Move(pb::MoveTool { tool: 0, path: (0..4096).map(|k| pt(if k % 2 == 0 { 11 } else { 10 })).collect() });
+    let cmds = vec![command(&fourth.session_id, 1, place, 0), command(&fourth.session_id, 2, stroke, 0)];
+    assert!(apply(&mut c, &fourth, cmds).await.iter().all(|a| !a.refused));
+    rest(&mut c, &fourth.session_id, &fourth.owner_token).await;
+    // Each move of the clock wakes a sweep (bounded: the meter follows the
+    // acks by a moment).
+    let mut after = Vec::new();
+    for _ in 0..200 {
+        hand.advance(Duration::from_millis(10));
+        tokio::time::sleep(Duration::from_millis(10)).await;
+        let all = listed(&mut c).await;
+        after = s.iter().chain([&fourth]).map(|x| resident(&all, x)).collect();
+        if !after[2] {
+            break;
+        }
+    }
+    assert_eq!(after, vec![true, false, false, true], "the next least recently used went; the used one stayed");
+    server.shutdown().await;
+
+    // Without a store nothing can hibernate: the fourth is refused.
+    let server = TestServer::start(ServerConfig { limits, ..ServerConfig::default() }).await;
+    let mut c = server.client().await;
+    for _ in 0..3 {
+        create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[64, 64])).await.unwrap();
+    }
+    let e = create(&mut c, params(pb::Rule::Bingham, 100), 1, crate::empty(&[64, 64])).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert!(e.message().contains("--max-resident-bytes"), "{e:?}");
+    server.shutdown().await;
+}

@@ -213,6 +213,12 @@ impl History {
         self.bytes
     }
 
+    /// What it holds in memory: the base state, the checkpoint's and the
+    /// retained operations.
+    pub fn heap_bytes(&self) -> usize {
+        self.base.heap_bytes() + self.checkpoint.as_ref().map_or(0, |c| c.scene.heap_bytes()) + self.bytes
+    }
+
     /// Past a limit with `n` entries weighing `bytes`.
     fn over(&self, n: usize, bytes: usize) -> bool {
         self.limit.is_some_and(|l| n > l) || self.byte_limit.is_some_and(|b| bytes > b)

@@ -149,6 +149,11 @@ pub struct Lattice {
 }
 
 impl Lattice {
+    /// What its cells hold on the heap: the masses and the obstacle flags.
+    pub fn heap_bytes(&self) -> usize {
+        self.mass.capacity() * std::mem::size_of::<u32>() + self.owner.capacity()
+    }
+
     /// An empty lattice with no obstacle.
     pub fn new(dims: Dims) -> Lattice {
         Lattice { dims, mass: vec![0; dims.len()], owner: vec![FREE; dims.len()] }

@@ -415,6 +415,12 @@ impl PartialEq for Scene {
 impl Eq for Scene {}
 
 impl Scene {
+    /// What it holds on the heap: its lattice and its tool table (a tool's
+    /// shape is a few numbers).
+    pub fn heap_bytes(&self) -> usize {
+        self.lattice.heap_bytes() + self.tools.capacity() * std::mem::size_of::<Option<Tool>>()
+    }
+
     pub fn new(lattice: Lattice) -> Scene {
         Scene { lattice, tools: Vec::new(), touched: None }
     }

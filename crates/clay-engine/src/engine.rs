@@ -63,6 +63,12 @@ impl Engine {
     pub fn lattice(&self) -> &Lattice {
         self.scene.lattice()
     }
+    /// What it holds in memory that grows with the lattice and the
+    /// history: the scene, and the history's states and operations.
+    pub fn heap_bytes(&self) -> usize {
+        self.scene.heap_bytes() + self.history.heap_bytes()
+    }
+
     pub fn threads(&self) -> usize {
         self.pool.threads()
     }

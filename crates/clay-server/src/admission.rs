@@ -6,7 +6,10 @@
 //! only once its threads are.
 //!
 //! The same reservations count, per creator, what each holds against its
-//! quotas (`--quota-sessions`, `--quota-cells`).
+//! quotas (`--quota-sessions`, `--quota-cells`), and, for the server, the
+//! bytes resident sessions hold (`--max-resident-bytes`): a new session is
+//! charged [`resident_estimate`] of its cells, and its actor then keeps its
+//! charge to what it measures ([`Meter`]).
 //!
 //! A reservation is what a *resident* session holds (`--max-sessions`,
 //! cells). Hibernated sessions hold no reservation, but are counted here
@@ -16,6 +19,7 @@
 
 use std::collections::HashMap;
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use parking_lot::Mutex;
 
@@ -35,6 +39,8 @@ struct Usage {
     all: Held,
     /// Creators holding anything (an entry leaves at zero).
     by_creator: HashMap<Creator, Held>,
+    /// Bytes the resident sessions hold, as their meters last said.
+    bytes: usize,
     /// Hibernated sessions, in all and per creator (an entry leaves at zero).
     dormant: usize,
     dormant_by_creator: HashMap<Creator, usize>,
@@ -46,9 +52,25 @@ struct Bounds {
     max_sessions: usize,
     max_stored: usize,
     max_cells_total: usize,
+    max_resident_bytes: usize,
     quota_sessions: usize,
     quota_cells: usize,
 }
+
+/// What a resident session holds beyond its lattices and history: its
+/// actor, queues, keys, engine and channels (measured: docs/BENCHMARKS.md,
+/// "Issue 20").
+pub const SESSION_BYTES: usize = 32 << 10;
+
+/// Bytes a resident session of `cells` holds before its history grows: its
+/// fixed part, the lattice, the history's base and the viewers' frame (a
+/// u32 mass and an obstacle byte a cell, each).
+pub fn resident_estimate(cells: usize) -> usize {
+    cells.saturating_mul(3 * 5).saturating_add(SESSION_BYTES)
+}
+
+/// A meter's charge once its reservation is given back.
+const CLOSED: usize = usize::MAX;
 
 #[derive(Clone, Debug)]
 pub struct Admission {
@@ -63,6 +85,9 @@ pub struct Reservation {
     usage: Arc<Mutex<Usage>>,
     creator: Creator,
     cells: usize,
+    /// The bytes this session is charged (in `Usage::bytes`); changed only
+    /// under the usage lock, [`CLOSED`] once the reservation is dropped.
+    charged: Arc<AtomicUsize>,
     bounds: Bounds,
     /// Recovered sessions were admitted once already: quotas count them
     /// but never refuse them.
@@ -74,7 +99,14 @@ impl Admission {
     pub fn new(max_sessions: usize, max_cells_total: usize, quota_sessions: usize, quota_cells: usize) -> Admission {
         Admission {
             usage: Arc::default(),
-            bounds: Bounds { max_sessions, max_stored: usize::MAX, max_cells_total, quota_sessions, quota_cells },
+            bounds: Bounds {
+                max_sessions,
+                max_stored: usize::MAX,
+                max_cells_total,
+                max_resident_bytes: usize::MAX,
+                quota_sessions,
+                quota_cells,
+            },
         }
     }
 
@@ -83,6 +115,17 @@ impl Admission {
     pub fn with_max_stored(mut self, max_stored: usize) -> Admission {
         self.bounds.max_stored = max_stored;
         self
+    }
+
+    /// A bound on the bytes resident sessions hold together.
+    pub fn with_max_resident_bytes(mut self, bytes: usize) -> Admission {
+        self.bounds.max_resident_bytes = bytes;
+        self
+    }
+
+    /// Bytes the resident sessions hold now (their meters' sum).
+    pub fn resident_bytes(&self) -> usize {
+        self.usage.lock().bytes
     }
 
     /// A session of `creator` left memory: it holds no reservation now,
@@ -107,13 +150,21 @@ impl Admission {
     }
 
     /// Whether `cells` more cells, and (with `slot`) a resident session
-    /// more, fit the server's resident limits now; the registry hibernates
-    /// the least recently used resting sessions until they do.
+    /// more, fit the server's resident limits now, bytes included; the
+    /// registry hibernates the least recently used resting sessions until
+    /// they do (with nothing more: whether the resident bytes are within
+    /// their budget).
     pub fn resident_room_for(&self, slot: bool, cells: usize) -> bool {
         let b = self.bounds;
         let u = self.usage.lock();
+        let more_bytes = match (slot, cells) {
+            (false, 0) => 0,
+            (true, _) => resident_estimate(cells),
+            (false, _) => resident_estimate(cells) - SESSION_BYTES,
+        };
         (!slot || u.all.sessions < b.max_sessions)
             && u.all.cells.checked_add(cells).is_some_and(|t| t <= b.max_cells_total)
+            && u.bytes.checked_add(more_bytes).is_some_and(|t| t <= b.max_resident_bytes)
     }
 
     /// Hibernated sessions (in all).
@@ -161,9 +212,25 @@ impl Admission {
                 retry_after: None,
             }));
         }
+        if u.bytes.checked_add(SESSION_BYTES).is_none_or(|t| t > b.max_resident_bytes) {
+            return Err(ServiceError::ResourceExhausted(format!(
+                "resident sessions hold {} bytes of the server's budget of {} (--max-resident-bytes), \
+                 none of them resting unused",
+                u.bytes, b.max_resident_bytes
+            )));
+        }
         u.all.sessions += 1;
+        u.bytes += SESSION_BYTES;
+        gauge_bytes(&u);
         u.by_creator.entry(creator.clone()).or_default().sessions += 1;
-        Ok(Reservation { usage: self.usage.clone(), creator: creator.clone(), cells: 0, bounds: b, quota_checked })
+        Ok(Reservation {
+            usage: self.usage.clone(),
+            creator: creator.clone(),
+            cells: 0,
+            charged: Arc::new(AtomicUsize::new(SESSION_BYTES)),
+            bounds: b,
+            quota_checked,
+        })
     }
 
     /// What the server holds.
@@ -190,6 +257,15 @@ impl Reservation {
                 b.max_cells_total
             )));
         };
+        let more_bytes = resident_estimate(cells) - SESSION_BYTES;
+        let Some(bytes) = u.bytes.checked_add(more_bytes).filter(|&t| t <= b.max_resident_bytes) else {
+            return Err(ServiceError::ResourceExhausted(format!(
+                "a session of {cells} cells holds about {more_bytes} bytes, past what the server's budget of {} \
+                 resident bytes (--max-resident-bytes) has left ({}), with no session resting unused",
+                b.max_resident_bytes,
+                b.max_resident_bytes.saturating_sub(u.bytes)
+            )));
+        };
         let mine = u.by_creator.get(&self.creator).copied().unwrap_or_default();
         let theirs = mine.cells.saturating_add(cells);
         if self.quota_checked && b.quota_cells > 0 && theirs > b.quota_cells {
@@ -204,9 +280,17 @@ impl Reservation {
             }));
         }
         u.all.cells = total;
+        u.bytes = bytes;
+        gauge_bytes(&u);
+        self.charged.fetch_add(more_bytes, Ordering::Relaxed);
         u.by_creator.entry(self.creator.clone()).or_default().cells = theirs;
         self.cells += cells;
         Ok(())
+    }
+
+    /// What the session's actor keeps its charge with.
+    pub fn meter(&self) -> Meter {
+        Meter { usage: self.usage.clone(), charged: self.charged.clone() }
     }
 
     pub fn creator(&self) -> &Creator {
@@ -219,12 +303,47 @@ impl Drop for Reservation {
         let mut u = self.usage.lock();
         u.all.sessions -= 1;
         u.all.cells -= self.cells;
+        u.bytes -= self.charged.swap(CLOSED, Ordering::Relaxed);
+        gauge_bytes(&u);
         if let Some(mine) = u.by_creator.get_mut(&self.creator) {
             mine.sessions -= 1;
             mine.cells -= self.cells;
             if *mine == Held::default() {
                 u.by_creator.remove(&self.creator);
             }
+        }
+    }
+}
+
+/// `clay_resident_bytes`, under the usage lock.
+fn gauge_bytes(u: &Usage) {
+    metrics::gauge!("clay_resident_bytes").set(u.bytes as f64);
+}
+
+/// A resident session's charge against `--max-resident-bytes`, kept by its
+/// actor to what it measures; nothing once its reservation is given back.
+#[derive(Clone, Debug)]
+pub struct Meter {
+    usage: Arc<Mutex<Usage>>,
+    charged: Arc<AtomicUsize>,
+}
+
+impl Meter {
+    /// The session holds `bytes` now (at least [`SESSION_BYTES`]). Never
+    /// refuses: growth past the budget makes the least recently used
+    /// resting sessions hibernate at the next sweep.
+    pub fn set(&self, bytes: usize) {
+        let bytes = bytes.max(SESSION_BYTES);
+        // Unlocked first: most calls change nothing.
+        if self.charged.load(Ordering::Relaxed) == bytes {
+            return;
+        }
+        let mut u = self.usage.lock();
+        let old = self.charged.load(Ordering::Relaxed);
+        if old != CLOSED {
+            u.bytes = u.bytes - old + bytes;
+            self.charged.store(bytes, Ordering::Relaxed);
+            gauge_bytes(&u);
         }
     }
 }
@@ -307,5 +426,37 @@ mod tests {
         assert_eq!(a.dormant(), 0);
         assert!(a.usage.lock().dormant_by_creator.is_empty());
         assert_eq!(a.usage(), Held::default());
+    }
+
+    #[test]
+    fn resident_bytes_are_charged_by_estimate_then_by_meter_and_given_back() {
+        let per = resident_estimate(10_000);
+        let a = Admission::new(100, usize::MAX, 0, 0).with_max_resident_bytes(2 * per + per / 2);
+        let who: Creator = "addr:127.0.0.1".into();
+        let mut first = a.reserve_session(&who).unwrap();
+        first.add_cells(10_000).unwrap();
+        assert_eq!(a.resident_bytes(), per);
+        let mut second = a.reserve_session(&who).unwrap();
+        second.add_cells(10_000).unwrap();
+        assert!(!a.resident_room_for(true, 10_000), "a third would pass the budget");
+        assert!(a.resident_room_for(true, 100), "a small one fits");
+        // The first session's history grows: its meter says so.
+        let meter = first.meter();
+        meter.set(per + per / 4);
+        assert_eq!(a.resident_bytes(), 2 * per + per / 4);
+        let mut third = a.reserve_session(&who).unwrap_or_else(|e| panic!("a slot still fits: {e}"));
+        let Err(ServiceError::ResourceExhausted(why)) = third.add_cells(10_000) else { panic!("past the budget") };
+        assert!(why.contains("--max-resident-bytes"), "{why}");
+        drop(third);
+        meter.set(per + per / 2);
+        assert!(a.resident_room_for(false, 0), "at the budget, not past it");
+        meter.set(per + per / 2 + 1);
+        assert!(!a.resident_room_for(false, 0), "past it: the sweep makes room");
+        // Given back: nothing is charged, and a late meter changes nothing.
+        drop(first);
+        meter.set(10 * per);
+        assert_eq!(a.resident_bytes(), per);
+        drop(second);
+        assert_eq!(a.resident_bytes(), 0);
     }
 }

@@ -43,12 +43,35 @@ pub struct Limits {
     pub max_stored_sessions: usize,
     pub max_cells_per_session: usize,
     pub max_cells_total: usize,
+    /// Bytes the resident sessions may hold together (their lattices,
+    /// histories, frames and fixed part: `admission::resident_estimate`,
+    /// then what each measures); past it, the least recently used resting
+    /// ones hibernate (0: half of the machine's memory).
+    pub max_resident_bytes: usize,
     pub max_threads_per_session: usize,
     pub max_viewers_per_session: u64,
     pub max_commands_per_batch: usize,
     pub max_path_points: usize,
     /// Commands a stroke stream reads ahead of the session.
     pub stroke_read_ahead: usize,
+}
+
+impl Limits {
+    /// `max_resident_bytes`, with 0 read as half of the machine's memory
+    /// (`/proc/meminfo`; 8 GiB where it cannot be read).
+    pub fn max_resident_bytes(&self) -> usize {
+        match self.max_resident_bytes {
+            0 => memory_bytes().map_or(8 << 30, |m| m / 2),
+            n => n,
+        }
+    }
+}
+
+/// The machine's memory (`MemTotal`).
+fn memory_bytes() -> Option<usize> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let kib: usize = info.lines().find(|l| l.starts_with("MemTotal:"))?.split_whitespace().nth(1)?.parse().ok()?;
+    kib.checked_mul(1024)
 }
 
 impl Default for Limits {
@@ -58,6 +81,7 @@ impl Default for Limits {
             max_stored_sessions: 100_000,
             max_cells_per_session: 1 << 25,
             max_cells_total: 1 << 27,
+            max_resident_bytes: 0,
             max_threads_per_session: 16,
             max_viewers_per_session: 32,
             max_commands_per_batch: 4096,

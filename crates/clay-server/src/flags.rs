@@ -127,6 +127,11 @@ pub struct LimitFlags {
     /// Lattice cells of all sessions together.
     #[arg(long, env = "CLAYD_MAX_CELLS_TOTAL", default_value_t = Limits::default().max_cells_total)]
     pub max_cells_total: usize,
+    /// Bytes resident sessions may hold together; past it the least
+    /// recently used resting ones hibernate (0: half of the machine's
+    /// memory).
+    #[arg(long, env = "CLAYD_MAX_RESIDENT_BYTES", default_value_t = Limits::default().max_resident_bytes)]
+    pub max_resident_bytes: usize,
     /// Worker threads one session may ask for.
     #[arg(long, env = "CLAYD_MAX_THREADS_PER_SESSION", default_value_t = Limits::default().max_threads_per_session)]
     pub max_threads_per_session: usize,
@@ -315,6 +320,7 @@ impl Flags {
                 max_stored_sessions: l.max_stored_sessions,
                 max_cells_per_session: l.max_cells_per_session,
                 max_cells_total: l.max_cells_total,
+                max_resident_bytes: l.max_resident_bytes,
                 max_threads_per_session: l.max_threads_per_session,
                 max_viewers_per_session: l.max_viewers_per_session,
                 max_commands_per_batch: l.max_commands_per_batch,

@@ -280,6 +280,9 @@ impl Registry {
             for id in self.unused_ids(before) {
                 self.hibernate(&id, Some(before));
             }
+            // Histories grew past `--max-resident-bytes`: the least
+            // recently used resting sessions go until it holds.
+            self.make_room(false, 0, None);
         }
         if !lifecycle.ttl.is_zero() && self.replicas.is_none() {
             let before = now.saturating_sub(lifecycle.ttl.as_millis() as u64);

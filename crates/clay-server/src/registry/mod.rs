@@ -72,7 +72,8 @@ impl Registry {
                 config.security.quotas.sessions,
                 config.security.quotas.cells,
             )
-            .with_max_stored(if store.is_some() { config.limits.max_stored_sessions } else { usize::MAX }),
+            .with_max_stored(if store.is_some() { config.limits.max_stored_sessions } else { usize::MAX })
+            .with_max_resident_bytes(config.limits.max_resident_bytes()),
             config,
             store,
             replicas,

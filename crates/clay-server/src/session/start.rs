@@ -112,7 +112,7 @@ impl Session {
         let (ended_tx, ended) = watch::channel(false);
         let channels =
             Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime: WaitRuntime::new(handle.clone()) };
-        let settings = Settings { run_cap, config, store, fault };
+        let settings = Settings { run_cap, config, store, fault, meter: reservation.meter() };
         let actor = Box::new(Actor::new(id.clone(), restored, channels, shared.clone(), settings));
         let span = tracing::info_span!("session", id = %id);
         let (actor_shared, done) = (shared.clone(), Arc::new(Latch::default()));

@@ -30,6 +30,7 @@ use super::workers::{Held, Workers};
 use clay_core::Scene;
 
 use super::values::{Fault, HistoryItem, Life, OpRequest, OpResult, Published, RestReport, tool_positions};
+use crate::admission::{Meter, SESSION_BYTES};
 use crate::config::SessionConfig;
 use crate::data::RunState;
 use crate::data::{Cut, LogEntry};
@@ -113,6 +114,8 @@ pub(super) struct Settings {
     pub(super) config: SessionConfig,
     pub(super) store: Option<Arc<dyn Store>>,
     pub(super) fault: Option<Fault>,
+    /// Its charge against `--max-resident-bytes`.
+    pub(super) meter: Meter,
 }
 
 pub(super) struct Actor {
@@ -132,6 +135,8 @@ pub(super) struct Actor {
     pub(super) config: SessionConfig,
     pub(super) store: Option<Arc<dyn Store>>,
     pub(super) fault: Option<Fault>,
+    /// Its charge against `--max-resident-bytes`, kept to what it holds.
+    pub(super) meter: Meter,
     pub(super) publications: u64,
     pub(super) last_publish: Option<Instant>,
     /// Steps per slice, adapted so that a slice lasts about `RUN_SLICE`.
@@ -188,7 +193,7 @@ pub(super) struct Waiter {
 impl Actor {
     pub(super) fn new(id: String, r: Restored, channels: Channels, shared: Arc<Shared>, settings: Settings) -> Actor {
         let Channels { ops, control, frames, runtime } = channels;
-        let Settings { run_cap, config, store, fault } = settings;
+        let Settings { run_cap, config, store, fault, meter } = settings;
         // The status was just made from the same state: no second scan.
         let total_mass = shared.status.lock().total_mass;
         Actor {
@@ -205,6 +210,7 @@ impl Actor {
             config,
             store,
             fault,
+            meter,
             publications: 0,
             last_publish: None,
             steps_per_slice: 1,
@@ -583,6 +589,11 @@ impl Actor {
         s.history_len = self.seq;
         s.undo_len = self.engine.history().len() as u64;
         s.redo_len = self.redo.len() as u64;
+        drop(s);
+        // The engine's states and history, the viewers' frame (a lattice's
+        // worth) and the fixed part.
+        let frame = self.engine.lattice().heap_bytes();
+        self.meter.set(self.engine.heap_bytes() + frame + SESSION_BYTES);
     }
 }
 
