@@ -281,6 +281,15 @@ impl Clayd {
     }
 
     /// A number of its `/proc/PID/status` (`Threads:`, `VmRSS:` in KiB…).
+    /// Its CPU time so far, user and system, in clock ticks (`/proc/PID/stat`).
+    pub fn cpu_ticks(&self) -> u64 {
+        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.child.id().unwrap())).unwrap();
+        // Fields after the command's closing parenthesis: utime is the 12th, stime the 13th.
+        let rest = &stat[stat.rfind(')').unwrap() + 2..];
+        let f: Vec<&str> = rest.split_whitespace().collect();
+        f[11].parse::<u64>().unwrap() + f[12].parse::<u64>().unwrap()
+    }
+
     /// Its threads whose name starts with `prefix` (`/proc/PID/task/*/comm`).
     pub fn threads_named(&self, prefix: &str) -> usize {
         let Ok(tasks) = std::fs::read_dir(format!("/proc/{}/task", self.child.id().unwrap())) else { return 0 };
