@@ -724,3 +724,57 @@ async fn resident_bytes_keep_within_their_budget_least_recently_used_first() {
     assert!(e.message().contains("--max-resident-bytes"), "{e:?}");
     server.shutdown().await;
 }
+
+/// `--session-ttl` on JetStream: a session nobody called for the TTL is
+/// deleted by a replica that does not hold it, once no replica does; one
+/// used on the other replica meanwhile (its last use written when it
+/// hibernated there) stays.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn on_replicas_abandoned_sessions_expire_and_used_ones_stay() {
+    use crate::replicas::{Nats, nats_or_skip};
+    use clay_server::jetstream::JetStreamConfig;
+    let Some(bin) = nats_or_skip("expiry on replicas") else { return };
+    let nats = Nats::start(bin);
+    let replica = |clock: Clock| ServerConfig {
+        storage: Storage::JetStream(JetStreamConfig {
+            lease_ttl: Duration::from_secs(30),
+            ..JetStreamConfig::new(nats.url())
+        }),
+        ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
+    };
+    // A clock each (a move wakes one sweep), moved together.
+    let ((clock_a, hand_a), (clock_b, hand_b)) = (manual_clock(), manual_clock());
+    let advance = |by| {
+        hand_a.advance(by);
+        hand_b.advance(by);
+    };
+    let a = TestServer::start(replica(clock_a)).await;
+    let b = TestServer::start(replica(clock_b)).await;
+    let (mut ca, mut cb) = (a.client().await, b.client().await);
+    let abandoned = create(&mut ca, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    let used = create(&mut ca, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    // "-": no replica holds it.
+    let nobody_holds = |l: &Option<pb::SessionInfo>| l.as_ref().is_some_and(|s| s.holder == "-");
+    // Both rest, then hibernate on A, letting go of their leases.
+    for s in [&abandoned, &used] {
+        rest(&mut ca, &s.session_id, &s.owner_token).await;
+    }
+    advance(Duration::from_secs(301));
+    until_listed(&mut cb, &used.session_id, "let go by A", nobody_holds).await;
+    // Day 20: `used` is called on B, and hibernates there.
+    advance(20 * DAY);
+    assert!(press(&mut cb, &used, &["u0"]).await.iter().all(|a| !a.refused));
+    rest(&mut cb, &used.session_id, &used.owner_token).await;
+    advance(Duration::from_secs(301));
+    until_listed(&mut ca, &used.session_id, "let go by B", nobody_holds).await;
+    // Day 31: the abandoned one goes, from the directory itself.
+    advance(11 * DAY);
+    until_gone(&mut ca, &abandoned.session_id).await;
+    let req = pb::GetSessionRequest { session_id: abandoned.session_id.clone() };
+    let e = cb.get_session(authed(req, &abandoned.viewer_token)).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::NotFound, "{e:?}");
+    let kept = info(&mut ca, &used).await;
+    assert_eq!(kept.history_len, 1, "the used one stayed, with its stroke: {kept:?}");
+    a.shutdown().await;
+    b.shutdown().await;
+}

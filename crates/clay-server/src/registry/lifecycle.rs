@@ -32,12 +32,16 @@ use crate::auth::Tokens;
 use crate::data::{Cut, Listed};
 use crate::error::ServiceError;
 use crate::quota::Creator;
-use crate::replicas::in_place;
+use crate::replicas::{Replicas, in_place};
 use crate::session::{Life, Session, Status};
 use crate::store::Store;
 
 /// The last use of a session in use is written at most this often.
 const PERSIST_USE_EVERY_MS: u64 = 60_000;
+/// The longest between two scans of every session (`Registry::scan_due`).
+const SCAN_EVERY_MAX_MS: u64 = 10_000;
+/// How often a replica reads the whole directory for sessions to expire.
+const EXPIRY_SCAN_EVERY_MS: u64 = 60_000;
 /// Sessions one call may hibernate to make room, at most.
 const MAX_EVICTIONS: usize = 64;
 
@@ -275,14 +279,28 @@ impl Registry {
         let Some(store) = self.store.clone() else { return };
         let now = self.clock.now_ms();
         let lifecycle = &self.config.lifecycle;
+        // What scans every session runs only every `scan_every`: at rest
+        // with 10^4 resident and 10^5 stored, the sweep of each second
+        // costs a clock read and a lock.
+        let scan = self.scan_due(now);
         if self.hibernates() {
             let before = now.saturating_sub(lifecycle.idle.as_millis() as u64);
-            for id in self.unused_ids(before) {
-                self.hibernate(&id, Some(before));
+            if scan {
+                for id in self.unused_ids(before) {
+                    self.hibernate(&id, Some(before));
+                }
             }
             // Histories grew past `--max-resident-bytes`: the least
             // recently used resting sessions go until it holds.
             self.make_room(false, 0, None);
+        }
+        if !scan {
+            return;
+        }
+        if !lifecycle.ttl.is_zero()
+            && let Some(replicas) = &self.replicas
+        {
+            self.expire_replicated(replicas, now.saturating_sub(lifecycle.ttl.as_millis() as u64), now);
         }
         if !lifecycle.ttl.is_zero() && self.replicas.is_none() {
             let before = now.saturating_sub(lifecycle.ttl.as_millis() as u64);
@@ -299,6 +317,64 @@ impl Registry {
             }
         }
         self.persist_uses(&*store);
+    }
+
+    /// On JetStream: every stored session that no replica holds and nobody
+    /// used since `before` is deleted, each first taken over (so that a
+    /// replica that would take it meanwhile is fenced, and finds it gone).
+    /// The directory is read at most once a minute.
+    fn expire_replicated(&self, replicas: &Replicas, before: u64, now: u64) {
+        {
+            let mut scanned = self.expiry_scanned.lock();
+            if scanned.is_some_and(|t| now < t.saturating_add(EXPIRY_SCAN_EVERY_MS)) {
+                return;
+            }
+            *scanned = Some(now);
+        }
+        let store = replicas.store();
+        let here = self.sessions.read().keys().cloned().collect();
+        let listed = match store.list(here) {
+            Ok(l) => l,
+            Err(e) => {
+                tracing::warn!(error = %e, "listing the stored sessions for expiry failed; retried");
+                *self.expiry_scanned.lock() = None;
+                return;
+            }
+        };
+        for l in listed.into_iter().filter(|l| l.last_used_ms <= before && l.holder.is_none()) {
+            let id = l.record.id;
+            replicas.exclusive(&id, || {
+                if self.sessions.read().contains_key(&id) {
+                    return;
+                }
+                if let Err(e) = store.take_over(&id) {
+                    // Another replica took it: it is in use after all.
+                    tracing::debug!(session = %id, error = %e, "an expiring session was taken over elsewhere");
+                    return;
+                }
+                match store.delete(&id) {
+                    Ok(()) => self.expired(&id, l.last_used_ms),
+                    Err(e) => {
+                        store.release(&id);
+                        tracing::warn!(session = %id, error = %e, "deleting an expired session failed; retried");
+                    }
+                }
+            });
+        }
+    }
+
+    /// Whether the scans of every session are due at `now`: every tenth
+    /// of `--idle-seconds`, at most 10 s apart (hibernation and expiry
+    /// are that much late at most).
+    fn scan_due(&self, now: u64) -> bool {
+        let idle = self.config.lifecycle.idle.as_millis() as u64;
+        let every = if idle == 0 { SCAN_EVERY_MAX_MS } else { (idle / 10).min(SCAN_EVERY_MAX_MS) };
+        let mut scanned = self.scanned.lock();
+        if scanned.is_some_and(|t| now < t.saturating_add(every)) {
+            return false;
+        }
+        *scanned = Some(now);
+        true
     }
 
     fn unused_ids(&self, before: u64) -> Vec<String> {
@@ -350,7 +426,7 @@ impl Registry {
     /// Writes the last use of sessions used since it was last written, a
     /// minute or more ago (one transaction for all).
     fn persist_uses(&self, store: &dyn Store) {
-        if self.replicas.is_some() || self.config.lifecycle.ttl.is_zero() {
+        if self.config.lifecycle.ttl.is_zero() {
             return;
         }
         let due: Vec<(String, u64)> = {

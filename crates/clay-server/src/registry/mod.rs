@@ -44,6 +44,10 @@ pub struct Registry {
     gates: Gates,
     /// When each session's last use was last written to the store.
     persisted_use: Mutex<HashMap<String, u64>>,
+    /// On JetStream, when the directory was last read for expiry.
+    expiry_scanned: Mutex<Option<u64>>,
+    /// When the lifecycle last scanned every session.
+    scanned: Mutex<Option<u64>>,
     clock: Clock,
     /// The worker permits every session's busy phases take.
     workers: Workers,
@@ -64,6 +68,8 @@ impl Registry {
             dormant: RwLock::default(),
             gates: Gates::default(),
             persisted_use: Mutex::default(),
+            expiry_scanned: Mutex::default(),
+            scanned: Mutex::default(),
             clock: config.lifecycle.clock.clone(),
             workers: Workers::new(config.session.worker_threads(), config.session.busy_sessions()),
             admission: Admission::new(

@@ -75,6 +75,10 @@ use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSe
 
 pub const STREAM: &str = "CLAY_OPS";
 pub const META_BUCKET: &str = "clay-sessions";
+/// When each session was last used (ms since the epoch, in decimal), for
+/// `--session-ttl`: written at most once a minute a session, and when it
+/// hibernates.
+pub const USED_BUCKET: &str = "clay-used";
 pub const SNAPSHOT_BUCKET: &str = "clay-snapshots";
 /// Largest log message (NATS's default `max_payload` is 1 MiB).
 pub const MAX_MESSAGE: usize = 512 << 10;
@@ -148,6 +152,7 @@ pub struct JetStreamStore {
     js: jetstream::Context,
     stream: stream::Stream,
     meta: kv::Store,
+    used: kv::Store,
     snapshots: object_store::ObjectStore,
     leases: Arc<Leases>,
     appender: Appender,
@@ -241,7 +246,7 @@ impl JetStreamStore {
             .map_err(|e| StoreError::unusable("the store's runtime", e))?;
         let unusable = |e: &dyn std::fmt::Display| StoreError::unusable(&config.url, e);
         let c = config.clone();
-        let (js, stream, meta, snapshots, leases) = runtime
+        let (js, stream, meta, used, snapshots, leases) = runtime
             .block_on(async move {
                 let client = nats_options(&c)
                     .await?
@@ -280,6 +285,13 @@ impl JetStreamStore {
                         .await
                         .map_err(|e| format!("bucket {META_BUCKET}: {e}"))?,
                 };
+                let used = match js.get_key_value(USED_BUCKET).await {
+                    Ok(kv) => kv,
+                    Err(_) => js
+                        .create_key_value(bucket(USED_BUCKET, Duration::ZERO))
+                        .await
+                        .map_err(|e| format!("bucket {USED_BUCKET}: {e}"))?,
+                };
                 let lease_kv = match js.get_key_value(LEASE_BUCKET).await {
                     Ok(kv) => kv,
                     Err(_) => js
@@ -300,7 +312,7 @@ impl JetStreamStore {
                         .map_err(|e| format!("object store {SNAPSHOT_BUCKET}: {e}"))?,
                 };
                 let leases = Arc::new(Leases::new(lease_kv, c.advertise.clone(), c.lease_ttl));
-                Ok::<_, String>((js, stream, meta, snapshots, leases))
+                Ok::<_, String>((js, stream, meta, used, snapshots, leases))
             })
             .map_err(|e| unusable(&e))?;
         let renewing = Arc::downgrade(&leases);
@@ -321,6 +333,7 @@ impl JetStreamStore {
             js,
             stream,
             meta,
+            used,
             snapshots,
             leases,
             appender,
@@ -575,7 +588,7 @@ impl JetStreamStore {
     /// holder. Metadata that cannot be read is skipped (and logged).
     pub fn list(&self, skip: std::collections::HashSet<String>) -> Result<Vec<Listed>, StoreError> {
         use tokio_stream::StreamExt;
-        let (meta_kv, leases) = (self.meta.clone(), self.leases.clone());
+        let (meta_kv, used_kv, leases) = (self.meta.clone(), self.used.clone(), self.leases.clone());
         self.block(async move {
             let mut keys: Vec<String> = Vec::new();
             let mut stream = meta_kv.keys().await.map_err(StoreError::nats)?;
@@ -601,7 +614,11 @@ impl JetStreamStore {
                 };
                 let holder = leases.holder_of(&key).await?;
                 let newest = meta.snapshots.last().map(|r| Cut { seq: r.seq, step: r.step, run: r.run });
-                let last_used_ms = meta.record.created_unix_ms;
+                // Never used since it was made: its creation.
+                let used = used_kv.get(&key).await.map_err(StoreError::nats)?;
+                let last_used_ms = used
+                    .and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok()))
+                    .unwrap_or(meta.record.created_unix_ms);
                 out.push(Listed { record: meta.record, newest, holder, last_used_ms });
             }
             Ok(out)
@@ -881,8 +898,8 @@ impl Store for JetStreamStore {
     fn delete(&self, id: &str) -> Result<(), StoreError> {
         self.writers.lock().remove(id);
         let held = self.appender.held.lock().remove(id);
-        let (snapshots, meta_kv, stream, leases) =
-            (self.snapshots.clone(), self.meta.clone(), self.stream.clone(), self.leases.clone());
+        let (snapshots, meta_kv, used_kv, stream, leases) =
+            (self.snapshots.clone(), self.meta.clone(), self.used.clone(), self.stream.clone(), self.leases.clone());
         let key = id.to_string();
         self.block(async move {
             stream.purge().filter(subject(&key)).await.map_err(StoreError::nats)?;
@@ -890,6 +907,7 @@ impl Store for JetStreamStore {
                 let _ = snapshots.delete(&r.object).await;
             }
             meta_kv.purge(&key).await.map_err(StoreError::nats)?;
+            used_kv.purge(&key).await.map_err(StoreError::nats)?;
             leases.release(&key).await;
             Ok(())
         })
@@ -914,9 +932,15 @@ impl Store for JetStreamStore {
         self.list(Default::default())
     }
 
-    /// Not kept on JetStream yet: expiry (`--session-ttl`) is the
-    /// embedded store's only (the README says so).
-    fn touch(&self, _used: &[(String, u64)]) -> Result<(), StoreError> {
-        Ok(())
+    /// In the `clay-used` bucket, one put a session (a minute apart at
+    /// most: the registry batches them).
+    fn touch(&self, used: &[(String, u64)]) -> Result<(), StoreError> {
+        let (used_kv, used) = (self.used.clone(), used.to_vec());
+        self.block(async move {
+            for (id, ms) in used {
+                used_kv.put(&id, ms.to_string().into_bytes().into()).await.map_err(StoreError::nats)?;
+            }
+            Ok(())
+        })
     }
 }
