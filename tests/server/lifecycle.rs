@@ -464,15 +464,15 @@ async fn ten_thousand_sessions_on_one_replica_hold_few_threads_and_all_answer() 
     eprintln!("threads at rest: {settled}");
     assert!(settled as usize <= bound, "{settled} threads at rest, bound {bound}");
     // `CLAY_SCALE_SETTLE_SECONDS`: then the figures once the workers and
-    // the blocking pool's threads have ended, and the CPU used in a second
-    // of rest.
+    // the blocking pool's threads have ended, and the CPU used in ten
+    // seconds of rest.
     if let Some(settle) = std::env::var("CLAY_SCALE_SETTLE_SECONDS").ok().and_then(|v| v.parse().ok()) {
         tokio::time::sleep(Duration::from_secs(settle)).await;
         let cpu = || clayd.cpu_ticks();
         let before = cpu();
-        tokio::time::sleep(Duration::from_secs(1)).await;
+        tokio::time::sleep(Duration::from_secs(10)).await;
         eprintln!(
-            "after {settle} s at rest: {} threads, {} clay-worker, {} ticks of CPU in 1 s, RSS {} MiB",
+            "after {settle} s at rest: {} threads, {} clay-worker, {} ticks of CPU in the next 10 s, RSS {} MiB",
             clayd.proc_status("Threads:"),
             clayd.threads_named("clay-worker-"),
             cpu() - before,
