@@ -728,7 +728,8 @@ async fn resident_bytes_keep_within_their_budget_least_recently_used_first() {
 /// `--session-ttl` on JetStream: a session nobody called for the TTL is
 /// deleted by a replica that does not hold it, once no replica does; one
 /// used on the other replica meanwhile (its last use written when it
-/// hibernated there) stays.
+/// hibernated there) stays; so does one whose last use was never written
+/// (stored before the bucket): its clock starts when expiry first finds it.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn on_replicas_abandoned_sessions_expire_and_used_ones_stay() {
     use crate::replicas::{Nats, nats_or_skip};
@@ -753,14 +754,21 @@ async fn on_replicas_abandoned_sessions_expire_and_used_ones_stay() {
     let (mut ca, mut cb) = (a.client().await, b.client().await);
     let abandoned = create(&mut ca, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
     let used = create(&mut ca, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
+    let unwritten = create(&mut ca, params(pb::Rule::Bingham, 100), 1, scenario("press2d", 32)).await.unwrap();
     // "-": no replica holds it.
     let nobody_holds = |l: &Option<pb::SessionInfo>| l.as_ref().is_some_and(|s| s.holder == "-");
     // Both rest, then hibernate on A, letting go of their leases.
-    for s in [&abandoned, &used] {
+    for s in [&abandoned, &used, &unwritten] {
         rest(&mut ca, &s.session_id, &s.owner_token).await;
     }
     advance(Duration::from_secs(301));
-    until_listed(&mut cb, &used.session_id, "let go by A", nobody_holds).await;
+    for s in [&abandoned, &used, &unwritten] {
+        until_listed(&mut cb, &s.session_id, "let go by A", nobody_holds).await;
+    }
+    // As if stored by a clayd before the bucket: no last use written.
+    let js = async_nats::jetstream::new(async_nats::connect(nats.url()).await.unwrap());
+    let used_kv = js.get_key_value(clay_server::jetstream::USED_BUCKET).await.unwrap();
+    used_kv.purge(&unwritten.session_id).await.unwrap();
     // Day 20: `used` is called on B, and hibernates there.
     advance(20 * DAY);
     assert!(press(&mut cb, &used, &["u0"]).await.iter().all(|a| !a.refused));
@@ -775,6 +783,16 @@ async fn on_replicas_abandoned_sessions_expire_and_used_ones_stay() {
     assert_eq!(e.code(), tonic::Code::NotFound, "{e:?}");
     let kept = info(&mut ca, &used).await;
     assert_eq!(kept.history_len, 1, "the used one stayed, with its stroke: {kept:?}");
+    // The unwritten one stays, its clock started by the scan (bounded: it
+    // may come after the abandoned one in the scan's id order).
+    for _ in 0..500 {
+        if used_kv.get(&unwritten.session_id).await.unwrap().is_some() {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    assert!(used_kv.get(&unwritten.session_id).await.unwrap().is_some(), "its expiry clock started");
+    assert!(listed_one(&mut ca, &unwritten.session_id).await.is_some(), "and it is still stored");
     a.shutdown().await;
     b.shutdown().await;
 }

@@ -280,7 +280,6 @@ impl Clayd {
         self.proc_status("VmHWM:")
     }
 
-    /// A number of its `/proc/PID/status` (`Threads:`, `VmRSS:` in KiB…).
     /// Its CPU time so far, user and system, in clock ticks (`/proc/PID/stat`).
     pub fn cpu_ticks(&self) -> u64 {
         let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.child.id().unwrap())).unwrap();
@@ -299,6 +298,7 @@ impl Clayd {
             .count()
     }
 
+    /// A number of its `/proc/PID/status` (`Threads:`, `VmRSS:` in KiB…).
     pub fn proc_status(&self, field: &str) -> u64 {
         let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id().unwrap())).unwrap();
         let line = status.lines().find(|l| l.starts_with(field)).unwrap();

@@ -216,7 +216,9 @@ impl Lease {
         let (slot, jobs) = &self.lent[w];
         jobs.send(job).map_err(|e| {
             let mut state = self.crew.state();
-            state.slots[*slot] = None;
+            if state.slots[*slot].as_ref().is_some_and(|s| s.same_channel(jobs)) {
+                state.slots[*slot] = None;
+            }
             e.into_inner()
         })
     }
@@ -227,8 +229,10 @@ impl Drop for Lease {
         let counts = {
             let mut state = self.crew.state();
             state.lent -= self.lent.len();
-            for (slot, _) in self.lent.drain(..) {
-                if state.slots[slot].is_some() {
+            for (slot, jobs) in self.lent.drain(..) {
+                // Idle again, unless its thread is gone (and the slot
+                // perhaps started anew since, for another lease).
+                if state.slots[slot].as_ref().is_some_and(|s| s.same_channel(&jobs)) {
                     state.idle.push(slot);
                 }
             }

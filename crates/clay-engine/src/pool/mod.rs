@@ -1,5 +1,6 @@
-//! The worker pool: p persistent threads that run the token net of `net` on
-//! a lattice lent to them for one run, and the run loop that drives them.
+//! The worker pool: p workers that run the token net of `net` on a lattice
+//! lent to them for one run, on threads of its own or borrowed from a
+//! shared crew (`crew`) chunk by chunk, and the run loop that drives them.
 //!
 //! A run is one chunk, or, with more than one worker, a chain of chunks of
 //! a few milliseconds: the run loop asks the planner (`policy`) for each
@@ -182,8 +183,6 @@ pub struct Pool {
     /// Worker `w`'s token channels and stop wake-up, handed to the thread
     /// that carries it in each chunk.
     ports: Arc<[Ports]>,
-    report_tx: Sender<Report>,
-    reports: Receiver<Report>,
     /// Per boundary `w` (between workers `w − 1` and `w`, `1..p`): the up
     /// channel (to worker `w`) and the down channel (to worker `w − 1`).
     up: Vec<(Sender<Token>, Receiver<Token>)>,
@@ -220,7 +219,6 @@ impl Pool {
         let up: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let down: Vec<_> = (0..=p).map(|_| bounded(2)).collect();
         let stops: Vec<_> = (0..p).map(|_| bounded(1)).collect();
-        let (report_tx, reports) = unbounded();
         let adaptive = config.adapt && config.fault.is_none() && p > 1 && ThreadClock::open().read().is_some();
         // Read before the workers start: a thread just spawned is runnable
         // until it first waits, and would count as another's.
@@ -255,8 +253,6 @@ impl Pool {
             config,
             threads,
             ports,
-            report_tx,
-            reports,
             up,
             down,
             stops,
@@ -525,12 +521,19 @@ impl Pool {
             _ => return Some(EngineError::Poisoned("a chunk on several workers with no thread lent".into())),
         };
         let hooks = worker_hooks(&self.config);
-        let reports = &self.reports;
+        // A channel per chunk, its senders only in the assignments (the
+        // last one takes the original; `lend` sends to every worker): a
+        // thread that died without reporting closes it, and the wait ends.
+        let (report_tx, reports) = unbounded();
+        let mut report_tx = Some(report_tx);
+        let reports = &reports;
         lend(
             spec,
             p,
             |w, job| {
-                let a = Assignment { w, job, ports: self.ports.clone(), reports: self.report_tx.clone(), hooks };
+                let tx = if w + 1 == p { report_tx.take() } else { report_tx.clone() };
+                let tx = tx.expect("the last worker takes the sender, after every other");
+                let a = Assignment { w, job, ports: self.ports.clone(), reports: tx, hooks };
                 lease.send(w, a).map_err(|a| a.job)
             },
             |delivered| {

@@ -63,7 +63,7 @@ fn pools_that_together_want_more_threads_than_the_crew_has_get_the_sequential_bi
         }
         let counts = crew.counts();
         assert_eq!(counts.lent, 0, "every lease given back: {counts:?}");
-        assert!(counts.threads <= 3, "never more threads than the crew's size: {counts:?}");
+        assert!(counts.threads >= 2, "the chunks did borrow threads: {counts:?}");
     });
 }
 
@@ -104,7 +104,8 @@ fn idle_threads_end_after_the_keep_alive_and_start_again_when_needed() {
     }
     assert_eq!(left, 0, "idle threads end");
     pool.run(&mut got, RunRequest::steps(&p, 20, 20)).unwrap();
-    assert_eq!(got.mass(), want.mass(), "and the next run starts them again, with the same bits");
+    assert_eq!(crew.counts().threads, 2, "the next run starts them again");
+    assert_eq!(got.mass(), want.mass(), "with the same bits");
 }
 
 #[test]

@@ -322,7 +322,8 @@ impl Registry {
     /// On JetStream: every stored session that no replica holds and nobody
     /// used since `before` is deleted, each first taken over (so that a
     /// replica that would take it meanwhile is fenced, and finds it gone).
-    /// The directory is read at most once a minute.
+    /// The directory is read at most once a minute, its first
+    /// `MAX_LISTED` sessions (in id order) each time.
     fn expire_replicated(&self, replicas: &Replicas, before: u64, now: u64) {
         {
             let mut scanned = self.expiry_scanned.lock();
@@ -347,10 +348,38 @@ impl Registry {
                 if self.sessions.read().contains_key(&id) {
                     return;
                 }
+                // Its last use as written, read again: the listing may be
+                // a while old. None written (a session from before the
+                // bucket, or a replica of an older clayd): its clock starts
+                // now, rather than at its creation.
+                match store.last_used(&id) {
+                    Ok(Some(t)) if t <= before => {}
+                    Ok(Some(_)) => return,
+                    Ok(None) => {
+                        if let Err(e) = store.touch(&[(id.clone(), now)]) {
+                            tracing::warn!(session = %id, error = %e, "starting a session's expiry clock failed");
+                        }
+                        return;
+                    }
+                    Err(e) => {
+                        tracing::warn!(session = %id, error = %e, "reading when a session was last used failed");
+                        return;
+                    }
+                }
                 if let Err(e) = store.take_over(&id) {
                     // Another replica took it: it is in use after all.
                     tracing::debug!(session = %id, error = %e, "an expiring session was taken over elsewhere");
                     return;
+                }
+                // Taken over, it is fenced from every other replica: a use
+                // written before that (a hibernation elsewhere writes its
+                // use, then lets go) is seen here.
+                match store.last_used(&id) {
+                    Ok(Some(t)) if t <= before => {}
+                    _ => {
+                        store.release(&id);
+                        return;
+                    }
                 }
                 match store.delete(&id) {
                     Ok(()) => self.expired(&id, l.last_used_ms),
@@ -424,7 +453,7 @@ impl Registry {
     }
 
     /// Writes the last use of sessions used since it was last written, a
-    /// minute or more ago (one transaction for all).
+    /// minute or more ago (one transaction for all on the embedded store).
     fn persist_uses(&self, store: &dyn Store) {
         if self.config.lifecycle.ttl.is_zero() {
             return;

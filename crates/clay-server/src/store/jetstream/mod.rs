@@ -625,6 +625,17 @@ impl JetStreamStore {
         })
     }
 
+    /// When `id` was last used, as the `clay-used` bucket says: `None`
+    /// where no replica wrote it (a session from before the bucket, never
+    /// used since).
+    pub fn last_used(&self, id: &str) -> Result<Option<u64>, StoreError> {
+        let (used_kv, key) = (self.used.clone(), id.to_string());
+        self.block(async move {
+            let used = used_kv.get(&key).await.map_err(StoreError::nats)?;
+            Ok(used.and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok())))
+        })
+    }
+
     /// Releases the lease of `id`, whose local copy has stopped (it
     /// hibernated): any replica may take it over at once.
     pub fn release(&self, id: &str) {
@@ -932,12 +943,17 @@ impl Store for JetStreamStore {
         self.list(Default::default())
     }
 
-    /// In the `clay-used` bucket, one put a session (a minute apart at
-    /// most: the registry batches them).
+    /// In the `clay-used` bucket, one put a session still stored (a
+    /// minute apart at most: the registry batches them); not one
+    /// transaction, and a delete racing a put may leave its key behind
+    /// (read as nothing: a key without metadata lists no session).
     fn touch(&self, used: &[(String, u64)]) -> Result<(), StoreError> {
-        let (used_kv, used) = (self.used.clone(), used.to_vec());
+        let (meta_kv, used_kv, used) = (self.meta.clone(), self.used.clone(), used.to_vec());
         self.block(async move {
             for (id, ms) in used {
+                if meta_kv.get(&id).await.map_err(StoreError::nats)?.is_none() {
+                    continue;
+                }
                 used_kv.put(&id, ms.to_string().into_bytes().into()).await.map_err(StoreError::nats)?;
             }
             Ok(())
