@@ -40,6 +40,19 @@ fn config(dir: &std::path::Path, clock: Clock, limits: Limits) -> ServerConfig {
     }
 }
 
+/// A replica on the NATS at `url`, its lifecycle run by `clock` as in
+/// [`config`] (leases of 30 s: a hibernation lets go, not a lease's end).
+fn replica_config(url: &str, clock: Clock) -> ServerConfig {
+    use clay_server::jetstream::JetStreamConfig;
+    ServerConfig {
+        storage: Storage::JetStream(JetStreamConfig {
+            lease_ttl: Duration::from_secs(30),
+            ..JetStreamConfig::new(url)
+        }),
+        ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
+    }
+}
+
 fn manual_clock() -> (Clock, Arc<Manual>) {
     Clock::manual(Clock::system().now_ms())
 }
@@ -290,16 +303,9 @@ async fn the_least_recently_used_resting_sessions_make_room_and_used_ones_do_not
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_session_hibernated_on_one_replica_wakes_on_another() {
     use crate::replicas::{Nats, nats_or_skip};
-    use clay_server::jetstream::JetStreamConfig;
     let Some(bin) = nats_or_skip("hibernate on a replica") else { return };
     let nats = Nats::start(bin);
-    let replica = |clock: Clock| ServerConfig {
-        storage: Storage::JetStream(JetStreamConfig {
-            lease_ttl: Duration::from_secs(30),
-            ..JetStreamConfig::new(nats.url())
-        }),
-        ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
-    };
+    let replica = |clock: Clock| replica_config(&nats.url(), clock);
     let (clock_a, hand_a) = manual_clock();
     let (clock_b, _hand_b) = manual_clock();
     let a = TestServer::start(replica(clock_a)).await;
@@ -733,16 +739,9 @@ async fn resident_bytes_keep_within_their_budget_least_recently_used_first() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn on_replicas_abandoned_sessions_expire_and_used_ones_stay() {
     use crate::replicas::{Nats, nats_or_skip};
-    use clay_server::jetstream::JetStreamConfig;
     let Some(bin) = nats_or_skip("expiry on replicas") else { return };
     let nats = Nats::start(bin);
-    let replica = |clock: Clock| ServerConfig {
-        storage: Storage::JetStream(JetStreamConfig {
-            lease_ttl: Duration::from_secs(30),
-            ..JetStreamConfig::new(nats.url())
-        }),
-        ..config(std::path::Path::new("/nonexistent"), clock, Limits::default())
-    };
+    let replica = |clock: Clock| replica_config(&nats.url(), clock);
     // A clock each (a move wakes one sweep), moved together.
     let ((clock_a, hand_a), (clock_b, hand_b)) = (manual_clock(), manual_clock());
     let advance = |by| {

@@ -66,7 +66,12 @@ pub const SESSION_BYTES: usize = 32 << 10;
 /// fixed part, the lattice, the history's base and the viewers' frame (a
 /// u32 mass and an obstacle byte a cell, each).
 pub fn resident_estimate(cells: usize) -> usize {
-    cells.saturating_mul(3 * 5).saturating_add(SESSION_BYTES)
+    cell_bytes(cells).saturating_add(SESSION_BYTES)
+}
+
+/// The part of [`resident_estimate`] that grows with the cells.
+fn cell_bytes(cells: usize) -> usize {
+    cells.saturating_mul(3 * 5)
 }
 
 /// A meter's charge once its reservation is given back.
@@ -157,11 +162,7 @@ impl Admission {
     pub fn resident_room_for(&self, slot: bool, cells: usize) -> bool {
         let b = self.bounds;
         let u = self.usage.lock();
-        let more_bytes = match (slot, cells) {
-            (false, 0) => 0,
-            (true, _) => resident_estimate(cells),
-            (false, _) => resident_estimate(cells) - SESSION_BYTES,
-        };
+        let more_bytes = if slot { resident_estimate(cells) } else { cell_bytes(cells) };
         (!slot || u.all.sessions < b.max_sessions)
             && u.all.cells.checked_add(cells).is_some_and(|t| t <= b.max_cells_total)
             && u.bytes.checked_add(more_bytes).is_some_and(|t| t <= b.max_resident_bytes)
@@ -257,7 +258,7 @@ impl Reservation {
                 b.max_cells_total
             )));
         };
-        let more_bytes = resident_estimate(cells) - SESSION_BYTES;
+        let more_bytes = cell_bytes(cells);
         let Some(bytes) = u.bytes.checked_add(more_bytes).filter(|&t| t <= b.max_resident_bytes) else {
             return Err(ServiceError::ResourceExhausted(format!(
                 "a session of {cells} cells holds about {more_bytes} bytes, past what the server's budget of {} \

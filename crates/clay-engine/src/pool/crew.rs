@@ -79,8 +79,9 @@ impl State {
 }
 
 impl Crew {
-    /// A shared crew of at most `size` threads (`1..=`[`MAX_CREW`]), started as chunks need them and ended after
-    /// [`KEEP_ALIVE`] without work. `observer` hears the counts after each
+    /// A shared crew of at most `size` threads (`1..=`[`MAX_CREW`]),
+    /// started as chunks need them and ended after [`KEEP_ALIVE`] without
+    /// work. `observer` hears the counts after each
     /// lease and return (a server's gauges).
     pub fn shared(size: usize, observer: Option<Observer>) -> Result<Crew> {
         Crew::make(size, Some(KEEP_ALIVE), observer)
@@ -245,28 +246,26 @@ impl Drop for Lease {
 /// A crew thread: runs the assignments it gets until its channel closes or,
 /// in a shared crew, it has waited `keep_alive` for one while idle.
 fn crew_thread(slot: usize, jobs: Receiver<Assignment>, crew: Weak<Inner>, keep_alive: Option<Duration>) {
-    let mut state = super::worker::ThreadState::new(slot);
+    let mut thread = super::worker::ThreadState::new(slot);
     loop {
         let job = match keep_alive {
             None => jobs.recv().map_err(|_| RecvTimeoutError::Disconnected),
             Some(wait) => jobs.recv_timeout(wait),
         };
         match job {
-            Ok(job) => run_assignment(job, &mut state),
+            Ok(job) => run_assignment(job, &mut thread),
             Err(RecvTimeoutError::Disconnected) => return,
             Err(RecvTimeoutError::Timeout) => {
-                let Some(crew) = crew.upgrade() else { return };
-                let mut guard = crew.state.lock().unwrap_or_else(|e| e.into_inner());
+                let Some(crew) = crew.upgrade().map(Crew) else { return };
+                let mut state = crew.state();
                 // Only an idle thread ends: one just lent has a job coming
                 // (the lease took it under this lock).
-                if let Some(i) = guard.idle.iter().position(|&s| s == slot) {
-                    guard.idle.swap_remove(i);
-                    guard.slots[slot] = None;
-                    let counts = guard.counts(crew.size);
-                    drop(guard);
-                    if let Some(observer) = &crew.observer {
-                        observer(counts);
-                    }
+                if let Some(i) = state.idle.iter().position(|&s| s == slot) {
+                    state.idle.swap_remove(i);
+                    state.slots[slot] = None;
+                    let counts = state.counts(crew.size());
+                    drop(state);
+                    crew.observe(counts);
                     return;
                 }
             }

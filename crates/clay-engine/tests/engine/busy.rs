@@ -5,7 +5,6 @@
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use clay_core::rule::{Params, Rule};
@@ -15,16 +14,7 @@ use clay_engine::net::Split;
 use clay_engine::{Engine, Pool, PoolConfig, RunRequest, Schedule};
 use proptest::prelude::*;
 
-use crate::{arb_params, random_lattice, split_from};
-
-/// Runs `f` on a thread and fails the test if it takes longer than `limit`.
-fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'static) -> T {
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(limit).expect("hung: no result within the time limit")
-}
+use crate::{arb_params, random_lattice, split_from, within};
 
 /// CPU-bound threads spinning until dropped.
 struct Load(Arc<AtomicBool>, Vec<std::thread::JoinHandle<()>>);

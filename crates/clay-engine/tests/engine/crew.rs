@@ -3,23 +3,13 @@
 //! together want more threads than it has, threads that end when idle, and
 //! a failure that stays with its own pool.
 
-use std::sync::mpsc;
 use std::time::Duration;
 
 use clay_core::rule::{Params, Rule};
 use clay_core::{Dims, step};
 use clay_engine::{Crew, EngineError, Pool, PoolConfig, RunRequest, Schedule};
 
-use crate::random_lattice;
-
-/// Runs `f` on a thread and fails the test if it takes longer than `limit`.
-fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'static) -> T {
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(limit).expect("hung: no result within the time limit")
-}
+use crate::{random_lattice, within};
 
 /// A pool of `threads` on `crew`, cut into chunks of 3 steps at the
 /// widths given, so that the leases change within a run.

@@ -2,23 +2,13 @@
 //! (never a hang), the engine recovers the exact state, and random yields
 //! and sleeps between transitions change no bit.
 
-use std::sync::mpsc;
 use std::time::Duration;
 
 use clay_core::rule::{Params, Rule};
 use clay_core::{Dims, Scene, step};
 use clay_engine::{Engine, EngineError, Pool, PoolConfig, RunRequest};
 
-use crate::random_lattice;
-
-/// Runs `f` on a thread and fails the test if it takes longer than `limit`.
-fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'static) -> T {
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    rx.recv_timeout(limit).expect("hung: no result within the time limit")
-}
+use crate::{random_lattice, within};
 
 #[test]
 fn a_panicking_worker_is_an_error_not_a_hang() {

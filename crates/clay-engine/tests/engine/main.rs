@@ -25,6 +25,15 @@ pub fn fixed(threads: usize) -> PoolConfig {
     PoolConfig { adapt: false, ..PoolConfig::new(threads) }
 }
 
+/// Runs `f` on a thread and fails the test if it takes longer than `limit`.
+pub fn within<T: Send + 'static>(limit: std::time::Duration, f: impl FnOnce() -> T + Send + 'static) -> T {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(limit).expect("hung: no result within the time limit")
+}
+
 /// A deterministic random lattice: masses around `t`, some walls.
 pub fn random_lattice(dims: Dims, t: u32, seed: u64, walls: bool) -> Lattice {
     let mut z = seed;

@@ -26,6 +26,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use clay_core::Params;
+use parking_lot::Mutex;
 
 use super::{Registry, creator_of, failed_session, unreadable, unrecoverable};
 use crate::auth::Tokens;
@@ -279,7 +280,7 @@ impl Registry {
         let Some(store) = self.store.clone() else { return };
         let now = self.clock.now_ms();
         let lifecycle = &self.config.lifecycle;
-        // What scans every session runs only every `scan_every`: at rest
+        // What scans every session runs only when `scan_due`: at rest
         // with 10^4 resident and 10^5 stored, the sweep of each second
         // costs a clock read and a lock.
         let scan = self.scan_due(now);
@@ -325,12 +326,8 @@ impl Registry {
     /// The directory is read at most once a minute, its first
     /// `MAX_LISTED` sessions (in id order) each time.
     fn expire_replicated(&self, replicas: &Replicas, before: u64, now: u64) {
-        {
-            let mut scanned = self.expiry_scanned.lock();
-            if scanned.is_some_and(|t| now < t.saturating_add(EXPIRY_SCAN_EVERY_MS)) {
-                return;
-            }
-            *scanned = Some(now);
+        if !due(&self.expiry_scanned, now, EXPIRY_SCAN_EVERY_MS) {
+            return;
         }
         let store = replicas.store();
         let here = self.sessions.read().keys().cloned().collect();
@@ -398,12 +395,7 @@ impl Registry {
     fn scan_due(&self, now: u64) -> bool {
         let idle = self.config.lifecycle.idle.as_millis() as u64;
         let every = if idle == 0 { SCAN_EVERY_MAX_MS } else { (idle / 10).min(SCAN_EVERY_MAX_MS) };
-        let mut scanned = self.scanned.lock();
-        if scanned.is_some_and(|t| now < t.saturating_add(every)) {
-            return false;
-        }
-        *scanned = Some(now);
-        true
+        due(&self.scanned, now, every)
     }
 
     fn unused_ids(&self, before: u64) -> Vec<String> {
@@ -478,6 +470,17 @@ impl Registry {
             Err(e) => tracing::warn!(error = %e, "writing when sessions were last used failed"),
         }
     }
+}
+
+/// Whether `every` ms have passed at `now` since `last` said (or it never
+/// did); if so, `last` says `now`.
+fn due(last: &Mutex<Option<u64>>, now: u64, every: u64) -> bool {
+    let mut last = last.lock();
+    if last.is_some_and(|t| now < t.saturating_add(every)) {
+        return false;
+    }
+    *last = Some(now);
+    true
 }
 
 /// Nothing uses `s`: it rests, unwatched, and no call or stream holds it

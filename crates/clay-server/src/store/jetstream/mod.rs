@@ -278,27 +278,16 @@ impl JetStreamStore {
                     num_replicas: c.replicas,
                     ..Default::default()
                 };
-                let meta = match js.get_key_value(META_BUCKET).await {
-                    Ok(kv) => kv,
-                    Err(_) => js
-                        .create_key_value(bucket(META_BUCKET, Duration::ZERO))
-                        .await
-                        .map_err(|e| format!("bucket {META_BUCKET}: {e}"))?,
+                // A bucket as it is, or made.
+                let kv_bucket = async |name: &str, max_age: Duration| match js.get_key_value(name).await {
+                    Ok(kv) => Ok(kv),
+                    Err(_) => {
+                        js.create_key_value(bucket(name, max_age)).await.map_err(|e| format!("bucket {name}: {e}"))
+                    }
                 };
-                let used = match js.get_key_value(USED_BUCKET).await {
-                    Ok(kv) => kv,
-                    Err(_) => js
-                        .create_key_value(bucket(USED_BUCKET, Duration::ZERO))
-                        .await
-                        .map_err(|e| format!("bucket {USED_BUCKET}: {e}"))?,
-                };
-                let lease_kv = match js.get_key_value(LEASE_BUCKET).await {
-                    Ok(kv) => kv,
-                    Err(_) => js
-                        .create_key_value(bucket(LEASE_BUCKET, c.lease_ttl))
-                        .await
-                        .map_err(|e| format!("bucket {LEASE_BUCKET}: {e}"))?,
-                };
+                let meta = kv_bucket(META_BUCKET, Duration::ZERO).await?;
+                let used = kv_bucket(USED_BUCKET, Duration::ZERO).await?;
+                let lease_kv = kv_bucket(LEASE_BUCKET, c.lease_ttl).await?;
                 let snapshots = match js.get_object_store(SNAPSHOT_BUCKET).await {
                     Ok(o) => o,
                     Err(_) => js
@@ -615,10 +604,7 @@ impl JetStreamStore {
                 let holder = leases.holder_of(&key).await?;
                 let newest = meta.snapshots.last().map(|r| Cut { seq: r.seq, step: r.step, run: r.run });
                 // Never used since it was made: its creation.
-                let used = used_kv.get(&key).await.map_err(StoreError::nats)?;
-                let last_used_ms = used
-                    .and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok()))
-                    .unwrap_or(meta.record.created_unix_ms);
+                let last_used_ms = used_at(&used_kv, &key).await?.unwrap_or(meta.record.created_unix_ms);
                 out.push(Listed { record: meta.record, newest, holder, last_used_ms });
             }
             Ok(out)
@@ -630,10 +616,7 @@ impl JetStreamStore {
     /// used since).
     pub fn last_used(&self, id: &str) -> Result<Option<u64>, StoreError> {
         let (used_kv, key) = (self.used.clone(), id.to_string());
-        self.block(async move {
-            let used = used_kv.get(&key).await.map_err(StoreError::nats)?;
-            Ok(used.and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok())))
-        })
+        self.block(async move { used_at(&used_kv, &key).await })
     }
 
     /// Releases the lease of `id`, whose local copy has stopped (it
@@ -671,6 +654,12 @@ impl JetStreamStore {
         let (appender, key) = (self.appender.clone(), id.to_string());
         self.block(async move { appender.not_held(&key).await })
     }
+}
+
+/// `key`'s last use in the `clay-used` bucket, if one was written.
+async fn used_at(used_kv: &kv::Store, key: &str) -> Result<Option<u64>, StoreError> {
+    let used = used_kv.get(key).await.map_err(StoreError::nats)?;
+    Ok(used.and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok())))
 }
 
 impl Appender {
