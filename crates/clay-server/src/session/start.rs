@@ -10,7 +10,7 @@ use clay_engine::PoolConfig;
 use tokio::sync::{mpsc, watch};
 use tracing::Instrument;
 
-use super::actor::{Actor, Channels, Settings, WaitRuntime};
+use super::actor::{Actor, Channels, Settings};
 use super::frozen::Frozen;
 use super::handle::{Latch, Session, Shared};
 use super::recovery::{self, Restored, Stored};
@@ -110,8 +110,7 @@ impl Session {
         let (ops, ops_rx) = mpsc::channel(OPS_QUEUE);
         let (control, control_rx) = mpsc::channel(CONTROL_QUEUE);
         let (ended_tx, ended) = watch::channel(false);
-        let channels =
-            Channels { ops: ops_rx, control: control_rx, frames: frames_tx, runtime: WaitRuntime::new(handle.clone()) };
+        let channels = Channels { ops: ops_rx, control: control_rx, frames: frames_tx };
         let settings = Settings { run_cap, config, store, fault, meter: reservation.meter() };
         let actor = Box::new(Actor::new(id.clone(), restored, channels, shared.clone(), settings));
         let span = tracing::info_span!("session", id = %id);

@@ -11,6 +11,7 @@
 //! runs on fewer workers, with the same bits).
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clay_engine::pool::MAX_CREW;
 use clay_engine::{Crew, CrewCounts};
@@ -20,6 +21,8 @@ use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 #[derive(Clone, Debug)]
 pub struct Workers {
     turns: Arc<Semaphore>,
+    /// Phases waiting for turns now.
+    waiting: Arc<AtomicUsize>,
     size: usize,
     crew: Crew,
 }
@@ -32,7 +35,7 @@ impl Workers {
         let crew = Crew::shared(threads.clamp(1, MAX_CREW), Some(Box::new(crew_gauges)))
             .expect("a crew's size within 1..=MAX_CREW is accepted");
         crew_gauges(crew.counts());
-        Workers { turns: Arc::new(Semaphore::new(size)), size, crew }
+        Workers { turns: Arc::new(Semaphore::new(size)), waiting: Arc::new(AtomicUsize::new(0)), size, crew }
     }
 
     /// The most turns a phase takes.
@@ -53,7 +56,15 @@ impl Workers {
     /// Waits, in turn, for `n` turns (at most `size`).
     pub(super) async fn acquire(&self, n: usize) -> Held {
         let n = n.clamp(1, self.size) as u32;
-        let permit = self.turns.clone().acquire_many_owned(n).await.expect("the turns' semaphore is never closed");
+        let permit = match self.turns.clone().try_acquire_many_owned(n) {
+            Ok(p) => p,
+            Err(_) => {
+                // Counted while it waits, however the wait ends (a
+                // dropped future too).
+                let _waiting = Waiting::new(&self.waiting);
+                self.turns.clone().acquire_many_owned(n).await.expect("the turns' semaphore is never closed")
+            }
+        };
         self.gauge();
         Held { permit: Some(permit), workers: self.clone() }
     }
@@ -64,6 +75,13 @@ impl Workers {
         let permit = self.turns.clone().try_acquire_many_owned(n).ok()?;
         self.gauge();
         Some(Held { permit: Some(permit), workers: self.clone() })
+    }
+
+    /// Whether a phase waits for turns now: a busy phase past its budget
+    /// gives its turns up only then (with nobody waiting, queueing again
+    /// would only cost a hop through the runtime).
+    pub(super) fn contended(&self) -> bool {
+        self.waiting.load(Ordering::Acquire) > 0
     }
 
     /// `clay_busy_sessions`: the turns taken.
@@ -78,6 +96,22 @@ fn crew_gauges(c: CrewCounts) {
     metrics::gauge!("clay_workers_busy").set(c.lent as f64);
     metrics::gauge!("clay_workers_idle").set(c.size.saturating_sub(c.lent) as f64);
     metrics::gauge!("clay_worker_threads").set(c.threads as f64);
+}
+
+/// One phase counted as waiting for turns, until dropped.
+struct Waiting<'a>(&'a AtomicUsize);
+
+impl<'a> Waiting<'a> {
+    fn new(count: &'a AtomicUsize) -> Waiting<'a> {
+        count.fetch_add(1, Ordering::AcqRel);
+        Waiting(count)
+    }
+}
+
+impl Drop for Waiting<'_> {
+    fn drop(&mut self) {
+        self.0.fetch_sub(1, Ordering::AcqRel);
+    }
 }
 
 /// Turns held for one busy phase; the gauge follows their release.

@@ -178,7 +178,7 @@ impl Actor {
                         Err(oneshot::error::TryRecvError::Empty) if !block => return Ok(()),
                         Err(oneshot::error::TryRecvError::Empty) => {
                             let rx = front.commit.take().expect("checked");
-                            self.runtime.block_on(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id)))
+                            super::park::wait(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id)))
                         }
                         Err(oneshot::error::TryRecvError::Closed) => Err(StoreError::dropped(&self.id)),
                     },
@@ -249,7 +249,7 @@ impl Actor {
         for mut l in later {
             let own = match (l.result.take(), l.commit.take()) {
                 (Some(r), _) => r,
-                (None, Some(rx)) => self.runtime.block_on(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id))),
+                (None, Some(rx)) => super::park::wait(rx).unwrap_or_else(|_| Err(StoreError::dropped(&self.id))),
                 (None, None) => Err(e.clone()),
             };
             let _ = l.reply.send(Err(own.err().unwrap_or_else(|| e.clone()).into()));

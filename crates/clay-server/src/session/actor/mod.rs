@@ -38,6 +38,7 @@ use crate::error::ServiceError;
 use crate::store::{Appended, Store, StoreError};
 
 mod batch;
+mod park;
 mod publish;
 mod undo;
 
@@ -103,9 +104,6 @@ pub(super) struct Channels {
     pub(super) ops: mpsc::Receiver<OpsMsg>,
     pub(super) control: mpsc::Receiver<Control>,
     pub(super) frames: watch::Sender<Arc<Published>>,
-    /// Waits for a commit within a busy phase (no I/O, no timers, no
-    /// threads of its own).
-    pub(super) runtime: WaitRuntime,
 }
 
 /// How the actor runs its session.
@@ -127,9 +125,6 @@ pub(super) struct Actor {
     pub(super) control: mpsc::Receiver<Control>,
     pub(super) frames: watch::Sender<Arc<Published>>,
     pub(super) shared: Arc<Shared>,
-    /// Waits for a commit within a busy phase (no I/O, no timers, no
-    /// threads of its own).
-    pub(super) runtime: WaitRuntime,
     /// Steps a run may take before it rests, capped (at least 2).
     pub(super) run_cap: u64,
     pub(super) config: SessionConfig,
@@ -192,7 +187,7 @@ pub(super) struct Waiter {
 
 impl Actor {
     pub(super) fn new(id: String, r: Restored, channels: Channels, shared: Arc<Shared>, settings: Settings) -> Actor {
-        let Channels { ops, control, frames, runtime } = channels;
+        let Channels { ops, control, frames } = channels;
         let Settings { run_cap, config, store, fault, meter } = settings;
         // The status was just made from the same state: no second scan.
         let total_mass = shared.status.lock().total_mass;
@@ -205,7 +200,6 @@ impl Actor {
             control,
             frames,
             shared,
-            runtime,
             run_cap,
             config,
             store,
@@ -345,7 +339,7 @@ impl Actor {
     /// goes on, with the permits taken again in turn, without the hop to a
     /// task and back.
     pub(super) fn busy(&mut self, held: &mut Option<Held>, workers: &Workers, permits: usize) -> Result<Busy, Fatal> {
-        let t0 = Instant::now();
+        let mut t0 = Instant::now();
         if let Some(wake) = self.woken.take()
             && !self.on_wake(wake)?
         {
@@ -356,7 +350,11 @@ impl Actor {
                 return Ok(Busy::Stop);
             }
             if t0.elapsed() >= BUSY_BUDGET {
-                return Ok(Busy::Yield);
+                if workers.contended() {
+                    return Ok(Busy::Yield);
+                }
+                // Nobody waits for turns: a new budget, on this thread.
+                t0 = Instant::now();
             }
             self.finish_commits(false)?;
             if self.pending.as_ref().is_some_and(|p| self.run.state.at_rest() || self.run.steps >= p.due_at) {
@@ -388,9 +386,8 @@ impl Actor {
             let can_take = self.can_take();
             let commit = self.committing.front_mut().and_then(|c| c.commit.as_mut());
             let wait = wait_on(&mut self.ops, &mut self.control, commit, &self.id, can_take);
-            // On the server's runtime, blocking this thread (a timer).
-            let woke = self.runtime.block_on(async { tokio::time::timeout(GRACE, wait).await });
-            let Ok(wake) = woke else { return Ok(Busy::Rest) };
+            // On this thread, which keeps the deadline itself.
+            let Some(wake) = park::wait_for(wait, GRACE) else { return Ok(Busy::Rest) };
             if let Wake::Closed = wake {
                 return Ok(Busy::Stop);
             }
@@ -399,7 +396,7 @@ impl Actor {
             // add to the wait).
             *held = Some(match workers.try_acquire(permits) {
                 Some(h) => h,
-                None => self.runtime.block_on(workers.acquire(permits)),
+                None => park::wait(workers.acquire(permits)),
             });
             if !self.on_wake(wake)? {
                 return Ok(Busy::Stop);
@@ -616,22 +613,5 @@ async fn wait_on(
         c = control.recv() => c.map_or(Wake::Closed, Wake::Control),
         m = ops.recv(), if can_take => m.map_or(Wake::Closed, Wake::Ops),
         r = committed => Wake::Committed(r),
-    }
-}
-
-/// The server's runtime, for the waits within a busy phase (a timer, a
-/// commit, turns), blocking the phase's thread of the blocking pool (never
-/// a runtime worker: `Handle::block_on` there would panic). One handle per
-/// actor, not a runtime of its own (about 9 KiB each, measured: 2000
-/// current-thread runtimes with a timer).
-pub(super) struct WaitRuntime(tokio::runtime::Handle);
-
-impl WaitRuntime {
-    pub(super) fn new(handle: tokio::runtime::Handle) -> WaitRuntime {
-        WaitRuntime(handle)
-    }
-
-    pub(super) fn block_on<F: std::future::Future>(&self, f: F) -> F::Output {
-        self.0.block_on(f)
     }
 }
