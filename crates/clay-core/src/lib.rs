@@ -14,10 +14,11 @@
 //! - [`rule`]: the four rules, alpha in Q16, parameters, `splitmix64`, the
 //!   small-threshold bound ([`rule::SMALL_THRESHOLD`]).
 //! - [`defaults`]: SPEC §6 and §7's defaults (T, m0, the step cap, alpha, seed).
-//! - `block`: the per-block redistribution of any block (SPEC §2).
-//! - `full_block`: the branch-free kernel for blocks wholly inside and free.
-//! - `lanes`: eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
+//! - `kernel`: the four rules' arithmetic on Margolus blocks (SPEC §2),
+//!   written once, generic in the lane type it computes in.
+//! - `lanes`: it on eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
 //! - `simd`: the lanes' 8×u32 vector type (AVX2, or plain arrays); the crate's only `unsafe`.
+//! - `block`: it on one block (lone blocks, and thresholds the lanes cannot take).
 //! - [`activity`]: which block lines are known quiet, kept between steps.
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
 //! - [`tool`]: shapes, tools, unit moves, strokes, deposit and carve (SPEC §4).
@@ -29,8 +30,8 @@ pub mod activity;
 mod block;
 pub mod defaults;
 pub mod error;
-mod full_block;
 pub mod history;
+mod kernel;
 mod lanes;
 pub mod lattice;
 pub mod npz;

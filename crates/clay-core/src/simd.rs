@@ -1,10 +1,12 @@
-//! Eight `u32` lanes: the vector type the lane kernels (`lanes`) are written
-//! against, and the one module of clay-core that holds `unsafe` code.
+//! Eight `u32` lanes: the vector type the rules' kernel (`crate::kernel`)
+//! runs on in the lane groups (`lanes`), and the one module of clay-core
+//! that holds `unsafe` code.
 //!
-//! [`Lanes`] is a small API: integer arithmetic and comparisons lane by
-//! lane, a multiply by a Q16 fraction, exact quotients through `f64`
-//! ([`Lanes::Wide`]), and the two shuffles that deal a 16-cell row into its
-//! blocks' even and odd cells and put them back. Two implementations:
+//! [`Lanes`] is [`Arith`] (integer arithmetic and comparisons lane by
+//! lane, a multiply by a Q16 fraction, exact quotients through `f64`, the
+//! remainder's rank) with one block per lane, and the two shuffles that
+//! deal a 16-cell row into its blocks' even and odd cells and put them
+//! back. Two implementations:
 //!
 //! - [`Avx2`]: `std::arch::x86_64` intrinsics, one instruction (or a few)
 //!   per operation, whenever the build enables AVX2 (the workspace builds
@@ -44,6 +46,7 @@
 
 use std::ops::{Add, BitAnd, BitOr, Sub};
 
+use crate::kernel::Arith;
 use crate::rule::block_hash;
 
 /// Lanes per vector: one block per lane.
@@ -55,16 +58,10 @@ pub(crate) const LANES: usize = 8;
 /// placement (the block's key and cells) needs to know it.
 pub(crate) const DEAL_ORDER: [usize; LANES] = [0, 1, 4, 5, 2, 3, 6, 7];
 
-/// Eight `u32` lanes. Arithmetic wraps modulo 2^32 (`+`, `-`); comparisons
-/// give all-ones (`u32::MAX`) for true and 0 for false, which [`Lanes::select`],
-/// `&` and [`Lanes::bits`] take.
-pub(crate) trait Lanes:
-    Copy + Add<Output = Self> + Sub<Output = Self> + BitAnd<Output = Self> + BitOr<Output = Self>
-{
-    /// Eight `f64` values, one per lane (for exact quotients).
-    type Wide: Copy;
-
-    fn splat(x: u32) -> Self;
+/// Eight `u32` lanes: [`Arith`] with one block per lane (arithmetic wraps
+/// modulo 2^32; a comparison's true is `u32::MAX`), and the loads and
+/// stores that deal a group's rows into them and back.
+pub(crate) trait Lanes: Arith {
     // These two are for the tests: the kernels load and store through
     // `deal` and `interleave`.
     #[allow(dead_code)]
@@ -76,44 +73,10 @@ pub(crate) trait Lanes:
     fn deal(row: &[u32; 2 * LANES]) -> (Self, Self);
     /// The inverse of [`Lanes::deal`].
     fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]);
-    fn min(self, o: Self) -> Self;
-    fn max(self, o: Self) -> Self;
-    /// `!self & o`.
-    fn and_not(self, o: Self) -> Self;
-    /// `self ≤ o`, unsigned.
-    fn le(self, o: Self) -> Self;
-    fn eq(self, o: Self) -> Self;
-    /// `self > o` as signed `i32`: exact for values below 2^31.
-    fn gt_small(self, o: Self) -> Self;
-    /// `a` where `mask`'s lane has its top bit set (a comparison's true),
-    /// `b` elsewhere.
-    fn select(mask: Self, a: Self, b: Self) -> Self;
-    /// `self · o mod 2^32`.
-    fn mul_lo(self, o: Self) -> Self;
-    /// `⌊self · a / 2^16⌋` for `a < 2^16` (exact: the product is below 2^48).
-    fn mul_q16(self, a: u32) -> Self;
-    /// Bit `j` is lane `j`'s top bit (a comparison's result).
-    fn bits(self) -> u32;
-    /// Each lane as an `f64` (exact).
-    fn wide(self) -> Self::Wide;
     /// Eight `f64` as they are (for the tests: the kernels make theirs
-    /// from integers with [`Lanes::wide`]).
+    /// from integers with [`Arith::wide`]).
     #[cfg(test)]
     fn wide_from_array(a: &[f64; LANES]) -> Self::Wide;
-    fn wide_mul(a: Self::Wide, b: Self::Wide) -> Self::Wide;
-    fn wide_div(a: Self::Wide, b: Self::Wide) -> Self::Wide;
-    /// `⌊x⌋` of each lane, for `0 ≤ x < 2^32`.
-    fn floor(x: Self::Wide) -> Self;
-    /// What [`Lanes::floor_quotient`] needs of `1 / d` (about `1 / d`).
-    fn recip(d: Self::Wide) -> Self::Wide;
-    /// `⌊num / den⌋` exactly, for integers `0 ≤ num < 2^52`, `1 ≤ den < 2^23`
-    /// and a quotient below 2^32, given `recip = Self::recip(den)`: no
-    /// division per call (see [`Avx2`]'s, which estimates and corrects).
-    fn floor_quotient(num: Self::Wide, den: Self::Wide, recip: Self::Wide) -> Self;
-    /// Per lane `j`: `block_hash(seed, step, key0 + 2·DEAL_ORDER[j]) mod n_j`
-    /// for `1 ≤ n_j ≤ 8` (`n` and `n_wide = n.wide()`): the rank of the
-    /// acceptor that gets a block's remainder (SPEC §2).
-    fn block_rank(seed: u64, step: u64, key0: u64, n: Self, n_wide: Self::Wide) -> Self;
 }
 
 /// The implementation the kernels use: [`Avx2`] where the build enables
@@ -176,34 +139,12 @@ fn truth(b: bool) -> u32 {
     0u32.wrapping_sub(b as u32)
 }
 
-impl Lanes for Portable {
+impl Arith for Portable {
     type Wide = [f64; LANES];
 
     #[inline(always)]
     fn splat(x: u32) -> Self {
         Portable([x; LANES])
-    }
-    #[inline(always)]
-    fn from_array(a: &[u32; LANES]) -> Self {
-        Portable(*a)
-    }
-    #[inline(always)]
-    fn to_array(self) -> [u32; LANES] {
-        self.0
-    }
-    #[inline(always)]
-    fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
-        (
-            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j]])),
-            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j] + 1])),
-        )
-    }
-    #[inline(always)]
-    fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
-        for j in 0..LANES {
-            row[2 * DEAL_ORDER[j]] = even.0[j];
-            row[2 * DEAL_ORDER[j] + 1] = odd.0[j];
-        }
     }
     #[inline(always)]
     fn min(self, o: Self) -> Self {
@@ -249,10 +190,6 @@ impl Lanes for Portable {
     fn wide(self) -> [f64; LANES] {
         self.0.map(f64::from)
     }
-    #[cfg(test)]
-    fn wide_from_array(a: &[f64; LANES]) -> [f64; LANES] {
-        *a
-    }
     #[inline(always)]
     fn wide_mul(a: [f64; LANES], b: [f64; LANES]) -> [f64; LANES] {
         std::array::from_fn(|j| a[j] * b[j])
@@ -282,12 +219,41 @@ impl Lanes for Portable {
     }
 }
 
+impl Lanes for Portable {
+    #[inline(always)]
+    fn from_array(a: &[u32; LANES]) -> Self {
+        Portable(*a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [u32; LANES] {
+        self.0
+    }
+    #[inline(always)]
+    fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
+        (
+            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j]])),
+            Portable(std::array::from_fn(|j| row[2 * DEAL_ORDER[j] + 1])),
+        )
+    }
+    #[inline(always)]
+    fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
+        for j in 0..LANES {
+            row[2 * DEAL_ORDER[j]] = even.0[j];
+            row[2 * DEAL_ORDER[j] + 1] = odd.0[j];
+        }
+    }
+    #[cfg(test)]
+    fn wide_from_array(a: &[f64; LANES]) -> [f64; LANES] {
+        *a
+    }
+}
+
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 pub(crate) use avx2::Avx2;
 
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 mod avx2 {
-    use super::{LANES, Lanes};
+    use super::{Arith, LANES, Lanes};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Sub};
 
@@ -424,47 +390,13 @@ mod avx2 {
         unsafe { _mm256_castpd_si256(_mm256_add_pd(f, _mm256_set1_pd(TWO_52))) }
     }
 
-    impl Lanes for Avx2 {
+    impl Arith for Avx2 {
         type Wide = Wide;
 
         #[inline(always)]
         fn splat(x: u32) -> Self {
             // SAFETY: AVX2 only (invariant 1).
             unsafe { Avx2(_mm256_set1_epi32(x as i32)) }
-        }
-        #[inline(always)]
-        fn from_array(a: &[u32; LANES]) -> Self {
-            Avx2::load(a)
-        }
-        #[inline(always)]
-        fn to_array(self) -> [u32; LANES] {
-            let mut a = [0; LANES];
-            self.store(&mut a);
-            a
-        }
-        #[inline(always)]
-        fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
-            let (lo, hi) = halves(row);
-            let (lo, hi) = (Avx2::load(lo).ps(), Avx2::load(hi).ps());
-            // Per 128-bit half: cells 0, 2 of `lo` then 0, 2 of `hi` (0x88),
-            // or 1, 3 of each (0xDD): blocks 0, 1, 4, 5 | 2, 3, 6, 7.
-            // SAFETY: AVX2 only (invariant 1).
-            unsafe {
-                (
-                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0x88>(lo, hi))),
-                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0xDD>(lo, hi))),
-                )
-            }
-        }
-        #[inline(always)]
-        fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
-            // SAFETY: AVX2 only (invariant 1).
-            let lo = unsafe { _mm256_castps_si256(_mm256_unpacklo_ps(even.ps(), odd.ps())) };
-            // SAFETY: AVX2 only (invariant 1).
-            let hi = unsafe { _mm256_castps_si256(_mm256_unpackhi_ps(even.ps(), odd.ps())) };
-            let (l, h) = row.split_at_mut(LANES);
-            Avx2(lo).store(l.try_into().expect("8 cells"));
-            Avx2(hi).store(h.try_into().expect("8 cells"));
         }
         #[inline(always)]
         fn min(self, o: Self) -> Self {
@@ -533,11 +465,6 @@ mod avx2 {
             // SAFETY: AVX2 only (invariant 1).
             let odd = unsafe { _mm256_srli_epi64::<32>(self.0) };
             Wide(u64_to_f64(even), u64_to_f64(odd))
-        }
-        #[cfg(test)]
-        fn wide_from_array(a: &[f64; LANES]) -> Wide {
-            // SAFETY: AVX2 only (invariant 1).
-            unsafe { Wide(_mm256_setr_pd(a[0], a[2], a[4], a[6]), _mm256_setr_pd(a[1], a[3], a[5], a[7])) }
         }
         #[inline(always)]
         fn wide_mul(a: Wide, b: Wide) -> Wide {
@@ -623,6 +550,48 @@ mod avx2 {
             let odd = unsafe { _mm256_slli_epi64::<32>(floor_bits(x.1)) };
             // SAFETY: AVX2 only (invariant 1).
             unsafe { Avx2(_mm256_blend_epi32::<0b1010_1010>(even, odd)) }
+        }
+    }
+
+    impl Lanes for Avx2 {
+        #[inline(always)]
+        fn from_array(a: &[u32; LANES]) -> Self {
+            Avx2::load(a)
+        }
+        #[inline(always)]
+        fn to_array(self) -> [u32; LANES] {
+            let mut a = [0; LANES];
+            self.store(&mut a);
+            a
+        }
+        #[inline(always)]
+        fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
+            let (lo, hi) = halves(row);
+            let (lo, hi) = (Avx2::load(lo).ps(), Avx2::load(hi).ps());
+            // Per 128-bit half: cells 0, 2 of `lo` then 0, 2 of `hi` (0x88),
+            // or 1, 3 of each (0xDD): blocks 0, 1, 4, 5 | 2, 3, 6, 7.
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe {
+                (
+                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0x88>(lo, hi))),
+                    Avx2(_mm256_castps_si256(_mm256_shuffle_ps::<0xDD>(lo, hi))),
+                )
+            }
+        }
+        #[inline(always)]
+        fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
+            // SAFETY: AVX2 only (invariant 1).
+            let lo = unsafe { _mm256_castps_si256(_mm256_unpacklo_ps(even.ps(), odd.ps())) };
+            // SAFETY: AVX2 only (invariant 1).
+            let hi = unsafe { _mm256_castps_si256(_mm256_unpackhi_ps(even.ps(), odd.ps())) };
+            let (l, h) = row.split_at_mut(LANES);
+            Avx2(lo).store(l.try_into().expect("8 cells"));
+            Avx2(hi).store(h.try_into().expect("8 cells"));
+        }
+        #[cfg(test)]
+        fn wide_from_array(a: &[f64; LANES]) -> Wide {
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe { Wide(_mm256_setr_pd(a[0], a[2], a[4], a[6]), _mm256_setr_pd(a[1], a[3], a[5], a[7])) }
         }
     }
 }

@@ -9,11 +9,11 @@
 use std::ops::Range;
 
 pub use crate::activity::Activity;
-use crate::block::{MAX_MEMBERS, redistribute};
-use crate::full_block::full_block;
+use crate::block::{MAX_MEMBERS, full_block, redistribute};
+
 use crate::lanes::{LANES, group8, group8_masked};
 use crate::lattice::{Dims, FREE, Lattice};
-use crate::rule::{Params, Rule, SMALL_THRESHOLD, block_hash};
+use crate::rule::{Params, Rule, SMALL_THRESHOLD};
 
 /// Blocks examined per quiet check: one vectorised max over the segment's
 /// cells proves all of them quiet at once.
@@ -627,7 +627,6 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
         }
         let key = (self.base_index + rows[0] + xa) as u64;
-        let (seed, step) = (self.p.seed, self.step);
         // The branch-free kernel takes any members in local-index order; the
         // usual shapes of clipped blocks (2 and 4 cells) and walled 3D
         // blocks with all 8 free go through it.
@@ -635,7 +634,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             2 => self.members::<2>(&mut m, key),
             4 => self.members::<4>(&mut m, key),
             8 => self.members::<8>(&mut m, key),
-            _ => redistribute(self.p, &mut m, count, || block_hash(seed, step, key)),
+            _ => redistribute(self.p, self.step, key, &mut m, count),
         };
         if moved {
             self.moved = true;
