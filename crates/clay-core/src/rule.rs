@@ -96,9 +96,8 @@ impl Default for AlphaQ16 {
 }
 
 /// Thresholds below this are *small*: the eight-lane groups run the rules
-/// only on them, and a single block's pro-rata quotient takes one exact
-/// `f64` division per acceptor. Their exactness arguments (`kernel`,
-/// `block::One`) need it: with
+/// only on them (their exactness argument, in `kernel`, needs it; a single
+/// block's `block::One` is exact for any threshold): with
 /// `T < 2^20`, a block's absorbance is below `8·T < 2^23` and a pro-rata
 /// numerator `E·(T−m)` below `2^32·2^20 = 2^52`, exact in `f64`.
 pub const SMALL_THRESHOLD: u32 = 1 << 20;

@@ -98,8 +98,8 @@ proptest! {
     }
 }
 
-/// Large thresholds and masses take the kernels' wide-integer paths (the
-/// lane kernel stops at T = 2^20, the full-block kernel's exact-f64 path too).
+/// Large thresholds and masses take the single-block path (the lane groups
+/// stop at T = 2^20), below 2^52 through its exact `f64` quotient.
 fn arb_large_case() -> impl Strategy<Value = (Lattice, Params, u64)> {
     let sides = prop_oneof![
         (2usize..=5, 2usize..=5).prop_map(|(x, y)| vec![x, y]),
@@ -114,11 +114,48 @@ fn arb_large_case() -> impl Strategy<Value = (Lattice, Params, u64)> {
     })
 }
 
+/// Thresholds from 2^25 up to `u32::MAX − 1`, where only a few cells can
+/// be donors under a total below 2^32: the single-block lane's `u64` sums
+/// and products at their widest, and its integer pro-rata quotient.
+fn arb_huge_case() -> impl Strategy<Value = (Lattice, Params, u64)> {
+    let sides = prop_oneof![
+        (2usize..=4, 2usize..=4).prop_map(|(x, y)| vec![x, y]),
+        Just(vec![2usize, 2, 2]),
+        Just(vec![3usize, 2, 2]),
+    ];
+    (sides, (1u32 << 25)..u32::MAX, any::<u64>()).prop_flat_map(|(sides, t, z0)| {
+        let n: usize = sides.iter().product();
+        // The total stays below 2^32: each cell takes from what is left, a
+        // quarter of them heavier than T where that is still possible.
+        let mut left = u32::MAX as u64 - 1;
+        let mut z = z0;
+        let mass: Vec<u32> = (0..n)
+            .map(|_| {
+                z = clay_core::rule::splitmix64(z);
+                let m =
+                    if z % 4 == 0 { t as u64 + 1 + (z >> 8) % (t as u64 / 2 + 1) } else { (z >> 8) % (t as u64 + 1) };
+                let m = m.min(left);
+                left -= m;
+                m as u32
+            })
+            .collect();
+        let lattice = Lattice::from_parts(Dims::from_sides(&sides).unwrap(), mass, None).unwrap();
+        (Just(lattice), arb_params(t), 0u64..100)
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
 
     #[test]
     fn fast_core_equals_the_reference_for_large_thresholds((lattice, p, s) in arb_large_case()) {
+        let mut fast = lattice.clone();
+        step(&mut fast, &p, s);
+        prop_assert_eq!(fast.mass(), &reference_step(&lattice, &p, s)[..], "rule {}", p.rule);
+    }
+
+    #[test]
+    fn fast_core_equals_the_reference_for_huge_thresholds((lattice, p, s) in arb_huge_case()) {
         let mut fast = lattice.clone();
         step(&mut fast, &p, s);
         prop_assert_eq!(fast.mass(), &reference_step(&lattice, &p, s)[..], "rule {}", p.rule);

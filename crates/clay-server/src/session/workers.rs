@@ -4,9 +4,10 @@
 //!
 //! A session's actor holds as many turns as its engine's threads (at most
 //! all of them) for each busy phase. Tokio's semaphore is fair: a phase
-//! waiting for turns is served before any asked later, and every phase is
-//! short (`BUSY_BUDGET`), so a long run queues again behind short commands
-//! and cannot starve them. Within a phase, each chunk of a run borrows its
+//! waiting for turns is served before any asked later, and a phase gives its
+//! turns up after `BUSY_BUDGET` whenever another waits ([`Workers::contended`]),
+//! so a long run queues again behind short commands and cannot starve them
+//! (nor hops through the runtime for nothing when none waits). Within a phase, each chunk of a run borrows its
 //! p workers from the crew, which lends what it has free (fewer: the chunk
 //! runs on fewer workers, with the same bits).
 

@@ -5,10 +5,10 @@
 //! the session failed.
 //!
 //! It holds a thread only while it has work: it is a task on the server's
-//! runtime ([`Actor::drive`]) that, while busy, runs phases of at most
-//! [`BUSY_BUDGET`] on the blocking pool, each with a permit of the server's
-//! workers (`Workers`: a fair queue, so a long run goes to the back after
-//! each phase and cannot starve short ones); at rest it awaits its queues
+//! runtime ([`Actor::drive`]) that, while busy, runs phases on the
+//! blocking pool, each with a permit of the server's workers (`Workers`: a
+//! fair queue; after [`BUSY_BUDGET`] a phase goes to the back if another
+//! waits, so a long run cannot starve short ones); at rest it awaits its queues
 //! and its oldest commit as a task, holding no thread and using no CPU.
 
 use std::collections::VecDeque;
@@ -44,8 +44,8 @@ mod undo;
 
 /// Target length of one slice of a run.
 const RUN_SLICE: Duration = Duration::from_millis(2);
-/// The longest a busy phase keeps its thread and permits: then it queues
-/// again behind whoever waits.
+/// How long a busy phase computes on its turns before it gives them up to
+/// a phase that waits for them (with nobody waiting, it goes on).
 pub(super) const BUSY_BUDGET: Duration = Duration::from_millis(20);
 /// How long a busy phase at rest keeps its thread for what may come next
 /// (no permits held): then the actor waits as a task.
@@ -398,6 +398,9 @@ impl Actor {
                 Some(h) => h,
                 None => park::wait(workers.acquire(permits)),
             });
+            // A budget from these turns: one that waited for them computes
+            // before it queues again.
+            t0 = Instant::now();
             if !self.on_wake(wake)? {
                 return Ok(Busy::Stop);
             }
