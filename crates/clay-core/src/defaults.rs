@@ -18,13 +18,3 @@ pub const ALPHA: f64 = 0.5;
 
 /// The seed when none is given (SPEC §6, §7).
 pub const SEED: u64 = 0;
-
-#[cfg(test)]
-mod tests {
-    use crate::rule::AlphaQ16;
-
-    #[test]
-    fn the_default_alpha_is_its_q16_form() {
-        assert_eq!(AlphaQ16::from_real(super::ALPHA).unwrap(), AlphaQ16::default());
-    }
-}

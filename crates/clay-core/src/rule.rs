@@ -140,3 +140,13 @@ pub fn splitmix64(mut z: u64) -> u64 {
 pub fn block_hash(seed: u64, step: u64, key: u64) -> u64 {
     splitmix64(seed ^ splitmix64(step ^ splitmix64(key)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::AlphaQ16;
+
+    #[test]
+    fn the_default_alpha_is_its_q16_form() {
+        assert_eq!(AlphaQ16::from_real(crate::defaults::ALPHA).unwrap(), AlphaQ16::default());
+    }
+}

@@ -206,12 +206,12 @@ impl Admission {
         let mine = u.by_creator.get(creator).copied().unwrap_or_default();
         let mine_stored = mine.sessions + u.dormant_by_creator.get(creator).copied().unwrap_or(0);
         if quota_checked && b.quota_sessions > 0 && mine_stored >= b.quota_sessions {
-            return Err(refuse(Exceeded {
+            return Err(ServiceError::from(refuse(Exceeded {
                 creator: creator.clone(),
                 limit: Limit::Sessions,
                 detail: format!("it holds {mine_stored} sessions, its quota; delete one to create another"),
                 retry_after: None,
-            }));
+            })));
         }
         if u.bytes.checked_add(SESSION_BYTES).is_none_or(|t| t > b.max_resident_bytes) {
             return Err(ServiceError::ResourceExhausted(format!(
@@ -270,7 +270,7 @@ impl Reservation {
         let mine = u.by_creator.get(&self.creator).copied().unwrap_or_default();
         let theirs = mine.cells.saturating_add(cells);
         if self.quota_checked && b.quota_cells > 0 && theirs > b.quota_cells {
-            return Err(refuse(Exceeded {
+            return Err(ServiceError::from(refuse(Exceeded {
                 creator: self.creator.clone(),
                 limit: Limit::Cells,
                 detail: format!(
@@ -278,7 +278,7 @@ impl Reservation {
                     b.quota_cells
                 ),
                 retry_after: None,
-            }));
+            })));
         }
         u.all.cells = total;
         u.bytes = bytes;

@@ -55,7 +55,7 @@ pub enum ServiceError {
     /// and when a retry can pass (`None`: not by waiting, e.g. sessions
     /// held, until some are deleted).
     #[error("{0}")]
-    Quota(crate::quota::Exceeded),
+    Quota(#[from] crate::quota::Exceeded),
     /// The session is not in a state that allows the call (undo with
     /// nothing to undo, a fork of an undone operation).
     #[error("{0}")]

@@ -16,7 +16,6 @@ use governor::clock::{Clock, DefaultClock};
 use governor::{DefaultKeyedRateLimiter, Quota, RateLimiter};
 
 pub use crate::config::QuotaConfig;
-use crate::error::ServiceError;
 
 /// Who a session is charged to: `key:NAME`, `cert:SUBJECT` or `addr:IP`.
 pub type Creator = Arc<str>;
@@ -74,14 +73,14 @@ impl Exceeded {
     }
 }
 
-/// A refusal, counted.
-pub fn refuse(e: Exceeded) -> ServiceError {
+/// A refusal, counted (`ServiceError::Quota` carries it to the caller).
+pub fn refuse(e: Exceeded) -> Exceeded {
     metrics::counter!("clay_quota_refusals_total", "quota" => e.limit.label(), "creator" => label(&e.creator))
         .increment(1);
     // At debug: a flood is thousands a second, and a log line each would
     // be its costliest part (`clay_quota_refusals_total` counts them).
     tracing::debug!(creator = %e.creator, quota = e.limit.label(), retry_after_ms = e.retry_after.map(|d| d.as_millis() as u64), "over quota");
-    ServiceError::Quota(e)
+    e
 }
 
 /// A creator as a metric label: keys and certificate subjects are the
@@ -121,7 +120,7 @@ impl Rates {
         }
     }
 
-    fn check(&self, which: &Option<(Limiter, u32)>, limit: Limit, who: &Creator, n: u32) -> Result<(), ServiceError> {
+    fn check(&self, which: &Option<(Limiter, u32)>, limit: Limit, who: &Creator, n: u32) -> Result<(), Exceeded> {
         let Some((limiter, burst)) = which else { return Ok(()) };
         let Some(n) = NonZeroU32::new(n) else { return Ok(()) };
         let unit = if limit == Limit::CreateRate { "a minute" } else { "a second" };
@@ -143,13 +142,13 @@ impl Rates {
     }
 
     /// A create (or fork) by `who`, if its rate allows one now.
-    pub fn create(&self, who: &Creator) -> Result<(), ServiceError> {
+    pub fn create(&self, who: &Creator) -> Result<(), Exceeded> {
         self.check(&self.creates, Limit::CreateRate, who, 1)
     }
 
     /// `n` commands in sessions `who` created, if the rate allows them now
     /// (a unary call: refused, with the wait).
-    pub fn commands(&self, who: &Creator, n: usize) -> Result<(), ServiceError> {
+    pub fn commands(&self, who: &Creator, n: usize) -> Result<(), Exceeded> {
         self.check(&self.commands, Limit::CommandRate, who, u32::try_from(n).unwrap_or(u32::MAX))
     }
 
@@ -188,7 +187,7 @@ mod tests {
         for _ in 0..3 {
             rates.create(&a).unwrap();
         }
-        let Err(ServiceError::Quota(e)) = rates.create(&a) else { panic!("the fourth create passed") };
+        let Err(e) = rates.create(&a) else { panic!("the fourth create passed") };
         assert_eq!(e.limit, Limit::CreateRate);
         let wait = e.retry_after.unwrap();
         assert!(wait > Duration::from_secs(15) && wait <= Duration::from_secs(20), "one in 20 s: {wait:?}");
@@ -201,10 +200,10 @@ mod tests {
     fn a_batch_past_the_burst_is_refused_without_a_wait() {
         let rates = Rates::new(&QuotaConfig { commands_per_second: 10, ..QuotaConfig::default() });
         let who: Creator = "addr:1.2.3.4".into();
-        let Err(ServiceError::Quota(e)) = rates.commands(&who, 11) else { panic!() };
+        let Err(e) = rates.commands(&who, 11) else { panic!() };
         assert_eq!((e.limit, e.retry_after), (Limit::CommandRate, None));
         rates.commands(&who, 10).unwrap();
-        assert!(matches!(rates.commands(&who, 1), Err(ServiceError::Quota(Exceeded { retry_after: Some(_), .. }))));
+        assert!(matches!(rates.commands(&who, 1), Err(Exceeded { retry_after: Some(_), .. })));
         assert_eq!(label(&who), "anonymous");
     }
 

@@ -348,7 +348,7 @@ impl Clay for ClayService {
     async fn undo(&self, request: Request<pb::UndoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
-        self.rates.commands(&s.creator, 1)?;
+        self.rates.commands(&s.creator, 1).map_err(ServiceError::from)?;
         let status = s.undo(request.get_ref().count).await?;
         Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
@@ -356,7 +356,7 @@ impl Clay for ClayService {
     async fn redo(&self, request: Request<pb::RedoRequest>) -> Rpc<pb::SessionInfo> {
         self.check_open()?;
         let s = self.authorized(&request, &request.get_ref().session_id, Access::Own)?;
-        self.rates.commands(&s.creator, 1)?;
+        self.rates.commands(&s.creator, 1).map_err(ServiceError::from)?;
         let status = s.redo(request.get_ref().count).await?;
         Ok(Response::new(convert::session_info(&s, &status, &s.life().borrow(), pb::Role::Owner)))
     }
@@ -604,7 +604,7 @@ impl Clay for ClayService {
             )
             .into());
         }
-        self.rates.commands(&s.creator, req.commands.len())?;
+        self.rates.commands(&s.creator, req.commands.len()).map_err(ServiceError::from)?;
         let max_path = self.limits().max_path_points;
         let requests = req.commands.iter().map(|c| convert::op_request(c, max_path)).collect();
         let results = s.apply(requests).await?;
