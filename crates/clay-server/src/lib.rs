@@ -14,10 +14,11 @@
 //!    - [`gates`]: one holder at a time per session id.
 //! 2. [`store`]: where sessions are kept, behind one trait: the embedded
 //!    redb store and the replicated JetStream store (with its leases).
-//! 3. [`error`]: the service's errors, one per gRPC code.
+//! 3. [`error`]: the service's errors, one per gRPC code; [`quota`] (what
+//!    each creator may hold and do, and its refusal, which an error carries).
 //! 4. [`auth`] (session tokens, as hashes), [`create_keys`] (who may
-//!    create), [`quota`] (what each creator may hold and do) and
-//!    [`admission`] (sessions and cells against the limits and quotas).
+//!    create) and [`admission`] (sessions and cells against the limits and
+//!    quotas).
 //! 5. [`session`]: one session's actor around a `clay_engine::Engine`.
 //! 6. [`replicas`] (which replica serves a session) and [`registry`] (the
 //!    sessions this server holds, resident or hibernated: when they leave

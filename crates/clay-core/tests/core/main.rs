@@ -4,6 +4,7 @@ mod activity;
 mod blocks;
 mod files;
 mod geometry;
+mod layout;
 mod props;
 mod reference;
 mod retention;
