@@ -50,6 +50,7 @@
 //! Every method blocks its caller (the session's actor thread) and runs
 //! its I/O on the store's own tokio runtime.
 
+mod append;
 pub mod leases;
 pub mod record;
 
@@ -66,10 +67,10 @@ use serde::{Deserialize, Serialize};
 use tokio::io::AsyncReadExt;
 use tokio::sync::{mpsc, oneshot};
 
+use self::append::{Appender, Write, publish};
 use self::leases::{LEASE_BUCKET, Leases, TakeError};
 use self::record::Record;
 use super::{Appended, Store, StoreError};
-use crate::codec;
 pub use crate::config::JetStreamConfig;
 use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot};
 
@@ -115,9 +116,6 @@ pub struct Meta {
     pub snapshots: Vec<SnapshotRef>,
 }
 
-/// How long a refusal waits to learn who holds the session instead.
-const HOLDER_LOOKUP: Duration = Duration::from_millis(500);
-
 /// At most this many sessions are listed from the store in one call.
 pub const MAX_LISTED: usize = 10_000;
 
@@ -135,16 +133,6 @@ struct Held {
     undone: Option<u64>,
 }
 
-/// What the log says of a publish that got no clear answer.
-enum Outcome {
-    /// It is the subject's first message after the expected sequence: stored, here.
-    Landed(u64),
-    /// Another message is there: this one can never land.
-    Another(u64),
-    /// No message follows the expected sequence (yet).
-    Nothing,
-}
-
 /// The JetStream store.
 pub struct JetStreamStore {
     /// `None` only while dropping (a runtime is shut down in the background).
@@ -160,21 +148,6 @@ pub struct JetStreamStore {
     /// order, so that the actor can go on while one commits.
     writers: Mutex<HashMap<String, mpsc::UnboundedSender<Write>>>,
     config: JetStreamConfig,
-}
-
-/// One append waiting for its session's writer.
-struct Write {
-    entries: Vec<LogEntry>,
-    reply: oneshot::Sender<Result<(), StoreError>>,
-}
-
-/// What an append needs; a clone goes to each session's writer task.
-#[derive(Clone)]
-struct Appender {
-    js: jetstream::Context,
-    stream: stream::Stream,
-    leases: Arc<Leases>,
-    held: Arc<Mutex<HashMap<String, Held>>>,
 }
 
 impl Drop for JetStreamStore {
@@ -356,96 +329,6 @@ impl JetStreamStore {
         rx.recv().expect("the store's runtime finishes what it started")
     }
 
-    /// Publishes `payload` on `id`'s subject expecting `last` there; the
-    /// new last sequence.
-    ///
-    /// A try that gets no acknowledgement (a timeout, NATS away) is made
-    /// again with the same message id and expectation. Once one try has
-    /// landed, nats-server answers the next with `wrong last sequence`
-    /// (the expectation is checked before the duplicate window), exactly
-    /// as it answers a writer that was fenced: so the answer alone never
-    /// says what happened, and the log is read instead ([`Self::outcome`]).
-    /// `Err(TakenOver)` only where the log proves that this message never
-    /// lands; `Err(Unconfirmed)` where it cannot tell.
-    async fn publish(
-        js: &jetstream::Context,
-        stream: &stream::Stream,
-        writer: &str,
-        id: &str,
-        last: u64,
-        payload: Bytes,
-        attempts: usize,
-    ) -> Result<u64, StoreError> {
-        let msg_id = format!("{id}.{writer}.{last}");
-        let mut unclear = None;
-        for _ in 0..attempts.max(1) {
-            let msg = jetstream::message::PublishMessage::build()
-                .payload(payload.clone())
-                .message_id(msg_id.clone())
-                .expected_last_subject_sequence(last);
-            let sent = match js.send_publish(subject(id), msg).await {
-                Ok(ack) => ack.await,
-                Err(e) => Err(e),
-            };
-            match sent {
-                Ok(ack) => return Ok(ack.sequence),
-                Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => {
-                    unclear = None;
-                    break;
-                }
-                Err(e) => unclear = Some(e),
-            }
-        }
-        let outcome = Self::outcome(stream, id, last, &msg_id, &payload).await;
-        match (outcome, unclear) {
-            (Ok(Outcome::Landed(seq)), _) => {
-                tracing::info!(session = %id, seq, "a publish without an answer had landed: it counts");
-                Ok(seq)
-            }
-            (Ok(Outcome::Another(seq)), _) => {
-                tracing::warn!(session = %id, after = last, other = seq, "append fenced: the log moved on under another writer");
-                Err(StoreError::TakenOver { id: id.to_string(), holder: None })
-            }
-            (Ok(Outcome::Nothing), Some(e)) | (Err(_), Some(e)) => {
-                Err(StoreError::unconfirmed(id, StoreError::nats(e)))
-            }
-            // Refused as past `last`, yet nothing follows it: the subject
-            // was purged meanwhile (a delete), and what it held is gone.
-            (Ok(Outcome::Nothing), None) => Err(StoreError::unconfirmed(
-                id,
-                StoreError::nats(std::io::Error::other(format!(
-                    "the subject is past {last}, with no message after it"
-                ))),
-            )),
-            (Err(e), None) => Err(StoreError::unconfirmed(id, e)),
-        }
-    }
-
-    /// What the log says of a message published with `msg_id` expecting
-    /// `last`: it can only ever be the subject's first message after
-    /// `last`, so that message (read at the stream's leader) is it, or
-    /// proves it never lands, or there is none yet (a try may still be on
-    /// its way). One read: where NATS does not answer it, the caller says
-    /// it does not know, rather than keep its client waiting.
-    async fn outcome(
-        stream: &stream::Stream,
-        id: &str,
-        last: u64,
-        msg_id: &str,
-        payload: &[u8],
-    ) -> Result<Outcome, StoreError> {
-        let next = stream.raw_message_builder().sequence(last + 1).next_by_subject(subject(id)).send().await;
-        match next {
-            Ok(m) => {
-                let ours = m.headers.get(async_nats::header::NATS_MESSAGE_ID).map(|v| v.as_str()) == Some(msg_id)
-                    && m.payload.as_ref() == payload;
-                Ok(if ours { Outcome::Landed(m.sequence) } else { Outcome::Another(m.sequence) })
-            }
-            Err(e) if e.kind() == stream::RawMessageErrorKind::NoMessageFound => Ok(Outcome::Nothing),
-            Err(e) => Err(StoreError::nats(e)),
-        }
-    }
-
     /// Takes `id` over: its lease, then its metadata, newest snapshot and
     /// the log after it, then a claim on its subject so that a former
     /// holder can no longer append. The session as the actor recovers it.
@@ -512,7 +395,7 @@ impl JetStreamStore {
             }
             // The claim moves the subject on: a former holder is fenced.
             let claim: Bytes = Record::Claim(instance.clone()).encode().into();
-            let claimed = match Self::publish(&js, &stream, &instance, &key, last, claim, 3).await {
+            let claimed = match publish(&js, &stream, &instance, &key, last, claim, 3).await {
                 Ok(seq) => seq,
                 // Another message followed what was read: read it again.
                 Err(StoreError::TakenOver { .. }) => return Ok(Err(TakeError::MovedOn(key))),
@@ -662,83 +545,6 @@ async fn used_at(used_kv: &kv::Store, key: &str) -> Result<Option<u64>, StoreErr
     Ok(used.and_then(|b| std::str::from_utf8(&b).ok().and_then(|s| s.parse().ok())))
 }
 
-impl Appender {
-    /// `id` is not held here: the refusal names who holds it.
-    async fn not_held(&self, id: &str) -> StoreError {
-        StoreError::NotHeld { id: id.to_string(), holder: self.holder_elsewhere(id).await }
-    }
-
-    /// Who holds `id`'s lease now if not this replica, asked briefly: a
-    /// refusal that waits on a NATS that is away names nobody.
-    async fn holder_elsewhere(&self, id: &str) -> Option<String> {
-        let asked = tokio::time::timeout(HOLDER_LOOKUP, self.leases.holder_of(id)).await;
-        asked.ok().and_then(|r| r.ok()).flatten().filter(|h| h.as_str() != self.leases.holder())
-    }
-
-    /// The outcome of a publish on `id`'s subject: its sequence, or the
-    /// session dropped (fenced, or whether it landed is unknown, so that it
-    /// is reloaded from the log before it is served again). A fenced one
-    /// names who holds the session now, if the lease says.
-    async fn published(&self, id: &str, outcome: Result<u64, StoreError>) -> Result<u64, StoreError> {
-        let e = match outcome {
-            Ok(seq) => return Ok(seq),
-            Err(StoreError::TakenOver { id, .. }) => {
-                let holder = self.holder_elsewhere(&id).await;
-                StoreError::TakenOver { id, holder }
-            }
-            Err(e) => e,
-        };
-        self.leases.lose(id);
-        self.held.lock().remove(id);
-        Err(e)
-    }
-
-    async fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
-        if entries.is_empty() {
-            return Ok(());
-        }
-        let held = self.held.lock().get(id).map(|h| h.last).filter(|_| self.leases.holds(id));
-        let Some(mut last) = held else { return Err(self.not_held(id).await) };
-        // Messages of at most MAX_MESSAGE bytes, in order.
-        let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
-        let mut part: Vec<LogEntry> = Vec::new();
-        let mut size = 0;
-        let flush = |part: &mut Vec<LogEntry>, chunks: &mut Vec<(u64, u64, Vec<u8>)>| {
-            if let (Some(a), Some(b)) = (part.first(), part.last()) {
-                let (a, b) = (a.seq, b.seq);
-                chunks.push((a, b, Record::Ops(std::mem::take(part)).encode()));
-            }
-        };
-        for e in entries {
-            let one = codec::entry_bytes(&e);
-            if size + one.len() > MAX_MESSAGE && !part.is_empty() {
-                flush(&mut part, &mut chunks);
-                size = 0;
-            }
-            size += one.len();
-            part.push(e);
-        }
-        flush(&mut part, &mut chunks);
-        for (first, lastop, payload) in chunks {
-            let published =
-                JetStreamStore::publish(&self.js, &self.stream, self.leases.instance(), id, last, payload.into(), 3)
-                    .await;
-            let seq = self.published(id, published).await?;
-            last = seq;
-            if let Some(h) = self.held.lock().get_mut(id) {
-                h.last = seq;
-                h.recent.retain(|r| r.1 < first);
-                h.recent.push((seq, first, lastop));
-                // What an undo left to redo is gone, with its snapshots.
-                let base = h.meta.snapshots[0].seq;
-                h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
-                h.undone = None;
-            }
-        }
-        Ok(())
-    }
-}
-
 impl Store for JetStreamStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
         let id = record.id.clone();
@@ -882,7 +688,7 @@ impl Store for JetStreamStore {
         let payload: Bytes = Record::Undone(from).encode().into();
         let seq = self.block(async move {
             let published =
-                Self::publish(&appender.js, &appender.stream, appender.leases.instance(), &key, last, payload, 3).await;
+                publish(&appender.js, &appender.stream, appender.leases.instance(), &key, last, payload, 3).await;
             appender.published(&key, published).await
         })?;
         // The mark moved the subject on: the next write expects it there
