@@ -592,6 +592,64 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
     .unwrap();
 }
 
+/// The replicated directory lists in pages, in id order, each going on
+/// after the last one's id, past any page size (a listing, an admin's
+/// ListSessions and the expiry scan read it so beyond `MAX_LISTED`), and
+/// leaves out the sessions it is told to skip.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_directory_lists_in_pages_past_any_page_size() {
+    use clay_server::data::SessionRecord;
+    use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
+    use clay_server::store::Store;
+    let Some(bin) = nats_or_skip("directory_pages") else { return };
+    let nats = Nats::start(bin);
+    let config = JetStreamConfig { url: nats.url(), advertise: "a:1".into(), replicas: 1, ..JetStreamConfig::new("") };
+    let a = tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap();
+    tokio::task::spawn_blocking(move || {
+        let scene = Scene::new(Lattice::new(Dims::new2(8, 8).unwrap()));
+        // Created out of id order.
+        let mut ids: Vec<String> = (0..25u64).map(|k| format!("page{:012x}", (k * 7) % 25)).collect();
+        for id in &ids {
+            let record = SessionRecord {
+                id: id.clone(),
+                rule: 1,
+                threshold: 100,
+                alpha_q16: 1 << 15,
+                seed: 0,
+                threads: 1,
+                sides: vec![8, 8],
+                created_unix_ms: 0,
+                owner_hash: String::new(),
+                viewer_hash: String::new(),
+                creator: String::new(),
+            };
+            a.create(&record, &scene, 0).unwrap();
+        }
+        ids.sort();
+        let mut pages = Vec::new();
+        let mut after: Option<String> = None;
+        loop {
+            let page: Vec<String> =
+                a.list(Default::default(), after.clone(), 10).unwrap().into_iter().map(|l| l.record.id).collect();
+            let end = page.len() < 10;
+            after = page.last().cloned();
+            pages.push(page);
+            if end {
+                break;
+            }
+        }
+        assert_eq!(pages.iter().map(Vec::len).collect::<Vec<_>>(), [10, 10, 5], "pages of 10, then the rest");
+        assert_eq!(pages.concat(), ids, "every session once, in id order");
+        let skip: std::collections::HashSet<String> = ids[..3].iter().cloned().collect();
+        let first: Vec<String> = a.list(skip, None, 10).unwrap().into_iter().map(|l| l.record.id).collect();
+        assert_eq!(first, ids[3..13], "the skipped ones are left out, and the page filled after them");
+        let all: Vec<String> = a.list_stored().unwrap().into_iter().map(|l| l.record.id).collect();
+        assert_eq!(all, ids);
+    })
+    .await
+    .unwrap();
+}
+
 /// The replicas restarted one after another (SIGTERM: drain, leases
 /// released) under 8 sessions × 2 clients: no acknowledged operation lost,
 /// every session equals its replayed history.

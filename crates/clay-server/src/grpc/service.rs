@@ -33,6 +33,7 @@ use crate::error::ServiceError;
 use crate::quota::{Creator, Rates};
 use crate::registry::Registry;
 use crate::session::{Fault, Life, OpRequest, Session};
+use crate::store::jetstream::MAX_LISTED;
 
 /// The service: the registry, and what the handlers need beside it.
 #[derive(Clone)]
@@ -215,9 +216,10 @@ impl ClayService {
     }
 }
 
-/// ListSessions' page when the request gives no size, and its largest.
+/// ListSessions' page when the request gives no size, and its largest (no
+/// more than a store page, `MAX_LISTED`).
 const DEFAULT_PAGE: usize = 1000;
-const MAX_PAGE: usize = 10_000;
+const MAX_PAGE: usize = MAX_LISTED;
 
 /// A session as ListSessions finds it.
 enum Listing {
@@ -391,13 +393,21 @@ impl Clay for ClayService {
         // On a replica, the sessions the others step (or none does) are
         // listed too, from the store, so that the list does not depend on
         // where the proxy sent the call.
+        // A store page that is full may have more after its last id, which
+        // is then where this page ends (stored sessions after it were not
+        // read): the next page goes on from there.
+        let mut stored_end = None;
         if let Some(replicas) = self.registry.replicas().filter(|_| !presented.is_empty()) {
             let here = resident.iter().map(|s| s.id.clone()).collect();
             let store = replicas.store().clone();
-            let stored = tokio::task::spawn_blocking(move || store.list(here))
+            let from = (!page_token.is_empty()).then(|| page_token.clone());
+            let stored = tokio::task::spawn_blocking(move || store.list(here, from, MAX_LISTED))
                 .await
                 .map_err(|e| ServiceError::Internal(e.to_string()))?
                 .map_err(ServiceError::from)?;
+            if stored.len() >= MAX_LISTED {
+                stored_end = stored.last().map(|l| l.record.id.clone());
+            }
             for l in stored.into_iter().filter(|l| after(&l.record.id)) {
                 let Some(tokens) = Tokens::from_hashes_hex(&l.record.owner_hash, &l.record.viewer_hash) else {
                     continue;
@@ -408,10 +418,16 @@ impl Clay for ClayService {
             }
         }
         listed.sort_by(|a, b| a.0.cmp(&b.0));
+        if let Some(end) = &stored_end {
+            listed.retain(|(id, _)| id <= end);
+        }
         let more = listed.len() > page;
         listed.truncate(page);
-        let next_page_token =
-            if more { listed.last().map(|(id, _)| id.clone()).unwrap_or_default() } else { String::new() };
+        let next_page_token = match (more, stored_end) {
+            (true, _) => listed.last().map(|(id, _)| id.clone()).unwrap_or_default(),
+            (false, Some(end)) => end,
+            (false, None) => String::new(),
+        };
         let sessions = listed
             .into_iter()
             .filter_map(|(_, l)| match l {

@@ -36,6 +36,7 @@ use crate::quota::Creator;
 use crate::replicas::{Replicas, in_place};
 use crate::session::{Life, Session, Status};
 use crate::store::Store;
+use crate::store::jetstream::MAX_LISTED;
 
 /// The last use of a session in use is written at most this often.
 const PERSIST_USE_EVERY_MS: u64 = 60_000;
@@ -323,16 +324,22 @@ impl Registry {
     /// On JetStream: every stored session that no replica holds and nobody
     /// used since `before` is deleted, each first taken over (so that a
     /// replica that would take it meanwhile is fenced, and finds it gone).
-    /// The directory is read at most once a minute, its first
-    /// `MAX_LISTED` sessions (in id order) each time.
+    /// The directory is read at most once a minute, a page of
+    /// `MAX_LISTED` sessions (in id order) each time, each scan going on
+    /// after the last one's page, and from the first again after the end.
     fn expire_replicated(&self, replicas: &Replicas, before: u64, now: u64) {
         if !due(&self.expiry_scanned, now, EXPIRY_SCAN_EVERY_MS) {
             return;
         }
         let store = replicas.store();
         let here = self.sessions.read().keys().cloned().collect();
-        let listed = match store.list(here) {
-            Ok(l) => l,
+        let from = self.expiry_cursor.lock().clone();
+        let listed = match store.list(here, from, MAX_LISTED) {
+            Ok(l) => {
+                let full = l.len() >= MAX_LISTED;
+                *self.expiry_cursor.lock() = if full { l.last().map(|l| l.record.id.clone()) } else { None };
+                l
+            }
             Err(e) => {
                 tracing::warn!(error = %e, "listing the stored sessions for expiry failed; retried");
                 *self.expiry_scanned.lock() = None;

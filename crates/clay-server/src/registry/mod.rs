@@ -46,6 +46,9 @@ pub struct Registry {
     persisted_use: Mutex<HashMap<String, u64>>,
     /// On JetStream, when the directory was last read for expiry.
     expiry_scanned: Mutex<Option<u64>>,
+    /// Where the next expiry scan of the replicated directory goes on
+    /// (after this id; from the first: `None`).
+    expiry_cursor: Mutex<Option<String>>,
     /// When the lifecycle last scanned every session.
     scanned: Mutex<Option<u64>>,
     clock: Clock,
@@ -69,6 +72,7 @@ impl Registry {
             gates: Gates::default(),
             persisted_use: Mutex::default(),
             expiry_scanned: Mutex::default(),
+            expiry_cursor: Mutex::default(),
             scanned: Mutex::default(),
             clock: config.lifecycle.clock.clone(),
             workers: Workers::new(config.session.worker_threads(), config.session.busy_sessions()),

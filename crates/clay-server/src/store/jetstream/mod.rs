@@ -116,7 +116,8 @@ pub struct Meta {
     pub snapshots: Vec<SnapshotRef>,
 }
 
-/// At most this many sessions are listed from the store in one call.
+/// At most this many sessions are listed from the store in one call (a
+/// page of `list`).
 pub const MAX_LISTED: usize = 10_000;
 
 /// What this replica knows of a session it holds.
@@ -455,25 +456,34 @@ impl JetStreamStore {
         Ok(stored)
     }
 
-    /// Every stored session but those in `skip` (the ones running here), in
-    /// id order, at most [`MAX_LISTED`]: its record, newest snapshot and
-    /// holder. Metadata that cannot be read is skipped (and logged).
-    pub fn list(&self, skip: std::collections::HashSet<String>) -> Result<Vec<Listed>, StoreError> {
+    /// The stored sessions but those in `skip` (the ones running here)
+    /// whose ids come after `after` (from the first: `None`), in id order,
+    /// at most `limit`: each one's record, newest snapshot and holder. A
+    /// page of `limit` may have more after its last id; a shorter one is
+    /// the end. Metadata that cannot be read is skipped (and logged). The
+    /// bucket's keys are read one by one, keeping only the `limit` first.
+    pub fn list(
+        &self,
+        skip: std::collections::HashSet<String>,
+        after: Option<String>,
+        limit: usize,
+    ) -> Result<Vec<Listed>, StoreError> {
         use tokio_stream::StreamExt;
         let (meta_kv, used_kv, leases) = (self.meta.clone(), self.used.clone(), self.leases.clone());
         self.block(async move {
-            let mut keys: Vec<String> = Vec::new();
+            let mut first = std::collections::BTreeSet::new();
             let mut stream = meta_kv.keys().await.map_err(StoreError::nats)?;
             while let Some(k) = stream.next().await {
                 let k = k.map_err(StoreError::nats)?;
-                if !skip.contains(&k) {
-                    keys.push(k);
+                if skip.contains(&k) || after.as_ref().is_some_and(|a| k <= *a) {
+                    continue;
                 }
-                if keys.len() >= MAX_LISTED {
-                    break;
+                first.insert(k);
+                if first.len() > limit {
+                    first.pop_last();
                 }
             }
-            keys.sort();
+            let keys: Vec<String> = first.into_iter().collect();
             let mut out = Vec::with_capacity(keys.len());
             for key in keys {
                 let Some(bytes) = meta_kv.get(&key).await.map_err(StoreError::nats)? else { continue };
@@ -735,7 +745,18 @@ impl Store for JetStreamStore {
     }
 
     fn list_stored(&self) -> Result<Vec<Listed>, StoreError> {
-        self.list(Default::default())
+        // Page by page: the bucket's keys are read again for each, but a
+        // page's worth is all that is held besides what is returned.
+        let mut all: Vec<Listed> = Vec::new();
+        loop {
+            let after = all.last().map(|l| l.record.id.clone());
+            let page = self.list(Default::default(), after, MAX_LISTED)?;
+            let end = page.len() < MAX_LISTED;
+            all.extend(page);
+            if end {
+                return Ok(all);
+            }
+        }
     }
 
     /// In the `clay-used` bucket, one put a session still stored (a
