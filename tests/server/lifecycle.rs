@@ -78,15 +78,17 @@ async fn listed_one(c: &mut Client, id: &str) -> Option<pb::SessionInfo> {
     listed(c).await.into_iter().find(|s| s.session_id == id)
 }
 
-/// Waits (bounded) until `id`'s listing (`None`: not listed) is `done`,
-/// as the sweep that a clock move woke makes it.
+/// Waits (bounded: 30 s, for a sweep of every second on a loaded test
+/// machine; 5 s once ran out with the whole suite beside it) until `id`'s
+/// listing (`None`: not listed) is `done`, as the sweep that a clock move
+/// woke makes it.
 async fn until_listed(
     c: &mut Client,
     id: &str,
     what: &str,
     done: impl Fn(&Option<pb::SessionInfo>) -> bool,
 ) -> Option<pb::SessionInfo> {
-    for _ in 0..500 {
+    for _ in 0..3000 {
         let l = listed_one(c, id).await;
         if done(&l) {
             return l;
