@@ -157,6 +157,24 @@ pub async fn create(
 /// Initial states and commands, as every client builds them.
 pub use clay_client::command::{command, empty, scenario};
 
+/// A stored session's record for the store-level tests: `id`, 8×8,
+/// bingham at T = 100, no tokens.
+pub fn record_8x8(id: &str) -> clay_server::data::SessionRecord {
+    clay_server::data::SessionRecord {
+        id: id.into(),
+        rule: 1,
+        threshold: 100,
+        alpha_q16: 1 << 15,
+        seed: 0,
+        threads: 1,
+        sides: vec![8, 8],
+        created_unix_ms: 0,
+        owner_hash: String::new(),
+        viewer_hash: String::new(),
+        creator: String::new(),
+    }
+}
+
 pub fn point(x: i64, y: i64, z: i64) -> Option<pb::Point> {
     Some(pb::Point { x, y, z })
 }

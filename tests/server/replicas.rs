@@ -24,7 +24,7 @@ use clay_proto::v1::clay_client::ClayClient;
 use clay_proto::v1::tool_command::Command as C;
 use tonic::transport::Channel;
 
-use crate::{Clayd, authed, box_shape, command, empty, params};
+use crate::{Clayd, authed, box_shape, command, empty, params, record_8x8};
 
 /// The lease of the tests' replicas: a killed replica's sessions move
 /// after about this long.
@@ -532,7 +532,7 @@ async fn a_paused_replica_is_fenced_after_a_takeover() {
 /// refused by JetStream; A then counts the session as not held.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_stale_holders_append_is_refused_by_the_fence() {
-    use clay_server::data::{Landed, LogEntry, SessionRecord};
+    use clay_server::data::{Landed, LogEntry};
     use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
     use clay_server::store::Store;
     let Some(bin) = nats_or_skip("fence") else { return };
@@ -550,19 +550,7 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
     let b = tokio::task::spawn_blocking(move || JetStreamStore::connect(cb)).await.unwrap().unwrap();
     let url = nats.url();
     tokio::task::spawn_blocking(move || {
-        let record = SessionRecord {
-            id: "fence0000000000a".into(),
-            rule: 1,
-            threshold: 100,
-            alpha_q16: 1 << 15,
-            seed: 0,
-            threads: 1,
-            sides: vec![8, 8],
-            created_unix_ms: 0,
-            owner_hash: String::new(),
-            viewer_hash: String::new(),
-            creator: String::new(),
-        };
+        let record = record_8x8("fence0000000000a");
         let scene = Scene::new(Lattice::new(Dims::new2(8, 8).unwrap()));
         a.create(&record, &scene, 0).unwrap();
         let entry = |seq| LogEntry {
@@ -598,7 +586,6 @@ async fn a_stale_holders_append_is_refused_by_the_fence() {
 /// leaves out the sessions it is told to skip.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_directory_lists_in_pages_past_any_page_size() {
-    use clay_server::data::SessionRecord;
     use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
     use clay_server::store::Store;
     let Some(bin) = nats_or_skip("directory_pages") else { return };
@@ -610,19 +597,7 @@ async fn the_directory_lists_in_pages_past_any_page_size() {
         // Created out of id order.
         let mut ids: Vec<String> = (0..25u64).map(|k| format!("page{:012x}", (k * 7) % 25)).collect();
         for id in &ids {
-            let record = SessionRecord {
-                id: id.clone(),
-                rule: 1,
-                threshold: 100,
-                alpha_q16: 1 << 15,
-                seed: 0,
-                threads: 1,
-                sides: vec![8, 8],
-                created_unix_ms: 0,
-                owner_hash: String::new(),
-                viewer_hash: String::new(),
-                creator: String::new(),
-            };
+            let record = record_8x8(id);
             a.create(&record, &scene, 0).unwrap();
         }
         ids.sort();

@@ -27,7 +27,7 @@ use crate::replicas::{
     Nats, Seen, check, create_on, final_state, free_port, lazy, live, nats_or_skip, ops, policy, replica, route,
     routed, signal,
 };
-use crate::{Clayd, authed};
+use crate::{Clayd, authed, record_8x8};
 
 /// The nats-server behaviour the store's publish is built around, pinned
 /// so that an upgrade that changes it is noticed: a message published
@@ -89,7 +89,7 @@ async fn nats_refuses_a_landed_publish_sent_again_as_a_wrong_last_sequence() {
 async fn an_unanswered_publish_is_settled_by_the_log() {
     use async_nats::jetstream::message::PublishMessage;
     use clay_core::{Dims, Lattice, Scene};
-    use clay_server::data::{Landed, LogEntry, SessionRecord};
+    use clay_server::data::{Landed, LogEntry};
     use clay_server::error::ServiceError;
     use clay_server::jetstream::record::Record;
     use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
@@ -116,19 +116,7 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
     };
     let (store, key) = (a.clone(), id.clone());
     tokio::task::spawn_blocking(move || {
-        let record = SessionRecord {
-            id: key.clone(),
-            rule: 1,
-            threshold: 100,
-            alpha_q16: 1 << 15,
-            seed: 0,
-            threads: 1,
-            sides: vec![8, 8],
-            created_unix_ms: 0,
-            owner_hash: String::new(),
-            viewer_hash: String::new(),
-            creator: String::new(),
-        };
+        let record = record_8x8(&key);
         store.create(&record, &Scene::new(Lattice::new(Dims::new2(8, 8).unwrap())), 0).unwrap();
         store.append(&key, vec![entry(1)]).unwrap();
     })
