@@ -24,14 +24,7 @@ pub(crate) const MAX_MEMBERS: usize = 8;
 /// block whose key is `key`. Returns whether any mass changed.
 #[inline(always)]
 pub(crate) fn full_block<const N: usize, const RULE: u8>(p: &Params, step: u64, key: u64, m: &mut [u32; N]) -> bool {
-    let mut c = m.map(|x| One(x as u64));
-    if !kernel::<One, N, RULE, false>(p, step, key, &mut c, &[One(u64::MAX); N]) {
-        return false;
-    }
-    for (mk, ck) in m.iter_mut().zip(c) {
-        *mk = ck.0 as u32;
-    }
-    true
+    on_one::<N, RULE, false>(p, step, key, m, &[One(u64::MAX); N])
 }
 
 /// Runs `p`'s rule on the first `count` members of `m` (increasing local
@@ -64,8 +57,21 @@ fn masked<const C: usize, const RULE: u8>(
     count: usize,
 ) -> bool {
     let member: [One; C] = std::array::from_fn(|k| One(if k < count { u64::MAX } else { 0 }));
+    on_one::<C, RULE, true>(p, step, key, m, &member)
+}
+
+/// The kernel on `One` lanes for the first `C` cells of `m` (`member`
+/// read only with `MASKED`), written back if any changed.
+#[inline(always)]
+fn on_one<const C: usize, const RULE: u8, const MASKED: bool>(
+    p: &Params,
+    step: u64,
+    key: u64,
+    m: &mut [u32],
+    member: &[One; C],
+) -> bool {
     let mut c: [One; C] = std::array::from_fn(|k| One(m[k] as u64));
-    if !kernel::<One, C, RULE, true>(p, step, key, &mut c, &member) {
+    if !kernel::<One, C, RULE, MASKED>(p, step, key, &mut c, member) {
         return false;
     }
     for (mk, ck) in m.iter_mut().zip(c) {

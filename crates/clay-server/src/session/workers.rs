@@ -56,16 +56,15 @@ impl Workers {
 
     /// Waits, in turn, for `n` turns (at most `size`).
     pub(super) async fn acquire(&self, n: usize) -> Held {
+        if let Some(held) = self.try_acquire(n) {
+            return held;
+        }
         let n = n.clamp(1, self.size) as u32;
-        let permit = match self.turns.clone().try_acquire_many_owned(n) {
-            Ok(p) => p,
-            Err(_) => {
-                // Counted while it waits, however the wait ends (a
-                // dropped future too).
-                let _waiting = Waiting::new(&self.waiting);
-                self.turns.clone().acquire_many_owned(n).await.expect("the turns' semaphore is never closed")
-            }
-        };
+        // Counted while it waits, however the wait ends (a dropped future
+        // too).
+        let waiting = Waiting::new(&self.waiting);
+        let permit = self.turns.clone().acquire_many_owned(n).await.expect("the turns' semaphore is never closed");
+        drop(waiting);
         self.gauge();
         Held { permit: Some(permit), workers: self.clone() }
     }
