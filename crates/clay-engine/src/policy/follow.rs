@@ -4,17 +4,21 @@
 //! (about [`FOLLOW_CHUNK_NS`]) for the cut to keep up with activity moving
 //! through the lattice.
 //!
-//! The share is measured ([`MeasuredWork`]: each worker's time not spent
-//! waiting for tokens, spread over its layers) once a chunk has run on
+//! The share is measured ([`MeasuredWork`]: each worker's own time less its
+//! waits for tokens, spread over its layers) once a chunk has run on
 //! several workers; before that, the activity's estimate
 //! (`Activity::work_per_layer`). The activity at a chunk's start shows
 //! where the work starts, not where it goes (a run begins with only the
 //! rows an operation wrote active, and a short run is one chunk), so
 //! splits follow what the workers met. Boundaries move only for a real
-//! gain ([`RESPLIT_GAIN`]). Which split runs never changes the bits.
+//! gain ([`RESPLIT_GAIN`]), and while they stay, chunks grow (up to
+//! [`MAX_FOLLOW_SCALE`] times): each chunk's end drains the token
+//! pipeline, which a split that does not move does not need. Which split
+//! runs never changes the bits.
 
 use clay_core::step::Activity;
 
+use super::WorkerTimes;
 use super::chunk_len::chunk_steps;
 use crate::net::Split;
 
@@ -28,6 +32,13 @@ pub(crate) const FOLLOW_CHUNK_NS: u64 = 1_000_000;
 /// known; at least [`MIN_FOLLOW_CHUNK_STEPS`] after.
 const FIRST_FOLLOW_CHUNK_STEPS: u64 = 16;
 const MIN_FOLLOW_CHUNK_STEPS: u64 = 2;
+
+/// How many times longer than [`FOLLOW_CHUNK_NS`] (and
+/// [`MIN_FOLLOW_CHUNK_STEPS`]) the chunks grow while the split stays: a
+/// chunk's end lets the workers finish one by one and the next start
+/// wakes them (on dense-256 at two workers, 2-step chunks ran at 0.7 of a
+/// barrier per step), and at 32 steps a chunk that cost is a few percent.
+pub(crate) const MAX_FOLLOW_SCALE: u64 = 16;
 
 /// How much faster a new split's slowest worker must be (by the measured
 /// work) than the last split's before the pool moves its boundaries.
@@ -85,17 +96,22 @@ impl MeasuredWork {
         }
     }
 
-    /// Folds a chunk of `steps` steps and `wall_ns` just run on `split`
-    /// into the measurement: each worker's time not spent waiting for
-    /// tokens (`waited_ns[w]`), per step, spread over its layers, averaged
-    /// with what was known. `split` becomes the split to keep.
-    pub(crate) fn record(&mut self, layers: usize, split: &Split, wall_ns: u64, steps: u64, waited_ns: &[u64]) {
+    /// Whether `split` is the one the last chunk that followed the work ran on.
+    pub(crate) fn follows(&self, split: &Split) -> bool {
+        self.followed.as_ref() == Some(split)
+    }
+
+    /// Folds a chunk of `steps` steps just run on `split` into the
+    /// measurement: each worker's work (`times[w].worked_ns`), per step,
+    /// spread over its layers, averaged with what was known. `split`
+    /// becomes the split to keep.
+    pub(crate) fn record(&mut self, layers: usize, split: &Split, steps: u64, times: &[WorkerTimes]) {
         if self.per_layer.len() != layers {
             self.per_layer = vec![0.0; layers];
         }
         let bounds = split.bounds();
-        for (w, waited) in waited_ns.iter().enumerate().take(split.workers()) {
-            let work = wall_ns.saturating_sub(*waited) as f64 / steps as f64;
+        for (w, t) in times.iter().enumerate().take(split.workers()) {
+            let work = t.worked_ns as f64 / steps as f64;
             let region = bounds[w]..bounds[w + 1];
             let per_layer = work / region.len() as f64;
             for m in &mut self.per_layer[region] {
@@ -107,10 +123,19 @@ impl MeasuredWork {
 }
 
 /// Chunk lengths for a split that follows the activity: the steps that
-/// took [`FOLLOW_CHUNK_NS`] in the last chunk.
-#[derive(Clone, Copy, Debug, Default)]
+/// took [`FOLLOW_CHUNK_NS`] in the last chunk, times a scale that doubles
+/// with each chunk whose split stayed (up to [`MAX_FOLLOW_SCALE`]) and
+/// starts over when it moves or a run starts.
+#[derive(Clone, Copy, Debug)]
 pub(crate) struct FollowChunks {
     ns_per_step: Option<f64>,
+    scale: u64,
+}
+
+impl Default for FollowChunks {
+    fn default() -> Self {
+        FollowChunks { ns_per_step: None, scale: 1 }
+    }
 }
 
 impl FollowChunks {
@@ -120,7 +145,25 @@ impl FollowChunks {
         }
     }
 
+    /// A run starts: where its work goes is not known yet.
+    pub(crate) fn start_run(&mut self) {
+        self.scale = 1;
+    }
+
+    /// The next chunk runs on the last one's split (`kept`) or on another.
+    pub(crate) fn split_kept(&mut self, kept: bool) {
+        self.scale = if kept { (self.scale * 2).min(MAX_FOLLOW_SCALE) } else { 1 };
+    }
+
+    /// Steps of the next chunk that follows the work.
     pub(crate) fn chunk_steps(&self, remaining: u64) -> u64 {
+        let min = MIN_FOLLOW_CHUNK_STEPS * self.scale;
+        chunk_steps(FOLLOW_CHUNK_NS * self.scale, self.ns_per_step, min, FIRST_FOLLOW_CHUNK_STEPS, remaining)
+    }
+
+    /// Steps of a chunk of [`FOLLOW_CHUNK_NS`], whatever the scale: how
+    /// soon a run kept on one worker looks at its steps again.
+    pub(crate) fn shortest_steps(&self, remaining: u64) -> u64 {
         chunk_steps(FOLLOW_CHUNK_NS, self.ns_per_step, MIN_FOLLOW_CHUNK_STEPS, FIRST_FOLLOW_CHUNK_STEPS, remaining)
     }
 }
@@ -155,8 +198,9 @@ mod tests {
     fn measured_work_is_spread_over_each_workers_layers_and_averaged() {
         let mut work = MeasuredWork::default();
         let split = Split::from_bounds(8, vec![0, 2, 8]).unwrap();
-        // 10 steps in 100 µs; worker 0 waited 40 µs, worker 1 none.
-        work.record(8, &split, 100_000, 10, &[40_000, 0]);
+        // 10 steps; worker 0 worked 60 µs, worker 1 100 µs.
+        let worked = |ns: &[u64]| ns.iter().map(|&worked_ns| WorkerTimes { waited_ns: 0, worked_ns }).collect::<Vec<_>>();
+        work.record(8, &split, 10, &worked(&[60_000, 100_000]));
         assert_eq!(
             work.per_layer,
             [
@@ -170,12 +214,13 @@ mod tests {
                 10_000.0 / 6.0
             ]
         );
-        assert_eq!(work.followed.as_ref(), Some(&split));
+        assert!(work.follows(&split));
+        assert!(!work.follows(&Split::balanced(8, 2)));
         // The next chunk's measurement is averaged in.
-        work.record(8, &split, 100_000, 10, &[100_000, 100_000]);
+        work.record(8, &split, 10, &worked(&[0, 0]));
         assert_eq!(work.per_layer[0], 1_500.0);
         // Another lattice starts over.
-        work.record(4, &Split::balanced(4, 2), 10, 1, &[0, 0]);
+        work.record(4, &Split::balanced(4, 2), 1, &worked(&[10, 10]));
         assert_eq!(work.per_layer, [5.0; 4]);
     }
 
@@ -190,5 +235,28 @@ mod tests {
         assert_eq!(c.chunk_steps(1_000_000), MIN_FOLLOW_CHUNK_STEPS);
         c.record(0, 0);
         assert_eq!(c.chunk_steps(1_000_000), MIN_FOLLOW_CHUNK_STEPS, "a chunk of no steps says nothing");
+    }
+
+    #[test]
+    fn follow_chunks_grow_while_the_split_stays() {
+        let mut c = FollowChunks::default();
+        c.record(100, 1_000_000);
+        let lengths: Vec<u64> = (0..6)
+            .map(|_| {
+                c.split_kept(true);
+                c.chunk_steps(u64::MAX)
+            })
+            .collect();
+        assert_eq!(lengths, [200, 400, 800, 1_600, 1_600, 1_600]);
+        assert_eq!(c.shortest_steps(u64::MAX), 100, "a one-worker run's chunks do not grow");
+        // Long steps: the least steps grow too.
+        c.record(1, 10_000_000);
+        assert_eq!(c.chunk_steps(u64::MAX), MIN_FOLLOW_CHUNK_STEPS * MAX_FOLLOW_SCALE);
+        // A split that moves, or a new run, starts over.
+        c.split_kept(false);
+        assert_eq!(c.chunk_steps(u64::MAX), MIN_FOLLOW_CHUNK_STEPS);
+        c.split_kept(true);
+        c.start_run();
+        assert_eq!(c.chunk_steps(u64::MAX), MIN_FOLLOW_CHUNK_STEPS);
     }
 }

@@ -58,6 +58,26 @@ pub(crate) struct RunShape<'a> {
     follow: bool,
 }
 
+/// One worker's times in a chunk, as the policies read them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct WorkerTimes {
+    /// Time spent waiting for tokens, polling or parked.
+    pub(crate) waited_ns: u64,
+    /// The worker's own time on the chunk, less its waits: the work its
+    /// layers cost it. Not the chunk's wall time less the waits, which
+    /// also counts the wake-up before the worker started and, for all but
+    /// the last worker to finish, the wait for that one after; with the
+    /// short chunks of a split that follows the work, those made a
+    /// worker's layers read as heavier the fewer they were.
+    pub(crate) worked_ns: u64,
+}
+
+/// Times of workers that waited `ns` each and did no work (tests).
+#[cfg(test)]
+pub(crate) fn waited(ns: &[u64]) -> Vec<WorkerTimes> {
+    ns.iter().map(|&waited_ns| WorkerTimes { waited_ns, worked_ns: 0 }).collect()
+}
+
 /// One chunk to run.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub(crate) struct Chunk {
@@ -164,13 +184,15 @@ impl ChunkPlanner {
     }
 
     /// The next chunk of a run of shape `shape` with `remaining` steps left
-    /// (at least one), `activity` and `threshold` being the run's.
+    /// (at least one), `activity` and `threshold` being the run's; `first`:
+    /// the run's first chunk.
     pub(crate) fn next_chunk(
         &mut self,
         shape: &RunShape<'_>,
         remaining: u64,
         activity: &Activity,
         threshold: u32,
+        first: bool,
     ) -> Chunk {
         let (width, mut steps) = match (&self.schedule, &self.width) {
             (Some(s), _) => {
@@ -181,7 +203,7 @@ impl ChunkPlanner {
                 // Short chunks, so that the pool splits again soon
                 // once the steps grow (chunks on one worker cost no
                 // wake-ups).
-                (1, policy.chunk_steps(remaining).min(self.follow_chunks.chunk_steps(remaining)))
+                (1, policy.chunk_steps(remaining).min(self.follow_chunks.shortest_steps(remaining)))
             }
             (None, Some(policy)) => (policy.width(), policy.chunk_steps(remaining)),
             (None, None) => (shape.cap, remaining),
@@ -191,14 +213,22 @@ impl ChunkPlanner {
         let split = match shape.given {
             Some(given) => given.coarsen(width),
             None if shape.follow && width > 1 => {
-                if activity.active_lines() == activity.lines() {
-                    // Nothing known yet: two steps (one of each parity)
-                    // find the quiet lines, then the split follows them.
+                let split = self.work.split(shape.layers, width, activity, threshold);
+                if first {
+                    self.follow_chunks.start_run();
+                }
+                if first && activity.active_lines() == activity.lines() {
+                    // Nothing known of this run yet: two steps (one of
+                    // each parity) find the quiet lines, then the split
+                    // follows them. Only the first chunk: on a dense
+                    // lattice every line stays active, and two-step
+                    // chunks would drain the pipeline every two steps.
                     steps = steps.min(2);
                 } else {
+                    self.follow_chunks.split_kept(self.work.follows(&split));
                     steps = steps.min(self.follow_chunks.chunk_steps(remaining));
                 }
-                self.work.split(shape.layers, width, activity, threshold)
+                split
             }
             None => Split::balanced(shape.layers, width),
         };
@@ -206,21 +236,21 @@ impl ChunkPlanner {
     }
 
     /// Takes the measurement of a chunk just run on `split`: `sample`
-    /// (`cap` is filled in here), `waited_ns` per worker (time spent
-    /// waiting for tokens; only the first `split.workers()` are this
-    /// chunk's), `now_ns` on the policy's clock. Returns the
-    /// [`ChunkPlanner::effective_workers`] to publish if they changed.
+    /// (`cap` is filled in here), `times` per worker (only the first
+    /// `split.workers()` are this chunk's), `now_ns` on the policy's
+    /// clock. Returns the [`ChunkPlanner::effective_workers`] to publish if
+    /// they changed.
     pub(crate) fn record(
         &mut self,
         shape: &RunShape<'_>,
         split: &Split,
         mut sample: Sample,
-        waited_ns: &[u64],
+        times: &[WorkerTimes],
         now_ns: u64,
     ) -> Option<usize> {
         let mut changed = false;
         if shape.follow && split.workers() > 1 && sample.steps > 0 {
-            self.work.record(shape.layers, split, sample.wall_ns, sample.steps, waited_ns);
+            self.work.record(shape.layers, split, sample.steps, times);
         }
         // A chunk kept on one worker for its short steps says nothing
         // of how the policy's width fares: the policy does not see it.
@@ -229,7 +259,7 @@ impl ChunkPlanner {
         if self.width.is_some() && self.schedule.is_none() && sample.steps > 0 {
             let per_step = sample.wall_ns / sample.steps;
             let workers = split.workers();
-            let busy = busy_walls(workers, sample.wall_ns, waited_ns);
+            let busy = busy_walls(workers, sample.wall_ns, times);
             let next = self.short_steps.after(workers, per_step, busy);
             let short_changed = next.short != self.short_steps.short;
             self.short_steps = next;
@@ -296,12 +326,12 @@ mod tests {
         let mut planner = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1, 8, 2] }), false, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
         let shape = planner.shape(64, None);
-        let widths: Vec<_> = (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100).split.workers()).collect();
+        let widths: Vec<_> = (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100, false).split.workers()).collect();
         assert_eq!(widths, [1, 4, 2, 1]);
         // A given split is coarsened, and the last chunk takes what is left.
         let given = Split::balanced(64, 4);
         let shape = planner.shape(64, Some(&given));
-        assert_eq!(planner.next_chunk(&shape, 2, &activity, 100), Chunk { steps: 2, split: given.coarsen(8) });
+        assert_eq!(planner.next_chunk(&shape, 2, &activity, 100, false), Chunk { steps: 2, split: given.coarsen(8) });
     }
 
     #[test]
@@ -310,13 +340,16 @@ mod tests {
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
         let shape = planner.shape(64, None);
         // Nothing known of the activity: two steps, on the estimate's split.
-        let first = planner.next_chunk(&shape, 1000, &activity, 100);
+        let first = planner.next_chunk(&shape, 1000, &activity, 100, true);
         assert_eq!(first.steps, 2);
         assert_eq!(first.split.workers(), 2);
-        // Worker 0 waited most of the chunk: the next split gives it more layers.
-        assert_eq!(planner.record(&shape, &first.split, sample(2, 2, 100_000), &[90_000, 0], 0), None);
-        let next = planner.next_chunk(&shape, 998, &activity, 100);
+        // Worker 0 worked a tenth of what worker 1 did: the next split
+        // gives it more layers.
+        let times = [WorkerTimes { waited_ns: 90_000, worked_ns: 10_000 }, WorkerTimes { waited_ns: 0, worked_ns: 100_000 }];
+        assert_eq!(planner.record(&shape, &first.split, sample(2, 2, 100_000), &times, 0), None);
+        let next = planner.next_chunk(&shape, 998, &activity, 100, false);
         assert!(next.split.bounds()[1] > first.split.bounds()[1], "{first:?} then {next:?}");
+        assert!(next.steps > 2, "after the first chunk, chunks aim at a wall time: {next:?}");
     }
 
     #[test]
@@ -324,12 +357,12 @@ mod tests {
         let mut planner = ChunkPlanner::new(2, None, false, true);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
         let shape = planner.shape(64, None);
-        let chunk = planner.next_chunk(&shape, 1000, &activity, 100);
+        let chunk = planner.next_chunk(&shape, 1000, &activity, 100, true);
         assert_eq!(chunk.split.workers(), 2);
         // 1 µs a step on two workers: short. The pool publishes one worker.
-        assert_eq!(planner.record(&shape, &chunk.split, sample(2, 4, 4_000), &[0, 0], 0), Some(1));
+        assert_eq!(planner.record(&shape, &chunk.split, sample(2, 4, 4_000), &waited(&[0, 0]), 0), Some(1));
         assert_eq!(planner.effective_workers(), 1);
-        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100).split.workers(), 1);
+        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100, false).split.workers(), 1);
     }
 
     #[test]
@@ -341,7 +374,7 @@ mod tests {
         let split = Split::balanced(64, 2);
         // Short steps on two workers that do not get their cores: short, and shrunk.
         let starved = Sample { on_cpu_ns: 5 * MS, queued_ns: 5 * MS, spin_ns: MS, ..sample(2, 10_000, 10 * MS) };
-        assert_eq!(planner.record(&shape, &split, starved, &[0, 0], 0), Some(1));
+        assert_eq!(planner.record(&shape, &split, starved, &waited(&[0, 0]), 0), Some(1));
         // One worker gets its core: the busy-cores policy tries two, but
         // the steps are still short, so the next chunk runs on one.
         let one = Split::balanced(64, 1);
@@ -349,6 +382,6 @@ mod tests {
         let published = (1..100).find_map(|t| planner.record(&shape, &one, free, &[], t * 10 * MS));
         assert_eq!(planner.width_changes(), (1, 1, 0), "a shrink, then a trial");
         assert_eq!(published, Some(1));
-        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100).split.workers(), 1);
+        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100, false).split.workers(), 1);
     }
 }

@@ -11,6 +11,8 @@
 //!
 //! A pure state machine over per-chunk numbers; its tests feed it numbers.
 
+use super::WorkerTimes;
+
 /// Wall time per step below which a split run is not worth its handoffs:
 /// each step of a split run passes a token across cores and touches rows
 /// the neighbour wrote, which cost about as much as such a step's work.
@@ -79,10 +81,10 @@ impl ShortSteps {
 }
 
 /// Walls' worth of time the `workers` of a chunk of `wall_ns` were not
-/// waiting for tokens, `waited_ns` being each worker's wait (only the
-/// first `workers` count); 1 for one worker.
-pub(crate) fn busy_walls(workers: usize, wall_ns: u64, waited_ns: &[u64]) -> f64 {
-    let waited: u64 = waited_ns.iter().take(workers).sum();
+/// waiting for tokens, `times` being each worker's (only the first
+/// `workers` count); 1 for one worker.
+pub(crate) fn busy_walls(workers: usize, wall_ns: u64, times: &[WorkerTimes]) -> f64 {
+    let waited: u64 = times.iter().take(workers).map(|t| t.waited_ns).sum();
     if workers > 1 && wall_ns > 0 { (workers as f64 * wall_ns as f64 - waited as f64) / wall_ns as f64 } else { 1.0 }
 }
 
@@ -135,12 +137,13 @@ mod tests {
 
     #[test]
     fn busy_walls_count_the_time_not_spent_waiting() {
+        use crate::policy::waited;
         // Two workers over 10 µs, waiting 3 and 5 µs: 12 µs of work, 1.2 walls.
-        assert!((busy_walls(2, 10_000, &[3_000, 5_000]) - 1.2).abs() < 1e-12);
+        assert!((busy_walls(2, 10_000, &waited(&[3_000, 5_000])) - 1.2).abs() < 1e-12);
         // Waits of workers beyond the chunk's (a wider chunk before) do not count.
-        assert!((busy_walls(2, 10_000, &[3_000, 5_000, 9_000]) - 1.2).abs() < 1e-12);
+        assert!((busy_walls(2, 10_000, &waited(&[3_000, 5_000, 9_000])) - 1.2).abs() < 1e-12);
         // One worker, or no wall time: 1.
-        assert_eq!(busy_walls(1, 10_000, &[9_000]), 1.0);
+        assert_eq!(busy_walls(1, 10_000, &waited(&[9_000])), 1.0);
         assert_eq!(busy_walls(2, 0, &[]), 1.0);
     }
 }

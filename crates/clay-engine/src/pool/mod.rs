@@ -28,7 +28,7 @@ use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
 use crate::ledger::{MAX_RUN_STEPS, MAX_WORKERS, StepLedger};
 use crate::net::{Split, initial_token_with_upper};
-use crate::policy::ChunkPlanner;
+use crate::policy::{ChunkPlanner, WorkerTimes};
 pub use crate::policy::Schedule;
 use crate::policy::width::{Sample, WindowStats, free_cores};
 use crate::shared::{SharedLattice, lend};
@@ -202,8 +202,8 @@ pub struct Pool {
     /// The activity of runs whose caller keeps none, reused from run to run.
     scratch: Option<Activity>,
     /// Per worker of the last chunk on several workers: time it waited
-    /// for tokens.
-    worker_waits: Vec<u64>,
+    /// for tokens, and time it worked.
+    worker_times: Vec<WorkerTimes>,
     /// Runnable threads other than the caller when the pool was made
     /// ([`other_runnable_threads`]), for the width of its first run.
     others_at_creation: Option<usize>,
@@ -268,7 +268,7 @@ impl Pool {
             inline_rng: JITTER_SEED,
             caller_clock: None,
             scratch: None,
-            worker_waits: Vec::new(),
+            worker_times: Vec::new(),
         })
     }
 
@@ -380,7 +380,7 @@ impl Pool {
         let mut at = req.start;
         let mut quiet_before = req.quiet_before;
         loop {
-            let chunk = self.planner.next_chunk(&shape, req.end - at, activity, req.params.threshold);
+            let chunk = self.planner.next_chunk(&shape, req.end - at, activity, req.params.threshold, at == req.start);
             let run = RunRequest { start: at, end: at + chunk.steps, quiet_before, ..req };
             let t0 = Instant::now();
             // On the split it ran on: coarser than the plan's where a
@@ -388,7 +388,7 @@ impl Pool {
             let (out, mut sample, ran) = self.run_chunk(lattice, run, &chunk.split)?;
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
             let now_ns = self.origin.elapsed().as_nanos() as u64;
-            if let Some(width) = self.planner.record(&shape, &ran, sample, &self.worker_waits, now_ns) {
+            if let Some(width) = self.planner.record(&shape, &ran, sample, &self.worker_times, now_ns) {
                 self.config.gauge.set(width);
             }
             at += out.steps;
@@ -470,11 +470,11 @@ impl Pool {
         let failure = if p == 1 {
             self.run_inline(&spec, &mut sample)
         } else {
-            let mut waits = std::mem::take(&mut self.worker_waits);
-            waits.clear();
-            waits.resize(p, 0);
-            let failure = self.run_on_workers(&spec, &mut sample, &mut waits, lease.as_ref());
-            self.worker_waits = waits;
+            let mut times = std::mem::take(&mut self.worker_times);
+            times.clear();
+            times.resize(p, WorkerTimes::default());
+            let failure = self.run_on_workers(&spec, &mut sample, &mut times, lease.as_ref());
+            self.worker_times = times;
             failure
         };
         if let Some(e) = failure {
@@ -512,7 +512,7 @@ impl Pool {
         &self,
         spec: &RunSpec,
         sample: &mut Sample,
-        waits: &mut [u64],
+        times: &mut [WorkerTimes],
         lease: Option<&Lease>,
     ) -> Option<EngineError> {
         let p = spec.split.workers();
@@ -542,8 +542,9 @@ impl Pool {
                 for _ in 0..delivered {
                     let report = reports.recv();
                     if let Ok(Report { worker, stats, .. }) = &report {
-                        if let Some(w) = waits.get_mut(*worker) {
-                            *w = stats.spin_ns + stats.parked_ns;
+                        if let Some(t) = times.get_mut(*worker) {
+                            let waited_ns = stats.spin_ns + stats.parked_ns;
+                            *t = WorkerTimes { waited_ns, worked_ns: stats.elapsed_ns.saturating_sub(waited_ns) };
                         }
                         add_stats(sample, stats);
                     }

@@ -98,6 +98,10 @@ pub(super) struct WorkerStats {
     pub(super) queued_ns: u64,
     pub(super) spin_ns: u64,
     pub(super) parked_ns: u64,
+    /// From the worker's start on the run to its end: not the chunk's
+    /// wall time, which also holds the wake-up before and the wait for the
+    /// slowest worker after.
+    pub(super) elapsed_ns: u64,
 }
 
 /// Time a worker spent waiting for tokens in one run, and how long it polls.
@@ -173,13 +177,16 @@ fn run_job(
     let mut at = spec.start;
     let before = if spec.measure { clock.read() } else { None };
     let mut waits = Waits { spin_rounds, spin_ns: 0, parked_ns: 0 };
+    let t0 = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| run_worker(w, spec, ports, hooks, rng, &mut at, &mut waits)));
+    let elapsed_ns = t0.elapsed().as_nanos() as u64;
     let sched = before.and_then(|b| clock.read().map(|a| b.until(a))).unwrap_or_default();
     let stats = WorkerStats {
         on_cpu_ns: sched.on_cpu_ns,
         queued_ns: sched.queued_ns,
         spin_ns: waits.spin_ns,
         parked_ns: waits.parked_ns,
+        elapsed_ns,
     };
     let outcome = match outcome {
         Ok(Ok(())) => Ok(()),
