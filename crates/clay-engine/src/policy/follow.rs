@@ -199,7 +199,8 @@ mod tests {
         let mut work = MeasuredWork::default();
         let split = Split::from_bounds(8, vec![0, 2, 8]).unwrap();
         // 10 steps; worker 0 worked 60 µs, worker 1 100 µs.
-        let worked = |ns: &[u64]| ns.iter().map(|&worked_ns| WorkerTimes { waited_ns: 0, worked_ns }).collect::<Vec<_>>();
+        let worked =
+            |ns: &[u64]| ns.iter().map(|&worked_ns| WorkerTimes { waited_ns: 0, worked_ns }).collect::<Vec<_>>();
         work.record(8, &split, 10, &worked(&[60_000, 100_000]));
         assert_eq!(
             work.per_layer,

@@ -326,7 +326,8 @@ mod tests {
         let mut planner = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1, 8, 2] }), false, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
         let shape = planner.shape(64, None);
-        let widths: Vec<_> = (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100, false).split.workers()).collect();
+        let widths: Vec<_> =
+            (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100, false).split.workers()).collect();
         assert_eq!(widths, [1, 4, 2, 1]);
         // A given split is coarsened, and the last chunk takes what is left.
         let given = Split::balanced(64, 4);
@@ -345,7 +346,8 @@ mod tests {
         assert_eq!(first.split.workers(), 2);
         // Worker 0 worked a tenth of what worker 1 did: the next split
         // gives it more layers.
-        let times = [WorkerTimes { waited_ns: 90_000, worked_ns: 10_000 }, WorkerTimes { waited_ns: 0, worked_ns: 100_000 }];
+        let times =
+            [WorkerTimes { waited_ns: 90_000, worked_ns: 10_000 }, WorkerTimes { waited_ns: 0, worked_ns: 100_000 }];
         assert_eq!(planner.record(&shape, &first.split, sample(2, 2, 100_000), &times, 0), None);
         let next = planner.next_chunk(&shape, 998, &activity, 100, false);
         assert!(next.split.bounds()[1] > first.split.bounds()[1], "{first:?} then {next:?}");
