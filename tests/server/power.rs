@@ -1,6 +1,7 @@
-//! Power loss: the embedded store on a storage backend that loses every
-//! write not yet synced when the power goes (and, harsher, keeps a random
-//! part of them, as a disk that flushed some dirty pages would). Whatever
+//! Power loss: the embedded store, its database and its write-ahead log
+//! each on a storage backend that loses every write not yet synced when
+//! the power goes (and, harsher, keeps a random part of them, as a disk
+//! that flushed some dirty pages would). Whatever
 //! the moment, every operation whose append returned (whose ack would have
 //! left) is there after the restart, the log has no hole, and the snapshot
 //! references name files that exist.
@@ -123,8 +124,33 @@ impl StorageBackend for LossyBackend {
     }
 }
 
-fn open(dir: &std::path::Path, backend: LossyBackend) -> RedbStore {
-    RedbStore::open_with(dir, move |_| redb::Database::builder().create_with_backend(backend)).unwrap()
+/// The store on `disk`: its database and its write-ahead log, each on a
+/// lossy backend of its own.
+fn open(dir: &std::path::Path, disk: &Disks) -> RedbStore {
+    let db = disk.db.clone();
+    RedbStore::open_with_log(
+        dir,
+        move |_| redb::Database::builder().create_with_backend(db),
+        Box::new(disk.wal.clone()),
+    )
+    .unwrap()
+}
+
+/// The two files the power cut hits at once.
+#[derive(Default)]
+struct Disks {
+    db: LossyBackend,
+    wal: LossyBackend,
+}
+
+impl Disks {
+    /// Cuts the power of both (`LossyBackend::cut`); returns the disks as
+    /// they come back.
+    fn cut(&self, mut keep_some: Option<&mut rand::rngs::StdRng>) -> Disks {
+        let db = self.db.cut(keep_some.as_deref_mut());
+        let wal = self.wal.cut(keep_some);
+        Disks { db: LossyBackend::from_image(db), wal: LossyBackend::from_image(wal) }
+    }
 }
 
 fn record(id: &str) -> SessionRecord {
@@ -167,8 +193,8 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
     let scene = Scene::new(Lattice::new(Dims::new2(16, 16).unwrap()));
     for trial in 0..trials {
         let dir = tempfile::tempdir().unwrap();
-        let backend = LossyBackend::default();
-        let store = Arc::new(open(dir.path(), backend.clone()));
+        let disks = Disks::default();
+        let store = Arc::new(open(dir.path(), &disks));
         store.create(&record("s"), &scene, 0).unwrap();
         let acked = Arc::new(Mutex::new(0u64));
         let writer = {
@@ -195,14 +221,14 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
         }
         std::thread::sleep(std::time::Duration::from_millis(rng.random_range(0..60)));
         let harsh = trial % 2 == 1;
-        let image = backend.cut(harsh.then_some(&mut rng));
+        let after = disks.cut(harsh.then_some(&mut rng));
         writer.join().unwrap();
         // The writer stopped at its first failure: every append that
         // returned before it had synced, so before the cut.
         let acked_before_cut = *acked.lock();
         drop(store);
 
-        let store = open(dir.path(), LossyBackend::from_image(image));
+        let store = open(dir.path(), &after);
         let loaded = store.load().unwrap();
         assert_eq!(loaded.len(), 1, "trial {trial}");
         let s = loaded.into_iter().next().unwrap().unwrap_or_else(|e| panic!("trial {trial}: {e:?}"));

@@ -15,6 +15,7 @@
 
 pub mod jetstream;
 pub mod redb;
+mod wal;
 
 use std::sync::Arc;
 
@@ -168,7 +169,8 @@ from_redb!(
     ::redb::TableError,
     ::redb::TransactionError,
     ::redb::CommitError,
-    ::redb::DatabaseError
+    ::redb::DatabaseError,
+    ::redb::SetDurabilityError
 );
 
 impl From<std::io::Error> for StoreError {

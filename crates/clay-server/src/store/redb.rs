@@ -18,6 +18,9 @@
 //!     most once a minute for the sessions in use; absent: its creation
 //!     time stands). Added within format 4: an older store gets it, empty,
 //!     when it is opened, and an older clayd ignores it;
+//! - `clayd.wal`: the write-ahead log of appends (`wal`), emptied at
+//!   each checkpoint; `meta["wal_lsn"]` is the last of its records the
+//!   database holds;
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
 //! Formats: 4 (this clayd) keeps log values in `codec` versions 1 and 2
@@ -29,9 +32,15 @@
 //! refused.
 //!
 //! Invariants:
-//! - An operation is acknowledged only after the transaction holding it
-//!   committed (redb fsyncs on commit). Appends from all sessions that wait
-//!   at the same moment share one transaction (group commit).
+//! - An operation is acknowledged only after it is durable: its group
+//!   commit's record synced in the write-ahead log (`wal`), and applied to
+//!   the database in a commit that does not sync (readers see it). Appends
+//!   from all sessions that wait at the same moment share one record and
+//!   one transaction (group commit). A checkpoint (a commit that syncs, at
+//!   most [`CHECKPOINT_EVERY`] apart while appends come) makes them
+//!   durable in the database and empties the log; opening the store
+//!   replays the records the database lacks. Every other write (create,
+//!   snapshot, undo mark, delete, touch) commits and syncs at once.
 //! - A snapshot is the state right after operation `seq` was applied,
 //!   before any step after it, or (a drain's, which says so with its run) the
 //!   state at a later step of the run operation `seq` began, with no
@@ -54,14 +63,18 @@ use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::time::Duration;
 
 use clay_core::Scene;
-use crossbeam_channel::{Receiver, Sender, unbounded};
-use redb::{Database, ReadableDatabase, ReadableTable, TableDefinition};
+use crossbeam_channel::{Sender, unbounded};
+use redb::{Database, ReadableDatabase, ReadableTable, StorageBackend, TableDefinition};
 
 use super::{Appended, Store, StoreError};
 use crate::codec::{self, CodecError, landed_from, run_flags};
 use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot, Unreadable};
+use commit::{group_commit, recover};
+
+mod commit;
 
 /// The store's format version: a store written by a newer clayd is
 /// refused, an older one upgraded (module notes).
@@ -73,6 +86,17 @@ const LOG: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("log");
 const SNAPSHOT_REFS: TableDefinition<(&str, u64), &[u8]> = TableDefinition::new("snapshot_refs");
 const UNDONE: TableDefinition<&str, u64> = TableDefinition::new("undone");
 const LAST_USED: TableDefinition<&str, u64> = TableDefinition::new("last_used");
+/// `meta`'s key of the last write-ahead log record the database holds.
+const WAL_LSN: &str = "wal_lsn";
+
+/// A checkpoint comes at most this long after the last one while appends
+/// come (sooner when the committer has nothing waiting and a second
+/// passed, or the log grew past [`CHECKPOINT_BYTES`]). redb frees pages
+/// only in commits that sync, so this bounds the file's growth too.
+pub const CHECKPOINT_EVERY: Duration = Duration::from_secs(5);
+const CHECKPOINT_IDLE: Duration = Duration::from_secs(1);
+const CHECKPOINT_BYTES: u64 = 16 << 20;
+
 /// Format 1's table: session id → the one snapshot's (seq, step, file).
 const SNAPSHOTS_V1: TableDefinition<&str, &[u8]> = TableDefinition::new("snapshots");
 
@@ -237,10 +261,26 @@ impl RedbStore {
     }
 
     /// Opens the store with `open` making the database (a test gives it a
-    /// storage backend of its own).
+    /// storage backend of its own); the write-ahead log is `clayd.wal`.
     pub fn open_with(
         dir: &Path,
         open: impl FnOnce(&Path) -> Result<Database, redb::DatabaseError>,
+    ) -> Result<RedbStore, StoreError> {
+        let file = dir.join("clayd.wal");
+        let wal = (|| {
+            std::fs::create_dir_all(dir)?;
+            std::fs::OpenOptions::new().read(true).write(true).create(true).truncate(false).open(&file)
+        })()
+        .map_err(|e| StoreError::unusable(file.display(), e))?;
+        Self::open_with_log(dir, open, Box::new(redb::backends::FileBackend::new(wal)))
+    }
+
+    /// Opens the store with `open` making the database and the write-ahead
+    /// log kept on `wal` (a test gives both storage of its own).
+    pub fn open_with_log(
+        dir: &Path,
+        open: impl FnOnce(&Path) -> Result<Database, redb::DatabaseError>,
+        wal: Box<dyn StorageBackend>,
     ) -> Result<RedbStore, StoreError> {
         let dir_name = dir.display();
         std::fs::create_dir_all(dir.join("snapshots")).map_err(|e| StoreError::unusable(&dir_name, e))?;
@@ -254,13 +294,15 @@ impl RedbStore {
             e @ StoreError::Unusable { .. } => e,
             e => StoreError::unusable(&file_name, e),
         })?;
+        let snapshots = dir.join("snapshots");
+        let wal_name = dir.join("clayd.wal");
+        let wal = recover(&db, &snapshots, wal).map_err(|e| StoreError::unusable(wal_name.display(), e))?;
         let db = Arc::new(db);
         let (appends, requests) = unbounded();
         let committer = db.clone();
-        let snapshots = dir.join("snapshots");
         let committer = std::thread::Builder::new()
             .name("clayd-store".into())
-            .spawn(move || group_commit(&committer, &snapshots, requests))
+            .spawn(move || group_commit(&committer, &snapshots, requests, wal))
             .map_err(|e| StoreError::unusable(&dir_name, e))?;
         Ok(RedbStore { db, dir: dir.to_path_buf(), appends: Some(appends), committer: Some(committer) })
     }
@@ -385,84 +427,6 @@ fn commit(tx: redb::WriteTransaction, id: &str) -> Result<(), StoreError> {
         e if e.is_full() => e,
         e => StoreError::unconfirmed(id, e),
     })
-}
-
-/// The committer: takes every append waiting now, writes them in one
-/// transaction, commits (fsync), then answers each.
-fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>) {
-    // The last committed seq of each session seen: a later append must
-    // follow it (or go back, after an undo), never skip past it.
-    let mut last: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
-    while let Ok(first) = requests.recv() {
-        // Each append must follow the last committed one of its session,
-        // or the one before it in this transaction.
-        let mut batch = Vec::new();
-        let mut next: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
-        for r in std::iter::once(first).chain(requests.try_iter()) {
-            let Request::Append { id, entries, reply } = r;
-            let bound = next.get(&id).copied().or_else(|| last.get(&id).map(|l| l + 1));
-            match (entries.first(), entries.last()) {
-                (Some(f), Some(l)) if bound.is_none_or(|b| f.seq <= b) => {
-                    next.insert(id.clone(), l.seq + 1);
-                    batch.push(Request::Append { id, entries, reply });
-                }
-                (Some(_), _) => reply.send(Err(StoreError::OutOfOrder(id))),
-                _ => reply.send(Ok(())),
-            }
-        }
-        if batch.is_empty() {
-            continue;
-        }
-        let mut stale = Vec::new();
-        // Whether the failure, if any, came from the commit itself (up to
-        // it nothing is durable).
-        let mut committing = false;
-        let result = (|| {
-            let tx = db.begin_write()?;
-            {
-                let mut log = tx.open_table(LOG)?;
-                let mut refs = tx.open_table(SNAPSHOT_REFS)?;
-                let mut undone = tx.open_table(UNDONE)?;
-                for Request::Append { id, entries, .. } in &batch {
-                    let Some(first) = entries.first() else { continue };
-                    let id = id.as_str();
-                    // A redo branch left by an undo, now discarded.
-                    if undone.remove(id)?.is_some() {
-                        log.retain_in((id, first.seq)..=(id, u64::MAX), |_, _| false)?;
-                        stale.extend(drop_refs(&mut refs, id, first.seq..u64::MAX)?);
-                    }
-                    for e in entries {
-                        log.insert((id, e.seq), codec::entry_bytes(e).as_slice())?;
-                    }
-                }
-            }
-            committing = true;
-            Ok(tx.commit()?)
-        })();
-        // As `commit` says: past the first fsync, not knowing.
-        let unconfirmed = committing && result.as_ref().is_err_and(|e: &StoreError| !e.is_full());
-        metrics::counter!("clay_store_commits_total").increment(1);
-        if result.is_ok() {
-            for f in stale {
-                let _ = std::fs::remove_file(snapshots.join(f));
-            }
-        }
-        for Request::Append { id, entries, reply } in batch {
-            reply.send(result.clone().map_err(|e| if unconfirmed { StoreError::unconfirmed(&id, e) } else { e }));
-            match (&result, entries.first(), entries.last()) {
-                (Ok(()), _, Some(e)) => {
-                    last.insert(id, e.seq);
-                }
-                // Not committed: whatever comes next must start at or
-                // before this one's first seq.
-                (Err(_), Some(f), _) => {
-                    let l = last.entry(id).or_insert(f.seq - 1);
-                    *l = (*l).min(f.seq - 1);
-                }
-                _ => {}
-            }
-        }
-    }
 }
 
 impl RedbStore {

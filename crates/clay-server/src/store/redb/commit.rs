@@ -1,0 +1,250 @@
+//! The embedded store's committer: appends logged in the write-ahead log
+//! (`store::wal`), applied to the database without a sync, checkpointed;
+//! and the replay of the log when the store opens (`redb` module notes).
+
+use std::path::Path;
+use std::time::Instant;
+
+use crossbeam_channel::{Receiver, RecvTimeoutError};
+use redb::{Database, Durability, ReadableTable, StorageBackend};
+
+use super::{
+    CHECKPOINT_BYTES, CHECKPOINT_EVERY, CHECKPOINT_IDLE, LOG, META, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs,
+};
+use crate::codec;
+use crate::data::LogEntry;
+use crate::store::StoreError;
+use crate::store::wal::{Record, Wal, WalError};
+
+/// Writes `appends` (in order) into `tx`: each discards the redo branch
+/// an undo left (and its snapshot references, whose files are pushed on
+/// `stale`, to delete once `tx` committed), then logs its entries.
+fn apply_appends<'a>(
+    tx: &redb::WriteTransaction,
+    appends: impl Iterator<Item = (&'a str, &'a [LogEntry])>,
+    stale: &mut Vec<String>,
+) -> Result<(), StoreError> {
+    let mut log = tx.open_table(LOG)?;
+    let mut refs = tx.open_table(SNAPSHOT_REFS)?;
+    let mut undone = tx.open_table(UNDONE)?;
+    for (id, entries) in appends {
+        let Some(first) = entries.first() else { continue };
+        // A redo branch left by an undo, now discarded.
+        if undone.remove(id)?.is_some() {
+            log.retain_in((id, first.seq)..=(id, u64::MAX), |_, _| false)?;
+            stale.extend(drop_refs(&mut refs, id, first.seq..u64::MAX)?);
+        }
+        for e in entries {
+            log.insert((id, e.seq), codec::entry_bytes(e).as_slice())?;
+        }
+    }
+    Ok(())
+}
+
+/// Brings the database up to the write-ahead log on `storage` (module
+/// notes: the records past its durable `wal_lsn`, replayed in order, in
+/// one commit that syncs), then empties the log.
+pub(super) fn recover(db: &Database, snapshots: &Path, storage: Box<dyn StorageBackend>) -> Result<Wal, StoreError> {
+    let (mut wal, records) = Wal::open(storage).map_err(wal_error)?;
+    let tx = db.begin_write()?;
+    let held = tx.open_table(META)?.get(WAL_LSN)?.map_or(0, |v| v.value());
+    let pending: Vec<&Record> = records.iter().filter(|r| r.lsn > held).collect();
+    if let Some(first) = pending.first()
+        && first.lsn != held + 1
+    {
+        return Err(StoreError::Corrupt(format!(
+            "the write-ahead log starts at record {} but the database holds records up to {held} only",
+            first.lsn
+        )));
+    }
+    let mut stale = Vec::new();
+    for r in &pending {
+        apply_appends(&tx, r.appends.iter().map(|(id, e)| (id.as_str(), e.as_slice())), &mut stale)?;
+    }
+    if let Some(last) = pending.last() {
+        tx.open_table(META)?.insert(WAL_LSN, last.lsn)?;
+        let entries: usize = pending.iter().flat_map(|r| &r.appends).map(|(_, e)| e.len()).sum();
+        tracing::info!(records = pending.len(), entries, "store: write-ahead log replayed");
+    }
+    tx.commit()?;
+    for f in stale {
+        let _ = std::fs::remove_file(snapshots.join(f));
+    }
+    wal.continue_after(held);
+    wal.clear();
+    Ok(wal)
+}
+
+fn wal_error(e: WalError) -> StoreError {
+    match e {
+        WalError::Io(io) | WalError::Write(io) | WalError::Sync(io) => StoreError::io(io),
+        e @ WalError::Unreadable { .. } => StoreError::Corrupt(format!("the write-ahead log: {e}")),
+    }
+}
+
+/// A commit that syncs, then the log emptied: everything logged so far is
+/// durable in the database.
+fn checkpoint(db: &Database, wal: &mut Wal) -> Result<(), StoreError> {
+    let tx = db.begin_write()?;
+    tx.open_table(META)?.insert(WAL_LSN, wal.last_lsn())?;
+    tx.commit()?;
+    metrics::counter!("clay_store_checkpoints_total").increment(1);
+    wal.clear();
+    Ok(())
+}
+
+/// A [`checkpoint`] unless the store is `broken`; a failed one breaks it.
+/// Returns whether it checkpointed.
+fn checkpoint_or_break(db: &Database, wal: &mut Wal, broken: &mut Option<StoreError>) -> bool {
+    if broken.is_some() {
+        return false;
+    }
+    match checkpoint(db, wal) {
+        Ok(()) => true,
+        Err(e) => {
+            tracing::error!(error = %e, "store: a checkpoint failed; appends are refused until a restart");
+            *broken = Some(e);
+            false
+        }
+    }
+}
+
+/// The committer: takes every append waiting now, logs them in one record
+/// of the write-ahead log (synced), writes them in one transaction that
+/// does not sync, then answers each; checkpoints now and then (module
+/// notes), and once more when the store closes.
+pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>, mut wal: Wal) {
+    // The last committed seq of each session seen: a later append must
+    // follow it (or go back, after an undo), never skip past it.
+    let mut last: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
+    let mut checkpointed = Instant::now();
+    // Why the log or the database stopped being writable: from then on
+    // every append is refused, and a restart replays what was logged.
+    let mut broken: Option<StoreError> = None;
+    loop {
+        let first = if wal.len() == 0 || broken.is_some() {
+            requests.recv().map_err(|_| RecvTimeoutError::Disconnected)
+        } else {
+            requests.recv_timeout(CHECKPOINT_IDLE.saturating_sub(checkpointed.elapsed()))
+        };
+        let first = match first {
+            Ok(r) => r,
+            Err(RecvTimeoutError::Timeout) => {
+                checkpoint_or_break(db, &mut wal, &mut broken);
+                checkpointed = Instant::now();
+                continue;
+            }
+            Err(RecvTimeoutError::Disconnected) => break,
+        };
+        // Each append must follow the last committed one of its session,
+        // or the one before it in this transaction.
+        let mut batch = Vec::new();
+        let mut next: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
+        for r in std::iter::once(first).chain(requests.try_iter()) {
+            let Request::Append { id, entries, reply } = r;
+            let bound = next.get(&id).copied().or_else(|| last.get(&id).map(|l| l + 1));
+            match (entries.first(), entries.last()) {
+                (Some(_), _) if broken.is_some() => {
+                    reply.send(Err(broken.clone().expect("just checked")));
+                }
+                (Some(f), Some(l)) if bound.is_none_or(|b| f.seq <= b) => {
+                    next.insert(id.clone(), l.seq + 1);
+                    batch.push(Request::Append { id, entries, reply });
+                }
+                (Some(_), _) => reply.send(Err(StoreError::OutOfOrder(id))),
+                _ => reply.send(Ok(())),
+            }
+        }
+        if batch.is_empty() {
+            continue;
+        }
+        let appends = || batch.iter().map(|Request::Append { id, entries, .. }| (id.as_str(), entries.as_slice()));
+        // Logged: durable, whatever happens to the database's commit.
+        let t0 = Instant::now();
+        metrics::histogram!("clay_store_batch_appends").record(batch.len() as f64);
+        let mut logged = wal.append(appends());
+        if logged.as_ref().is_err_and(Wal::is_full) && wal.len() > 0 {
+            // The log's own file may be what is full: a checkpoint empties
+            // it, and the record goes to its start.
+            if checkpoint_or_break(db, &mut wal, &mut broken) {
+                checkpointed = Instant::now();
+                logged = wal.append(appends());
+            }
+        }
+        let result = match logged {
+            Ok(lsn) => {
+                let t1 = Instant::now();
+                metrics::histogram!("clay_store_log_seconds").record((t1 - t0).as_secs_f64());
+                let mut stale = Vec::new();
+                let applied = (|| {
+                    let mut tx = db.begin_write()?;
+                    tx.set_durability(Durability::None)?;
+                    apply_appends(&tx, appends(), &mut stale)?;
+                    tx.open_table(META)?.insert(WAL_LSN, lsn)?;
+                    Ok(tx.commit()?)
+                })();
+                metrics::histogram!("clay_store_apply_seconds").record(t1.elapsed().as_secs_f64());
+                match applied {
+                    Ok(()) => {
+                        for f in stale {
+                            let _ = std::fs::remove_file(snapshots.join(f));
+                        }
+                    }
+                    Err(e) => {
+                        // Durable in the log, which a restart replays; but
+                        // the database no longer follows it.
+                        tracing::error!(error = %e, "store: a logged append did not reach the database; appends are refused until a restart");
+                        broken = Some(e);
+                    }
+                }
+                Ok(())
+            }
+            // Not durable: at most a torn part is in the file, where the
+            // next record goes.
+            Err(WalError::Write(e)) => Err(StoreError::io(e)),
+            Err(e) => {
+                // A failed sync: not knowing what reached the disk, and a
+                // later sync would not tell (the kernel may have dropped
+                // the pages), so no record may follow.
+                let e = wal_error(e);
+                tracing::error!(error = %e, "store: the write-ahead log failed; appends are refused until a restart");
+                broken = Some(e.clone());
+                Err(StoreError::unconfirmed("(every session of the batch)", e))
+            }
+        };
+        metrics::counter!("clay_store_commits_total").increment(1);
+        for Request::Append { id, entries, reply } in batch {
+            reply.send(result.clone().map_err(|e| match e {
+                StoreError::Unconfirmed { cause, .. } => StoreError::unconfirmed(&id, *cause),
+                e => e,
+            }));
+            match (&result, entries.first(), entries.last()) {
+                (Ok(()), _, Some(e)) => {
+                    last.insert(id, e.seq);
+                }
+                // Not committed: whatever comes next must start at or
+                // before this one's first seq.
+                (Err(_), Some(f), _) => {
+                    let l = last.entry(id).or_insert(f.seq - 1);
+                    *l = (*l).min(f.seq - 1);
+                }
+                _ => {}
+            }
+        }
+        let due = checkpointed.elapsed();
+        if broken.is_none()
+            && (due >= CHECKPOINT_EVERY
+                || wal.len() >= CHECKPOINT_BYTES
+                || (due >= CHECKPOINT_IDLE && requests.is_empty()))
+        {
+            checkpoint_or_break(db, &mut wal, &mut broken);
+            checkpointed = Instant::now();
+        }
+    }
+    if broken.is_none()
+        && wal.len() > 0
+        && let Err(e) = checkpoint(db, &mut wal)
+    {
+        tracing::warn!(error = %e, "store: the closing checkpoint failed; the next start replays the log");
+    }
+}
