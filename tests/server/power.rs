@@ -9,14 +9,15 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 use clay_core::{Dims, Lattice, Operation, Scene, Shape};
 use clay_server::data::{Cut, Landed, LogEntry, RunState, SessionRecord};
 use clay_server::store::Store;
-use clay_server::store::redb::RedbStore;
+use clay_server::store::redb::{Checkpoints, FORMAT, FORMAT_CLOSED, RedbStore};
 use parking_lot::Mutex;
 use rand::{RngExt, SeedableRng};
-use redb::{BackendError, StorageBackend};
+use redb::{BackendError, ReadableTable, StorageBackend};
 
 /// The storage as the disk holds it (`durable`) and as the OS shows it
 /// (`current`, with the writes since the last sync, by offset).
@@ -125,13 +126,15 @@ impl StorageBackend for LossyBackend {
 }
 
 /// The store on `disk`: its database and its write-ahead log, each on a
-/// lossy backend of its own.
+/// lossy backend of its own; checkpoints every few milliseconds.
 fn open(dir: &std::path::Path, disk: &Disks) -> RedbStore {
     let db = disk.db.clone();
+    let often = Checkpoints { idle: Duration::from_millis(2), every: Duration::from_millis(10), bytes: 4096 };
     RedbStore::open_with_log(
         dir,
         move |_| redb::Database::builder().create_with_backend(db),
         Box::new(disk.wal.clone()),
+        often,
     )
     .unwrap()
 }
@@ -185,6 +188,32 @@ fn entry(seq: u64) -> LogEntry {
     }
 }
 
+/// The store's `meta["format"]` on `disk`, read with redb alone.
+fn format_on(disk: &LossyBackend) -> u64 {
+    let db = redb::Database::builder().create_with_backend(disk.clone()).unwrap();
+    let tx = redb::ReadableDatabase::begin_read(&db).unwrap();
+    let meta = tx.open_table(redb::TableDefinition::<&str, u64>::new("meta")).unwrap();
+    meta.get("format").unwrap().unwrap().value()
+}
+
+/// Appends from `from` on (a snapshot every ten) until a write fails;
+/// `acked` is the last that returned.
+fn write_until_it_fails(store: Arc<RedbStore>, scene: Scene, from: u64, acked: Arc<Mutex<u64>>) {
+    for seq in from.. {
+        if store.append("s", vec![entry(seq)]).is_err() {
+            return;
+        }
+        *acked.lock() = seq;
+        if seq % 10 == 0 && store.snapshot("s", Cut::after(seq, seq * 3), &scene, seq.saturating_sub(15)).is_err() {
+            return;
+        }
+    }
+}
+
+/// Every trial cuts the power twice: once while writing into a fresh
+/// store, then again while writing into the store recovered from the first
+/// cut (a replay that must itself survive a cut). Checkpoints come every
+/// few milliseconds, so cuts fall after checkpoints and on reused logs too.
 #[test]
 fn a_power_cut_loses_only_unacknowledged_operations() {
     let trials: u64 = std::env::var("CLAY_POWER_TRIALS").ok().and_then(|v| v.parse().ok()).unwrap_or(12);
@@ -193,54 +222,51 @@ fn a_power_cut_loses_only_unacknowledged_operations() {
     let scene = Scene::new(Lattice::new(Dims::new2(16, 16).unwrap()));
     for trial in 0..trials {
         let dir = tempfile::tempdir().unwrap();
-        let disks = Disks::default();
-        let store = Arc::new(open(dir.path(), &disks));
+        let mut disks = Disks::default();
+        let mut store = Arc::new(open(dir.path(), &disks));
         store.create(&record("s"), &scene, 0).unwrap();
-        let acked = Arc::new(Mutex::new(0u64));
-        let writer = {
-            let (store, acked, scene) = (store.clone(), acked.clone(), scene.clone());
-            std::thread::spawn(move || {
-                for seq in 1.. {
-                    if store.append("s", vec![entry(seq)]).is_err() {
-                        return;
-                    }
-                    *acked.lock() = seq;
-                    if seq % 10 == 0
-                        && store.snapshot("s", Cut::after(seq, seq * 3), &scene, seq.saturating_sub(15)).is_err()
-                    {
-                        return;
-                    }
-                }
-            })
-        };
-        // The cut comes at a random moment after the first append returned
-        // (a busy host can take longer than the random delay to get there).
-        let started = std::time::Instant::now();
-        while *acked.lock() == 0 && started.elapsed() < std::time::Duration::from_secs(30) {
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        std::thread::sleep(std::time::Duration::from_millis(rng.random_range(0..60)));
-        let harsh = trial % 2 == 1;
-        let after = disks.cut(harsh.then_some(&mut rng));
-        writer.join().unwrap();
-        // The writer stopped at its first failure: every append that
-        // returned before it had synced, so before the cut.
-        let acked_before_cut = *acked.lock();
-        drop(store);
+        let mut from = 1;
+        for cut in 0..2 {
+            let acked = Arc::new(Mutex::new(0u64));
+            let writer = {
+                let (store, acked, scene) = (store.clone(), acked.clone(), scene.clone());
+                std::thread::spawn(move || write_until_it_fails(store, scene, from, acked))
+            };
+            // The cut comes at a random moment after the first append
+            // returned (a busy host can take longer than the random delay
+            // to get there).
+            let started = std::time::Instant::now();
+            while *acked.lock() == 0 && started.elapsed() < std::time::Duration::from_secs(30) {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            std::thread::sleep(std::time::Duration::from_millis(rng.random_range(0..60)));
+            let harsh = (trial + cut) % 2 == 1;
+            let after = disks.cut(harsh.then_some(&mut rng));
+            writer.join().unwrap();
+            // The writer stopped at its first failure: every append that
+            // returned before it had synced, so before the cut.
+            let acked_before_cut = *acked.lock();
+            drop(store);
+            let why = format!("trial {trial}, cut {cut} (harsh: {harsh})");
+            assert!(acked_before_cut > 0, "{why}: the cut came before anything was written; lengthen it");
+            // Cut while open: at the format an older clayd refuses.
+            assert_eq!(format_on(&after.db), FORMAT, "{why}");
 
-        let store = open(dir.path(), &after);
-        let loaded = store.load().unwrap();
-        assert_eq!(loaded.len(), 1, "trial {trial}");
-        let s = loaded.into_iter().next().unwrap().unwrap_or_else(|e| panic!("trial {trial}: {e:?}"));
-        let last = s.log.last().map_or(s.base.cut.seq, |e| e.seq);
-        assert!(
-            last >= acked_before_cut,
-            "trial {trial} (harsh: {harsh}): acknowledged {acked_before_cut}, recovered up to {last}"
-        );
-        for (e, seq) in s.log.iter().zip(s.base.cut.seq + 1..) {
-            assert_eq!(e.seq, seq, "trial {trial}: a hole in the log");
-            assert_eq!((e.step, &e.op), (seq * 3, &deposit(seq)), "trial {trial}: entry {seq}");
+            store = Arc::new(open(dir.path(), &after));
+            let loaded = store.load().unwrap();
+            assert_eq!(loaded.len(), 1, "{why}");
+            let s = loaded.into_iter().next().unwrap().unwrap_or_else(|e| panic!("{why}: {e:?}"));
+            let last = s.log.last().map_or(s.base.cut.seq, |e| e.seq);
+            assert!(last >= acked_before_cut, "{why}: acknowledged {acked_before_cut}, recovered up to {last}");
+            for (e, seq) in s.log.iter().zip(s.base.cut.seq + 1..) {
+                assert_eq!(e.seq, seq, "{why}: a hole in the log");
+                assert_eq!((e.step, &e.op), (seq * 3, &deposit(seq)), "{why}: entry {seq}");
+            }
+            from = last + 1;
+            disks = after;
         }
-        assert!(acked_before_cut > 0, "trial {trial}: the cut came before anything was written; lengthen it");
+        // Closed cleanly: at the format an older clayd reads.
+        drop(store);
+        assert_eq!(format_on(&disks.db), FORMAT_CLOSED, "trial {trial}");
     }
 }

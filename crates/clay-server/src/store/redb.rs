@@ -1,5 +1,5 @@
-//! The embedded store (`--data-dir`): redb (pure Rust, ACID, fsync on
-//! commit) and the state files beside it.
+//! The embedded store (`--data-dir`): redb (pure Rust, ACID), the
+//! write-ahead log of its appends, and the state files beside it.
 //!
 //! Layout of `DATA_DIR/`:
 //! - `clayd.redb` with tables
@@ -23,7 +23,11 @@
 //!   database holds;
 //! - `snapshots/<id>-<seq>.npz`: state files (`clay_core::npz`, tools kept).
 //!
-//! Formats: 4 (this clayd) keeps log values in `codec` versions 1 and 2
+//! Formats: 5 (this clayd, while the store is open or after a crash:
+//! `clayd.wal` may hold records the database lacks) and 4 (the same
+//! tables, the log empty: a store closed cleanly is left at 4, so that a
+//! clayd of format 4, which knows no log, can be rolled back to; one that
+//! crashed is refused by it) keep log values in `codec` versions 1 and 2
 //! (each value says which; version 2 adds the command id). Older
 //! stores are upgraded in place when opened, in one transaction: format 3
 //! (log values of `codec::legacy`), format 2 (the same, without drain
@@ -33,21 +37,28 @@
 //!
 //! Invariants:
 //! - An operation is acknowledged only after it is durable: its group
-//!   commit's record synced in the write-ahead log (`wal`), and applied to
-//!   the database in a commit that does not sync (readers see it). Appends
-//!   from all sessions that wait at the same moment share one record and
-//!   one transaction (group commit). A checkpoint (a commit that syncs, at
-//!   most [`CHECKPOINT_EVERY`] apart while appends come) makes them
-//!   durable in the database and empties the log; opening the store
-//!   replays the records the database lacks. Every other write (create,
-//!   snapshot, undo mark, delete, touch) commits and syncs at once.
+//!   commit's record synced in the write-ahead log (`wal`). It is then
+//!   in the database too (a commit that does not sync; readers see it),
+//!   unless that commit failed, which stops the store's writes (below).
+//!   Appends from all sessions that wait at the same moment share one
+//!   record and one transaction (group commit). A checkpoint (a commit
+//!   that syncs: [`Checkpoints`]) makes them durable in the database and
+//!   empties the log; opening the store replays the records the database
+//!   lacks. Every other write (create, snapshot, undo mark, delete,
+//!   touch) commits and syncs at once.
+//! - After a record whose sync failed (it may be on the disk) or that did
+//!   not reach the database, the store takes no write of any kind until a
+//!   restart: the record's replay at the next start must meet the
+//!   database as it was when the record was written.
 //! - A snapshot is the state right after operation `seq` was applied,
 //!   before any step after it, or (a drain's, which says so with its run) the
 //!   state at a later step of the run operation `seq` began, with no
 //!   operation after `seq` applied; its file is written to a temporary name,
 //!   fsynced, renamed and the directory fsynced before its reference is
 //!   committed, and a file is removed only after the commit that dropped
-//!   its reference. So recovery always finds what the references name.
+//!   its reference (for an append's, one that does not sync: a crash
+//!   before the checkpoint replays the append, which drops the reference
+//!   again). So recovery always finds what the references name.
 //! - Kept per session: the newest snapshot from which the whole undo window
 //!   replays (the *base*), every newer snapshot, and every logged operation
 //!   after the base, undone ones included, in seq order. Recovery rebuilds
@@ -63,7 +74,6 @@ use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::Duration;
 
 use clay_core::Scene;
 use crossbeam_channel::{Sender, unbounded};
@@ -72,13 +82,20 @@ use redb::{Database, ReadableDatabase, ReadableTable, StorageBackend, TableDefin
 use super::{Appended, Store, StoreError};
 use crate::codec::{self, CodecError, landed_from, run_flags};
 use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot, Unreadable};
-use commit::{group_commit, recover};
+pub use commit::Checkpoints;
+use commit::{Broken, group_commit, recover};
 
 mod commit;
 
 /// The store's format version: a store written by a newer clayd is
 /// refused, an older one upgraded (module notes).
-pub const FORMAT: u64 = 4;
+pub const FORMAT: u64 = 5;
+
+/// The format a store is left at when it closes cleanly, its write-ahead
+/// log empty: what a clayd of format 4 (which knows no log) reads as its
+/// own. While open, or after a crash, a store is at [`FORMAT`], which
+/// such a clayd refuses rather than miss the log's records.
+pub const FORMAT_CLOSED: u64 = 4;
 
 const META: TableDefinition<&str, u64> = TableDefinition::new("meta");
 const SESSIONS: TableDefinition<&str, &[u8]> = TableDefinition::new("sessions");
@@ -88,14 +105,6 @@ const UNDONE: TableDefinition<&str, u64> = TableDefinition::new("undone");
 const LAST_USED: TableDefinition<&str, u64> = TableDefinition::new("last_used");
 /// `meta`'s key of the last write-ahead log record the database holds.
 const WAL_LSN: &str = "wal_lsn";
-
-/// A checkpoint comes at most this long after the last one while appends
-/// come (sooner when the committer has nothing waiting and a second
-/// passed, or the log grew past [`CHECKPOINT_BYTES`]). redb frees pages
-/// only in commits that sync, so this bounds the file's growth too.
-pub const CHECKPOINT_EVERY: Duration = Duration::from_secs(5);
-const CHECKPOINT_IDLE: Duration = Duration::from_secs(1);
-const CHECKPOINT_BYTES: u64 = 16 << 20;
 
 /// Format 1's table: session id → the one snapshot's (seq, step, file).
 const SNAPSHOTS_V1: TableDefinition<&str, &[u8]> = TableDefinition::new("snapshots");
@@ -126,6 +135,8 @@ enum Request {
 pub struct RedbStore {
     db: Arc<Database>,
     dir: PathBuf,
+    /// Why the store stopped taking writes, if it did (`commit::Broken`).
+    broken: Broken,
     /// `None` only while dropping: closing it ends the committer.
     appends: Option<Sender<Request>>,
     committer: Option<std::thread::JoinHandle<()>>,
@@ -269,18 +280,24 @@ impl RedbStore {
         let file = dir.join("clayd.wal");
         let wal = (|| {
             std::fs::create_dir_all(dir)?;
-            std::fs::OpenOptions::new().read(true).write(true).create(true).truncate(false).open(&file)
+            let wal = std::fs::OpenOptions::new().read(true).write(true).create(true).truncate(false).open(&file)?;
+            // Its name durable before any record is (a new file's entry is
+            // the directory's, which `fdatasync` of the file does not sync).
+            sync_dir(dir)?;
+            Ok::<_, std::io::Error>(wal)
         })()
         .map_err(|e| StoreError::unusable(file.display(), e))?;
-        Self::open_with_log(dir, open, Box::new(redb::backends::FileBackend::new(wal)))
+        Self::open_with_log(dir, open, Box::new(redb::backends::FileBackend::new(wal)), Checkpoints::default())
     }
 
     /// Opens the store with `open` making the database and the write-ahead
-    /// log kept on `wal` (a test gives both storage of its own).
+    /// log kept on `wal`, checkpointing by `checkpoints` (a test gives
+    /// both storage of its own, and checkpoints far more often).
     pub fn open_with_log(
         dir: &Path,
         open: impl FnOnce(&Path) -> Result<Database, redb::DatabaseError>,
         wal: Box<dyn StorageBackend>,
+        checkpoints: Checkpoints,
     ) -> Result<RedbStore, StoreError> {
         let dir_name = dir.display();
         std::fs::create_dir_all(dir.join("snapshots")).map_err(|e| StoreError::unusable(&dir_name, e))?;
@@ -295,16 +312,17 @@ impl RedbStore {
             e => StoreError::unusable(&file_name, e),
         })?;
         let snapshots = dir.join("snapshots");
-        let wal_name = dir.join("clayd.wal");
-        let wal = recover(&db, &snapshots, wal).map_err(|e| StoreError::unusable(wal_name.display(), e))?;
+        let wal = recover(&db, &snapshots, wal)
+            .map_err(|e| StoreError::unusable(&dir_name, format!("replaying clayd.wal into clayd.redb: {e}")))?;
         let db = Arc::new(db);
         let (appends, requests) = unbounded();
-        let committer = db.clone();
+        let broken = Broken::default();
+        let (committer, on_break) = (db.clone(), broken.clone());
         let committer = std::thread::Builder::new()
             .name("clayd-store".into())
-            .spawn(move || group_commit(&committer, &snapshots, requests, wal))
+            .spawn(move || group_commit(&committer, &snapshots, requests, wal, checkpoints, &on_break))
             .map_err(|e| StoreError::unusable(&dir_name, e))?;
-        Ok(RedbStore { db, dir: dir.to_path_buf(), appends: Some(appends), committer: Some(committer) })
+        Ok(RedbStore { db, dir: dir.to_path_buf(), broken, appends: Some(appends), committer: Some(committer) })
     }
 
     /// Brings the store to [`FORMAT`], in one transaction (module notes).
@@ -319,7 +337,7 @@ impl RedbStore {
                         "store format {f} is newer than this clayd's ({FORMAT}); use a newer clayd"
                     )));
                 }
-                Some(FORMAT) | None => {}
+                Some(FORMAT | FORMAT_CLOSED) | None => {}
                 Some(f @ 1..=3) => {
                     if f == 1 {
                         upgrade_from_1(&tx)?;
@@ -339,6 +357,18 @@ impl RedbStore {
         }
         tx.commit()?;
         Ok(())
+    }
+
+    /// A write transaction, unless the store stopped taking writes: after
+    /// a record of the write-ahead log whose fate is unknown (a failed
+    /// sync) or that did not reach the database, a write now could be
+    /// undone by that record's replay at the next start (an undo mark it
+    /// removes, a deleted session it brings back rows of).
+    fn begin_write(&self) -> Result<redb::WriteTransaction, StoreError> {
+        if let Some(e) = self.broken.lock().clone() {
+            return Err(e);
+        }
+        Ok(self.db.begin_write()?)
     }
 
     fn snapshots_dir(&self) -> PathBuf {
@@ -372,7 +402,7 @@ impl RedbStore {
         keep_from: u64,
     ) -> Result<(), StoreError> {
         let file = self.write_snapshot_file(id, seq, run.map(|_| step), scene)?;
-        let tx = self.db.begin_write()?;
+        let tx = self.begin_write()?;
         let dropped = {
             let mut refs = tx.open_table(SNAPSHOT_REFS)?;
             let replaced = refs
@@ -446,7 +476,7 @@ impl RedbStore {
 impl Store for RedbStore {
     fn create(&self, record: &SessionRecord, initial: &Scene, step: u64) -> Result<(), StoreError> {
         self.set_snapshot(&record.id, Cut::after(0, step), initial, 1)?;
-        let tx = self.db.begin_write()?;
+        let tx = self.begin_write()?;
         {
             let mut sessions = tx.open_table(SESSIONS)?;
             let json = serde_json::to_vec(record).expect("a session record encodes");
@@ -495,7 +525,7 @@ impl Store for RedbStore {
     }
 
     fn set_undone(&self, id: &str, from: Option<u64>) -> Result<(), StoreError> {
-        let tx = self.db.begin_write()?;
+        let tx = self.begin_write()?;
         {
             let mut undone = tx.open_table(UNDONE)?;
             match from {
@@ -507,7 +537,7 @@ impl Store for RedbStore {
     }
 
     fn delete(&self, id: &str) -> Result<(), StoreError> {
-        let tx = self.db.begin_write()?;
+        let tx = self.begin_write()?;
         let files = {
             let mut sessions = tx.open_table(SESSIONS)?;
             sessions.remove(id)?;
@@ -575,7 +605,7 @@ impl Store for RedbStore {
         if used.is_empty() {
             return Ok(());
         }
-        let tx = self.db.begin_write()?;
+        let tx = self.begin_write()?;
         {
             let sessions = tx.open_table(SESSIONS)?;
             let mut last_used = tx.open_table(LAST_USED)?;
@@ -750,7 +780,11 @@ mod tests {
         drop(store);
         let db = Database::create(dir.path().join("clayd.redb")).unwrap();
         let tx = db.begin_read().unwrap();
-        assert_eq!(tx.open_table(META).unwrap().get("format").unwrap().unwrap().value(), FORMAT);
+        assert_eq!(
+            tx.open_table(META).unwrap().get("format").unwrap().unwrap().value(),
+            FORMAT_CLOSED,
+            "closed cleanly"
+        );
     }
 
     /// A store written by the protobuf-era clayd (format 3): a press2d 16²
@@ -792,7 +826,7 @@ mod tests {
             let db = Database::create(dir.path().join("clayd.redb")).unwrap();
             let tx = db.begin_read().unwrap();
             let format = tx.open_table(META).unwrap().get("format").unwrap().unwrap().value();
-            assert_eq!(format, FORMAT, "upgraded in place");
+            assert_eq!(format, FORMAT_CLOSED, "upgraded in place, and closed cleanly");
         }
         // Appending after the upgrade writes the new encoding beside it.
         let store = RedbStore::open(dir.path()).unwrap();

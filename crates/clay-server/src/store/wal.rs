@@ -151,6 +151,11 @@ impl Wal {
     ) -> Result<u64, WalError> {
         let lsn = self.next_lsn;
         encode(&mut self.buf, lsn, appends);
+        if self.buf.len() - HEADER > MAX_PAYLOAD {
+            // Reading would stop at it: refused, not acknowledged.
+            let why = format!("a record of {} bytes, over the {MAX_PAYLOAD} a log reads back", self.buf.len());
+            return Err(WalError::Write(std::io::Error::other(why)));
+        }
         let end = self.len + self.buf.len() as u64;
         if end > self.allocated
             && self.grows

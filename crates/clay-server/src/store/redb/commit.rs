@@ -3,18 +3,43 @@
 //! and the replay of the log when the store opens (`redb` module notes).
 
 use std::path::Path;
-use std::time::Instant;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 use crossbeam_channel::{Receiver, RecvTimeoutError};
+use parking_lot::Mutex;
 use redb::{Database, Durability, ReadableTable, StorageBackend};
 
-use super::{
-    CHECKPOINT_BYTES, CHECKPOINT_EVERY, CHECKPOINT_IDLE, LOG, META, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs,
-};
+use super::{FORMAT_CLOSED, LOG, META, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs};
 use crate::codec;
 use crate::data::LogEntry;
 use crate::store::StoreError;
 use crate::store::wal::{Record, Wal, WalError};
+
+/// When the committer checkpoints: after `idle` with no append since the
+/// last one, or `every` after the first record the log holds, or once it
+/// holds `bytes`. redb frees pages only in commits that sync, so this
+/// also bounds the database file's growth.
+#[derive(Clone, Copy, Debug)]
+pub struct Checkpoints {
+    pub idle: Duration,
+    pub every: Duration,
+    pub bytes: u64,
+}
+
+impl Default for Checkpoints {
+    fn default() -> Self {
+        Checkpoints { idle: Duration::from_secs(1), every: Duration::from_secs(5), bytes: 16 << 20 }
+    }
+}
+
+/// Why the store stopped taking writes, shared by the committer (which
+/// sets it) and every writer (`RedbStore::begin_write`, which refuses).
+pub(super) type Broken = Arc<Mutex<Option<StoreError>>>;
+
+/// The most appends one record holds: a record stays far below what
+/// `wal` reads back, whatever waits at once.
+const MAX_BATCH: usize = 4096;
 
 /// Writes `appends` (in order) into `tx`: each discards the redo branch
 /// an undo left (and its snapshot references, whose files are pushed on
@@ -83,75 +108,94 @@ fn wal_error(e: WalError) -> StoreError {
 }
 
 /// A commit that syncs, then the log emptied: everything logged so far is
-/// durable in the database.
-fn checkpoint(db: &Database, wal: &mut Wal) -> Result<(), StoreError> {
+/// durable in the database. `closing`: the store's last, which leaves it
+/// at [`FORMAT_CLOSED`].
+fn checkpoint(db: &Database, wal: &mut Wal, closing: bool) -> Result<(), StoreError> {
     let tx = db.begin_write()?;
-    tx.open_table(META)?.insert(WAL_LSN, wal.last_lsn())?;
+    {
+        let mut meta = tx.open_table(META)?;
+        meta.insert(WAL_LSN, wal.last_lsn())?;
+        if closing {
+            meta.insert("format", FORMAT_CLOSED)?;
+        }
+    }
     tx.commit()?;
     metrics::counter!("clay_store_checkpoints_total").increment(1);
     wal.clear();
     Ok(())
 }
 
-/// A [`checkpoint`] unless the store is `broken`; a failed one breaks it.
+/// Stops the store's writes for `e` (module notes of `redb`).
+fn break_store(broken: &Broken, e: StoreError, what: &str) {
+    tracing::error!(error = %e, "store: {what}; the store takes no writes until a restart");
+    broken.lock().get_or_insert(e);
+}
+
+/// A [`checkpoint`] unless the store is broken; a failed one breaks it.
 /// Returns whether it checkpointed.
-fn checkpoint_or_break(db: &Database, wal: &mut Wal, broken: &mut Option<StoreError>) -> bool {
-    if broken.is_some() {
+fn checkpoint_or_break(db: &Database, wal: &mut Wal, broken: &Broken) -> bool {
+    if broken.lock().is_some() {
         return false;
     }
-    match checkpoint(db, wal) {
+    match checkpoint(db, wal, false) {
         Ok(()) => true,
         Err(e) => {
-            tracing::error!(error = %e, "store: a checkpoint failed; appends are refused until a restart");
-            *broken = Some(e);
+            break_store(broken, e, "a checkpoint failed");
             false
         }
     }
 }
 
-/// The committer: takes every append waiting now, logs them in one record
-/// of the write-ahead log (synced), writes them in one transaction that
-/// does not sync, then answers each; checkpoints now and then (module
-/// notes), and once more when the store closes.
-pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<Request>, mut wal: Wal) {
+/// The committer: takes the appends waiting now (at most [`MAX_BATCH`]),
+/// logs them in one record of the write-ahead log (synced), writes them in
+/// one transaction that does not sync, then answers each; checkpoints by
+/// `checkpoints`, and once more when the store closes.
+pub(super) fn group_commit(
+    db: &Database,
+    snapshots: &Path,
+    requests: Receiver<Request>,
+    mut wal: Wal,
+    checkpoints: Checkpoints,
+    broken: &Broken,
+) {
     // The last committed seq of each session seen: a later append must
     // follow it (or go back, after an undo), never skip past it.
     let mut last: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
-    let mut checkpointed = Instant::now();
-    // Why the log or the database stopped being writable: from then on
-    // every append is refused, and a restart replays what was logged.
-    let mut broken: Option<StoreError> = None;
+    // When the last batch came, and the first record the log holds.
+    let mut last_batch = Instant::now();
+    let mut oldest: Option<Instant> = None;
     loop {
-        let first = if wal.len() == 0 || broken.is_some() {
+        let first = if wal.len() == 0 || broken.lock().is_some() {
             requests.recv().map_err(|_| RecvTimeoutError::Disconnected)
         } else {
-            requests.recv_timeout(CHECKPOINT_IDLE.saturating_sub(checkpointed.elapsed()))
+            requests.recv_timeout(checkpoints.idle.saturating_sub(last_batch.elapsed()))
         };
         let first = match first {
             Ok(r) => r,
             Err(RecvTimeoutError::Timeout) => {
-                checkpoint_or_break(db, &mut wal, &mut broken);
-                checkpointed = Instant::now();
+                if checkpoint_or_break(db, &mut wal, broken) {
+                    oldest = None;
+                }
                 continue;
             }
             Err(RecvTimeoutError::Disconnected) => break,
         };
+        last_batch = Instant::now();
         // Each append must follow the last committed one of its session,
         // or the one before it in this transaction.
         let mut batch = Vec::new();
         let mut next: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
-        for r in std::iter::once(first).chain(requests.try_iter()) {
+        let stopped = broken.lock().clone();
+        for r in std::iter::once(first).chain(requests.try_iter().take(MAX_BATCH - 1)) {
             let Request::Append { id, entries, reply } = r;
             let bound = next.get(&id).copied().or_else(|| last.get(&id).map(|l| l + 1));
-            match (entries.first(), entries.last()) {
-                (Some(_), _) if broken.is_some() => {
-                    reply.send(Err(broken.clone().expect("just checked")));
-                }
-                (Some(f), Some(l)) if bound.is_none_or(|b| f.seq <= b) => {
+            match (entries.first(), entries.last(), &stopped) {
+                (Some(_), _, Some(e)) => reply.send(Err(e.clone())),
+                (Some(f), Some(l), None) if bound.is_none_or(|b| f.seq <= b) => {
                     next.insert(id.clone(), l.seq + 1);
                     batch.push(Request::Append { id, entries, reply });
                 }
-                (Some(_), _) => reply.send(Err(StoreError::OutOfOrder(id))),
+                (Some(_), _, None) => reply.send(Err(StoreError::OutOfOrder(id))),
                 _ => reply.send(Ok(())),
             }
         }
@@ -163,18 +207,17 @@ pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<R
         let t0 = Instant::now();
         metrics::histogram!("clay_store_batch_appends").record(batch.len() as f64);
         let mut logged = wal.append(appends());
-        if logged.as_ref().is_err_and(Wal::is_full) && wal.len() > 0 {
-            // The log's own file may be what is full: a checkpoint empties
-            // it, and the record goes to its start.
-            if checkpoint_or_break(db, &mut wal, &mut broken) {
-                checkpointed = Instant::now();
-                logged = wal.append(appends());
-            }
+        if logged.as_ref().is_err_and(Wal::is_full) && wal.len() > 0 && checkpoint_or_break(db, &mut wal, broken) {
+            // The log's own file may be what is full: the checkpoint
+            // emptied it, and the record goes to its start.
+            oldest = None;
+            logged = wal.append(appends());
         }
         let result = match logged {
             Ok(lsn) => {
                 let t1 = Instant::now();
                 metrics::histogram!("clay_store_log_seconds").record((t1 - t0).as_secs_f64());
+                oldest.get_or_insert(t1);
                 let mut stale = Vec::new();
                 let applied = (|| {
                     let mut tx = db.begin_write()?;
@@ -190,12 +233,9 @@ pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<R
                             let _ = std::fs::remove_file(snapshots.join(f));
                         }
                     }
-                    Err(e) => {
-                        // Durable in the log, which a restart replays; but
-                        // the database no longer follows it.
-                        tracing::error!(error = %e, "store: a logged append did not reach the database; appends are refused until a restart");
-                        broken = Some(e);
-                    }
+                    // Durable in the log, which a restart replays; but the
+                    // database no longer follows it.
+                    Err(e) => break_store(broken, e, "a logged append did not reach the database"),
                 }
                 Ok(())
             }
@@ -207,8 +247,7 @@ pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<R
                 // later sync would not tell (the kernel may have dropped
                 // the pages), so no record may follow.
                 let e = wal_error(e);
-                tracing::error!(error = %e, "store: the write-ahead log failed; appends are refused until a restart");
-                broken = Some(e.clone());
+                break_store(broken, e.clone(), "the write-ahead log failed");
                 Err(StoreError::unconfirmed("(every session of the batch)", e))
             }
         };
@@ -231,19 +270,16 @@ pub(super) fn group_commit(db: &Database, snapshots: &Path, requests: Receiver<R
                 _ => {}
             }
         }
-        let due = checkpointed.elapsed();
-        if broken.is_none()
-            && (due >= CHECKPOINT_EVERY
-                || wal.len() >= CHECKPOINT_BYTES
-                || (due >= CHECKPOINT_IDLE && requests.is_empty()))
+        if (oldest.is_some_and(|t| t.elapsed() >= checkpoints.every) || wal.len() >= checkpoints.bytes)
+            && checkpoint_or_break(db, &mut wal, broken)
         {
-            checkpoint_or_break(db, &mut wal, &mut broken);
-            checkpointed = Instant::now();
+            oldest = None;
         }
     }
-    if broken.is_none()
-        && wal.len() > 0
-        && let Err(e) = checkpoint(db, &mut wal)
+    // Closing: the last checkpoint leaves the store at the format an older
+    // clayd reads, its log empty.
+    if broken.lock().is_none()
+        && let Err(e) = checkpoint(db, &mut wal, true)
     {
         tracing::warn!(error = %e, "store: the closing checkpoint failed; the next start replays the log");
     }
