@@ -52,6 +52,11 @@ pub enum StoreError {
     /// not. Only a later read of the log can tell.
     #[error("the store did not confirm the write of session `{id}`, which may or may not be stored: {cause}")]
     Unconfirmed { id: String, cause: Box<StoreError> },
+    /// The store takes no writes until clayd restarts, after `0` met an
+    /// earlier write (the embedded store's write-ahead log: a record whose
+    /// fate is unknown): this write was not made.
+    #[error("the store takes no writes until clayd restarts, after an earlier failure: {0}")]
+    Stopped(Box<StoreError>),
     /// An append that does not follow the last committed one of its
     /// session (a batch behind one that failed): the log never has a hole.
     #[error("the store failed: session {0}: an append after a failed one is refused until the session takes it back")]
@@ -120,6 +125,14 @@ impl StoreError {
     /// Whether it is the disk being full.
     pub fn is_full(&self) -> bool {
         matches!(self, StoreError::Full(_))
+    }
+
+    /// A write refused, not made, because the store stopped after `cause`.
+    pub fn stopped(cause: StoreError) -> StoreError {
+        match cause {
+            e @ StoreError::Stopped(_) => e,
+            cause => StoreError::Stopped(Box::new(cause)),
+        }
     }
 
     /// `cause` met a write of `id` after it was handed over: whether it is

@@ -366,7 +366,7 @@ impl RedbStore {
     /// removes, a deleted session it brings back rows of).
     fn begin_write(&self) -> Result<redb::WriteTransaction, StoreError> {
         if let Some(e) = self.broken.lock().clone() {
-            return Err(e);
+            return Err(StoreError::stopped(e));
         }
         Ok(self.db.begin_write()?)
     }

@@ -190,7 +190,7 @@ pub(super) fn group_commit(
             let Request::Append { id, entries, reply } = r;
             let bound = next.get(&id).copied().or_else(|| last.get(&id).map(|l| l + 1));
             match (entries.first(), entries.last(), &stopped) {
-                (Some(_), _, Some(e)) => reply.send(Err(e.clone())),
+                (Some(_), _, Some(e)) => reply.send(Err(StoreError::stopped(e.clone()))),
                 (Some(f), Some(l), None) if bound.is_none_or(|b| f.seq <= b) => {
                     next.insert(id.clone(), l.seq + 1);
                     batch.push(Request::Append { id, entries, reply });
