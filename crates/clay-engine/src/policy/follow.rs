@@ -1,8 +1,8 @@
 //! Splits that follow the work (`PoolConfig::follow_activity`): where the
 //! pool picks the split, each chunk's layers are cut so that every worker
 //! carries a similar share of the work, and the chunks are short enough
-//! (about [`FOLLOW_CHUNK_NS`]) for the cut to keep up with activity moving
-//! through the lattice.
+//! (from [`FOLLOW_CHUNK_NS`], while the cut moves) for the cut to keep up
+//! with activity moving through the lattice.
 //!
 //! The share is measured ([`MeasuredWork`]: each worker's own time less its
 //! waits for tokens, spread over its layers) once a chunk has run on
@@ -38,6 +38,8 @@ const MIN_FOLLOW_CHUNK_STEPS: u64 = 2;
 /// chunk's end lets the workers finish one by one and the next start
 /// wakes them (on dense-256 at two workers, 2-step chunks ran at 0.7 of a
 /// barrier per step), and at 32 steps a chunk that cost is a few percent.
+/// Only fixed-width pools get that far: the busy-cores policy's own chunk
+/// length (`width`, a few ms) caps a chunk where it runs.
 pub(crate) const MAX_FOLLOW_SCALE: u64 = 16;
 
 /// How much faster a new split's slowest worker must be (by the measured
@@ -96,7 +98,14 @@ impl MeasuredWork {
         }
     }
 
-    /// Whether `split` is the one the last chunk that followed the work ran on.
+    /// Whether a chunk on a lattice of `layers` layers was measured.
+    pub(crate) fn measured(&self, layers: usize) -> bool {
+        self.per_layer.len() == layers
+    }
+
+    /// Whether `split` is the one the last chunk that followed the work ran
+    /// on (as it ran: coarsened where a shared crew lent fewer threads,
+    /// which then reads as a moved split).
     pub(crate) fn follows(&self, split: &Split) -> bool {
         self.followed.as_ref() == Some(split)
     }
@@ -124,8 +133,9 @@ impl MeasuredWork {
 
 /// Chunk lengths for a split that follows the activity: the steps that
 /// took [`FOLLOW_CHUNK_NS`] in the last chunk, times a scale that doubles
-/// with each chunk whose split stayed (up to [`MAX_FOLLOW_SCALE`]) and
-/// starts over when it moves or a run starts.
+/// with each chunk after a run's first whose split stayed (up to
+/// [`MAX_FOLLOW_SCALE`]), and is 1 again when a run starts, the split
+/// moves or a chunk runs on one worker.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FollowChunks {
     ns_per_step: Option<f64>,

@@ -16,8 +16,9 @@
 //!   their cores, more again when trying them pays.
 //! - `short_steps`: one worker while the steps are too short for a split
 //!   to pay for its handoffs.
-//! - `follow`: splits that follow the measured work, and the short chunks
-//!   that let them keep up.
+//! - `follow`: splits that follow the measured work, and the chunk
+//!   lengths that let them keep up (short while the split moves, longer
+//!   while it stays).
 //! - [`Schedule`], a test hook: a fixed chain of chunks instead of them.
 //!
 //! `chunk_len` holds the one rule by which the policies size chunks.
@@ -210,27 +211,38 @@ impl ChunkPlanner {
         };
         self.chunks += 1;
         let width = width.clamp(1, shape.cap);
+        if first {
+            self.follow_chunks.start_run();
+        }
         let split = match shape.given {
             Some(given) => given.coarsen(width),
             None if shape.follow && width > 1 => {
                 let split = self.work.split(shape.layers, width, activity, threshold);
-                if first {
-                    self.follow_chunks.start_run();
-                }
-                if first && activity.active_lines() == activity.lines() {
-                    // Nothing known of this run yet: two steps (one of
+                if !self.work.measured(shape.layers) && activity.active_lines() == activity.lines() {
+                    // Nothing known of this lattice yet: two steps (one of
                     // each parity) find the quiet lines, then the split
-                    // follows them. Only the first chunk: on a dense
-                    // lattice every line stays active, and two-step
-                    // chunks would drain the pipeline every two steps.
+                    // follows them. Only until a chunk was measured: on a
+                    // dense lattice every line stays active, and two-step
+                    // chunks would drain the pipeline every two steps (a
+                    // server's runs come in slices, each a run of its own).
                     steps = steps.min(2);
                 } else {
-                    self.follow_chunks.split_kept(self.work.follows(&split));
+                    // A run's first chunk starts at the shortest length.
+                    if !first {
+                        self.follow_chunks.split_kept(self.work.follows(&split));
+                    }
                     steps = steps.min(self.follow_chunks.chunk_steps(remaining));
                 }
                 split
             }
-            None => Split::balanced(shape.layers, width),
+            None => {
+                if shape.follow {
+                    // On one worker: whatever split comes next, its chunks
+                    // start short.
+                    self.follow_chunks.split_kept(false);
+                }
+                Split::balanced(shape.layers, width)
+            }
         };
         Chunk { steps, split }
     }
@@ -352,6 +364,32 @@ mod tests {
         let next = planner.next_chunk(&shape, 998, &activity, 100, false);
         assert!(next.split.bounds()[1] > first.split.bounds()[1], "{first:?} then {next:?}");
         assert!(next.steps > 2, "after the first chunk, chunks aim at a wall time: {next:?}");
+    }
+
+    #[test]
+    fn chunks_that_follow_the_work_grow_while_the_split_stays_and_start_short_each_run() {
+        let mut planner = ChunkPlanner::new(2, None, true, false);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        let shape = planner.shape(64, None);
+        let even = [WorkerTimes { waited_ns: 0, worked_ns: 50_000 }; 2];
+        // 10 steps of 100 µs each: chunks of 1 ms are 10 steps.
+        let run = |planner: &mut ChunkPlanner, first: bool| {
+            let chunk = planner.next_chunk(&shape, 1_000_000, &activity, 100, first);
+            planner.record(&shape, &chunk.split, sample(2, chunk.steps, chunk.steps * 100_000), &even, 0);
+            chunk.steps
+        };
+        // The probe, then chunks that double while the even split stays
+        // (the probe's split stayed too).
+        let lengths: Vec<u64> = (0..7).map(|k| run(&mut planner, k == 0)).collect();
+        assert_eq!(lengths, [2, 20, 40, 80, 160, 160, 160]);
+        // A new run: no probe (this lattice was measured), the shortest chunk.
+        assert_eq!(run(&mut planner, true), 10);
+        assert_eq!(run(&mut planner, false), 20);
+        // Work that moved: the split moves, and the chunks start short again.
+        let skewed = [WorkerTimes { waited_ns: 0, worked_ns: 10_000 }, WorkerTimes { waited_ns: 0, worked_ns: 90_000 }];
+        let chunk = planner.next_chunk(&shape, 1_000_000, &activity, 100, false);
+        planner.record(&shape, &chunk.split, sample(2, chunk.steps, chunk.steps * 100_000), &skewed, 0);
+        assert_eq!(planner.next_chunk(&shape, 1_000_000, &activity, 100, false).steps, 10);
     }
 
     #[test]
