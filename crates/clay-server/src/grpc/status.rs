@@ -101,7 +101,6 @@ mod tests {
         // Unconfirmed twice is unconfirmed once.
         let twice = StoreError::unconfirmed("s", StoreError::unconfirmed("s", StoreError::Closing));
         assert!(matches!(&twice, StoreError::Unconfirmed { cause, .. } if matches!(**cause, StoreError::Closing)));
-        // A fence proves it: not applied, and who holds the session now.
         // Refused by a store that stopped after an unconfirmed write: this
         // one was not made, whatever the earlier one's fate.
         let stopped = StoreError::stopped(StoreError::unconfirmed("other", StoreError::Closing));
@@ -112,6 +111,7 @@ mod tests {
             "{}",
             status.message()
         );
+        // A fence proves it: not applied, and who holds the session now.
         let fenced = StoreError::TakenOver { id: "s".into(), holder: Some("127.0.0.1:8".into()) };
         let status = Status::from(ServiceError::from(fenced));
         assert!(status.message().starts_with("not stored, not applied: "), "{}", status.message());

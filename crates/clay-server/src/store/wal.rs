@@ -61,6 +61,20 @@ pub(super) struct Record {
     pub(super) appends: Vec<(String, Vec<LogEntry>)>,
 }
 
+/// A log entry in `codec`'s encoding, with its seq: what the log and the
+/// database both store, so the committer encodes each entry once.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct Encoded {
+    pub(super) seq: u64,
+    pub(super) bytes: Vec<u8>,
+}
+
+impl Encoded {
+    pub(super) fn all(entries: &[LogEntry]) -> Vec<Encoded> {
+        entries.iter().map(|e| Encoded { seq: e.seq, bytes: codec::entry_bytes(e) }).collect()
+    }
+}
+
 /// Why the log could not be read or written.
 #[derive(Debug, thiserror::Error)]
 pub(super) enum WalError {
@@ -147,7 +161,7 @@ impl Wal {
     /// fate unknown: the caller stops using the log.
     pub(super) fn append<'a>(
         &mut self,
-        appends: impl ExactSizeIterator<Item = (&'a str, &'a [LogEntry])>,
+        appends: impl ExactSizeIterator<Item = (&'a str, &'a [Encoded])>,
     ) -> Result<u64, WalError> {
         let lsn = self.next_lsn;
         encode(&mut self.buf, lsn, appends);
@@ -195,7 +209,7 @@ impl Wal {
     }
 }
 
-fn encode<'a>(buf: &mut Vec<u8>, lsn: u64, appends: impl ExactSizeIterator<Item = (&'a str, &'a [LogEntry])>) {
+fn encode<'a>(buf: &mut Vec<u8>, lsn: u64, appends: impl ExactSizeIterator<Item = (&'a str, &'a [Encoded])>) {
     buf.clear();
     buf.extend_from_slice(MAGIC);
     buf.extend_from_slice(&[0; 8]);
@@ -208,9 +222,8 @@ fn encode<'a>(buf: &mut Vec<u8>, lsn: u64, appends: impl ExactSizeIterator<Item 
         buf.extend_from_slice(id);
         buf.extend_from_slice(&(entries.len() as u32).to_le_bytes());
         for e in entries {
-            let bytes = codec::entry_bytes(e);
-            buf.extend_from_slice(&(bytes.len() as u32).to_le_bytes());
-            buf.extend_from_slice(&bytes);
+            buf.extend_from_slice(&(e.bytes.len() as u32).to_le_bytes());
+            buf.extend_from_slice(&e.bytes);
         }
     }
     let payload = (buf.len() - HEADER) as u32;
@@ -293,7 +306,8 @@ mod tests {
         let a = vec![entry(lsn), entry(lsn + 1)];
         let b = vec![entry(7)];
         let mut buf = Vec::new();
-        encode(&mut buf, lsn, [("aa", a.as_slice()), ("b", b.as_slice())].into_iter());
+        let (ea, eb) = (Encoded::all(&a), Encoded::all(&b));
+        encode(&mut buf, lsn, [("aa", ea.as_slice()), ("b", eb.as_slice())].into_iter());
         (buf, Record { lsn, appends: vec![("aa".into(), a), ("b".into(), b)] })
     }
 
@@ -337,12 +351,13 @@ mod tests {
         let short = vec![entry(1)];
         let (mut wal, none) = open();
         assert!(none.is_empty());
+        let (long_encoded, short_encoded) = (Encoded::all(&long), Encoded::all(&short));
         for _ in 0..3 {
-            wal.append([("s", long.as_slice())].into_iter()).unwrap();
+            wal.append([("s", long_encoded.as_slice())].into_iter()).unwrap();
         }
         assert_eq!(std::fs::metadata(&path).unwrap().len(), GROW, "grown in zeros ahead of the records");
         wal.clear();
-        let lsn = wal.append([("t", short.as_slice())].into_iter()).unwrap();
+        let lsn = wal.append([("t", short_encoded.as_slice())].into_iter()).unwrap();
         assert_eq!(lsn, 4);
         drop(wal);
         let (wal, records) = open();

@@ -11,10 +11,8 @@ use parking_lot::Mutex;
 use redb::{Database, Durability, ReadableTable, StorageBackend};
 
 use super::{FORMAT_CLOSED, LOG, META, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs};
-use crate::codec;
-use crate::data::LogEntry;
 use crate::store::StoreError;
-use crate::store::wal::{Record, Wal, WalError};
+use crate::store::wal::{Encoded, Record, Wal, WalError};
 
 /// When the committer checkpoints: after `idle` with no append since the
 /// last one, or `every` after the first record the log holds, or once it
@@ -46,7 +44,7 @@ const MAX_BATCH: usize = 4096;
 /// `stale`, to delete once `tx` committed), then logs its entries.
 fn apply_appends<'a>(
     tx: &redb::WriteTransaction,
-    appends: impl Iterator<Item = (&'a str, &'a [LogEntry])>,
+    appends: impl Iterator<Item = (&'a str, &'a [Encoded])>,
     stale: &mut Vec<String>,
 ) -> Result<(), StoreError> {
     let mut log = tx.open_table(LOG)?;
@@ -60,7 +58,7 @@ fn apply_appends<'a>(
             stale.extend(drop_refs(&mut refs, id, first.seq..u64::MAX)?);
         }
         for e in entries {
-            log.insert((id, e.seq), codec::entry_bytes(e).as_slice())?;
+            log.insert((id, e.seq), e.bytes.as_slice())?;
         }
     }
     Ok(())
@@ -84,7 +82,9 @@ pub(super) fn recover(db: &Database, snapshots: &Path, storage: Box<dyn StorageB
     }
     let mut stale = Vec::new();
     for r in &pending {
-        apply_appends(&tx, r.appends.iter().map(|(id, e)| (id.as_str(), e.as_slice())), &mut stale)?;
+        let encoded: Vec<(&str, Vec<Encoded>)> =
+            r.appends.iter().map(|(id, e)| (id.as_str(), Encoded::all(e))).collect();
+        apply_appends(&tx, encoded.iter().map(|(id, e)| (*id, e.as_slice())), &mut stale)?;
     }
     if let Some(last) = pending.last() {
         tx.open_table(META)?.insert(WAL_LSN, last.lsn)?;
@@ -202,7 +202,10 @@ pub(super) fn group_commit(
         if batch.is_empty() {
             continue;
         }
-        let appends = || batch.iter().map(|Request::Append { id, entries, .. }| (id.as_str(), entries.as_slice()));
+        // Each entry encoded once, for the log and the database.
+        let encoded: Vec<Vec<Encoded>> =
+            batch.iter().map(|Request::Append { entries, .. }| Encoded::all(entries)).collect();
+        let appends = || batch.iter().zip(&encoded).map(|(Request::Append { id, .. }, e)| (id.as_str(), e.as_slice()));
         // Logged: durable, whatever happens to the database's commit.
         let t0 = Instant::now();
         metrics::histogram!("clay_store_batch_appends").record(batch.len() as f64);
