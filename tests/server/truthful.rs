@@ -154,6 +154,199 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
     assert!(Record::decode(&logged.payload).unwrap() == Record::Claim("another".into()), "entry 3 never landed");
 }
 
+/// Appends queued behind one another go out together, as few messages as
+/// fit, and each is answered for what became of its own entries: on a
+/// stream that takes two messages per subject (so the third is refused
+/// for certain, whatever the grouping), a write whose entries all landed
+/// is acknowledged, one cut across the refused message is partly stored
+/// (said unknown, never "not applied"), and one wholly in it is not said
+/// to be applied. Then a fenced message: nothing landed, and every write
+/// queued with it is refused as not applied.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries() {
+    use async_nats::jetstream::{message::PublishMessage, stream};
+    use clay_core::{Dims, Lattice, Scene};
+    use clay_server::data::{Landed, LogEntry};
+    use clay_server::error::ServiceError;
+    use clay_server::jetstream::record::Record;
+    use clay_server::jetstream::{JetStreamConfig, JetStreamStore, MAX_MESSAGE};
+    use clay_server::store::{Store, StoreError};
+    let Some(bin) = nats_or_skip("queued_appends") else { return };
+    let nats = Nats::start(bin);
+    let js = async_nats::jetstream::new(async_nats::connect(nats.url()).await.unwrap());
+    let stream = js
+        .create_stream(stream::Config {
+            name: "CLAY_OPS".into(),
+            subjects: vec!["clay.ops.*".into()],
+            max_messages_per_subject: 2,
+            discard: stream::DiscardPolicy::New,
+            discard_new_per_subject: true,
+            duplicate_window: Duration::from_secs(120),
+            ..Default::default()
+        })
+        .await
+        .unwrap();
+    let config = JetStreamConfig {
+        url: nats.url(),
+        advertise: "a:1".into(),
+        lease_ttl: Duration::from_secs(60),
+        replicas: 1,
+        ack_timeout: Duration::from_secs(2),
+        ..JetStreamConfig::new("")
+    };
+    let a = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap());
+    // Entries of about 170 bytes: a long key each.
+    let entry = |seq: u64| LogEntry {
+        seq,
+        step: seq,
+        op: clay_core::Operation::Carve { shape: clay_core::Shape::Box { min: [0, 0, 0], size: [1, 1, 1] } },
+        landed: Landed { state: clay_server::session::RunState::Stable, run_steps: 0, quiet: true },
+        key: Some(format!("{seq:0>120}")),
+        command_id: seq,
+    };
+    let one = clay_server::codec::entry_bytes(&entry(1)).len();
+    // Three messages' worth: `whole` fits the first, `cut` runs from the
+    // first across the second into the third, `last` is in the third.
+    let big = 2 * MAX_MESSAGE / one;
+    let writes: Vec<Vec<LogEntry>> = vec![(1..=10).map(entry).collect(), (11..=10 + big as u64).map(entry).collect()];
+    let after = 11 + big as u64;
+    let writes = [writes, vec![(after..after + 10).map(entry).collect()]].concat();
+    let (store, id) = (a.clone(), "grouped000000000".to_string());
+    let answers = tokio::task::spawn_blocking(move || {
+        store.create(&record_8x8(&id), &Scene::new(Lattice::new(Dims::new2(8, 8).unwrap())), 0).unwrap();
+        let pending: Vec<_> = writes.into_iter().map(|w| store.append_async(&id, w)).collect();
+        pending.into_iter().map(|rx| rx.blocking_recv().unwrap()).collect::<Vec<_>>()
+    })
+    .await
+    .unwrap();
+    assert!(answers[0].is_ok(), "all its entries landed: {:?}", answers[0]);
+    let cut = answers[1].as_ref().unwrap_err();
+    assert!(cut.is_unconfirmed(), "partly stored, so unknown: {cut:?}");
+    let said = ServiceError::from(cut.clone()).to_string();
+    assert!(!said.contains("not applied"), "{said}");
+    // Refused without a word on whether it may land later (a try that
+    // timed out could): unknown too.
+    let last = answers[2].as_ref().unwrap_err();
+    assert!(last.is_unconfirmed(), "{last:?}");
+    // What the log holds: two messages, every entry of the first write
+    // and the start of the second, in order.
+    let mut logged = Vec::new();
+    let mut from = 1;
+    while let Ok(m) =
+        stream.raw_message_builder().sequence(from).next_by_subject("clay.ops.grouped000000000").send().await
+    {
+        from = m.sequence + 1;
+        match Record::decode(&m.payload).unwrap() {
+            Record::Ops(entries) => logged.extend(entries.into_iter().map(|e| e.seq)),
+            other => panic!("{other:?}"),
+        }
+    }
+    assert_eq!(from - 1, 2, "two messages landed");
+    assert!(logged.len() > 10 && logged.len() < 10 + big, "{} entries", logged.len());
+    assert_eq!(logged, (1..=logged.len() as u64).collect::<Vec<_>>(), "in order, none twice");
+
+    // From here on, any number of messages a subject: a refusal is a fence.
+    let mut unlimited = stream.clone().info().await.unwrap().config.clone();
+    unlimited.max_messages_per_subject = -1;
+    unlimited.discard_new_per_subject = false;
+    js.update_stream(unlimited).await.unwrap();
+
+    // A fenced group: another writer's message where the next must go.
+    let (store, id) = (a.clone(), "fenced0000000000".to_string());
+    tokio::task::spawn_blocking(move || {
+        store.create(&record_8x8(&id), &Scene::new(Lattice::new(Dims::new2(8, 8).unwrap())), 0).unwrap();
+    })
+    .await
+    .unwrap();
+    let subject = "clay.ops.fenced0000000000";
+    let intruder = PublishMessage::build()
+        .payload(Record::Claim("another".into()).encode().into())
+        .expected_last_subject_sequence(0);
+    js.send_publish(subject, intruder).await.unwrap().await.unwrap();
+    let (store, id) = (a.clone(), "fenced0000000000".to_string());
+    let answers = tokio::task::spawn_blocking(move || {
+        let pending: Vec<_> = (1..=3).map(|k| store.append_async(&id, vec![entry(k)])).collect();
+        pending.into_iter().map(|rx| rx.blocking_recv().unwrap()).collect::<Vec<_>>()
+    })
+    .await
+    .unwrap();
+    for (k, answer) in answers.iter().enumerate() {
+        let e = answer.as_ref().unwrap_err();
+        assert!(matches!(e, StoreError::TakenOver { .. } | StoreError::NotHeld { .. }), "write {k}: {e:?}");
+        let said = ServiceError::from(e.clone()).to_string();
+        assert!(said.starts_with("not stored, not applied: "), "write {k}: {said}");
+    }
+    let end = stream.get_last_raw_message_by_subject(subject).await.unwrap();
+    assert_eq!(Record::decode(&end.payload).unwrap(), Record::Claim("another".into()), "nothing landed after it");
+
+    // Fenced between the two messages of one write: its first landed, so
+    // it is partly stored (unknown), never "not applied"; the write after
+    // it, in the fenced message, is not applied. Another connection sends
+    // the intruder without pause, each expecting the position the first
+    // message takes, so that one lands right after it, before the second
+    // if it wins the race (a trial it loses proves nothing, and another is
+    // made).
+    let mut won = 0;
+    for trial in 0..20 {
+        let id = format!("race{trial:0>12}");
+        let subject = format!("clay.ops.{id}");
+        let (store, key) = (a.clone(), id.clone());
+        tokio::task::spawn_blocking(move || {
+            store.create(&record_8x8(&key), &Scene::new(Lattice::new(Dims::new2(8, 8).unwrap())), 0).unwrap();
+        })
+        .await
+        .unwrap();
+        let first_at = stream.clone().info().await.unwrap().state.last_sequence + 1;
+        let stop = Arc::new(AtomicBool::new(false));
+        let intruding = {
+            let (js, subject, stop) = (js.clone(), subject.clone(), stop.clone());
+            tokio::spawn(async move {
+                let mut acks = Vec::new();
+                while !stop.load(Ordering::Acquire) && acks.len() < 20_000 {
+                    let m = PublishMessage::build()
+                        .payload(Record::Claim("another".into()).encode().into())
+                        .expected_last_subject_sequence(first_at);
+                    acks.push(js.send_publish(subject.clone(), m).await.unwrap());
+                    tokio::task::yield_now().await;
+                }
+                let mut landed = None;
+                for ack in acks {
+                    if let Ok(ack) = ack.await {
+                        landed = Some(ack.sequence);
+                    }
+                }
+                landed
+            })
+        };
+        let (store, key) = (a.clone(), id.clone());
+        let writes =
+            vec![(1..=1 + big as u64 * 3 / 4).map(entry).collect::<Vec<_>>(), vec![entry(2 + big as u64 * 3 / 4)]];
+        let answers = tokio::task::spawn_blocking(move || {
+            let pending: Vec<_> = writes.into_iter().map(|w| store.append_async(&key, w)).collect();
+            pending.into_iter().map(|rx| rx.blocking_recv().unwrap()).collect::<Vec<_>>()
+        })
+        .await
+        .unwrap();
+        stop.store(true, Ordering::Release);
+        let intruder = intruding.await.unwrap();
+        if intruder != Some(first_at + 1) {
+            continue; // the intruder lost the race, or came before the first
+        }
+        won += 1;
+        let cut = answers[0].as_ref().unwrap_err();
+        assert!(cut.is_unconfirmed(), "trial {trial}: its first message landed: {cut:?}");
+        let said = ServiceError::from(cut.clone()).to_string();
+        assert!(!said.contains("not applied"), "trial {trial}: {said}");
+        let fenced = answers[1].as_ref().unwrap_err();
+        let said = ServiceError::from(fenced.clone()).to_string();
+        assert!(said.starts_with("not stored, not applied: "), "trial {trial}: {said}");
+        let end = stream.get_last_raw_message_by_subject(&subject).await.unwrap();
+        assert_eq!(end.sequence, first_at + 1, "trial {trial}: nothing after the intruder");
+    }
+    eprintln!("queued appends: the intruder came between the messages of one write in {won} of 20 trials");
+    assert!(won > 0, "the intruder never came between the two messages");
+}
+
 /// What one client without idempotency keys saw.
 #[derive(Default)]
 struct Trusting {

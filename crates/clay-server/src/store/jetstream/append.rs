@@ -13,9 +13,8 @@ use parking_lot::Mutex;
 use tokio::sync::oneshot;
 
 use super::leases::Leases;
-use super::record::Record;
+use super::record::OpsRecord;
 use super::{Held, MAX_MESSAGE, subject};
-use crate::codec;
 use crate::data::LogEntry;
 use crate::store::StoreError;
 
@@ -35,8 +34,11 @@ enum Outcome {
 /// One append waiting for its session's writer.
 pub(super) struct Write {
     pub(super) entries: Vec<LogEntry>,
-    pub(super) reply: oneshot::Sender<Result<(), StoreError>>,
+    pub(super) reply: Reply,
 }
+
+/// Where a write's outcome goes.
+type Reply = oneshot::Sender<Result<(), StoreError>>;
 
 /// What an append needs; a clone goes to each session's writer task.
 #[derive(Clone)]
@@ -164,46 +166,89 @@ impl Appender {
         Err(e)
     }
 
-    pub(super) async fn append(&self, id: &str, entries: Vec<LogEntry>) -> Result<(), StoreError> {
-        if entries.is_empty() {
-            return Ok(());
-        }
+    /// Publishes `writes` (queued one after another) in as few messages as
+    /// fit [`MAX_MESSAGE`], in order, and answers each: acknowledged once
+    /// every message holding its entries landed. After a failed message,
+    /// a write with entries in an earlier one is partly stored (unknown
+    /// to its client), one that begins in it shares its fate, and one
+    /// after it was never sent (the session is dropped here).
+    pub(super) async fn append(&self, id: &str, writes: Vec<Write>) {
         let held = self.held.lock().get(id).map(|h| h.last).filter(|_| self.leases.holds(id));
-        let Some(mut last) = held else { return Err(self.not_held(id).await) };
-        // Messages of at most MAX_MESSAGE bytes, in order.
-        let mut chunks: Vec<(u64, u64, Vec<u8>)> = Vec::new();
-        let mut part: Vec<LogEntry> = Vec::new();
-        let mut size = 0;
-        let flush = |part: &mut Vec<LogEntry>, chunks: &mut Vec<(u64, u64, Vec<u8>)>| {
-            if let (Some(a), Some(b)) = (part.first(), part.last()) {
-                let (a, b) = (a.seq, b.seq);
-                chunks.push((a, b, Record::Ops(std::mem::take(part)).encode()));
+        let Some(mut last) = held else {
+            let refused = self.not_held(id).await;
+            for w in writes {
+                let _ = w.reply.send(Err(refused.clone()));
             }
+            return;
         };
-        for e in entries {
-            let one = codec::entry_bytes(&e);
-            if size + one.len() > MAX_MESSAGE && !part.is_empty() {
-                flush(&mut part, &mut chunks);
-                size = 0;
+        // Each write's entries encoded once, into messages of at most
+        // MAX_MESSAGE bytes; a write spans messages [first, last].
+        let mut messages: Vec<OpsRecord> = Vec::new();
+        let mut spans: Vec<(usize, usize, Reply)> = Vec::new();
+        let mut open = OpsRecord::default();
+        for w in writes {
+            if w.entries.is_empty() {
+                let _ = w.reply.send(Ok(()));
+                continue;
             }
-            size += one.len();
-            part.push(e);
+            // An entry always lands in the open message, the next to push.
+            let mut first = None;
+            for e in &w.entries {
+                open = match open.push(e, MAX_MESSAGE) {
+                    Ok(r) => r,
+                    Err((full, next)) => {
+                        messages.push(full);
+                        next
+                    }
+                };
+                first.get_or_insert(messages.len());
+            }
+            let first = first.unwrap_or(messages.len());
+            spans.push((first, messages.len(), w.reply));
         }
-        flush(&mut part, &mut chunks);
-        for (first, lastop, payload) in chunks {
-            let published = publish(&self.js, &self.stream, self.leases.instance(), id, last, payload.into(), 3).await;
-            let seq = self.published(id, published).await?;
-            last = seq;
-            if let Some(h) = self.held.lock().get_mut(id) {
-                h.last = seq;
-                h.recent.retain(|r| r.1 < first);
-                h.recent.push((seq, first, lastop));
-                // What an undo left to redo is gone, with its snapshots.
-                let base = h.meta.snapshots[0].seq;
-                h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
-                h.undone = None;
+        if !open.is_empty() {
+            messages.push(open);
+        }
+        let mut spans = spans.into_iter().peekable();
+        for (i, message) in messages.into_iter().enumerate() {
+            let (first, lastop) = message.seqs().expect("a message holds an entry");
+            let published =
+                publish(&self.js, &self.stream, self.leases.instance(), id, last, message.finish().into(), 3).await;
+            match self.published(id, published).await {
+                Ok(seq) => {
+                    last = seq;
+                    if let Some(h) = self.held.lock().get_mut(id) {
+                        h.last = seq;
+                        h.recent.retain(|r| r.1 < first);
+                        h.recent.push((seq, first, lastop));
+                        // What an undo left to redo is gone, with its snapshots.
+                        let base = h.meta.snapshots[0].seq;
+                        h.meta.snapshots.retain(|r| r.seq == base || r.seq < first);
+                        h.undone = None;
+                    }
+                    while let Some((_, _, reply)) = spans.next_if(|s| s.1 == i) {
+                        let _ = reply.send(Ok(()));
+                    }
+                }
+                Err(e) => {
+                    let holder = match &e {
+                        StoreError::TakenOver { holder, .. } => holder.clone(),
+                        _ => None,
+                    };
+                    for (begins, _, reply) in spans {
+                        let answer = match begins.cmp(&i) {
+                            // Its first messages landed: the next holder replays them.
+                            std::cmp::Ordering::Less => StoreError::unconfirmed(id, e.clone()),
+                            std::cmp::Ordering::Equal => e.clone(),
+                            std::cmp::Ordering::Greater => {
+                                StoreError::NotHeld { id: id.to_string(), holder: holder.clone() }
+                            }
+                        };
+                        let _ = reply.send(Err(answer));
+                    }
+                    return;
+                }
             }
         }
-        Ok(())
     }
 }

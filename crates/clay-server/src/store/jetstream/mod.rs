@@ -3,8 +3,9 @@
 //!
 //! Layout (all file-backed, replicated `--store-replicas` ways):
 //! - stream `CLAY_OPS`, subject `clay.ops.<id>` per session: the operation
-//!   log. One message per append (a batch is cut into messages of at most
-//!   [`MAX_MESSAGE`] bytes), each published with a message id
+//!   log. The session's writer sends what queued while its last message
+//!   was out (the actor's batches in flight) as one message, cut into
+//!   messages of at most [`MAX_MESSAGE`] bytes; each is published with a message id
 //!   (`<id>.<writer instance>.<expected>`, so a retried publish is
 //!   deduplicated, and only the writer's own retry is) and with
 //!   the subject's last sequence it expects (the fence: a replica that lost
@@ -39,6 +40,20 @@
 //! - A session's messages are appended only by the holder of its lease, at
 //!   the position the holder last wrote or read; anything else is refused
 //!   by JetStream (wrong last sequence) and the session is dropped here.
+//! - A session has one message out at a time. A pipelined message would
+//!   have to expect the stream sequence its predecessor gets, which the
+//!   other sessions' messages in the stream make unknowable; and on a
+//!   cluster, nats-server refuses a message whose expectation names a
+//!   subject another checked message is still in process for (its
+//!   `checkMsgHeadersPreClusteredProposal`). Sessions share NATS's round
+//!   trips instead: their writers publish at the same time on one
+//!   connection. (On one node with `sync_interval: always`, nats-server
+//!   syncs each message alone, so its strokes/s are bounded by one
+//!   client window per sync; docs/BENCHMARKS.md, issue 23 item 5.)
+//! - A write cut across messages is acknowledged once all its messages
+//!   landed; if a later one fails after an earlier landed, it is partly
+//!   stored, and its client is told the write is unconfirmed, never that
+//!   it was not applied.
 //! - A publish without a clear answer (no acknowledgement, or `wrong last
 //!   sequence`, which nats-server also gives a retry of one that landed)
 //!   is settled by reading the subject's first message after the expected
@@ -535,8 +550,15 @@ impl JetStreamStore {
         let (tx, mut rx) = mpsc::unbounded_channel::<Write>();
         let (appender, id) = (self.appender.clone(), id.to_string());
         self.runtime.as_ref().expect("the runtime lives until drop").spawn(async move {
+            // What queued while the last messages were out goes out
+            // together: one message (one fsync at the server) for up to
+            // the actor's whole pipeline of batches.
             while let Some(w) = rx.recv().await {
-                let _ = w.reply.send(appender.append(&id, w.entries).await);
+                let mut writes = vec![w];
+                while let Ok(w) = rx.try_recv() {
+                    writes.push(w);
+                }
+                appender.append(&id, writes).await;
             }
         });
         tx

@@ -31,6 +31,64 @@ pub enum Record {
 /// Bytes of an operations record before its entries.
 pub const OPS_HEAD: usize = 10;
 
+/// An operations record built entry by entry, each entry encoded once:
+/// the bytes of [`Record::Ops`] of the same entries.
+pub struct OpsRecord {
+    bytes: Vec<u8>,
+    count: u64,
+    /// The seqs of its first and last entries.
+    seqs: Option<(u64, u64)>,
+}
+
+impl Default for OpsRecord {
+    fn default() -> Self {
+        let mut bytes = Vec::with_capacity(256);
+        bytes.extend_from_slice(&[FORMAT, 1]);
+        bytes.extend_from_slice(&0u64.to_le_bytes());
+        OpsRecord { bytes, count: 0, seqs: None }
+    }
+}
+
+impl OpsRecord {
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// The record's size in bytes as it stands.
+    pub fn len(&self) -> usize {
+        self.bytes.len()
+    }
+
+    /// Adds `e` if the record stays within `max` bytes or is empty (an
+    /// entry is never cut); `Err(self)` hands back a full record with
+    /// `e` held for the next one, already encoded.
+    pub fn push(mut self, e: &LogEntry, max: usize) -> Result<OpsRecord, (OpsRecord, OpsRecord)> {
+        let mark = self.bytes.len();
+        codec::encode_entry(&mut self.bytes, e);
+        if self.bytes.len() > max && !self.is_empty() {
+            let mut next = OpsRecord::default();
+            next.bytes.extend_from_slice(&self.bytes[mark..]);
+            next.count = 1;
+            next.seqs = Some((e.seq, e.seq));
+            self.bytes.truncate(mark);
+            return Err((self, next));
+        }
+        self.count += 1;
+        self.seqs = Some(self.seqs.map_or((e.seq, e.seq), |(a, _)| (a, e.seq)));
+        Ok(self)
+    }
+
+    /// The seqs of the first and last entries (`None`: empty).
+    pub fn seqs(&self) -> Option<(u64, u64)> {
+        self.seqs
+    }
+
+    pub fn finish(mut self) -> Vec<u8> {
+        self.bytes[2..OPS_HEAD].copy_from_slice(&self.count.to_le_bytes());
+        self.bytes
+    }
+}
+
 impl Record {
     pub fn encode(&self) -> Vec<u8> {
         let mut out = vec![FORMAT];
@@ -129,6 +187,35 @@ mod tests {
             assert_eq!(record.encode(), golden, "{record:?}");
             assert_eq!(Record::decode(golden).unwrap(), record);
         }
+    }
+
+    /// Built entry by entry, a record is the bytes of `Record::Ops` of
+    /// the same entries, and is cut before the entry that would take it
+    /// past its size (never inside one, and never empty).
+    #[test]
+    fn operations_records_built_entry_by_entry_are_record_ops() {
+        let entries = golden_entries_with_ids();
+        let mut built = OpsRecord::default();
+        for e in &entries {
+            built = built.push(e, usize::MAX).unwrap_or_else(|_| panic!("no limit"));
+        }
+        assert_eq!(built.seqs(), Some((entries[0].seq, entries.last().unwrap().seq)));
+        assert_eq!(built.finish(), Record::Ops(entries.clone()).encode());
+        // A limit of one entry: each record holds exactly one.
+        let mut records = Vec::new();
+        let mut built = OpsRecord::default();
+        for e in &entries {
+            built = match built.push(e, OPS_HEAD + 1) {
+                Ok(r) => r,
+                Err((full, next)) => {
+                    records.push(full.finish());
+                    next
+                }
+            };
+        }
+        records.push(built.finish());
+        let want: Vec<Vec<u8>> = entries.iter().map(|e| Record::Ops(vec![e.clone()]).encode()).collect();
+        assert_eq!(records, want);
     }
 
     #[test]
