@@ -157,11 +157,11 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
 /// Appends queued behind one another go out together, as few messages as
 /// fit, and each is answered for what became of its own entries: on a
 /// stream that takes two messages per subject (so the third is refused
-/// for certain, whatever the grouping), a write whose entries all landed
-/// is acknowledged, one cut across the refused message is partly stored
-/// (said unknown, never "not applied"), and one wholly in it is not said
-/// to be applied. Then a fenced message: nothing landed, and every write
-/// queued with it is refused as not applied.
+/// for certain, however the writer groups the writes), a write whose
+/// entries all landed is acknowledged, one cut across the refused message
+/// is partly stored (said unknown, never "not applied"), and the one after
+/// it is never said to be applied. Then a fenced message: nothing landed,
+/// and every write queued with it is refused as not applied.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries() {
     use async_nats::jetstream::{message::PublishMessage, stream};
@@ -224,10 +224,11 @@ async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries(
     assert!(cut.is_unconfirmed(), "partly stored, so unknown: {cut:?}");
     let said = ServiceError::from(cut.clone()).to_string();
     assert!(!said.contains("not applied"), "{said}");
-    // Refused without a word on whether it may land later (a try that
-    // timed out could): unknown too.
+    // In the refused message (refused without a word on whether it may
+    // land later: a try that timed out could), unknown too; or, where the
+    // writer took the first write alone, after it and never sent.
     let last = answers[2].as_ref().unwrap_err();
-    assert!(last.is_unconfirmed(), "{last:?}");
+    assert!(last.is_unconfirmed() || matches!(last, StoreError::NotHeld { .. }), "{last:?}");
     // What the log holds: two messages, every entry of the first write
     // and the start of the second, in order.
     let mut logged = Vec::new();
@@ -302,7 +303,9 @@ async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries(
             let (js, subject, stop) = (js.clone(), subject.clone(), stop.clone());
             tokio::spawn(async move {
                 let mut acks = Vec::new();
-                while !stop.load(Ordering::Acquire) && acks.len() < 20_000 {
+                // Below async-nats's 5 000 acks in flight, past which a
+                // publish waits for one of these never awaited.
+                while !stop.load(Ordering::Acquire) && acks.len() < 4_000 {
                     let m = PublishMessage::build()
                         .payload(Record::Claim("another".into()).encode().into())
                         .expected_last_subject_sequence(first_at);

@@ -125,6 +125,9 @@ impl ServiceError {
             ServiceError::NotStored(StoreError::TakenOver { holder, .. } | StoreError::NotHeld { holder, .. }) => {
                 holder.as_deref()
             }
+            // Never an unconfirmed write, even one fenced after a part of
+            // it landed: clients read a holder as "refused, not applied,
+            // send it there" (clay-client's `Repeat::OnlyIfRefused`).
             _ => None,
         }
     }

@@ -59,7 +59,8 @@ pub(super) struct Appender {
 /// as it answers a writer that was fenced: so the answer alone never
 /// says what happened, and the log is read instead ([`outcome`]).
 /// `Err(TakenOver)` only where the log proves that this message never
-/// lands; `Err(Unconfirmed)` where it cannot tell.
+/// lands; `Err(Unconfirmed)` where it cannot tell; `Err(Nats)` for a
+/// message past the server's `max_payload`, which was never sent.
 pub(super) async fn publish(
     js: &jetstream::Context,
     stream: &stream::Stream,
@@ -85,6 +86,11 @@ pub(super) async fn publish(
             Err(e) if e.kind() == jetstream::context::PublishErrorKind::WrongLastSequence => {
                 unclear = None;
                 break;
+            }
+            // Refused by the client before anything was sent: not stored
+            // (unless an earlier try went out, to a server that took more).
+            Err(e) if e.kind() == jetstream::context::PublishErrorKind::MaxPayloadExceeded && unclear.is_none() => {
+                return Err(StoreError::nats(e));
             }
             Err(e) => unclear = Some(e),
         }
@@ -187,10 +193,6 @@ impl Appender {
         let mut spans: Vec<(usize, usize, Reply)> = Vec::new();
         let mut open = OpsRecord::default();
         for w in writes {
-            if w.entries.is_empty() {
-                let _ = w.reply.send(Ok(()));
-                continue;
-            }
             // An entry always lands in the open message, the next to push.
             let mut first = None;
             for e in &w.entries {
@@ -203,6 +205,7 @@ impl Appender {
                 };
                 first.get_or_insert(messages.len());
             }
+            // (`append_async` answers an empty write itself.)
             let first = first.unwrap_or(messages.len());
             spans.push((first, messages.len(), w.reply));
         }

@@ -4,8 +4,8 @@
 //! Layout (all file-backed, replicated `--store-replicas` ways):
 //! - stream `CLAY_OPS`, subject `clay.ops.<id>` per session: the operation
 //!   log. The session's writer sends what queued while its last message
-//!   was out (the actor's batches in flight) as one message, cut into
-//!   messages of at most [`MAX_MESSAGE`] bytes; each is published with a message id
+//!   was out (the actor's batches in flight) together, in as few messages
+//!   of at most [`MAX_MESSAGE`] bytes as hold it; each is published with a message id
 //!   (`<id>.<writer instance>.<expected>`, so a retried publish is
 //!   deduplicated, and only the writer's own retry is) and with
 //!   the subject's last sequence it expects (the fence: a replica that lost
@@ -551,8 +551,9 @@ impl JetStreamStore {
         let (appender, id) = (self.appender.clone(), id.to_string());
         self.runtime.as_ref().expect("the runtime lives until drop").spawn(async move {
             // What queued while the last messages were out goes out
-            // together: one message (one fsync at the server) for up to
-            // the actor's whole pipeline of batches.
+            // together: for small batches one message (one sync at a
+            // server with `sync_interval: always`) for the actor's whole
+            // pipeline of batches.
             while let Some(w) = rx.recv().await {
                 let mut writes = vec![w];
                 while let Ok(w) = rx.try_recv() {
@@ -612,8 +613,9 @@ impl Store for JetStreamStore {
     }
 
     /// Queued behind the session's earlier appends, published by its writer
-    /// task in order. A failed one drops the session here, so every append
-    /// queued after it is refused too (the log never has a hole).
+    /// task in order. A failed message drops the session here: an append
+    /// that shared it has its fate, and every append after it is refused
+    /// (the log never has a hole).
     fn append_async(&self, id: &str, entries: Vec<LogEntry>) -> Appended {
         let (reply, rx) = oneshot::channel();
         if entries.is_empty() {

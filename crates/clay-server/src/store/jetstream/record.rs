@@ -60,8 +60,8 @@ impl OpsRecord {
     }
 
     /// Adds `e` if the record stays within `max` bytes or is empty (an
-    /// entry is never cut); `Err(self)` hands back a full record with
-    /// `e` held for the next one, already encoded.
+    /// entry is never cut); otherwise `Err((full, next))`: this record as
+    /// it was, and the next one holding `e`, already encoded.
     pub fn push(mut self, e: &LogEntry, max: usize) -> Result<OpsRecord, (OpsRecord, OpsRecord)> {
         let mark = self.bytes.len();
         codec::encode_entry(&mut self.bytes, e);
