@@ -25,7 +25,17 @@
 //! non-integer quotient sits at least `1/A` below the next integer, more
 //! than the rounding error `(q+1)·2^-53`); the same holds for `x / n`, and
 //! `ab ≤ T < 2^31` compares as `i32`. `One` computes in `u64`, exact for
-//! any `T` (its notes). Measured before these
+//! any `T` (its notes).
+//!
+//! The pro-rata quotient without a division per cell: `recip` is `1/A`
+//! raised by `1 + 2^-50` and rounded, so `fl(num · recip)` is
+//! `q·(1+8ε)(1+δ₁)(1+δ₂)` for the exact quotient `q = num/A`, `ε = 2^-53`,
+//! `|δ| ≤ ε`: at least `q` and below `q·(1 + 11ε)`. Its floor is `⌊q⌋`
+//! whenever `11·q·ε < 1/A`, the least distance from a non-integer `q` to
+//! the next integer (for an integer `q`, whenever `11·q·ε < 1`): that is
+//! `num < 2^53/11`, so for every `num < 2^49`, which holds when the excess
+//! `E < 2^29` (`num = E·(T−m)`, `T < 2^20`). Past that the floor may be one
+//! too many, and `floor_quotient` corrects it by the remainder's sign. Measured before these
 //! kernels were explicit: an estimate through `1/A` with an integer
 //! correction was slower in the lanes, since AVX2 has no 64-bit lane
 //! multiply; so was an f32 variant for small masses, and so were all eight
@@ -101,6 +111,13 @@ pub(crate) trait Arith:
     /// no division per call (see `simd::Avx2`'s and `block::One`'s, which
     /// estimate and correct).
     fn floor_quotient(num: Self::Wide, den: Self::Wide, recip: Self::Wide) -> Self;
+    /// [`Arith::floor_quotient`] for numerators below `2^49`, where the
+    /// estimate through `recip` needs no correction (module notes); the
+    /// same as it unless an implementation says otherwise.
+    #[inline(always)]
+    fn floor_quotient_small(num: Self::Wide, den: Self::Wide, recip: Self::Wide) -> Self {
+        Self::floor_quotient(num, den, recip)
+    }
     /// Per lane: `block_hash(seed, step, key) mod n` for `1 ≤ n ≤ 8` (`n`
     /// and `n_wide = n.wide()`), where `key` is the lane's block's key,
     /// derived from `key0` as the implementation documents: the rank of the
@@ -184,11 +201,24 @@ pub(crate) fn kernel<V: Arith, const C: usize, const RULE: u8, const MASKED: boo
             let equal =
                 if none_absorb.bits() != 0 { V::floor(V::wide_div(excess_wide, n_wide)) & none_absorb } else { zero };
             let mut placed = zero;
-            for l in 0..C {
-                let num = V::wide_mul(excess_wide, ab[l].wide());
-                let g = V::floor_quotient(num, absorbance_wide, recip) + (equal & acc[l]);
-                placed = placed + g;
-                out[l] = out[l] + g;
+            // Every excess below 2^29 (on any real lattice): numerators
+            // `E·(T−m) < 2^49`, whose quotients need no correction (module
+            // notes). The loop is written twice so that the test is made
+            // once per block group, not once per cell.
+            if V::splat(1 << 29).le(excess).bits() == 0 {
+                for l in 0..C {
+                    let num = V::wide_mul(excess_wide, ab[l].wide());
+                    let g = V::floor_quotient_small(num, absorbance_wide, recip) + (equal & acc[l]);
+                    placed = placed + g;
+                    out[l] = out[l] + g;
+                }
+            } else {
+                for l in 0..C {
+                    let num = V::wide_mul(excess_wide, ab[l].wide());
+                    let g = V::floor_quotient(num, absorbance_wide, recip) + (equal & acc[l]);
+                    placed = placed + g;
+                    out[l] = out[l] + g;
+                }
             }
             rem = excess - placed;
         } else {

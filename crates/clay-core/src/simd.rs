@@ -509,6 +509,17 @@ mod avx2 {
             // SAFETY: AVX2 only (invariant 1).
             unsafe { Avx2(_mm256_blend_epi32::<0b1010_1010>(even, _mm256_slli_epi64::<32>(odd))) }
         }
+        /// `⌊num · recip⌋`: exact for `num < 2^49` (`crate::kernel`'s notes),
+        /// and below 2^32 there, as `floor_bits` needs.
+        #[inline(always)]
+        fn floor_quotient_small(num: Wide, _den: Wide, recip: Wide) -> Self {
+            // SAFETY: AVX2 only (invariant 1).
+            let (even, odd) = unsafe { (_mm256_mul_pd(num.0, recip.0), _mm256_mul_pd(num.1, recip.1)) };
+            // SAFETY: AVX2 only (invariant 1).
+            unsafe {
+                Avx2(_mm256_blend_epi32::<0b1010_1010>(floor_bits(even), _mm256_slli_epi64::<32>(floor_bits(odd))))
+            }
+        }
         #[inline(always)]
         fn block_rank(seed: u64, step: u64, key0: u64, n: Self, n_wide: Wide) -> Self {
             // SAFETY: AVX2 only (invariant 1).
@@ -730,15 +741,52 @@ mod tests {
         }
     }
 
+    /// `floor_quotient_small` over its whole range, numerators below 2^49
+    /// and quotients below 2^32,
+    /// where the uncorrected estimate is most likely off: exact multiples,
+    /// one below them, one below the next, the largest divisors.
+    fn floor_quotient_small_is_exact<V: Lanes>() {
+        let mut z = 11u64;
+        for round in 0..20_000 {
+            let mut num = [0f64; LANES];
+            let mut den = [0f64; LANES];
+            let mut want = [0u32; LANES];
+            for j in 0..LANES {
+                z = splitmix64(z);
+                let d = match round % 3 {
+                    0 => 1 + (z >> 42),             // up to 2^22
+                    1 => 1 + (z >> 61),             // 1..8
+                    _ => (1 << 23) - 1 - (z >> 60), // the top of the range
+                };
+                let top = (((1u64 << 49) - 1) / d).min(u32::MAX as u64);
+                let q = match round % 5 {
+                    0 => top.saturating_sub(1), // the largest quotients
+                    _ => (splitmix64(z) >> 34).min(top.saturating_sub(1)),
+                };
+                let n = match z % 3 {
+                    0 => q * d,
+                    1 => (q * d).saturating_sub(1),
+                    _ => q * d + d - 1,
+                };
+                assert!(n < 1 << 49);
+                (num[j], den[j], want[j]) = (n as f64, d as f64, (n / d) as u32);
+            }
+            let (num, den) = (V::wide_from_array(&num), V::wide_from_array(&den));
+            assert_eq!(V::floor_quotient_small(num, den, V::recip(den)).to_array(), want, "round {round}");
+        }
+    }
+
     #[test]
     fn portable_floor_quotient_is_exact() {
         floor_quotient_is_exact::<Portable>();
+        floor_quotient_small_is_exact::<Portable>();
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     #[test]
     fn avx2_floor_quotient_is_exact() {
         floor_quotient_is_exact::<Avx2>();
+        floor_quotient_small_is_exact::<Avx2>();
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
