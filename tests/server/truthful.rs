@@ -92,19 +92,10 @@ async fn an_unanswered_publish_is_settled_by_the_log() {
     use clay_server::data::{Landed, LogEntry};
     use clay_server::error::ServiceError;
     use clay_server::jetstream::record::Record;
-    use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
     use clay_server::store::{Store, StoreError};
     let Some(bin) = nats_or_skip("unanswered_publish") else { return };
     let nats = Nats::start(bin);
-    let config = JetStreamConfig {
-        url: nats.url(),
-        advertise: "a:1".into(),
-        lease_ttl: Duration::from_secs(60),
-        replicas: 1,
-        ack_timeout: Duration::from_secs(2),
-        ..JetStreamConfig::new("")
-    };
-    let a = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap());
+    let a = store_on(&nats).await;
     let id = "settled000000000".to_string();
     let entry = |seq: u64| LogEntry {
         seq,
@@ -168,8 +159,8 @@ async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries(
     use clay_core::{Dims, Lattice, Scene};
     use clay_server::data::{Landed, LogEntry};
     use clay_server::error::ServiceError;
+    use clay_server::jetstream::MAX_MESSAGE;
     use clay_server::jetstream::record::Record;
-    use clay_server::jetstream::{JetStreamConfig, JetStreamStore, MAX_MESSAGE};
     use clay_server::store::{Store, StoreError};
     let Some(bin) = nats_or_skip("queued_appends") else { return };
     let nats = Nats::start(bin);
@@ -186,15 +177,7 @@ async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries(
         })
         .await
         .unwrap();
-    let config = JetStreamConfig {
-        url: nats.url(),
-        advertise: "a:1".into(),
-        lease_ttl: Duration::from_secs(60),
-        replicas: 1,
-        ack_timeout: Duration::from_secs(2),
-        ..JetStreamConfig::new("")
-    };
-    let a = Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap());
+    let a = store_on(&nats).await;
     // Entries of about 170 bytes: a long key each.
     let entry = |seq: u64| LogEntry {
         seq,
@@ -348,6 +331,21 @@ async fn queued_appends_share_messages_and_each_is_answered_for_its_own_entries(
     }
     eprintln!("queued appends: the intruder came between the messages of one write in {won} of 20 trials");
     assert!(won > 0, "the intruder never came between the two messages");
+}
+
+/// A JetStream store on `nats` as replica `a:1`, its lease long enough
+/// never to run out in a test.
+async fn store_on(nats: &Nats) -> Arc<clay_server::jetstream::JetStreamStore> {
+    use clay_server::jetstream::{JetStreamConfig, JetStreamStore};
+    let config = JetStreamConfig {
+        url: nats.url(),
+        advertise: "a:1".into(),
+        lease_ttl: Duration::from_secs(60),
+        replicas: 1,
+        ack_timeout: Duration::from_secs(2),
+        ..JetStreamConfig::new("")
+    };
+    Arc::new(tokio::task::spawn_blocking(move || JetStreamStore::connect(config)).await.unwrap().unwrap())
 }
 
 /// What one client without idempotency keys saw.

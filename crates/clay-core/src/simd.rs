@@ -712,11 +712,19 @@ mod tests {
         assert_eq!(Portable::floor(Portable::wide_div(x.wide(), Portable::splat(3).wide())).0, x.0.map(|v| v / 3));
     }
 
-    /// `floor_quotient` where an estimate through `1/den` is most likely
-    /// off: exact multiples, one below them, one below the next, large
-    /// numerators and divisors, against integer division.
-    fn floor_quotient_is_exact<V: Lanes>() {
-        let mut z = 9u64;
+    /// `quotient` against integer division where an estimate through
+    /// `1/den` is most likely off: exact multiples, one below them, one
+    /// below the next, large numerators and divisors; numerators below
+    /// `2^num_bits`, quotients below 2^32 (from `seed`'s top `64 − shift`
+    /// bits, or with `largest` every fifth round the largest there is).
+    fn quotients_are_exact<V: Lanes>(
+        seed: u64,
+        num_bits: u32,
+        shift: u32,
+        largest: bool,
+        quotient: impl Fn(V::Wide, V::Wide, V::Wide) -> V,
+    ) {
+        let mut z = seed;
         for round in 0..20_000 {
             let mut num = [0f64; LANES];
             let mut den = [0f64; LANES];
@@ -728,65 +736,38 @@ mod tests {
                     1 => 1 + (z >> 61),             // 1..8
                     _ => (1 << 23) - 1 - (z >> 60), // the top of the range
                 };
-                let q = (splitmix64(z) >> 32).min(((1u64 << 52) - 1) / d - 1);
+                let top = (((1u64 << num_bits) - 1) / d).min(1 << 32) - 1;
+                let q = if largest && round % 5 == 0 { top } else { (splitmix64(z) >> shift).min(top) };
                 let n = match z % 3 {
                     0 => q * d,
                     1 => (q * d).saturating_sub(1),
                     _ => q * d + d - 1,
                 };
+                assert!(n < 1 << num_bits);
                 (num[j], den[j], want[j]) = (n as f64, d as f64, (n / d) as u32);
             }
             let (num, den) = (V::wide_from_array(&num), V::wide_from_array(&den));
-            assert_eq!(V::floor_quotient(num, den, V::recip(den)).to_array(), want, "round {round}");
+            assert_eq!(quotient(num, den, V::recip(den)).to_array(), want, "round {round}");
         }
     }
 
-    /// `floor_quotient_small` over its whole range, numerators below 2^49
-    /// and quotients below 2^32,
-    /// where the uncorrected estimate is most likely off: exact multiples,
-    /// one below them, one below the next, the largest divisors.
-    fn floor_quotient_small_is_exact<V: Lanes>() {
-        let mut z = 11u64;
-        for round in 0..20_000 {
-            let mut num = [0f64; LANES];
-            let mut den = [0f64; LANES];
-            let mut want = [0u32; LANES];
-            for j in 0..LANES {
-                z = splitmix64(z);
-                let d = match round % 3 {
-                    0 => 1 + (z >> 42),             // up to 2^22
-                    1 => 1 + (z >> 61),             // 1..8
-                    _ => (1 << 23) - 1 - (z >> 60), // the top of the range
-                };
-                let top = (((1u64 << 49) - 1) / d).min(u32::MAX as u64);
-                let q = match round % 5 {
-                    0 => top.saturating_sub(1), // the largest quotients
-                    _ => (splitmix64(z) >> 34).min(top.saturating_sub(1)),
-                };
-                let n = match z % 3 {
-                    0 => q * d,
-                    1 => (q * d).saturating_sub(1),
-                    _ => q * d + d - 1,
-                };
-                assert!(n < 1 << 49);
-                (num[j], den[j], want[j]) = (n as f64, d as f64, (n / d) as u32);
-            }
-            let (num, den) = (V::wide_from_array(&num), V::wide_from_array(&den));
-            assert_eq!(V::floor_quotient_small(num, den, V::recip(den)).to_array(), want, "round {round}");
-        }
+    /// `floor_quotient` over numerators below 2^52, and
+    /// `floor_quotient_small` over its whole range, below 2^49, where the
+    /// uncorrected estimate is most likely off.
+    fn floor_quotient_is_exact<V: Lanes>() {
+        quotients_are_exact::<V>(9, 52, 32, false, V::floor_quotient);
+        quotients_are_exact::<V>(11, 49, 34, true, V::floor_quotient_small);
     }
 
     #[test]
     fn portable_floor_quotient_is_exact() {
         floor_quotient_is_exact::<Portable>();
-        floor_quotient_small_is_exact::<Portable>();
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     #[test]
     fn avx2_floor_quotient_is_exact() {
         floor_quotient_is_exact::<Avx2>();
-        floor_quotient_small_is_exact::<Avx2>();
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
