@@ -32,7 +32,7 @@ pub enum Record {
 pub const OPS_HEAD: usize = 10;
 
 /// An operations record built entry by entry, each entry encoded once:
-/// the bytes of [`Record::Ops`] of the same entries.
+/// how [`Record::Ops`] is encoded.
 pub struct OpsRecord {
     bytes: Vec<u8>,
     count: u64,
@@ -68,14 +68,24 @@ impl OpsRecord {
         if self.bytes.len() > max && !self.is_empty() {
             let mut next = OpsRecord::default();
             next.bytes.extend_from_slice(&self.bytes[mark..]);
-            next.count = 1;
-            next.seqs = Some((e.seq, e.seq));
+            next.counted(e.seq);
             self.bytes.truncate(mark);
             return Err((self, next));
         }
-        self.count += 1;
-        self.seqs = Some(self.seqs.map_or((e.seq, e.seq), |(a, _)| (a, e.seq)));
+        self.counted(e.seq);
         Ok(self)
+    }
+
+    /// Adds `e`, whatever the size.
+    fn append(&mut self, e: &LogEntry) {
+        codec::encode_entry(&mut self.bytes, e);
+        self.counted(e.seq);
+    }
+
+    /// One more entry, of `seq`, is in the bytes.
+    fn counted(&mut self, seq: u64) {
+        self.count += 1;
+        self.seqs = Some(self.seqs.map_or((seq, seq), |(a, _)| (a, seq)));
     }
 
     /// The seqs of the first and last entries (`None`: empty).
@@ -94,11 +104,11 @@ impl Record {
         let mut out = vec![FORMAT];
         match self {
             Record::Ops(entries) => {
-                out.push(1);
-                out.extend_from_slice(&(entries.len() as u64).to_le_bytes());
+                let mut record = OpsRecord::default();
                 for e in entries {
-                    codec::encode_entry(&mut out, e);
+                    record.append(e);
                 }
+                return record.finish();
             }
             Record::Undone(from) => {
                 out.push(2);
