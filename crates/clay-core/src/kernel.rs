@@ -142,8 +142,15 @@ pub(crate) fn kernel<V: Arith, const C: usize, const RULE: u8, const MASKED: boo
     let zero = V::splat(0);
     let t = V::splat(p.threshold);
     // `le[l]`: m ≤ T (non-members too: they hold 0); `acc[l]`: an acceptor.
-    let le: [V; C] = std::array::from_fn(|l| c[l].le(t));
-    let acc: [V; C] = std::array::from_fn(|l| if MASKED { le[l] & member[l] } else { le[l] });
+    // Loops, not `array::from_fn`: its closure is a function of its own,
+    // which LLVM may leave uninlined and so not compiled for the lanes'
+    // instructions (`simd::run_on`).
+    let mut le = [zero; C];
+    let mut acc = [zero; C];
+    for l in 0..C {
+        le[l] = c[l].le(t);
+        acc[l] = if MASKED { le[l] & member[l] } else { le[l] };
+    }
     let (mut no_donor, mut some_acceptor, mut minus_n) = (le[0], acc[0], acc[0]);
     for l in 1..C {
         no_donor = no_donor & le[l];

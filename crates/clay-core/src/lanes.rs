@@ -19,7 +19,7 @@
 use crate::kernel::kernel;
 use crate::rule::Params;
 pub(crate) use crate::simd::LANES;
-use crate::simd::{Lanes, Native};
+use crate::simd::Lanes;
 
 /// Cells of one row of a group: two per block.
 const ROW: usize = 2 * LANES;
@@ -29,18 +29,7 @@ const ROW: usize = 2 * LANES;
 /// `starts`, in increasing local-index order; block `j`'s key is
 /// `key0 + 2j`. Returns whether any mass changed.
 #[inline(always)]
-pub(crate) fn group8<const R: usize, const C: usize, const RULE: u8>(
-    p: &Params,
-    step: u64,
-    key0: u64,
-    mass: &mut [u32],
-    starts: &[usize; R],
-) -> bool {
-    group8_on::<Native, R, C, RULE>(p, step, key0, mass, starts)
-}
-
-#[inline(always)]
-fn group8_on<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
+pub(crate) fn group8<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
     p: &Params,
     step: u64,
     key0: u64,
@@ -72,18 +61,7 @@ fn group8_on<V: Lanes, const R: usize, const C: usize, const RULE: u8>(
 /// group at a block's first column, never outside the lattice). Returns
 /// whether any mass changed (`rows` is untouched otherwise).
 #[inline(always)]
-pub(crate) fn group8_masked<const S: usize, const C: usize, const RULE: u8>(
-    p: &Params,
-    step: u64,
-    key0: u64,
-    rows: &mut [[u32; ROW]; S],
-    member: &[[u32; ROW]; S],
-) -> bool {
-    group8_masked_on::<Native, S, C, RULE>(p, step, key0, rows, member)
-}
-
-#[inline(always)]
-fn group8_masked_on<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
+pub(crate) fn group8_masked<V: Lanes, const S: usize, const C: usize, const RULE: u8>(
     p: &Params,
     step: u64,
     key0: u64,
@@ -111,7 +89,7 @@ mod tests {
     use super::*;
     use crate::block::{MAX_MEMBERS, redistribute};
     use crate::rule::{AlphaQ16, Rule, SMALL_THRESHOLD, splitmix64};
-    use crate::simd::Portable;
+    use crate::simd::{LaneWork, Portable};
 
     /// Masses around `t` with a few far above it and some equal ones.
     fn draw(z: &mut u64, t: u32) -> u32 {
@@ -140,10 +118,10 @@ mod tests {
             let before = mass.clone();
             let starts: [usize; R] = std::array::from_fn(|r| r * ROW);
             let changed = match rule {
-                Rule::Arata => group8_on::<V, R, C, { Rule::Arata as u8 }>,
-                Rule::Bingham => group8_on::<V, R, C, { Rule::Bingham as u8 }>,
-                Rule::Sorted => group8_on::<V, R, C, { Rule::Sorted as u8 }>,
-                Rule::Prorata => group8_on::<V, R, C, { Rule::Prorata as u8 }>,
+                Rule::Arata => group8::<V, R, C, { Rule::Arata as u8 }>,
+                Rule::Bingham => group8::<V, R, C, { Rule::Bingham as u8 }>,
+                Rule::Sorted => group8::<V, R, C, { Rule::Sorted as u8 }>,
+                Rule::Prorata => group8::<V, R, C, { Rule::Prorata as u8 }>,
             }(&p, step, key0, &mut mass, &starts);
             let mut want = before.clone();
             for b in 0..LANES {
@@ -184,10 +162,10 @@ mod tests {
             }
             let before = rows;
             let f = match rule {
-                Rule::Arata => group8_masked_on::<V, S, C, { Rule::Arata as u8 }>,
-                Rule::Bingham => group8_masked_on::<V, S, C, { Rule::Bingham as u8 }>,
-                Rule::Sorted => group8_masked_on::<V, S, C, { Rule::Sorted as u8 }>,
-                Rule::Prorata => group8_masked_on::<V, S, C, { Rule::Prorata as u8 }>,
+                Rule::Arata => group8_masked::<V, S, C, { Rule::Arata as u8 }>,
+                Rule::Bingham => group8_masked::<V, S, C, { Rule::Bingham as u8 }>,
+                Rule::Sorted => group8_masked::<V, S, C, { Rule::Sorted as u8 }>,
+                Rule::Prorata => group8_masked::<V, S, C, { Rule::Prorata as u8 }>,
             };
             if !f(&p, step, key0, &mut rows, &member) {
                 assert_eq!(rows, before, "case {case}: unchanged when it says so");
@@ -218,19 +196,28 @@ mod tests {
         }
     }
 
-    #[test]
-    fn portable_lanes_equal_redistribute() {
-        full_groups_equal_redistribute::<Portable, 2, 4>();
-        full_groups_equal_redistribute::<Portable, 4, 8>();
-        masked_groups_equal_redistribute::<Portable, 2, 4>();
-        masked_groups_equal_redistribute::<Portable, 4, 8>();
+    /// The four checks on one lane type.
+    struct AllGroups;
+
+    impl LaneWork for AllGroups {
+        type Output = ();
+        fn run<V: Lanes>(self) {
+            full_groups_equal_redistribute::<V, 2, 4>();
+            full_groups_equal_redistribute::<V, 4, 8>();
+            masked_groups_equal_redistribute::<V, 2, 4>();
+            masked_groups_equal_redistribute::<V, 4, 8>();
+        }
     }
 
     #[test]
-    fn native_lanes_equal_redistribute() {
-        full_groups_equal_redistribute::<Native, 2, 4>();
-        full_groups_equal_redistribute::<Native, 4, 8>();
-        masked_groups_equal_redistribute::<Native, 2, 4>();
-        masked_groups_equal_redistribute::<Native, 4, 8>();
+    fn portable_lanes_equal_redistribute() {
+        AllGroups.run::<Portable>();
+    }
+
+    #[test]
+    fn native_and_avx512_lanes_equal_redistribute() {
+        for kind in crate::simd::kinds_to_test() {
+            crate::simd::run_on(kind, AllGroups);
+        }
     }
 }

@@ -17,7 +17,8 @@
 //! - `kernel`: the four rules' arithmetic on Margolus blocks (SPEC §2),
 //!   written once, generic in the lane type it computes in.
 //! - `lanes`: it on eight blocks at once, one per SIMD lane (dense 2D and 3D lattices).
-//! - `simd`: the lanes' 8×u32 vector type (AVX2, or plain arrays); the crate's only `unsafe`.
+//! - `simd`: the lanes' 8×u32 vector types (AVX-512 or AVX2, chosen at run
+//!   time by [`lanes_in_use`], or plain arrays); the crate's only `unsafe`.
 //! - `block`: it on one block (lone blocks, and thresholds the lanes cannot take).
 //! - [`activity`]: which block lines are known quiet, kept between steps.
 //! - [`step`]: steps over whole lattices or layer ranges; run-until-stable (SPEC §3).
@@ -44,5 +45,6 @@ pub mod tool;
 pub use error::{ClayError, Result};
 pub use lattice::{Dims, Lattice};
 pub use rule::{AlphaQ16, Params, Rule};
+pub use simd::{LANES_ENV, LaneKind, lanes_in_use};
 pub use step::{Automaton, Sequential, Stabilization};
 pub use tool::{Axis, Direction, OpOutcome, Operation, Scene, Shape, ToolId};

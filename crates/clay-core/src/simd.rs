@@ -1,4 +1,4 @@
-//! Eight `u32` lanes: the vector type the rules' kernel (`crate::kernel`)
+//! Eight `u32` lanes: the vector types the rules' kernel (`crate::kernel`)
 //! runs on in the lane groups (`lanes`), and the one module of clay-core
 //! that holds `unsafe` code.
 //!
@@ -6,7 +6,7 @@
 //! lane, a multiply by a Q16 fraction, exact quotients through `f64`, the
 //! remainder's rank) with one block per lane, and the two shuffles that
 //! deal a 16-cell row into its blocks' even and odd cells and put them
-//! back. Two implementations:
+//! back. Three implementations:
 //!
 //! - [`Avx2`]: `std::arch::x86_64` intrinsics, one instruction (or a few)
 //!   per operation, whenever the build enables AVX2 (the workspace builds
@@ -14,25 +14,38 @@
 //!   on it is what makes them vector code whatever LLVM's vectoriser decides
 //!   (it once vectorised a kernel across a block's cells instead of across
 //!   the eight blocks, `docs/BENCHMARKS.md`).
+//! - `Avx512` (AVX2 builds, chosen at run time on a CPU with AVX-512 F, DQ,
+//!   VL and BW): [`Avx2`]'s `u32` lanes and integer operations, with the
+//!   eight `f64` of the quotients in one 512-bit register (one conversion,
+//!   multiply or floor for all eight, where AVX2 needs two halves and
+//!   shuffles) and the hash's eight `u64` in another (a 64-bit multiply is
+//!   one instruction). The walk's block lines are compiled a second time
+//!   for it: [`run_on`] calls each inside a function that enables those
+//!   features, and everything from there to the intrinsics is
+//!   `#[inline(always)]` with no closure in between (a closure is a function
+//!   of its own, compiled without the features unless LLVM inlines it: the
+//!   intrinsics then become calls, 5× slower).
 //! - [`Portable`]: plain arrays, the fallback on any other target, and the
-//!   model the tests hold [`Avx2`] to, operation by operation and kernel by
-//!   kernel. Both give the same bits: the integer operations are exact and
-//!   wrap alike, and every `f64` operation used (convert from an integer
-//!   below 2^53, multiply, divide, floor) is correctly rounded in IEEE 754,
-//!   with no fused multiply-add.
+//!   model the tests hold the others to, operation by operation, kernel by
+//!   kernel and walk by walk (`step`'s tests). All give the same bits: the
+//!   integer operations are exact and wrap alike, and every `f64` operation
+//!   used (convert from an integer below 2^53, multiply, divide, floor) is
+//!   correctly rounded in IEEE 754, with no fused multiply-add.
 //!
-//! [`Native`] is the one the kernels run on.
+//! [`Native`] is the one known at compile time ([`Avx2`] or [`Portable`]);
+//! [`lanes_in_use`] says which one the walk runs on.
 //!
-//! **Unsafe invariants.** All `unsafe` code is in [`Avx2`]'s methods.
+//! **Unsafe invariants.** All `unsafe` code is in [`Avx2`]'s and
+//! `Avx512`'s methods and in [`run_on`].
 //!
-//! 1. The intrinsics need a CPU with AVX2 (Rust calls them unsafe because
-//!    it does not know that the build enables it everywhere, even under
-//!    `cfg(target_feature = "avx2")`). `Avx2` exists only in builds where
-//!    that feature is enabled for the whole crate, so the compiler already
-//!    emits AVX2 instructions anywhere it likes: running such a binary on a
-//!    CPU without AVX2 is wrong before any of this code runs, and the
-//!    intrinsics add no requirement of their own. Only AVX, AVX2 and SSE
-//!    intrinsics are used (no FMA, nothing of AVX-512).
+//! 1. The AVX2 intrinsics need a CPU with AVX2 (Rust calls them unsafe
+//!    because it does not know that the build enables it everywhere, even
+//!    under `cfg(target_feature = "avx2")`). `Avx2` exists only in builds
+//!    where that feature is enabled for the whole crate, so the compiler
+//!    already emits AVX2 instructions anywhere it likes: running such a
+//!    binary on a CPU without AVX2 is wrong before any of this code runs,
+//!    and the intrinsics add no requirement of their own. Only AVX, AVX2 and
+//!    SSE intrinsics are used there (no FMA).
 //!    `tests::the_cpu_has_what_the_build_assumes` checks it on the test
 //!    machine.
 //! 2. The unaligned 256-bit loads and stores each go through a reference to
@@ -43,6 +56,16 @@
 //!    alignment. `tests::avx2_matches_portable_on_every_operation` runs
 //!    each operation, loads and stores included, on random data against
 //!    [`Portable`] (a load or store of the wrong bytes gives wrong lanes).
+//!    `Avx512` loads and stores through `Avx2`'s.
+//! 3. `Avx512`'s intrinsics need AVX-512 F, DQ and VL (BW is asked for with
+//!    them, as every CPU that has the three has it). The type is private to
+//!    this module, so code outside it gets `Avx512` only as the `V` of a
+//!    [`LaneWork`], which only `avx512::run` gives it, and only [`run_on`]
+//!    calls that, right after checking the features with
+//!    `is_x86_feature_detected!` (it panics without them; [`lanes_in_use`]
+//!    never asks for `Avx512` there). `the_cpu_has_what_the_build_assumes`
+//!    checks the choice against the CPU; the equality tests run it only
+//!    where the CPU has it, and say they skipped it elsewhere.
 
 use std::ops::{Add, BitAnd, BitOr, Sub};
 
@@ -263,7 +286,7 @@ mod avx2 {
 
     /// Eight `u32` lanes in one 256-bit register.
     #[derive(Clone, Copy, Debug)]
-    pub(crate) struct Avx2(__m256i);
+    pub(crate) struct Avx2(pub(super) __m256i);
 
     /// Eight `f64`: the even lanes (0, 2, 4, 6) and the odd lanes, each in
     /// the 64-bit slot of its pair. Converting that way stays within the
@@ -607,6 +630,399 @@ mod avx2 {
     }
 }
 
+/// Code written once for any [`Lanes`], which [`run_on`] runs on the lanes
+/// of a [`LaneKind`]: a block line of the walk (`crate::step`), with
+/// everything it calls on the lanes `#[inline(always)]`, so that all of it
+/// is compiled for that kind's instruction set.
+pub(crate) trait LaneWork {
+    type Output;
+    fn run<V: Lanes>(self) -> Self::Output;
+}
+
+/// Which lanes the kernels run on in this process (`lanes_in_use`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LaneKind {
+    /// Plain arrays: builds without AVX2.
+    Portable,
+    /// [`Avx2`]: eight `u32` and two times four `f64` in 256-bit registers.
+    Avx2,
+    /// `Avx512`: the same eight `u32`, with the eight `f64` of the
+    /// quotients and the eight `u64` of the hashes in one 512-bit register
+    /// each, on a CPU with AVX-512 F, DQ, VL and BW.
+    Avx512,
+}
+
+impl LaneKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            LaneKind::Portable => "portable",
+            LaneKind::Avx2 => "avx2",
+            LaneKind::Avx512 => "avx512",
+        }
+    }
+}
+
+/// The environment variable that caps the lanes (`avx2` or `portable`
+/// keep a CPU with AVX-512 on AVX2, for measuring one against the other;
+/// `portable` runs AVX2 in an AVX2 build, which has no portable walk).
+/// Unset or anything else: the best the CPU has.
+pub const LANES_ENV: &str = "CLAY_LANES";
+
+/// The lanes this process's kernels run on: the best the build and the CPU
+/// allow, capped by [`LANES_ENV`], chosen at the first call and kept. Every
+/// kind gives the same bits (the tests hold each to [`Portable`]).
+pub fn lanes_in_use() -> LaneKind {
+    static CHOSEN: std::sync::OnceLock<LaneKind> = std::sync::OnceLock::new();
+    *CHOSEN.get_or_init(|| {
+        let cap = std::env::var(LANES_ENV).ok();
+        choose(cap.as_deref(), avx512_available())
+    })
+}
+
+/// The choice for a cap (the variable's value, if set) on a CPU that has
+/// AVX-512 or not.
+fn choose(cap: Option<&str>, avx512: bool) -> LaneKind {
+    if cfg!(not(all(target_arch = "x86_64", target_feature = "avx2"))) {
+        return LaneKind::Portable;
+    }
+    match cap {
+        Some("avx2" | "portable") => LaneKind::Avx2,
+        _ if avx512 => LaneKind::Avx512,
+        _ => LaneKind::Avx2,
+    }
+}
+
+/// Whether this CPU has every AVX-512 subset `Avx512` uses.
+fn avx512_available() -> bool {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512dq")
+            && std::is_x86_feature_detected!("avx512vl")
+            && std::is_x86_feature_detected!("avx512bw")
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    false
+}
+
+/// Runs `work` on the lanes of `kind` (the walk asks for
+/// [`lanes_in_use`]'s; the tests for each kind): [`Native`] for any kind
+/// but `Avx512` (and, in the tests, [`Portable`]), each in a function of
+/// its own.
+///
+/// # Panics
+/// For `Avx512` on a CPU without it: a caller bug (`lanes_in_use` never
+/// chooses it there).
+#[inline]
+pub(crate) fn run_on<W: LaneWork>(kind: LaneKind, work: W) -> W::Output {
+    match kind {
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+        LaneKind::Avx512 => {
+            assert!(avx512_available(), "AVX-512 lanes on a CPU without AVX-512");
+            // SAFETY: invariant 3: the CPU has every feature `run` enables,
+            // checked just above (`is_x86_feature_detected!` caches its
+            // answer: a few loads).
+            unsafe { avx512::run(work) }
+        }
+        #[cfg(test)]
+        LaneKind::Portable => run_portable(work),
+        _ => run_native(work),
+    }
+}
+
+/// `work` on [`Native`], in a function of its own (as `avx512::run` is):
+/// one function per kind and work keeps each within what LLVM optimises
+/// in reasonable time (one holding every kind's walk took 4× as long to
+/// build as the walks apart).
+#[inline(never)]
+fn run_native<W: LaneWork>(work: W) -> W::Output {
+    work.run::<Native>()
+}
+
+#[cfg(test)]
+#[inline(never)]
+fn run_portable<W: LaneWork>(work: W) -> W::Output {
+    work.run::<Portable>()
+}
+
+/// The lanes the tests compare with [`Portable`]: the native ones, and
+/// `Avx512` where this CPU has it.
+#[cfg(test)]
+pub(crate) fn kinds_to_test() -> Vec<LaneKind> {
+    let native =
+        if cfg!(all(target_arch = "x86_64", target_feature = "avx2")) { LaneKind::Avx2 } else { LaneKind::Portable };
+    let mut kinds = vec![native];
+    if avx512_available() {
+        kinds.push(LaneKind::Avx512);
+    } else {
+        eprintln!("AVX-512 lanes not tested: this CPU has no AVX-512 (F, DQ, VL, BW)");
+    }
+    kinds
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+mod avx512 {
+    use super::{Arith, Avx2, DEAL_ORDER, LANES, LaneWork, Lanes};
+    use std::arch::x86_64::*;
+    use std::ops::{Add, BitAnd, BitOr, Sub};
+
+    /// `work` on [`Avx512`], compiled with the AVX-512 subsets it uses:
+    /// `work.run` and everything it calls `#[inline(always)]` is inlined
+    /// here, and the intrinsics with it.
+    ///
+    /// # Safety
+    /// The CPU must have AVX-512 F, DQ, VL and BW (invariant 3).
+    #[inline(never)]
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw")]
+    pub(super) unsafe fn run<W: LaneWork>(work: W) -> W::Output {
+        work.run::<Avx512>()
+    }
+
+    /// 1.0 + 2^-50: `recip`'s raise, as in [`Avx2`]'s.
+    const RAISE: f64 = 1.0 + 4.0 * f64::EPSILON;
+
+    /// `⌊x⌋` rounding mode of `roundscale` (round down, no exceptions).
+    const FLOOR: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+
+    /// [`Avx2`]'s eight `u32` lanes and integer operations, with the wide
+    /// lanes in one 512-bit register and the hashes on eight `u64` at once.
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) struct Avx512(Avx2);
+
+    /// Eight `f64` in lane order.
+    #[derive(Clone, Copy, Debug)]
+    pub(crate) struct Wide(__m512d);
+
+    impl Avx512 {
+        #[inline(always)]
+        fn m(self) -> __m256i {
+            self.0.0
+        }
+        #[inline(always)]
+        fn of(x: __m256i) -> Self {
+            Avx512(Avx2(x))
+        }
+    }
+
+    impl Add for Avx512 {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            Avx512(self.0 + o.0)
+        }
+    }
+
+    impl Sub for Avx512 {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            Avx512(self.0 - o.0)
+        }
+    }
+
+    impl BitAnd for Avx512 {
+        type Output = Self;
+        #[inline(always)]
+        fn bitand(self, o: Self) -> Self {
+            Avx512(self.0 & o.0)
+        }
+    }
+
+    impl BitOr for Avx512 {
+        type Output = Self;
+        #[inline(always)]
+        fn bitor(self, o: Self) -> Self {
+            Avx512(self.0 | o.0)
+        }
+    }
+
+    /// `⌊x⌋` of eight `f64` in `0 ≤ x < 2^32`, as `u32` (truncation is
+    /// the floor of a non-negative number).
+    #[inline(always)]
+    fn floor_u32(x: __m512d) -> Avx512 {
+        // SAFETY: AVX-512 F (invariant 3).
+        Avx512::of(unsafe { _mm512_cvttpd_epu32(x) })
+    }
+
+    /// SPEC §2's `splitmix64` on eight 64-bit slots.
+    #[inline(always)]
+    fn splitmix64x8(z: __m512i) -> __m512i {
+        // SAFETY: AVX-512 F and DQ (invariant 3).
+        unsafe {
+            let z = _mm512_add_epi64(z, _mm512_set1_epi64(0x9E37_79B9_7F4A_7C15_u64 as i64));
+            let z = _mm512_mullo_epi64(
+                _mm512_xor_si512(z, _mm512_srli_epi64::<30>(z)),
+                _mm512_set1_epi64(0xBF58_476D_1CE4_E5B9_u64 as i64),
+            );
+            let z = _mm512_mullo_epi64(
+                _mm512_xor_si512(z, _mm512_srli_epi64::<27>(z)),
+                _mm512_set1_epi64(0x94D0_49BB_1331_11EB_u64 as i64),
+            );
+            _mm512_xor_si512(z, _mm512_srli_epi64::<31>(z))
+        }
+    }
+
+    impl Arith for Avx512 {
+        type Wide = Wide;
+
+        #[inline(always)]
+        fn splat(x: u32) -> Self {
+            Avx512(Avx2::splat(x))
+        }
+        #[inline(always)]
+        fn min(self, o: Self) -> Self {
+            Avx512(self.0.min(o.0))
+        }
+        #[inline(always)]
+        fn max(self, o: Self) -> Self {
+            Avx512(self.0.max(o.0))
+        }
+        #[inline(always)]
+        fn and_not(self, o: Self) -> Self {
+            Avx512(self.0.and_not(o.0))
+        }
+        #[inline(always)]
+        fn le(self, o: Self) -> Self {
+            Avx512(self.0.le(o.0))
+        }
+        #[inline(always)]
+        fn eq(self, o: Self) -> Self {
+            Avx512(self.0.eq(o.0))
+        }
+        #[inline(always)]
+        fn gt_small(self, o: Self) -> Self {
+            Avx512(self.0.gt_small(o.0))
+        }
+        #[inline(always)]
+        fn select(mask: Self, a: Self, b: Self) -> Self {
+            Avx512(Avx2::select(mask.0, a.0, b.0))
+        }
+        #[inline(always)]
+        fn mul_lo(self, o: Self) -> Self {
+            Avx512(self.0.mul_lo(o.0))
+        }
+        #[inline(always)]
+        fn mul_q16(self, a: u32) -> Self {
+            // Eight 64-bit products at once, then their bits 16..48.
+            // SAFETY: AVX-512 F (invariant 3).
+            unsafe {
+                let wide = _mm512_cvtepu32_epi64(self.m());
+                let p = _mm512_mul_epu32(wide, _mm512_set1_epi64(a as i64));
+                Avx512::of(_mm512_cvtepi64_epi32(_mm512_srli_epi64::<16>(p)))
+            }
+        }
+        #[inline(always)]
+        fn bits(self) -> u32 {
+            self.0.bits()
+        }
+        #[inline(always)]
+        fn wide(self) -> Wide {
+            // SAFETY: AVX-512 F (invariant 3).
+            Wide(unsafe { _mm512_cvtepu32_pd(self.m()) })
+        }
+        #[inline(always)]
+        fn wide_mul(a: Wide, b: Wide) -> Wide {
+            // SAFETY: AVX-512 F (invariant 3).
+            Wide(unsafe { _mm512_mul_pd(a.0, b.0) })
+        }
+        #[inline(always)]
+        fn wide_div(a: Wide, b: Wide) -> Wide {
+            // SAFETY: AVX-512 F (invariant 3).
+            Wide(unsafe { _mm512_div_pd(a.0, b.0) })
+        }
+        #[inline(always)]
+        fn floor(x: Wide) -> Self {
+            floor_u32(x.0)
+        }
+        #[inline(always)]
+        fn recip(d: Wide) -> Wide {
+            // SAFETY: AVX-512 F (invariant 3).
+            Wide(unsafe { _mm512_div_pd(_mm512_set1_pd(RAISE), d.0) })
+        }
+        #[inline(always)]
+        fn floor_quotient(num: Wide, den: Wide, recip: Wide) -> Self {
+            // [`Avx2`]'s estimate and correction: `⌊num · recip⌋` is the
+            // quotient or one more, and `num − q·den` (exact) is negative
+            // exactly when it is one more.
+            // SAFETY: AVX-512 F (invariant 3).
+            unsafe {
+                let q = _mm512_roundscale_pd::<FLOOR>(_mm512_mul_pd(num.0, recip.0));
+                let r = _mm512_sub_pd(num.0, _mm512_mul_pd(q, den.0));
+                let over = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(r, _mm512_setzero_pd());
+                floor_u32(_mm512_mask_sub_pd(q, over, q, _mm512_set1_pd(1.0)))
+            }
+        }
+        /// `⌊num · recip⌋`: exact for `num < 2^49` (`crate::kernel`'s notes).
+        #[inline(always)]
+        fn floor_quotient_small(num: Wide, _den: Wide, recip: Wide) -> Self {
+            // SAFETY: AVX-512 F (invariant 3).
+            floor_u32(unsafe { _mm512_mul_pd(num.0, recip.0) })
+        }
+        #[inline(always)]
+        fn block_rank(seed: u64, step: u64, key0: u64, n: Self, n_wide: Wide) -> Self {
+            // SAFETY: AVX-512 F and DQ, AVX2 (invariant 3).
+            unsafe {
+                // Lane `j` is block `DEAL_ORDER[j]`, key `key0 + 2·DEAL_ORDER[j]`.
+                let offset = |j: usize| 2 * DEAL_ORDER[j] as i64;
+                let keys = _mm512_add_epi64(
+                    _mm512_set1_epi64(key0 as i64),
+                    _mm512_setr_epi64(
+                        offset(0),
+                        offset(1),
+                        offset(2),
+                        offset(3),
+                        offset(4),
+                        offset(5),
+                        offset(6),
+                        offset(7),
+                    ),
+                );
+                let h = splitmix64x8(keys);
+                let h = splitmix64x8(_mm512_xor_si512(_mm512_set1_epi64(step as i64), h));
+                let h = splitmix64x8(_mm512_xor_si512(_mm512_set1_epi64(seed as i64), h));
+                // As in [`Avx2`]: h ≡ hi·(2^32 mod n) + lo (mod n), below
+                // 2^36, exact in f64, as is its quotient by n after the floor.
+                let pow_mod = _mm256_permutevar8x32_epi32(
+                    _mm256_setr_epi32(0, 0, 1, 0, 1, 4, 4, 0),
+                    _mm256_sub_epi32(n.m(), _mm256_set1_epi32(1)),
+                );
+                let x = _mm512_add_epi64(
+                    _mm512_mul_epu32(_mm512_srli_epi64::<32>(h), _mm512_cvtepu32_epi64(pow_mod)),
+                    _mm512_and_si512(h, _mm512_set1_epi64(u32::MAX as i64)),
+                );
+                let x = _mm512_cvtepu64_pd(x);
+                let q = _mm512_roundscale_pd::<FLOOR>(_mm512_div_pd(x, n_wide.0));
+                floor_u32(_mm512_sub_pd(x, _mm512_mul_pd(q, n_wide.0)))
+            }
+        }
+    }
+
+    impl Lanes for Avx512 {
+        #[inline(always)]
+        fn from_array(a: &[u32; LANES]) -> Self {
+            Avx512(Avx2::from_array(a))
+        }
+        #[inline(always)]
+        fn to_array(self) -> [u32; LANES] {
+            self.0.to_array()
+        }
+        #[inline(always)]
+        fn deal(row: &[u32; 2 * LANES]) -> (Self, Self) {
+            let (even, odd) = Avx2::deal(row);
+            (Avx512(even), Avx512(odd))
+        }
+        #[inline(always)]
+        fn interleave(even: Self, odd: Self, row: &mut [u32; 2 * LANES]) {
+            Avx2::interleave(even.0, odd.0, row)
+        }
+        #[cfg(test)]
+        fn wide_from_array(a: &[f64; LANES]) -> Wide {
+            // SAFETY: AVX-512 F (invariant 3).
+            Wide(unsafe { _mm512_setr_pd(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7]) })
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -774,12 +1190,66 @@ mod tests {
     #[test]
     fn the_cpu_has_what_the_build_assumes() {
         assert!(std::is_x86_feature_detected!("avx2"), "built for AVX2, running without it");
+        // Invariant 3: the AVX-512 lanes only where the CPU has them.
+        if lanes_in_use() == LaneKind::Avx512 {
+            assert!(std::is_x86_feature_detected!("avx512f"), "AVX-512 lanes chosen without F");
+            assert!(std::is_x86_feature_detected!("avx512dq"), "AVX-512 lanes chosen without DQ");
+            assert!(std::is_x86_feature_detected!("avx512vl"), "AVX-512 lanes chosen without VL");
+            assert!(std::is_x86_feature_detected!("avx512bw"), "AVX-512 lanes chosen without BW");
+        }
+    }
+
+    #[test]
+    fn the_lanes_are_the_best_the_cpu_has_unless_capped() {
+        let best = if cfg!(all(target_arch = "x86_64", target_feature = "avx2")) {
+            LaneKind::Avx512
+        } else {
+            LaneKind::Portable
+        };
+        assert_eq!(choose(None, true), best);
+        assert_eq!(choose(Some("anything"), true), best);
+        assert_eq!(choose(Some("avx512"), true), best);
+        assert_ne!(choose(Some("avx2"), true), LaneKind::Avx512, "capped at AVX2");
+        assert_ne!(choose(Some("portable"), true), LaneKind::Avx512, "capped");
+        assert_ne!(choose(Some("avx512"), false), LaneKind::Avx512, "not without the CPU's AVX-512");
+        assert_ne!(choose(None, false), LaneKind::Avx512, "not without the CPU's AVX-512");
+    }
+
+    /// Everything the tests check of one lane type: the quotients, and
+    /// [`run_all`]'s results of each seed.
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    struct Checks;
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    impl LaneWork for Checks {
+        type Output = Vec<Vec<[u32; LANES]>>;
+        fn run<V: Lanes>(self) -> Self::Output {
+            floor_quotient_is_exact::<V>();
+            SEEDS.iter().map(|&seed| run_all::<V>(seed)).collect()
+        }
+    }
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    const SEEDS: [u64; 3] = [1, 2, 0xDEAD_BEEF];
+
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    #[test]
+    fn avx512_matches_portable_on_every_operation() {
+        if !avx512_available() {
+            eprintln!("skipped: this CPU has no AVX-512 (F, DQ, VL, BW)");
+            return;
+        }
+        for (seed, avx512) in SEEDS.iter().zip(run_on(LaneKind::Avx512, Checks)) {
+            for (k, (a, p)) in avx512.iter().zip(&run_all::<Portable>(*seed)).enumerate() {
+                assert_eq!(a, p, "seed {seed}, result {k} (operation {} of the list)", k % OPERATIONS);
+            }
+        }
     }
 
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     #[test]
     fn avx2_matches_portable_on_every_operation() {
-        for seed in [1, 2, 0xDEAD_BEEF] {
+        for seed in SEEDS {
             let (avx2, portable) = (run_all::<Avx2>(seed), run_all::<Portable>(seed));
             for (k, (a, p)) in avx2.iter().zip(&portable).enumerate() {
                 assert_eq!(a, p, "seed {seed}, result {k} (operation {} of the list)", k % OPERATIONS);

@@ -14,6 +14,7 @@ use crate::block::{MAX_MEMBERS, full_block, redistribute};
 use crate::lanes::{LANES, group8, group8_masked};
 use crate::lattice::{Dims, FREE, Lattice};
 use crate::rule::{Params, Rule, SMALL_THRESHOLD};
+use crate::simd::{LaneKind, LaneWork, Lanes, lanes_in_use, run_on};
 
 /// Blocks examined per quiet check: one vectorised max over the segment's
 /// cells proves all of them quiet at once.
@@ -164,16 +165,34 @@ fn step_layers_with(
         is_block_boundary(dims, o, first_layer) && is_block_boundary(dims, o, end),
         "layers {first_layer}..{end} are not block-aligned for step {step}"
     );
+    walk_with(dims, p, step, mass, owner, first_layer..end, activity, lanes_in_use())
+}
+
+/// The walk of [`step_layers_with`] on the lanes of `lanes`.
+#[allow(clippy::too_many_arguments)]
+fn walk_with(
+    dims: &Dims,
+    p: &Params,
+    step: u64,
+    mass: &mut [u32],
+    owner: &[u8],
+    layers: Range<usize>,
+    activity: Option<&Activity>,
+    lanes: LaneKind,
+) -> LayerOutcome {
     // One monomorphised walk per rule keeps the rule's match out of the loop.
-    let range = first_layer..end;
     match p.rule {
-        Rule::Arata => walk::<{ Rule::Arata as u8 }>(dims, p, step, mass, owner, range, activity),
-        Rule::Bingham => walk::<{ Rule::Bingham as u8 }>(dims, p, step, mass, owner, range, activity),
-        Rule::Sorted => walk::<{ Rule::Sorted as u8 }>(dims, p, step, mass, owner, range, activity),
-        Rule::Prorata => walk::<{ Rule::Prorata as u8 }>(dims, p, step, mass, owner, range, activity),
+        Rule::Arata => walk::<{ Rule::Arata as u8 }>(dims, p, step, mass, owner, layers, activity, lanes),
+        Rule::Bingham => walk::<{ Rule::Bingham as u8 }>(dims, p, step, mass, owner, layers, activity, lanes),
+        Rule::Sorted => walk::<{ Rule::Sorted as u8 }>(dims, p, step, mass, owner, layers, activity, lanes),
+        Rule::Prorata => walk::<{ Rule::Prorata as u8 }>(dims, p, step, mass, owner, layers, activity, lanes),
     }
 }
 
+/// The layers' block lines, in order; each line runs on `lanes`
+/// ([`tracked`]). The walk itself holds no lane code, so it is compiled
+/// once whatever the lanes.
+#[allow(clippy::too_many_arguments)]
 fn walk<const RULE: u8>(
     dims: &Dims,
     p: &Params,
@@ -182,6 +201,7 @@ fn walk<const RULE: u8>(
     owner: &[u8],
     layers: Range<usize>,
     activity: Option<&Activity>,
+    lanes: LaneKind,
 ) -> LayerOutcome {
     let (first_layer, end) = (layers.start, layers.end);
     let ll = dims.layer_len();
@@ -207,13 +227,12 @@ fn walk<const RULE: u8>(
         let v_next = if v == 0 && o == 1 { 1 } else { (v + 2).min(end) };
         let local = (v - first_layer) * ll;
         if dims.rank() == 2 {
-            tracked(&mut ctx, activity, v..v_next, 0..1, |ctx| {
-                if v_next - v == 2 {
-                    ctx.line::<2>([local, local + nx, 0, 0], [v, v + 1, 0, 0]);
-                } else {
-                    ctx.line::<1>([local, 0, 0, 0], [v, 0, 0, 0]);
-                }
-            });
+            let (nr, rows, map_rows) = if v_next - v == 2 {
+                (2, [local, local + nx, 0, 0], [v, v + 1, 0, 0])
+            } else {
+                (1, [local, 0, 0, 0], [v, 0, 0, 0])
+            };
+            tracked(&mut ctx, activity, v..v_next, 0..1, Rows { nr, rows, map_rows }, lanes);
         } else {
             let ny = dims.ny();
             let lines_y = (ny + o).div_ceil(2);
@@ -242,11 +261,7 @@ fn walk<const RULE: u8>(
                         nr += 1;
                     }
                 }
-                tracked(&mut ctx, activity, v..v_next, ya..yb, |ctx| match nr {
-                    1 => ctx.line::<1>(rows, map_rows),
-                    2 => ctx.line::<2>(rows, map_rows),
-                    _ => ctx.line::<4>(rows, map_rows),
-                });
+                tracked(&mut ctx, activity, v..v_next, ya..yb, Rows { nr, rows, map_rows }, lanes);
                 jy += 1;
             }
         }
@@ -255,7 +270,16 @@ fn walk<const RULE: u8>(
     LayerOutcome { moved: ctx.moved }
 }
 
-/// Steps one block line (layers `zs`, rows `ys` in 3D) through `line` and
+/// One block line's rows: `rows[..nr]` (local offsets) and `map_rows[..nr]`
+/// (rows of the lattice), as [`Ctx::line`] takes them.
+#[derive(Clone, Copy)]
+struct Rows {
+    nr: usize,
+    rows: [usize; 4],
+    map_rows: [usize; 4],
+}
+
+/// Steps one block line (layers `zs`, rows `ys` in 3D) on `lanes` and
 /// tells `activity` what it found. The walk calls it only for lines the
 /// activity does not know quiet (`Activity::next_active`).
 #[inline(always)]
@@ -264,22 +288,46 @@ fn tracked<const RULE: u8>(
     activity: Option<&Activity>,
     zs: Range<usize>,
     ys: Range<usize>,
-    line: impl FnOnce(&mut Ctx<'_, RULE>),
+    rows: Rows,
+    lanes: LaneKind,
 ) {
-    let Some(a) = activity else {
-        line(ctx);
-        return;
-    };
     let o = ctx.o;
-    debug_assert!(!a.is_quiet(o, zs.start, ys.start), "a quiet line reached the walk");
+    if let Some(a) = activity {
+        debug_assert!(!a.is_quiet(o, zs.start, ys.start), "a quiet line reached the walk");
+    }
     let moved_before = std::mem::replace(&mut ctx.moved, false);
-    line(ctx);
-    if ctx.moved {
-        a.moved(o, zs, ys);
-    } else {
-        a.set_quiet(o, zs.start, ys.start);
+    run_on(lanes, Line { ctx: &mut *ctx, rows });
+    if let Some(a) = activity {
+        if ctx.moved {
+            a.moved(o, zs, ys);
+        } else {
+            a.set_quiet(o, zs.start, ys.start);
+        }
     }
     ctx.moved |= moved_before;
+}
+
+/// One block line, to run on the chosen lanes: `simd::run_on` compiles it
+/// once per kind of lanes, in a function of its own (one call per line),
+/// with everything down to the intrinsics `#[inline(always)]` and no
+/// closure on the way (a closure is a function of its own, compiled
+/// without the lanes' instructions unless LLVM inlines it).
+struct Line<'c, 'a, const RULE: u8> {
+    ctx: &'c mut Ctx<'a, RULE>,
+    rows: Rows,
+}
+
+impl<const RULE: u8> LaneWork for Line<'_, '_, RULE> {
+    type Output = ();
+    #[inline(always)]
+    fn run<V: Lanes>(self) {
+        let Rows { nr, rows, map_rows } = self.rows;
+        match nr {
+            1 => self.ctx.line::<V, 1>(rows, map_rows),
+            2 => self.ctx.line::<V, 2>(rows, map_rows),
+            _ => self.ctx.line::<V, 4>(rows, map_rows),
+        }
+    }
 }
 
 struct Ctx<'a, const RULE: u8> {
@@ -308,16 +356,16 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// ([`Ctx::dense_line`]), after which its rows get maps if it proved
     /// sparse, or lose them if it moved and did not.
     #[inline(always)]
-    fn line<const NR: usize>(&mut self, rows: [usize; 4], map_rows: [usize; 4]) {
+    fn line<V: Lanes, const NR: usize>(&mut self, rows: [usize; 4], map_rows: [usize; 4]) {
         let Some(a) = self.activity else {
-            self.dense_line::<NR>(&rows, &mut HotSegments::default());
+            self.dense_line::<V, NR>(&rows, &mut HotSegments::default());
             return;
         };
         let t = self.p.threshold;
         let nx = self.nx;
         let map_rows = &map_rows[..NR];
         if map_rows.iter().all(|&row| a.donors_known(row, t)) {
-            let grouped = self.sparse_line::<NR>(a, &rows, map_rows);
+            let grouped = self.sparse_line::<V, NR>(a, &rows, map_rows);
             // A line that took mostly lane groups is cheaper read whole
             // than kept mapped.
             if 2 * grouped * 2 * LANES > nx {
@@ -330,7 +378,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
         // `tracked` cleared `moved` for this line.
         debug_assert!(!self.moved);
         let mut hot = HotSegments::default();
-        self.dense_line::<NR>(&rows, &mut hot);
+        self.dense_line::<V, NR>(&rows, &mut hot);
         if hot.count <= HOT_MAX && a.may_map(map_rows) {
             // Not every row had a map (else the sparse walk ran). Cells
             // outside the hot segments were at most T and did not change:
@@ -353,7 +401,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// [`GROUP_MIN_DONOR_BLOCKS`] of them goes through a lane group, any
     /// other such block alone. Returns how many lane groups it ran.
     #[inline(always)]
-    fn sparse_line<const NR: usize>(&mut self, a: &Activity, rows: &[usize; 4], map_rows: &[usize]) -> usize {
+    fn sparse_line<V: Lanes, const NR: usize>(&mut self, a: &Activity, rows: &[usize; 4], map_rows: &[usize]) -> usize {
         let t = self.p.threshold;
         let (nx, o) = (self.nx, self.o);
         let words = a.map_words();
@@ -394,7 +442,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                         .iter()
                         .all(|&r| self.owner[r + start..r + start + 2 * LANES].iter().fold(0, |a, &w| a | w) == FREE)
                 {
-                    let moved = if NR == 2 { self.group(rows, start) } else { self.group_3d(rows, start) };
+                    let moved = if NR == 2 { self.group::<V>(rows, start) } else { self.group_3d::<V>(rows, start) };
                     if moved {
                         for (&r, &row) in rows[..NR].iter().zip(map_rows) {
                             a.remap(row, start, &self.mass[r + start..r + start + 2 * LANES], t);
@@ -434,7 +482,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// The whole line, segment by segment; the cells of its segments that
     /// held a donor go to `hot`.
     #[inline(always)]
-    fn dense_line<const NR: usize>(&mut self, rows: &[usize; 4], hot: &mut HotSegments) {
+    fn dense_line<V: Lanes, const NR: usize>(&mut self, rows: &[usize; 4], hot: &mut HotSegments) {
         let t = self.p.threshold;
         let nx = self.nx;
         // Block k covers x in [2k - o, 2k - o + 2) ∩ [0, nx).
@@ -481,14 +529,14 @@ impl<const RULE: u8> Ctx<'_, RULE> {
                         let x = (2 * k).wrapping_sub(self.o);
                         if fast && walls == 0 && 2 * k >= self.o && k + LANES <= k1 && x + 2 * LANES <= nx {
                             if NR == 2 {
-                                self.group(rows, x);
+                                self.group::<V>(rows, x);
                             } else {
-                                self.group_3d(rows, x);
+                                self.group_3d::<V>(rows, x);
                             }
                         } else if self.full_rows == 2 {
-                            self.group_masked::<NR, 2, 4>(rows, k, k1);
+                            self.group_masked::<V, NR, 2, 4>(rows, k, k1);
                         } else {
-                            self.group_masked::<NR, 4, 8>(rows, k, k1);
+                            self.group_masked::<V, NR, 4, 8>(rows, k, k1);
                         }
                         k += LANES;
                     }
@@ -517,18 +565,18 @@ impl<const RULE: u8> Ctx<'_, RULE> {
 
     /// Eight full, free 2D blocks from `x`, one per SIMD lane.
     #[inline(always)]
-    fn group(&mut self, rows: &[usize; 4], x: usize) -> bool {
+    fn group<V: Lanes>(&mut self, rows: &[usize; 4], x: usize) -> bool {
         let key0 = (self.base_index + rows[0] + x) as u64;
-        let moved = group8::<2, 4, RULE>(self.p, self.step, key0, self.mass, &[rows[0] + x, rows[1] + x]);
+        let moved = group8::<V, 2, 4, RULE>(self.p, self.step, key0, self.mass, &[rows[0] + x, rows[1] + x]);
         self.moved |= moved;
         moved
     }
 
     /// Eight full, free 3D blocks from `x`, one per SIMD lane.
     #[inline(always)]
-    fn group_3d(&mut self, rows: &[usize; 4], x: usize) -> bool {
+    fn group_3d<V: Lanes>(&mut self, rows: &[usize; 4], x: usize) -> bool {
         let key0 = (self.base_index + rows[0] + x) as u64;
-        let moved = group8::<4, 8, RULE>(self.p, self.step, key0, self.mass, &rows.map(|r| r + x));
+        let moved = group8::<V, 4, 8, RULE>(self.p, self.step, key0, self.mass, &rows.map(|r| r + x));
         self.moved |= moved;
         moved
     }
@@ -537,7 +585,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
     /// present rows go to slots `0..NR` of `S`, cells outside the lattice,
     /// past block `k1` or not free are non-members (see `lanes`).
     #[inline(always)]
-    fn group_masked<const NR: usize, const S: usize, const C: usize>(
+    fn group_masked<V: Lanes, const NR: usize, const S: usize, const C: usize>(
         &mut self,
         rows: &[usize; 4],
         k: usize,
@@ -558,7 +606,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             }
         }
         let key0 = (self.base_index + rows[0] + x0) as u64;
-        if group8_masked::<S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
+        if group8_masked::<V, S, C, RULE>(self.p, self.step, key0, &mut cells, &member) {
             self.moved = true;
             for s in 0..NR {
                 self.mass[rows[s] + x0..rows[s] + x0 + w].copy_from_slice(&cells[s][..w]);
@@ -770,5 +818,88 @@ impl Automaton for Sequential {
             return Err(crate::ClayError::param("activity", "describes a lattice of another shape"));
         }
         Ok(stabilize_with(lattice, p, start, max_steps, activity))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rule::{AlphaQ16, splitmix64};
+
+    /// `count` steps of `lattice` on the lanes of `kind`, through the walk
+    /// [`step_layers_with`] runs (tracked by an activity or not): the
+    /// masses after each step.
+    fn steps(kind: LaneKind, mut lattice: Lattice, p: &Params, count: u64, tracked: bool) -> Vec<Vec<u32>> {
+        let dims = lattice.dims();
+        let activity = Activity::new(&dims);
+        let mut after = Vec::new();
+        for step in 0..count {
+            let (mass, owner) = lattice.parts_mut();
+            let activity = if tracked { Some(&activity) } else { None };
+            walk_with(&dims, p, step, mass, owner, 0..dims.layers(), activity, kind);
+            after.push(lattice.mass().to_vec());
+        }
+        after
+    }
+
+    /// A lattice of `dims`: dense (masses around `t`), or sparse (a few
+    /// spots far above it), with walls in one cell of `wall_every` or none.
+    fn lattice(dims: Dims, t: u32, dense: bool, wall_every: u64, z: &mut u64) -> Lattice {
+        let mut mass = Vec::with_capacity(dims.len());
+        let mut wall = Vec::with_capacity(dims.len());
+        for _ in 0..dims.len() {
+            *z = splitmix64(*z);
+            let is_wall = wall_every != 0 && (*z >> 7).is_multiple_of(wall_every);
+            let m = if dense {
+                (*z >> 20) % (2 * t as u64 + 3)
+            } else if (*z).is_multiple_of(61) {
+                40 * t as u64 + 7
+            } else {
+                0
+            };
+            wall.push(is_wall as u8);
+            mass.push(if is_wall { 0 } else { m as u32 });
+        }
+        Lattice::from_parts(dims, mass, Some(wall)).expect("a valid lattice")
+    }
+
+    /// Every lane type (AVX2, and AVX-512 where the CPU has it) walks every
+    /// rule to the bits of the plain arrays, step by step: 2D and 3D, sides
+    /// that clip blocks and groups, walls, dense lattices (lane groups) and
+    /// sparse ones (donor maps, lone blocks), with and without an activity.
+    #[test]
+    fn every_lane_type_walks_the_same_bits() {
+        let kinds = crate::simd::kinds_to_test();
+        let mut z = 3u64;
+        let shapes = [Dims::new2(70, 37), Dims::new2(16, 16), Dims::new3(35, 20, 13), Dims::new3(18, 16, 16)];
+        for (case, dims) in shapes.into_iter().cycle().take(32).enumerate() {
+            let dims = dims.expect("valid sides");
+            let rule = Rule::ALL[case % 4];
+            let t = [3, 100, 1000, 250][case / 4 % 4];
+            let (dense, wall_every) = [(true, 0), (true, 13), (false, 0), (false, 29)][case / 8 % 4];
+            z = splitmix64(z);
+            // From 1/4 up, so that Arata's donors of small masses give.
+            let alpha = AlphaQ16::new(16384 + (z >> 48) as u32 % 49152).expect("alpha in range");
+            let p = Params::new(rule, t).with_seed(z).with_alpha(alpha);
+            let start = lattice(dims, t, dense, wall_every, &mut z);
+            let total: u64 = start.mass().iter().map(|&m| m as u64).sum();
+            let want = steps(LaneKind::Portable, start.clone(), &p, 6, false);
+            let what = format!("case {case}: {dims} {rule} T {t} dense {dense} walls {wall_every}");
+            assert!(want[0] != start.mass(), "{what}: the first step moves clay");
+            for after in &want {
+                assert_eq!(after.iter().map(|&m| m as u64).sum::<u64>(), total, "{what}: mass conserved");
+            }
+            for &kind in &kinds {
+                for tracked in [false, true] {
+                    for (k, (got, want)) in steps(kind, start.clone(), &p, 6, tracked).iter().zip(&want).enumerate() {
+                        let cell = got.iter().zip(want).position(|(g, w)| g != w);
+                        assert_eq!(
+                            cell, None,
+                            "{what}: {kind:?}, tracked {tracked}: the first cell that differs after step {k}"
+                        );
+                    }
+                }
+            }
+        }
     }
 }

@@ -116,6 +116,9 @@ struct Row {
     barrier_seconds: f64,
     barrier_steps_per_s: f64,
     token_over_barrier: f64,
+    /// The kernels' lanes (`clay_core::lanes_in_use`): `avx512`, `avx2` or
+    /// `portable`.
+    lanes: &'static str,
 }
 
 /// A prepared workload: the lattice it starts from and how many steps.
@@ -275,6 +278,7 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
                 barrier_seconds: bsecs,
                 barrier_steps_per_s: steps as f64 / bsecs,
                 token_over_barrier: bsecs / secs,
+                lanes: clay_core::lanes_in_use().name(),
             });
             bar.inc(1);
         }
@@ -288,8 +292,9 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
         return Ok(());
     }
     let pools = if a.fixed_width { "fixed-width pools" } else { "pools with the busy-cores policy" };
+    let lanes = clay_core::lanes_in_use().name();
     for &w in &workloads {
-        println!("{} — {}, {pools}", w.name(), w.describe(a.quick));
+        println!("{} — {}, {pools}, {lanes} lanes", w.name(), w.describe(a.quick));
         println!(
             "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9}",
             "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar"
