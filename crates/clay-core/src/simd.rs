@@ -85,11 +85,10 @@ pub(crate) const DEAL_ORDER: [usize; LANES] = [0, 1, 4, 5, 2, 3, 6, 7];
 /// modulo 2^32; a comparison's true is `u32::MAX`), and the loads and
 /// stores that deal a group's rows into them and back.
 pub(crate) trait Lanes: Arith {
-    // These two are for the tests: the kernels load and store through
-    // `deal` and `interleave`.
-    #[allow(dead_code)]
+    /// Eight cells as they are (the kernels load and store through
+    /// `deal` and `interleave`; the walk's segment check and the tests
+    /// through these two).
     fn from_array(a: &[u32; LANES]) -> Self;
-    #[allow(dead_code)]
     fn to_array(self) -> [u32; LANES];
     /// The even and odd cells of a 16-cell row: lane `j` of the first is
     /// cell `2·DEAL_ORDER[j]`, of the second cell `2·DEAL_ORDER[j] + 1`.

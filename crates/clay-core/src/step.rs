@@ -86,6 +86,31 @@ fn peak(cells: &[u32]) -> u32 {
     acc.iter().fold(tail, |a, &b| a.max(b))
 }
 
+/// The largest mass of the cells `xa..xb` of `rows` (local offsets), in
+/// the lanes `V`. Explicit lanes, not [`peak`], so that it is vector code
+/// whatever the lanes' instruction set: compiled for AVX-512, LLVM left
+/// `peak` scalar (sixteen `cmova` a chunk), which made 3D lines, whose
+/// segments are checked row by row, 1.3× slower than on AVX2.
+#[inline(always)]
+fn segment_peak<V: Lanes>(mass: &[u32], rows: &[usize], xa: usize, xb: usize) -> u32 {
+    let mut lanes = V::splat(0);
+    let mut tail = 0;
+    for &r in rows {
+        let mut chunks = mass[r + xa..r + xb].chunks_exact(LANES);
+        for chunk in &mut chunks {
+            lanes = lanes.max(V::from_array(chunk.try_into().expect("8 cells")));
+        }
+        for &c in chunks.remainder() {
+            tail = tail.max(c);
+        }
+    }
+    let mut peak = tail;
+    for c in lanes.to_array() {
+        peak = peak.max(c);
+    }
+    peak
+}
+
 /// Whether a row holds a cell above `t`, by chunks of 256 cells (one
 /// reduction per chunk; a dense row stops at its first). Not inlined: kept
 /// out of the walk, whose code measured up to 15 % slower on dense lattices
@@ -296,7 +321,11 @@ fn tracked<const RULE: u8>(
         debug_assert!(!a.is_quiet(o, zs.start, ys.start), "a quiet line reached the walk");
     }
     let moved_before = std::mem::replace(&mut ctx.moved, false);
-    run_on(lanes, Line { ctx: &mut *ctx, rows });
+    match rows.nr {
+        1 => run_on(lanes, Line::<RULE, 1> { ctx: &mut *ctx, rows }),
+        2 => run_on(lanes, Line::<RULE, 2> { ctx: &mut *ctx, rows }),
+        _ => run_on(lanes, Line::<RULE, 4> { ctx: &mut *ctx, rows }),
+    }
     if let Some(a) = activity {
         if ctx.moved {
             a.moved(o, zs, ys);
@@ -312,21 +341,17 @@ fn tracked<const RULE: u8>(
 /// with everything down to the intrinsics `#[inline(always)]` and no
 /// closure on the way (a closure is a function of its own, compiled
 /// without the lanes' instructions unless LLVM inlines it).
-struct Line<'c, 'a, const RULE: u8> {
+struct Line<'c, 'a, const RULE: u8, const NR: usize> {
     ctx: &'c mut Ctx<'a, RULE>,
     rows: Rows,
 }
 
-impl<const RULE: u8> LaneWork for Line<'_, '_, RULE> {
+impl<const RULE: u8, const NR: usize> LaneWork for Line<'_, '_, RULE, NR> {
     type Output = ();
     #[inline(always)]
     fn run<V: Lanes>(self) {
-        let Rows { nr, rows, map_rows } = self.rows;
-        match nr {
-            1 => self.ctx.line::<V, 1>(rows, map_rows),
-            2 => self.ctx.line::<V, 2>(rows, map_rows),
-            _ => self.ctx.line::<V, 4>(rows, map_rows),
-        }
+        debug_assert_eq!(self.rows.nr, NR);
+        self.ctx.line::<V, NR>(self.rows.rows, self.rows.map_rows);
     }
 }
 
@@ -502,11 +527,7 @@ impl<const RULE: u8> Ctx<'_, RULE> {
             let k1 = if k0 == 0 && self.o == 1 { 1 } else { (k0 + SEGMENT_BLOCKS).min(nblocks) };
             let xa = (2 * k0).saturating_sub(self.o);
             let xb = (2 * k1 - self.o).min(nx);
-            let mut seg_peak = 0u32;
-            for r in rows.iter().take(NR) {
-                seg_peak = seg_peak.max(peak(&self.mass[r + xa..r + xb]));
-            }
-            if seg_peak > t {
+            if segment_peak::<V>(self.mass, &rows[..NR], xa, xb) > t {
                 hot.push(xa, xb);
                 // One vectorised check of the segment's owners lets every
                 // interior block of a wall-free segment skip its own.
