@@ -4,8 +4,8 @@
 //!
 //! Two kinds of lanes run it, and differ only in how they walk the
 //! lattice:
-//! - eight blocks at once, `crate::simd`'s [`crate::simd::Lanes`] (AVX2
-//!   or plain arrays), through `crate::lanes`, for thresholds below
+//! - eight blocks at once, `crate::simd`'s [`crate::simd::Lanes`]
+//!   (AVX-512, AVX2 or plain arrays), through `crate::lanes`, for thresholds below
 //!   [`SMALL_THRESHOLD`];
 //! - one block, `crate::block`'s `One` (`u64`, exact for every
 //!   threshold), for lone blocks and thresholds of `SMALL_THRESHOLD` and

@@ -6,9 +6,9 @@
 //! vectors by local index (`c[l]` lane `j` = cell `l` of the `j`-th block
 //! in `simd::DEAL_ORDER`; `C = 4` in 2D, 8 in 3D), and the rule
 //! ([`kernel`], `crate::kernel`) runs on them, one vector operation per
-//! step of its arithmetic: AVX2 instructions where the build has them,
-//! plain arrays elsewhere. Only the hash that places a remainder is
-//! scalar, for the lanes that have one. [`group8`] runs it on full, free
+//! step of its arithmetic: AVX-512 or AVX2 instructions where the CPU and
+//! the build have them (`crate::simd`), plain arrays elsewhere.
+//! [`group8`] runs it on full, free
 //! blocks read from and written to the lattice, [`group8_masked`] on any 8
 //! blocks (clipped, holding walls, or fewer): a member mask per cell takes
 //! non-members out of the acceptor and donor counts, so that only a

@@ -15,16 +15,17 @@
 //!   (it once vectorised a kernel across a block's cells instead of across
 //!   the eight blocks, `docs/BENCHMARKS.md`).
 //! - `Avx512` (AVX2 builds, chosen at run time on a CPU with AVX-512 F, DQ,
-//!   VL and BW): [`Avx2`]'s `u32` lanes and integer operations, with the
+//!   VL and BW): [`Avx2`]'s `u32` lanes and integer operations (but for the
+//!   Q16 multiply, on eight `u64`), with the
 //!   eight `f64` of the quotients in one 512-bit register (one conversion,
 //!   multiply or floor for all eight, where AVX2 needs two halves and
 //!   shuffles) and the hash's eight `u64` in another (a 64-bit multiply is
 //!   one instruction). The walk's block lines are compiled a second time
 //!   for it: [`run_on`] calls each inside a function that enables those
-//!   features, and everything from there to the intrinsics is
-//!   `#[inline(always)]` with no closure in between (a closure is a function
-//!   of its own, compiled without the features unless LLVM inlines it: the
-//!   intrinsics then become calls, 5× slower).
+//!   features, and everything from there that does lane operations is
+//!   `#[inline(always)]`, with no closure holding any (a closure is a
+//!   function of its own, compiled without the features unless LLVM inlines
+//!   it: the intrinsics then become calls, 5× slower).
 //! - [`Portable`]: plain arrays, the fallback on any other target, and the
 //!   model the tests hold the others to, operation by operation, kernel by
 //!   kernel and walk by walk (`step`'s tests). All give the same bits: the
@@ -57,9 +58,10 @@
 //!    each operation, loads and stores included, on random data against
 //!    [`Portable`] (a load or store of the wrong bytes gives wrong lanes).
 //!    `Avx512` loads and stores through `Avx2`'s.
-//! 3. `Avx512`'s intrinsics need AVX-512 F, DQ and VL (BW is asked for with
-//!    them, as every CPU that has the three has it). The type is private to
-//!    this module, so code outside it gets `Avx512` only as the `V` of a
+//! 3. `Avx512`'s intrinsics need AVX-512 F and DQ (and AVX2); `avx512::run`
+//!    also enables VL and BW, which lets LLVM use them in the code inlined
+//!    there, so the check asks for all four. The type is visible only
+//!    inside `simd` (a private module), so code elsewhere gets `Avx512` only as the `V` of a
 //!    [`LaneWork`], which only `avx512::run` gives it, and only [`run_on`]
 //!    calls that, right after checking the features with
 //!    `is_x86_feature_detected!` (it panics without them; [`lanes_in_use`]
@@ -783,8 +785,9 @@ mod avx512 {
     /// `⌊x⌋` rounding mode of `roundscale` (round down, no exceptions).
     const FLOOR: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
 
-    /// [`Avx2`]'s eight `u32` lanes and integer operations, with the wide
-    /// lanes in one 512-bit register and the hashes on eight `u64` at once.
+    /// [`Avx2`]'s eight `u32` lanes and integer operations (but for
+    /// `mul_q16`), with the wide lanes in one 512-bit register and the
+    /// hashes on eight `u64` at once.
     #[derive(Clone, Copy, Debug)]
     pub(crate) struct Avx512(Avx2);
 
@@ -1190,6 +1193,10 @@ mod tests {
     fn the_cpu_has_what_the_build_assumes() {
         assert!(std::is_x86_feature_detected!("avx2"), "built for AVX2, running without it");
         // Invariant 3: the AVX-512 lanes only where the CPU has them.
+        // And the other way: a CPU with AVX-512 gets its lanes unless capped.
+        if avx512_available() && std::env::var_os(LANES_ENV).is_none() {
+            assert_eq!(lanes_in_use(), LaneKind::Avx512, "a CPU with AVX-512 left on {:?}", lanes_in_use());
+        }
         if lanes_in_use() == LaneKind::Avx512 {
             assert!(std::is_x86_feature_detected!("avx512f"), "AVX-512 lanes chosen without F");
             assert!(std::is_x86_feature_detected!("avx512dq"), "AVX-512 lanes chosen without DQ");
