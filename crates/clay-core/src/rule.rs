@@ -125,12 +125,17 @@ impl Params {
     }
 }
 
+/// `splitmix64`'s increment and its two multipliers (SPEC §2), named once
+/// for it and for its vector forms (`crate::simd`).
+pub(crate) const SPLITMIX_GAMMA: u64 = 0x9E37_79B9_7F4A_7C15;
+pub(crate) const SPLITMIX_MUL: [u64; 2] = [0xBF58_476D_1CE4_E5B9, 0x94D0_49BB_1331_11EB];
+
 /// SPEC §2's mixing function.
 #[inline(always)]
 pub fn splitmix64(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z = z.wrapping_add(SPLITMIX_GAMMA);
+    z = (z ^ (z >> 30)).wrapping_mul(SPLITMIX_MUL[0]);
+    z = (z ^ (z >> 27)).wrapping_mul(SPLITMIX_MUL[1]);
     z ^ (z >> 31)
 }
 

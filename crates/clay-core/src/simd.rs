@@ -278,12 +278,34 @@ pub(crate) use avx2::Avx2;
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 mod avx2 {
     use super::{Arith, LANES, Lanes};
+    use crate::rule::{SPLITMIX_GAMMA, SPLITMIX_MUL};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Sub};
 
     /// 2^52: adding it to a non-negative integer-valued double below 2^52
     /// puts the integer in the low mantissa bits, exactly.
     const TWO_52: f64 = 4_503_599_627_370_496.0;
+
+    /// `⌊x⌋` rounding mode (round down, no exceptions), for `round_pd`
+    /// here and `roundscale_pd` in `avx512`.
+    pub(super) const FLOOR: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+
+    /// `recip`'s raise, 1 + 2^-50, for `floor_quotient` (here and in
+    /// `avx512`).
+    pub(super) const RAISE: f64 = 1.0 + 4.0 * f64::EPSILON;
+
+    /// `2^32 mod n` of each lane's `n` (1 ≤ n ≤ 8), for the remainder's
+    /// rank: `h = hi·2^32 + lo ≡ hi·(2^32 mod n) + lo (mod n)`.
+    #[inline(always)]
+    pub(super) fn pow32_mod(n: __m256i) -> __m256i {
+        // SAFETY: AVX2 only (invariant 1).
+        unsafe {
+            _mm256_permutevar8x32_epi32(
+                _mm256_setr_epi32(0, 0, 1, 0, 1, 4, 4, 0),
+                _mm256_sub_epi32(n, _mm256_set1_epi32(1)),
+            )
+        }
+    }
 
     /// Eight `u32` lanes in one 256-bit register.
     #[derive(Clone, Copy, Debug)]
@@ -381,15 +403,9 @@ mod avx2 {
     fn splitmix64x4(z: __m256i) -> __m256i {
         // SAFETY: AVX2 only (invariant 1).
         unsafe {
-            let z = _mm256_add_epi64(z, _mm256_set1_epi64x(0x9E37_79B9_7F4A_7C15_u64 as i64));
-            let z = mul64(
-                _mm256_xor_si256(z, _mm256_srli_epi64::<30>(z)),
-                _mm256_set1_epi64x(0xBF58_476D_1CE4_E5B9_u64 as i64),
-            );
-            let z = mul64(
-                _mm256_xor_si256(z, _mm256_srli_epi64::<27>(z)),
-                _mm256_set1_epi64x(0x94D0_49BB_1331_11EB_u64 as i64),
-            );
+            let z = _mm256_add_epi64(z, _mm256_set1_epi64x(SPLITMIX_GAMMA as i64));
+            let z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64::<30>(z)), _mm256_set1_epi64x(SPLITMIX_MUL[0] as i64));
+            let z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64::<27>(z)), _mm256_set1_epi64x(SPLITMIX_MUL[1] as i64));
             _mm256_xor_si256(z, _mm256_srli_epi64::<31>(z))
         }
     }
@@ -409,7 +425,7 @@ mod avx2 {
     #[inline(always)]
     fn floor_bits(x: __m256d) -> __m256i {
         // SAFETY: AVX2 only (invariant 1).
-        let f = unsafe { _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(x) };
+        let f = unsafe { _mm256_round_pd::<FLOOR>(x) };
         // SAFETY: AVX2 only (invariant 1).
         unsafe { _mm256_castpd_si256(_mm256_add_pd(f, _mm256_set1_pd(TWO_52))) }
     }
@@ -505,7 +521,7 @@ mod avx2 {
             // Raised by 1 + 2^-50 for `floor_quotient`.
             // SAFETY: AVX2 only (invariant 1).
             unsafe {
-                let up = _mm256_set1_pd(1.0 + 4.0 * f64::EPSILON);
+                let up = _mm256_set1_pd(RAISE);
                 Wide(_mm256_div_pd(up, d.0), _mm256_div_pd(up, d.1))
             }
         }
@@ -521,7 +537,7 @@ mod avx2 {
                 // one too many.
                 // SAFETY: AVX2 only (invariant 1).
                 unsafe {
-                    let q = _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(_mm256_mul_pd(num, recip));
+                    let q = _mm256_round_pd::<FLOOR>(_mm256_mul_pd(num, recip));
                     let r = _mm256_sub_pd(num, _mm256_mul_pd(q, den));
                     let over = _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(r, _mm256_setzero_pd()), _mm256_set1_pd(1.0));
                     // An integer-valued double: its bits with 2^52 added
@@ -562,15 +578,12 @@ mod avx2 {
                 // below 2^36: exact in f64, and so is its quotient by n ≤ 8
                 // after the floor (a non-integer one is 1/8 or more from
                 // the next integer, far above the rounding error).
-                let pow_mod = _mm256_permutevar8x32_epi32(
-                    _mm256_setr_epi32(0, 0, 1, 0, 1, 4, 4, 0),
-                    _mm256_sub_epi32(n.0, _mm256_set1_epi32(1)),
-                );
+                let pow_mod = pow32_mod(n.0);
                 let low = _mm256_set1_epi64x(u32::MAX as i64);
                 let rank = |h: __m256i, k: __m256i, n: __m256d| {
                     let x = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64::<32>(h), k), _mm256_and_si256(h, low));
                     let x = u64_to_f64(x);
-                    let q = _mm256_round_pd::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(_mm256_div_pd(x, n));
+                    let q = _mm256_round_pd::<FLOOR>(_mm256_div_pd(x, n));
                     floor_bits(_mm256_sub_pd(x, _mm256_mul_pd(q, n)))
                 };
                 let even = rank(hash(even), pow_mod, n_wide.0);
@@ -763,7 +776,9 @@ pub(crate) fn kinds_to_test() -> Vec<LaneKind> {
 
 #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
 mod avx512 {
+    use super::avx2::{FLOOR, RAISE, pow32_mod};
     use super::{Arith, Avx2, DEAL_ORDER, LANES, LaneWork, Lanes};
+    use crate::rule::{SPLITMIX_GAMMA, SPLITMIX_MUL};
     use std::arch::x86_64::*;
     use std::ops::{Add, BitAnd, BitOr, Sub};
 
@@ -778,12 +793,6 @@ mod avx512 {
     pub(super) unsafe fn run<W: LaneWork>(work: W) -> W::Output {
         work.run::<Avx512>()
     }
-
-    /// 1.0 + 2^-50: `recip`'s raise, as in [`Avx2`]'s.
-    const RAISE: f64 = 1.0 + 4.0 * f64::EPSILON;
-
-    /// `⌊x⌋` rounding mode of `roundscale` (round down, no exceptions).
-    const FLOOR: i32 = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
 
     /// [`Avx2`]'s eight `u32` lanes and integer operations (but for
     /// `mul_q16`), with the wide lanes in one 512-bit register and the
@@ -851,14 +860,14 @@ mod avx512 {
     fn splitmix64x8(z: __m512i) -> __m512i {
         // SAFETY: AVX-512 F and DQ (invariant 3).
         unsafe {
-            let z = _mm512_add_epi64(z, _mm512_set1_epi64(0x9E37_79B9_7F4A_7C15_u64 as i64));
+            let z = _mm512_add_epi64(z, _mm512_set1_epi64(SPLITMIX_GAMMA as i64));
             let z = _mm512_mullo_epi64(
                 _mm512_xor_si512(z, _mm512_srli_epi64::<30>(z)),
-                _mm512_set1_epi64(0xBF58_476D_1CE4_E5B9_u64 as i64),
+                _mm512_set1_epi64(SPLITMIX_MUL[0] as i64),
             );
             let z = _mm512_mullo_epi64(
                 _mm512_xor_si512(z, _mm512_srli_epi64::<27>(z)),
-                _mm512_set1_epi64(0x94D0_49BB_1331_11EB_u64 as i64),
+                _mm512_set1_epi64(SPLITMIX_MUL[1] as i64),
             );
             _mm512_xor_si512(z, _mm512_srli_epi64::<31>(z))
         }
@@ -984,10 +993,7 @@ mod avx512 {
                 let h = splitmix64x8(_mm512_xor_si512(_mm512_set1_epi64(seed as i64), h));
                 // As in [`Avx2`]: h ≡ hi·(2^32 mod n) + lo (mod n), below
                 // 2^36, exact in f64, as is its quotient by n after the floor.
-                let pow_mod = _mm256_permutevar8x32_epi32(
-                    _mm256_setr_epi32(0, 0, 1, 0, 1, 4, 4, 0),
-                    _mm256_sub_epi32(n.m(), _mm256_set1_epi32(1)),
-                );
+                let pow_mod = pow32_mod(n.m());
                 let x = _mm512_add_epi64(
                     _mm512_mul_epu32(_mm512_srli_epi64::<32>(h), _mm512_cvtepu32_epi64(pow_mod)),
                     _mm512_and_si512(h, _mm512_set1_epi64(u32::MAX as i64)),

@@ -338,9 +338,9 @@ fn tracked<const RULE: u8>(
 
 /// One block line, to run on the chosen lanes: `simd::run_on` compiles it
 /// once per kind of lanes, in a function of its own (one call per line),
-/// with everything down to the intrinsics `#[inline(always)]` and no
-/// closure on the way (a closure is a function of its own, compiled
-/// without the lanes' instructions unless LLVM inlines it).
+/// with everything below it that does lane operations `#[inline(always)]`
+/// and no closure holding any (a closure is a function of its own,
+/// compiled without the lanes' instructions unless LLVM inlines it).
 struct Line<'c, 'a, const RULE: u8, const NR: usize> {
     ctx: &'c mut Ctx<'a, RULE>,
     rows: Rows,
