@@ -41,46 +41,11 @@ impl ChangeLog {
             .map(|(i, _)| i * BAND_ROWS..((i + 1) * BAND_ROWS).min(self.layers))
             .collect()
     }
-
-    /// The pieces in which a region is stepped so that each piece's change
-    /// lands in the right bands: cut at multiples of the band size (plus one
-    /// on odd steps), all block boundaries of the step. With `by_band` false,
-    /// the whole region in one piece.
-    pub(crate) fn pieces(region: Range<usize>, odd: bool, by_band: bool) -> impl Iterator<Item = Range<usize>> {
-        let shift = odd as usize;
-
-        let mut lo = region.start;
-        std::iter::from_fn(move || {
-            if lo >= region.end {
-                return None;
-            }
-            let next_cut =
-                if by_band { ((lo + BAND_ROWS - shift) / BAND_ROWS) * BAND_ROWS + shift } else { region.end };
-            let hi = next_cut.max(lo + 1).min(region.end);
-            let piece = lo..hi;
-            lo = hi;
-            Some(piece)
-        })
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pieces_cut_at_band_boundaries() {
-        let p: Vec<_> = ChangeLog::pieces(0..20, false, true).collect();
-        assert_eq!(p, vec![0..8, 8..16, 16..20]);
-        let p: Vec<_> = ChangeLog::pieces(0..20, true, true).collect();
-        assert_eq!(p, vec![0..1, 1..9, 9..17, 17..20]);
-        let p: Vec<_> = ChangeLog::pieces(5..12, true, true).collect();
-        assert_eq!(p, vec![5..9, 9..12]);
-        let p: Vec<_> = ChangeLog::pieces(5..12, true, false).collect();
-        assert_eq!(p, vec![5..12]);
-        let p: Vec<_> = ChangeLog::pieces(0..12, true, false).collect();
-        assert_eq!(p, vec![0..12]);
-    }
 
     #[test]
     fn changes_are_reported_by_band() {

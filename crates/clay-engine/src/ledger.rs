@@ -8,14 +8,22 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use crossbeam_channel::Sender;
 
-/// Slots in the ring: more than the largest spread between the slowest and
-/// the fastest worker of a run (neighbours differ by at most two steps, so
-/// the spread is at most `2·(p − 1)`), for every supported `p`.
-const RING: usize = 1024;
+use crate::net::MAX_SWEEP_STEPS;
 
-/// The most workers a run may use, so that the ring's bound holds.
+/// The most workers a run may use.
 pub const MAX_WORKERS: usize = 256;
-const _: () = assert!(2 * (MAX_WORKERS - 1) < RING, "the ring must outlast the workers' spread");
+
+/// Slots in the ring of a run on `workers` workers: more than the largest
+/// spread between the slowest and the fastest worker, plus one (a report
+/// reads the slot of the step before). Neighbours differ by at most
+/// `MAX_SWEEP_STEPS + 2` steps: a worker that reports step `t` has taken
+/// the token for `t` (or `t − 1`) from each neighbour, which gave it in
+/// a sweep that began after that neighbour had reported every step before
+/// it, and a sweep holds at most `MAX_SWEEP_STEPS` steps.
+fn ring_len(workers: usize) -> usize {
+    let spread = (MAX_SWEEP_STEPS as usize + 2) * workers.saturating_sub(1);
+    (spread + 2).next_power_of_two()
+}
 
 /// A run has fewer steps than this: a slot keeps the step relative to the
 /// run's start in its upper 32 bits.
@@ -25,6 +33,7 @@ pub(crate) const MAX_RUN_STEPS: u64 = 1 << 31;
 pub(crate) struct StepLedger {
     start: u64,
     workers: u64,
+    /// `ring_len(workers)` slots.
     slots: Vec<AtomicU64>,
     /// The first step not to run: lowered when stability is seen.
     stop_at: AtomicU64,
@@ -66,7 +75,7 @@ impl StepLedger {
             start,
             quiet_before,
             workers: workers as u64,
-            slots: (0..RING).map(|_| AtomicU64::new(u64::MAX)).collect(),
+            slots: (0..ring_len(workers)).map(|_| AtomicU64::new(u64::MAX)).collect(),
             stop_at: AtomicU64::new(end),
             stable_at: AtomicU64::new(u64::MAX),
             wake,
@@ -87,7 +96,7 @@ impl StepLedger {
     pub(crate) fn report(&self, s: u64, moved: bool) {
         let rel = s - self.start;
         debug_assert!(rel < MAX_RUN_STEPS, "runs are limited to 2^31 steps");
-        let slot = &self.slots[rel as usize % RING];
+        let slot = &self.slots[rel as usize % self.slots.len()];
         let mut cur = slot.load(Ordering::Acquire);
         let done = loop {
             let (srel, reports, was_moved) = unpack(cur);
@@ -130,7 +139,7 @@ impl StepLedger {
 
     /// Whether every worker reported relative step `rel` and none moved.
     fn quiet(&self, rel: u64) -> bool {
-        let v = self.slots[rel as usize % RING].load(Ordering::Acquire);
+        let v = self.slots[rel as usize % self.slots.len()].load(Ordering::Acquire);
         let (vrel, reports, moved) = unpack(v);
         v != u64::MAX && vrel == rel && reports == self.workers && !moved
     }

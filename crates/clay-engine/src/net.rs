@@ -179,3 +179,127 @@ pub fn shared_boundary(w: usize, p: usize, s: u64) -> Option<Side> {
 pub fn initial_token_with_upper(s0: u64) -> bool {
     s0.is_multiple_of(2)
 }
+
+/// The most steps one sweep ([`sweep`]) runs.
+pub const MAX_SWEEP_STEPS: u64 = 8;
+
+/// One move of a worker's sweep ([`sweep`]), in the order it makes them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Move {
+    /// Wait for the token of the boundary on `side`: the neighbour is done
+    /// with step `step − 1` at the row both share, which `step` touches next.
+    Take { side: Side, step: u64 },
+    /// Step rows `rows` (whole blocks of the step's parity) at step `step`.
+    Step { step: u64, rows: Range<usize> },
+    /// Hand that boundary's token on: done with step `step` at the shared row.
+    Give { side: Side, step: u64 },
+    /// Done with every row of step `step` (what the ledger is told).
+    Finish { step: u64 },
+}
+
+impl Move {
+    /// The step the move belongs to.
+    pub fn step(&self) -> u64 {
+        match *self {
+            Move::Take { step, .. } | Move::Step { step, .. } | Move::Give { step, .. } | Move::Finish { step } => step,
+        }
+    }
+}
+
+/// The first cut (a multiple of `every`, plus one if `odd`) above `row`.
+fn next_cut_above(row: usize, odd: bool, every: usize) -> usize {
+    let shift = odd as usize;
+    (((row + every - shift) / every) * every + shift).max(row + 1)
+}
+
+/// The last cut (a multiple of `every`, plus one if `odd`) below `row`, or
+/// 0 if none.
+fn last_cut_below(row: usize, odd: bool, every: usize) -> usize {
+    let shift = odd as usize;
+    if row <= shift { 0 } else { ((row - 1 - shift) / every) * every + shift }
+}
+
+/// Whether worker `w` sweeps its layer upward in a run whose sweeps have
+/// up to `depth` steps: every worker does when a sweep is one or two
+/// steps; in deeper sweeps the even workers go up and the odd ones down,
+/// so that two neighbours reach the row they share at the same end of
+/// their sweeps (module docs).
+pub fn sweeps_up(w: usize, depth: u64) -> bool {
+    depth <= 2 || w.is_multiple_of(2)
+}
+
+/// Worker `w`'s moves for steps `s .. s + k` (`1 ≤ k ≤ MAX_SWEEP_STEPS`),
+/// appended to `out`: its region of each step cut in pieces at the
+/// multiples of `piece_rows` (even), upward if `up`, each step's pieces
+/// following the step before as closely as the blocks allow (a wavefront),
+/// the token of a boundary taken just before the piece that touches the
+/// shared row and handed on just after it.
+pub fn sweep(split: &Split, w: usize, s: u64, k: u64, up: bool, piece_rows: usize, out: &mut Vec<Move>) {
+    assert!((1..=MAX_SWEEP_STEPS).contains(&k), "a sweep has 1..={MAX_SWEEP_STEPS} steps, not {k}");
+    assert!(piece_rows >= 2 && piece_rows.is_multiple_of(2), "pieces of {piece_rows} rows are not whole blocks");
+    let k = k as usize;
+    let p = split.workers();
+    let (lo, hi) = (split.bounds[w], split.bounds[w + 1]);
+    const N: usize = MAX_SWEEP_STEPS as usize;
+    let regions: [Range<usize>; N] = std::array::from_fn(|i| split.region(w, (s + i as u64) % 2 == 1));
+    // Per step: the end of the rows done so far, seen from where the sweep
+    // starts (an upward sweep has done `region.start .. front`, a downward
+    // one `front .. region.end`).
+    let mut front: [usize; N] = std::array::from_fn(|i| if up { regions[i].start } else { regions[i].end });
+    let done = |front: &[usize; N], i: usize| front[i] == if up { regions[i].end } else { regions[i].start };
+    let mut finished = [false; N];
+    loop {
+        for i in 0..k {
+            // The leading step takes one piece a round; each later one as
+            // many as the step before has made ready.
+            while !finished[i] {
+                if done(&front, i) {
+                    out.push(Move::Finish { step: s + i as u64 });
+                    finished[i] = true;
+                    break;
+                }
+                let t = s + i as u64;
+                let odd = t % 2 == 1;
+                let region = &regions[i];
+                let rows = if up {
+                    front[i]..next_cut_above(front[i], odd, piece_rows).min(region.end)
+                } else {
+                    last_cut_below(front[i], odd, piece_rows).max(region.start)..front[i]
+                };
+                if i > 0 {
+                    // The step before must be done with every row of this
+                    // piece that it steps.
+                    let before = &regions[i - 1];
+                    let ready = if up {
+                        front[i - 1] >= rows.end.min(before.end)
+                    } else {
+                        front[i - 1] <= rows.start.max(before.start)
+                    };
+                    if !ready {
+                        break;
+                    }
+                }
+                // The row this step shares with a neighbour, if in this piece.
+                let shared = match shared_boundary(w, p, t) {
+                    Some(Side::Below) if rows.start == lo => Some(Side::Below),
+                    Some(Side::Above) if rows.end == hi + 1 => Some(Side::Above),
+                    _ => None,
+                };
+                if let Some(side) = shared {
+                    out.push(Move::Take { side, step: t });
+                }
+                front[i] = if up { rows.end } else { rows.start };
+                out.push(Move::Step { step: t, rows });
+                if let Some(side) = shared {
+                    out.push(Move::Give { side, step: t });
+                }
+                if i == 0 && !done(&front, 0) {
+                    break;
+                }
+            }
+        }
+        if finished[..k].iter().all(|&f| f) {
+            return;
+        }
+    }
+}

@@ -21,9 +21,9 @@ use clay_core::step::step_layers_tracked;
 use clay_core::{Dims, Params};
 use crossbeam_channel::{Receiver, Sender};
 
-use crate::changes::ChangeLog;
+use crate::changes::BAND_ROWS;
 use crate::ledger::StepLedger;
-use crate::net::{Side, Split, shared_boundary};
+use crate::net::{MAX_SWEEP_STEPS, Move, Side, Split, sweep, sweeps_up};
 use crate::shared::{Lent, SharedLattice};
 use crate::thread_clock::ThreadClock;
 
@@ -37,6 +37,15 @@ const SPIN_ALONE: u32 = 256;
 /// A park longer than this means the token's sender was not running: the
 /// next wait polls half as long.
 const LONG_PARK: Duration = Duration::from_micros(200);
+
+/// Mass and owner bytes of one piece of a sweep (`piece_rows`): small
+/// enough that the next step's pieces, which follow one piece behind,
+/// find the rows still in the core's L1 or L2 cache.
+const PIECE_BYTES: usize = 48 * 1024;
+
+/// Mass and owner bytes of a worker's layer above which its sweeps go
+/// [`MAX_SWEEP_STEPS`] deep (`sweep_depth`): about a core's L2 cache.
+const DEEP_LAYER_BYTES: usize = 1 << 20;
 
 /// Seed of the jitter test hook's generator (worker `w` uses it XOR `w`).
 pub(super) const JITTER_SEED: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -278,8 +287,29 @@ fn take_token(
     }
 }
 
+/// Rows of the pieces a sweep steps at a time: about [`PIECE_BYTES`] of
+/// mass and owners, a power of two from 2 to 64 rows; within one band of
+/// the change log when the run keeps one, so that each piece's change
+/// lands in its own band.
+fn piece_rows(layer_len: usize, tracking: bool) -> usize {
+    let fit = (PIECE_BYTES / (5 * layer_len.max(1))).clamp(2, 64);
+    let rows = 1usize << fit.ilog2();
+    if tracking { rows.min(BAND_ROWS) } else { rows }
+}
+
+/// Steps of a run's sweeps on `split`: [`MAX_SWEEP_STEPS`] where a
+/// worker's layer outgrows the core's caches (each sweep then reads the
+/// layer from memory once for all its steps), else two (an even step and
+/// the odd one behind it: the lattice stays in cache anyway, and a deeper
+/// sweep would only make neighbours wait for each other at its ends).
+fn sweep_depth(split: &Split, layer_len: usize) -> u64 {
+    let rows = split.bounds().windows(2).map(|b| b[1] - b[0]).max().unwrap_or(0);
+    if rows.saturating_mul(layer_len).saturating_mul(5) > DEEP_LAYER_BYTES { MAX_SWEEP_STEPS } else { 2 }
+}
+
 /// Worker `w`'s steps of the run, from `spec.start` to the ledger's stop
-/// point; `at` tracks the step it is at (for a failure's report).
+/// point, in sweeps (`net::sweep`) of up to `sweep_depth` steps; `at`
+/// tracks the step it is at (for a failure's report).
 fn run_worker(
     w: usize,
     spec: &RunSpec,
@@ -289,70 +319,91 @@ fn run_worker(
     at: &mut u64,
     waits: &mut Waits,
 ) -> Result<(), String> {
-    let p = spec.split.workers();
+    let ll = spec.dims.layer_len();
+    let rows_per_piece = piece_rows(ll, spec.shared.changes().is_some());
+    let depth = sweep_depth(&spec.split, ll);
+    let up = sweeps_up(w, depth);
+    let mut moves = Vec::new();
     let mut s = spec.start;
     loop {
         *at = s;
-        if s >= spec.ledger.stop_at() {
+        let stop = spec.ledger.stop_at();
+        if s >= stop {
             return Ok(());
         }
-        let side = shared_boundary(w, p, s);
-        let rx = match side {
-            Some(Side::Below) => Some(&ports.from_below),
-            Some(Side::Above) => Some(&ports.from_above),
-            None => None,
-        };
-        if let Some(rx) = rx
-            && !take_token(rx, &ports.stop, s, &spec.ledger, waits)?
-        {
-            return Ok(());
-        }
-        if hooks.fault == Some((w, s)) {
-            panic!("injected fault in worker {w} at step {s}");
-        }
-        if hooks.jitter {
-            jitter(rng);
-        }
-        let odd = s % 2 == 1;
-        let region = spec.split.region(w, odd);
-        let ll = spec.dims.layer_len();
-        let mut moved = false;
-        {
-            // The token of the one boundary this region shares is held (net
-            // module docs), so no other worker claims these rows now.
-            let rows = spec.shared.rows(region.clone());
-            // Band by band only when someone wants to know which bands changed.
-            for piece in ChangeLog::pieces(region.clone(), odd, spec.shared.changes().is_some()) {
-                let local = (piece.start - region.start) * ll..(piece.end - region.start) * ll;
-                let out = step_layers_tracked(
-                    &spec.dims,
-                    &spec.params,
-                    s,
-                    &mut rows.mass[local.clone()],
-                    &rows.owner[local],
-                    piece.start,
-                    spec.shared.activity(),
-                );
-                if out.moved {
-                    moved = true;
-                    if let Some(log) = spec.shared.changes() {
-                        log.mark(piece, s);
+        let k = (stop - s).min(depth);
+        moves.clear();
+        sweep(&spec.split, w, s, k, up, rows_per_piece, &mut moves);
+        let mut moved = [false; MAX_SWEEP_STEPS as usize];
+        // The first step given up: the stop point dropped to it (the
+        // lattice turned stable before it, so whatever part of it ran
+        // changed nothing; or the run failed). The steps before it are
+        // finished, since the neighbours may wait for their tokens.
+        let mut given_up = u64::MAX;
+        for mv in &moves {
+            let t = mv.step();
+            if t >= given_up || t >= spec.ledger.stop_at() {
+                given_up = given_up.min(t);
+                continue;
+            }
+            *at = t;
+            match mv {
+                Move::Take { side, step } => {
+                    if hooks.jitter {
+                        jitter(rng);
+                    }
+                    let rx = match side {
+                        Side::Below => &ports.from_below,
+                        Side::Above => &ports.from_above,
+                    };
+                    if !take_token(rx, &ports.stop, *step, &spec.ledger, waits)? {
+                        given_up = *step;
+                    }
+                }
+                Move::Step { step, rows } => {
+                    if hooks.fault == Some((w, *step)) {
+                        panic!("injected fault in worker {w} at step {step}");
+                    }
+                    // The net gives these rows to this worker alone now
+                    // (module docs of `net`); the claim checks it.
+                    let claimed = spec.shared.rows(rows.clone());
+                    let out = step_layers_tracked(
+                        &spec.dims,
+                        &spec.params,
+                        *step,
+                        claimed.mass,
+                        claimed.owner,
+                        rows.start,
+                        spec.shared.activity(),
+                    );
+                    if out.moved {
+                        moved[(step - s) as usize] = true;
+                        if let Some(log) = spec.shared.changes() {
+                            log.mark(rows.clone(), *step);
+                        }
+                    }
+                }
+                Move::Give { side, step } => {
+                    let tx = match side {
+                        Side::Below => &ports.to_below,
+                        Side::Above => &ports.to_above,
+                    };
+                    tx.send(Token(*step)).map_err(|_| "neighbour worker gone".to_string())?;
+                }
+                Move::Finish { step } => {
+                    if spec.detect_stability {
+                        spec.ledger.report(*step, moved[(step - s) as usize]);
+                    }
+                    if hooks.jitter {
+                        jitter(rng);
                     }
                 }
             }
         }
-        match side {
-            Some(Side::Below) => ports.to_below.send(Token(s)).map_err(|_| "neighbour worker gone".to_string())?,
-            Some(Side::Above) => ports.to_above.send(Token(s)).map_err(|_| "neighbour worker gone".to_string())?,
-            None => {}
+        if given_up != u64::MAX {
+            return Ok(());
         }
-        if spec.detect_stability {
-            spec.ledger.report(s, moved);
-        }
-        if hooks.jitter {
-            jitter(rng);
-        }
-        s += 1;
+        s += k;
     }
 }
 

@@ -164,3 +164,63 @@ fn the_barrier_baseline_gives_the_same_bits() {
         assert_eq!(fixed, want);
     }
 }
+
+/// Lattices whose layers outgrow a core's cache at two to four workers, so
+/// that the workers sweep several steps at once (`net::sweep`, deep sweeps
+/// in alternating directions), with the sequential bits: fixed runs from
+/// both parities, runs to stability, hostile schedules (random yields and
+/// sleeps), and runs that keep a change log (pieces within its bands).
+#[test]
+fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
+    use clay_core::Lattice;
+    use clay_engine::PoolConfig;
+    use clay_engine::changes::ChangeLog;
+    let cases = [(Dims::new2(2048, 412).unwrap(), 11u64), (Dims::new3(128, 128, 64).unwrap(), 5)];
+    for (ci, (dims, steps)) in cases.into_iter().enumerate() {
+        for (r, rule) in Rule::ALL.into_iter().enumerate() {
+            let p = Params::new(rule, 40).with_seed(ci as u64 * 7 + r as u64);
+            let lattice = random_lattice(dims, p.threshold, 11 + r as u64, true);
+            for threads in [2usize, 3, 4] {
+                let start = (r as u64 + threads as u64) % 2;
+                let mut want = lattice.clone();
+                step::run(&mut want, &p, start, steps);
+                let jitter = threads == 3;
+                let mut pool = Pool::new(PoolConfig { jitter, ..fixed(threads) }).unwrap();
+                let mut got = lattice.clone();
+                let log = ChangeLog::new(dims.layers());
+                let req = RunRequest::steps(&p, start, steps);
+                let req = if threads == 4 { req.tracking(&log) } else { req };
+                pool.run(&mut got, req).unwrap();
+                assert_eq!(got.mass(), want.mass(), "{dims:?} {rule:?} p={threads} from step {start}");
+                if threads == 4 {
+                    // Every band whose rows differ from the start was marked.
+                    let changed = log.changed_since(start);
+                    let ll = dims.layer_len();
+                    for row in 0..dims.layers() {
+                        let differs = got.mass()[row * ll..(row + 1) * ll] != lattice.mass()[row * ll..(row + 1) * ll];
+                        assert!(!differs || changed.iter().any(|b| b.contains(&row)), "row {row} changed, unmarked");
+                    }
+                }
+            }
+        }
+        // To stability: settled clay (nothing above T) with one overloaded
+        // spot; the stop point drops in the middle of a sweep.
+        let p = Params::new(Rule::Prorata, 50);
+        let mut lattice = Lattice::uniform(dims, 50, 5);
+        let [nx, ny, nz] = dims.sides();
+        for i in 0..64 {
+            let c = [nx / 2 + i % 8, ny / 2 + i / 8 % 8, if dims.rank() == 3 { nz / 2 } else { 0 }];
+            lattice.set_mass(c, 400).unwrap();
+        }
+        let mut want = lattice.clone();
+        let want_run = step::stabilize(&mut want, &p, 0, 5_000);
+        assert!(want_run.stable, "the spot settles");
+        for threads in [2usize, 3] {
+            let mut pool = Pool::new(fixed(threads)).unwrap();
+            let mut got = lattice.clone();
+            let got_run = pool.run(&mut got, RunRequest::until_stable(&p, 0, 5_000)).unwrap();
+            assert_eq!(got_run, want_run, "{dims:?} p={threads}");
+            assert_eq!(got.mass(), want.mass(), "{dims:?} p={threads}");
+        }
+    }
+}
