@@ -47,6 +47,57 @@
 //! anyone (by induction on the step), so some worker can always fire. Between
 //! neighbours the lead is bounded: worker `w` cannot start step `s + 2` before
 //! its neighbours have finished step `s`.
+//!
+//! # Sweeps: the next step behind this one, within a layer
+//!
+//! A transition above is a whole step of a whole region. A worker makes
+//! it in a *sweep* ([`sweep`]): it cuts the region into pieces of whole
+//! blocks and steps them in order, taking the boundary's token just
+//! before the one piece that touches the shared row and handing it on
+//! just after. The neighbour may go on as soon as the shared row is done,
+//! not when the whole region is. The net is the same; only the moment at
+//! which each token moves within a transition changes.
+//!
+//! A sweep may also run several steps at once, as a wavefront: a piece of
+//! step `t + 1` runs as soon as step `t` has done every row of it that
+//! step `t` steps, so step `t + 1` follows step `t` up the layer one
+//! piece behind, and so on for later steps. A piece of a large layer is
+//! then still in the core's cache when the next step comes to it, where
+//! a whole step would have pushed it out. The barrier baseline cannot do
+//! this: it waits for every worker to finish step `t` before any starts
+//! step `t + 1`. The rows of a piece of step `t + 1` were last written by
+//! step `t` (by this worker, which has done them, or at the shared row by
+//! the neighbour, whose token the piece waited for), and step `t` does
+//! not touch them again. So every block still sees the state before its
+//! step, and the bits are those of the sequential automaton.
+//!
+//! **Which way a sweep goes.** The token of a boundary alternates: worker
+//! `w`'s step `t + 2` at the shared row waits for the neighbour's step
+//! `t + 1` there. If both neighbours swept upward in sweeps of more than
+//! two steps, the upper one would reach the shared row (its bottom) at the
+//! start of its sweep and wait for the lower one, which reaches it (its
+//! top) only at the end of its sweep: one worker would wait through the
+//! other's whole sweep. So deep sweeps alternate directions
+//! ([`sweeps_up`]): even workers go up, odd ones down, and two neighbours
+//! reach their shared row together, both at the start or both at the end
+//! of their sweeps, and hand its token back and forth there, one step at
+//! a time, as in the net above.
+//!
+//! **How deep.** Only layers larger than a core's cache gain from deep
+//! sweeps ([`sweep_depth`]); smaller ones sweep one step at a time, in
+//! one piece (the rows stay in cache anyway, and a one-step sweep holds a
+//! neighbour up least). `tests/engine/model.rs` checks every interleaving
+//! of the moves that [`sweep`] makes, for every depth up to four, both
+//! directions and workers whose sweeps differ in depth; the worker runs
+//! exactly those moves.
+//!
+//! **Stability.** Within a deep sweep a worker may run steps past the
+//! point where the lattice turned stable before the ledger says so. Those
+//! steps change nothing (a block that did not change at a step of its
+//! parity does not change at the next one, `clay_core::activity`), and the
+//! worker stops making the moves of any step at or past the stop point as
+//! soon as it sees it, finishing the earlier steps' moves (their tokens
+//! are waited for).
 
 use std::ops::Range;
 
@@ -183,6 +234,35 @@ pub fn initial_token_with_upper(s0: u64) -> bool {
 /// The most steps one sweep ([`sweep`]) runs.
 pub const MAX_SWEEP_STEPS: u64 = 8;
 
+/// Bytes a cell takes in the lattice: its mass and its owner.
+pub const CELL_BYTES: usize = 5;
+
+/// Bytes of a worker's layer above which its sweeps go
+/// [`MAX_SWEEP_STEPS`] deep ([`sweep_depth`]): about a core's L2 cache.
+pub const DEEP_LAYER_BYTES: usize = 1 << 20;
+
+/// The least share of a lattice's block lines not known quiet for deep
+/// sweeps ([`sweep_depth`]).
+pub const DEEP_ACTIVE_SHARE: f64 = 0.5;
+
+/// Steps of a run's sweeps on `split`, for layers of `layer_len` cells of
+/// which the share `active` of block lines is not known quiet:
+/// [`MAX_SWEEP_STEPS`] where a worker's layer outgrows a core's cache
+/// and most of it moves (a sweep then brings each piece of the layer in
+/// once for all its steps), else one. A layer that fits in cache stays
+/// there from step to step, and a deeper sweep would only make neighbours
+/// wait for each other at its ends. A mostly quiet lattice is mostly
+/// skipped, not read, and a deep sweep would run steps past its resting
+/// step before the ledger sees it (changing nothing, but not for free).
+pub fn sweep_depth(split: &Split, layer_len: usize, active: f64) -> u64 {
+    let rows = split.bounds.windows(2).map(|b| b[1] - b[0]).max().unwrap_or(0);
+    let bytes = rows.saturating_mul(layer_len).saturating_mul(CELL_BYTES);
+    if bytes > DEEP_LAYER_BYTES && active >= DEEP_ACTIVE_SHARE { MAX_SWEEP_STEPS } else { 1 }
+}
+
+/// `piece_rows` of a [`sweep`] whose regions are not cut.
+pub const WHOLE: usize = 0;
+
 /// One move of a worker's sweep ([`sweep`]), in the order it makes them.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Move {
@@ -230,18 +310,37 @@ pub fn sweeps_up(w: usize, depth: u64) -> bool {
 
 /// Worker `w`'s moves for steps `s .. s + k` (`1 ≤ k ≤ MAX_SWEEP_STEPS`),
 /// appended to `out`: its region of each step cut in pieces at the
-/// multiples of `piece_rows` (even), upward if `up`, each step's pieces
+/// multiples of `piece_rows` (even; [`WHOLE`]: not cut), upward if `up`, each step's pieces
 /// following the step before as closely as the blocks allow (a wavefront),
 /// the token of a boundary taken just before the piece that touches the
 /// shared row and handed on just after it.
 pub fn sweep(split: &Split, w: usize, s: u64, k: u64, up: bool, piece_rows: usize, out: &mut Vec<Move>) {
     assert!((1..=MAX_SWEEP_STEPS).contains(&k), "a sweep has 1..={MAX_SWEEP_STEPS} steps, not {k}");
-    assert!(piece_rows >= 2 && piece_rows.is_multiple_of(2), "pieces of {piece_rows} rows are not whole blocks");
+    assert!(
+        piece_rows == WHOLE || (piece_rows >= 2 && piece_rows.is_multiple_of(2)),
+        "pieces of {piece_rows} rows are not whole blocks"
+    );
     let k = k as usize;
     let p = split.workers();
+    if k == 1 && piece_rows == WHOLE {
+        // The net's transition as drawn in the module docs, in one piece
+        // (what the loop below makes of it too, without its bookkeeping:
+        // a settling lattice's steps take microseconds).
+        let side = shared_boundary(w, p, s);
+        if let Some(side) = side {
+            out.push(Move::Take { side, step: s });
+        }
+        out.push(Move::Step { step: s, rows: split.region(w, s % 2 == 1) });
+        if let Some(side) = side {
+            out.push(Move::Give { side, step: s });
+        }
+        out.push(Move::Finish { step: s });
+        return;
+    }
     let (lo, hi) = (split.bounds[w], split.bounds[w + 1]);
     const N: usize = MAX_SWEEP_STEPS as usize;
-    let regions: [Range<usize>; N] = std::array::from_fn(|i| split.region(w, (s + i as u64) % 2 == 1));
+    let regions: [Range<usize>; N] =
+        std::array::from_fn(|i| if i < k { split.region(w, (s + i as u64) % 2 == 1) } else { 0..0 });
     // Per step: the end of the rows done so far, seen from where the sweep
     // starts (an upward sweep has done `region.start .. front`, a downward
     // one `front .. region.end`).
@@ -261,7 +360,9 @@ pub fn sweep(split: &Split, w: usize, s: u64, k: u64, up: bool, piece_rows: usiz
                 let t = s + i as u64;
                 let odd = t % 2 == 1;
                 let region = &regions[i];
-                let rows = if up {
+                let rows = if piece_rows == WHOLE {
+                    region.clone()
+                } else if up {
                     front[i]..next_cut_above(front[i], odd, piece_rows).min(region.end)
                 } else {
                     last_cut_below(front[i], odd, piece_rows).max(region.start)..front[i]

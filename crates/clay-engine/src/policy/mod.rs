@@ -30,7 +30,8 @@ pub mod width;
 
 use clay_core::step::Activity;
 
-use crate::net::Split;
+use crate::net::{Split, sweep_depth};
+use crate::pool::active_share;
 use follow::{FollowChunks, MeasuredWork};
 use short_steps::{ShortSteps, busy_walls};
 use width::{Sample, WidthPolicy, WindowStats};
@@ -48,6 +49,9 @@ pub struct Schedule {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct RunShape<'a> {
     layers: usize,
+    /// Cells per layer: with the split, how deep the workers sweep
+    /// (`net::sweep_depth`).
+    layer_len: usize,
     /// The most workers a chunk may use: the given split's, or the
     /// balanced split's of the pool's threads.
     cap: usize,
@@ -154,11 +158,11 @@ impl ChunkPlanner {
         self.width.as_ref().and_then(WidthPolicy::last_window)
     }
 
-    /// The shape of a run on a lattice of `layers` layers, on `given` or
-    /// on a split the planner picks.
-    pub(crate) fn shape<'a>(&self, layers: usize, given: Option<&'a Split>) -> RunShape<'a> {
+    /// The shape of a run on a lattice of `layers` layers of `layer_len`
+    /// cells, on `given` or on a split the planner picks.
+    pub(crate) fn shape<'a>(&self, layers: usize, layer_len: usize, given: Option<&'a Split>) -> RunShape<'a> {
         let cap = given.map_or_else(|| Split::balanced(layers, self.threads).workers(), Split::workers);
-        RunShape { layers, cap, given, follow: self.follow_activity && given.is_none() && cap > 1 }
+        RunShape { layers, layer_len, cap, given, follow: self.follow_activity && given.is_none() && cap > 1 }
     }
 
     /// The split of a run that is one chunk — no policy to ask between
@@ -227,11 +231,15 @@ impl ChunkPlanner {
                     // server's runs come in slices, each a run of its own).
                     steps = steps.min(2);
                 } else {
-                    // A run's first chunk starts at the shortest length.
+                    // A run's first chunk starts at the shortest length,
+                    // but holds at least one whole sweep of the workers:
+                    // a chunk's end cuts a sweep short, and deep sweeps
+                    // are what make layers larger than a cache pay.
                     if !first {
                         self.follow_chunks.split_kept(self.work.follows(&split));
                     }
-                    steps = steps.min(self.follow_chunks.chunk_steps(remaining));
+                    let sweep = sweep_depth(&split, shape.layer_len, active_share(activity)).min(remaining);
+                    steps = steps.min(self.follow_chunks.chunk_steps(remaining).max(sweep));
                 }
                 split
             }
@@ -317,19 +325,19 @@ mod tests {
     #[test]
     fn a_fixed_pool_on_the_balanced_split_runs_one_chunk() {
         let fixed = ChunkPlanner::new(4, None, false, false);
-        let shape = fixed.shape(64, None);
+        let shape = fixed.shape(64, 1, None);
         assert_eq!(shape.cap, 4);
         assert_eq!(fixed.single_chunk(&shape), Some(Split::balanced(64, 4)));
         let given = Split::balanced(64, 2);
-        assert_eq!(fixed.single_chunk(&fixed.shape(64, Some(&given))), Some(given));
+        assert_eq!(fixed.single_chunk(&fixed.shape(64, 1, Some(&given))), Some(given));
         // Following the work, a schedule or the busy-cores policy: a chain.
         let follows = ChunkPlanner::new(4, None, true, false);
-        assert_eq!(follows.single_chunk(&follows.shape(64, None)), None);
+        assert_eq!(follows.single_chunk(&follows.shape(64, 1, None)), None);
         // ... unless the lattice allows one worker only, or the split is given.
-        assert!(follows.single_chunk(&follows.shape(3, None)).is_some());
-        assert!(follows.single_chunk(&follows.shape(64, Some(&Split::balanced(64, 4)))).is_some());
+        assert!(follows.single_chunk(&follows.shape(3, 1, None)).is_some());
+        assert!(follows.single_chunk(&follows.shape(64, 1, Some(&Split::balanced(64, 4)))).is_some());
         let scheduled = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1] }), false, false);
-        assert_eq!(scheduled.single_chunk(&scheduled.shape(64, None)), None);
+        assert_eq!(scheduled.single_chunk(&scheduled.shape(64, 1, None)), None);
         assert_eq!(ChunkPlanner::new(4, None, false, true).single_chunk(&shape), None);
     }
 
@@ -337,13 +345,13 @@ mod tests {
     fn a_schedule_cycles_through_its_widths_clamped_to_the_split() {
         let mut planner = ChunkPlanner::new(4, Some(Schedule { chunk_steps: 3, widths: vec![1, 8, 2] }), false, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
-        let shape = planner.shape(64, None);
+        let shape = planner.shape(64, 1, None);
         let widths: Vec<_> =
             (0..4).map(|_| planner.next_chunk(&shape, 100, &activity, 100, false).split.workers()).collect();
         assert_eq!(widths, [1, 4, 2, 1]);
         // A given split is coarsened, and the last chunk takes what is left.
         let given = Split::balanced(64, 4);
-        let shape = planner.shape(64, Some(&given));
+        let shape = planner.shape(64, 1, Some(&given));
         assert_eq!(planner.next_chunk(&shape, 2, &activity, 100, false), Chunk { steps: 2, split: given.coarsen(8) });
     }
 
@@ -351,7 +359,7 @@ mod tests {
     fn a_split_that_follows_the_work_first_finds_the_quiet_lines_then_the_measured_work() {
         let mut planner = ChunkPlanner::new(2, None, true, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
-        let shape = planner.shape(64, None);
+        let shape = planner.shape(64, 1, None);
         // Nothing known of the activity: two steps, on the estimate's split.
         let first = planner.next_chunk(&shape, 1000, &activity, 100, true);
         assert_eq!(first.steps, 2);
@@ -370,7 +378,7 @@ mod tests {
     fn chunks_that_follow_the_work_grow_while_the_split_stays_and_start_short_each_run() {
         let mut planner = ChunkPlanner::new(2, None, true, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
-        let shape = planner.shape(64, None);
+        let shape = planner.shape(64, 1, None);
         let even = [WorkerTimes { waited_ns: 0, worked_ns: 50_000 }; 2];
         // 10 steps of 100 µs each: chunks of 1 ms are 10 steps.
         let run = |planner: &mut ChunkPlanner, first: bool| {
@@ -393,10 +401,31 @@ mod tests {
     }
 
     #[test]
+    fn a_chunk_on_layers_larger_than_a_cache_holds_a_whole_sweep() {
+        use crate::net::{DEEP_LAYER_BYTES, MAX_SWEEP_STEPS};
+        let mut planner = ChunkPlanner::new(2, None, true, false);
+        let activity = Activity::new(&Dims::new2(4, 64).unwrap());
+        // 32 layers a worker, each an eighth of the deep threshold.
+        let shape = planner.shape(64, DEEP_LAYER_BYTES / 8 / 5, None);
+        let even = [WorkerTimes { waited_ns: 0, worked_ns: 5_000_000 }; 2];
+        // The probe stays two steps; then steps of 10 ms, where chunks of
+        // 1 ms would be the least two steps, hold a sweep.
+        let probe = planner.next_chunk(&shape, 1000, &activity, 100, true);
+        assert_eq!(probe.steps, 2);
+        planner.record(&shape, &probe.split, sample(2, 2, 20_000_000), &even, 0);
+        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100, true).steps, MAX_SWEEP_STEPS);
+        // A run shorter than a sweep is one chunk.
+        assert_eq!(planner.next_chunk(&shape, 5, &activity, 100, true).steps, 5);
+        // Small layers: the least two steps.
+        let small = planner.shape(64, 1, None);
+        assert_eq!(planner.next_chunk(&small, 1000, &activity, 100, true).steps, 2);
+    }
+
+    #[test]
     fn short_split_steps_send_the_policys_chunks_to_one_worker() {
         let mut planner = ChunkPlanner::new(2, None, false, true);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
-        let shape = planner.shape(64, None);
+        let shape = planner.shape(64, 1, None);
         let chunk = planner.next_chunk(&shape, 1000, &activity, 100, true);
         assert_eq!(chunk.split.workers(), 2);
         // 1 µs a step on two workers: short. The pool publishes one worker.
@@ -410,7 +439,7 @@ mod tests {
         const MS: u64 = 1_000_000;
         let mut planner = ChunkPlanner::new(2, None, false, true);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
-        let shape = planner.shape(64, None);
+        let shape = planner.shape(64, 1, None);
         let split = Split::balanced(64, 2);
         // Short steps on two workers that do not get their cores: short, and shrunk.
         let starved = Sample { on_cpu_ns: 5 * MS, queued_ns: 5 * MS, spin_ns: MS, ..sample(2, 10_000, 10 * MS) };

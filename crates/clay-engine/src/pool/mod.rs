@@ -27,7 +27,7 @@ use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
 use crate::ledger::{MAX_RUN_STEPS, MAX_WORKERS, StepLedger};
-use crate::net::{Split, initial_token_with_upper};
+use crate::net::{Split, initial_token_with_upper, sweep_depth};
 pub use crate::policy::Schedule;
 use crate::policy::width::{Sample, WindowStats, free_cores};
 use crate::policy::{ChunkPlanner, WorkerTimes};
@@ -372,7 +372,7 @@ impl Pool {
     /// engine's time slices).
     fn run_chain(&mut self, lattice: &mut Lattice, req: RunRequest<'_>, split: Option<Split>) -> Result<RunOutcome> {
         let activity = req.activity.expect("run_split_outcome gives every run an activity");
-        let shape = self.planner.shape(lattice.dims().layers(), split.as_ref());
+        let shape = self.planner.shape(lattice.dims().layers(), lattice.dims().layer_len(), split.as_ref());
         if let Some(split) = self.planner.single_chunk(&shape) {
             return self.run_chunk(lattice, req, &split).map(|(out, ..)| out);
         }
@@ -450,11 +450,13 @@ impl Pool {
             place.send(Token(start.wrapping_sub(1))).expect("pool holds both ends");
         }
         let dims = lattice.dims();
+        let depth = sweep_depth(&split, dims.layer_len(), active_share(activity));
         let spec = RunSpec {
             shared: SharedLattice::new(lattice, changes, activity),
             dims,
             params: *params,
             split: split.clone(),
+            depth,
             start,
             ledger: StepLedger::continuing(
                 start,
@@ -569,6 +571,11 @@ impl Pool {
             },
         )
     }
+}
+
+/// The share of `activity`'s block lines not known quiet.
+pub(crate) fn active_share(activity: &Activity) -> f64 {
+    activity.active_lines() as f64 / activity.lines().max(1) as f64
 }
 
 /// The test hooks of `config` that the workers obey.

@@ -1,10 +1,12 @@
 //! One worker of the pool: a thread (or, for a one-worker run, the calling
-//! thread) that steps its region of each step, taking and handing on the
-//! boundary tokens of the net (`net`), and reports each run back.
+//! thread) that steps its region of each step in sweeps (`net::sweep`),
+//! taking and handing on the boundary tokens of the net (`net`), and
+//! reports each run back.
 //!
 //! Hot path per step: at most one token receive, one `step_layers_tracked`
-//! per band, one token send, one ledger report. No lock, no barrier, no
-//! allocation. Between runs a crew thread (`crew`) blocks on its job channel and
+//! per piece, one token send, one ledger report; per sweep, its moves into
+//! a buffer kept for the run. No lock, no barrier, no allocation after a
+//! run's first sweep. Between runs a crew thread (`crew`) blocks on its job channel and
 //! uses no CPU.
 //!
 //! A worker waiting for a token polls for a while, then parks; how long it
@@ -23,7 +25,7 @@ use crossbeam_channel::{Receiver, Sender};
 
 use crate::changes::BAND_ROWS;
 use crate::ledger::StepLedger;
-use crate::net::{MAX_SWEEP_STEPS, Move, Side, Split, sweep, sweeps_up};
+use crate::net::{CELL_BYTES, MAX_SWEEP_STEPS, Move, Side, Split, WHOLE, sweep, sweeps_up};
 use crate::shared::{Lent, SharedLattice};
 use crate::thread_clock::ThreadClock;
 
@@ -43,10 +45,6 @@ const LONG_PARK: Duration = Duration::from_micros(200);
 /// find the rows still in the core's L1 or L2 cache.
 const PIECE_BYTES: usize = 48 * 1024;
 
-/// Mass and owner bytes of a worker's layer above which its sweeps go
-/// [`MAX_SWEEP_STEPS`] deep (`sweep_depth`): about a core's L2 cache.
-const DEEP_LAYER_BYTES: usize = 1 << 20;
-
 /// Seed of the jitter test hook's generator (worker `w` uses it XOR `w`).
 pub(super) const JITTER_SEED: u64 = 0x9E37_79B9_7F4A_7C15;
 
@@ -60,6 +58,8 @@ pub(super) struct RunSpec {
     pub(super) dims: Dims,
     pub(super) params: Params,
     pub(super) split: Split,
+    /// Steps of the workers' sweeps (`net::sweep_depth`), the same for all.
+    pub(super) depth: u64,
     pub(super) start: u64,
     pub(super) ledger: StepLedger,
     pub(super) detect_stability: bool,
@@ -287,24 +287,21 @@ fn take_token(
     }
 }
 
-/// Rows of the pieces a sweep steps at a time: about [`PIECE_BYTES`] of
-/// mass and owners, a power of two from 2 to 64 rows; within one band of
-/// the change log when the run keeps one, so that each piece's change
-/// lands in its own band.
-fn piece_rows(layer_len: usize, tracking: bool) -> usize {
-    let fit = (PIECE_BYTES / (5 * layer_len.max(1))).clamp(2, 64);
-    let rows = 1usize << fit.ilog2();
-    if tracking { rows.min(BAND_ROWS) } else { rows }
-}
-
-/// Steps of a run's sweeps on `split`: [`MAX_SWEEP_STEPS`] where a
-/// worker's layer outgrows the core's caches (each sweep then reads the
-/// layer from memory once for all its steps), else two (an even step and
-/// the odd one behind it: the lattice stays in cache anyway, and a deeper
-/// sweep would only make neighbours wait for each other at its ends).
-fn sweep_depth(split: &Split, layer_len: usize) -> u64 {
-    let rows = split.bounds().windows(2).map(|b| b[1] - b[0]).max().unwrap_or(0);
-    if rows.saturating_mul(layer_len).saturating_mul(5) > DEEP_LAYER_BYTES { MAX_SWEEP_STEPS } else { 2 }
+/// Rows of the pieces a sweep of `depth` steps cuts its regions in. A deep
+/// sweep's: about [`PIECE_BYTES`] of mass and owners, a power of two from
+/// 2 to 64 rows. A one-step sweep's: the whole region (nothing follows
+/// behind). Either way within one band of the change log when the run
+/// keeps one, so that each piece's change lands in its own band.
+fn piece_rows(layer_len: usize, depth: u64, tracking: bool) -> usize {
+    match (depth > 1, tracking) {
+        (true, _) => {
+            let fit = (PIECE_BYTES / (CELL_BYTES * layer_len.max(1))).clamp(2, 64);
+            let rows = 1usize << fit.ilog2();
+            if tracking { rows.min(BAND_ROWS) } else { rows }
+        }
+        (false, true) => BAND_ROWS,
+        (false, false) => WHOLE,
+    }
 }
 
 /// Worker `w`'s steps of the run, from `spec.start` to the ledger's stop
@@ -320,8 +317,8 @@ fn run_worker(
     waits: &mut Waits,
 ) -> Result<(), String> {
     let ll = spec.dims.layer_len();
-    let rows_per_piece = piece_rows(ll, spec.shared.changes().is_some());
-    let depth = sweep_depth(&spec.split, ll);
+    let depth = spec.depth;
+    let rows_per_piece = piece_rows(ll, depth, spec.shared.changes().is_some());
     let up = sweeps_up(w, depth);
     let mut moves = Vec::new();
     let mut s = spec.start;

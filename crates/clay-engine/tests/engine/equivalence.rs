@@ -204,7 +204,9 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
             }
         }
         // To stability: settled clay (nothing above T) with one overloaded
-        // spot; the stop point drops in the middle of a sweep.
+        // spot. One chunk (no split to follow), whose start finds every
+        // line active (nothing known yet): deep sweeps to the end, and the
+        // stop point drops in the middle of one.
         let p = Params::new(Rule::Prorata, 50);
         let mut lattice = Lattice::uniform(dims, 50, 5);
         let [nx, ny, nz] = dims.sides();
@@ -215,8 +217,8 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
         let mut want = lattice.clone();
         let want_run = step::stabilize(&mut want, &p, 0, 5_000);
         assert!(want_run.stable, "the spot settles");
-        for threads in [2usize, 3] {
-            let mut pool = Pool::new(fixed(threads)).unwrap();
+        for threads in [1usize, 2, 3] {
+            let mut pool = Pool::new(PoolConfig { follow_activity: false, ..fixed(threads) }).unwrap();
             let mut got = lattice.clone();
             let got_run = pool.run(&mut got, RunRequest::until_stable(&p, 0, 5_000)).unwrap();
             assert_eq!(got_run, want_run, "{dims:?} p={threads}");

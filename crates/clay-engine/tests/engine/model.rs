@@ -11,7 +11,7 @@
 
 use std::collections::HashSet;
 
-use clay_engine::net::{Move, Side, Split, initial_token_with_upper, sweep, sweeps_up};
+use clay_engine::net::{Move, Side, Split, WHOLE, initial_token_with_upper, sweep, sweeps_up};
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 enum Place {
@@ -164,6 +164,8 @@ fn split(layers: usize, bounds: &[usize]) -> Split {
 
 #[test]
 fn every_interleaving_of_one_and_two_step_sweeps_is_safe_and_live() {
+    // Sweeps of one step in one piece are the net's transitions as drawn
+    // in `net`'s docs.
     let splits: &[(usize, &[usize])] = &[
         (2, &[0, 2]),
         (5, &[0, 5]),
@@ -178,10 +180,10 @@ fn every_interleaving_of_one_and_two_step_sweeps_is_safe_and_live() {
     for &(layers, bounds) in splits {
         let split = split(layers, bounds);
         let p = split.workers();
-        for depth in [1, 2] {
+        for (depth, piece_rows) in [(1, WHOLE), (1, 2), (2, 2)] {
             for start in [0u64, 1, 2, 7] {
                 let steps = if p >= 4 { 3 } else { 5 };
-                let model = Model::new(split.clone(), start, start + steps, depth, &vec![depth; p], 2);
+                let model = Model::new(split.clone(), start, start + steps, depth, &vec![depth; p], piece_rows);
                 states += model.check_all();
             }
         }
