@@ -43,10 +43,10 @@
 //! step `s + 1` before this step passes the token on.
 //!
 //! **No deadlock**: a wait at step `s` depends only on a neighbour finishing
-//! step `s − 1`; the worker with the smallest next step is never waiting for
-//! anyone (by induction on the step), so some worker can always fire. Between
-//! neighbours the lead is bounded: worker `w` cannot start step `s + 2` before
-//! its neighbours have finished step `s`.
+//! step `s − 1` at the shared row. With one-step transitions, the worker with
+//! the smallest next step is never waiting for anyone (by induction on the
+//! step), so some worker can always fire; the sweeps below keep this true
+//! by another argument (there).
 //!
 //! # Sweeps: the next step behind this one, within a layer
 //!
@@ -71,6 +71,21 @@
 //! not touch them again. So every block still sees the state before its
 //! step, and the bits are those of the sequential automaton.
 //!
+//! **No deadlock, with sweeps.** On each boundary a worker hands the token
+//! on for step `t` before it waits for it for step `t + 2` (in a sweep the
+//! piece with the shared row at step `t + 2` comes after the rows next to
+//! it at step `t + 1`, which come after the shared row at step `t`). So
+//! each boundary's token passes in one order that both its workers follow.
+//! A worker stuck waiting on one boundary has a neighbour that is not
+//! waiting on that boundary (what it owes came first), so it waits on its
+//! other one; following the chain ends at a worker with no other boundary,
+//! which cannot be stuck. The lead between neighbours is bounded by the
+//! sweeps' depth: a worker that finished step `t` took that boundary's
+//! token for step `t` or `t − 1` from each neighbour, which handed it on in
+//! a sweep it began after finishing every step before that sweep, so the
+//! neighbour has finished step `t − MAX_SWEEP_STEPS − 2` (the ledger's
+//! ring is sized by this).
+//!
 //! **Which way a sweep goes.** The token of a boundary alternates: worker
 //! `w`'s step `t + 2` at the shared row waits for the neighbour's step
 //! `t + 1` there. If both neighbours swept upward in sweeps of more than
@@ -83,13 +98,17 @@
 //! of their sweeps, and hand its token back and forth there, one step at
 //! a time, as in the net above.
 //!
-//! **How deep.** Only layers larger than a core's cache gain from deep
-//! sweeps ([`sweep_depth`]); smaller ones sweep one step at a time, in
-//! one piece (the rows stay in cache anyway, and a one-step sweep holds a
-//! neighbour up least). `tests/engine/model.rs` checks every interleaving
-//! of the moves that [`sweep`] makes, for every depth up to four, both
-//! directions and workers whose sweeps differ in depth; the worker runs
-//! exactly those moves.
+//! **How deep.** Only layers larger than a core's cache, most of whose
+//! lines move, gain from deep sweeps ([`sweep_depth`]); the rest sweep one
+//! step at a time, in one piece (in pieces of the change log's bands when
+//! the run keeps one): the rows stay in cache anyway, a one-step sweep
+//! holds a neighbour up least, and a mostly quiet lattice would only run
+//! past its resting step. `tests/engine/model.rs` checks every
+//! interleaving of the moves that [`sweep`] makes, for depths up to four
+//! (the engine's deep sweeps are eight; the arguments above do not depend
+//! on the depth), whole regions and pieces, both directions, and a stop
+//! point that drops as the ledger lowers it, skipping the moves the
+//! worker skips (below).
 //!
 //! **Stability.** Within a deep sweep a worker may run steps past the
 //! point where the lattice turned stable before the ledger says so. Those
@@ -235,7 +254,7 @@ pub fn initial_token_with_upper(s0: u64) -> bool {
 pub const MAX_SWEEP_STEPS: u64 = 8;
 
 /// Bytes a cell takes in the lattice: its mass and its owner.
-pub const CELL_BYTES: usize = 5;
+pub const CELL_BYTES: usize = std::mem::size_of::<u32>() + std::mem::size_of::<u8>();
 
 /// Bytes of a worker's layer above which its sweeps go
 /// [`MAX_SWEEP_STEPS`] deep ([`sweep_depth`]): about a core's L2 cache.
@@ -258,6 +277,12 @@ pub fn sweep_depth(split: &Split, layer_len: usize, active: f64) -> u64 {
     let rows = split.bounds.windows(2).map(|b| b[1] - b[0]).max().unwrap_or(0);
     let bytes = rows.saturating_mul(layer_len).saturating_mul(CELL_BYTES);
     if bytes > DEEP_LAYER_BYTES && active >= DEEP_ACTIVE_SHARE { MAX_SWEEP_STEPS } else { 1 }
+}
+
+/// The share of `activity`'s block lines not known quiet, as
+/// [`sweep_depth`] takes it.
+pub fn active_share(activity: &clay_core::step::Activity) -> f64 {
+    activity.active_lines() as f64 / activity.lines().max(1) as f64
 }
 
 /// `piece_rows` of a [`sweep`] whose regions are not cut.

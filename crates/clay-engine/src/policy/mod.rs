@@ -30,8 +30,7 @@ pub mod width;
 
 use clay_core::step::Activity;
 
-use crate::net::{Split, sweep_depth};
-use crate::pool::active_share;
+use crate::net::{Split, active_share, sweep_depth};
 use follow::{FollowChunks, MeasuredWork};
 use short_steps::{ShortSteps, busy_walls};
 use width::{Sample, WidthPolicy, WindowStats};
@@ -88,6 +87,8 @@ pub(crate) fn waited(ns: &[u64]) -> Vec<WorkerTimes> {
 pub(crate) struct Chunk {
     pub(crate) steps: u64,
     pub(crate) split: Split,
+    /// Steps of the workers' sweeps (`net::sweep_depth`).
+    pub(crate) depth: u64,
 }
 
 /// The pool's scheduling state: the policies, and what they learnt of the
@@ -232,9 +233,10 @@ impl ChunkPlanner {
                     steps = steps.min(2);
                 } else {
                     // A run's first chunk starts at the shortest length,
-                    // but holds at least one whole sweep of the workers:
-                    // a chunk's end cuts a sweep short, and deep sweeps
-                    // are what make layers larger than a cache pay.
+                    // but holds at least one whole sweep of the workers
+                    // (within the busy-cores policy's own length, where it
+                    // runs): a chunk's end cuts a sweep short, and deep
+                    // sweeps are what make layers larger than a cache pay.
                     if !first {
                         self.follow_chunks.split_kept(self.work.follows(&split));
                     }
@@ -252,7 +254,8 @@ impl ChunkPlanner {
                 Split::balanced(shape.layers, width)
             }
         };
-        Chunk { steps, split }
+        let depth = sweep_depth(&split, shape.layer_len, active_share(activity));
+        Chunk { steps, split, depth }
     }
 
     /// Takes the measurement of a chunk just run on `split`: `sample`
@@ -352,7 +355,10 @@ mod tests {
         // A given split is coarsened, and the last chunk takes what is left.
         let given = Split::balanced(64, 4);
         let shape = planner.shape(64, 1, Some(&given));
-        assert_eq!(planner.next_chunk(&shape, 2, &activity, 100, false), Chunk { steps: 2, split: given.coarsen(8) });
+        assert_eq!(
+            planner.next_chunk(&shape, 2, &activity, 100, false),
+            Chunk { steps: 2, split: given.coarsen(8), depth: 1 }
+        );
     }
 
     #[test]
@@ -402,18 +408,19 @@ mod tests {
 
     #[test]
     fn a_chunk_on_layers_larger_than_a_cache_holds_a_whole_sweep() {
-        use crate::net::{DEEP_LAYER_BYTES, MAX_SWEEP_STEPS};
+        use crate::net::{CELL_BYTES, DEEP_LAYER_BYTES, MAX_SWEEP_STEPS};
         let mut planner = ChunkPlanner::new(2, None, true, false);
         let activity = Activity::new(&Dims::new2(4, 64).unwrap());
         // 32 layers a worker, each an eighth of the deep threshold.
-        let shape = planner.shape(64, DEEP_LAYER_BYTES / 8 / 5, None);
+        let shape = planner.shape(64, DEEP_LAYER_BYTES / 8 / CELL_BYTES, None);
         let even = [WorkerTimes { waited_ns: 0, worked_ns: 5_000_000 }; 2];
         // The probe stays two steps; then steps of 10 ms, where chunks of
         // 1 ms would be the least two steps, hold a sweep.
         let probe = planner.next_chunk(&shape, 1000, &activity, 100, true);
         assert_eq!(probe.steps, 2);
         planner.record(&shape, &probe.split, sample(2, 2, 20_000_000), &even, 0);
-        assert_eq!(planner.next_chunk(&shape, 1000, &activity, 100, true).steps, MAX_SWEEP_STEPS);
+        let deep = planner.next_chunk(&shape, 1000, &activity, 100, true);
+        assert_eq!((deep.steps, deep.depth), (MAX_SWEEP_STEPS, MAX_SWEEP_STEPS));
         // A run shorter than a sweep is one chunk.
         assert_eq!(planner.next_chunk(&shape, 5, &activity, 100, true).steps, 5);
         // Small layers: the least two steps.

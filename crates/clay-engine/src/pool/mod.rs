@@ -27,7 +27,7 @@ use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
 use crate::ledger::{MAX_RUN_STEPS, MAX_WORKERS, StepLedger};
-use crate::net::{Split, initial_token_with_upper, sweep_depth};
+use crate::net::{Split, active_share, initial_token_with_upper, sweep_depth};
 pub use crate::policy::Schedule;
 use crate::policy::width::{Sample, WindowStats, free_cores};
 use crate::policy::{ChunkPlanner, WorkerTimes};
@@ -374,7 +374,8 @@ impl Pool {
         let activity = req.activity.expect("run_split_outcome gives every run an activity");
         let shape = self.planner.shape(lattice.dims().layers(), lattice.dims().layer_len(), split.as_ref());
         if let Some(split) = self.planner.single_chunk(&shape) {
-            return self.run_chunk(lattice, req, &split).map(|(out, ..)| out);
+            let depth = sweep_depth(&split, lattice.dims().layer_len(), active_share(activity));
+            return self.run_chunk(lattice, req, &split, depth).map(|(out, ..)| out);
         }
         self.start_on_free_cores();
         let mut at = req.start;
@@ -385,7 +386,7 @@ impl Pool {
             let t0 = Instant::now();
             // On the split it ran on: coarser than the plan's where a
             // shared crew lent fewer threads.
-            let (out, mut sample, ran) = self.run_chunk(lattice, run, &chunk.split)?;
+            let (out, mut sample, ran) = self.run_chunk(lattice, run, &chunk.split, chunk.depth)?;
             sample.wall_ns = t0.elapsed().as_nanos() as u64;
             let now_ns = self.origin.elapsed().as_nanos() as u64;
             if let Some(width) = self.planner.record(&shape, &ran, sample, &self.worker_times, now_ns) {
@@ -416,12 +417,14 @@ impl Pool {
 
     /// One run on `split` — or, where a shared crew lends fewer threads
     /// than it has layers, on it coarsened to those (returned with the
-    /// outcome) — with the workers' accounts summed.
+    /// outcome) — in sweeps of `depth` steps, with the workers' accounts
+    /// summed.
     fn run_chunk(
         &mut self,
         lattice: &mut Lattice,
         req: RunRequest<'_>,
         split: &Split,
+        depth: u64,
     ) -> Result<(RunOutcome, Sample, Split)> {
         let RunRequest { params, start, end, until_stable: detect_stability, quiet_before, changes, activity } = req;
         let activity = activity.expect("run_split_outcome gives every run an activity");
@@ -450,7 +453,6 @@ impl Pool {
             place.send(Token(start.wrapping_sub(1))).expect("pool holds both ends");
         }
         let dims = lattice.dims();
-        let depth = sweep_depth(&split, dims.layer_len(), active_share(activity));
         let spec = RunSpec {
             shared: SharedLattice::new(lattice, changes, activity),
             dims,
@@ -571,11 +573,6 @@ impl Pool {
             },
         )
     }
-}
-
-/// The share of `activity`'s block lines not known quiet.
-pub(crate) fn active_share(activity: &Activity) -> f64 {
-    activity.active_lines() as f64 / activity.lines().max(1) as f64
 }
 
 /// The test hooks of `config` that the workers obey.

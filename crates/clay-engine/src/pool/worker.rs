@@ -290,8 +290,9 @@ fn take_token(
 /// Rows of the pieces a sweep of `depth` steps cuts its regions in. A deep
 /// sweep's: about [`PIECE_BYTES`] of mass and owners, a power of two from
 /// 2 to 64 rows. A one-step sweep's: the whole region (nothing follows
-/// behind). Either way within one band of the change log when the run
-/// keeps one, so that each piece's change lands in its own band.
+/// behind). Either way cut at the change log's band boundaries (plus one
+/// on odd steps) when the run keeps one, so that each piece marks the
+/// bands its rows span, as the old whole-band pieces did.
 fn piece_rows(layer_len: usize, depth: u64, tracking: bool) -> usize {
     match (depth > 1, tracking) {
         (true, _) => {
@@ -332,15 +333,14 @@ fn run_worker(
         moves.clear();
         sweep(&spec.split, w, s, k, up, rows_per_piece, &mut moves);
         let mut moved = [false; MAX_SWEEP_STEPS as usize];
-        // The first step given up: the stop point dropped to it (the
-        // lattice turned stable before it, so whatever part of it ran
-        // changed nothing; or the run failed). The steps before it are
-        // finished, since the neighbours may wait for their tokens.
-        let mut given_up = u64::MAX;
         for mv in &moves {
+            // A step at or past the stop point is given up (the lattice
+            // turned stable before it, so whatever part of it ran changed
+            // nothing; or the run failed). The earlier steps' moves are
+            // still made: the neighbours may wait for their tokens, and
+            // the stop point drops only to a step every worker finished.
             let t = mv.step();
-            if t >= given_up || t >= spec.ledger.stop_at() {
-                given_up = given_up.min(t);
+            if t >= spec.ledger.stop_at() {
                 continue;
             }
             *at = t;
@@ -353,9 +353,9 @@ fn run_worker(
                         Side::Below => &ports.from_below,
                         Side::Above => &ports.from_above,
                     };
-                    if !take_token(rx, &ports.stop, *step, &spec.ledger, waits)? {
-                        given_up = *step;
-                    }
+                    // False: the stop point dropped to this step or below,
+                    // and the rest of it is skipped as above.
+                    take_token(rx, &ports.stop, *step, &spec.ledger, waits)?;
                 }
                 Move::Step { step, rows } => {
                     if hooks.fault == Some((w, *step)) {
@@ -396,9 +396,6 @@ fn run_worker(
                     }
                 }
             }
-        }
-        if given_up != u64::MAX {
-            return Ok(());
         }
         s += k;
     }

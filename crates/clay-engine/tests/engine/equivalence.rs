@@ -175,8 +175,13 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
     use clay_core::Lattice;
     use clay_engine::PoolConfig;
     use clay_engine::changes::ChangeLog;
+    use clay_engine::net::{MAX_SWEEP_STEPS, Split, sweep_depth};
     let cases = [(Dims::new2(2048, 412).unwrap(), 11u64), (Dims::new3(128, 128, 64).unwrap(), 5)];
     for (ci, (dims, steps)) in cases.into_iter().enumerate() {
+        for threads in 1..=4 {
+            let split = Split::balanced(dims.layers(), threads);
+            assert_eq!(sweep_depth(&split, dims.layer_len(), 1.0), MAX_SWEEP_STEPS, "{dims:?} p={threads} sweeps deep");
+        }
         for (r, rule) in Rule::ALL.into_iter().enumerate() {
             let p = Params::new(rule, 40).with_seed(ci as u64 * 7 + r as u64);
             let lattice = random_lattice(dims, p.threshold, 11 + r as u64, true);
@@ -217,6 +222,7 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
         let mut want = lattice.clone();
         let want_run = step::stabilize(&mut want, &p, 0, 5_000);
         assert!(want_run.stable, "the spot settles");
+        assert_ne!(want_run.steps % MAX_SWEEP_STEPS, 0, "{dims:?}: the run ends inside a sweep");
         for threads in [1usize, 2, 3] {
             let mut pool = Pool::new(PoolConfig { follow_activity: false, ..fixed(threads) }).unwrap();
             let mut got = lattice.clone();

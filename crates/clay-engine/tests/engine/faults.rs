@@ -35,6 +35,32 @@ fn a_panicking_worker_is_an_error_not_a_hang() {
 }
 
 #[test]
+fn a_worker_panicking_inside_a_deep_sweep_is_an_error_not_a_hang() {
+    use clay_engine::net::{MAX_SWEEP_STEPS, Split, sweep_depth};
+    // Layers of 2.1 MB at two workers: sweeps eight steps deep, the
+    // neighbours in opposite directions; the fault in the middle of one.
+    let dims = Dims::new2(2048, 412).unwrap();
+    assert_eq!(sweep_depth(&Split::balanced(dims.layers(), 2), dims.layer_len(), 1.0), MAX_SWEEP_STEPS);
+    for (faulty, at) in [(0usize, 3u64), (1, 5), (1, 8)] {
+        let result = within(Duration::from_secs(60), move || {
+            let mut cfg = PoolConfig::new(2);
+            cfg.fault = Some((faulty, at));
+            let mut pool = Pool::new(cfg).unwrap();
+            let mut lattice = random_lattice(dims, 100, 1, false);
+            let p = Params::new(Rule::Prorata, 100);
+            pool.run(&mut lattice, RunRequest::steps(&p, 0, 12))
+        });
+        match result {
+            Err(EngineError::WorkerPanicked { worker, step, message }) => {
+                assert_eq!((worker, step), (faulty, at));
+                assert!(message.contains("injected fault"), "{message}");
+            }
+            other => panic!("expected a worker failure, got {other:?}"),
+        }
+    }
+}
+
+#[test]
 fn the_engine_recovers_the_exact_state_after_a_failure() {
     within(Duration::from_secs(60), || {
         let dims = Dims::new2(32, 48).unwrap();

@@ -7,7 +7,11 @@
 //! once, that every piece of a step sees its rows exactly at the step
 //! before, that a token taken says its step's predecessor is done, that a
 //! step is finished only when all its rows are, and that no reachable state
-//! is stuck.
+//! is stuck. The stop point may drop once, as the ledger lowers it when the
+//! lattice turns stable (to one past a step every worker has finished), and
+//! the workers then skip the moves the real ones skip (those of steps at or
+//! past it): every step before it still ends on every row, nothing waits
+//! for ever.
 
 use std::collections::HashSet;
 
@@ -34,12 +38,18 @@ struct State {
     version: Vec<u64>,
     /// Per row: 0 free, w + 1 held by worker w.
     holder: Vec<u8>,
+    /// Per worker: one past the last step it finished.
+    finished: Vec<u64>,
+    /// The stop point: the run's end, or where it dropped.
+    stop: u64,
 }
 
 struct Model {
     split: Split,
     start: u64,
     end: u64,
+    /// Whether the stop point may drop.
+    drops: bool,
     /// Every worker's moves for the whole run.
     moves: Vec<Vec<Move>>,
 }
@@ -60,7 +70,7 @@ impl Model {
                 out
             })
             .collect();
-        Model { split, start, end, moves }
+        Model { split, start, end, drops: true, moves }
     }
 
     fn boundary(w: usize, side: Side) -> (usize, Place) {
@@ -73,9 +83,22 @@ impl Model {
     /// Successor states, checking the invariants on the way.
     fn successors(&self, st: &State) -> Vec<State> {
         let mut out = Vec::new();
+        if self.drops && st.stop == self.end {
+            // Stable at the last step every worker finished.
+            let at = *st.finished.iter().min().expect("a worker");
+            if at > self.start && at < self.end {
+                out.push(State { stop: at, ..st.clone() });
+            }
+        }
         for w in 0..self.split.workers() {
             let Some(mv) = self.moves[w].get(st.pc[w]) else { continue };
             let mut n = st.clone();
+            if !st.running[w] && mv.step() >= st.stop {
+                // Given up, as `pool::worker::run_worker` does.
+                n.pc[w] += 1;
+                out.push(n);
+                continue;
+            }
             match mv {
                 Move::Take { side, step } => {
                     let (b, want) = Model::boundary(w, *side);
@@ -121,6 +144,7 @@ impl Model {
                     for r in self.split.region(w, step % 2 == 1) {
                         assert!(st.version[r] > *step, "worker {w} finishes step {step} before row {r}");
                     }
+                    n.finished[w] = step + 1;
                     n.pc[w] += 1;
                 }
             }
@@ -140,6 +164,8 @@ impl Model {
             tokens: (0..p).map(|b| if b == 0 { (Place::Held, done) } else { (first, done) }).collect(),
             version: vec![self.start; layers],
             holder: vec![0; layers],
+            finished: vec![self.start; p],
+            stop: self.end,
         };
         let mut seen = HashSet::new();
         let mut stack = vec![init];
@@ -150,7 +176,9 @@ impl Model {
             let next = self.successors(&st);
             if next.is_empty() {
                 assert!(st.pc.iter().zip(&self.moves).all(|(&pc, m)| pc == m.len()), "stuck: {st:?}");
-                assert!(st.version.iter().all(|&v| v == self.end), "a row missed a step: {st:?}");
+                // Every step before the stop point on every row; past it,
+                // parts of steps that change nothing.
+                assert!(st.version.iter().all(|&v| v >= st.stop), "a row missed a step: {st:?}");
             }
             stack.extend(next);
         }
@@ -183,7 +211,10 @@ fn every_interleaving_of_one_and_two_step_sweeps_is_safe_and_live() {
         for (depth, piece_rows) in [(1, WHOLE), (1, 2), (2, 2)] {
             for start in [0u64, 1, 2, 7] {
                 let steps = if p >= 4 { 3 } else { 5 };
-                let model = Model::new(split.clone(), start, start + steps, depth, &vec![depth; p], piece_rows);
+                let mut model = Model::new(split.clone(), start, start + steps, depth, &vec![depth; p], piece_rows);
+                // A stop point that may drop multiplies the states: on the
+                // splits of up to two workers (the deep cases have three).
+                model.drops = p <= 2;
                 states += model.check_all();
             }
         }
@@ -197,8 +228,8 @@ fn every_interleaving_of_deep_sweeps_is_safe_and_live() {
     // Deep sweeps alternate directions: neighbours meet at the end of
     // their sweeps (boundary 1 of two workers) or at the start (boundary 2
     // of three). Pieces of two and of four rows; the last sweep of a run
-    // shorter; a worker whose sweeps are shorter than its neighbour's (the
-    // stop point read at different moments).
+    // shorter; workers whose sweeps are cut at different steps (the engine
+    // gives every worker one depth; checked for robustness).
     // (layers, bounds, the run's depth, each worker's depth, piece rows)
     type Case = (usize, &'static [usize], u64, &'static [u64], usize);
     let cases: &[Case] = &[
