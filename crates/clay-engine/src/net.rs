@@ -120,6 +120,8 @@
 
 use std::ops::Range;
 
+use clay_core::step::Activity;
+
 /// Which neighbour a token comes from or goes to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {
@@ -264,25 +266,23 @@ pub const DEEP_LAYER_BYTES: usize = 1 << 20;
 /// sweeps ([`sweep_depth`]).
 pub const DEEP_ACTIVE_SHARE: f64 = 0.5;
 
-/// Steps of a run's sweeps on `split`, for layers of `layer_len` cells of
-/// which the share `active` of block lines is not known quiet:
+/// Steps of a run's sweeps on `split`, for layers of `layer_len` cells
+/// whose block lines `activity` knows quiet or not:
 /// [`MAX_SWEEP_STEPS`] where a worker's layer outgrows a core's cache
-/// and most of it moves (a sweep then brings each piece of the layer in
-/// once for all its steps), else one. A layer that fits in cache stays
-/// there from step to step, and a deeper sweep would only make neighbours
-/// wait for each other at its ends. A mostly quiet lattice is mostly
-/// skipped, not read, and a deep sweep would run steps past its resting
-/// step before the ledger sees it (changing nothing, but not for free).
-pub fn sweep_depth(split: &Split, layer_len: usize, active: f64) -> u64 {
+/// and at least [`DEEP_ACTIVE_SHARE`] of the lines may move (a sweep then
+/// brings each piece of the layer in once for all its steps), else one. A
+/// layer that fits in cache stays there from step to step, and a deeper
+/// sweep would only make neighbours wait for each other at its ends. A
+/// mostly quiet lattice is mostly skipped, not read, and a deep sweep
+/// would run steps past its resting step before the ledger sees it
+/// (changing nothing, but not for free). The lines are counted only for
+/// a large layer.
+pub fn sweep_depth(split: &Split, layer_len: usize, activity: &Activity) -> u64 {
     let rows = split.bounds.windows(2).map(|b| b[1] - b[0]).max().unwrap_or(0);
     let bytes = rows.saturating_mul(layer_len).saturating_mul(CELL_BYTES);
-    if bytes > DEEP_LAYER_BYTES && active >= DEEP_ACTIVE_SHARE { MAX_SWEEP_STEPS } else { 1 }
-}
-
-/// The share of `activity`'s block lines not known quiet, as
-/// [`sweep_depth`] takes it.
-pub fn active_share(activity: &clay_core::step::Activity) -> f64 {
-    activity.active_lines() as f64 / activity.lines().max(1) as f64
+    let deep = bytes > DEEP_LAYER_BYTES
+        && activity.active_lines() as f64 >= DEEP_ACTIVE_SHARE * activity.lines().max(1) as f64;
+    if deep { MAX_SWEEP_STEPS } else { 1 }
 }
 
 /// `piece_rows` of a [`sweep`] whose regions are not cut.

@@ -30,7 +30,7 @@ pub mod width;
 
 use clay_core::step::Activity;
 
-use crate::net::{Split, active_share, sweep_depth};
+use crate::net::{Split, sweep_depth};
 use follow::{FollowChunks, MeasuredWork};
 use short_steps::{ShortSteps, busy_walls};
 use width::{Sample, WidthPolicy, WindowStats};
@@ -219,6 +219,9 @@ impl ChunkPlanner {
         if first {
             self.follow_chunks.start_run();
         }
+        // The length a chunk that follows the work aims at, if this one
+        // does (it holds a whole sweep, below).
+        let mut follow_steps = None;
         let split = match shape.given {
             Some(given) => given.coarsen(width),
             None if shape.follow && width > 1 => {
@@ -240,8 +243,7 @@ impl ChunkPlanner {
                     if !first {
                         self.follow_chunks.split_kept(self.work.follows(&split));
                     }
-                    let sweep = sweep_depth(&split, shape.layer_len, active_share(activity)).min(remaining);
-                    steps = steps.min(self.follow_chunks.chunk_steps(remaining).max(sweep));
+                    follow_steps = Some(self.follow_chunks.chunk_steps(remaining));
                 }
                 split
             }
@@ -254,7 +256,10 @@ impl ChunkPlanner {
                 Split::balanced(shape.layers, width)
             }
         };
-        let depth = sweep_depth(&split, shape.layer_len, active_share(activity));
+        let depth = sweep_depth(&split, shape.layer_len, activity);
+        if let Some(follow) = follow_steps {
+            steps = steps.min(follow.max(depth.min(remaining)));
+        }
         Chunk { steps, split, depth }
     }
 

@@ -27,7 +27,7 @@ use crossbeam_channel::{Receiver, Sender, bounded, unbounded};
 use crate::changes::ChangeLog;
 use crate::error::{EngineError, Result};
 use crate::ledger::{MAX_RUN_STEPS, MAX_WORKERS, StepLedger};
-use crate::net::{Split, active_share, initial_token_with_upper, sweep_depth};
+use crate::net::{Split, initial_token_with_upper, sweep_depth};
 pub use crate::policy::Schedule;
 use crate::policy::width::{Sample, WindowStats, free_cores};
 use crate::policy::{ChunkPlanner, WorkerTimes};
@@ -374,7 +374,7 @@ impl Pool {
         let activity = req.activity.expect("run_split_outcome gives every run an activity");
         let shape = self.planner.shape(lattice.dims().layers(), lattice.dims().layer_len(), split.as_ref());
         if let Some(split) = self.planner.single_chunk(&shape) {
-            let depth = sweep_depth(&split, lattice.dims().layer_len(), active_share(activity));
+            let depth = sweep_depth(&split, lattice.dims().layer_len(), activity);
             return self.run_chunk(lattice, req, &split, depth).map(|(out, ..)| out);
         }
         self.start_on_free_cores();

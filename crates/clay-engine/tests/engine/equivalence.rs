@@ -173,6 +173,7 @@ fn the_barrier_baseline_gives_the_same_bits() {
 #[test]
 fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
     use clay_core::Lattice;
+    use clay_core::step::Activity;
     use clay_engine::PoolConfig;
     use clay_engine::changes::ChangeLog;
     use clay_engine::net::{MAX_SWEEP_STEPS, Split, sweep_depth};
@@ -180,7 +181,11 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
     for (ci, (dims, steps)) in cases.into_iter().enumerate() {
         for threads in 1..=4 {
             let split = Split::balanced(dims.layers(), threads);
-            assert_eq!(sweep_depth(&split, dims.layer_len(), 1.0), MAX_SWEEP_STEPS, "{dims:?} p={threads} sweeps deep");
+            assert_eq!(
+                sweep_depth(&split, dims.layer_len(), &Activity::new(&dims)),
+                MAX_SWEEP_STEPS,
+                "{dims:?} p={threads} sweeps deep"
+            );
         }
         for (r, rule) in Rule::ALL.into_iter().enumerate() {
             let p = Params::new(rule, 40).with_seed(ci as u64 * 7 + r as u64);

@@ -36,11 +36,15 @@ fn a_panicking_worker_is_an_error_not_a_hang() {
 
 #[test]
 fn a_worker_panicking_inside_a_deep_sweep_is_an_error_not_a_hang() {
+    use clay_core::step::Activity;
     use clay_engine::net::{MAX_SWEEP_STEPS, Split, sweep_depth};
     // Layers of 2.1 MB at two workers: sweeps eight steps deep, the
     // neighbours in opposite directions; the fault in the middle of one.
     let dims = Dims::new2(2048, 412).unwrap();
-    assert_eq!(sweep_depth(&Split::balanced(dims.layers(), 2), dims.layer_len(), 1.0), MAX_SWEEP_STEPS);
+    assert_eq!(
+        sweep_depth(&Split::balanced(dims.layers(), 2), dims.layer_len(), &Activity::new(&dims)),
+        MAX_SWEEP_STEPS
+    );
     for (faulty, at) in [(0usize, 3u64), (1, 5), (1, 8)] {
         let result = within(Duration::from_secs(60), move || {
             let mut cfg = PoolConfig::new(2);
