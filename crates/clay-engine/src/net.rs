@@ -285,7 +285,7 @@ pub fn sweep_depth(split: &Split, layer_len: usize, activity: &Activity) -> u64 
     if deep { MAX_SWEEP_STEPS } else { 1 }
 }
 
-/// `piece_rows` of a [`sweep`] whose regions are not cut.
+/// `piece_rows` of a one-step [`sweep`] whose region is not cut.
 pub const WHOLE: usize = 0;
 
 /// One move of a worker's sweep ([`sweep`]), in the order it makes them.
@@ -335,22 +335,23 @@ pub fn sweeps_up(w: usize, depth: u64) -> bool {
 
 /// Worker `w`'s moves for steps `s .. s + k` (`1 ≤ k ≤ MAX_SWEEP_STEPS`),
 /// appended to `out`: its region of each step cut in pieces at the
-/// multiples of `piece_rows` (even; [`WHOLE`]: not cut), upward if `up`, each step's pieces
-/// following the step before as closely as the blocks allow (a wavefront),
+/// multiples of `piece_rows` (even; [`WHOLE`], for one step: not cut),
+/// upward if `up`, each step's pieces following the step before as
+/// closely as the blocks allow (a wavefront),
 /// the token of a boundary taken just before the piece that touches the
 /// shared row and handed on just after it.
 pub fn sweep(split: &Split, w: usize, s: u64, k: u64, up: bool, piece_rows: usize, out: &mut Vec<Move>) {
     assert!((1..=MAX_SWEEP_STEPS).contains(&k), "a sweep has 1..={MAX_SWEEP_STEPS} steps, not {k}");
     assert!(
-        piece_rows == WHOLE || (piece_rows >= 2 && piece_rows.is_multiple_of(2)),
-        "pieces of {piece_rows} rows are not whole blocks"
+        (piece_rows == WHOLE && k == 1) || (piece_rows >= 2 && piece_rows.is_multiple_of(2)),
+        "pieces of {piece_rows} rows are not whole blocks (or a whole region, for one step)"
     );
     let k = k as usize;
     let p = split.workers();
-    if k == 1 && piece_rows == WHOLE {
-        // The net's transition as drawn in the module docs, in one piece
-        // (what the loop below makes of it too, without its bookkeeping:
-        // a settling lattice's steps take microseconds).
+    if piece_rows == WHOLE {
+        // The net's transition as drawn in the module docs, in one piece,
+        // without the wavefront's bookkeeping (a settling lattice's steps
+        // take microseconds).
         let side = shared_boundary(w, p, s);
         if let Some(side) = side {
             out.push(Move::Take { side, step: s });
@@ -385,9 +386,7 @@ pub fn sweep(split: &Split, w: usize, s: u64, k: u64, up: bool, piece_rows: usiz
                 let t = s + i as u64;
                 let odd = t % 2 == 1;
                 let region = &regions[i];
-                let rows = if piece_rows == WHOLE {
-                    region.clone()
-                } else if up {
+                let rows = if up {
                     front[i]..next_cut_above(front[i], odd, piece_rows).min(region.end)
                 } else {
                     last_cut_below(front[i], odd, piece_rows).max(region.start)..front[i]
