@@ -1,15 +1,15 @@
 //! `clay._clay`, the extension module behind `import clay`: the exact
 //! automaton of `docs/SPEC.md` on NumPy arrays, and a client of `clayd`.
 //!
-//! - [`args`]: Python values into the core's parameters, refused as the CLI
+//! - `args`: Python values into the core's parameters, refused as the CLI
 //!   refuses them (`ValueError`, `TypeError`; never a panic).
-//! - [`views`]: NumPy arrays that look into a lattice's own cells: the
+//! - `views`: NumPy arrays that look into a lattice's own cells: the
 //!   crate's only `unsafe`.
-//! - [`lattice`]: `clay.Lattice` (a scene: cells and tools), its steps and
+//! - `lattice`: `clay.Lattice` (a scene: cells and tools), its steps and
 //!   runs on the engine's pool with the GIL released, state files.
-//! - [`shapes`]: `clay.Box`, `clay.Sphere`, `clay.Cylinder`.
-//! - [`scenario`]: the paper's experiments (`clay.scenario`).
-//! - [`client`]: `clay.connect`: `clay-client` (routing, retries, keys,
+//! - `shapes`: `clay.Box`, `clay.Sphere`, `clay.Cylinder`.
+//! - `scenario`: the paper's experiments (`clay.scenario`).
+//! - `client`: `clay.connect`: `clay-client` (routing, retries, keys,
 //!   frames, exports) on a runtime of the module's own, calls released from
 //!   the GIL and interruptible by Ctrl-C.
 //!

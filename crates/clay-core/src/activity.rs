@@ -22,7 +22,7 @@
 //!
 //! A line's flag is set only by the step that found it quiet. It is
 //! cleared by whatever may change one of its cells: a step of the other
-//! parity whose line overlaps it and moved ([`Activity::moved`], called by
+//! parity whose line overlaps it and moved (`Activity::moved`, called by
 //! the walk), or a write from outside the automaton ([`Activity::touch_rows`]
 //! and friends: tool operations, replays, restored states). A new
 //! `Activity` knows nothing: every line is active until stepped once.
@@ -34,7 +34,7 @@
 //! never change (above), so a step only needs the blocks holding a cell
 //! above `T`. Per row the activity may keep a *donor map*, one bit per
 //! cell, set iff its mass is above `T`, for the `T` it was made with
-//! ([`Activity::donors_known`]): the step then goes from donor to donor
+//! (`Activity::donors_known`): the step then goes from donor to donor
 //! instead of reading the line. The walk keeps a map exact as it moves
 //! clay (`step`'s sparse line); a map it cannot keep cheaply (a dense
 //! line) is dropped, and so is every map of a row written from outside

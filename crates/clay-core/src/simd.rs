@@ -658,7 +658,7 @@ pub(crate) trait LaneWork {
 pub enum LaneKind {
     /// Plain arrays: builds without AVX2.
     Portable,
-    /// [`Avx2`]: eight `u32` and two times four `f64` in 256-bit registers.
+    /// `Avx2`: eight `u32` and two times four `f64` in 256-bit registers.
     Avx2,
     /// `Avx512`: the same eight `u32`, with the eight `f64` of the
     /// quotients and the eight `u64` of the hashes in one 512-bit register
@@ -684,7 +684,7 @@ pub const LANES_ENV: &str = "CLAY_LANES";
 
 /// The lanes this process's kernels run on: the best the build and the CPU
 /// allow, capped by [`LANES_ENV`], chosen at the first call and kept. Every
-/// kind gives the same bits (the tests hold each to [`Portable`]).
+/// kind gives the same bits (the tests hold each to the portable lanes, `Portable`).
 pub fn lanes_in_use() -> LaneKind {
     static CHOSEN: std::sync::OnceLock<LaneKind> = std::sync::OnceLock::new();
     *CHOSEN.get_or_init(|| {

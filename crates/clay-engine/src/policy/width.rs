@@ -36,12 +36,12 @@
 //! measured work keeps two workers from losing to one there.
 //!
 //! A window whose workers got less than [`QUICK_SHARE`] of the core time
-//! they wanted decides once it holds [`QUICK_WINDOW_NS`] of wall time: the
+//! they wanted decides once it holds `QUICK_WINDOW_NS` (1 ms) of wall time: the
 //! full 10 ms at two workers behind CPU-bound threads cost a press2d run
 //! about as much as all its work.
 //!
 //! **Start shrunk**: before its first chunk the pool is told how many cores
-//! other runnable threads leave free ([`WidthPolicy::start`]); with at most
+//! other runnable threads leave free (`WidthPolicy::start`); with at most
 //! half its workers' worth free, it starts on no more workers than that, as
 //! if it had shrunk. Its first chunk would
 //! otherwise run split on taken cores before anything is measured (a
@@ -76,7 +76,7 @@ pub(crate) const WINDOW_NS: u64 = 10_000_000;
 /// whole time slices), and every millisecond of the full window costs the
 /// run about a millisecond of its work.
 pub(crate) const QUICK_WINDOW_NS: u64 = 1_000_000;
-/// See [`QUICK_WINDOW_NS`].
+/// The share below which a window decides early (`QUICK_WINDOW_NS`).
 pub const QUICK_SHARE: f64 = 0.25;
 /// Wall time a chunk aims at: long against a chunk's fixed cost (waking the
 /// workers, about 10–40 µs), short against a window.
