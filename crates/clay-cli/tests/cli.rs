@@ -218,6 +218,7 @@ fn bench_prints_a_scaling_table_and_json() {
     assert_eq!(rows[0]["speedup"], 1.0);
     for r in &rows {
         assert!(r["steps_per_s"].as_f64().unwrap() > 0.0 && r["barrier_steps_per_s"].as_f64().unwrap() > 0.0);
+        assert!(r["token_over_barrier_paired"].as_f64().unwrap() > 0.0);
         assert_eq!(r["steps"], 100);
     }
     let o = clay(&["bench", "--quick", "--workload", "spot", "--threads", "1", "--repeat", "1"]);

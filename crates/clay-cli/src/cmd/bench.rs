@@ -116,6 +116,10 @@ struct Row {
     barrier_seconds: f64,
     barrier_steps_per_s: f64,
     token_over_barrier: f64,
+    /// The median over the repeats of each one's barrier time over its
+    /// token time: the two runs of a repeat are back to back (in turns
+    /// first), so a host whose speed drifts between repeats moves both.
+    token_over_barrier_paired: f64,
     /// The kernels' lanes (`clay_core::lanes_in_use`): `avx512`, `avx2` or
     /// `portable`.
     lanes: &'static str,
@@ -168,12 +172,22 @@ fn median(mut v: Vec<Duration>) -> Duration {
     v[v.len() / 2]
 }
 
+/// The median of `barrier[i] / token[i]` over the repeats.
+fn paired_ratio(token: &[Duration], barrier: &[Duration]) -> f64 {
+    let mut r: Vec<f64> =
+        token.iter().zip(barrier).map(|(t, b)| b.as_secs_f64().max(1e-9) / t.as_secs_f64().max(1e-9)).collect();
+    r.sort_by(f64::total_cmp);
+    r[r.len() / 2]
+}
+
 /// One workload at one thread count, timed.
 struct Measured {
     steps: u64,
     cells: u64,
     token: Duration,
     barrier: Duration,
+    /// [`paired_ratio`] of the repeats.
+    paired: f64,
     /// The token pool's workers at the end.
     workers_at_end: usize,
 }
@@ -185,15 +199,20 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
         let cells = c.lattice.dims().len() as u64;
         let mut token = Vec::new();
         let mut barrier = Vec::new();
-        for _ in 0..repeat {
-            let mut l = c.lattice.clone();
-            let t0 = Instant::now();
-            pool.run(&mut l, RunRequest::steps(&c.params, 0, c.steps))?;
-            token.push(t0.elapsed());
-            let mut l = c.lattice.clone();
-            let t0 = Instant::now();
-            run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
-            barrier.push(t0.elapsed());
+        for i in 0..repeat {
+            // Each engine first in turn: neither always meets the
+            // caches (or the clock) the other left.
+            for token_now in [i % 2 == 0, i % 2 == 1] {
+                let mut l = c.lattice.clone();
+                let t0 = Instant::now();
+                if token_now {
+                    pool.run(&mut l, RunRequest::steps(&c.params, 0, c.steps))?;
+                    token.push(t0.elapsed());
+                } else {
+                    run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
+                    barrier.push(t0.elapsed());
+                }
+            }
         }
         (c.steps, cells, token, barrier)
     } else {
@@ -201,18 +220,24 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
         cfg.size = if quick { 96 } else { 256 };
         let cells = (cfg.size * cfg.size) as u64;
         let (mut token, mut barrier, mut steps) = (Vec::new(), Vec::new(), 0);
-        for _ in 0..repeat {
-            let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
-            steps = r.total_steps;
-            token.push(r.wall);
-            let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
-            barrier.push(b.wall);
+        for i in 0..repeat {
+            for token_now in [i % 2 == 0, i % 2 == 1] {
+                if token_now {
+                    let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
+                    steps = r.total_steps;
+                    token.push(r.wall);
+                } else {
+                    let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
+                    barrier.push(b.wall);
+                }
+            }
         }
         (steps, cells, token, barrier)
     };
     Ok(Measured {
         steps,
         cells,
+        paired: paired_ratio(&token, &barrier),
         token: median(token),
         barrier: median(barrier),
         workers_at_end: pool.effective_workers(),
@@ -257,7 +282,7 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
         let mut base: Option<f64> = None;
         for &p in &threads {
             bar.set_message(format!("{} p={p}", w.name()));
-            let Measured { steps, cells, token, barrier, workers_at_end } =
+            let Measured { steps, cells, token, barrier, paired, workers_at_end } =
                 measure(w, a.quick, p, a.fixed_width, a.repeat)?;
             let secs = token.as_secs_f64().max(1e-9);
             let bsecs = barrier.as_secs_f64().max(1e-9);
@@ -278,6 +303,7 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
                 barrier_seconds: bsecs,
                 barrier_steps_per_s: steps as f64 / bsecs,
                 token_over_barrier: bsecs / secs,
+                token_over_barrier_paired: paired,
                 lanes: clay_core::lanes_in_use().name(),
             });
             bar.inc(1);
@@ -296,19 +322,20 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
     for &w in &workloads {
         println!("{} — {}, {pools}, {lanes} lanes", w.name(), w.describe(a.quick));
         println!(
-            "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9}",
-            "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar"
+            "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9} {:>9}",
+            "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar", "paired"
         );
         for r in rows.iter().filter(|r| r.workload == w.name()) {
             println!(
-                "{:>3} {:>10.1} {:>11.1}M {:>7.2}x {:>5.0}% {:>12.1} {:>8.2}x",
+                "{:>3} {:>10.1} {:>11.1}M {:>7.2}x {:>5.0}% {:>12.1} {:>8.2}x {:>8.2}x",
                 r.threads,
                 r.steps_per_s,
                 r.cell_updates_per_s / 1e6,
                 r.speedup,
                 100.0 * r.efficiency,
                 r.barrier_steps_per_s,
-                r.token_over_barrier
+                r.token_over_barrier,
+                r.token_over_barrier_paired
             );
         }
         println!();
@@ -587,5 +614,27 @@ fn print_figure(rows: &[OverRow], figure: &str) {
             "{:>24} {:>9.3} {:>11.0} {:>7.2}x {:>13} {:>7} {:>6}",
             r.config, r.seconds, r.steps_per_s, r.against_p1, r.workers_after, r.shrinks, r.trials
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A host that slows down between repeats moves both runs of a
+    /// repeat: the paired ratio sees through it, the ratio of medians
+    /// need not.
+    #[test]
+    fn the_paired_ratio_is_the_median_of_each_repeats_own_ratio() {
+        let ms = |v: &[u64]| v.iter().map(|&m| Duration::from_millis(m)).collect::<Vec<_>>();
+        // Each repeat: barrier 1.5x the token engine's time, the host
+        // three times slower every repeat.
+        let (token, barrier) = (ms(&[100, 300, 900]), ms(&[150, 450, 1350]));
+        assert!((paired_ratio(&token, &barrier) - 1.5).abs() < 1e-9);
+        // One repeat disturbed: its ratio is outvoted.
+        let (token, barrier) = (ms(&[100, 300, 900, 100, 100]), ms(&[150, 450, 1350, 900, 150]));
+        assert!((paired_ratio(&token, &barrier) - 1.5).abs() < 1e-9);
+        let medians = median(barrier).as_secs_f64() / median(token).as_secs_f64();
+        assert!((medians - 1.5).abs() > 0.1, "{medians}: the drift shows in the ratio of medians");
     }
 }
