@@ -180,6 +180,25 @@ fn paired_ratio(token: &[Duration], barrier: &[Duration]) -> f64 {
     r[r.len() / 2]
 }
 
+/// `repeat` pairs of timed runs: `time(true)` times the token engine,
+/// `time(false)` the barrier baseline, each going first in turn, so that
+/// neither always meets the caches (or the clock) the other left.
+/// Returns the token engine's times and the barrier's, pair by pair.
+fn timed_pairs(
+    repeat: usize,
+    mut time: impl FnMut(bool) -> Result<Duration>,
+) -> Result<(Vec<Duration>, Vec<Duration>)> {
+    let (mut token, mut barrier) = (Vec::with_capacity(repeat), Vec::with_capacity(repeat));
+    for i in 0..repeat {
+        let token_first = i % 2 == 0;
+        for token_engine in [token_first, !token_first] {
+            let t = time(token_engine)?;
+            if token_engine { token.push(t) } else { barrier.push(t) }
+        }
+    }
+    Ok((token, barrier))
+}
+
 /// One workload at one thread count, timed.
 struct Measured {
     steps: u64,
@@ -197,41 +216,31 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
     let mut pool = Pool::new(PoolConfig { adapt: !fixed_width, ..PoolConfig::new(threads) })?;
     let (steps, cells, token, barrier) = if let Some(c) = case(w, quick) {
         let cells = c.lattice.dims().len() as u64;
-        let mut token = Vec::new();
-        let mut barrier = Vec::new();
-        for i in 0..repeat {
-            // Each engine first in turn: neither always meets the
-            // caches (or the clock) the other left.
-            for token_now in [i % 2 == 0, i % 2 == 1] {
-                let mut l = c.lattice.clone();
-                let t0 = Instant::now();
-                if token_now {
-                    pool.run(&mut l, RunRequest::steps(&c.params, 0, c.steps))?;
-                    token.push(t0.elapsed());
-                } else {
-                    run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
-                    barrier.push(t0.elapsed());
-                }
+        let (token, barrier) = timed_pairs(repeat, |token_engine| {
+            let mut l = c.lattice.clone();
+            let t0 = Instant::now();
+            if token_engine {
+                pool.run(&mut l, RunRequest::steps(&c.params, 0, c.steps))?;
+            } else {
+                run_with_barriers(&mut l, &c.params, 0, c.steps, threads, false);
             }
-        }
+            Ok(t0.elapsed())
+        })?;
         (c.steps, cells, token, barrier)
     } else {
         let mut cfg = ScenarioConfig::new(ScenarioKind::Press2d, Rule::Bingham);
         cfg.size = if quick { 96 } else { 256 };
         let cells = (cfg.size * cfg.size) as u64;
-        let (mut token, mut barrier, mut steps) = (Vec::new(), Vec::new(), 0);
-        for i in 0..repeat {
-            for token_now in [i % 2 == 0, i % 2 == 1] {
-                if token_now {
-                    let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
-                    steps = r.total_steps;
-                    token.push(r.wall);
-                } else {
-                    let b = run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?;
-                    barrier.push(b.wall);
-                }
-            }
-        }
+        let mut steps = 0;
+        let (token, barrier) = timed_pairs(repeat, |token_engine| {
+            Ok(if token_engine {
+                let r = run_scenario(&cfg, &mut pool, |_, _| {})?;
+                steps = r.total_steps;
+                r.wall
+            } else {
+                run_scenario(&cfg, &mut BarrierAutomaton { threads }, |_, _| {})?.wall
+            })
+        })?;
         (steps, cells, token, barrier)
     };
     Ok(Measured {
@@ -620,6 +629,19 @@ fn print_figure(rows: &[OverRow], figure: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn timed_pairs_take_turns_going_first_and_keep_each_engines_times_apart() {
+        let mut calls = Vec::new();
+        let (token, barrier) = timed_pairs(3, |token_engine| {
+            calls.push(token_engine);
+            Ok(Duration::from_millis(if token_engine { 1 } else { 2 }))
+        })
+        .unwrap();
+        assert_eq!(calls, [true, false, false, true, true, false]);
+        assert_eq!(token, [Duration::from_millis(1); 3]);
+        assert_eq!(barrier, [Duration::from_millis(2); 3]);
+    }
 
     /// A host that slows down between repeats moves both runs of a
     /// repeat: the paired ratio sees through it, the ratio of medians
