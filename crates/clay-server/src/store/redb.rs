@@ -37,9 +37,13 @@
 //!
 //! Invariants:
 //! - An operation is acknowledged only after it is durable: its group
-//!   commit's record synced in the write-ahead log (`wal`). It is then
-//!   in the database too (a commit that does not sync; readers see it),
-//!   unless that commit failed, which stops the store's writes (below).
+//!   commit's record synced in the write-ahead log (`wal`). The answers
+//!   leave then, and the appends go into the database right after (a
+//!   commit that does not sync), unless that commit fails, which stops the
+//!   store's writes (below). Until it is in, the committer holds the
+//!   database's one write transaction, so every other write comes after
+//!   it, and the readers' gate (`commit::Applying`), so every read sees
+//!   what was acknowledged.
 //!   Appends from all sessions that wait at the same moment share one
 //!   record and one transaction (group commit). A checkpoint (a commit
 //!   that syncs: [`Checkpoints`]) makes them durable in the database and
@@ -83,7 +87,7 @@ use super::{Appended, Store, StoreError};
 use crate::codec::{self, CodecError, landed_from, run_flags};
 use crate::data::{Cut, Landed, Listed, Loaded, LogEntry, SessionRecord, StoredSession, StoredSnapshot, Unreadable};
 pub use commit::Checkpoints;
-use commit::{Broken, group_commit, recover};
+use commit::{Applying, Broken, group_commit, recover};
 
 mod commit;
 
@@ -137,6 +141,9 @@ pub struct RedbStore {
     dir: PathBuf,
     /// Why the store stopped taking writes, if it did (`commit::Broken`).
     broken: Broken,
+    /// Held by the committer from a group's answers until its entries are
+    /// in the database (`commit::Applying`): the readers wait on it.
+    applying: Applying,
     /// `None` only while dropping: closing it ends the committer.
     appends: Option<Sender<Request>>,
     committer: Option<std::thread::JoinHandle<()>>,
@@ -317,12 +324,20 @@ impl RedbStore {
         let db = Arc::new(db);
         let (appends, requests) = unbounded();
         let broken = Broken::default();
-        let (committer, on_break) = (db.clone(), broken.clone());
+        let applying = Applying::default();
+        let (committer, on_break, gate) = (db.clone(), broken.clone(), applying.clone());
         let committer = std::thread::Builder::new()
             .name("clayd-store".into())
-            .spawn(move || group_commit(&committer, &snapshots, requests, wal, checkpoints, &on_break))
+            .spawn(move || group_commit(&committer, &snapshots, requests, wal, checkpoints, &on_break, &gate))
             .map_err(|e| StoreError::unusable(&dir_name, e))?;
-        Ok(RedbStore { db, dir: dir.to_path_buf(), broken, appends: Some(appends), committer: Some(committer) })
+        Ok(RedbStore {
+            db,
+            dir: dir.to_path_buf(),
+            broken,
+            applying,
+            appends: Some(appends),
+            committer: Some(committer),
+        })
     }
 
     /// Brings the store to [`FORMAT`], in one transaction (module notes).
@@ -557,6 +572,7 @@ impl Store for RedbStore {
     }
 
     fn load(&self) -> Result<Vec<Loaded>, StoreError> {
+        let _applied = self.applying.read();
         let tx = self.db.begin_read()?;
         let tables = Tables::open(&tx)?;
         let mut out = Vec::new();
@@ -568,6 +584,7 @@ impl Store for RedbStore {
     }
 
     fn load_one(&self, id: &str) -> Result<Option<Loaded>, StoreError> {
+        let _applied = self.applying.read();
         let tx = self.db.begin_read()?;
         let tables = Tables::open(&tx)?;
         let Some(v) = tables.sessions.get(id)? else { return Ok(None) };
@@ -575,6 +592,7 @@ impl Store for RedbStore {
     }
 
     fn list_stored(&self) -> Result<Vec<Listed>, StoreError> {
+        let _applied = self.applying.read();
         let tx = self.db.begin_read()?;
         let tables = Tables::open(&tx)?;
         let mut out = Vec::new();
@@ -689,6 +707,43 @@ mod tests {
     use super::*;
     use crate::data::RunState;
 
+    /// A 16 × 16 session's record, as the golden stores hold it.
+    fn record_16x16(id: &str) -> SessionRecord {
+        SessionRecord {
+            id: id.into(),
+            rule: 1,
+            threshold: 100,
+            alpha_q16: 32768,
+            seed: 0,
+            threads: 1,
+            sides: vec![16, 16],
+            created_unix_ms: 1,
+            owner_hash: "ab".repeat(32),
+            viewer_hash: "cd".repeat(32),
+            creator: String::new(),
+        }
+    }
+
+    /// The committer answers a group once it is logged, before its
+    /// database commit: a reader that comes right after the answer (a
+    /// session woken from its hibernation, the list of stored sessions)
+    /// still finds it. Without the committer's `applying` gate, readers
+    /// here come in the middle of that commit and miss the append.
+    #[test]
+    fn an_acknowledged_append_is_in_what_the_readers_read() {
+        use clay_core::{Dims, Lattice, Operation, Shape};
+        let dir = tempfile::tempdir().unwrap();
+        let store = RedbStore::open(dir.path()).unwrap();
+        store.create(&record_16x16("s"), &Scene::new(Lattice::new(Dims::new2(16, 16).unwrap())), 0).unwrap();
+        for seq in 1..=300u64 {
+            let op = Operation::Deposit { shape: Shape::Box { min: [1, 1, 0], size: [2, 2, 1] }, amount: 1 };
+            let landed = Landed { state: RunState::Stable, run_steps: 1, quiet: true };
+            store.append("s", vec![LogEntry { seq, step: seq, op, landed, key: None, command_id: seq }]).unwrap();
+            let s = store.load_one("s").unwrap().expect("stored").unwrap();
+            assert_eq!(s.log.last().map(|e| e.seq), Some(seq), "the reader missed acknowledged append {seq}");
+        }
+    }
+
     #[test]
     fn snapshot_references_round_trip_and_format_2_ones_read_as_right_after_their_operation() {
         let run = Landed { state: RunState::Capped, run_steps: 7, quiet: true };
@@ -735,19 +790,7 @@ mod tests {
         let file = "00c0ffee00c0ffee-0.npz";
         std::fs::copy(fixture.join("snapshots").join(file), dir.path().join("snapshots").join(file)).unwrap();
         let id = "00c0ffee00c0ffee";
-        let record = SessionRecord {
-            id: id.into(),
-            rule: 1,
-            threshold: 100,
-            alpha_q16: 32768,
-            seed: 0,
-            threads: 1,
-            sides: vec![16, 16],
-            created_unix_ms: 1,
-            owner_hash: "ab".repeat(32),
-            viewer_hash: "cd".repeat(32),
-            creator: String::new(),
-        };
+        let record = record_16x16(id);
         {
             let db = Database::create(dir.path().join("clayd.redb")).unwrap();
             let tx = db.begin_write().unwrap();

@@ -2,15 +2,17 @@
 //! (`store::wal`), applied to the database without a sync, checkpointed;
 //! and the replay of the log when the store opens (`redb` module notes).
 
+use std::collections::HashMap;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crossbeam_channel::{Receiver, RecvTimeoutError};
-use parking_lot::Mutex;
+use parking_lot::{Mutex, RwLock};
 use redb::{Database, Durability, ReadableTable, StorageBackend};
 
-use super::{FORMAT_CLOSED, LOG, META, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs};
+use super::{FORMAT_CLOSED, LOG, META, Reply, Request, SNAPSHOT_REFS, UNDONE, WAL_LSN, drop_refs};
+use crate::data::LogEntry;
 use crate::store::StoreError;
 use crate::store::wal::{Encoded, Record, Wal, WalError};
 
@@ -34,6 +36,14 @@ impl Default for Checkpoints {
 /// Why the store stopped taking writes, shared by the committer (which
 /// sets it) and every writer (`RedbStore::begin_write`, which refuses).
 pub(super) type Broken = Arc<Mutex<Option<StoreError>>>;
+
+/// Held (written) by the committer from the moment it answers a group's
+/// appends until their entries are in the database; the store's readers
+/// (`RedbStore::{load, load_one, list_stored}`) take it (read) first. So
+/// a reader never misses an acknowledged append, although the answers
+/// leave before the database's commit, to keep that commit off the acks'
+/// path.
+pub(super) type Applying = Arc<RwLock<()>>;
 
 /// The most appends one record holds: a record stays far below what
 /// `wal` reads back, whatever waits at once.
@@ -146,9 +156,42 @@ fn checkpoint_or_break(db: &Database, wal: &mut Wal, broken: &Broken) -> bool {
     }
 }
 
+/// An append of the group being committed; `reply` is taken when it is
+/// answered.
+struct Waiting {
+    id: String,
+    entries: Vec<LogEntry>,
+    reply: Option<Reply>,
+}
+
+/// Answers each append of `group` not answered yet with `result`, and
+/// keeps `last` (the last committed seq of each session) by it.
+fn answer(group: &mut [Waiting], result: &Result<(), StoreError>, last: &mut HashMap<String, u64>) {
+    for w in group {
+        let Some(reply) = w.reply.take() else { continue };
+        reply.send(result.clone().map_err(|e| match e {
+            StoreError::Unconfirmed { cause, .. } => StoreError::unconfirmed(&w.id, *cause),
+            e => e,
+        }));
+        match (result, w.entries.first(), w.entries.last()) {
+            (Ok(()), _, Some(e)) => {
+                last.insert(w.id.clone(), e.seq);
+            }
+            // Not committed: whatever comes next must start at or
+            // before this one's first seq.
+            (Err(_), Some(f), _) => {
+                let l = last.entry(w.id.clone()).or_insert(f.seq - 1);
+                *l = (*l).min(f.seq - 1);
+            }
+            _ => {}
+        }
+    }
+}
+
 /// The committer: takes the appends waiting now (at most [`MAX_BATCH`]),
-/// logs them in one record of the write-ahead log (synced), writes them in
-/// one transaction that does not sync, then answers each; checkpoints by
+/// logs them in one record of the write-ahead log (synced), answers each,
+/// then writes them in one transaction that does not sync (other writers
+/// and, by `applying`, readers wait for it); checkpoints by
 /// `checkpoints`, and once more when the store closes.
 pub(super) fn group_commit(
     db: &Database,
@@ -157,10 +200,11 @@ pub(super) fn group_commit(
     mut wal: Wal,
     checkpoints: Checkpoints,
     broken: &Broken,
+    applying: &Applying,
 ) {
     // The last committed seq of each session seen: a later append must
     // follow it (or go back, after an undo), never skip past it.
-    let mut last: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
+    let mut last: HashMap<String, u64> = HashMap::new();
     // When the last batch came, and the first record the log holds.
     let mut last_batch = Instant::now();
     let mut oldest: Option<Instant> = None;
@@ -184,7 +228,7 @@ pub(super) fn group_commit(
         // Each append must follow the last committed one of its session,
         // or the one before it in this transaction.
         let mut batch = Vec::new();
-        let mut next: std::collections::HashMap<String, u64> = std::collections::HashMap::new();
+        let mut next: HashMap<String, u64> = HashMap::new();
         let stopped = broken.lock().clone();
         for r in std::iter::once(first).chain(requests.try_iter().take(MAX_BATCH - 1)) {
             let Request::Append { id, entries, reply } = r;
@@ -193,7 +237,7 @@ pub(super) fn group_commit(
                 (Some(_), _, Some(e)) => reply.send(Err(StoreError::stopped(e.clone()))),
                 (Some(f), Some(l), None) if bound.is_none_or(|b| f.seq <= b) => {
                     next.insert(id.clone(), l.seq + 1);
-                    batch.push(Request::Append { id, entries, reply });
+                    batch.push(Waiting { id, entries, reply: Some(reply) });
                 }
                 (Some(_), _, None) => reply.send(Err(StoreError::OutOfOrder(id))),
                 _ => reply.send(Ok(())),
@@ -203,9 +247,9 @@ pub(super) fn group_commit(
             continue;
         }
         // Each entry encoded once, for the log and the database.
-        let encoded: Vec<Vec<Encoded>> =
-            batch.iter().map(|Request::Append { entries, .. }| Encoded::all(entries)).collect();
-        let appends = || batch.iter().zip(&encoded).map(|(Request::Append { id, .. }, e)| (id.as_str(), e.as_slice()));
+        let encoded: Vec<Vec<Encoded>> = batch.iter().map(|w| Encoded::all(&w.entries)).collect();
+        let ids: Vec<String> = batch.iter().map(|w| w.id.clone()).collect();
+        let appends = || ids.iter().zip(&encoded).map(|(id, e)| (id.as_str(), e.as_slice()));
         // Logged: durable, whatever happens to the database's commit.
         let t0 = Instant::now();
         metrics::histogram!("clay_store_batch_appends").record(batch.len() as f64);
@@ -222,13 +266,23 @@ pub(super) fn group_commit(
                 metrics::histogram!("clay_store_log_seconds").record((t1 - t0).as_secs_f64());
                 oldest.get_or_insert(t1);
                 let mut stale = Vec::new();
+                // Durable: answered now, and written to the database after.
+                // The database's one write transaction is opened first, so
+                // every other writer (a snapshot, an undo mark, a delete)
+                // waits until these entries are in: an undo mark, say, must
+                // come after the appends it undoes. Readers wait on
+                // `applying`.
+                let gate = applying.write();
+                let tx = db.begin_write();
+                answer(&mut batch, &Ok(()), &mut last);
                 let applied = (|| {
-                    let mut tx = db.begin_write()?;
+                    let mut tx = tx?;
                     tx.set_durability(Durability::None)?;
                     apply_appends(&tx, appends(), &mut stale)?;
                     tx.open_table(META)?.insert(WAL_LSN, lsn)?;
                     Ok(tx.commit()?)
                 })();
+                drop(gate);
                 metrics::histogram!("clay_store_apply_seconds").record(t1.elapsed().as_secs_f64());
                 match applied {
                     Ok(()) => {
@@ -255,24 +309,8 @@ pub(super) fn group_commit(
             }
         };
         metrics::counter!("clay_store_commits_total").increment(1);
-        for Request::Append { id, entries, reply } in batch {
-            reply.send(result.clone().map_err(|e| match e {
-                StoreError::Unconfirmed { cause, .. } => StoreError::unconfirmed(&id, *cause),
-                e => e,
-            }));
-            match (&result, entries.first(), entries.last()) {
-                (Ok(()), _, Some(e)) => {
-                    last.insert(id, e.seq);
-                }
-                // Not committed: whatever comes next must start at or
-                // before this one's first seq.
-                (Err(_), Some(f), _) => {
-                    let l = last.entry(id).or_insert(f.seq - 1);
-                    *l = (*l).min(f.seq - 1);
-                }
-                _ => {}
-            }
-        }
+        // A logged group was answered before its database commit.
+        answer(&mut batch, &result, &mut last);
         if (oldest.is_some_and(|t| t.elapsed() >= checkpoints.every) || wal.len() >= checkpoints.bytes)
             && checkpoint_or_break(db, &mut wal, broken)
         {
