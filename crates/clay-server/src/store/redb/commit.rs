@@ -271,9 +271,10 @@ pub(super) fn group_commit(
                 // every other writer (a snapshot, an undo mark, a delete)
                 // waits until these entries are in: an undo mark, say, must
                 // come after the appends it undoes. Readers wait on
-                // `applying`.
-                let gate = applying.write();
+                // `applying` from the answers on (not while this waits for
+                // another writer's commit).
                 let tx = db.begin_write();
+                let gate = applying.write();
                 answer(&mut batch, &Ok(()), &mut last);
                 let applied = (|| {
                     let mut tx = tx?;
