@@ -221,6 +221,10 @@ fn bench_prints_a_scaling_table_and_json() {
         assert!(r["token_over_barrier_paired"].as_f64().unwrap() > 0.0);
         assert_eq!(r["steps"], 100);
     }
+    // One worker never waits for a token; two share a boundary.
+    assert_eq!(rows[0]["token_waiting"], 0.0);
+    let waiting = rows[1]["token_waiting"].as_f64().unwrap();
+    assert!((0.0..1.0).contains(&waiting), "{waiting}");
     let o = clay(&["bench", "--quick", "--workload", "spot", "--threads", "1", "--repeat", "1"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("speedup"));

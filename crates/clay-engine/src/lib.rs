@@ -44,5 +44,5 @@ pub use engine::Engine;
 pub use error::{EngineError, Result};
 pub use ledger::MAX_WORKERS;
 pub use policy::width;
-pub use pool::{Crew, CrewCounts, Pool, PoolConfig, RunOutcome, RunRequest, Schedule, WorkerGauge};
+pub use pool::{Crew, CrewCounts, Pool, PoolConfig, RunOutcome, RunRequest, Schedule, TokenWaits, WorkerGauge};
 pub use width::WindowStats;

@@ -120,6 +120,10 @@ struct Row {
     /// token time: the two runs of a repeat are back to back (in turns
     /// first), so a host whose speed drifts between repeats moves both.
     token_over_barrier_paired: f64,
+    /// The share of the token engine's worker time spent waiting for a
+    /// neighbour's token, over every repeat (`Pool::token_waits`; 0 at
+    /// p = 1): the hand-off's cost, and any imbalance of the split.
+    token_waiting: f64,
     /// The kernels' lanes (`clay_core::lanes_in_use`): `avx512`, `avx2` or
     /// `portable`.
     lanes: &'static str,
@@ -207,6 +211,8 @@ struct Measured {
     barrier: Duration,
     /// [`paired_ratio`] of the repeats.
     paired: f64,
+    /// The token runs' [`clay_engine::TokenWaits::share`].
+    waiting: f64,
     /// The token pool's workers at the end.
     workers_at_end: usize,
 }
@@ -247,6 +253,8 @@ fn measure(w: Workload, quick: bool, threads: usize, fixed_width: bool, repeat: 
         steps,
         cells,
         paired: paired_ratio(&token, &barrier),
+        // The pool is this measurement's own: its totals are the token runs'.
+        waiting: pool.token_waits().share(),
         token: median(token),
         barrier: median(barrier),
         workers_at_end: pool.effective_workers(),
@@ -291,7 +299,7 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
         let mut base: Option<f64> = None;
         for &p in &threads {
             bar.set_message(format!("{} p={p}", w.name()));
-            let Measured { steps, cells, token, barrier, paired, workers_at_end } =
+            let Measured { steps, cells, token, barrier, paired, waiting, workers_at_end } =
                 measure(w, a.quick, p, a.fixed_width, a.repeat)?;
             let secs = token.as_secs_f64().max(1e-9);
             let bsecs = barrier.as_secs_f64().max(1e-9);
@@ -313,6 +321,7 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
                 barrier_steps_per_s: steps as f64 / bsecs,
                 token_over_barrier: bsecs / secs,
                 token_over_barrier_paired: paired,
+                token_waiting: waiting,
                 lanes: clay_core::lanes_in_use().name(),
             });
             bar.inc(1);
@@ -331,12 +340,12 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
     for &w in &workloads {
         println!("{} — {}, {pools}, {lanes} lanes", w.name(), w.describe(a.quick));
         println!(
-            "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9} {:>9}",
-            "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar", "paired"
+            "{:>3} {:>10} {:>12} {:>8} {:>6} {:>12} {:>9} {:>9} {:>6}",
+            "p", "steps/s", "cell-upd/s", "speedup", "effic", "barrier st/s", "token/bar", "paired", "waits"
         );
         for r in rows.iter().filter(|r| r.workload == w.name()) {
             println!(
-                "{:>3} {:>10.1} {:>11.1}M {:>7.2}x {:>5.0}% {:>12.1} {:>8.2}x {:>8.2}x",
+                "{:>3} {:>10.1} {:>11.1}M {:>7.2}x {:>5.0}% {:>12.1} {:>8.2}x {:>8.2}x {:>5.1}%",
                 r.threads,
                 r.steps_per_s,
                 r.cell_updates_per_s / 1e6,
@@ -344,7 +353,8 @@ pub(crate) fn run(a: BenchArgs) -> Result<()> {
                 100.0 * r.efficiency,
                 r.barrier_steps_per_s,
                 r.token_over_barrier,
-                r.token_over_barrier_paired
+                r.token_over_barrier_paired,
+                100.0 * r.token_waiting
             );
         }
         println!();

@@ -204,9 +204,36 @@ pub struct Pool {
     /// Per worker of the last chunk on several workers: time it waited
     /// for tokens, and time it worked.
     worker_times: Vec<WorkerTimes>,
+    /// The workers' time and token waits over every run so far.
+    waits: TokenWaits,
     /// Runnable threads other than the caller when the pool was made
     /// ([`other_runnable_threads`]), for the width of its first run.
     others_at_creation: Option<usize>,
+}
+
+/// Workers' time on a pool's runs, and how much of it they spent waiting
+/// for a neighbour's token (polling or parked): what the hand-off costs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TokenWaits {
+    /// Each worker's time from its start on a chunk to its end, summed.
+    pub worker_ns: u64,
+    /// The part of it spent waiting for tokens.
+    pub waited_ns: u64,
+}
+
+impl TokenWaits {
+    /// The share of the workers' time spent waiting (0 with no time).
+    pub fn share(&self) -> f64 {
+        if self.worker_ns == 0 { 0.0 } else { self.waited_ns as f64 / self.worker_ns as f64 }
+    }
+
+    /// What was added since `earlier`, a reading of the same pool.
+    pub fn since(&self, earlier: TokenWaits) -> TokenWaits {
+        TokenWaits {
+            worker_ns: self.worker_ns.saturating_sub(earlier.worker_ns),
+            waited_ns: self.waited_ns.saturating_sub(earlier.waited_ns),
+        }
+    }
 }
 
 impl Pool {
@@ -269,6 +296,7 @@ impl Pool {
             caller_clock: None,
             scratch: None,
             worker_times: Vec::new(),
+            waits: TokenWaits::default(),
         })
     }
 
@@ -298,6 +326,13 @@ impl Pool {
     /// The busy-cores policy's last measured window, if any.
     pub fn last_window(&self) -> Option<WindowStats> {
         self.planner.last_window()
+    }
+
+    /// The workers' time and their waits for tokens, summed over every run
+    /// of this pool so far (one worker's runs count their time and never
+    /// wait).
+    pub fn token_waits(&self) -> TokenWaits {
+        self.waits
     }
 
     /// Runs `req` on `lattice` with the balanced split.
@@ -478,6 +513,10 @@ impl Pool {
             times.clear();
             times.resize(p, WorkerTimes::default());
             let failure = self.run_on_workers(&spec, &mut sample, &mut times, lease.as_ref());
+            for t in &times {
+                self.waits.waited_ns += t.waited_ns;
+                self.waits.worker_ns += t.waited_ns + t.worked_ns;
+            }
             self.worker_times = times;
             failure
         };
@@ -506,6 +545,7 @@ impl Pool {
         let clock = &self.caller_clock.as_ref().expect("just set").1;
         let (outcome, stats) =
             worker::run_on_caller(spec, &self.inline_ports, worker_hooks(&self.config), &mut self.inline_rng, clock);
+        self.waits.worker_ns += stats.elapsed_ns;
         add_stats(sample, &stats);
         outcome.err().map(|(step, message)| EngineError::WorkerPanicked { worker: 0, step, message })
     }

@@ -237,3 +237,45 @@ fn deep_sweeps_on_large_layers_give_the_sequential_bits() {
         }
     }
 }
+
+/// A pool counts its workers' time on its runs and the part of it they
+/// waited for tokens (`Pool::token_waits`, what `clay bench` reports): a
+/// run on one worker adds time and never a wait; a run on two adds both
+/// workers' time, of which the waits are a part, and keeps the bits.
+#[test]
+fn a_pool_counts_its_workers_time_and_their_token_waits() {
+    let dims = Dims::new2(64, 96).unwrap();
+    let p = Params::new(Rule::Prorata, 100).with_seed(5);
+    let lattice = random_lattice(dims, p.threshold, 11, false);
+    let mut want = lattice.clone();
+    step::run(&mut want, &p, 0, 12);
+
+    let mut one = Pool::new(fixed(1)).unwrap();
+    assert_eq!(one.token_waits(), clay_engine::TokenWaits::default(), "nothing run yet");
+    let mut got = lattice.clone();
+    one.run(&mut got, RunRequest::steps(&p, 0, 12)).unwrap();
+    let w = one.token_waits();
+    assert!(w.worker_ns > 0, "{w:?}");
+    assert_eq!(w.waited_ns, 0, "one worker has no neighbour to wait for");
+    assert_eq!(w.share(), 0.0);
+    assert_eq!(got.mass(), want.mass());
+
+    // Two layers against 94: the small one's worker waits on its
+    // neighbour at each step (how long depends on the host, not checked).
+    let mut two = Pool::new(fixed(2)).unwrap();
+    let split = clay_engine::net::Split::from_bounds(96, vec![0, 2, 96]).unwrap();
+    let mut got = lattice.clone();
+    two.run_split(&mut got, RunRequest::steps(&p, 0, 12), split).unwrap();
+    let first = two.token_waits();
+    assert!(first.worker_ns > 0 && first.waited_ns <= first.worker_ns, "{first:?}");
+    assert!((0.0..=1.0).contains(&first.share()));
+    assert_eq!(got.mass(), want.mass());
+    // Totals grow run by run, and `since` gives one run's part.
+    let mut again = lattice.clone();
+    two.run(&mut again, RunRequest::steps(&p, 0, 12)).unwrap();
+    let later = two.token_waits();
+    assert!(later.worker_ns > first.worker_ns && later.waited_ns >= first.waited_ns, "{first:?} then {later:?}");
+    let part = later.since(first);
+    assert_eq!(part.worker_ns + first.worker_ns, later.worker_ns);
+    assert_eq!(again.mass(), want.mass());
+}
