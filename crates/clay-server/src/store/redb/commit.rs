@@ -164,6 +164,15 @@ struct Waiting {
     reply: Option<Reply>,
 }
 
+/// Each append of `group` as the log and the database take it: its
+/// session's id and its entries, `encoded` once for both.
+fn appends<'a>(
+    group: &'a [Waiting],
+    encoded: &'a [Vec<Encoded>],
+) -> impl ExactSizeIterator<Item = (&'a str, &'a [Encoded])> {
+    group.iter().zip(encoded).map(|(w, e)| (w.id.as_str(), e.as_slice()))
+}
+
 /// Answers each append of `group` not answered yet with `result`, and
 /// keeps `last` (the last committed seq of each session) by it.
 fn answer(group: &mut [Waiting], result: &Result<(), StoreError>, last: &mut HashMap<String, u64>) {
@@ -248,17 +257,15 @@ pub(super) fn group_commit(
         }
         // Each entry encoded once, for the log and the database.
         let encoded: Vec<Vec<Encoded>> = batch.iter().map(|w| Encoded::all(&w.entries)).collect();
-        let ids: Vec<String> = batch.iter().map(|w| w.id.clone()).collect();
-        let appends = || ids.iter().zip(&encoded).map(|(id, e)| (id.as_str(), e.as_slice()));
         // Logged: durable, whatever happens to the database's commit.
         let t0 = Instant::now();
         metrics::histogram!("clay_store_batch_appends").record(batch.len() as f64);
-        let mut logged = wal.append(appends());
+        let mut logged = wal.append(appends(&batch, &encoded));
         if logged.as_ref().is_err_and(Wal::is_full) && wal.len() > 0 && checkpoint_or_break(db, &mut wal, broken) {
             // The log's own file may be what is full: the checkpoint
             // emptied it, and the record goes to its start.
             oldest = None;
-            logged = wal.append(appends());
+            logged = wal.append(appends(&batch, &encoded));
         }
         let result = match logged {
             Ok(lsn) => {
@@ -279,7 +286,7 @@ pub(super) fn group_commit(
                 let applied = (|| {
                     let mut tx = tx?;
                     tx.set_durability(Durability::None)?;
-                    apply_appends(&tx, appends(), &mut stale)?;
+                    apply_appends(&tx, appends(&batch, &encoded), &mut stale)?;
                     tx.open_table(META)?.insert(WAL_LSN, lsn)?;
                     Ok(tx.commit()?)
                 })();
